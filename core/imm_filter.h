@@ -125,10 +125,10 @@ class ImmFilter {
     for (int j = 0; j < kNumModels; ++j) {
       T terms[kNumModels];
       for (int i = 0; i < kNumModels; ++i) terms[i] = T(log_trans_(i, j)) + log_mu_(i);
-      log_cbar(j) = LogSumExp(terms);
+      const NormalisedLogWeights normalised = Normalise(terms);
+      log_cbar(j) = normalised.log_sum;
       for (int i = 0; i < kNumModels; ++i) {
-        omega(i, j) = IsFinite(log_cbar(j)) ? T(exp(terms[i] - log_cbar(j)))
-                                            : T(i == j ? 1.0 : 0.0);
+        omega(i, j) = IsFinite(log_cbar(j)) ? normalised.weight[i] : T(i == j ? 1.0 : 0.0);
       }
     }
     // With two sources a, b and weights w_a + w_b = 1 the mixed covariance is
@@ -184,15 +184,19 @@ class ImmFilter {
       T terms[kNumModels];
       terms[kCvModel] = cv.ok ? T(log_cbar(kCvModel) + cv.log_likelihood) : NegativeInfinity();
       terms[kCjModel] = cj.ok ? T(log_cbar(kCjModel) + cj.log_likelihood) : NegativeInfinity();
-      const T log_norm = LogSumExp(terms);
-      for (int j = 0; j < kNumModels; ++j) log_mu_(j) = terms[j] - log_norm;
+      const NormalisedLogWeights normalised = Normalise(terms);
+      for (int j = 0; j < kNumModels; ++j) {
+        log_mu_(j) = terms[j] - normalised.log_sum;
+        mu_(j) = normalised.weight[j];
+      }
+      // 4. Combination.
+      Combine();
     } else {
       // No usable measurement (both gated or both failed): a missed detection, the mode
       // probabilities are the predicted ones.
       log_mu_ = log_cbar;
+      Fuse();
     }
-    // 4. Combination.
-    Fuse();
     return info;
   }
 
@@ -256,23 +260,45 @@ class ImmFilter {
     return isfinite(value);
   }
 
-  // log(exp(a) + exp(b)) without overflow or underflow; -inf when both are -inf.
-  static T LogSumExp(const T (&terms)[kNumModels]) {
+  struct NormalisedLogWeights {
+    T log_sum;                // log(exp(t_0) + exp(t_1))
+    T weight[kNumModels];     // exp(t_i - log_sum), summing to one
+  };
+
+  // For two log-weights t with m = max t, r = exp(min t - m) in [0, 1]:
+  //   log_sum = m + log1p(r),  weight of the larger = 1 / (1 + r), of the smaller r / (1 + r):
+  // one exp and one log1p, no overflow or underflow. When both are -inf, log_sum = -inf and
+  // the weights are not used (the callers test IsFinite(log_sum)).
+  static NormalisedLogWeights Normalise(const T (&terms)[kNumModels]) {
+    static_assert(kNumModels == 2, "the closed form is for two models");
     using std::exp;
-    using std::log;
-    T largest = terms[0];
-    for (int i = 1; i < kNumModels; ++i) {
-      if (terms[i] > largest) largest = terms[i];
+    using std::log1p;
+    const int larger = terms[1] > terms[0] ? 1 : 0;
+    const int smaller = 1 - larger;
+    NormalisedLogWeights out;
+    if (!IsFinite(terms[larger])) {
+      out.log_sum = terms[larger];
+      out.weight[larger] = T(1.0);
+      out.weight[smaller] = T(0.0);
+      return out;
     }
-    if (!IsFinite(largest)) return largest;
-    T sum = T(0.0);
-    for (int i = 0; i < kNumModels; ++i) sum += exp(terms[i] - largest);
-    return largest + log(sum);
+    const T ratio = exp(terms[smaller] - terms[larger]);
+    const T larger_weight = T(1.0) / (T(1.0) + ratio);
+    out.log_sum = terms[larger] + log1p(ratio);
+    out.weight[larger] = larger_weight;
+    out.weight[smaller] = ratio * larger_weight;
+    return out;
   }
 
+  // mu from log mu, then the combination.
   void Fuse() {
     using std::exp;
     for (int j = 0; j < kNumModels; ++j) mu_(j) = exp(log_mu_(j));
+    Combine();
+  }
+
+  // x = sum_j mu_j x_j, the CV estimate zero-padded.
+  void Combine() {
     x_fused_ = mu_(kCjModel) * x_cj_;
     x_fused_.template head<ConstantVelocity::kDim>() += mu_(kCvModel) * x_cv_;
   }

@@ -2,23 +2,24 @@
 // observed through H = [I6 0] (position and velocity), templated on the scalar.
 //
 // Update, with the innovation y = o - H x and S = H P H^T + R (R = diag(r_sigma^2)):
-//   S = L L^T (LLT; never an explicit inverse),  K = P H^T S^-1,  x <- x + K y,
+//   S = L L^T (small_cholesky.h; never an explicit inverse),  K = P H^T S^-1,  x <- x + K y,
 //   P <- (I - K H) P (I - K H)^T + K R K^T        (Joseph form, then symmetrised),
 //   log N(y; 0, S) = -1/2 (y^T S^-1 y + log det S + 6 log 2 pi), log det S = 2 sum log L_ii.
-// With H a selector the Joseph form costs three n x 6 x n products:
-//   A = P - K (H P),  P' = A - (A H^T) K^T + K R K^T = A - (A H^T - K R) K^T.
+// With H a selector the Joseph form costs two n x 6 x n products:
+//   A = P - K (H P),  P' = A - (A H^T) K^T + K R K^T = A - (A H^T - K R) K^T,
+// and only the lower 6 x 6 block triangle of each is formed.
 //
 // WARNING 1: P must be symmetric positive semi-definite on entry; the update keeps it so.
 // WARNING 2: an update whose S is not positive definite (non-finite input) leaves x and P
 //            unchanged and reports ok = false.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
 
 #include "core/models/nth_derivative_model.h"
+#include "core/small_cholesky.h"
 
 namespace adsbtrack {
 
@@ -63,34 +64,54 @@ UpdateResult<T> KalmanUpdate(const ObsVector<T>& obs, const ObsVector<T>& r_sigm
   result.innovation = obs - x->template head<kObsDim>();
   ObsMatrix<T> s = p->template topLeftCorner<kObsDim, kObsDim>();
   s.diagonal() += r_variance;
-  const Eigen::LLT<ObsMatrix<T>> llt(s);
-  if (llt.info() != Eigen::Success) return result;
+  SmallCholesky<T, kObsDim> cholesky;
+  if (!cholesky.Factor(s)) return result;
 
-  using std::log;
-  const ObsVector<T> whitened = llt.matrixL().solve(result.innovation);
-  // log det S = 2 log prod L_ii (one logarithm; S is 6 x 6 and well scaled in metres).
-  T diagonal_product = T(1.0);
-  for (int i = 0; i < kObsDim; ++i) diagonal_product *= llt.matrixLLT()(i, i);
-  const T log_det = T(2.0) * log(diagonal_product);
-  result.nis = whitened.squaredNorm();
-  result.log_likelihood = T(-0.5) * (result.nis + log_det + T(kObsDim * kLog2Pi));
+  result.nis = cholesky.SolveLower(result.innovation).squaredNorm();
+  result.log_likelihood =
+      T(-0.5) * (result.nis + cholesky.LogDeterminant() + T(kObsDim * kLog2Pi));
   result.ok = true;
   if (result.nis > T(max_nis)) {
     result.gated = true;
     return result;
   }
 
-  // K^T = S^-1 (H P) since P is symmetric: (H P) = P.topRows(6) = (P H^T)^T.
-  const Eigen::Matrix<T, kObsDim, n> hp = p->template topRows<kObsDim>();
-  const Eigen::Matrix<T, kObsDim, n> k_transpose = llt.solve(hp);
-  const Eigen::Matrix<T, n, kObsDim> k = k_transpose.transpose();
-  *x += k * result.innovation;
-  // Joseph form as A - (A H^T - K R) K^T with A = (I - K H) P: two n x 6 x n products.
-  Eigen::Matrix<T, n, n> a = *p - k * hp;
+  // K = P H^T S^-1, where P H^T = P.leftCols(6) = (H P)^T since P is symmetric.
+  const Eigen::Matrix<T, n, kObsDim> p_ht = p->template leftCols<kObsDim>();
+  Eigen::Matrix<T, n, kObsDim> k = p_ht;
+  cholesky.RightSolveInPlace(&k);
+  x->noalias() += k * result.innovation;
+  // Joseph form as A - (A H^T - K R) K^T with A = (I - K H) P, on the 6 x 6 blocks of the
+  // lower block triangle only (the result is symmetric; the upper blocks are mirrored),
+  // coefficient-based (lazyProduct): at these sizes Eigen's GEMM packing costs more than
+  // the arithmetic. Block (i, j) of A is P_ij - K_i (P H^T)_j^T and A H^T = column block 0.
+  constexpr int kBlocks = n / kObsDim;
+  static_assert(n % kObsDim == 0, "the state is a whole number of 6-blocks");
+  for (int bi = 0; bi < kBlocks; ++bi) {
+    for (int bj = 0; bj <= bi; ++bj) {
+      p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bj).noalias() -=
+          k.template middleRows<kObsDim>(kObsDim * bi)
+              .lazyProduct(p_ht.template middleRows<kObsDim>(kObsDim * bj).transpose());
+    }
+  }
   const Eigen::Matrix<T, n, kObsDim> a_ht_minus_kr =
-      a.template leftCols<kObsDim>() - k * r_variance.asDiagonal();
-  a.noalias() -= a_ht_minus_kr * k_transpose;
-  *p = T(0.5) * (a + a.transpose());
+      p->template leftCols<kObsDim>() - k * r_variance.asDiagonal();
+  for (int bi = 0; bi < kBlocks; ++bi) {
+    for (int bj = 0; bj <= bi; ++bj) {
+      p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bj).noalias() -=
+          a_ht_minus_kr.template middleRows<kObsDim>(kObsDim * bi)
+              .lazyProduct(k.template middleRows<kObsDim>(kObsDim * bj).transpose());
+    }
+  }
+  for (int bi = 0; bi < kBlocks; ++bi) {
+    const ObsMatrix<T> diagonal = p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bi);
+    p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bi) =
+        T(0.5) * (diagonal + diagonal.transpose());
+    for (int bj = 0; bj < bi; ++bj) {
+      p->template block<kObsDim, kObsDim>(kObsDim * bj, kObsDim * bi) =
+          p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bj).transpose();
+    }
+  }
   return result;
 }
 

@@ -48,16 +48,11 @@ struct NthDerivativeModel {
   // Per-axis transition A(dt); dt in seconds, may be zero.
   template <typename T>
   static Block<T> TransitionBlock(const T& dt_s) {
+    const Powers<T> dt_power(dt_s);
     Block<T> a = Block<T>::Zero();
     for (int i = 0; i < kNumQuantities; ++i) {
-      T power = T(1.0);
-      double factorial = 1.0;
       for (int j = i; j < kNumQuantities; ++j) {
-        if (j > i) {
-          power = power * dt_s;
-          factorial *= static_cast<double>(j - i);
-        }
-        a(i, j) = power / factorial;
+        a(i, j) = dt_power[j - i] * kCoefficients.inverse_factorial[j - i];
       }
     }
     return a;
@@ -66,14 +61,12 @@ struct NthDerivativeModel {
   // Per-axis process-noise shape B(dt) for unit spectral density (q = 1).
   template <typename T>
   static Block<T> NoiseBlock(const T& dt_s) {
+    const Powers<T> dt_power(dt_s);
     Block<T> b;
     for (int i = 0; i < kNumQuantities; ++i) {
-      for (int j = 0; j < kNumQuantities; ++j) {
-        const int exponent = 2 * kOrder + 1 - i - j;
-        T power = T(1.0);
-        for (int e = 0; e < exponent; ++e) power = power * dt_s;
-        b(i, j) = power / (static_cast<double>(exponent) * Factorial(kOrder - i) *
-                           Factorial(kOrder - j));
+      for (int j = i; j < kNumQuantities; ++j) {
+        b(i, j) = dt_power[2 * kOrder + 1 - i - j] * kCoefficients.noise[i][j];
+        b(j, i) = b(i, j);
       }
     }
     return b;
@@ -108,20 +101,12 @@ struct NthDerivativeModel {
   static void PredictCovariance(const Block<T>& a, const Block<T>& b,
                                 const Eigen::Matrix<T, kNumAxes, 1>& variance,
                                 Covariance<T>* p) {
-    // Rows: (F P)_i = sum_{j >= i} a_ij P_j (row blocks of height 3).
-    for (int i = 0; i < kNumQuantities; ++i) {
-      for (int j = i + 1; j < kNumQuantities; ++j) {
-        p->template middleRows<kNumAxes>(kNumAxes * i) +=
-            a(i, j) * p->template middleRows<kNumAxes>(kNumAxes * j);
-      }
-    }
-    // Columns: (F P F^T)_{:,i} = sum_{j >= i} a_ij (F P)_{:,j}.
-    for (int i = 0; i < kNumQuantities; ++i) {
-      for (int j = i + 1; j < kNumQuantities; ++j) {
-        p->template middleCols<kNumAxes>(kNumAxes * i) +=
-            a(i, j) * p->template middleCols<kNumAxes>(kNumAxes * j);
-      }
-    }
+    // Columns: (X F^T)_{:,i} = sum_{j >= i} a_ij X_{:,j} (contiguous, vectorised). Applied
+    // to P it gives P F^T, whose transpose is F P (P symmetric); applied again, F P F^T.
+    // The row pass it replaces strides across columns and costs more than the transpose.
+    MultiplyByTransitionTransposeInPlace(a, p);
+    p->transposeInPlace();
+    MultiplyByTransitionTransposeInPlace(a, p);
     for (int i = 0; i < kNumQuantities; ++i) {
       for (int j = 0; j < kNumQuantities; ++j) {
         for (int axis = 0; axis < kNumAxes; ++axis) {
@@ -134,10 +119,49 @@ struct NthDerivativeModel {
   }
 
  private:
+  // dt^0 .. dt^(2N+1), the exponents that A and B use.
+  template <typename T>
+  struct Powers {
+    explicit Powers(const T& dt_s) {
+      value[0] = T(1.0);
+      for (int e = 1; e <= 2 * kOrder + 1; ++e) value[e] = value[e - 1] * dt_s;
+    }
+    const T& operator[](int e) const { return value[e]; }
+    T value[2 * kOrder + 2];
+  };
+
   static constexpr double Factorial(int n) {
     double f = 1.0;
     for (int k = 2; k <= n; ++k) f *= static_cast<double>(k);
     return f;
+  }
+
+  // Compile-time constants of A and B: 1 / k! and 1 / ((2N+1-i-j) (N-i)! (N-j)!).
+  struct Coefficients {
+    double inverse_factorial[kNumQuantities] = {};
+    double noise[kNumQuantities][kNumQuantities] = {};
+    constexpr Coefficients() {
+      for (int i = 0; i < kNumQuantities; ++i) {
+        inverse_factorial[i] = 1.0 / Factorial(i);
+        for (int j = 0; j < kNumQuantities; ++j) {
+          noise[i][j] = 1.0 / (static_cast<double>(2 * kOrder + 1 - i - j) *
+                               Factorial(kOrder - i) * Factorial(kOrder - j));
+        }
+      }
+    }
+  };
+  static constexpr Coefficients kCoefficients{};
+
+  // X <- X F^T, F = A (x) I3 with A upper triangular: column block i (width 3) becomes
+  // sum_{j >= i} a_ij X_{:,j}, in increasing i so that every source block is still unmodified.
+  template <typename T>
+  static void MultiplyByTransitionTransposeInPlace(const Block<T>& a, Covariance<T>* x) {
+    for (int i = 0; i < kNumQuantities; ++i) {
+      for (int j = i + 1; j < kNumQuantities; ++j) {
+        x->template middleCols<kNumAxes>(kNumAxes * i) +=
+            a(i, j) * x->template middleCols<kNumAxes>(kNumAxes * j);
+      }
+    }
   }
 
   // (block (x) diag(scale)): entry (3i + axis, 3j + axis) = block(i, j) * scale(axis).

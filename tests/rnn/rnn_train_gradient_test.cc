@@ -212,7 +212,8 @@ TEST(RnnTrainer, HorizonObjectiveSumsTheLaterWindowLossesWithTheirOwnSigmas) {
   ASSERT_EQ(w2.later_sigmas.size(), 1u);
   // Window 2's own results do not depend on the horizon.
   EXPECT_EQ(w2.loss_m, w2_alone.loss_m);
-  EXPECT_EQ(w2_alone.objective, w2_alone.loss_m);
+  // Same sum; the Jet divides as a * (1 / n), the double as a / n (a few ulps apart).
+  EXPECT_DOUBLE_EQ(w2_alone.objective, w2_alone.loss_m);
   ASSERT_EQ(w2.inputs.size(), w2_alone.inputs.size());
   EXPECT_EQ(w2.end_state.x_cj, w2_alone.end_state.x_cj);
 
