@@ -44,7 +44,7 @@ FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
                              rnn::TrainedImmSettings(*model, FLAGS_model), options);
   }
   if (method == "adaptive") {
-    AdaptiveObservationNoise provider(params.noise);
+    AdaptiveObservationNoise provider(params.noise, params.settings);
     return RunImm(track, params.settings, options, &provider);
   }
   ConstantNoise provider(params.noise);

@@ -245,7 +245,7 @@ Json RunBenchmark(const BenchOptions& options) {
           r.run = RunImm(data.track, oracle.parameters.settings, run_options, &provider);
           r.params = ImmParametersToJson(oracle.parameters);
         } else if (method == "adaptive") {
-          AdaptiveObservationNoise provider(empirical.parameters.noise);
+          AdaptiveObservationNoise provider(empirical.parameters.noise, empirical.parameters.settings);
           r.run = RunImm(data.track, empirical.parameters.settings, run_options, &provider);
           r.params = ImmParametersToJson(empirical.parameters);
           r.params.Set("window", Json(AdaptiveObservationNoise::kDefaultWindow));

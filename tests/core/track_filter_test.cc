@@ -123,12 +123,48 @@ TEST(AdaptiveObservationNoise, LearnsAnObservationNoiseTwiceTheAssumedOne) {
     for (int i = 0; i < 3; ++i) s.obs(i) = s.truth(i) + 20.0 * normal(rng);  // 20 m, not 10
   }
   ImmParameters p = Tuned();
-  AdaptiveObservationNoise provider(p.noise);
+  AdaptiveObservationNoise provider(p.noise, p.settings);
   const FilterRun run = RunImm(track, p.settings, RunOptions(), &provider);
   EXPECT_TRUE(run.has_sigmas);
   double mean_r = 0.0;
   for (size_t k = 100; k < 300; ++k) mean_r += run.rows[k].sigmas(6) / 200.0;
   EXPECT_NEAR(mean_r, 20.0, 4.0);
+}
+
+// Glitches of 250 m (NIS ~ 500: inside the gate, so the filter takes them) every 37 s and a
+// 9 deg/s turn: matching on the adapted filter's own residuals ran R up to its 10x clamp
+// (100 m) here; on the reference filter's winsorised residuals it stays below 35 m.
+TEST(AdaptiveObservationNoise, GlitchesAndATightTurnDoNotRunTheNoiseAway) {
+  CartesianTrack track = MakeTrack(600, 12);
+  Eigen::Vector3d v = track.samples[0].truth.tail<3>();
+  Eigen::Vector3d p = track.samples[0].truth.head<3>();
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> normal;
+  for (size_t k = 1; k < track.samples.size(); ++k) {
+    const double turn = (k >= 250 && k < 290) ? 9.0 * M_PI / 180.0 : 0.0;
+    v = Eigen::Vector3d(std::cos(turn) * v.x() - std::sin(turn) * v.y(),
+                        std::sin(turn) * v.x() + std::cos(turn) * v.y(), v.z());
+    p += v;
+    CartesianSample& s = track.samples[k];
+    s.truth << p, v;
+    for (int i = 0; i < 3; ++i) {
+      s.obs(i) = p(i) + 10.0 * normal(rng);
+      s.obs(i + 3) = v(i) + 0.5 * normal(rng);
+    }
+    if (k % 37 == 0) s.obs(0) += 250.0;
+  }
+  const ImmParameters params = Tuned();
+  AdaptiveObservationNoise provider(params.noise, params.settings);
+  const FilterRun adaptive = RunImm(track, params.settings, RunOptions(), &provider);
+  const FilterRun constant = RunConstant(track, params);
+  double largest_r_x_m = 0.0;
+  for (const EstimateRow& row : adaptive.rows) {
+    largest_r_x_m = std::max(largest_r_x_m, row.sigmas(6));
+  }
+  EXPECT_LT(largest_r_x_m, 35.0);
+  const double adaptive_rmse_m = ComputeErrorMetrics(track, adaptive).rmse_total_m;
+  const double constant_rmse_m = ComputeErrorMetrics(track, constant).rmse_total_m;
+  EXPECT_LT(adaptive_rmse_m, 1.5 * constant_rmse_m);  // 1.29x here; the old loop 4.5x
 }
 
 TEST(TrueObservationNoise, UsesThePerMessageSigmas) {
