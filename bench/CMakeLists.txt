@@ -10,13 +10,17 @@ add_executable(adsbtrack
   cli_train.cc
   cli_bench.cc
   cli_gate.cc
+  figures_loader.cc
   git_revision.cc
   harness.cc
   regression_gate.cc
 )
 target_compile_definitions(adsbtrack PRIVATE
   ADSBTRACK_GIT_REVISION="${ADSBTRACK_GIT_REVISION}")
-target_link_libraries(adsbtrack PRIVATE adsbtrack_tuning adsbtrack_plots adsbtrack_data adsbtrack_core gflags glog::glog adsbtrack_warnings)
+# No OpenCV here: the figures come from the plugin built alongside (plots/figures_plugin.h).
+target_link_libraries(adsbtrack PRIVATE adsbtrack_tuning adsbtrack_data adsbtrack_core gflags
+                      glog::glog ${CMAKE_DL_LIBS} adsbtrack_warnings)
+add_dependencies(adsbtrack adsbtrack_figures)
 
 if(ADSBTRACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -10,7 +10,7 @@
 
 #include "core/errors.h"
 #include "core/io/json.h"
-#include "plots/results_figures.h"
+#include "bench/figures_loader.h"
 
 DEFINE_string(results, "", "results.json written by `adsbtrack bench`");
 // --out is defined in cli_simulate.cc (one definition per program).
@@ -28,7 +28,7 @@ int RunPlotCommand() {
   const std::string results_dir =
       std::filesystem::absolute(FLAGS_results).parent_path().string();
   const std::vector<std::string> written =
-      plots::WriteAllFigures(results, results_dir, FLAGS_out, FLAGS_results);
+      WriteAllFiguresWithPlugin(results, results_dir, FLAGS_out, FLAGS_results);
   for (const std::string& path : written) LOG(INFO) << "plot: wrote " << path;
   return 0;
 }

@@ -21,7 +21,7 @@
 #include "core/metrics.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_filter.h"
-#include "plots/results_figures.h"
+#include "bench/figures_loader.h"
 #include "tuning/multi_start.h"
 #include "tuning/oracle.h"
 #include "tuning/rnn_trainer.h"
@@ -355,7 +355,9 @@ Json RunBenchmark(const BenchOptions& options) {
   WriteFileAtomically((fs::path(options.out_dir) / "results.json").string(), results.Dump());
   WriteFileAtomically((fs::path(options.out_dir) / "results.md").string(),
                       ResultsMarkdown(results));
-  if (options.figures) plots::WriteAllFigures(results, options.out_dir, options.out_dir);
+  if (options.figures) {
+    WriteAllFiguresWithPlugin(results, options.out_dir, options.out_dir, "results.json");
+  }
   return results;
 }
 

@@ -15,6 +15,9 @@ class InputError : public std::runtime_error {
   // line <= 0 means the error concerns the file as a whole; an empty field is omitted.
   InputError(const std::string& file, int line, const std::string& field, const std::string& what)
       : std::runtime_error(Format(file, line, field, what)) {}
+  // A message already in that form (for example carried across the figures plugin's C API).
+  struct Formatted {};
+  InputError(Formatted, const std::string& message) : std::runtime_error(message) {}
 
   static std::string Format(const std::string& file, int line, const std::string& field,
                             const std::string& what) {

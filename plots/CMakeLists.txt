@@ -12,3 +12,15 @@ target_include_directories(adsbtrack_plots SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(adsbtrack_plots
   PUBLIC adsbtrack_core ${OpenCV_LIBS}
   PRIVATE adsbtrack_warnings)
+set_target_properties(adsbtrack_plots PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# libadsbtrack_figures.so, next to build/bin as build/lib: the figures behind a C interface,
+# dlopen-ed by `plot` and `bench` (figures_plugin.h says why the executable does not link
+# OpenCV). The static libraries' symbols stay hidden inside the module.
+add_library(adsbtrack_figures MODULE figures_plugin.cc)
+target_link_libraries(adsbtrack_figures PRIVATE adsbtrack_plots adsbtrack_warnings)
+target_link_options(adsbtrack_figures PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+set_target_properties(adsbtrack_figures PROPERTIES
+  PREFIX "lib" OUTPUT_NAME adsbtrack_figures
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -1,6 +1,8 @@
 #include "core/io/flight_csv.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -9,6 +11,16 @@
 
 namespace adsbtrack {
 namespace {
+
+// Every record holds at least the seven fields "t,x,y,z,vx,vy,vz", so 14 bytes with its line
+// end: file size / 14 bounds the record count. Reserving it (untouched capacity costs no
+// page) avoids the regrowth copies of a 10^5-row file; capped at 2^20 records.
+size_t UpperBoundOnRecords(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (error) return 0;
+  return static_cast<size_t>(std::min<std::uintmax_t>(bytes / 14, std::uintmax_t{1} << 20));
+}
 
 // One row's fields by column, with the file and line for messages.
 class RowParser {
@@ -202,6 +214,7 @@ CartesianTrack ReadCartesianCsv(const std::string& path, const CsvReadOptions& o
     truth_cols[i] = table->Column(kTruthColumns[i]);
   }
   const bool truth_position = truth_cols[0] >= 0 && truth_cols[1] >= 0 && truth_cols[2] >= 0;
+  track.samples.reserve(UpperBoundOnRecords(path));
 
   CsvRecord record;
   while (table->Next(&record)) {

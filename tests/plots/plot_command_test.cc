@@ -288,9 +288,11 @@ class PlotFixture : public ::testing::Test {
   }
 
   // Runs the adsbtrack binary; returns its exit status, stderr in *err.
-  int RunPlot(const std::string& results, const fs::path& out, std::string* err) {
+  int RunPlot(const std::string& results, const fs::path& out, std::string* err,
+              const std::string& environment = "") {
     const fs::path err_path = dir_ / "stderr.txt";
-    const std::string command = std::string(ADSBTRACK_BINARY) + " plot --results=" + results +
+    const std::string command = environment + " " + std::string(ADSBTRACK_BINARY) +
+                                " plot --results=" + results +
                                 " --out=" + out.string() + " 2> " + err_path.string();
     const int status = std::system(command.c_str());
     std::ifstream in(err_path);
@@ -389,6 +391,20 @@ TEST_F(PlotFixture, CommandExitsTwoOnBadEstimateCsvAndWritesNothing) {
   std::string err;
   EXPECT_EQ(RunPlot((dir_ / "results.json").string(), dir_ / "out", &err), 2);
   EXPECT_NE(err.find("flight10_rnn.csv:4: x_m"), std::string::npos) << err;
+  EXPECT_TRUE(Pngs(dir_ / "out").empty());
+}
+
+// The executable does not link OpenCV; without its figures plugin `plot` says where it
+// looked and writes nothing.
+TEST_F(PlotFixture, CommandWithoutTheFiguresPluginExitsOneNamingIt) {
+  WriteFixture(dir_);
+  const std::string missing = (dir_ / "no" / "libadsbtrack_figures.so").string();
+  std::string err;
+  EXPECT_EQ(RunPlot((dir_ / "results.json").string(), dir_ / "out", &err,
+                    "ADSBTRACK_FIGURES_PLUGIN=" + missing),
+            1);
+  EXPECT_NE(err.find(missing), std::string::npos) << err;
+  EXPECT_NE(err.find("ADSBTRACK_FIGURES_PLUGIN"), std::string::npos) << err;
   EXPECT_TRUE(Pngs(dir_ / "out").empty());
 }
 

@@ -1,0 +1,22 @@
+// WriteAllFigures through the figures plugin (plots/figures_plugin.h), loaded on first use.
+//
+// The plugin is $ADSBTRACK_FIGURES_PLUGIN when that is set (and then only that); otherwise
+// ../lib/libadsbtrack_figures.so from the executable's directory (the build tree: build/bin
+// and build/lib), then the executable's own directory. Not found, or the symbol missing, is
+// an error that names every place tried; bad input inside the plugin comes back as
+// InputError (exit status 2), anything else as std::runtime_error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/io/json.h"
+
+namespace adsbtrack {
+
+std::vector<std::string> WriteAllFiguresWithPlugin(const Json& results,
+                                                   const std::string& results_dir,
+                                                   const std::string& out_dir,
+                                                   const std::string& results_name);
+
+}  // namespace adsbtrack

@@ -1,0 +1,36 @@
+// The C interface of the figures plugin, libadsbtrack_figures.so (figures_plugin.cc).
+//
+// The figures need OpenCV's imgcodecs, whose Debian build pulls in ~140 shared libraries
+// (GDAL, DICOM, HEIF, ...): loading them costs 0.12 s at every start of the executable,
+// a fifth of `adsbtrack filter` on a 10^5-row file. So the executable does not link OpenCV;
+// `plot` and `bench` dlopen this module when they draw (bench/figures_loader.h).
+//
+// The interface is C (no C++ types or exceptions cross the boundary) and versioned by the
+// symbol name: a change of the signature is a new symbol.
+#pragma once
+
+#include <cstddef>
+
+extern "C" {
+
+// Called once per PNG written, with its path.
+typedef void (*AdsbtrackFigureWritten)(const char* path, void* context);
+
+// Renders every figure of `results_json` (the text of results.json; estimate CSVs are
+// resolved against `results_dir`) into `out_dir`. Returns 0 on success, 2 for bad input
+// (a missing or malformed estimate file) and 1 for any other failure; on failure `error`
+// receives the message (NUL-terminated, truncated to error_size) and no figure is left
+// half-written (each PNG is written atomically).
+typedef int (*AdsbtrackWriteAllFiguresV1)(const char* results_json, const char* results_dir,
+                                          const char* out_dir, const char* results_name,
+                                          AdsbtrackFigureWritten written, void* context,
+                                          char* error, size_t error_size);
+
+int adsbtrack_write_all_figures_v1(const char* results_json, const char* results_dir,
+                                   const char* out_dir, const char* results_name,
+                                   AdsbtrackFigureWritten written, void* context, char* error,
+                                   size_t error_size);
+}
+
+inline constexpr const char* kAdsbtrackFiguresSymbol = "adsbtrack_write_all_figures_v1";
+inline constexpr const char* kAdsbtrackFiguresLibrary = "libadsbtrack_figures.so";
