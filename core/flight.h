@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
+
 namespace adsbtrack {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -66,7 +68,7 @@ struct CartesianTrack {
   std::string source;
   std::string icao24;
   bool geodetic = false;  // true when built from a Flight through a GaussKrugerGrid
-  std::vector<CartesianSample> samples;
+  std::vector<CartesianSample, HugePageAllocator<CartesianSample>> samples;
 };
 
 }  // namespace adsbtrack

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/flight.h"
+#include "core/huge_page_allocator.h"
 #include "core/imm_filter.h"
 #include "core/noise_parameters.h"
 
@@ -52,7 +53,7 @@ struct RunEvents {
 };
 
 struct FilterRun {
-  std::vector<EstimateRow> rows;  // one per input sample, same order
+  std::vector<EstimateRow, HugePageAllocator<EstimateRow>> rows;  // one per input sample
   RunEvents events;
   bool has_sigmas = false;
 };
