@@ -7,32 +7,17 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <utility>
 
 #include "tuning/likelihood_objective.h"
 #include "tuning/multi_start.h"
+#include "tuning/solver_progress.h"
 #include "tuning/rmse_objective.h"
 
 namespace adsbtrack {
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-class ProgressLogger : public ceres::IterationCallback {
- public:
-  explicit ProgressLogger(std::string label) : label_(std::move(label)) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    LOG(INFO) << "tune [" << label_ << "] iteration " << summary.iteration << ": nll "
-              << summary.cost << ", |g| " << summary.gradient_max_norm;
-    return ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  std::string label_;
-};
 
 struct LocalSolve {
   LogSigmaVector u;
@@ -58,10 +43,14 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   solver.parameter_tolerance = 1e-10;
   solver.gradient_tolerance = 1e-8;
   solver.logging_type = ceres::SILENT;
-  ProgressLogger logger(label);
+  SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
+    std::ostringstream text;
+    text << "nll " << summary.cost;
+    return text.str();
+  });
   if (options.progress) solver.callbacks.push_back(&logger);
   ceres::Solve(solver, problem, solve.u.data(), &solve.summary);
-  solve.time_s = Seconds(begin);
+  solve.time_s = SecondsSince(begin);
   if (options.progress) {
     LOG(INFO) << "tune [" << label << "] " << solve.summary.iterations.size()
               << " iterations, nll " << solve.summary.initial_cost << " -> "
@@ -140,7 +129,7 @@ TuneResult FitLikelihood(const std::vector<CartesianTrack>& tracks, const ImmPar
     result.rmse_after_m =
         EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise);
   }
-  result.time_s = Seconds(begin);
+  result.time_s = SecondsSince(begin);
   return result;
 }
 

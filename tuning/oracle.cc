@@ -7,32 +7,16 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <utility>
 
 #include "tuning/multi_start.h"
+#include "tuning/solver_progress.h"
 #include "tuning/rmse_objective.h"
 
 namespace adsbtrack {
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-class ProgressLogger : public ceres::IterationCallback {
- public:
-  explicit ProgressLogger(std::string label) : label_(std::move(label)) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    LOG(INFO) << "tune [" << label_ << "] iteration " << summary.iteration << ": rmse_total "
-              << std::sqrt(2.0 * summary.cost) << " m, |g| " << summary.gradient_max_norm
-              << (summary.step_is_successful ? "" : " (step rejected)");
-    return ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  std::string label_;
-};
 
 struct LocalSolve {
   LogSigmaVector log_sigma;
@@ -70,12 +54,16 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   solver.function_tolerance = polish ? 1e-12 : 1e-7;
   solver.parameter_tolerance = polish ? 1e-10 : 1e-8;
   solver.gradient_tolerance = 1e-14;
-  ProgressLogger logger(label);
+  SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
+    std::ostringstream text;
+    text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
+    return text.str();
+  });
   if (options.progress) {
     solver.callbacks.push_back(&logger);
   }
   ceres::Solve(solver, &problem, &solve.summary);
-  solve.time_s = Seconds(begin);
+  solve.time_s = SecondsSince(begin);
   if (options.progress) {
     LOG(INFO) << "tune [" << label << "] " << solve.summary.iterations.size() << " iterations, "
               << "rmse_total " << std::sqrt(2.0 * solve.summary.initial_cost) << " -> "
@@ -157,7 +145,7 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   result.parameters.noise = FromLogSigma(final_log_sigma.data());
   result.rmse_after_m = EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise);
   result.final_objective = result.rmse_after_m;
-  result.time_s = Seconds(begin);
+  result.time_s = SecondsSince(begin);
   return result;
 }
 
