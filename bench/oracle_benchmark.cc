@@ -3,6 +3,8 @@
 //   BM_RmseJacobian           one residual + 3N x 12 Jacobian evaluation (Jet<double, 12>)
 //   BM_OracleSolve            one whole oracle solve, TuneOracle with the default design
 //                             (screening, --starts local LM solves, polish) on one thread
+//   BM_OracleOneStart         the same with one start and no polish: screening and a single
+//                             local LM solve (what one solve costs; not the oracle's design)
 // Target: BM_OracleSolve <= 1 s on one core.
 #include <benchmark/benchmark.h>
 
@@ -66,6 +68,25 @@ void BM_OracleSolve(benchmark::State& state) {
   state.counters["iterations"] = iterations;
 }
 BENCHMARK(BM_OracleSolve)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_OracleOneStart(benchmark::State& state) {
+  const std::vector<CartesianTrack> tracks = Flight(static_cast<int>(state.range(0)));
+  TuneOptions options;
+  options.threads = 1;
+  options.progress = false;
+  options.starts = 1;
+  options.polish_max_iterations = 0;
+  double rmse_m = 0.0;
+  int iterations = 0;
+  for (auto _ : state) {
+    const TuneResult result = TuneOracle(tracks, ImmParameters(), options);
+    rmse_m = result.rmse_after_m;
+    iterations = result.iterations;
+  }
+  state.counters["rmse_total_m"] = rmse_m;
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_OracleOneStart)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace adsbtrack

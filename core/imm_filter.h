@@ -154,9 +154,12 @@ class ImmFilter {
       const CjState<T> x_cv_as_cj = EmbedCvInCj(x_cv_previous);
       const CjState<T> difference = x_cv_as_cj - x_cj_;
       x_cj_ = w_cj * x_cj_ + w_cv * x_cv_as_cj;
-      p_cj_ *= w_cj;
+      // One pass over P_cj: column j <- w_cj P_:j + (w_cv w_cj d_j) d.
+      const CjState<T> spread = (w_cv * w_cj) * difference;
+      for (int j = 0; j < ConstantJerk::kDim; ++j) {
+        p_cj_.col(j) = w_cj * p_cj_.col(j) + spread(j) * difference;
+      }
       p_cj_.template topLeftCorner<kObsDim, kObsDim>() += w_cv * p_cv_previous;
-      p_cj_.noalias() += (w_cv * w_cj) * difference * difference.transpose();
     }
 
     // 2. Model-matched prediction and update.

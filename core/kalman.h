@@ -3,7 +3,7 @@
 //
 // Update, with the innovation y = o - H x and S = H P H^T + R (R = diag(r_sigma^2)):
 //   S = L L^T (small_cholesky.h; never an explicit inverse),  K = P H^T S^-1,  x <- x + K y,
-//   P <- (I - K H) P (I - K H)^T + K R K^T        (Joseph form, then symmetrised),
+//   P <- (I - K H) P (I - K H)^T + K R K^T        (Joseph form; upper triangle mirrored),
 //   log N(y; 0, S) = -1/2 (y^T S^-1 y + log det S + 6 log 2 pi), log det S = 2 sum log L_ii.
 // With H a selector the Joseph form costs two n x 6 x n products:
 //   A = P - K (H P),  P' = A - (A H^T) K^T + K R K^T = A - (A H^T - K R) K^T,
@@ -103,15 +103,8 @@ UpdateResult<T> KalmanUpdate(const ObsVector<T>& obs, const ObsVector<T>& r_sigm
               .lazyProduct(k.template middleRows<kObsDim>(kObsDim * bj).transpose());
     }
   }
-  for (int bi = 0; bi < kBlocks; ++bi) {
-    const ObsMatrix<T> diagonal = p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bi);
-    p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bi) =
-        T(0.5) * (diagonal + diagonal.transpose());
-    for (int bj = 0; bj < bi; ++bj) {
-      p->template block<kObsDim, kObsDim>(kObsDim * bj, kObsDim * bi) =
-          p->template block<kObsDim, kObsDim>(kObsDim * bi, kObsDim * bj).transpose();
-    }
-  }
+  // Symmetrised by mirroring the lower triangle.
+  p->template triangularView<Eigen::StrictlyUpper>() = p->transpose();
   return result;
 }
 

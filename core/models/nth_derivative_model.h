@@ -114,8 +114,9 @@ struct NthDerivativeModel {
         }
       }
     }
-    const Covariance<T> symmetric = T(0.5) * (*p + p->transpose());
-    *p = symmetric;
+    // Symmetrised by mirroring the lower triangle (in place; the two triangles differ only
+    // by rounding, the products' summation orders being different).
+    p->template triangularView<Eigen::StrictlyUpper>() = p->transpose();
   }
 
  private:
