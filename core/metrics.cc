@@ -27,9 +27,8 @@ ErrorMetrics ComputeErrorMetrics(const CartesianTrack& track, const FilterRun& r
     const double norm = error.norm();
     sum_norm += norm;
     m.error_3d_m.push_back(norm);
-    const Eigen::LLT<Eigen::Matrix3d> llt(run.rows[k].position_covariance);
-    if (!run.rows[k].reinitialised && llt.info() == Eigen::Success) {
-      const double nees = llt.matrixL().solve(error).squaredNorm();
+    if (!run.rows[k].reinitialised && std::isfinite(run.rows[k].nees)) {
+      const double nees = run.rows[k].nees;
       nees_sum += nees;
       ++nees_count;
       if (nees >= 0.2158 && nees <= 9.3484) ++nees_inside;

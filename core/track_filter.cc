@@ -1,6 +1,14 @@
 #include "core/track_filter.h"
 
+#include <Eigen/Cholesky>
+
 namespace adsbtrack {
+
+double PositionNees(const ImmFilter<double>& filter, const Eigen::Vector3d& truth_m) {
+  const Eigen::LLT<Eigen::Matrix3d> llt(filter.position_covariance());
+  if (llt.info() != Eigen::Success) return kNaN;
+  return llt.matrixL().solve(Eigen::Vector3d(filter.state().head<3>() - truth_m)).squaredNorm();
+}
 
 FilterRun RunRaw(const CartesianTrack& track) {
   FilterRun run;

@@ -36,9 +36,11 @@ struct EstimateRow {
   double t_s = 0.0;
   Vector6d state = Vector6d::Zero();     // fused [x, y, z, vx, vy, vz], grid frame
   Vector6d variance = Vector6d::Zero();  // fused variances of those six
-  Eigen::Matrix3d position_covariance = Eigen::Matrix3d::Zero();  // fused, for NEES
   Eigen::Vector2d mu = Eigen::Vector2d(0.5, 0.5);  // mu_cv, mu_cj
-  Eigen::Matrix<double, kThetaSize, 1> sigmas = Eigen::Matrix<double, kThetaSize, 1>::Zero();
+  // Position NEES e^T P_pos^-1 e against the sample's truth, with the fused 3 x 3 position
+  // covariance (spread term included); NaN without truth or when P_pos is not positive
+  // definite.
+  double nees = kNaN;
   double nis_cv = kNaN, nis_cj = kNaN;   // normalised innovation squared per model
   bool reinitialised = false;            // first row of a (re)started track
   bool gated = false;                    // every model rejected this message
@@ -56,6 +58,11 @@ struct FilterRun {
   std::vector<EstimateRow, HugePageAllocator<EstimateRow>> rows;  // one per input sample
   RunEvents events;
   bool has_sigmas = false;
+  // With has_sigmas: the 12 sigmas in force at each row (Theta order, noise_parameters.h);
+  // empty otherwise (a constant-noise run's sigmas are its parameters).
+  std::vector<Eigen::Matrix<double, kThetaSize, 1>,
+              HugePageAllocator<Eigen::Matrix<double, kThetaSize, 1>>>
+      sigmas;
 };
 
 // The constant-parameter provider (empirical and oracle IMM-KF).
@@ -71,12 +78,17 @@ class ConstantNoise {
   NoiseParameters<double> noise_;
 };
 
+// e^T P_pos^-1 e for the position error e = x_hat_pos - truth_pos; NaN when the fused
+// position covariance is not positive definite.
+double PositionNees(const ImmFilter<double>& filter, const Eigen::Vector3d& truth_m);
+
 template <class Provider>
 FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
                  const RunOptions& options, Provider* provider) {
   FilterRun run;
   run.has_sigmas = Provider::kReportsSigmas;
   run.rows.resize(track.samples.size());
+  if constexpr (Provider::kReportsSigmas) run.sigmas.resize(track.samples.size());
   ImmFilter<double> filter(settings);
   int consecutive_gated = 0;
   for (size_t k = 0; k < track.samples.size(); ++k) {
@@ -111,9 +123,9 @@ FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
     }
     row.state = filter.state().head<6>();
     row.variance = filter.position_velocity_variance();
-    row.position_covariance = filter.position_covariance();
     row.mu = filter.mode_probabilities();
-    row.sigmas = noise.Flat();
+    if (sample.has_truth) row.nees = PositionNees(filter, sample.truth.head<3>());
+    if constexpr (Provider::kReportsSigmas) run.sigmas[k] = noise.Flat();
     provider->Observe(k, sample, filter);
   }
   return run;

@@ -69,7 +69,7 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
       Field(&line, row.mu(1));
       if (has_sigmas) {
         for (int i = 0; i < kThetaSize; ++i) {
-          Field(&line, t.run->has_sigmas ? row.sigmas(i) : kNaN);
+          Field(&line, t.run->has_sigmas ? t.run->sigmas[k](i) : kNaN);
         }
       }
       if (has_truth) {

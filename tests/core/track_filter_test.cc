@@ -127,7 +127,7 @@ TEST(AdaptiveObservationNoise, LearnsAnObservationNoiseTwiceTheAssumedOne) {
   const FilterRun run = RunImm(track, p.settings, RunOptions(), &provider);
   EXPECT_TRUE(run.has_sigmas);
   double mean_r = 0.0;
-  for (size_t k = 100; k < 300; ++k) mean_r += run.rows[k].sigmas(6) / 200.0;
+  for (size_t k = 100; k < 300; ++k) mean_r += run.sigmas[k](6) / 200.0;
   EXPECT_NEAR(mean_r, 20.0, 4.0);
 }
 
@@ -158,9 +158,7 @@ TEST(AdaptiveObservationNoise, GlitchesAndATightTurnDoNotRunTheNoiseAway) {
   const FilterRun adaptive = RunImm(track, params.settings, RunOptions(), &provider);
   const FilterRun constant = RunConstant(track, params);
   double largest_r_x_m = 0.0;
-  for (const EstimateRow& row : adaptive.rows) {
-    largest_r_x_m = std::max(largest_r_x_m, row.sigmas(6));
-  }
+  for (const auto& sigmas : adaptive.sigmas) largest_r_x_m = std::max(largest_r_x_m, sigmas(6));
   EXPECT_LT(largest_r_x_m, 35.0);
   const double adaptive_rmse_m = ComputeErrorMetrics(track, adaptive).rmse_total_m;
   const double constant_rmse_m = ComputeErrorMetrics(track, constant).rmse_total_m;
@@ -172,9 +170,9 @@ TEST(TrueObservationNoise, UsesThePerMessageSigmas) {
   track.samples[10].noise_sigma_h_m = 33.0;
   TrueObservationNoise provider(Tuned().noise);
   const FilterRun run = RunImm(track, Tuned().settings, RunOptions(), &provider);
-  EXPECT_DOUBLE_EQ(run.rows[10].sigmas(6), 33.0);
-  EXPECT_DOUBLE_EQ(run.rows[10].sigmas(7), 33.0);
-  EXPECT_DOUBLE_EQ(run.rows[11].sigmas(6), 10.0);
+  EXPECT_DOUBLE_EQ(run.sigmas[10](6), 33.0);
+  EXPECT_DOUBLE_EQ(run.sigmas[10](7), 33.0);
+  EXPECT_DOUBLE_EQ(run.sigmas[11](6), 10.0);
 }
 
 }  // namespace

@@ -61,12 +61,12 @@ TEST(RnnNoiseProvider, SigmasAtStepKDependOnlyOnEarlierMessages) {
                                        RunOptions());
     // Sigmas in force at j <= k + 1 depend only on messages 0 .. j - 1 <= k.
     for (size_t j = 0; j <= k + 1; ++j) {
-      ASSERT_EQ(run.rows[j].sigmas, reference.rows[j].sigmas) << "k " << k << " j " << j;
+      ASSERT_EQ(run.sigmas[j], reference.sigmas[j]) << "k " << k << " j " << j;
     }
     // The test can fail: a changed message does change later sigmas.
     bool differs = false;
     for (size_t j = k + 2; j < run.rows.size(); ++j) {
-      differs = differs || run.rows[j].sigmas != reference.rows[j].sigmas;
+      differs = differs || run.sigmas[j] != reference.sigmas[j];
     }
     EXPECT_TRUE(differs) << "k " << k;
   }
@@ -79,19 +79,20 @@ TEST(RnnNoiseProvider, SigmasChangeOnlyAtWindowBoundaries) {
   const FilterRun run =
       RunRnnFilter(track, model, FeatureSet::kPaper, ImmSettings(), RunOptions());
   ASSERT_TRUE(run.has_sigmas);
-  for (int k = 0; k < window; ++k) EXPECT_EQ(run.rows[k].sigmas, BaseSigmas()) << k;
+  for (int k = 0; k < window; ++k) EXPECT_EQ(run.sigmas[k], BaseSigmas()) << k;
   for (size_t k = 1; k < run.rows.size(); ++k) {
     if (k % window != 0) {
-      EXPECT_EQ(run.rows[k].sigmas, run.rows[k - 1].sigmas) << k;
+      EXPECT_EQ(run.sigmas[k], run.sigmas[k - 1]) << k;
     } else if (k >= static_cast<size_t>(window)) {
-      EXPECT_NE(run.rows[k].sigmas, run.rows[k - 1].sigmas) << k;
+      EXPECT_NE(run.sigmas[k], run.sigmas[k - 1]) << k;
     }
   }
   // Within the mapping's range base/10 .. base*10.
-  for (const EstimateRow& row : run.rows) {
+  ASSERT_EQ(run.sigmas.size(), run.rows.size());
+  for (const auto& sigmas : run.sigmas) {
     for (int i = 0; i < kNumOutputs; ++i) {
-      EXPECT_GE(row.sigmas(i), BaseSigmas()(i) / 10.0 * (1.0 - 1e-12));
-      EXPECT_LE(row.sigmas(i), BaseSigmas()(i) * 10.0 * (1.0 + 1e-12));
+      EXPECT_GE(sigmas(i), BaseSigmas()(i) / 10.0 * (1.0 - 1e-12));
+      EXPECT_LE(sigmas(i), BaseSigmas()(i) * 10.0 * (1.0 + 1e-12));
     }
   }
 }
@@ -105,13 +106,13 @@ TEST(RnnNoiseProvider, TrackRestartReturnsToEmpiricalSigmasAndFreshState) {
   const FilterRun run = RunRnnFilter(track, model, FeatureSet::kPaper, ImmSettings(), options);
   ASSERT_EQ(run.events.reinitialisations, 1);
   ASSERT_TRUE(run.rows[gap_step].reinitialised);
-  for (int k = gap_step; k < gap_step + 3; ++k) EXPECT_EQ(run.rows[k].sigmas, BaseSigmas());
+  for (int k = gap_step; k < gap_step + 3; ++k) EXPECT_EQ(run.sigmas[k], BaseSigmas());
   // After the restart the provider behaves as on a fresh track starting there.
   CartesianTrack tail;
   tail.samples.assign(track.samples.begin() + gap_step, track.samples.end());
   const FilterRun fresh = RunRnnFilter(tail, model, FeatureSet::kPaper, ImmSettings(), options);
   for (size_t k = 0; k < tail.samples.size(); ++k) {
-    ASSERT_EQ(run.rows[gap_step + k].sigmas, fresh.rows[k].sigmas) << k;
+    ASSERT_EQ(run.sigmas[gap_step + k], fresh.sigmas[k]) << k;
     ASSERT_EQ(run.rows[gap_step + k].state, fresh.rows[k].state) << k;
   }
 }
@@ -139,7 +140,7 @@ TEST(RnnNoiseProvider, ZeroNetworkEqualsConstantEmpiricalFilterBitForBit) {
       ASSERT_EQ(rnn_run.rows[k].state, constant_run.rows[k].state) << k;
       ASSERT_EQ(rnn_run.rows[k].variance, constant_run.rows[k].variance) << k;
       ASSERT_EQ(rnn_run.rows[k].mu, constant_run.rows[k].mu) << k;
-      ASSERT_EQ(rnn_run.rows[k].sigmas, empirical.Flat()) << k;
+      ASSERT_EQ(rnn_run.sigmas[k], empirical.Flat()) << k;
     }
   }
 }
