@@ -160,14 +160,11 @@ Json RunBenchmark(const BenchOptions& options) {
     LOG(INFO) << "bench: fold " << f + 1 << "/" << folds.size() << ": joint fit (empirical) on "
               << train.size() << " training flights";
     Clock::time_point stage = Clock::now();
-    // The joint fit pools ~10^4 steps: two starts and a 40-iteration polish keep the main
-    // job within its time budget (its starts end within 1.5 % of each other on uav10).
-    TuneOptions joint = tune;
-    if (!options.quick) {
-      joint.starts = 2;
-      joint.polish_max_iterations = 40;
-    }
-    const TuneResult empirical = TuneOracle(train, ImmParameters(), joint);
+    // The joint fit is `tune` on the training split with tune's own defaults (3 starts,
+    // polish up to 200 iterations), as a user reproduces the empirical baseline; a cut-down
+    // fit (2 starts, 40-iteration polish) landed in different local optima of the pooled
+    // objective after last-bit changes to the filter (test RMSE 3.88-3.98 m).
+    const TuneResult empirical = TuneOracle(train, ImmParameters(), tune);
     const double empirical_s = Seconds(stage);
     LOG(INFO) << "bench: empirical RMSE on train " << empirical.rmse_after_m << " m in "
               << empirical_s << " s; training the RNN";
@@ -206,8 +203,7 @@ Json RunBenchmark(const BenchOptions& options) {
     std::vector<std::vector<MethodResult>> results(fold.test.size());
     TuneOptions oracle_tune = tune;
     oracle_tune.init = empirical.parameters.noise;
-    // The main job's time budget: a 60-iteration polish (tune's default is 200).
-    if (!options.quick) oracle_tune.polish_max_iterations = 60;
+    // Non-quick: tune's defaults, as `tune --init=EMPIRICAL` on the test flight.
     oracle_tune.threads = fold.test.size() > 1 ? 1 : options.threads;
     RunParallel(static_cast<int>(fold.test.size()), options.threads, [&](int test_index) {
       const size_t t = static_cast<size_t>(test_index);
