@@ -52,9 +52,10 @@ void BM_RmseJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_RmseJacobian)->Arg(1000)->Unit(benchmark::kMillisecond);
 
-void BM_OracleSolve(benchmark::State& state) {
+// TuneOracle on the synthetic flight with `options` (one thread, no progress lines); the
+// final RMSE and the solver iterations become counters.
+void RunOracleBenchmark(benchmark::State& state, TuneOptions options) {
   const std::vector<CartesianTrack> tracks = Flight(static_cast<int>(state.range(0)));
-  TuneOptions options;
   options.threads = 1;
   options.progress = false;
   double rmse_m = 0.0;
@@ -67,24 +68,15 @@ void BM_OracleSolve(benchmark::State& state) {
   state.counters["rmse_total_m"] = rmse_m;
   state.counters["iterations"] = iterations;
 }
+
+void BM_OracleSolve(benchmark::State& state) { RunOracleBenchmark(state, TuneOptions()); }
 BENCHMARK(BM_OracleSolve)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_OracleOneStart(benchmark::State& state) {
-  const std::vector<CartesianTrack> tracks = Flight(static_cast<int>(state.range(0)));
   TuneOptions options;
-  options.threads = 1;
-  options.progress = false;
   options.starts = 1;
   options.polish_max_iterations = 0;
-  double rmse_m = 0.0;
-  int iterations = 0;
-  for (auto _ : state) {
-    const TuneResult result = TuneOracle(tracks, ImmParameters(), options);
-    rmse_m = result.rmse_after_m;
-    iterations = result.iterations;
-  }
-  state.counters["rmse_total_m"] = rmse_m;
-  state.counters["iterations"] = iterations;
+  RunOracleBenchmark(state, options);
 }
 BENCHMARK(BM_OracleOneStart)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
