@@ -237,9 +237,16 @@ Json RunBenchmark(const BenchOptions& options) {
             has_noise = has_noise && s.has_noise_sigma;
           }
           if (!has_noise) continue;  // a user's dataset without the simulator's columns
-          TrueObservationNoise provider(oracle.parameters.noise);
-          r.run = RunImm(data.track, oracle.parameters.settings, run_options, &provider);
-          r.params = ImmParametersToJson(oracle.parameters);
+          // Q refitted given the true R, from the oracle's parameters: the oracle's own Q
+          // was fitted together with a constant R and is not the best Q for the true one.
+          TuneOptions tv_tune = oracle_tune;
+          tv_tune.init.reset();
+          tv_tune.observation_noise = ObservationNoiseSource::kTrueColumns;
+          const TuneResult tv = TuneOracle({data.track}, oracle.parameters, tv_tune);
+          TrueObservationNoise provider(tv.parameters.noise);
+          r.run = RunImm(data.track, tv.parameters.settings, run_options, &provider);
+          r.params = ImmParametersToJson(tv.parameters);
+          r.params.Set("fit", TuneResultToJson(tv));
         } else if (method == "adaptive") {
           AdaptiveObservationNoise provider(empirical.parameters.noise, empirical.parameters.settings);
           r.run = RunImm(data.track, empirical.parameters.settings, run_options, &provider);

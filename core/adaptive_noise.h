@@ -101,9 +101,9 @@ class AdaptiveObservationNoise {
 };
 
 // Clairvoyant bound (`oracle-tv`): the observation noise the simulator actually used for
-// each message (noise_sigma_h_m for x, y; noise_sigma_v_m for z; noise_sigma_vel_mps for
-// each velocity component), with Q from a constant fit. Needs those columns; rows without
-// them keep the base r_sigma.
+// each message (TrueObservationSigma, core/flight.h), with Q from a constant fit (bench fits
+// Q for this provider: ObservationNoiseSource::kTrueColumns, tuning/filter_pass.h). Needs
+// those columns; rows without them keep the base r_sigma.
 class TrueObservationNoise {
  public:
   static constexpr bool kReportsSigmas = true;
@@ -111,12 +111,7 @@ class TrueObservationNoise {
   explicit TrueObservationNoise(const NoiseParameters<double>& base) : base_(base), current_(base) {}
 
   const NoiseParameters<double>& NoiseFor(size_t, const CartesianSample& sample) {
-    if (sample.has_noise_sigma) {
-      current_.r_sigma << sample.noise_sigma_h_m, sample.noise_sigma_h_m, sample.noise_sigma_v_m,
-          sample.noise_sigma_vel_mps, sample.noise_sigma_vel_mps, sample.noise_sigma_vel_mps;
-    } else {
-      current_.r_sigma = base_.r_sigma;
-    }
+    current_.r_sigma = sample.has_noise_sigma ? TrueObservationSigma(sample) : base_.r_sigma;
     return current_;
   }
   void Observe(size_t, const CartesianSample&, const ImmFilter<double>&) {}

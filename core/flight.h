@@ -64,6 +64,15 @@ struct CartesianSample {
   int source_line = 0;
 };
 
+// The simulator's standard deviations of a row in r_sigma order (x, y: horizontal; z:
+// vertical, metres; vx, vy, vz: velocity, m/s). Meaningful only with has_noise_sigma.
+inline Vector6d TrueObservationSigma(const CartesianSample& sample) {
+  Vector6d sigma;
+  sigma << sample.noise_sigma_h_m, sample.noise_sigma_h_m, sample.noise_sigma_v_m,
+      sample.noise_sigma_vel_mps, sample.noise_sigma_vel_mps, sample.noise_sigma_vel_mps;
+  return sigma;
+}
+
 struct CartesianTrack {
   std::string source;
   std::string icao24;

@@ -7,6 +7,10 @@
 // filter is re-initialised from o_k instead of stepping. It runs no second copy of the filter maths,
 // so the tuners' figures equal those of `adsbtrack filter` with the tuned parameters.
 //
+// Observation sigmas: Theta's r_sigma (kTheta), or each row's true noise columns where it has
+// them (kTrueColumns: the TrueObservationNoise provider of `oracle-tv`, so that its Q can
+// be fitted given the true R; rows without the columns keep Theta's r_sigma).
+//
 // Visitor concept (a template parameter; called once per sample, in order):
 //   void operator()(size_t k, const CartesianSample& sample, const ImmFilter<T>& filter,
 //                   const PassStep<T>& step);
@@ -26,6 +30,8 @@
 #include "core/track_filter.h"
 
 namespace adsbtrack {
+
+enum class ObservationNoiseSource { kTheta, kTrueColumns };
 
 template <typename T>
 struct PassStep {
@@ -76,22 +82,29 @@ void LogPredictedModeProbabilities(const ImmSettings& settings,
 
 template <typename T, class Visitor>
 void FilterPass(const CartesianTrack& track, const ImmSettings& settings,
-                const RunOptions& options, const NoiseParameters<T>& noise, Visitor* visitor) {
+                const RunOptions& options, const NoiseParameters<T>& noise, Visitor* visitor,
+                ObservationNoiseSource source = ObservationNoiseSource::kTheta) {
   ImmFilter<T> filter(settings);
   int consecutive_gated = 0;
+  NoiseParameters<T> true_r_noise = noise;  // Q of Theta, R of the row (kTrueColumns)
   for (size_t k = 0; k < track.samples.size(); ++k) {
     const CartesianSample& sample = track.samples[k];
     const ObsVector<T> obs = sample.obs.template cast<T>();
+    const NoiseParameters<T>* noise_k = &noise;
+    if (source == ObservationNoiseSource::kTrueColumns && sample.has_noise_sigma) {
+      true_r_noise.r_sigma = TrueObservationSigma(sample).template cast<T>();
+      noise_k = &true_r_noise;
+    }
     PassStep<T> step;
     step.restart = IsTrackRestart(track, k, options) ||
                    consecutive_gated >= options.divergence_steps;
     if (step.restart) {
-      filter.Initialize(obs, noise);
+      filter.Initialize(obs, *noise_k);
       consecutive_gated = 0;
     } else {
       LogPredictedModeProbabilities(settings, filter.log_mode_probabilities(), step.log_cbar);
       const T dt_s = T(sample.t_s - track.samples[k - 1].t_s);
-      step.info = filter.Step(dt_s, obs, noise);
+      step.info = filter.Step(dt_s, obs, *noise_k);
       consecutive_gated = step.info.all_gated() ? consecutive_gated + 1 : 0;
     }
     (*visitor)(k, sample, filter, step);

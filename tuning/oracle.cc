@@ -18,6 +18,30 @@
 namespace adsbtrack {
 namespace {
 
+// Positions of r_sigma in Theta's flat order (core/noise_parameters.h).
+std::vector<int> ObservationSigmaIndices() {
+  std::vector<int> indices;
+  for (int i = kThetaSize - kObsDim; i < kThetaSize; ++i) indices.push_back(i);
+  return indices;
+}
+
+// With kTrueColumns only Q is solved: the candidates take the base r_sigma and those that
+// then repeat an earlier one (the "factor q*1 r*G" starts) are dropped.
+std::vector<StartCandidate> QOnlyCandidates(std::vector<StartCandidate> candidates,
+                                            const NoiseParameters<double>& base) {
+  const LogSigmaVector base_log = ToLogSigma(base);
+  std::vector<StartCandidate> kept;
+  for (StartCandidate& candidate : candidates) {
+    candidate.log_sigma.tail<kObsDim>() = base_log.tail<kObsDim>();
+    bool repeated = false;
+    for (const StartCandidate& earlier : kept) {
+      repeated = repeated || earlier.log_sigma == candidate.log_sigma;
+    }
+    if (!repeated) kept.push_back(std::move(candidate));
+  }
+  return kept;
+}
+
 struct LocalSolve {
   LogSigmaVector log_sigma;
   ceres::Solver::Summary summary;
@@ -34,12 +58,17 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   ceres::Problem problem;
   for (const CartesianTrack& track : tracks) {
     if (CountTruthRows(track) == 0) continue;
-    problem.AddResidualBlock(NewRmseCostFunction(&track, settings, options.run, residual_scale),
+    problem.AddResidualBlock(NewRmseCostFunction(&track, settings, options.run, residual_scale,
+                                                 options.observation_noise),
                              nullptr, solve.log_sigma.data());
   }
   for (int i = 0; i < kThetaSize; ++i) {
     problem.SetParameterLowerBound(solve.log_sigma.data(), i, options.bounds.lower(i));
     problem.SetParameterUpperBound(solve.log_sigma.data(), i, options.bounds.upper(i));
+  }
+  if (options.observation_noise == ObservationNoiseSource::kTrueColumns) {
+    problem.SetManifold(solve.log_sigma.data(),
+                        new ceres::SubsetManifold(kThetaSize, ObservationSigmaIndices()));
   }
   ceres::Solver::Options solver;
   solver.minimizer_type = ceres::TRUST_REGION;
@@ -94,16 +123,21 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   result.parameters = initial;
   result.tracks = static_cast<int>(tracks.size());
   result.truth_rows = truth_rows;
-  result.rmse_before_m = EvaluatePooledRmse(tracks, settings, options.run, initial.noise);
+  const ObservationNoiseSource source = options.observation_noise;
+  result.rmse_before_m =
+      EvaluatePooledRmse(tracks, settings, options.run, initial.noise, source);
   result.initial_objective = result.rmse_before_m;
 
   // Screening: one double evaluation per candidate.
-  const std::vector<StartCandidate> candidates =
+  std::vector<StartCandidate> candidates =
       CandidateStarts(initial.noise, options.init, options.bounds);
+  if (source == ObservationNoiseSource::kTrueColumns) {
+    candidates = QOnlyCandidates(std::move(candidates), initial.noise);
+  }
   std::vector<double> screened(candidates.size());
   for (size_t i = 0; i < candidates.size(); ++i) {
     screened[i] = EvaluatePooledRmse(tracks, settings, options.run,
-                                     FromLogSigma(candidates[i].log_sigma.data()));
+                                     FromLogSigma(candidates[i].log_sigma.data()), source);
   }
   const std::vector<size_t> selected = SelectStarts(candidates, screened, options.starts);
 
@@ -143,7 +177,8 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
       polished.summary.final_cost <= solves[best].summary.final_cost ? polished.log_sigma
                                                                      : solves[best].log_sigma;
   result.parameters.noise = FromLogSigma(final_log_sigma.data());
-  result.rmse_after_m = EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise);
+  result.rmse_after_m =
+      EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise, source);
   result.final_objective = result.rmse_after_m;
   result.time_s = SecondsSince(begin);
   return result;

@@ -16,6 +16,10 @@
 // polish_max_iterations). The reported rmse_after_m is RmseResiduals<double> at the
 // written sigmas: the figure `adsbtrack filter --params` reproduces.
 //
+// With TuneOptions::observation_noise = kTrueColumns (the `oracle-tv` bound) each row's
+// true noise replaces r_sigma (tuning/filter_pass.h) and only the six Q sigmas are solved
+// (a SubsetManifold holds r_sigma at the start's; the candidates are deduplicated on Q).
+//
 // WARNING 1: the RMSE surface has poor local minima (a dominant CV or CJ mode); the
 //            multi-start is a heuristic, not a guarantee of the global minimum.
 // WARNING 2: throws std::invalid_argument when the pool has no truth row.

@@ -37,13 +37,16 @@ int TotalTruthRows(const std::vector<CartesianTrack>& tracks);
 
 class RmseResiduals {
  public:
-  // `track` must outlive the functor; residual_scale = 1 / sqrt(3 N_pool).
+  // `track` must outlive the functor; residual_scale = 1 / sqrt(3 N_pool). With
+  // kTrueColumns the r_sigma part of Theta is not used where a row has its true noise.
   RmseResiduals(const CartesianTrack* track, const ImmSettings& settings,
-                const RunOptions& options, double residual_scale)
+                const RunOptions& options, double residual_scale,
+                ObservationNoiseSource source = ObservationNoiseSource::kTheta)
       : track_(track),
         settings_(settings),
         options_(options),
         residual_scale_(residual_scale),
+        source_(source),
         num_residuals_(3 * CountTruthRows(*track)) {}
 
   int num_residuals() const { return num_residuals_; }
@@ -57,7 +60,7 @@ class RmseResiduals {
   template <typename T>
   bool Evaluate(const NoiseParameters<T>& noise, T* residuals) const {
     Writer<T> writer{residuals, T(residual_scale_), 0, true};
-    FilterPass(*track_, settings_, options_, noise, &writer);
+    FilterPass(*track_, settings_, options_, noise, &writer, source_);
     return writer.finite;
   }
 
@@ -84,16 +87,19 @@ class RmseResiduals {
   ImmSettings settings_;
   RunOptions options_;
   double residual_scale_;
+  ObservationNoiseSource source_;
   int num_residuals_;
 };
 
 // The residual block of one track, for Problem::AddResidualBlock (caller owns the result).
-ceres::CostFunction* NewRmseCostFunction(const CartesianTrack* track, const ImmSettings& settings,
-                                         const RunOptions& options, double residual_scale);
+ceres::CostFunction* NewRmseCostFunction(
+    const CartesianTrack* track, const ImmSettings& settings, const RunOptions& options,
+    double residual_scale, ObservationNoiseSource source = ObservationNoiseSource::kTheta);
 
 // RMSE_total over the pool with constant `noise`, from RmseResiduals<double> (the figure
 // the tuner reports); NaN when the pool has no truth or the filter diverged.
 double EvaluatePooledRmse(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
-                          const RunOptions& options, const NoiseParameters<double>& noise);
+                          const RunOptions& options, const NoiseParameters<double>& noise,
+                          ObservationNoiseSource source = ObservationNoiseSource::kTheta);
 
 }  // namespace adsbtrack

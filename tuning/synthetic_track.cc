@@ -64,11 +64,22 @@ CartesianTrack MakeSyntheticTrack(const SyntheticTrackOptions& options) {
     sample.truth << p_m, options.speed_mps * std::sin(heading_rad),
         options.speed_mps * std::cos(heading_rad), vz;
     sample.obs = sample.truth;
+    const double scale =
+        options.steps > 1 ? 1.0 + (options.noise_scale_last - 1.0) * k / (options.steps - 1.0)
+                          : 1.0;
     for (int a = 0; a < 3; ++a) {
-      sample.obs(a) += options.sigma_pos_m(a) * position_normal(position_rng);
+      sample.obs(a) += scale * options.sigma_pos_m(a) * position_normal(position_rng);
     }
     for (int a = 0; a < 3; ++a) {
-      sample.obs(3 + a) += options.sigma_vel_mps(a) * velocity_normal(velocity_rng);
+      sample.obs(3 + a) += scale * options.sigma_vel_mps(a) * velocity_normal(velocity_rng);
+    }
+    sample.has_noise_sigma = options.sigma_pos_m.x() == options.sigma_pos_m.y() &&
+                             options.sigma_vel_mps.x() == options.sigma_vel_mps.y() &&
+                             options.sigma_vel_mps.x() == options.sigma_vel_mps.z();
+    if (sample.has_noise_sigma) {
+      sample.noise_sigma_h_m = scale * options.sigma_pos_m.x();
+      sample.noise_sigma_v_m = scale * options.sigma_pos_m.z();
+      sample.noise_sigma_vel_mps = scale * options.sigma_vel_mps.x();
     }
     track.samples.push_back(sample);
   }

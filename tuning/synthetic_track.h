@@ -7,8 +7,12 @@
 // from +y towards +x) with turn rate omega(t), vertical speed v_z(t); the cycle of segments
 // is  straight 60 s | turn +omega 30 s | straight 40 s + climb | turn -omega 45 s + descent,
 // integrated with 20 sub-steps per sample (midpoint rule). Observation:
-//   o_k = [p_k, v_k] + [sigma_pos_m (x) n_pos, sigma_vel_mps (x) n_vel],  n ~ N(0, I),
-// one std::mt19937_64 per noise source (positions, velocities), seeded from the options.
+//   o_k = [p_k, v_k] + s_k [sigma_pos_m (x) n_pos, sigma_vel_mps (x) n_vel],  n ~ N(0, I),
+// one std::mt19937_64 per noise source (positions, velocities), seeded from the options;
+// s_k = 1 + (noise_scale_last - 1) k / (steps - 1) ramps the noise (s_k = 1 by default).
+// Rows record their standard deviations in the noise_sigma columns (h = sigma_pos_m.x s_k,
+// v = sigma_pos_m.z s_k, vel = sigma_vel_mps.x s_k) when x and y, and the three velocity
+// components, have equal sigmas (has_noise_sigma; the simulator's layout).
 #pragma once
 
 #include <cstdint>
@@ -29,6 +33,7 @@ struct SyntheticTrackOptions {
   std::uint64_t velocity_seed = 2;
   int gap_before_step = -1;             // >= 1: this sample comes gap_s late
   double gap_s = 60.0;
+  double noise_scale_last = 1.0;        // s_k at the last sample (linear ramp from 1)
 };
 
 CartesianTrack MakeSyntheticTrack(const SyntheticTrackOptions& options);

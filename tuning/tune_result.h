@@ -10,6 +10,7 @@
 #include "core/io/json.h"
 #include "core/noise_parameters.h"
 #include "core/track_filter.h"
+#include "tuning/filter_pass.h"
 #include "tuning/log_sigma.h"
 
 namespace adsbtrack {
@@ -26,6 +27,9 @@ struct TuneOptions {
   int polish_max_iterations = 200;  // oracle: the final solve from the best start (uav10's
                                     // flat valleys need > 60 to converge)
   bool progress = true;             // LOG(INFO) per start and per iteration
+  // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six
+  // r_sigma stay at their start, held constant (a SubsetManifold), and only Q is solved.
+  ObservationNoiseSource observation_noise = ObservationNoiseSource::kTheta;
 };
 
 struct StartReport {

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "core/adaptive_noise.h"
 #include "core/metrics.h"
 #include "core/track_filter.h"
 #include "tuning/synthetic_track.h"
@@ -102,6 +103,44 @@ TEST(JointFit, IsCloseToTheIndividualOraclesOnItsTrainingFlights) {
   }
   EXPECT_LE(joint_mean, 1.15 * oracle_mean);
   EXPECT_GE(joint_mean, oracle_mean * (1.0 - 1e-3));
+}
+
+// The `oracle-tv` fit (kTrueColumns), under noise that grows sixfold along the flight: only
+// Q moves, it is no worse than its start, and its RMSE is what RunImm with
+// TrueObservationNoise gives. (It is not asserted to beat the constant oracle: here it does
+// not, 7.29 against 6.91 m with 400 steps. The RMSE-optimal R also absorbs the models'
+// mismatch with the turns, so the true R is not the best one.)
+TEST(OracleTv, FitsOnlyQGivenTheTrueNoise) {
+  SyntheticTrackOptions track_options;
+  track_options.steps = 300;
+  track_options.sigma_pos_m << 8.0, 8.0, 10.0;
+  track_options.sigma_vel_mps.setConstant(0.5);
+  track_options.noise_scale_last = 6.0;
+  track_options.position_seed = 31;
+  track_options.velocity_seed = 32;
+  const std::vector<CartesianTrack> tracks = {MakeSyntheticTrack(track_options)};
+  TuneOptions options = QuietOptions();
+  options.starts = 1;
+  options.max_iterations = 15;
+  options.polish_max_iterations = 15;
+  const TuneResult oracle = TuneOracle(tracks, ImmParameters(), options);
+  options.observation_noise = ObservationNoiseSource::kTrueColumns;
+  const TuneResult tv = TuneOracle(tracks, oracle.parameters, options);
+
+  for (int i = 0; i < kObsDim; ++i) {  // held constant (up to the log round trip)
+    EXPECT_NEAR(tv.parameters.noise.r_sigma(i), oracle.parameters.noise.r_sigma(i),
+                1e-12 * oracle.parameters.noise.r_sigma(i));
+  }
+  auto true_noise_rmse = [&](const ImmParameters& params) {
+    TrueObservationNoise provider(params.noise);
+    return ComputeErrorMetrics(tracks[0],
+                               RunImm(tracks[0], params.settings, RunOptions(), &provider))
+        .rmse_total_m;
+  };
+  const double tv_rmse = true_noise_rmse(tv.parameters);
+  EXPECT_NEAR(tv.rmse_after_m, tv_rmse, 1e-9 * tv_rmse);
+  EXPECT_LT(tv_rmse, true_noise_rmse(oracle.parameters));
+  EXPECT_NE(tv.parameters.noise.sigma_vw, oracle.parameters.noise.sigma_vw);
 }
 
 TEST(Oracle, RejectsAPoolWithoutTruth) {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/adaptive_noise.h"
 #include "core/metrics.h"
 #include "core/track_filter.h"
 #include "tuning/synthetic_track.h"
@@ -41,6 +42,31 @@ TEST(RmseObjective, EqualsTheFilterRunsRmseAcrossAGap) {
   ASSERT_EQ(run.events.reinitialisations, 1);
   const double expected = ComputeErrorMetrics(tracks[0], run).rmse_total_m;
   EXPECT_NEAR(EvaluatePooledRmse(tracks, settings, options, noise), expected, 1e-12 * expected);
+}
+
+// kTrueColumns is the `oracle-tv` filter: RunImm with the TrueObservationNoise provider.
+TEST(RmseObjective, TrueColumnsEqualTheTrueNoiseProvidersRun) {
+  SyntheticTrackOptions track_options;
+  track_options.steps = 300;
+  track_options.sigma_pos_m << 10.0, 10.0, 15.0;
+  track_options.sigma_vel_mps.setConstant(1.0);
+  track_options.noise_scale_last = 4.0;
+  const std::vector<CartesianTrack> tracks = {MakeSyntheticTrack(track_options)};
+  for (const CartesianSample& sample : tracks[0].samples) ASSERT_TRUE(sample.has_noise_sigma);
+  EXPECT_DOUBLE_EQ(tracks[0].samples.back().noise_sigma_h_m, 40.0);
+  const ImmSettings settings;
+  const RunOptions options;
+  const NoiseParameters<double> noise = SomeNoise();
+  TrueObservationNoise provider(noise);
+  const double expected =
+      ComputeErrorMetrics(tracks[0], RunImm(tracks[0], settings, options, &provider))
+          .rmse_total_m;
+  EXPECT_NEAR(EvaluatePooledRmse(tracks, settings, options, noise,
+                                 ObservationNoiseSource::kTrueColumns),
+              expected, 1e-12 * expected);
+  // Theta's r_sigma is not what that run used.
+  EXPECT_GT(std::abs(EvaluatePooledRmse(tracks, settings, options, noise) - expected),
+            1e-3 * expected);
 }
 
 TEST(RmseObjective, CountsOnlyRowsWithTruth) {
