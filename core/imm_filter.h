@@ -4,7 +4,8 @@
 //
 // One Step(dt, o) is (Blom & Bar-Shalom 1988; Bar-Shalom et al. 2001, 11.6.6), with
 // lambda = trans (row-stochastic, lambda_ij = P(j at k | i at k-1)), models 0 = CV, 1 = CJ:
-//   1. predicted mode probability   cbar_j = sum_i lambda_ij mu_i
+//   1. predicted mode probability   cbar_j = sum_i lambda_ij mu_i   (mu = exp(log mu) is a
+//      probability vector, so these sums neither overflow nor lose a relevant term)
 //      mixing weights               omega_ij = lambda_ij mu_i / cbar_j
 //      mixed inputs                 x0_j = sum_i omega_ij x_i,
 //                                   P0_j = sum_i omega_ij (P_i + (x_i - x0_j)(x_i - x0_j)^T)
@@ -84,15 +85,7 @@ struct ImmFilterState {
 template <typename T>
 class ImmFilter {
  public:
-  explicit ImmFilter(const ImmSettings& settings = ImmSettings()) : settings_(settings) {
-    for (int i = 0; i < kNumModels; ++i) {
-      for (int j = 0; j < kNumModels; ++j) {
-        log_trans_(i, j) = settings_.trans(i, j) > 0.0
-                               ? std::log(settings_.trans(i, j))
-                               : -std::numeric_limits<double>::infinity();
-      }
-    }
-  }
+  explicit ImmFilter(const ImmSettings& settings = ImmSettings()) : settings_(settings) {}
 
   const ImmSettings& settings() const { return settings_; }
 
@@ -119,16 +112,24 @@ class ImmFilter {
   ImmStepInfo<T> Step(const T& dt_s, const ObsVector<T>& obs, const NoiseParameters<T>& noise) {
     using std::exp;
     using std::log;
-    // 1. Mixing, in the log domain.
+    // 1. Mixing, from mu = exp(log mu) (in [0, 1], summing to one: no overflow, and an
+    // underflowed mu_i only drops a term below 1e-308 of cbar_j): cbar_j and omega_ij are
+    // sums and ratios of probabilities, one log per model. A model that no model can
+    // switch into (cbar_j = 0) keeps its own estimate (omega = identity column).
     Eigen::Matrix<T, kNumModels, 1> log_cbar;
     Eigen::Matrix<T, kNumModels, kNumModels> omega;
     for (int j = 0; j < kNumModels; ++j) {
-      T terms[kNumModels];
-      for (int i = 0; i < kNumModels; ++i) terms[i] = T(log_trans_(i, j)) + log_mu_(i);
-      const NormalisedLogWeights normalised = Normalise(terms);
-      log_cbar(j) = normalised.log_sum;
+      T flows[kNumModels];  // trans_ij mu_i
+      T cbar = T(0.0);
       for (int i = 0; i < kNumModels; ++i) {
-        omega(i, j) = IsFinite(log_cbar(j)) ? normalised.weight[i] : T(i == j ? 1.0 : 0.0);
+        flows[i] = T(settings_.trans(i, j)) * mu_(i);
+        cbar += flows[i];
+      }
+      const bool reachable = cbar > T(0.0);
+      log_cbar(j) = reachable ? T(log(cbar)) : NegativeInfinity();
+      const T inverse_cbar = reachable ? T(T(1.0) / cbar) : T(0.0);
+      for (int i = 0; i < kNumModels; ++i) {
+        omega(i, j) = reachable ? T(flows[i] * inverse_cbar) : T(i == j ? 1.0 : 0.0);
       }
     }
     // With two sources a, b and weights w_a + w_b = 1 the mixed covariance is
@@ -307,7 +308,6 @@ class ImmFilter {
   }
 
   ImmSettings settings_;
-  Eigen::Matrix2d log_trans_;
   CvState<T> x_cv_ = CvState<T>::Zero();
   CvCovariance<T> p_cv_ = CvCovariance<T>::Identity();
   CjState<T> x_cj_ = CjState<T>::Zero();

@@ -2,9 +2,9 @@
 // observed through H = [I6 0] (position and velocity), templated on the scalar.
 //
 // Update, with the innovation y = o - H x and S = H P H^T + R (R = diag(r_sigma^2)):
-//   S = L L^T (small_cholesky.h; never an explicit inverse),  K = P H^T S^-1,  x <- x + K y,
+//   S = L D L^T (small_ldlt.h; never an explicit inverse),  K = P H^T S^-1,  x <- x + K y,
 //   P <- (I - K H) P (I - K H)^T + K R K^T        (Joseph form; upper triangle mirrored),
-//   log N(y; 0, S) = -1/2 (y^T S^-1 y + log det S + 6 log 2 pi), log det S = 2 sum log L_ii.
+//   log N(y; 0, S) = -1/2 (y^T S^-1 y + log det S + 6 log 2 pi), log det S = sum log d_i.
 // With H a selector the Joseph form costs two n x 6 x n products:
 //   A = P - K (H P),  P' = A - (A H^T) K^T + K R K^T = A - (A H^T - K R) K^T,
 // and only the lower 6 x 6 block triangle of each is formed.
@@ -19,7 +19,7 @@
 #include <limits>
 
 #include "core/models/nth_derivative_model.h"
-#include "core/small_cholesky.h"
+#include "core/small_ldlt.h"
 
 namespace adsbtrack {
 
@@ -64,12 +64,12 @@ UpdateResult<T> KalmanUpdate(const ObsVector<T>& obs, const ObsVector<T>& r_sigm
   result.innovation = obs - x->template head<kObsDim>();
   ObsMatrix<T> s = p->template topLeftCorner<kObsDim, kObsDim>();
   s.diagonal() += r_variance;
-  SmallCholesky<T, kObsDim> cholesky;
-  if (!cholesky.Factor(s)) return result;
+  SmallLdlt<T, kObsDim> ldlt;
+  if (!ldlt.Factor(s)) return result;
 
-  result.nis = cholesky.SolveLower(result.innovation).squaredNorm();
+  result.nis = ldlt.QuadraticForm(result.innovation);
   result.log_likelihood =
-      T(-0.5) * (result.nis + cholesky.LogDeterminant() + T(kObsDim * kLog2Pi));
+      T(-0.5) * (result.nis + ldlt.LogDeterminant() + T(kObsDim * kLog2Pi));
   result.ok = true;
   if (result.nis > T(max_nis)) {
     result.gated = true;
@@ -79,7 +79,7 @@ UpdateResult<T> KalmanUpdate(const ObsVector<T>& obs, const ObsVector<T>& r_sigm
   // K = P H^T S^-1, where P H^T = P.leftCols(6) = (H P)^T since P is symmetric.
   const Eigen::Matrix<T, n, kObsDim> p_ht = p->template leftCols<kObsDim>();
   Eigen::Matrix<T, n, kObsDim> k = p_ht;
-  cholesky.RightSolveInPlace(&k);
+  ldlt.RightSolveInPlace(&k);
   x->noalias() += k * result.innovation;
   // Joseph form as A - (A H^T - K R) K^T with A = (I - K H) P, on the 6 x 6 blocks of the
   // lower block triangle only (the result is symmetric; the upper blocks are mirrored),

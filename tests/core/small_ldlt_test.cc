@@ -1,6 +1,7 @@
-// SmallCholesky against Eigen's LLT: factor, solves, log-determinant, and refusal of
-// matrices that are not positive definite.
-#include "core/small_cholesky.h"
+// SmallLdlt against Eigen: L D L^T reproduces S and matches the Cholesky factor
+// (L diag(sqrt d) = L_llt), the quadratic form, log-determinant and right solve, and
+// matrices that are not positive definite are refused.
+#include "core/small_ldlt.h"
 
 #include <gtest/gtest.h>
 
@@ -27,46 +28,52 @@ Matrix6d RandomSpd(std::mt19937_64* rng, double condition_scale) {
   return scale.asDiagonal() * s * scale.asDiagonal();
 }
 
-TEST(SmallCholesky, MatchesEigenLltOnScaledRandomMatrices) {
+TEST(SmallLdlt, MatchesEigenLltOnScaledRandomMatrices) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 200; ++trial) {
     const Matrix6d s = RandomSpd(&rng, trial % 2 == 0 ? 1.0 : 1e4);
-    SmallCholesky<double, 6> cholesky;
-    ASSERT_TRUE(cholesky.Factor(s));
+    SmallLdlt<double, 6> ldlt;
+    ASSERT_TRUE(ldlt.Factor(s));
+    const Matrix6d l = ldlt.matrix_l();
+    EXPECT_TRUE(l.diagonal().isOnes(0.0)) << trial;
+    EXPECT_TRUE(l.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().isZero(0.0)) << trial;
+    EXPECT_LT((l * ldlt.vector_d().asDiagonal() * l.transpose() - s).norm(), 1e-12 * s.norm())
+        << trial;
     const Eigen::LLT<Matrix6d> llt(s);
     const Matrix6d l_eigen = llt.matrixL();
-    EXPECT_LT((cholesky.matrix_l() - l_eigen).norm(), 1e-12 * l_eigen.norm()) << trial;
+    const Matrix6d l_scaled = l * ldlt.vector_d().cwiseSqrt().asDiagonal();
+    EXPECT_LT((l_scaled - l_eigen).norm(), 1e-12 * l_eigen.norm()) << trial;
 
     Eigen::Matrix<double, 6, 1> y;
     for (int i = 0; i < 6; ++i) y(i) = normal(rng);
-    const Eigen::Matrix<double, 6, 1> w = cholesky.SolveLower(y);
-    EXPECT_NEAR(w.squaredNorm(), y.dot(llt.solve(y)), 1e-9 * (1.0 + w.squaredNorm()));
-    EXPECT_NEAR(cholesky.LogDeterminant(), std::log(s.determinant()),
+    const double quadratic = ldlt.QuadraticForm(y);
+    EXPECT_NEAR(quadratic, y.dot(llt.solve(y)), 1e-9 * (1.0 + quadratic));
+    EXPECT_NEAR(ldlt.LogDeterminant(), std::log(s.determinant()),
                 1e-9 * (1.0 + std::abs(std::log(s.determinant()))));
 
     Eigen::Matrix<double, 12, 6> b;
     for (int i = 0; i < 72; ++i) b(i) = normal(rng);
     Eigen::Matrix<double, 12, 6> x = b;
-    cholesky.RightSolveInPlace(&x);  // x = b s^-1
+    ldlt.RightSolveInPlace(&x);  // x = b s^-1
     EXPECT_LT((x * s - b).norm(), 1e-9 * b.norm() * (1.0 + s.norm())) << trial;
   }
 }
 
-TEST(SmallCholesky, RefusesIndefiniteSingularAndNonFiniteMatrices) {
-  SmallCholesky<double, 6> cholesky;
+TEST(SmallLdlt, RefusesIndefiniteSingularAndNonFiniteMatrices) {
+  SmallLdlt<double, 6> ldlt;
   Matrix6d s = Matrix6d::Identity();
   s(3, 3) = -1.0;
-  EXPECT_FALSE(cholesky.Factor(s));
+  EXPECT_FALSE(ldlt.Factor(s));
   s(3, 3) = 0.0;
-  EXPECT_FALSE(cholesky.Factor(s));
+  EXPECT_FALSE(ldlt.Factor(s));
   s = Matrix6d::Identity();
   s(2, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(cholesky.Factor(s));
+  EXPECT_FALSE(ldlt.Factor(s));
   s = Matrix6d::Identity();
   s(5, 0) = 2.0;  // |off-diagonal| > 1 with unit diagonal: not positive definite
-  EXPECT_FALSE(cholesky.Factor(s));
-  EXPECT_TRUE(cholesky.Factor(Matrix6d::Identity()));
+  EXPECT_FALSE(ldlt.Factor(s));
+  EXPECT_TRUE(ldlt.Factor(Matrix6d::Identity()));
 }
 
 }  // namespace
