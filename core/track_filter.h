@@ -32,6 +32,22 @@ struct RunOptions {
   int divergence_steps = 5;  // consecutive fully gated messages before a re-initialisation
 };
 
+// Why sample k (re)starts the track instead of stepping, the one rule RunImm, the tuners'
+// FilterPass and the RNN trainer share:
+//   kFirst       k == 0;
+//   kGap         dt_k = t_k - t_{k-1} is above gap_s, negative or NaN;
+//   kDivergence  the last divergence_steps messages were gated by every model.
+enum class Restart { kNone, kFirst, kGap, kDivergence };
+
+inline Restart RestartAt(const CartesianTrack& track, size_t k, int consecutive_gated,
+                         const RunOptions& options) {
+  if (k == 0) return Restart::kFirst;
+  const double dt_s = track.samples[k].t_s - track.samples[k - 1].t_s;
+  if (!(dt_s <= options.gap_s) || !(dt_s >= 0.0)) return Restart::kGap;
+  if (consecutive_gated >= options.divergence_steps) return Restart::kDivergence;
+  return Restart::kNone;
+}
+
 struct EstimateRow {
   double t_s = 0.0;
   Vector6d state = Vector6d::Zero();     // fused [x, y, z, vx, vy, vz], grid frame
@@ -96,11 +112,10 @@ FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
     EstimateRow& row = run.rows[k];
     row.t_s = sample.t_s;
     const double dt_s = k == 0 ? 0.0 : sample.t_s - track.samples[k - 1].t_s;
-    const bool gap = k > 0 && (!(dt_s <= options.gap_s) || !(dt_s >= 0.0));
-    const bool diverged = consecutive_gated >= options.divergence_steps;
-    const bool restart = k == 0 || gap || diverged;
-    if (restart && k > 0) {
-      ++(gap ? run.events.reinitialisations : run.events.divergence_resets);
+    const Restart why = RestartAt(track, k, consecutive_gated, options);
+    const bool restart = why != Restart::kNone;
+    if (why == Restart::kGap || why == Restart::kDivergence) {
+      ++(why == Restart::kGap ? run.events.reinitialisations : run.events.divergence_resets);
       provider->Reset();
     }
     const NoiseParameters<double>& noise = provider->NoiseFor(k, sample);

@@ -2,9 +2,8 @@
 //
 // This is RunImm's loop (core/track_filter.h) for any scalar T (double, ceres::Jet) and one
 // constant Theta: the same ImmFilter<T>, the same dt_k = t_k - t_{k-1}, and the same restart
-// rule, restart_k = (k == 0) || !(dt_k <= gap_s) || !(dt_k >= 0) || (the previous
-// divergence_steps messages were all rejected by every model's gate), after which the
-// filter is re-initialised from o_k instead of stepping. It runs no second copy of the filter maths,
+// rule (RestartAt, core/track_filter.h), after which the filter is re-initialised from o_k
+// instead of stepping. It runs no second copy of the filter maths,
 // so the tuners' figures equal those of `adsbtrack filter` with the tuned parameters.
 //
 // Observation sigmas: Theta's r_sigma (kTheta), or each row's true noise columns where it has
@@ -39,13 +38,6 @@ struct PassStep {
   ImmStepInfo<T> info;          // valid when !restart
   T log_cbar[kNumModels] = {T(0.0), T(0.0)};  // valid when !restart
 };
-
-// True when sample k starts (or restarts) a track under RunImm's rule.
-inline bool IsTrackRestart(const CartesianTrack& track, size_t k, const RunOptions& options) {
-  if (k == 0) return true;
-  const double dt_s = track.samples[k].t_s - track.samples[k - 1].t_s;
-  return !(dt_s <= options.gap_s) || !(dt_s >= 0.0);
-}
 
 // log cbar_j = log sum_i trans_ij exp(log_mu_i), by log-sum-exp over i; -inf entries of
 // trans (or of log_mu) contribute nothing.
@@ -96,8 +88,7 @@ void FilterPass(const CartesianTrack& track, const ImmSettings& settings,
       noise_k = &true_r_noise;
     }
     PassStep<T> step;
-    step.restart = IsTrackRestart(track, k, options) ||
-                   consecutive_gated >= options.divergence_steps;
+    step.restart = RestartAt(track, k, consecutive_gated, options) != Restart::kNone;
     if (step.restart) {
       filter.Initialize(obs, *noise_k);
       consecutive_gated = 0;

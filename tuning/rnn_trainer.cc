@@ -163,7 +163,7 @@ void AdvanceFlight(const CartesianTrack& track, const rnn::NetworkWeights& weigh
 
 bool RestartsAt(const CartesianTrack& track, size_t k, int consecutive_gated,
                 const RunOptions& options) {
-  return IsTrackRestart(track, k, options) || consecutive_gated >= options.divergence_steps;
+  return RestartAt(track, k, consecutive_gated, options) != Restart::kNone;
 }
 
 rnn::InputNormalisation ComputeNormalisation(const std::vector<CartesianTrack>& tracks,

@@ -154,8 +154,7 @@ struct TrainingCursor {
   int consecutive_gated = 0;
 };
 
-// RunImm's restart rule at sample k: k == 0, a gap (dt > gap_s or dt < 0), or divergence
-// (divergence_steps consecutive messages gated by every model just before k).
+// RunImm's restart rule at sample k (RestartAt, core/track_filter.h) as a yes / no.
 bool RestartsAt(const CartesianTrack& track, size_t k, int consecutive_gated,
                 const RunOptions& options);
 
