@@ -12,3 +12,10 @@ DECLARE_double(gap_s);
 DECLARE_bool(strict);
 DECLARE_string(dataset);
 DECLARE_int32(epochs);
+DECLARE_int32(max_iterations);     // cli_tune.cc: tune and train's joint fit
+DECLARE_int32(polish_iterations);  // cli_tune.cc: tune and train's joint fit
+
+namespace adsbtrack {
+// Throws UsageError unless --max_iterations and --polish_iterations are >= 1.
+void ValidateIterationFlags();
+}  // namespace adsbtrack

@@ -70,6 +70,7 @@ void ValidateFlags() {
     throw UsageError("--window_loss must be mae or mse (got '" + FLAGS_window_loss + "')");
   }
   if (FLAGS_threads < 1) throw UsageError("--threads must be >= 1");
+  ValidateIterationFlags();
   if (!(FLAGS_gap_s > 0.0)) throw UsageError("--gap_s must be > 0");
 }
 
@@ -121,6 +122,8 @@ int RunTrainCommand() {
               << train.size() << " training flight(s)";
     TuneOptions tune_options;
     tune_options.threads = FLAGS_threads;
+    tune_options.max_iterations = FLAGS_max_iterations;
+    tune_options.polish_max_iterations = FLAGS_polish_iterations;
     tune_options.run = run;
     const TuneResult fit = TuneOracle(train, ImmParameters(), tune_options);
     empirical = fit.parameters;

@@ -27,6 +27,10 @@ DEFINE_string(objective, "rmse",
 DEFINE_int32(starts, 3, "tune: local solves from the best of the screened multi-start design");
 DEFINE_int32(threads, 2, "tune: threads running the local solves");
 DEFINE_string(init, "", "tune: parameters JSON whose sigmas are an extra start (e.g. empirical)");
+DEFINE_int32(max_iterations, 30,
+             "tune, train's joint fit: solver iterations per start (likelihood: 4x this)");
+DEFINE_int32(polish_iterations, 200,
+             "tune, train's joint fit (rmse): iterations of the final solve from the best start");
 
 namespace adsbtrack {
 namespace {
@@ -46,6 +50,11 @@ std::vector<std::string> SplitInputs(const std::string& list) {
 
 }  // namespace
 
+void ValidateIterationFlags() {
+  if (FLAGS_max_iterations < 1) throw UsageError("--max_iterations must be >= 1");
+  if (FLAGS_polish_iterations < 1) throw UsageError("--polish_iterations must be >= 1");
+}
+
 int RunTuneCommand() {
   if (FLAGS_input.empty()) throw UsageError("--input is required (CSV[,CSV...])");
   if (FLAGS_output.empty()) throw UsageError("--output is required");
@@ -54,6 +63,7 @@ int RunTuneCommand() {
   }
   if (FLAGS_starts < 1) throw UsageError("--starts must be >= 1");
   if (FLAGS_threads < 1) throw UsageError("--threads must be >= 1");
+  ValidateIterationFlags();
   if (!(FLAGS_gap_s > 0.0)) throw UsageError("--gap_s must be > 0");
   const TuneObjective objective =
       FLAGS_objective == "rmse" ? TuneObjective::kRmse : TuneObjective::kLikelihood;
@@ -64,6 +74,8 @@ int RunTuneCommand() {
   TuneOptions options;
   options.starts = FLAGS_starts;
   options.threads = FLAGS_threads;
+  options.max_iterations = FLAGS_max_iterations;
+  options.polish_max_iterations = FLAGS_polish_iterations;
   options.run.gap_s = FLAGS_gap_s;
   if (!FLAGS_init.empty()) options.init = ReadImmParameters(FLAGS_init).noise;
 

@@ -28,12 +28,12 @@ const std::vector<Command>& AllCommands() {
        &RunFilterCommand},
       {"tune",
        "tune --input=CSV[,CSV...] --output=JSON [--objective=rmse|likelihood] [--params=JSON] "
-       "[--init=JSON] [--starts=3] [--threads=2]",
+       "[--init=JSON] [--starts=3] [--threads=2] [--max_iterations=30] [--polish_iterations=200]",
        "Ceres finds the constant parameters that minimise position RMSE: one flight gives its "
        "oracle (\"perfect\") parameters, several a joint fit (\"empirical\"); "
        "--objective=likelihood fits without truth",
-       {"input", "output", "params", "objective", "starts", "threads", "init", "format",
-        "central_meridian_deg", "gap_s", "strict"},
+       {"input", "output", "params", "objective", "starts", "threads", "init", "max_iterations",
+        "polish_iterations", "format", "central_meridian_deg", "gap_s", "strict"},
        &RunTuneCommand},
       {"train",
        "train --dataset=DIR/dataset.json --output=MODEL [--epochs=15] [--params=EMPIRICAL.json] "
@@ -41,7 +41,8 @@ const std::vector<Command>& AllCommands() {
        "trains the RNN-enhanced IMM-KF end to end on the dataset's train split, selects on val",
        {"dataset", "output", "epochs", "params", "seed", "lr", "l1", "threads", "features",
         "hidden", "window", "sigma_factor", "chunk_windows", "horizon_windows",
-        "max_gradient_norm", "window_loss", "gap_s", "strict"},
+        "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations", "gap_s",
+        "strict"},
        &RunTrainCommand},
       {"bench",
        "bench --dataset=DIR/dataset.json --out=DIR [--protocol=paper|loo] [--quick] "

@@ -164,7 +164,7 @@ TEST_F(CliTrain, DeterministicForASeedAndIndependentOfThreads) {
 TEST_F(CliTrain, WithoutParamsFitsTheEmpiricalParametersOnTheTrainSplit) {
   WriteDataset(90);
   ASSERT_EQ(Run("train --dataset=" + Path("dataset.json") + " --output=" + Path("m.json") +
-                " --epochs=1 --hidden=8"),
+                " --epochs=1 --hidden=8 --max_iterations=5 --polish_iterations=5"),
             0)
       << Stderr();
   const rnn::RnnModel model = rnn::LoadModel(Path("m.json"));
@@ -182,6 +182,7 @@ TEST_F(CliTrain, BadFlagsAndMissingInputsExitTwo) {
   EXPECT_EQ(Run(base + " --lr=-1"), 2);
   EXPECT_EQ(Run(base + " --l1=-1"), 2);
   EXPECT_EQ(Run(base + " --threads=0"), 2);
+  EXPECT_EQ(Run(base + " --max_iterations=0"), 2);
   EXPECT_EQ(Run(base + " --features=bogus"), 2);
   EXPECT_EQ(Run(base + " --bogus_flag=1"), 2);
   EXPECT_EQ(Run("train --dataset=" + Path("missing.json") + " --output=" + Path("m.json")), 2);

@@ -75,7 +75,9 @@ class CliTune : public ::testing::Test {
 
 TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
   const std::string input = WriteTrack("flight.csv", Flight(400, 3, 150), true);
-  ASSERT_EQ(Run("tune --input=" + input + " --output=" + Path("p.json") + " --starts=2"), 0)
+  ASSERT_EQ(Run("tune --input=" + input + " --output=" + Path("p.json") +
+                " --starts=2 --max_iterations=15 --polish_iterations=30"),
+            0)
       << Stderr();
   EXPECT_NE(Stderr().find("iteration"), std::string::npos);  // progress lines
   const Json params = Json::ParseFile(Path("p.json"));
@@ -94,16 +96,21 @@ TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
 TEST_F(CliTune, JointFitOverSeveralFilesAndInitStart) {
   const std::string a = WriteTrack("a.csv", Flight(200, 5), true);
   const std::string b = WriteTrack("b.csv", Flight(200, 9), true);
-  ASSERT_EQ(Run("tune --input=" + a + " --output=" + Path("a.json") + " --starts=1"), 0)
+  const std::string short_solves = " --max_iterations=8 --polish_iterations=8";
+  ASSERT_EQ(Run("tune --input=" + a + " --output=" + Path("a.json") + " --starts=1" +
+                short_solves),
+            0)
       << Stderr();
   ASSERT_EQ(Run("tune --input=" + a + "," + b + " --output=" + Path("j.json") +
-                " --starts=2 --threads=2 --init=" + Path("a.json")),
+                " --starts=2 --threads=2 --init=" + Path("a.json") + short_solves),
             0)
       << Stderr();
   const Json joint = Json::ParseFile(Path("j.json"));
   EXPECT_EQ(joint.Find("comment")->Find("kind")->string(), "joint");
   EXPECT_EQ(joint.Find("comment")->Find("inputs")->size(), 2u);
   EXPECT_EQ(joint.Find("comment")->Find("truth_rows")->number(), 400.0);
+  // Two starts and the polish, each at most 8 iterations (Ceres counts iteration 0 too).
+  EXPECT_LE(joint.Find("comment")->Find("iterations")->number(), 3 * 9);
 }
 
 TEST_F(CliTune, InputWithoutTruthIsAnInputErrorForRmseButFineForLikelihood) {
@@ -126,6 +133,9 @@ TEST_F(CliTune, BadFlagsExitTwo) {
   EXPECT_EQ(Run("tune --input=" + input + out + " --objective=mae"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out + " --starts=0"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out + " --threads=0"), 2);
+  EXPECT_EQ(Run("tune --input=" + input + out + " --max_iterations=0"), 2);
+  EXPECT_NE(Stderr().find("--max_iterations"), std::string::npos);
+  EXPECT_EQ(Run("tune --input=" + input + out + " --polish_iterations=0"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out + " --no_such_flag=1"), 2);
   EXPECT_EQ(Run("tune --input=" + input), 2);
   EXPECT_EQ(Run("tune --input=" + input + ",," + out), 2);
