@@ -12,8 +12,9 @@
 namespace adsbtrack {
 namespace {
 
-// Every record holds at least the seven fields "t,x,y,z,vx,vy,vz", so 14 bytes with its line
-// end: file size / 14 bounds the record count. Reserving it (untouched capacity costs no
+// Every record holds at least seven fields (Cartesian "t,x,y,z,vx,vy,vz"; flight t_s, lon,
+// lat, alt, speed, heading and pitch or vertical rate), so 14 bytes with its line end: file
+// size / 14 bounds the record count. Reserving it (untouched capacity costs no
 // page) avoids the regrowth copies of a 10^5-row file; capped at 2^20 records.
 size_t UpperBoundOnRecords(const std::string& path) {
   std::error_code error;
@@ -131,6 +132,7 @@ Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, Rea
   const int sigma_vel_col = table->Column("noise_sigma_vel_mps");
   const int icao_col = table->Column("icao24");
 
+  flight.messages.reserve(UpperBoundOnRecords(path));
   CsvRecord record;
   while (table->Next(&record)) {
     ++report->rows_read;

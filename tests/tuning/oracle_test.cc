@@ -106,7 +106,7 @@ TEST(JointFit, IsCloseToTheIndividualOraclesOnItsTrainingFlights) {
 }
 
 // The `oracle-tv` fit (kTrueColumns), under noise that grows sixfold along the flight: only
-// Q moves, it is no worse than its start, and its RMSE is what RunImm with
+// Q moves, it improves on its start, and its RMSE is what RunImm with
 // TrueObservationNoise gives. (It is not asserted to beat the constant oracle: here it does
 // not, 7.29 against 6.91 m with 400 steps. The RMSE-optimal R also absorbs the models'
 // mismatch with the turns, so the true R is not the best one.)
