@@ -45,12 +45,19 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
   if (has_truth) header += ",true_x_m,true_y_m,true_z_m";
   if (has_noise) header += ",noise_sigma_h_m,noise_sigma_v_m,noise_sigma_vel_mps";
   out << header << "\n";
+  // Rows are appended to one buffer that goes to the stream in blocks of ~1 MB: one
+  // stream call and one write(2) per block instead of a stream insertion per row.
+  constexpr size_t kBlockBytes = size_t{1} << 20;
   std::string line;
+  line.reserve(kBlockBytes + 4096);
   for (const EstimateTrack& t : tracks) {
     for (size_t k = 0; k < t.run->rows.size(); ++k) {
       const EstimateRow& row = t.run->rows[k];
       const CartesianSample& s = t.track->samples[k];
-      line.clear();
+      if (line.size() >= kBlockBytes) {
+        out.write(line.data(), static_cast<std::streamsize>(line.size()));
+        line.clear();
+      }
       if (with_icao24) line += t.track->icao24 + ",";
       {
         char buffer[64];
@@ -81,9 +88,9 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
         Field(&line, s.noise_sigma_vel_mps);
       }
       line.push_back('\n');
-      out << line;
     }
   }
+  out.write(line.data(), static_cast<std::streamsize>(line.size()));
 }
 
 }  // namespace adsbtrack
