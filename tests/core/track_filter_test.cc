@@ -1,10 +1,15 @@
 // Track-level robustness of RunImm: outliers, gaps, divergence, and the providers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "core/adaptive_noise.h"
+#include "core/io/estimate_csv.h"
 #include "core/metrics.h"
 #include "core/track_filter.h"
 
@@ -52,6 +57,57 @@ ImmParameters Tuned() {
 FilterRun RunConstant(const CartesianTrack& track, const ImmParameters& p) {
   ConstantNoise provider(p.noise);
   return RunImm(track, p.settings, RunOptions(), &provider);
+}
+
+// The one restart rule: first sample, gap (too long, negative or NaN dt, ahead of
+// divergence), divergence.
+TEST(RestartAt, NamesWhySampleKRestartsTheTrack) {
+  CartesianTrack track = MakeTrack(6, 1);
+  track.samples[2].t_s = 40.0;  // dt 39 s > gap_s 30 s
+  for (size_t k = 3; k < 6; ++k) track.samples[k].t_s = 40.0 + static_cast<double>(k);
+  track.samples[4].t_s = 41.0;  // dt -2 s
+  track.samples[5].t_s = std::numeric_limits<double>::quiet_NaN();
+  const RunOptions options;  // gap_s 30, divergence_steps 5
+  EXPECT_EQ(RestartAt(track, 0, 0, options), Restart::kFirst);
+  EXPECT_EQ(RestartAt(track, 1, 0, options), Restart::kNone);
+  EXPECT_EQ(RestartAt(track, 1, options.divergence_steps - 1, options), Restart::kNone);
+  EXPECT_EQ(RestartAt(track, 1, options.divergence_steps, options), Restart::kDivergence);
+  EXPECT_EQ(RestartAt(track, 2, options.divergence_steps, options), Restart::kGap);
+  EXPECT_EQ(RestartAt(track, 3, 0, options), Restart::kNone);
+  EXPECT_EQ(RestartAt(track, 4, 0, options), Restart::kGap);
+  EXPECT_EQ(RestartAt(track, 5, 0, options), Restart::kGap);
+}
+
+// An estimate CSV of several 1 MB blocks (core/io/estimate_csv.cc): every row once, in
+// order, with the same field count, and the last row as a one-row file writes it.
+TEST(EstimateCsv, ManyBlocksKeepEveryRowInOrder) {
+  const CartesianTrack track = MakeTrack(30000, 4);
+  const FilterRun run = RunConstant(track, Tuned());
+  std::ostringstream whole;
+  WriteEstimateCsv(whole, {{&track, &run, nullptr}}, false);
+  const std::string text = whole.str();
+  ASSERT_GT(text.size(), size_t{3} << 20);
+  std::istringstream lines(text);
+  std::string line;
+  ASSERT_TRUE(std::getline(lines, line));  // header
+  const size_t fields = static_cast<size_t>(std::count(line.begin(), line.end(), ','));
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    ASSERT_EQ(static_cast<size_t>(std::count(line.begin(), line.end(), ',')), fields) << rows;
+    ASSERT_EQ(std::stod(line.substr(0, line.find(','))), track.samples[rows].t_s) << rows;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 30000);
+  // The last row's text equals that of a one-row file of the same estimate.
+  CartesianTrack last;
+  last.samples = {track.samples.back()};
+  FilterRun last_run;
+  last_run.rows = {run.rows.back()};
+  std::ostringstream one;
+  WriteEstimateCsv(one, {{&last, &last_run, nullptr}}, false);
+  const std::string one_text = one.str();
+  const std::string last_row = one_text.substr(one_text.find('\n') + 1);
+  EXPECT_EQ(text.substr(text.size() - last_row.size()), last_row);
 }
 
 TEST(RunImm, TwoKilometreOutlierMovesTheEstimateLessThanFiftyMetresAndRecovers) {
