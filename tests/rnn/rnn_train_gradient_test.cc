@@ -20,18 +20,28 @@ CartesianTrack Track(int steps, int gap_before = -1) {
   return MakeSyntheticTrack(options);
 }
 
-TEST(RnnTrainingWindows, CutAtRestartsIntoWindowsOfTau) {
+// A 20-sample track that restarts at sample 8 (gap), identity normalisation and a small
+// network: the setting of the window-cutting tests.
+struct GappedWindowSetup {
+  GappedWindowSetup() {
+    options.gap_s = 30.0;
+    normalisation.mean = Eigen::VectorXd::Zero(6);
+    normalisation.std = Eigen::VectorXd::Ones(6);
+    shape.hidden = 4;
+    shape.fc = 4;
+    weights = rnn::InitialiseWeights(shape, 1);
+  }
   RunOptions options;
-  options.gap_s = 30.0;
-  const CartesianTrack track = Track(20, 8);  // restart at sample 8
+  const CartesianTrack track = Track(20, 8);
   const ImmParameters empirical;
   rnn::InputNormalisation normalisation;
-  normalisation.mean = Eigen::VectorXd::Zero(6);
-  normalisation.std = Eigen::VectorXd::Ones(6);
   rnn::NetworkShape shape;
-  shape.hidden = 4;
-  shape.fc = 4;
-  const rnn::NetworkWeights weights = rnn::InitialiseWeights(shape, 1);
+  rnn::NetworkWeights weights;
+};
+
+TEST(RnnTrainingWindows, CutAtRestartsIntoWindowsOfTau) {
+  const GappedWindowSetup setup;
+  const auto& [options, track, empirical, normalisation, shape, weights] = setup;
   const std::vector<std::pair<size_t, size_t>> expected = {{0, 3}, {3, 6},   {6, 8},  {8, 11},
                                                            {11, 14}, {14, 17}, {17, 20}};
   TrainingCursor cursor;
@@ -238,17 +248,8 @@ TEST(RnnTrainer, HorizonObjectiveSumsTheLaterWindowLossesWithTheirOwnSigmas) {
 }
 
 TEST(RnnTrainer, HorizonEndsAtARestart) {
-  RunOptions options;
-  options.gap_s = 30.0;
-  const CartesianTrack track = Track(20, 8);  // restart at sample 8
-  const ImmParameters empirical;
-  rnn::InputNormalisation normalisation;
-  normalisation.mean = Eigen::VectorXd::Zero(6);
-  normalisation.std = Eigen::VectorXd::Ones(6);
-  rnn::NetworkShape shape;
-  shape.hidden = 4;
-  shape.fc = 4;
-  const rnn::NetworkWeights weights = rnn::InitialiseWeights(shape, 1);
+  const GappedWindowSetup setup;
+  const auto& [options, track, empirical, normalisation, shape, weights] = setup;
   TrainingCursor cursor;
   const WindowResult first = RunFirstWindow(track, 3, empirical.settings, empirical.noise,
                                             normalisation, rnn::FeatureSet::kPaper, options,
