@@ -46,6 +46,9 @@ struct ImmStepInfo {
   T nis[kNumModels] = {T(0.0), T(0.0)};
   bool model_ok[kNumModels] = {false, false};
   bool gated[kNumModels] = {false, false};  // innovation beyond ImmSettings::gate_nis
+  // log cbar_j, the predicted mode probabilities of step 1 (what the mixture predictive
+  // density log sum_j cbar_j L_j needs); -inf for a model no model can switch into.
+  T log_cbar[kNumModels] = {T(0.0), T(0.0)};
   bool all_gated() const { return gated[kCvModel] && gated[kCjModel]; }
 };
 
@@ -184,6 +187,8 @@ class ImmFilter {
     info.gated[kCvModel] = cv.gated;
     info.gated[kCjModel] = cj.gated;
     info.ok = cv.ok || cj.ok;
+    info.log_cbar[kCvModel] = log_cbar(kCvModel);
+    info.log_cbar[kCjModel] = log_cbar(kCjModel);
     if (info.ok && !info.all_gated()) {
       T terms[kNumModels];
       terms[kCvModel] = cv.ok ? T(log_cbar(kCvModel) + cv.log_likelihood) : NegativeInfinity();

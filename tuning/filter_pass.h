@@ -14,14 +14,11 @@
 //   void operator()(size_t k, const CartesianSample& sample, const ImmFilter<T>& filter,
 //                   const PassStep<T>& step);
 // `filter` holds the estimate after sample k; `step` says whether k restarted the track
-// and, otherwise, carries the step's ImmStepInfo and the log of the predicted mode
-// probabilities log cbar_j = log sum_i trans_ij mu_i computed from the mode
-// probabilities before the step (what the mixture predictive density needs).
+// and, otherwise, carries the step's ImmStepInfo (with log cbar_j, the predicted mode
+// probabilities the mixture predictive density needs).
 #pragma once
 
-#include <cmath>
 #include <cstddef>
-#include <limits>
 
 #include "core/flight.h"
 #include "core/imm_filter.h"
@@ -36,41 +33,7 @@ template <typename T>
 struct PassStep {
   bool restart = true;          // the filter was (re-)initialised from this sample
   ImmStepInfo<T> info;          // valid when !restart
-  T log_cbar[kNumModels] = {T(0.0), T(0.0)};  // valid when !restart
 };
-
-// log cbar_j = log sum_i trans_ij exp(log_mu_i), by log-sum-exp over i; -inf entries of
-// trans (or of log_mu) contribute nothing.
-template <typename T>
-void LogPredictedModeProbabilities(const ImmSettings& settings,
-                                   const Eigen::Matrix<T, kNumModels, 1>& log_mu,
-                                   T (&log_cbar)[kNumModels]) {
-  using std::exp;
-  using std::isfinite;
-  using std::log;
-  for (int j = 0; j < kNumModels; ++j) {
-    T terms[kNumModels];
-    bool any = false;
-    T largest = T(-std::numeric_limits<double>::infinity());
-    for (int i = 0; i < kNumModels; ++i) {
-      terms[i] = settings.trans(i, j) > 0.0 ? T(std::log(settings.trans(i, j))) + log_mu(i)
-                                            : T(-std::numeric_limits<double>::infinity());
-      if (isfinite(terms[i]) && (!any || terms[i] > largest)) {
-        largest = terms[i];
-        any = true;
-      }
-    }
-    if (!any) {
-      log_cbar[j] = T(-std::numeric_limits<double>::infinity());
-      continue;
-    }
-    T sum = T(0.0);
-    for (int i = 0; i < kNumModels; ++i) {
-      if (isfinite(terms[i])) sum += exp(terms[i] - largest);
-    }
-    log_cbar[j] = largest + log(sum);
-  }
-}
 
 template <typename T, class Visitor>
 void FilterPass(const CartesianTrack& track, const ImmSettings& settings,
@@ -93,7 +56,6 @@ void FilterPass(const CartesianTrack& track, const ImmSettings& settings,
       filter.Initialize(obs, *noise_k);
       consecutive_gated = 0;
     } else {
-      LogPredictedModeProbabilities(settings, filter.log_mode_probabilities(), step.log_cbar);
       const T dt_s = T(sample.t_s - track.samples[k - 1].t_s);
       step.info = filter.Step(dt_s, obs, *noise_k);
       consecutive_gated = step.info.all_gated() ? consecutive_gated + 1 : 0;

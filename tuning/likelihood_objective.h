@@ -6,9 +6,8 @@
 //   L_j = N(o_k; H x_j(k|k-1), S_j)    (kalman.h; log L_j from ImmStepInfo),
 // so   log p_k = logsumexp_j(log cbar_j + log L_j)   (a model whose update failed: L_j = 0),
 // and the objective is NLL(theta) = -sum_k log p_k over every step that is not a track
-// (re)start (the first sample of a track has no prediction). log cbar_j comes from the
-// mode probabilities before the step (tuning/filter_pass.h); core/imm_filter.h is
-// unchanged.
+// (re)start (the first sample of a track has no prediction). log cbar_j is the one the
+// filter's own mixing computed (ImmStepInfo::log_cbar, core/imm_filter.h).
 //
 // Parameterisation for the unconstrained L-BFGS solver: u in R^12 maps into the box of
 // tuning/log_sigma.h by
@@ -58,7 +57,7 @@ T MixtureLogLikelihood(const PassStep<T>& step) {
   T largest = T(0.0);
   for (int j = 0; j < kNumModels; ++j) {
     if (!step.info.model_ok[j]) continue;
-    terms[j] = step.log_cbar[j] + step.info.log_likelihood[j];
+    terms[j] = step.info.log_cbar[j] + step.info.log_likelihood[j];
     if (!isfinite(terms[j])) continue;
     if (!any || terms[j] > largest) largest = terms[j];
     any = true;
