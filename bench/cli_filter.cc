@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <memory>
+#include <exception>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench/cli_flags.h"
@@ -18,6 +20,7 @@
 #include "core/io/json.h"
 #include "core/io/params_json.h"
 #include "core/metrics.h"
+#include "core/row_progress.h"
 #include "core/rnn/model_file.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_filter.h"
@@ -35,20 +38,21 @@ struct TrackResult {
   FilterRun run;
 };
 
-FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
-                    const ImmParameters& params, const RunOptions& options,
-                    const rnn::RnnModel* model) {
-  if (method == "raw") return RunRaw(track);
+void RunMethod(const std::string& method, const CartesianTrack& track,
+               const ImmParameters& params, const RunOptions& options,
+               const rnn::RnnModel* model, FilterRun* run, RowProgress* progress) {
+  if (method == "raw") return RunRaw(track, run, progress);
   if (method == "rnn") {  // the model carries its base sigmas and IMM settings
     return rnn::RunRnnFilter(track, *model, rnn::ModelFeatureSet(*model, FLAGS_model),
-                             rnn::TrainedImmSettings(*model, FLAGS_model), options);
+                             rnn::TrainedImmSettings(*model, FLAGS_model), options, run,
+                             progress);
   }
   if (method == "adaptive") {
     AdaptiveObservationNoise provider(params.noise, params.settings);
-    return RunImm(track, params.settings, options, &provider);
+    return RunImm(track, params.settings, options, &provider, run, progress);
   }
   ConstantNoise provider(params.noise);
-  return RunImm(track, params.settings, options, &provider);
+  RunImm(track, params.settings, options, &provider, run, progress);
 }
 
 }  // namespace
@@ -78,19 +82,41 @@ int RunFilterCommand() {
   }
   load_options.gap_s = FLAGS_gap_s;
   LoadedTracks inputs = LoadTracks(FLAGS_input, FLAGS_format, load_options);
-  std::vector<FilterRun> runs;
-  runs.reserve(inputs.tracks.size());
-  for (const CartesianTrack& track : inputs.tracks) {
-    runs.push_back(RunMethod(FLAGS_method, track, params, options, model ? &*model : nullptr));
-  }
-
+  // Two stages on two cores: a thread filters the tracks in order while this one formats
+  // and writes each row as soon as it is published (core/row_progress.h). The file is the
+  // same byte for byte as a sequential run's; only the wall time differs.
+  const size_t n_tracks = inputs.tracks.size();
+  std::vector<FilterRun> runs(n_tracks);
+  std::vector<RowProgress> progress(n_tracks);
+  std::exception_ptr filter_error;
   std::vector<EstimateTrack> estimate_tracks;
-  for (size_t i = 0; i < inputs.tracks.size(); ++i) {
+  for (size_t i = 0; i < n_tracks; ++i) {
     estimate_tracks.push_back({&inputs.tracks[i], &runs[i],
-                               inputs.grids[i] ? &*inputs.grids[i] : nullptr});
+                               inputs.grids[i] ? &*inputs.grids[i] : nullptr, &progress[i]});
   }
   AtomicFile output(FLAGS_output);
-  WriteEstimateCsv(output.stream(), estimate_tracks, inputs.multi_aircraft);
+  {
+    std::thread filter_thread([&] {
+      size_t i = 0;
+      try {
+        for (; i < n_tracks; ++i) {
+          RunMethod(FLAGS_method, inputs.tracks[i], params, options, model ? &*model : nullptr,
+                    &runs[i], &progress[i]);
+        }
+      } catch (...) {
+        filter_error = std::current_exception();
+        for (; i < n_tracks; ++i) progress[i].Abort();
+      }
+    });
+    try {
+      WriteEstimateCsv(output.stream(), estimate_tracks, inputs.multi_aircraft);
+    } catch (...) {
+      filter_thread.join();  // the filter reads inputs and fills runs: never unwind past it
+      if (filter_error) std::rethrow_exception(filter_error);
+      throw;
+    }
+    filter_thread.join();
+  }  // joined: every run is complete
 
   std::unique_ptr<AtomicFile> metrics_file;
   if (!FLAGS_metrics.empty()) {

@@ -23,7 +23,7 @@ add_library(adsbtrack_core STATIC
 target_include_directories(adsbtrack_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(adsbtrack_core PUBLIC cxx_std_17)
 target_link_libraries(adsbtrack_core
-  PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog
+  PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog Threads::Threads
   PRIVATE adsbtrack_warnings)
 target_include_directories(adsbtrack_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 

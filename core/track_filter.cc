@@ -10,15 +10,24 @@ double PositionNees(const ImmFilter<double>& filter, const Eigen::Vector3d& trut
   return llt.matrixL().solve(Eigen::Vector3d(filter.state().head<3>() - truth_m)).squaredNorm();
 }
 
+void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress) {
+  const size_t n = track.samples.size();
+  *run = FilterRun();
+  run->rows.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    EstimateRow& row = run->rows[k];
+    row.t_s = track.samples[k].t_s;
+    row.state = track.samples[k].obs;
+    row.variance.setConstant(kNaN);
+    row.mu.setConstant(kNaN);
+    if (progress != nullptr && (k + 1) % RowProgress::kPublishEvery == 0) progress->Publish(k + 1);
+  }
+  if (progress != nullptr) progress->Publish(n);
+}
+
 FilterRun RunRaw(const CartesianTrack& track) {
   FilterRun run;
-  run.rows.resize(track.samples.size());
-  for (size_t k = 0; k < track.samples.size(); ++k) {
-    run.rows[k].t_s = track.samples[k].t_s;
-    run.rows[k].state = track.samples[k].obs;
-    run.rows[k].variance.setConstant(kNaN);
-    run.rows[k].mu.setConstant(kNaN);
-  }
+  RunRaw(track, &run);
   return run;
 }
 

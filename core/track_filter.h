@@ -22,6 +22,7 @@
 #include "core/huge_page_allocator.h"
 #include "core/imm_filter.h"
 #include "core/noise_parameters.h"
+#include "core/row_progress.h"
 
 namespace adsbtrack {
 
@@ -98,24 +99,31 @@ class ConstantNoise {
 // position covariance is not positive definite.
 double PositionNees(const ImmFilter<double>& filter, const Eigen::Vector3d& truth_m);
 
+// Fills `*run` (resized here) with one row per sample. With `progress`, the rows are
+// published to a reader on another thread as they are finished (core/row_progress.h).
 template <class Provider>
-FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
-                 const RunOptions& options, Provider* provider) {
-  FilterRun run;
-  run.has_sigmas = Provider::kReportsSigmas;
-  run.rows.resize(track.samples.size());
-  if constexpr (Provider::kReportsSigmas) run.sigmas.resize(track.samples.size());
+void RunImm(const CartesianTrack& track, const ImmSettings& settings, const RunOptions& options,
+            Provider* provider, FilterRun* run, RowProgress* progress = nullptr) {
+  const size_t n = track.samples.size();
+  run->events = RunEvents();
+  run->has_sigmas = Provider::kReportsSigmas;
+  run->rows.assign(n, EstimateRow());
+  if constexpr (Provider::kReportsSigmas) {
+    run->sigmas.resize(n);
+  } else {
+    run->sigmas.clear();
+  }
   ImmFilter<double> filter(settings);
   int consecutive_gated = 0;
-  for (size_t k = 0; k < track.samples.size(); ++k) {
+  for (size_t k = 0; k < n; ++k) {
     const CartesianSample& sample = track.samples[k];
-    EstimateRow& row = run.rows[k];
+    EstimateRow& row = run->rows[k];
     row.t_s = sample.t_s;
     const double dt_s = k == 0 ? 0.0 : sample.t_s - track.samples[k - 1].t_s;
     const Restart why = RestartAt(track, k, consecutive_gated, options);
     const bool restart = why != Restart::kNone;
     if (why == Restart::kGap || why == Restart::kDivergence) {
-      ++(why == Restart::kGap ? run.events.reinitialisations : run.events.divergence_resets);
+      ++(why == Restart::kGap ? run->events.reinitialisations : run->events.divergence_resets);
       provider->Reset();
     }
     const NoiseParameters<double>& noise = provider->NoiseFor(k, sample);
@@ -125,13 +133,13 @@ FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
       consecutive_gated = 0;
     } else {
       const ImmStepInfo<double> info = filter.Step(dt_s, sample.obs, noise);
-      if (!info.ok) ++run.events.failed_updates;
+      if (!info.ok) ++run->events.failed_updates;
       row.gated = info.all_gated();
       consecutive_gated = row.gated ? consecutive_gated + 1 : 0;
       if (row.gated) {
-        ++run.events.gated_messages;
+        ++run->events.gated_messages;
       } else {
-        run.events.gated_model_updates += info.gated[kCvModel] + info.gated[kCjModel];
+        run->events.gated_model_updates += info.gated[kCvModel] + info.gated[kCjModel];
       }
       row.nis_cv = info.nis[kCvModel];
       row.nis_cj = info.nis[kCjModel];
@@ -140,13 +148,23 @@ FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
     row.variance = filter.position_velocity_variance();
     row.mu = filter.mode_probabilities();
     if (sample.has_truth) row.nees = PositionNees(filter, sample.truth.head<3>());
-    if constexpr (Provider::kReportsSigmas) run.sigmas[k] = noise.Flat();
+    if constexpr (Provider::kReportsSigmas) run->sigmas[k] = noise.Flat();
     provider->Observe(k, sample, filter);
+    if (progress != nullptr && (k + 1) % RowProgress::kPublishEvery == 0) progress->Publish(k + 1);
   }
+  if (progress != nullptr) progress->Publish(n);
+}
+
+template <class Provider>
+FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
+                 const RunOptions& options, Provider* provider) {
+  FilterRun run;
+  RunImm(track, settings, options, provider, &run);
   return run;
 }
 
-// The raw method: the observation itself is the estimate.
+// The raw method: the observation itself is the estimate. `run` and `progress` as RunImm's.
+void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress = nullptr);
 FilterRun RunRaw(const CartesianTrack& track);
 
 }  // namespace adsbtrack

@@ -1,7 +1,9 @@
 #include "core/io/estimate_csv.h"
 
-#include <cmath>
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <stdexcept>
 
 #include "core/noise_parameters.h"
 
@@ -31,6 +33,7 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
   bool has_truth = false;
   bool has_noise = false;
   for (const EstimateTrack& t : tracks) {
+    if (t.progress != nullptr) t.progress->WaitFor(std::min<size_t>(1, t.track->samples.size()));
     has_sigmas = has_sigmas || t.run->has_sigmas;
     for (const CartesianSample& s : t.track->samples) {
       has_truth = has_truth || s.has_truth;
@@ -51,7 +54,13 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
   std::string line;
   line.reserve(kBlockBytes + 4096);
   for (const EstimateTrack& t : tracks) {
-    for (size_t k = 0; k < t.run->rows.size(); ++k) {
+    const size_t n = t.track->samples.size();
+    size_t ready = t.progress != nullptr ? 0 : n;  // rows that may be read
+    if (t.progress == nullptr && t.run->rows.size() != n) {
+      throw std::logic_error("estimate CSV: a run's rows do not match its track's samples");
+    }
+    for (size_t k = 0; k < n; ++k) {
+      if (k == ready) ready = t.progress->WaitFor(k + 1);
       const EstimateRow& row = t.run->rows[k];
       const CartesianSample& s = t.track->samples[k];
       if (line.size() >= kBlockBytes) {

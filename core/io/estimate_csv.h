@@ -14,17 +14,23 @@
 
 #include "core/flight.h"
 #include "core/geodesy.h"
+#include "core/row_progress.h"
 #include "core/track_filter.h"
 
 namespace adsbtrack {
 
 struct EstimateTrack {
   const CartesianTrack* track = nullptr;
-  const FilterRun* run = nullptr;
+  const FilterRun* run = nullptr;  // one row per sample of `track`
   const GaussKrugerGrid* grid = nullptr;  // null for Cartesian input
+  // Non-null while another thread is still filling `run`: each row is written once it is
+  // published (core/row_progress.h). The header needs every run's has_sigmas, so it waits
+  // for the first row of each such track.
+  const RowProgress* progress = nullptr;
 };
 
 // Writes one or several tracks (several: with the icao24 column first) to `out`.
+// Throws FilterAborted when a track's filling thread aborts.
 void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& tracks,
                       bool with_icao24);
 

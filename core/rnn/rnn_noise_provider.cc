@@ -98,10 +98,18 @@ void RnnNoiseProvider::Observe(size_t, const CartesianSample& sample,
   noise_ = NoiseParameters<double>::FromFlat(mapping_.Sigmas(OutputVector<double>(u.cast<double>())));
 }
 
+void RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
+                  const ImmSettings& settings, const RunOptions& options, FilterRun* run,
+                  RowProgress* progress) {
+  RnnNoiseProvider provider(model, features);
+  RunImm(track, settings, options, &provider, run, progress);
+}
+
 FilterRun RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
                        const ImmSettings& settings, const RunOptions& options) {
-  RnnNoiseProvider provider(model, features);
-  return RunImm(track, settings, options, &provider);
+  FilterRun run;
+  RunRnnFilter(track, model, features, settings, options, &run);
+  return run;
 }
 
 }  // namespace adsbtrack::rnn

@@ -94,7 +94,11 @@ class RnnNoiseProvider {
   int steps_ = 0;
 };
 
-// The RNN-enhanced IMM-KF over one track (filter --method=rnn).
+// The RNN-enhanced IMM-KF over one track (filter --method=rnn); `run` and `progress` as
+// RunImm's (core/track_filter.h).
+void RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
+                  const ImmSettings& settings, const RunOptions& options, FilterRun* run,
+                  RowProgress* progress = nullptr);
 FilterRun RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
                        const ImmSettings& settings, const RunOptions& options);
 

@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "core/adaptive_noise.h"
 #include "core/io/estimate_csv.h"
@@ -108,6 +110,76 @@ TEST(EstimateCsv, ManyBlocksKeepEveryRowInOrder) {
   const std::string one_text = one.str();
   const std::string last_row = one_text.substr(one_text.find('\n') + 1);
   EXPECT_EQ(text.substr(text.size() - last_row.size()), last_row);
+}
+
+// `filter`'s two stages: the estimate CSV written while another thread is still filling the
+// runs is the sequential file byte for byte; a filling thread that aborts makes the writer
+// throw, not hang.
+TEST(EstimateCsv, WrittenBehindAConcurrentFilterIsTheSequentialFile) {
+  CartesianTrack first = MakeTrack(5000, 7);
+  CartesianTrack second = MakeTrack(3000, 8);
+  first.icao24 = "a1b2c3";
+  second.icao24 = "d4e5f6";
+  const ImmParameters p = Tuned();
+  auto run_adaptive = [&p](const CartesianTrack& track, FilterRun* run, RowProgress* progress) {
+    AdaptiveObservationNoise provider(p.noise, p.settings);  // with sigma columns
+    RunImm(track, p.settings, RunOptions(), &provider, run, progress);
+  };
+  FilterRun expected[2];
+  run_adaptive(first, &expected[0], nullptr);
+  run_adaptive(second, &expected[1], nullptr);
+  ASSERT_TRUE(expected[0].has_sigmas);
+  auto write = [](const std::vector<EstimateTrack>& tracks, bool with_icao24) {
+    std::ostringstream out;
+    WriteEstimateCsv(out, tracks, with_icao24);
+    return out.str();
+  };
+  const std::string one_track = write({{&first, &expected[0], nullptr}}, false);
+  const std::string two_tracks =
+      write({{&first, &expected[0], nullptr}, {&second, &expected[1], nullptr}}, true);
+
+  {  // as `filter` runs: RunImm publishing every kPublishEvery rows
+    FilterRun run;
+    RowProgress progress;
+    std::thread filler([&] { run_adaptive(first, &run, &progress); });
+    EXPECT_EQ(write({{&first, &run, nullptr, &progress}}, false), one_track);
+    filler.join();
+  }
+  {  // a filler slower than the writer, so every row is read right after it is published
+    FilterRun runs[2];
+    RowProgress progress[2];
+    std::thread filler([&] {
+      for (int i = 0; i < 2; ++i) {
+        runs[i].has_sigmas = true;
+        runs[i].rows.resize(expected[i].rows.size());
+        runs[i].sigmas.resize(expected[i].sigmas.size());
+        for (size_t k = 0; k < expected[i].rows.size(); ++k) {
+          runs[i].rows[k] = expected[i].rows[k];
+          runs[i].sigmas[k] = expected[i].sigmas[k];
+          if ((k + 1) % 10 == 0) progress[i].Publish(k + 1);
+          if (k % 400 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        progress[i].Publish(expected[i].rows.size());
+      }
+    });
+    EXPECT_EQ(write({{&first, &runs[0], nullptr, &progress[0]},
+                     {&second, &runs[1], nullptr, &progress[1]}},
+                    true),
+              two_tracks);
+    filler.join();
+  }
+  {
+    FilterRun partial;
+    RowProgress aborted;
+    std::thread failing([&] {
+      run_adaptive(first, &partial, nullptr);
+      aborted.Publish(first.samples.size() / 2);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      aborted.Abort();
+    });
+    EXPECT_THROW(write({{&first, &partial, nullptr, &aborted}}, false), FilterAborted);
+    failing.join();
+  }
 }
 
 TEST(RunImm, TwoKilometreOutlierMovesTheEstimateLessThanFiftyMetresAndRecovers) {
