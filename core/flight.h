@@ -49,7 +49,7 @@ struct Flight {
   std::string source;  // file name, for messages
   std::string icao24;  // empty when the feed does not say
   VelocityForm velocity_form = VelocityForm::kSpeedHeadingPitch;
-  std::vector<AdsbMessage> messages;  // strictly increasing t_s
+  std::vector<AdsbMessage, HugePageAllocator<AdsbMessage>> messages;  // strictly increasing t_s
 };
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;

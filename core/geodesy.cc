@@ -53,16 +53,38 @@ void GaussKrugerGrid::ConvergenceAndScale(double lat_deg, double lon_deg, double
                       *gamma_deg, *scale);
 }
 
+GridFix GaussKrugerGrid::ToGridFix(const GeodeticPoint& point) const {
+  double easting_m = 0.0;
+  double northing_m = 0.0;
+  GridFix fix;
+  projection_.Forward(central_meridian_deg_, point.lat_deg, point.lon_deg, easting_m,
+                      northing_m, fix.gamma_deg, fix.scale);
+  fix.position_m = {easting_m - easting0_m_, northing_m - northing0_m_, point.alt_m};
+  return fix;
+}
+
+Eigen::Vector3d GaussKrugerGrid::VelocityFromSpeedHeadingPitch(const GridFix& at,
+                                                               double speed_mps,
+                                                               double heading_deg,
+                                                               double pitch_deg) {
+  const double pitch_rad = pitch_deg * kDegToRad;
+  return HorizontalToGrid(speed_mps * std::cos(pitch_rad), heading_deg,
+                          speed_mps * std::sin(pitch_rad), at.gamma_deg, at.scale);
+}
+
+Eigen::Vector3d GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(const GridFix& at,
+                                                                   double ground_speed_mps,
+                                                                   double track_deg,
+                                                                   double vrate_mps) {
+  return HorizontalToGrid(ground_speed_mps, track_deg, vrate_mps, at.gamma_deg, at.scale);
+}
+
 Eigen::Vector3d GaussKrugerGrid::VelocityFromSpeedHeadingPitch(double lat_deg, double lon_deg,
                                                                double speed_mps,
                                                                double heading_deg,
                                                                double pitch_deg) const {
-  double gamma_deg = 0.0;
-  double scale = 1.0;
-  ConvergenceAndScale(lat_deg, lon_deg, &gamma_deg, &scale);
-  const double pitch_rad = pitch_deg * kDegToRad;
-  return HorizontalToGrid(speed_mps * std::cos(pitch_rad), heading_deg,
-                          speed_mps * std::sin(pitch_rad), gamma_deg, scale);
+  return VelocityFromSpeedHeadingPitch(ToGridFix({lat_deg, lon_deg, 0.0}), speed_mps,
+                                       heading_deg, pitch_deg);
 }
 
 Eigen::Vector3d GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(double lat_deg,
@@ -70,10 +92,8 @@ Eigen::Vector3d GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(double lat_de
                                                                    double ground_speed_mps,
                                                                    double track_deg,
                                                                    double vrate_mps) const {
-  double gamma_deg = 0.0;
-  double scale = 1.0;
-  ConvergenceAndScale(lat_deg, lon_deg, &gamma_deg, &scale);
-  return HorizontalToGrid(ground_speed_mps, track_deg, vrate_mps, gamma_deg, scale);
+  return VelocityFromGroundSpeedTrackVrate(ToGridFix({lat_deg, lon_deg, 0.0}),
+                                           ground_speed_mps, track_deg, vrate_mps);
 }
 
 VelocityReport GaussKrugerGrid::VelocityToReport(double lat_deg, double lon_deg,

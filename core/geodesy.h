@@ -41,6 +41,14 @@ struct VelocityReport {
   double vrate_mps = 0.0;
 };
 
+// A point's grid position with the meridian convergence and point scale there, from one
+// projection: what converting both a fix and its velocity needs.
+struct GridFix {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // grid frame, as ToGrid
+  double gamma_deg = 0.0;                                // meridian convergence
+  double scale = 1.0;                                    // point scale k
+};
+
 class GaussKrugerGrid {
  public:
   // origin: the point that maps to (0, 0); its altitude is not subtracted from z.
@@ -54,6 +62,9 @@ class GaussKrugerGrid {
   // Grid frame -> WGS84; inverse of ToGrid.
   GeodeticPoint ToGeodetic(const Eigen::Vector3d& p_grid_m) const;
 
+  // ToGrid with gamma and k at the point (one projection; position identical to ToGrid's).
+  GridFix ToGridFix(const GeodeticPoint& point) const;
+
   // Meridian convergence gamma (degrees) and point scale k at a geodetic point.
   void ConvergenceAndScale(double lat_deg, double lon_deg, double* gamma_deg,
                            double* scale) const;
@@ -66,6 +77,12 @@ class GaussKrugerGrid {
   Eigen::Vector3d VelocityFromGroundSpeedTrackVrate(double lat_deg, double lon_deg,
                                                     double ground_speed_mps, double track_deg,
                                                     double vrate_mps) const;
+  // The same two conversions at a fix already projected (its gamma and k).
+  static Eigen::Vector3d VelocityFromSpeedHeadingPitch(const GridFix& at, double speed_mps,
+                                                       double heading_deg, double pitch_deg);
+  static Eigen::Vector3d VelocityFromGroundSpeedTrackVrate(const GridFix& at,
+                                                           double ground_speed_mps,
+                                                           double track_deg, double vrate_mps);
   // Grid velocity at a geodetic point -> what ADS-B would report; inverse of the above.
   VelocityReport VelocityToReport(double lat_deg, double lon_deg,
                                   const Eigen::Vector3d& v_grid_mps) const;

@@ -1,7 +1,10 @@
 #include "core/track_builder.h"
 
 #include <cmath>
+#include <exception>
 #include <stdexcept>
+#include <string>
+#include <thread>
 
 #include "core/errors.h"
 
@@ -16,52 +19,92 @@ GaussKrugerGrid MakeGrid(const Flight& flight, const GridChoice& choice) {
   return GaussKrugerGrid(central_meridian_deg, origin);
 }
 
+namespace {
+
+// One message into the grid: one projection for the fix and its velocity, one for the
+// truth. Throws InputError (file, line, field) when a value has no finite grid image.
+CartesianSample ToSample(const AdsbMessage& m, const GaussKrugerGrid& grid, bool paper_form,
+                         const std::string& source) {
+  CartesianSample s;
+  s.t_s = m.t_s;
+  s.source_line = m.source_line;
+  const GridFix fix = grid.ToGridFix({m.lat_deg, m.lon_deg, m.alt_m});
+  s.obs.head<3>() = fix.position_m;
+  s.obs.tail<3>() =
+      paper_form ? GaussKrugerGrid::VelocityFromSpeedHeadingPitch(fix, m.speed_mps,
+                                                                  m.heading_deg, m.pitch_deg)
+                 : GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(
+                       fix, m.speed_mps, m.heading_deg, m.vrate_mps);
+  if (m.has_truth) {
+    s.has_truth = true;
+    const GridFix truth = grid.ToGridFix({m.true_lat_deg, m.true_lon_deg, m.true_alt_m});
+    s.truth.head<3>() = truth.position_m;
+    if (std::isfinite(m.true_speed_mps) && std::isfinite(m.true_heading_deg) &&
+        std::isfinite(m.true_pitch_deg)) {
+      s.truth.tail<3>() = GaussKrugerGrid::VelocityFromSpeedHeadingPitch(
+          truth, m.true_speed_mps, m.true_heading_deg, m.true_pitch_deg);
+    }
+  }
+  // Transverse Mercator diverges 90 deg of longitude from the central meridian, and the
+  // optional truth speed has no upper limit: a value with no finite grid image is bad
+  // input, never a NaN or Inf handed to the filter.
+  const char* unprojectable = !s.obs.head<3>().allFinite()     ? "lon_deg"
+                              : !s.obs.tail<3>().allFinite()   ? "speed_mps"
+                              : !s.truth.head<3>().allFinite() ? "true_lon_deg"
+                              : !s.truth.tail<3>().allFinite() ? "true_speed_mps"
+                                                               : nullptr;
+  if (unprojectable != nullptr) {
+    throw InputError(source, m.source_line, unprojectable,
+                     "no finite image in the grid (too far from its central meridian, or "
+                     "too large)");
+  }
+  s.has_noise_sigma = m.has_noise_sigma;
+  s.noise_sigma_h_m = m.noise_sigma_h_m;
+  s.noise_sigma_v_m = m.noise_sigma_v_m;
+  s.noise_sigma_vel_mps = m.noise_sigma_vel_mps;
+  return s;
+}
+
+}  // namespace
+
 CartesianTrack ToCartesianTrack(const Flight& flight, const GaussKrugerGrid& grid) {
   CartesianTrack track;
   track.source = flight.source;
   track.icao24 = flight.icao24;
   track.geodetic = true;
-  track.samples.reserve(flight.messages.size());
+  const size_t n = flight.messages.size();
+  track.samples.resize(n);
   const bool paper_form = flight.velocity_form == VelocityForm::kSpeedHeadingPitch;
-  for (const AdsbMessage& m : flight.messages) {
-    CartesianSample s;
-    s.t_s = m.t_s;
-    s.source_line = m.source_line;
-    s.obs.head<3>() = grid.ToGrid({m.lat_deg, m.lon_deg, m.alt_m});
-    s.obs.tail<3>() =
-        paper_form ? grid.VelocityFromSpeedHeadingPitch(m.lat_deg, m.lon_deg, m.speed_mps,
-                                                        m.heading_deg, m.pitch_deg)
-                   : grid.VelocityFromGroundSpeedTrackVrate(m.lat_deg, m.lon_deg, m.speed_mps,
-                                                            m.heading_deg, m.vrate_mps);
-    if (m.has_truth) {
-      s.has_truth = true;
-      s.truth.head<3>() = grid.ToGrid({m.true_lat_deg, m.true_lon_deg, m.true_alt_m});
-      if (std::isfinite(m.true_speed_mps) && std::isfinite(m.true_heading_deg) &&
-          std::isfinite(m.true_pitch_deg)) {
-        s.truth.tail<3>() = grid.VelocityFromSpeedHeadingPitch(
-            m.true_lat_deg, m.true_lon_deg, m.true_speed_mps, m.true_heading_deg,
-            m.true_pitch_deg);
-      }
+  auto convert = [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      track.samples[k] = ToSample(flight.messages[k], grid, paper_form, flight.source);
     }
-    // Transverse Mercator diverges 90 deg of longitude from the central meridian, and the
-    // optional truth speed has no upper limit: a value with no finite grid image is bad
-    // input, never a NaN or Inf handed to the filter.
-    const char* unprojectable = !s.obs.head<3>().allFinite()     ? "lon_deg"
-                                : !s.obs.tail<3>().allFinite()   ? "speed_mps"
-                                : !s.truth.head<3>().allFinite() ? "true_lon_deg"
-                                : !s.truth.tail<3>().allFinite() ? "true_speed_mps"
-                                                                 : nullptr;
-    if (unprojectable != nullptr) {
-      throw InputError(flight.source, m.source_line, unprojectable,
-                       "no finite image in the grid (too far from its central meridian, or "
-                       "too large)");
-    }
-    s.has_noise_sigma = m.has_noise_sigma;
-    s.noise_sigma_h_m = m.noise_sigma_h_m;
-    s.noise_sigma_v_m = m.noise_sigma_v_m;
-    s.noise_sigma_vel_mps = m.noise_sigma_vel_mps;
-    track.samples.push_back(s);
+  };
+  // Messages are independent: a long flight is converted in two halves on two threads
+  // (the projection is ~2/3 of reading a flight CSV). The error reported is still the
+  // first bad message in file order: the first half's, if it has one.
+  constexpr size_t kParallelFrom = 8192;
+  if (n < kParallelFrom) {
+    convert(0, n);
+    return track;
   }
+  const size_t half = n / 2;
+  std::exception_ptr second_error;
+  std::thread second([&] {
+    try {
+      convert(half, n);
+    } catch (...) {
+      second_error = std::current_exception();
+    }
+  });
+  try {
+    convert(0, half);
+  } catch (...) {
+    second.join();
+    throw;
+  }
+  second.join();
+  if (second_error) std::rethrow_exception(second_error);
   return track;
 }
 

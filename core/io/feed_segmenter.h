@@ -40,7 +40,7 @@ class FeedSegmenter {
   struct Aircraft {
     std::string icao24;
     double last_t_s = kNaN;
-    std::vector<AdsbMessage> open;  // the segment being built
+    decltype(Flight::messages) open;  // the segment being built
   };
   void Close(Aircraft* aircraft);
 

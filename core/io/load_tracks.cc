@@ -42,8 +42,9 @@ LoadedTracks LoadTracks(const std::string& path, const std::string& format,
       loaded.grids.emplace_back();
       break;
     case FeedFormat::kFlight: {
-      const Flight flight = ReadFlightCsv(path, options.csv, &loaded.report);
-      AddFlights({flight}, options, &loaded);
+      std::vector<Flight> flight;  // one, read in place (a copy of 10^5 messages is 17 MB)
+      flight.push_back(ReadFlightCsv(path, options.csv, &loaded.report));
+      AddFlights(flight, options, &loaded);
       break;
     }
     case FeedFormat::kOpenSky: {

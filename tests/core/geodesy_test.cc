@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
+#include "core/errors.h"
 #include "core/geodesy.h"
+#include "core/track_builder.h"
 
 namespace adsbtrack {
 namespace {
@@ -84,6 +88,88 @@ TEST(GaussKrugerGrid, VelocityIncludesMeridianConvergence) {
     EXPECT_NEAR(report.pitch_deg, pitch_deg, 1e-9);
     EXPECT_NEAR(std::remainder(report.heading_deg - course_deg, 360.0), 0.0, 1e-9);
   }
+}
+
+}  // namespace
+}  // namespace adsbtrack
+
+namespace adsbtrack {
+namespace {
+
+// One projection for a fix and its velocity gives what the separate calls give, bit for bit.
+TEST(GaussKrugerGrid, ToGridFixIsToGridWithTheConvergenceAndScale) {
+  const GaussKrugerGrid grid(120.0, {31.2, 121.3, 0.0});
+  const GeodeticPoint point{31.9, 122.7, 812.5};
+  const GridFix fix = grid.ToGridFix(point);
+  EXPECT_EQ(fix.position_m, grid.ToGrid(point));
+  double gamma_deg = 0.0;
+  double scale = 0.0;
+  grid.ConvergenceAndScale(point.lat_deg, point.lon_deg, &gamma_deg, &scale);
+  EXPECT_EQ(fix.gamma_deg, gamma_deg);
+  EXPECT_EQ(fix.scale, scale);
+  EXPECT_GT(std::fabs(gamma_deg), 1.0);  // 2.7 deg east of the meridian: a real rotation
+  EXPECT_EQ(GaussKrugerGrid::VelocityFromSpeedHeadingPitch(fix, 30.0, 75.0, 4.0),
+            grid.VelocityFromSpeedHeadingPitch(point.lat_deg, point.lon_deg, 30.0, 75.0, 4.0));
+  EXPECT_EQ(GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(fix, 30.0, 75.0, -2.0),
+            grid.VelocityFromGroundSpeedTrackVrate(point.lat_deg, point.lon_deg, 30.0, 75.0,
+                                                   -2.0));
+}
+
+Flight LongFlight(int messages) {
+  Flight flight;
+  flight.source = "long.csv";
+  for (int k = 0; k < messages; ++k) {
+    AdsbMessage m;
+    m.source_line = k + 2;
+    m.t_s = k;
+    m.lat_deg = 31.0 + 2e-5 * k;
+    m.lon_deg = 121.0 + 3e-5 * k;
+    m.alt_m = 300.0 + 0.01 * k;
+    m.speed_mps = 25.0;
+    m.heading_deg = std::fmod(7.0 * k, 360.0);
+    m.pitch_deg = 1.0;
+    m.has_truth = true;
+    m.true_lat_deg = m.lat_deg + 1e-5;
+    m.true_lon_deg = m.lon_deg - 1e-5;
+    m.true_alt_m = m.alt_m;
+    m.true_speed_mps = 25.0;
+    m.true_heading_deg = m.heading_deg;
+    m.true_pitch_deg = 1.0;
+    flight.messages.push_back(m);
+  }
+  return flight;
+}
+
+// A long flight is converted in two halves on two threads (core/track_builder.cc): every
+// sample is what converting its message alone gives, and the error reported is the first
+// bad message in file order.
+TEST(ToCartesianTrack, LongFlightInTwoHalvesIsMessageByMessageAndNamesTheFirstBadLine) {
+  const Flight flight = LongFlight(20000);
+  const GaussKrugerGrid grid = MakeGrid(flight, GridChoice());
+  const CartesianTrack track = ToCartesianTrack(flight, grid);
+  ASSERT_EQ(track.samples.size(), flight.messages.size());
+  for (size_t k : {size_t{0}, size_t{9999}, size_t{10000}, size_t{19999}}) {
+    Flight one = flight;
+    one.messages = {flight.messages[k]};
+    const CartesianSample alone = ToCartesianTrack(one, grid).samples[0];
+    EXPECT_EQ(track.samples[k].obs, alone.obs) << k;
+    EXPECT_EQ(track.samples[k].truth, alone.truth) << k;
+    EXPECT_EQ(track.samples[k].source_line, flight.messages[k].source_line);
+  }
+  auto error_of = [&grid](const Flight& bad) -> std::string {
+    try {
+      ToCartesianTrack(bad, grid);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  Flight bad = flight;
+  bad.messages[15000].true_lat_deg = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(error_of(bad), "long.csv:15002: true_lon_deg: no finite image in the grid (too "
+                           "far from its central meridian, or too large)");
+  bad.messages[3000].true_lat_deg = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(error_of(bad).substr(0, 15), "long.csv:3002: ");
 }
 
 }  // namespace

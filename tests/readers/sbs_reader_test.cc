@@ -123,7 +123,7 @@ TEST(SbsReader, PositionWaitsForAFreshVelocity) {
   ASSERT_EQ(flights.size(), 2u);  // 12.5 -> 43 is a gap over 30 s
   ASSERT_EQ(flights[0].messages.size(), 3u);
   ASSERT_EQ(flights[1].messages.size(), 1u);
-  const std::vector<AdsbMessage>& a = flights[0].messages;
+  const auto& a = flights[0].messages;
   EXPECT_NEAR(a[0].t_s, T(0.0), 1e-6);
   EXPECT_NEAR(a[0].speed_mps, 200 * 1852.0 / 3600.0, 1e-9);
   EXPECT_NEAR(a[1].t_s, T(11.0), 1e-6);
