@@ -1,11 +1,14 @@
-// std::allocator replacement for the per-message arrays of a flight (samples, estimate rows),
-// asking the kernel for transparent huge pages on large blocks.
+// std::allocator replacement for the per-message arrays of a flight (messages, samples,
+// estimate rows, a CSV file's text and line index), asking the kernel for transparent huge
+// pages on large blocks.
 //
 // A 10^5-message flight holds ~50 MB in these arrays; with 4 KB pages filling them costs
 // ~13,000 page faults, which on this project's VM were a quarter of `adsbtrack filter`'s
 // run time. Blocks of at least kHugeThresholdBytes are aligned to 2 MB and advised with
 // madvise(MADV_HUGEPAGE) (THP in "madvise" mode, Debian's default); where THP is off the
 // advice fails harmlessly and the block is an ordinary one. Smaller blocks use operator new.
+// The threshold is 1 MB: a block rounds up to whole 2 MB pages (a 1 MB block occupies 2 MB
+// of memory), against 256 page faults (~3 ms on this VM) saved per MB.
 // Stateless: all instances compare equal.
 #pragma once
 
@@ -23,7 +26,7 @@ class HugePageAllocator {
  public:
   using value_type = T;
   static constexpr size_t kHugePageBytes = size_t{2} << 20;
-  static constexpr size_t kHugeThresholdBytes = size_t{4} << 20;
+  static constexpr size_t kHugeThresholdBytes = size_t{1} << 20;
 
   HugePageAllocator() noexcept = default;
   template <typename U>

@@ -1,7 +1,9 @@
 #include "core/io/csv_table.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "core/errors.h"
@@ -52,7 +54,7 @@ CsvTable::CsvTable(std::istream& in, std::string name) : in_(in), name_(std::mov
   while (ReadLine()) {
     const std::string_view trimmed = TrimSpaces(line_);
     if (trimmed.empty() || trimmed.front() == '#') continue;
-    Split();
+    SplitLine(line_, &fields_, &unquoted_);
     header_line_ = line_number_;
     for (std::string_view field : fields_) header_.emplace_back(TrimSpaces(field));
     return;
@@ -87,50 +89,101 @@ bool CsvTable::ReadLine() {
   return true;
 }
 
-void CsvTable::Split() {
-  fields_.clear();
-  unquoted_.clear();
-  // Reserve so that views into unquoted_ stay valid while it grows.
-  unquoted_.reserve(line_.size() + 1);
+void CsvTable::SplitLine(std::string_view line, std::vector<std::string_view>* fields,
+                         std::string* unquoted) {
+  fields->clear();
+  unquoted->clear();
+  // Reserve so that views into *unquoted stay valid while it grows.
+  unquoted->reserve(line.size() + 1);
   size_t pos = 0;
   while (true) {
     size_t start = pos;
-    while (start < line_.size() && (line_[start] == ' ' || line_[start] == '\t')) ++start;
-    if (start < line_.size() && line_[start] == '"') {
-      const size_t begin = unquoted_.size();
+    while (start < line.size() && (line[start] == ' ' || line[start] == '\t')) ++start;
+    if (start < line.size() && line[start] == '"') {
+      const size_t begin = unquoted->size();
       size_t i = start + 1;
-      while (i < line_.size()) {
-        if (line_[i] == '"') {
-          if (i + 1 < line_.size() && line_[i + 1] == '"') {
-            unquoted_.push_back('"');
+      while (i < line.size()) {
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            unquoted->push_back('"');
             i += 2;
             continue;
           }
           break;
         }
-        unquoted_.push_back(line_[i++]);
+        unquoted->push_back(line[i++]);
       }
-      fields_.emplace_back(unquoted_.data() + begin, unquoted_.size() - begin);
-      const size_t comma = line_.find(',', i);
-      if (comma == std::string::npos) return;
+      fields->emplace_back(unquoted->data() + begin, unquoted->size() - begin);
+      const size_t comma = line.find(',', i);
+      if (comma == std::string_view::npos) return;
       pos = comma + 1;
       continue;
     }
-    const size_t comma = line_.find(',', pos);
-    if (comma == std::string::npos) {
-      fields_.emplace_back(std::string_view(line_).substr(pos));
+    const size_t comma = line.find(',', pos);
+    if (comma == std::string_view::npos) {
+      fields->emplace_back(line.substr(pos));
       return;
     }
-    fields_.emplace_back(std::string_view(line_).substr(pos, comma - pos));
+    fields->emplace_back(line.substr(pos, comma - pos));
     pos = comma + 1;
   }
+}
+
+void CsvLines::Record(size_t i, CsvRecord* record, std::string* scratch) const {
+  const Line& line = lines_[i];
+  record->line = line.number;
+  CsvTable::SplitLine(std::string_view(text_.data() + line.begin, line.size), &record->fields,
+                      scratch);
+}
+
+CsvLines CsvTable::ReadRemainingLines() {
+  CsvLines lines;
+  std::vector<char, HugePageAllocator<char>>& text = lines.text_;
+  // One allocation when the stream can say how much is left (a file); chunks otherwise.
+  std::streambuf& buffer = *in_.rdbuf();
+  const std::streamoff here = buffer.pubseekoff(0, std::ios::cur, std::ios::in);
+  const std::streamoff end_of_input = buffer.pubseekoff(0, std::ios::end, std::ios::in);
+  size_t chunk_bytes = size_t{1} << 20;
+  if (here >= 0 && end_of_input >= here && buffer.pubseekpos(here, std::ios::in) == here) {
+    // + 1: the read that comes back short, so the loop ends after one allocation.
+    chunk_bytes = static_cast<size_t>(end_of_input - here) + 1;
+  }
+  size_t used = 0;
+  while (true) {
+    if (text.size() < used + chunk_bytes) {
+      text.resize(std::max(2 * text.size(), used + chunk_bytes));
+    }
+    const std::streamsize got =
+        buffer.sgetn(text.data() + used, static_cast<std::streamsize>(chunk_bytes));
+    used += static_cast<size_t>(std::max<std::streamsize>(got, 0));
+    if (got < static_cast<std::streamsize>(chunk_bytes)) break;
+  }
+  text.resize(used);
+  in_.setstate(std::ios::eofbit);
+  lines.lines_.reserve(static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  size_t begin = 0;
+  while (begin < used) {
+    const void* newline = std::memchr(text.data() + begin, '\n', used - begin);
+    const size_t end =
+        newline != nullptr ? static_cast<size_t>(static_cast<const char*>(newline) - text.data())
+                           : used;
+    ++line_number_;
+    size_t size = end - begin;
+    if (size > 0 && text[begin + size - 1] == '\r') --size;
+    const std::string_view trimmed = TrimSpaces(std::string_view(text.data() + begin, size));
+    if (!trimmed.empty() && trimmed.front() != '#') {
+      lines.lines_.push_back({line_number_, begin, size});
+    }
+    begin = end + 1;
+  }
+  return lines;
 }
 
 bool CsvTable::Next(CsvRecord* record) {
   while (ReadLine()) {
     const std::string_view trimmed = TrimSpaces(line_);
     if (trimmed.empty() || trimmed.front() == '#') continue;
-    Split();
+    SplitLine(line_, &fields_, &unquoted_);
     record->line = line_number_;
     record->fields = fields_;
     return true;

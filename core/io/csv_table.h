@@ -14,11 +14,35 @@
 #include <string_view>
 #include <vector>
 
+#include "core/huge_page_allocator.h"
+
 namespace adsbtrack {
 
 struct CsvRecord {
   int line = 0;                         // 1-based line number in the file
   std::vector<std::string_view> fields;
+};
+
+// The data lines of a file after its header, read in one go so that they can be parsed
+// on several threads: Record(i) splits line i like CsvTable::Next and only reads this
+// object, so concurrent calls are safe when each thread passes its own scratch string.
+class CsvLines {
+ public:
+  size_t size() const { return lines_.size(); }
+  int line_number(size_t i) const { return lines_[i].number; }
+  // Line i split into fields: views into this object or, for quoted fields, into
+  // *scratch (valid until the next call with the same scratch).
+  void Record(size_t i, CsvRecord* record, std::string* scratch) const;
+
+ private:
+  friend class CsvTable;
+  struct Line {
+    int number = 0;    // 1-based line in the file
+    size_t begin = 0;  // offset into text_
+    size_t size = 0;   // without the line end
+  };
+  std::vector<char, HugePageAllocator<char>> text_;
+  std::vector<Line, HugePageAllocator<Line>> lines_;
 };
 
 class CsvTable {
@@ -37,10 +61,17 @@ class CsvTable {
 
   // Next data record; false at end of input. Blank and comment lines are skipped.
   bool Next(CsvRecord* record);
+  // Every remaining data record at once (blank and comment lines dropped, CRLF handled as
+  // Next does); Next() returns false afterwards.
+  CsvLines ReadRemainingLines();
+
+  // Splits one line into fields (the rules above); quoted fields are unquoted into
+  // *unquoted, which is cleared first.
+  static void SplitLine(std::string_view line, std::vector<std::string_view>* fields,
+                        std::string* unquoted);
 
  private:
   bool ReadLine();
-  void Split();
 
   std::istream& in_;
   std::unique_ptr<std::istream> owned_;

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
+#include <exception>
+#include <iterator>
 #include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/errors.h"
@@ -11,17 +16,6 @@
 
 namespace adsbtrack {
 namespace {
-
-// Every record holds at least seven fields (Cartesian "t,x,y,z,vx,vy,vz"; flight t_s, lon,
-// lat, alt, speed, heading and pitch or vertical rate), so 14 bytes with its line end: file
-// size / 14 bounds the record count. Reserving it (untouched capacity costs no
-// page) avoids the regrowth copies of a 10^5-row file; capped at 2^20 records.
-size_t UpperBoundOnRecords(const std::string& path) {
-  std::error_code error;
-  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
-  if (error) return 0;
-  return static_cast<size_t>(std::min<std::uintmax_t>(bytes / 14, std::uintmax_t{1} << 20));
-}
 
 // One row's fields by column, with the file and line for messages.
 class RowParser {
@@ -71,24 +65,6 @@ int RequireColumn(const CsvTable& table, const char* name) {
   return column;
 }
 
-// Skips (or, when strict, throws for) a bad row.
-void RejectRow(const CsvTable& table, int line, const std::string& field,
-               const std::string& reason, const CsvReadOptions& options, ReadReport* report) {
-  if (options.strict) throw InputError(table.name(), line, field, reason);
-  report->Skip(table.name(), line, field, reason);
-}
-
-bool FieldCountOk(const CsvTable& table, const CsvRecord& record, const CsvReadOptions& options,
-                  ReadReport* report) {
-  const size_t expected = table.header().size();
-  if (record.fields.size() == expected) return true;
-  RejectRow(table, record.line, "",
-            (record.fields.size() < expected ? "too few fields (" : "too many fields (") +
-                std::to_string(record.fields.size()) + " of " + std::to_string(expected) + ")",
-            options, report);
-  return false;
-}
-
 // Keeps times strictly increasing: true when t_s may follow `last_t_s`.
 bool AcceptTime(double t_s, double last_t_s, bool have_last, ReadReport* report) {
   if (!have_last || t_s > last_t_s) return true;
@@ -98,6 +74,102 @@ bool AcceptTime(double t_s, double last_t_s, bool have_last, ReadReport* report)
     ++report->out_of_order;
   }
   return false;
+}
+
+// Why a row is bad, found while parsing it (possibly on another thread).
+struct RowError {
+  int line = 0;
+  std::string field;
+  std::string reason;
+};
+
+// Skips (or, when strict, throws for) a bad row.
+void RejectRow(const CsvTable& table, const RowError& error, const CsvReadOptions& options,
+               ReadReport* report) {
+  if (options.strict) throw InputError(table.name(), error.line, error.field, error.reason);
+  report->Skip(table.name(), error.line, error.field, error.reason);
+}
+
+std::optional<RowError> FieldCountError(const CsvTable& table, const CsvRecord& record) {
+  const size_t expected = table.header().size();
+  if (record.fields.size() == expected) return std::nullopt;
+  return RowError{record.line, "",
+                  (record.fields.size() < expected ? "too few fields (" : "too many fields (") +
+                      std::to_string(record.fields.size()) + " of " +
+                      std::to_string(expected) + ")"};
+}
+
+// Parses every line: parse_row(i, record) fills row i of the caller's array and returns
+// its error, if any. Rows are independent, so a long file is parsed in two contiguous
+// halves on two threads. Returns the bad rows' indices and errors in file order.
+template <class ParseRow>
+std::vector<std::pair<size_t, RowError>> ParseRows(const CsvLines& lines,
+                                                   const ParseRow& parse_row) {
+  using Errors = std::vector<std::pair<size_t, RowError>>;
+  auto parse = [&lines, &parse_row](size_t begin, size_t end, Errors* errors) {
+    CsvRecord record;
+    std::string scratch;
+    for (size_t i = begin; i < end; ++i) {
+      lines.Record(i, &record, &scratch);
+      std::optional<RowError> error = parse_row(i, record);
+      if (error) errors->emplace_back(i, std::move(*error));
+    }
+  };
+  const size_t n = lines.size();
+  Errors errors;
+  constexpr size_t kParallelFrom = 8192;
+  if (n < kParallelFrom) {
+    parse(0, n, &errors);
+    return errors;
+  }
+  const size_t half = n / 2;
+  Errors second_errors;
+  std::exception_ptr second_failure;  // only allocation can throw here
+  std::thread second([&] {
+    try {
+      parse(half, n, &second_errors);
+    } catch (...) {
+      second_failure = std::current_exception();
+    }
+  });
+  try {
+    parse(0, half, &errors);
+  } catch (...) {
+    second.join();
+    throw;
+  }
+  second.join();
+  if (second_failure) std::rethrow_exception(second_failure);
+  errors.insert(errors.end(), std::make_move_iterator(second_errors.begin()),
+                std::make_move_iterator(second_errors.end()));
+  return errors;
+}
+
+// The sequential pass over parsed rows, in file order: bad rows skipped (or, when
+// strict, the first one thrown), rows that do not advance in time dropped and counted,
+// the rest compacted to the front of `rows`. Returns the line index of the first kept
+// row (lines.size() when none is).
+template <class Rows>
+size_t KeepRows(const CsvTable& table, const CsvReadOptions& options,
+                const std::vector<std::pair<size_t, RowError>>& errors, Rows* rows,
+                ReadReport* report) {
+  size_t first_kept = rows->size();
+  size_t kept = 0;
+  size_t next_error = 0;
+  for (size_t i = 0; i < rows->size(); ++i) {
+    ++report->rows_read;
+    if (next_error < errors.size() && errors[next_error].first == i) {
+      RejectRow(table, errors[next_error++].second, options, report);
+      continue;
+    }
+    const double t_s = (*rows)[i].t_s;
+    if (!AcceptTime(t_s, kept == 0 ? 0.0 : (*rows)[kept - 1].t_s, kept > 0, report)) continue;
+    if (kept == 0) first_kept = i;
+    if (kept != i) (*rows)[kept] = (*rows)[i];
+    ++kept;
+  }
+  rows->resize(kept);
+  return first_kept;
 }
 
 }  // namespace
@@ -132,13 +204,13 @@ Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, Rea
   const int sigma_vel_col = table->Column("noise_sigma_vel_mps");
   const int icao_col = table->Column("icao24");
 
-  flight.messages.reserve(UpperBoundOnRecords(path));
-  CsvRecord record;
-  while (table->Next(&record)) {
-    ++report->rows_read;
-    if (!FieldCountOk(*table, record, options, report)) continue;
+  const CsvLines lines = table->ReadRemainingLines();
+  flight.messages.resize(lines.size());
+  const auto errors = ParseRows(lines, [&](size_t i, const CsvRecord& record)
+                                           -> std::optional<RowError> {
+    if (auto error = FieldCountError(*table, record)) return error;
     RowParser row(*table, record);
-    AdsbMessage m;
+    AdsbMessage& m = flight.messages[i];
     m.source_line = record.line;
     m.t_s = row.Required(t_col);
     m.lon_deg = row.Required(lon_col);
@@ -163,10 +235,7 @@ Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, Rea
       row.Check(std::fabs(m.vrate_mps) <= AdsbLimits::kMaxSpeedMps, vrate_col,
                 "vertical rate outside [-600, 600] m/s");
     }
-    if (row.failed()) {
-      RejectRow(*table, record.line, row.error_field(), row.error(), options, report);
-      continue;
-    }
+    if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
     m.true_lon_deg = row.Optional(true_lon_col);
     m.true_lat_deg = row.Optional(true_lat_col);
     m.true_alt_m = row.Optional(true_alt_col);
@@ -181,14 +250,14 @@ Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, Rea
     m.noise_sigma_vel_mps = row.Optional(sigma_vel_col);
     m.has_noise_sigma = m.noise_sigma_h_m > 0.0 && m.noise_sigma_v_m > 0.0 &&
                         m.noise_sigma_vel_mps > 0.0;
-    if (icao_col >= 0 && flight.icao24.empty()) {
-      flight.icao24 = std::string(TrimSpaces(record.fields[static_cast<size_t>(icao_col)]));
-    }
-    if (!AcceptTime(m.t_s, flight.messages.empty() ? 0.0 : flight.messages.back().t_s,
-                    !flight.messages.empty(), report)) {
-      continue;
-    }
-    flight.messages.push_back(m);
+    return std::nullopt;
+  });
+  const size_t first_kept = KeepRows(*table, options, errors, &flight.messages, report);
+  if (icao_col >= 0 && first_kept < lines.size()) {  // the flight's icao24: its first row's
+    CsvRecord record;
+    std::string scratch;
+    lines.Record(first_kept, &record, &scratch);
+    flight.icao24 = std::string(TrimSpaces(record.fields[static_cast<size_t>(icao_col)]));
   }
   report->rows_used = static_cast<int>(flight.messages.size());
   report->LogSummary(path);
@@ -216,43 +285,36 @@ CartesianTrack ReadCartesianCsv(const std::string& path, const CsvReadOptions& o
     truth_cols[i] = table->Column(kTruthColumns[i]);
   }
   const bool truth_position = truth_cols[0] >= 0 && truth_cols[1] >= 0 && truth_cols[2] >= 0;
-  track.samples.reserve(UpperBoundOnRecords(path));
-
-  CsvRecord record;
-  while (table->Next(&record)) {
-    ++report->rows_read;
-    if (!FieldCountOk(*table, record, options, report)) continue;
+  const CsvLines lines = table->ReadRemainingLines();
+  track.samples.resize(lines.size());
+  const auto errors = ParseRows(lines, [&](size_t i, const CsvRecord& record)
+                                           -> std::optional<RowError> {
+    if (auto error = FieldCountError(*table, record)) return error;
     RowParser row(*table, record);
-    CartesianSample s;
+    CartesianSample& s = track.samples[i];
     s.source_line = record.line;
     s.t_s = row.Required(t_col);
-    for (int i = 0; i < 6; ++i) s.obs(i) = row.Required(obs_cols[i]);
+    for (int j = 0; j < 6; ++j) s.obs(j) = row.Required(obs_cols[j]);
     if (!row.failed()) {
-      for (int i = 0; i < 3; ++i) {
-        row.Check(std::fabs(s.obs(i)) < 1e7, obs_cols[i], "position beyond 10000 km");
-        row.Check(std::fabs(s.obs(3 + i)) <= AdsbLimits::kMaxSpeedMps, obs_cols[3 + i],
+      for (int j = 0; j < 3; ++j) {
+        row.Check(std::fabs(s.obs(j)) < 1e7, obs_cols[j], "position beyond 10000 km");
+        row.Check(std::fabs(s.obs(3 + j)) <= AdsbLimits::kMaxSpeedMps, obs_cols[3 + j],
                   "velocity component beyond 600 m/s");
       }
     }
-    if (row.failed()) {
-      RejectRow(*table, record.line, row.error_field(), row.error(), options, report);
-      continue;
-    }
+    if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
     if (truth_position) {
       bool finite = true;
-      for (int i = 0; i < 6; ++i) {
-        const double value = truth_cols[i] >= 0 ? row.Optional(truth_cols[i]) : 0.0;
-        s.truth(i) = std::isfinite(value) ? value : 0.0;
-        if (i < 3 && !std::isfinite(value)) finite = false;
+      for (int j = 0; j < 6; ++j) {
+        const double value = truth_cols[j] >= 0 ? row.Optional(truth_cols[j]) : 0.0;
+        s.truth(j) = std::isfinite(value) ? value : 0.0;
+        if (j < 3 && !std::isfinite(value)) finite = false;
       }
       s.has_truth = finite;
     }
-    if (!AcceptTime(s.t_s, track.samples.empty() ? 0.0 : track.samples.back().t_s,
-                    !track.samples.empty(), report)) {
-      continue;
-    }
-    track.samples.push_back(s);
-  }
+    return std::nullopt;
+  });
+  KeepRows(*table, options, errors, &track.samples, report);
   report->rows_used = static_cast<int>(track.samples.size());
   report->LogSummary(path);
   if (track.samples.empty()) {
