@@ -6,6 +6,7 @@ set(ADSBTRACK_TUNING_SOURCES
   rnn_trainer.cc
   # Oracle / joint-fit (RMSE) and truth-free (likelihood) tuning of Theta.
   likelihood_fit.cc
+  last_point_cache.cc
   likelihood_objective.cc
   multi_start.cc
   oracle.cc

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "tuning/last_point_cache.h"
+
 namespace adsbtrack {
 
 int CountTruthRows(const CartesianTrack& track) {
@@ -20,8 +22,9 @@ ceres::CostFunction* NewRmseCostFunction(const CartesianTrack* track, const ImmS
                                          const RunOptions& options, double residual_scale,
                                          ObservationNoiseSource source) {
   auto* functor = new RmseResiduals(track, settings, options, residual_scale, source);
-  return new ceres::AutoDiffCostFunction<RmseResiduals, ceres::DYNAMIC, kThetaSize>(
-      functor, functor->num_residuals());
+  return new LastPointCache(new ceres::AutoDiffCostFunction<RmseResiduals, ceres::DYNAMIC,
+                                                            kThetaSize>(
+      functor, functor->num_residuals()));
 }
 
 double EvaluatePooledRmse(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
