@@ -4,10 +4,7 @@
 // strict read names, skipped lines are listed in order, duplicates and times going back
 // are dropped against the previous kept row, and icao24 comes from the first kept row.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <streambuf>
 #include <string>
@@ -16,11 +13,10 @@
 #include "core/errors.h"
 #include "core/io/csv_table.h"
 #include "core/io/flight_csv.h"
+#include "tests/support/temp_dir_test.h"
 
 namespace adsbtrack {
 namespace {
-
-namespace fs = std::filesystem;
 
 // A stream buffer over a string that cannot seek (std::streambuf's default seekoff), as a
 // pipe would be.
@@ -84,22 +80,18 @@ TEST(CsvTable, ReadRemainingLinesSplitsAsNextDoes) {
   EXPECT_EQ(RecordsByBulk(unseekable), expected);
 }
 
-class CsvReaders : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("adsbtrack_csv_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+using CsvReaders = testing::TempDirTest;
+
+// The InputError message a read throws ("no error" when it does not throw).
+template <class Read>
+std::string ErrorOf(const Read& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.what();
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& contents) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << contents;
-    return path.string();
-  }
-  fs::path dir_;
-};
+  return "no error";
+}
 
 // 20000 data rows (lines 2..20001; t = row index), with a bad row in each half, a
 // duplicate time and a time going back, both in the second half.
@@ -141,27 +133,11 @@ TEST_F(CsvReaders, CartesianLongFileKeepsTheFileOrderRules) {
 
   CsvReadOptions strict;
   strict.strict = true;
-  EXPECT_THROW(
-      {
-        try {
-          ReadCartesianCsv(path, strict, &report);
-        } catch (const InputError& e) {
-          EXPECT_EQ(std::string(e.what()), path + ":4001: x: not a number");
-          throw;
-        }
-      },
-      InputError);
+  EXPECT_EQ(ErrorOf([&] { ReadCartesianCsv(path, strict, &report); }),
+            path + ":4001: x: not a number");
   const std::string later = Write("later.csv", CartesianRows(false));
-  EXPECT_THROW(
-      {
-        try {
-          ReadCartesianCsv(later, strict, &report);
-        } catch (const InputError& e) {
-          EXPECT_EQ(std::string(e.what()), later + ":15001: x: not finite");
-          throw;
-        }
-      },
-      InputError);
+  EXPECT_EQ(ErrorOf([&] { ReadCartesianCsv(later, strict, &report); }),
+            later + ":15001: x: not finite");
 }
 
 TEST_F(CsvReaders, FlightLongFileTakesIcaoFromTheFirstKeptRow) {
@@ -182,16 +158,8 @@ TEST_F(CsvReaders, FlightLongFileTakesIcaoFromTheFirstKeptRow) {
   EXPECT_EQ(flight.messages.back().t_s, kRows - 1);
   CsvReadOptions strict;
   strict.strict = true;
-  EXPECT_THROW(
-      {
-        try {
-          ReadFlightCsv(path, strict, &report);
-        } catch (const InputError& e) {
-          EXPECT_EQ(std::string(e.what()), path + ":2: lat_deg: latitude outside [-90, 90]");
-          throw;
-        }
-      },
-      InputError);
+  EXPECT_EQ(ErrorOf([&] { ReadFlightCsv(path, strict, &report); }),
+            path + ":2: lat_deg: latitude outside [-90, 90]");
 }
 
 }  // namespace

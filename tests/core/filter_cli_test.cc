@@ -9,24 +9,14 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/temp_dir_test.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-class FilterCli : public ::testing::Test {
+class FilterCli : public adsbtrack::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("adsbtrack_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string Write(const std::string& name, const std::string& contents) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << contents;
-    return path.string();
-  }
   // Runs the binary; returns the exit status and captures stderr.
   int Run(const std::string& args, std::string* err = nullptr) {
     const std::string err_path = (dir_ / "stderr.txt").string();
@@ -40,7 +30,6 @@ class FilterCli : public ::testing::Test {
     }
     return WEXITSTATUS(status);
   }
-  fs::path dir_;
 };
 
 const char kFlightHeader[] = "t_s,lon_deg,lat_deg,alt_m,speed_mps,heading_deg,pitch_deg\n";

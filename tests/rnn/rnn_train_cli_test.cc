@@ -18,6 +18,7 @@
 #include "core/io/csv_table.h"
 #include "core/io/json.h"
 #include "core/rnn/model_file.h"
+#include "tests/support/temp_dir_test.h"
 #include "tuning/synthetic_track.h"
 
 namespace adsbtrack {
@@ -25,18 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class CliTrain : public ::testing::Test {
+class CliTrain : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("adsbtrack_cli_train_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
   void WriteTrack(const std::string& name, int steps, std::uint64_t seed) {
     SyntheticTrackOptions options;
     options.steps = steps;
@@ -100,7 +91,6 @@ class CliTrain : public ::testing::Test {
     return rnn::ModelToJson(model).Dump();
   }
 
-  fs::path dir_;
 };
 
 TEST_F(CliTrain, TrainsWritesTheRecordAndFiltersWithSigmaColumns) {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/io/json.h"
+#include "tests/support/temp_dir_test.h"
 #include "tuning/synthetic_track.h"
 
 namespace adsbtrack {
@@ -19,18 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class CliTune : public ::testing::Test {
+class CliTune : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("adsbtrack_cli_tune_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
   // Cartesian CSV (INTERFACES.md), 17 significant digits so the binary reads these values.
   std::string WriteTrack(const std::string& name, const CartesianTrack& track, bool truth) {
     std::ofstream out(Path(name));
@@ -70,7 +61,6 @@ class CliTune : public ::testing::Test {
     return MakeSyntheticTrack(options);
   }
 
-  fs::path dir_;
 };
 
 TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
