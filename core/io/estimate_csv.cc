@@ -1,6 +1,5 @@
 #include "core/io/estimate_csv.h"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -33,7 +32,12 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
   bool has_truth = false;
   bool has_noise = false;
   for (const EstimateTrack& t : tracks) {
-    if (t.progress != nullptr) t.progress->WaitFor(std::min<size_t>(1, t.track->samples.size()));
+    if (t.progress != nullptr) {
+      // An empty run has no rows to add columns for, and publishing none says nothing
+      // about its has_sigmas; otherwise the first row's publication does.
+      if (t.track->samples.empty()) continue;
+      t.progress->WaitFor(1);
+    }
     has_sigmas = has_sigmas || t.run->has_sigmas;
     for (const CartesianSample& s : t.track->samples) {
       has_truth = has_truth || s.has_truth;
