@@ -1,12 +1,11 @@
 #include "core/track_builder.h"
 
 #include <cmath>
-#include <exception>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "core/errors.h"
+#include "core/two_halves.h"
 
 namespace adsbtrack {
 
@@ -75,36 +74,13 @@ CartesianTrack ToCartesianTrack(const Flight& flight, const GaussKrugerGrid& gri
   const size_t n = flight.messages.size();
   track.samples.resize(n);
   const bool paper_form = flight.velocity_form == VelocityForm::kSpeedHeadingPitch;
-  auto convert = [&](size_t begin, size_t end) {
+  // Messages are independent: a long flight is converted in two halves on two threads.
+  // The error reported is still the first bad message in file order.
+  ForTwoHalves(n, kTwoHalvesFrom, [&](size_t begin, size_t end, int) {
     for (size_t k = begin; k < end; ++k) {
       track.samples[k] = ToSample(flight.messages[k], grid, paper_form, flight.source);
     }
-  };
-  // Messages are independent: a long flight is converted in two halves on two threads
-  // (the projection is ~2/3 of reading a flight CSV). The error reported is still the
-  // first bad message in file order: the first half's, if it has one.
-  constexpr size_t kParallelFrom = 8192;
-  if (n < kParallelFrom) {
-    convert(0, n);
-    return track;
-  }
-  const size_t half = n / 2;
-  std::exception_ptr second_error;
-  std::thread second([&] {
-    try {
-      convert(half, n);
-    } catch (...) {
-      second_error = std::current_exception();
-    }
   });
-  try {
-    convert(0, half);
-  } catch (...) {
-    second.join();
-    throw;
-  }
-  second.join();
-  if (second_error) std::rethrow_exception(second_error);
   return track;
 }
 

@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "core/errors.h"
 #include "core/io/csv_table.h"
+#include "core/two_halves.h"
 
 namespace adsbtrack {
 namespace {
@@ -105,44 +104,19 @@ std::optional<RowError> FieldCountError(const CsvTable& table, const CsvRecord& 
 template <class ParseRow>
 std::vector<std::pair<size_t, RowError>> ParseRows(const CsvLines& lines,
                                                    const ParseRow& parse_row) {
-  using Errors = std::vector<std::pair<size_t, RowError>>;
-  auto parse = [&lines, &parse_row](size_t begin, size_t end, Errors* errors) {
+  std::vector<std::pair<size_t, RowError>> errors[2];  // per half, each in file order
+  ForTwoHalves(lines.size(), kTwoHalvesFrom, [&](size_t begin, size_t end, int half) {
     CsvRecord record;
     std::string scratch;
     for (size_t i = begin; i < end; ++i) {
       lines.Record(i, &record, &scratch);
       std::optional<RowError> error = parse_row(i, record);
-      if (error) errors->emplace_back(i, std::move(*error));
-    }
-  };
-  const size_t n = lines.size();
-  Errors errors;
-  constexpr size_t kParallelFrom = 8192;
-  if (n < kParallelFrom) {
-    parse(0, n, &errors);
-    return errors;
-  }
-  const size_t half = n / 2;
-  Errors second_errors;
-  std::exception_ptr second_failure;  // only allocation can throw here
-  std::thread second([&] {
-    try {
-      parse(half, n, &second_errors);
-    } catch (...) {
-      second_failure = std::current_exception();
+      if (error) errors[half].emplace_back(i, std::move(*error));
     }
   });
-  try {
-    parse(0, half, &errors);
-  } catch (...) {
-    second.join();
-    throw;
-  }
-  second.join();
-  if (second_failure) std::rethrow_exception(second_failure);
-  errors.insert(errors.end(), std::make_move_iterator(second_errors.begin()),
-                std::make_move_iterator(second_errors.end()));
-  return errors;
+  errors[0].insert(errors[0].end(), std::make_move_iterator(errors[1].begin()),
+                   std::make_move_iterator(errors[1].end()));
+  return std::move(errors[0]);
 }
 
 // The sequential pass over parsed rows, in file order: bad rows skipped (or, when
