@@ -35,6 +35,11 @@ class RowProgress {
     }
     published_.notify_all();
   }
+  // Rows [0, rows) are finished: published every kPublishEvery rows. The filling thread
+  // calls Publish(n) once at the end for the rest.
+  void RowsFinished(size_t rows) {
+    if (rows % kPublishEvery == 0) Publish(rows);
+  }
   void Abort() { Publish(kAborted); }
 
   // Blocks until at least `rows` rows are published; returns the published count (>= rows).

@@ -20,7 +20,7 @@ void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress) 
     row.state = track.samples[k].obs;
     row.variance.setConstant(kNaN);
     row.mu.setConstant(kNaN);
-    if (progress != nullptr && (k + 1) % RowProgress::kPublishEvery == 0) progress->Publish(k + 1);
+    if (progress != nullptr) progress->RowsFinished(k + 1);
   }
   if (progress != nullptr) progress->Publish(n);
 }

@@ -150,7 +150,7 @@ void RunImm(const CartesianTrack& track, const ImmSettings& settings, const RunO
     if (sample.has_truth) row.nees = PositionNees(filter, sample.truth.head<3>());
     if constexpr (Provider::kReportsSigmas) run->sigmas[k] = noise.Flat();
     provider->Observe(k, sample, filter);
-    if (progress != nullptr && (k + 1) % RowProgress::kPublishEvery == 0) progress->Publish(k + 1);
+    if (progress != nullptr) progress->RowsFinished(k + 1);
   }
   if (progress != nullptr) progress->Publish(n);
 }
