@@ -32,12 +32,6 @@ DEFINE_string(model, "", "RNN model file (for --method=rnn)");
 namespace adsbtrack {
 namespace {
 
-struct TrackResult {
-  CartesianTrack track;
-  std::optional<GaussKrugerGrid> grid;
-  FilterRun run;
-};
-
 void RunMethod(const std::string& method, const CartesianTrack& track,
                const ImmParameters& params, const RunOptions& options,
                const rnn::RnnModel* model, FilterRun* run, RowProgress* progress) {

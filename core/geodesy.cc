@@ -30,11 +30,7 @@ GaussKrugerGrid::GaussKrugerGrid(double central_meridian_deg, const GeodeticPoin
 }
 
 Eigen::Vector3d GaussKrugerGrid::ToGrid(const GeodeticPoint& point) const {
-  double easting_m = 0.0;
-  double northing_m = 0.0;
-  projection_.Forward(central_meridian_deg_, point.lat_deg, point.lon_deg, easting_m,
-                      northing_m);
-  return {easting_m - easting0_m_, northing_m - northing0_m_, point.alt_m};
+  return ToGridFix(point).position_m;  // GeographicLib's x, y-only Forward is this one
 }
 
 GeodeticPoint GaussKrugerGrid::ToGeodetic(const Eigen::Vector3d& p_grid_m) const {
@@ -47,10 +43,9 @@ GeodeticPoint GaussKrugerGrid::ToGeodetic(const Eigen::Vector3d& p_grid_m) const
 
 void GaussKrugerGrid::ConvergenceAndScale(double lat_deg, double lon_deg, double* gamma_deg,
                                           double* scale) const {
-  double easting_m = 0.0;
-  double northing_m = 0.0;
-  projection_.Forward(central_meridian_deg_, lat_deg, lon_deg, easting_m, northing_m,
-                      *gamma_deg, *scale);
+  const GridFix fix = ToGridFix({lat_deg, lon_deg, 0.0});
+  *gamma_deg = fix.gamma_deg;
+  *scale = fix.scale;
 }
 
 GridFix GaussKrugerGrid::ToGridFix(const GeodeticPoint& point) const {

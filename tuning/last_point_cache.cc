@@ -8,10 +8,9 @@ namespace adsbtrack {
 LastPointCache::LastPointCache(ceres::CostFunction* wrapped) : wrapped_(wrapped) {
   set_num_residuals(wrapped_->num_residuals());
   *mutable_parameter_block_sizes() = wrapped_->parameter_block_sizes();
-  parameter_size_ = wrapped_->parameter_block_sizes().at(0);
-  point_.resize(static_cast<size_t>(parameter_size_));
+  point_.resize(static_cast<size_t>(wrapped_->parameter_block_sizes().at(0)));
   residuals_.resize(static_cast<size_t>(num_residuals()));
-  jacobian_.resize(static_cast<size_t>(num_residuals()) * static_cast<size_t>(parameter_size_));
+  jacobian_.resize(residuals_.size() * point_.size());
 }
 
 bool LastPointCache::Evaluate(double const* const* parameters, double* residuals,

@@ -33,7 +33,6 @@ class LastPointCache : public ceres::CostFunction {
 
  private:
   std::unique_ptr<ceres::CostFunction> wrapped_;
-  int parameter_size_;
   mutable std::vector<double> point_;      // where the stored pass was evaluated
   mutable std::vector<double> residuals_;  // its residuals
   mutable std::vector<double> jacobian_;   // its row-major num_residuals x parameter_size
