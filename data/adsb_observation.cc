@@ -69,8 +69,12 @@ std::vector<SimulatedRow> ObserveFlight(const FlightScenario& scenario,
     const double e_east = StandardNormal(horizontal);
     const double e_north = StandardNormal(horizontal);
     const double e_up = StandardNormal(vertical);
-    const Eigen::Vector3d e_velocity(StandardNormal(velocity), StandardNormal(velocity),
-                                     StandardNormal(velocity));
+    // One statement per draw (z, y, x: the order GCC gave the committed datasets); three
+    // draws in one constructor call would be in a compiler-dependent order.
+    Eigen::Vector3d e_velocity;
+    e_velocity.z() = StandardNormal(velocity);
+    e_velocity.y() = StandardNormal(velocity);
+    e_velocity.x() = StandardNormal(velocity);
     const bool dropped = UniformOpen01(drop) < noise.drop_probability;
     if (k > 0 && dropped) continue;
 

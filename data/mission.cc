@@ -22,6 +22,11 @@ double TurnRadiusM(double airspeed_mps, double bank_rad) {
 double ClampHeight(double height_m) { return std::clamp(height_m, kMinHeightM, kMaxHeightM); }
 
 // Builds legs and estimates the flying time as it goes.
+//
+// Every draw (U) is a statement of its own, never one of several in an argument list or
+// expression: C++ leaves their order unspecified (GCC 12 evaluates arguments right to left,
+// clang left to right), which made the dataset depend on the compiler. The statements keep
+// the order GCC gave the committed datasets, so they regenerate byte for byte.
 class MissionBuilder {
  public:
   MissionBuilder(std::mt19937_64* engine, double start_north_m, double start_east_m)
@@ -120,7 +125,9 @@ Mission OutboundSurvey(std::mt19937_64* engine) {
     double north_m = 0.0, east_m = 0.0;
     PolarPoint(range_m, bearing_rad, lateral_m, &north_m, &east_m);
     height_m = ClampHeight(height_m + builder.U(-100.0, 250.0));
-    builder.Waypoint(north_m, east_m, height_m, builder.U(20.0, 35.0), builder.U(25.0, 45.0));
+    const double bank_deg = builder.U(25.0, 45.0);
+    const double airspeed_mps = builder.U(20.0, 35.0);
+    builder.Waypoint(north_m, east_m, height_m, airspeed_mps, bank_deg);
   }
   return builder.Finish("outbound_survey", builder.estimated_time_s() + builder.U(60.0, 200.0));
 }
@@ -142,13 +149,18 @@ Mission Inbound(std::mt19937_64* engine) {
     double north_m = 0.0, east_m = 0.0;
     PolarPoint(range_m, bearing_rad, lateral_m, &north_m, &east_m);
     const double height_m = h0_m + (h1_m - h0_m) * i / steps + builder.U(-50.0, 50.0);
-    builder.Waypoint(north_m, east_m, height_m, builder.U(20.0, 35.0), builder.U(25.0, 45.0));
+    const double bank_deg = builder.U(25.0, 45.0);
+    const double airspeed_mps = builder.U(20.0, 35.0);
+    builder.Waypoint(north_m, east_m, height_m, airspeed_mps, bank_deg);
   }
   double north_m = 0.0, east_m = 0.0;
   PolarPoint(r1_m, bearing_rad, 0.0, &north_m, &east_m);
   const double orbit_time_s = builder.U(150.0, 300.0);
-  builder.Orbit(north_m, east_m, builder.U(400.0, 800.0), builder.U(0.0, 1.0) < 0.5 ? 1 : -1,
-                orbit_time_s, h1_m, builder.U(18.0, 25.0), 35.0);
+  const double orbit_airspeed_mps = builder.U(18.0, 25.0);
+  const int direction = builder.U(0.0, 1.0) < 0.5 ? 1 : -1;
+  const double radius_m = builder.U(400.0, 800.0);
+  builder.Orbit(north_m, east_m, radius_m, direction, orbit_time_s, h1_m, orbit_airspeed_mps,
+                35.0);
   return builder.Finish("inbound", builder.estimated_time_s());
 }
 
@@ -160,21 +172,33 @@ Mission FarOrbit(std::mt19937_64* engine) {
   MissionBuilder builder(engine, n0, e0);
   double north_m = 0.0, east_m = 0.0;
   const double height_m = builder.U(400.0, 1000.0);
-  PolarPoint(builder.U(26000.0, 30000.0), bearing_rad, builder.U(-3000.0, 3000.0), &north_m,
-             &east_m);
+  const double out_lateral_m = builder.U(-3000.0, 3000.0);
+  const double out_range_m = builder.U(26000.0, 30000.0);
+  PolarPoint(out_range_m, bearing_rad, out_lateral_m, &north_m, &east_m);
   builder.Waypoint(north_m, east_m, height_m, builder.U(25.0, 35.0), 30.0);
   double centre_north_m = 0.0, centre_east_m = 0.0;
-  PolarPoint(builder.U(30000.0, 36000.0), bearing_rad, builder.U(-2000.0, 2000.0),
-             &centre_north_m, &centre_east_m);
+  const double centre_lateral_m = builder.U(-2000.0, 2000.0);
+  const double centre_range_m = builder.U(30000.0, 36000.0);
+  PolarPoint(centre_range_m, bearing_rad, centre_lateral_m, &centre_north_m, &centre_east_m);
   const int direction = builder.U(0.0, 1.0) < 0.5 ? 1 : -1;
-  builder.Orbit(centre_north_m, centre_east_m, builder.U(1000.0, 2500.0), direction,
-                builder.U(300.0, 500.0), height_m, builder.U(20.0, 30.0), 35.0);
-  const double climb_m = (builder.U(0.0, 1.0) < 0.5 ? -1.0 : 1.0) * builder.U(200.0, 500.0);
-  builder.Orbit(centre_north_m, centre_east_m, builder.U(600.0, 1000.0), -direction,
-                builder.U(200.0, 400.0), height_m + climb_m, builder.U(15.0, 35.0), 40.0);
-  PolarPoint(builder.U(5000.0, 10000.0), bearing_rad, builder.U(-3000.0, 3000.0), &north_m,
-             &east_m);
-  builder.Waypoint(north_m, east_m, builder.U(200.0, 600.0), builder.U(28.0, 35.0), 30.0);
+  const double outer_airspeed_mps = builder.U(20.0, 30.0);
+  const double outer_time_s = builder.U(300.0, 500.0);
+  const double outer_radius_m = builder.U(1000.0, 2500.0);
+  builder.Orbit(centre_north_m, centre_east_m, outer_radius_m, direction, outer_time_s,
+                height_m, outer_airspeed_mps, 35.0);
+  const double climb_sign = builder.U(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+  const double climb_m = climb_sign * builder.U(200.0, 500.0);
+  const double inner_airspeed_mps = builder.U(15.0, 35.0);
+  const double inner_time_s = builder.U(200.0, 400.0);
+  const double inner_radius_m = builder.U(600.0, 1000.0);
+  builder.Orbit(centre_north_m, centre_east_m, inner_radius_m, -direction, inner_time_s,
+                height_m + climb_m, inner_airspeed_mps, 40.0);
+  const double back_lateral_m = builder.U(-3000.0, 3000.0);
+  const double back_range_m = builder.U(5000.0, 10000.0);
+  PolarPoint(back_range_m, bearing_rad, back_lateral_m, &north_m, &east_m);
+  const double back_airspeed_mps = builder.U(28.0, 35.0);
+  const double back_height_m = builder.U(200.0, 600.0);
+  builder.Waypoint(north_m, east_m, back_height_m, back_airspeed_mps, 30.0);
   return builder.Finish("far_orbit", builder.estimated_time_s());
 }
 
