@@ -19,7 +19,12 @@ set_target_properties(adsbtrack_plots PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # OpenCV). The static libraries' symbols stay hidden inside the module.
 add_library(adsbtrack_figures MODULE figures_plugin.cc)
 target_link_libraries(adsbtrack_figures PRIVATE adsbtrack_plots adsbtrack_warnings)
-target_link_options(adsbtrack_figures PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(adsbtrack_figures PRIVATE -Wl,--exclude-libs,ALL)
+# Every symbol resolved at link time, except in clang's sanitized builds: clang links the
+# sanitizer runtime into executables only, and the host process provides it to the module.
+if(NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND (ADSBTRACK_SANITIZE OR ADSBTRACK_FUZZ)))
+  target_link_options(adsbtrack_figures PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(adsbtrack_figures PROPERTIES
   PREFIX "lib" OUTPUT_NAME adsbtrack_figures
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib

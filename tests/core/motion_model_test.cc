@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <random>
+#include <string>
 
 #include "core/models/constant_jerk.h"
 #include "core/models/constant_velocity.h"
@@ -14,7 +15,14 @@ namespace {
 template <typename Model>
 class MotionModel : public ::testing::Test {};
 using Models = ::testing::Types<ConstantVelocity, ConstantJerk>;
-TYPED_TEST_SUITE(MotionModel, Models);
+// Test names MotionModel/ConstantVelocity.* and MotionModel/ConstantJerk.*.
+struct ModelName {
+  template <typename Model>
+  static std::string GetName(int) {
+    return Model::kDim == ConstantVelocity::kDim ? "ConstantVelocity" : "ConstantJerk";
+  }
+};
+TYPED_TEST_SUITE(MotionModel, Models, ModelName);
 
 const double kIntervals[] = {0.0, 0.05, 0.37, 1.0, 2.5, 11.0};
 
@@ -41,12 +49,15 @@ TYPED_TEST(MotionModel, ProcessNoiseIsSymmetricPositiveSemidefinite) {
   for (double dt : kIntervals) {
     const auto q = Model::ProcessNoise(dt, sigma);
     EXPECT_TRUE(q.isApprox(q.transpose(), 0.0)) << "dt " << dt;
-    const Eigen::SelfAdjointEigenSolver<typename Model::template Covariance<double>> eig(q);
+    // Dynamic-size decompositions: one instantiation for both models (the fixed 12 x 12
+    // eigensolver alone cost a third of this file's compile time).
+    const Eigen::MatrixXd q_dynamic = q;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(q_dynamic, Eigen::EigenvaluesOnly);
     EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-12 * std::max(1.0, eig.eigenvalues().maxCoeff()))
         << "dt " << dt;
     if (dt > 0.0) {
       // Strictly positive definite for dt > 0 (a Cholesky factor exists).
-      EXPECT_EQ(Eigen::LLT<typename Model::template Covariance<double>>(q).info(), Eigen::Success)
+      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(q_dynamic).info(), Eigen::Success)
           << "dt " << dt;
     }
   }
