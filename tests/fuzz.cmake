@@ -21,7 +21,7 @@ if(ADSBTRACK_FUZZ)
   # fuzz executables.
   target_compile_options(adsbtrack_warnings INTERFACE
     -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g)
+    -fno-omit-frame-pointer -g1)
   target_link_options(adsbtrack_warnings INTERFACE -fsanitize=address,undefined)
   foreach(target ${ADSBTRACK_FUZZ_TARGETS})
     add_executable(fuzz_${target} ${CMAKE_CURRENT_LIST_DIR}/fuzz/${target}_fuzzer.cc)
