@@ -39,13 +39,10 @@ void BM_RmseJacobian(benchmark::State& state) {
   const std::vector<CartesianTrack> tracks = Flight(static_cast<int>(state.range(0)));
   const ImmParameters params;
   const int n = TotalTruthRows(tracks);
-  // The autodiff function itself: NewRmseCostFunction's LastPointCache would answer every
-  // repeat at the same point from memory.
-  auto* functor =
-      new RmseResiduals(&tracks[0], params.settings, RunOptions(), 1.0 / std::sqrt(3.0 * n));
-  std::unique_ptr<ceres::CostFunction> cost(
-      new ceres::AutoDiffCostFunction<RmseResiduals, ceres::DYNAMIC, kThetaSize>(
-          functor, functor->num_residuals()));
+  // Without NewRmseCostFunction's LastPointCache, which would answer every repeat at the
+  // same point from memory.
+  std::unique_ptr<ceres::CostFunction> cost(NewRmseAutoDiffCostFunction(
+      &tracks[0], params.settings, RunOptions(), 1.0 / std::sqrt(3.0 * n)));
   const LogSigmaVector log_sigma = ToLogSigma(params.noise);
   const double* parameters[] = {log_sigma.data()};
   std::vector<double> residuals(static_cast<size_t>(cost->num_residuals()));

@@ -18,13 +18,21 @@ int TotalTruthRows(const std::vector<CartesianTrack>& tracks) {
   return n;
 }
 
+ceres::CostFunction* NewRmseAutoDiffCostFunction(const CartesianTrack* track,
+                                                 const ImmSettings& settings,
+                                                 const RunOptions& options,
+                                                 double residual_scale,
+                                                 ObservationNoiseSource source) {
+  auto* functor = new RmseResiduals(track, settings, options, residual_scale, source);
+  return new ceres::AutoDiffCostFunction<RmseResiduals, ceres::DYNAMIC, kThetaSize>(
+      functor, functor->num_residuals());
+}
+
 ceres::CostFunction* NewRmseCostFunction(const CartesianTrack* track, const ImmSettings& settings,
                                          const RunOptions& options, double residual_scale,
                                          ObservationNoiseSource source) {
-  auto* functor = new RmseResiduals(track, settings, options, residual_scale, source);
-  return new LastPointCache(new ceres::AutoDiffCostFunction<RmseResiduals, ceres::DYNAMIC,
-                                                            kThetaSize>(
-      functor, functor->num_residuals()));
+  return new LastPointCache(
+      NewRmseAutoDiffCostFunction(track, settings, options, residual_scale, source));
 }
 
 double EvaluatePooledRmse(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,

@@ -91,8 +91,14 @@ class RmseResiduals {
   int num_residuals_;
 };
 
-// The residual block of one track, for Problem::AddResidualBlock (caller owns the result).
+// The residual block of one track, for Problem::AddResidualBlock (caller owns the result):
+// the autodiff function behind a LastPointCache (tuning/last_point_cache.h).
 ceres::CostFunction* NewRmseCostFunction(
+    const CartesianTrack* track, const ImmSettings& settings, const RunOptions& options,
+    double residual_scale, ObservationNoiseSource source = ObservationNoiseSource::kTheta);
+// The autodiff function alone (Jet<double, 12> through the filter), without the cache: what
+// every Jacobian request costs (bench/oracle_benchmark.cc).
+ceres::CostFunction* NewRmseAutoDiffCostFunction(
     const CartesianTrack* track, const ImmSettings& settings, const RunOptions& options,
     double residual_scale, ObservationNoiseSource source = ObservationNoiseSource::kTheta);
 
