@@ -28,7 +28,9 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 Eigen::VectorXd NormalisedFeatures(rnn::FeatureSet features, const Vector6d& obs,
                                    const Vector6d& fused_pv, double mu_cj,
                                    const rnn::InputNormalisation& normalisation) {
-  Eigen::VectorXd feature(rnn::FeatureDimension(features));
+  // Inline storage (at most 7 features): with the Jet-inlining flags GCC otherwise warns
+  // that the heap pointer of a VectorXd could be null when the 6-entry head is written.
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 7, 1> feature(rnn::FeatureDimension(features));
   rnn::ComputeFeatures(features, obs, fused_pv, mu_cj, &feature);
   return normalisation.Apply(feature);
 }
