@@ -24,7 +24,7 @@
 DEFINE_string(objective, "rmse",
               "tune: rmse (against the truth columns) | likelihood (innovation "
               "log-likelihood, no truth needed)");
-DEFINE_int32(starts, 3, "tune: local solves from the best of the screened multi-start design");
+DEFINE_int32(starts, 8, "tune: local solves from the best of the screened multi-start design");
 DEFINE_int32(threads, 2, "tune: threads running the local solves");
 DEFINE_string(init, "", "tune: parameters JSON whose sigmas are an extra start (e.g. empirical)");
 DEFINE_int32(max_iterations, 30,

@@ -28,7 +28,7 @@ const std::vector<Command>& AllCommands() {
        &RunFilterCommand},
       {"tune",
        "tune --input=CSV[,CSV...] --output=JSON [--objective=rmse|likelihood] [--params=JSON] "
-       "[--init=JSON] [--starts=3] [--threads=2] [--max_iterations=30] [--polish_iterations=200]",
+       "[--init=JSON] [--starts=8] [--threads=2] [--max_iterations=30] [--polish_iterations=200]",
        "Ceres finds the constant parameters that minimise position RMSE: one flight gives its "
        "oracle (\"perfect\") parameters, several a joint fit (\"empirical\"); "
        "--objective=likelihood fits without truth",

@@ -160,10 +160,10 @@ Json RunBenchmark(const BenchOptions& options) {
     LOG(INFO) << "bench: fold " << f + 1 << "/" << folds.size() << ": joint fit (empirical) on "
               << train.size() << " training flights";
     Clock::time_point stage = Clock::now();
-    // The joint fit is `tune` on the training split with tune's own defaults (3 starts,
-    // polish up to 200 iterations), as a user reproduces the empirical baseline; a cut-down
-    // fit (2 starts, 40-iteration polish) landed in different local optima of the pooled
-    // objective after last-bit changes to the filter (test RMSE 3.88-3.98 m).
+    // The joint fit is `tune` on the training split with tune's own defaults (8 starts,
+    // BFGS polish up to 200 iterations), as a user reproduces the empirical baseline; a
+    // cut-down fit (2 starts, 40-iteration polish) landed in different local optima of the
+    // pooled objective after last-bit changes to the filter (test RMSE 3.88-3.98 m).
     const TuneResult empirical = TuneOracle(train, ImmParameters(), tune);
     const double empirical_s = Seconds(stage);
     LOG(INFO) << "bench: empirical RMSE on train " << empirical.rmse_after_m << " m in "

@@ -39,9 +39,7 @@ void BM_RmseJacobian(benchmark::State& state) {
   const std::vector<CartesianTrack> tracks = Flight(static_cast<int>(state.range(0)));
   const ImmParameters params;
   const int n = TotalTruthRows(tracks);
-  // Without NewRmseCostFunction's LastPointCache, which would answer every repeat at the
-  // same point from memory.
-  std::unique_ptr<ceres::CostFunction> cost(NewRmseAutoDiffCostFunction(
+  std::unique_ptr<ceres::CostFunction> cost(NewRmseCostFunction(
       &tracks[0], params.settings, RunOptions(), 1.0 / std::sqrt(3.0 * n)));
   const LogSigmaVector log_sigma = ToLogSigma(params.noise);
   const double* parameters[] = {log_sigma.data()};

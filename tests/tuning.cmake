@@ -3,8 +3,8 @@ adsbtrack_add_test(tuning_rmse_objective_test SOURCES tuning/rmse_objective_test
                    LIBS adsbtrack_tuning)
 adsbtrack_add_test(tuning_multi_start_test SOURCES tuning/multi_start_test.cc
                    LIBS adsbtrack_tuning)
-adsbtrack_add_test(tuning_last_point_cache_test SOURCES tuning/last_point_cache_test.cc
-  LIBS adsbtrack_tuning)
+adsbtrack_add_test(tuning_bfgs_polish_test SOURCES tuning/bfgs_polish_test.cc
+                   LIBS adsbtrack_tuning)
 adsbtrack_add_test(tuning_oracle_test SOURCES tuning/oracle_test.cc LIBS adsbtrack_tuning)
 adsbtrack_add_test(tuning_likelihood_test SOURCES tuning/likelihood_test.cc
                    LIBS adsbtrack_tuning)

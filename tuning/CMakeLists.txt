@@ -5,8 +5,8 @@ set(ADSBTRACK_TUNING_SOURCES
   rnn_backward.cc
   rnn_trainer.cc
   # Oracle / joint-fit (RMSE) and truth-free (likelihood) tuning of Theta.
+  bfgs_polish.cc
   likelihood_fit.cc
-  last_point_cache.cc
   likelihood_objective.cc
   multi_start.cc
   oracle.cc

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "tuning/bfgs_polish.h"
 #include "tuning/multi_start.h"
 #include "tuning/solver_progress.h"
 #include "tuning/rmse_objective.h"
@@ -51,7 +52,7 @@ struct LocalSolve {
 // One LM solve from `log_sigma`; every track with truth is one residual block.
 LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
                      const TuneOptions& options, double residual_scale,
-                     const LogSigmaVector& start, const std::string& label, bool polish) {
+                     const LogSigmaVector& start, const std::string& label) {
   const auto begin = std::chrono::steady_clock::now();
   LocalSolve solve;
   solve.log_sigma = start;
@@ -79,10 +80,15 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
-  solver.max_num_iterations = polish ? options.polish_max_iterations : options.max_iterations;
-  solver.function_tolerance = polish ? 1e-12 : 1e-7;
-  solver.parameter_tolerance = polish ? 1e-10 : 1e-8;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = 1e-7;
+  solver.parameter_tolerance = 1e-8;
   solver.gradient_tolerance = 1e-14;
+  // With bounds, Ceres follows every trust-region step with a projected Armijo line search.
+  // Its default cubic interpolation asks for the gradient at each trial point, a whole Jet
+  // pass: 87 Jacobians for 31 iterations on the benchmark flight. Bisection needs costs
+  // only (double passes); the same start took 0.80 instead of 1.36 s and ended lower.
+  solver.line_search_interpolation_type = ceres::BISECTION;
   SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
     std::ostringstream text;
     text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
@@ -149,7 +155,7 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
                 << "], rmse_total " << screened[selected[static_cast<size_t>(s)]] << " m";
     }
     solves[static_cast<size_t>(s)] = SolveFrom(tracks, settings, options, residual_scale,
-                                               start.log_sigma, start.label, false);
+                                               start.log_sigma, start.label);
   });
 
   size_t best = 0;
@@ -168,14 +174,19 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   }
   result.best_start = candidates[selected[best]].label;
 
-  const LocalSolve polished = SolveFrom(tracks, settings, options, residual_scale,
-                                        solves[best].log_sigma, "polish " + result.best_start,
-                                        true);
-  result.iterations += static_cast<int>(polished.summary.iterations.size());
-  result.termination = Termination(polished.summary);
-  const LogSigmaVector& final_log_sigma =
-      polished.summary.final_cost <= solves[best].summary.final_cost ? polished.log_sigma
-                                                                     : solves[best].log_sigma;
+  BfgsPolishOptions polish;
+  polish.max_iterations = options.polish_max_iterations;
+  polish.threads = options.threads;
+  polish.progress = options.progress;
+  polish.label = "polish " + result.best_start;
+  polish.observation_noise = source;
+  if (source == ObservationNoiseSource::kTrueColumns) polish.held = ObservationSigmaIndices();
+  const BfgsPolishResult polished =
+      PolishWithBfgs(tracks, settings, options.run, residual_scale, options.bounds,
+                     solves[best].log_sigma, polish);
+  result.iterations += polished.iterations;
+  result.termination = polished.termination;
+  const LogSigmaVector& final_log_sigma = polished.log_sigma;
   result.parameters.noise = FromLogSigma(final_log_sigma.data());
   result.rmse_after_m =
       EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise, source);

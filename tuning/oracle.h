@@ -8,17 +8,20 @@
 // each row weighted equally) give the joint fit that serves as the empirical parameters
 // on other flights. The settings (trans, mu0, p0) are fixed to `initial.settings`.
 //
-// Method: Levenberg-Marquardt, DENSE_QR on the 3N x 12 Jacobian from ceres::Jet<double,12>
-// through the filter; multi-start (tuning/multi_start.h): the candidates are screened by
-// one double evaluation each, LM runs from the `starts` best on `threads` std::threads
-// (per start: max_iterations, function_tolerance 1e-7, parameter_tolerance 1e-8), then
-// a polish solve from the best (function_tolerance 1e-12, parameter_tolerance 1e-10,
-// polish_max_iterations). The reported rmse_after_m is RmseResiduals<double> at the
-// written sigmas: the figure `adsbtrack filter --params` reproduces.
+// Method: multi-start (tuning/multi_start.h): the candidates are screened by one double
+// evaluation each; Levenberg-Marquardt (DENSE_QR on the 3N x 12 Jacobian from
+// ceres::Jet<double,12> through the filter) runs from the `starts` best on `threads`
+// std::threads (per start: max_iterations, function_tolerance 1e-7, parameter_tolerance
+// 1e-8; bounds by Ceres' projected line search with bisection); then a BFGS polish from
+// the best start's end (tuning/bfgs_polish.h, polish_max_iterations), which converges where
+// LM crawls: the residuals are large, so J^T J is a poor Hessian near the optimum. The
+// reported rmse_after_m is RmseResiduals<double> at the written sigmas: the figure
+// `adsbtrack filter --params` reproduces.
 //
 // With TuneOptions::observation_noise = kTrueColumns (the `oracle-tv` bound) each row's
 // true noise replaces r_sigma (tuning/filter_pass.h) and only the six Q sigmas are solved
-// (a SubsetManifold holds r_sigma at the start's; the candidates are deduplicated on Q).
+// (a SubsetManifold holds r_sigma at the start's in LM and in the polish; the candidates
+// are deduplicated on Q).
 //
 // WARNING 1: the RMSE surface has poor local minima (a dominant CV or CJ mode); the
 //            multi-start is a heuristic, not a guarantee of the global minimum.

@@ -2,8 +2,6 @@
 
 #include <limits>
 
-#include "tuning/last_point_cache.h"
-
 namespace adsbtrack {
 
 int CountTruthRows(const CartesianTrack& track) {
@@ -18,21 +16,12 @@ int TotalTruthRows(const std::vector<CartesianTrack>& tracks) {
   return n;
 }
 
-ceres::CostFunction* NewRmseAutoDiffCostFunction(const CartesianTrack* track,
-                                                 const ImmSettings& settings,
-                                                 const RunOptions& options,
-                                                 double residual_scale,
-                                                 ObservationNoiseSource source) {
-  auto* functor = new RmseResiduals(track, settings, options, residual_scale, source);
-  return new ceres::AutoDiffCostFunction<RmseResiduals, ceres::DYNAMIC, kThetaSize>(
-      functor, functor->num_residuals());
-}
-
 ceres::CostFunction* NewRmseCostFunction(const CartesianTrack* track, const ImmSettings& settings,
                                          const RunOptions& options, double residual_scale,
                                          ObservationNoiseSource source) {
-  return new LastPointCache(
-      NewRmseAutoDiffCostFunction(track, settings, options, residual_scale, source));
+  auto* functor = new RmseResiduals(track, settings, options, residual_scale, source);
+  return new ceres::AutoDiffCostFunction<RmseResiduals, ceres::DYNAMIC, kThetaSize>(
+      functor, functor->num_residuals());
 }
 
 double EvaluatePooledRmse(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,

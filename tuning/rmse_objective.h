@@ -92,13 +92,9 @@ class RmseResiduals {
 };
 
 // The residual block of one track, for Problem::AddResidualBlock (caller owns the result):
-// the autodiff function behind a LastPointCache (tuning/last_point_cache.h).
+// ceres::AutoDiffCostFunction over RmseResiduals, Jet<double, 12> through the filter; every
+// Jacobian request is one whole Jet pass (bench/oracle_benchmark.cc: BM_RmseJacobian).
 ceres::CostFunction* NewRmseCostFunction(
-    const CartesianTrack* track, const ImmSettings& settings, const RunOptions& options,
-    double residual_scale, ObservationNoiseSource source = ObservationNoiseSource::kTheta);
-// The autodiff function alone (Jet<double, 12> through the filter), without the cache: what
-// every Jacobian request costs (bench/oracle_benchmark.cc).
-ceres::CostFunction* NewRmseAutoDiffCostFunction(
     const CartesianTrack* track, const ImmSettings& settings, const RunOptions& options,
     double residual_scale, ObservationNoiseSource source = ObservationNoiseSource::kTheta);
 

@@ -18,14 +18,17 @@ namespace adsbtrack {
 enum class TuneObjective { kRmse, kLikelihood };
 
 struct TuneOptions {
-  int starts = 3;   // local solves, chosen from the candidate starts (tuning/multi_start.h)
+  // Local solves, the best-screened of the candidate starts (tuning/multi_start.h). 8: on
+  // the 20 flights of uav10 and uav10-harsh the per-flight oracles averaged 3.674 m with 3
+  // starts, 3.599 m with 6 and 3.576 m with 8 (the RMSE surface has many poor minima).
+  int starts = 8;
   int threads = 2;  // std::threads running those solves
   std::optional<NoiseParameters<double>> init;  // an extra start (the empirical parameters)
   RunOptions run;   // gap_s: the same restart rule as `filter`
   LogSigmaBounds bounds = DefaultLogSigmaBounds();
   int max_iterations = 30;          // per start
-  int polish_max_iterations = 200;  // oracle: the final solve from the best start (uav10's
-                                    // flat valleys need > 60 to converge)
+  int polish_max_iterations = 200;  // oracle: BFGS iterations of the final solve from the
+                                    // best start (tuning/bfgs_polish.h); 0: no polish
   bool progress = true;             // LOG(INFO) per start and per iteration
   // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six
   // r_sigma stay at their start, held constant (a SubsetManifold), and only Q is solved.
