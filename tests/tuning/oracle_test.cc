@@ -108,8 +108,8 @@ TEST(JointFit, IsCloseToTheIndividualOraclesOnItsTrainingFlights) {
 // The `oracle-tv` fit (kTrueColumns), under noise that grows sixfold along the flight: only
 // Q moves, it improves on its start, and its RMSE is what RunImm with
 // TrueObservationNoise gives. (It is not asserted to beat the constant oracle: here it does
-// not, 7.29 against 6.91 m with 400 steps. The RMSE-optimal R also absorbs the models'
-// mismatch with the turns, so the true R is not the best one.)
+// not, 6.65 against 6.04 m with 400 steps and the default design. The RMSE-optimal R also
+// absorbs the models' mismatch with the turns, so the true R is not the best one.)
 TEST(OracleTv, FitsOnlyQGivenTheTrueNoise) {
   SyntheticTrackOptions track_options;
   track_options.steps = 300;
