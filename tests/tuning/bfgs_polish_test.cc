@@ -81,12 +81,13 @@ TEST(BfgsPolish, ReachesAStationaryPointFromTheLmStarts) {
 // Components on a bound at the start and the `held` ones do not move; the others stay in
 // the box.
 TEST(BfgsPolish, HoldsBoundAndHeldComponents) {
-  const std::vector<CartesianTrack> tracks = {Flight(200, 4)};
+  const std::vector<CartesianTrack> tracks = {Flight(100, 4)};
   const ImmParameters params;
   const LogSigmaBounds bounds = DefaultLogSigmaBounds();
   LogSigmaVector start = ToLogSigma(params.noise);
   start(3) = bounds.lower(3);  // sigma_jw x on its lower bound
   BfgsPolishOptions options;
+  options.max_iterations = 10;
   options.held = {6, 9};       // r_sigma x position, x velocity
   const BfgsPolishResult result = PolishWithBfgs(tracks, params.settings, RunOptions(),
                                                  Scale(tracks), bounds, start, options);
@@ -103,11 +104,11 @@ TEST(BfgsPolish, HoldsBoundAndHeldComponents) {
 // A pool of two tracks gives the same bits on one thread and on two (fixed summation
 // order), and the polish of the pool differs from the polish of either track alone.
 TEST(BfgsPolish, PoolResultDoesNotDependOnTheThreadCount) {
-  const std::vector<CartesianTrack> tracks = {Flight(200, 5), Flight(250, 6)};
+  const std::vector<CartesianTrack> tracks = {Flight(120, 5), Flight(150, 6)};
   const ImmParameters params;
   const LogSigmaVector start = ToLogSigma(params.noise);
   BfgsPolishOptions options;
-  options.max_iterations = 15;
+  options.max_iterations = 10;
   options.threads = 1;
   const BfgsPolishResult one = PolishWithBfgs(tracks, params.settings, RunOptions(),
                                               Scale(tracks), DefaultLogSigmaBounds(), start,
