@@ -48,20 +48,24 @@ if(ADSBTRACK_SANITIZE)
   target_link_options(adsbtrack_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The translation units that run the filter on ceres::Jet<double, 12> (the tuners, the RNN
-# trainer). Every Jet operation is a 12-vector Eigen expression; under GCC's default growth
+# The targets whose hot path is the templated filter: the tuning library (ceres::Jet<double,
+# 12>: the tuners, the RNN trainer), RunImm on double (core/track_filter.cc) and the filter
+# benchmarks. Every Jet operation is a 12-vector Eigen expression; under GCC's default growth
 # limits the inliner stops inside the filter's long functions and leaves those expressions as
 # out-of-line calls (58 % of a Jacobian pass in `perf`). Raising the limits inlines them:
-# one 1000-step Jacobian (BM_RmseJacobian) 60 -> 22 ms, RNN training ~25 % faster. Cost:
-# compile time of rnn_trainer.cc 19 -> 40 s, likelihood_fit.cc 16 -> 24 s (rmse_objective.cc
-# unchanged). Inlining does not change the arithmetic (no -ffast-math, no FMA in the
-# portable ISA): same bits.
-add_library(adsbtrack_jet_inlining INTERFACE)
+# one 1000-step Jacobian (BM_RmseJacobian) 60 -> 22 ms, RNN training ~25 % faster, the double
+# IMM step (BM_ImmStep) 1094-1102 -> 993-1008 ns side by side. Cost: compile time of
+# rnn_trainer.cc 19 -> 40 s, likelihood_fit.cc 16 -> 24 s (rmse_objective.cc and
+# track_filter.cc unchanged). Inlining does not change the arithmetic (no -ffast-math, no
+# FMA in the portable ISA): same bits.
+set(ADSBTRACK_INLINING_OPTIONS "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(adsbtrack_jet_inlining INTERFACE
+  set(ADSBTRACK_INLINING_OPTIONS
     --param=max-inline-insns-single=2000 --param=max-inline-insns-auto=500
     --param=large-function-growth=2000 --param=inline-unit-growth=2000)
 endif()
+add_library(adsbtrack_inlining INTERFACE)
+target_compile_options(adsbtrack_inlining INTERFACE ${ADSBTRACK_INLINING_OPTIONS})
 
 # The git revision recorded in model files and results.
 execute_process(COMMAND git rev-parse --short=12 HEAD

@@ -27,11 +27,11 @@ if(ADSBTRACK_BUILD_BENCHMARKS)
   # The full RNN-enhanced IMM-KF per measurement (provider + filter), against the empirical one.
   add_executable(rnn_filter_benchmark rnn_filter_benchmark.cc)
   target_link_libraries(rnn_filter_benchmark PRIVATE adsbtrack_tuning benchmark::benchmark
-                        adsbtrack_warnings)
+                        adsbtrack_warnings adsbtrack_inlining)
   # One IMM step and a 10^5-step flight (steps per second).
   add_executable(imm_benchmark imm_benchmark.cc)
   target_link_libraries(imm_benchmark PRIVATE adsbtrack_core benchmark::benchmark
-                        adsbtrack_warnings)
+                        adsbtrack_warnings adsbtrack_inlining)
   # Network inference cost per measurement (LSTM step, heads), double and float.
   add_executable(rnn_benchmark rnn_benchmark.cc)
   target_link_libraries(rnn_benchmark PRIVATE adsbtrack_core benchmark::benchmark

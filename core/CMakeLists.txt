@@ -25,6 +25,10 @@ target_compile_features(adsbtrack_core PUBLIC cxx_std_17)
 target_link_libraries(adsbtrack_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog Threads::Threads
   PRIVATE adsbtrack_warnings)
+# RunImm's translation unit only (CMakeLists.txt, adsbtrack_inlining): on the readers the
+# raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
+set_source_files_properties(track_filter.cc PROPERTIES COMPILE_OPTIONS
+                            "${ADSBTRACK_INLINING_OPTIONS}")
 target_include_directories(adsbtrack_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 # Network inference (LSTM/FC/PReLU) for the RNN-enhanced filter.

@@ -17,4 +17,4 @@ set(ADSBTRACK_TUNING_SOURCES
 add_library(adsbtrack_tuning STATIC ${ADSBTRACK_TUNING_SOURCES})
 target_link_libraries(adsbtrack_tuning
   PUBLIC adsbtrack_core Ceres::ceres Threads::Threads
-  PRIVATE adsbtrack_warnings adsbtrack_jet_inlining)
+  PRIVATE adsbtrack_warnings adsbtrack_inlining)
