@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/adaptive_noise.h"
+#include "core/io/load_tracks.h"
 #include "core/metrics.h"
 #include "core/track_filter.h"
 #include "tuning/synthetic_track.h"
@@ -47,21 +49,42 @@ TuneOptions QuietOptions() {
   return options;
 }
 
+// Every sigma of `oracle` times exp(u), u ~ U(-log 1.5, log 1.5), 40 times (seeded): no
+// perturbed set may filter `tracks` to a lower RMSE than the oracle's (`rmse_m`).
+void ExpectNotBeatenByPerturbationCloud(const std::vector<CartesianTrack>& tracks,
+                                        const ImmParameters& oracle, double rmse_m) {
+  std::mt19937_64 rng(kCloudSeed);
+  std::uniform_real_distribution<double> log_factor(-std::log(1.5), std::log(1.5));
+  for (int trial = 0; trial < 40; ++trial) {
+    ImmParameters perturbed = oracle;
+    Eigen::Matrix<double, kThetaSize, 1> flat = perturbed.noise.Flat();
+    for (int i = 0; i < kThetaSize; ++i) flat(i) *= std::exp(log_factor(rng));
+    perturbed.noise = NoiseParameters<double>::FromFlat(flat);
+    EXPECT_GE(FilterRmse(tracks, perturbed), rmse_m * (1.0 - 1e-9)) << "trial " << trial;
+  }
+}
+
 TEST(Oracle, IsNotBeatenByAPerturbationCloud) {
   const std::vector<CartesianTrack> tracks = {Flight(500, 20.0, 3.0, 11)};
   const TuneResult oracle = TuneOracle(tracks, ImmParameters(), QuietOptions());
   const double oracle_rmse = FilterRmse(tracks, oracle.parameters);
   EXPECT_NEAR(oracle.rmse_after_m, oracle_rmse, 1e-9 * oracle_rmse);
   EXPECT_LT(oracle_rmse, FilterRmse(tracks, ImmParameters()));
-  std::mt19937_64 rng(kCloudSeed);
-  std::uniform_real_distribution<double> log_factor(-std::log(1.5), std::log(1.5));
-  for (int trial = 0; trial < 40; ++trial) {
-    ImmParameters perturbed = oracle.parameters;
-    Eigen::Matrix<double, kThetaSize, 1> flat = perturbed.noise.Flat();
-    for (int i = 0; i < kThetaSize; ++i) flat(i) *= std::exp(log_factor(rng));
-    perturbed.noise = NoiseParameters<double>::FromFlat(flat);
-    EXPECT_GE(FilterRmse(tracks, perturbed), oracle_rmse * (1.0 - 1e-9)) << "trial " << trial;
-  }
+  ExpectNotBeatenByPerturbationCloud(tracks, oracle.parameters, oracle_rmse);
+}
+
+// Issue #4's acceptance check on the committed dataset's test flight, as `tune
+// --input=data/uav10/flight10.csv` loads and tunes it (defaults), judged by the filter path.
+// Measured: oracle 3.59288 m, best of the 40 perturbed sets 3.6082 m.
+TEST(Oracle, CommittedTestFlightIsNotBeatenByAPerturbationCloud) {
+  const std::string path = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10/flight10.csv";
+  const std::vector<CartesianTrack> tracks = LoadTracks(path, "auto", LoadOptions()).tracks;
+  ASSERT_EQ(tracks.size(), 1u);
+  const TuneResult oracle = TuneOracle(tracks, ImmParameters(), QuietOptions());
+  const double oracle_rmse = FilterRmse(tracks, oracle.parameters);
+  EXPECT_NEAR(oracle.rmse_after_m, oracle_rmse, 1e-9 * oracle_rmse);
+  EXPECT_LT(oracle_rmse, 3.7);  // the bench's empirical filter: 3.88 m
+  ExpectNotBeatenByPerturbationCloud(tracks, oracle.parameters, oracle_rmse);
 }
 
 TEST(Oracle, ReportsTheSolverRecord) {
