@@ -54,7 +54,7 @@ endif()
 # limits the inliner stops inside the filter's long functions and leaves those expressions as
 # out-of-line calls (58 % of a Jacobian pass in `perf`). Raising the limits inlines them:
 # one 1000-step Jacobian (BM_RmseJacobian) 60 -> 22 ms, RNN training ~25 % faster, the double
-# IMM step (BM_ImmStep) 1094-1102 -> 993-1008 ns side by side. Cost: compile time of
+# IMM step (BM_ImmStep) 1064-1092 -> 958-1017 ns side by side. Cost: compile time of
 # rnn_trainer.cc 19 -> 40 s, likelihood_fit.cc 16 -> 24 s (rmse_objective.cc and
 # track_filter.cc unchanged). Inlining does not change the arithmetic (no -ffast-math, no
 # FMA in the portable ISA): same bits.

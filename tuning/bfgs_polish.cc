@@ -42,10 +42,7 @@ class PooledRmseFunction : public ceres::FirstOrderFunction {
   int NumParameters() const override { return kThetaSize; }
 
   bool Evaluate(const double* log_sigma, double* cost, double* gradient) const override {
-    for (int i = 0; i < kThetaSize; ++i) {
-      // Written so that NaN fails too.
-      if (!(log_sigma[i] >= bounds_.lower(i) && log_sigma[i] <= bounds_.upper(i))) return false;
-    }
+    if (!InsideBounds(log_sigma, bounds_)) return false;
     gradient_evaluations_ += gradient != nullptr ? 1 : 0;
     RunParallel(static_cast<int>(blocks_.size()), threads_, [&](int b) {
       Block& block = blocks_[static_cast<size_t>(b)];
@@ -98,27 +95,22 @@ BfgsPolishResult PolishWithBfgs(const std::vector<CartesianTrack>& tracks,
   const auto begin = std::chrono::steady_clock::now();
   BfgsPolishResult result;
   result.log_sigma = start;
-  std::vector<bool> held(kThetaSize, false);
-  for (int i : options.held) held[static_cast<size_t>(i)] = true;
-  for (int i = 0; i < kThetaSize; ++i) {
-    if (!(start(i) >= bounds.lower(i) && start(i) <= bounds.upper(i))) {
-      throw std::invalid_argument("PolishWithBfgs: start outside the bounds");
-    }
-    if (start(i) == bounds.lower(i) || start(i) == bounds.upper(i)) {
-      held[static_cast<size_t>(i)] = true;
-    }
+  if (!InsideBounds(start.data(), bounds)) {
+    throw std::invalid_argument("PolishWithBfgs: start outside the bounds");
   }
-  std::vector<int> constant;
+  std::vector<int> constant;  // the `held` components and those on a bound, ascending
   for (int i = 0; i < kThetaSize; ++i) {
-    if (held[static_cast<size_t>(i)]) constant.push_back(i);
+    const bool held = std::find(options.held.begin(), options.held.end(), i) !=
+                      options.held.end();
+    if (held || start(i) == bounds.lower(i) || start(i) == bounds.upper(i)) {
+      constant.push_back(i);
+    }
   }
 
-  // The problem owns the function and the manifold.
-  auto* function = new PooledRmseFunction(tracks, settings, run, residual_scale,
-                                          options.observation_noise, bounds, options.threads);
+  auto function = std::make_unique<PooledRmseFunction>(
+      tracks, settings, run, residual_scale, options.observation_noise, bounds, options.threads);
   double start_cost = 0.0;
   if (!function->Evaluate(start.data(), &start_cost, nullptr)) {
-    delete function;
     result.initial_cost = result.final_cost = std::numeric_limits<double>::quiet_NaN();
     result.termination = "FAILURE: the objective is not finite at the start";
     result.time_s = SecondsSince(begin);
@@ -126,16 +118,17 @@ BfgsPolishResult PolishWithBfgs(const std::vector<CartesianTrack>& tracks,
   }
   result.initial_cost = result.final_cost = start_cost;
   if (static_cast<int>(constant.size()) == kThetaSize || options.max_iterations <= 0) {
-    delete function;
     result.converged = options.max_iterations > 0;
     result.termination = result.converged ? "CONVERGENCE: every component held"
                                           : "NO_CONVERGENCE: no polish iterations allowed";
     result.time_s = SecondsSince(begin);
     return result;
   }
+  // The problem owns the function and the manifold; `pooled` stays valid while it lives.
+  PooledRmseFunction* pooled = function.get();
   ceres::Manifold* manifold =
       constant.empty() ? nullptr : new ceres::SubsetManifold(kThetaSize, constant);
-  ceres::GradientProblem problem(function, manifold);
+  ceres::GradientProblem problem(function.release(), manifold);
 
   ceres::GradientProblemSolver::Options solver;
   solver.line_search_direction_type = ceres::BFGS;
@@ -156,7 +149,7 @@ BfgsPolishResult PolishWithBfgs(const std::vector<CartesianTrack>& tracks,
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(solver, problem, x.data(), &summary);
   result.iterations = static_cast<int>(summary.iterations.size());
-  result.gradient_evaluations = function->gradient_evaluations();
+  result.gradient_evaluations = pooled->gradient_evaluations();
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
                        ": " + summary.message;
@@ -164,7 +157,7 @@ BfgsPolishResult PolishWithBfgs(const std::vector<CartesianTrack>& tracks,
   // when the line search fails numerically; the start stays unless x is in the box, finite
   // and lower.
   double end_cost = 0.0;
-  if (function->Evaluate(x.data(), &end_cost, nullptr) && end_cost < start_cost) {
+  if (pooled->Evaluate(x.data(), &end_cost, nullptr) && end_cost < start_cost) {
     result.log_sigma = x;
     result.final_cost = end_cost;
   }

@@ -47,6 +47,14 @@ NoiseParameters<T> FromLogSigma(const T* log_sigma) {
   return NoiseParameters<T>::FromFlat(flat);
 }
 
+// Every component of log_sigma (kThetaSize of them) in [lower, upper]; false for NaN.
+inline bool InsideBounds(const double* log_sigma, const LogSigmaBounds& b) {
+  for (int i = 0; i < kThetaSize; ++i) {
+    if (!(log_sigma[i] >= b.lower(i) && log_sigma[i] <= b.upper(i))) return false;
+  }
+  return true;
+}
+
 // log_sigma clamped into [lower, upper] component-wise.
 inline LogSigmaVector ClampToBounds(const LogSigmaVector& log_sigma, const LogSigmaBounds& b) {
   return log_sigma.cwiseMax(b.lower).cwiseMin(b.upper);

@@ -186,8 +186,7 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
                      solves[best].log_sigma, polish);
   result.iterations += polished.iterations;
   result.termination = polished.termination;
-  const LogSigmaVector& final_log_sigma = polished.log_sigma;
-  result.parameters.noise = FromLogSigma(final_log_sigma.data());
+  result.parameters.noise = FromLogSigma(polished.log_sigma.data());
   result.rmse_after_m =
       EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise, source);
   result.final_objective = result.rmse_after_m;
