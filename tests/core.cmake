@@ -2,6 +2,7 @@
 adsbtrack_add_test(core_imm_reference_test
   SOURCES core/imm_reference_test.cc
   LIBS adsbtrack_core)
+adsbtrack_add_test(core_imm_textbook_test SOURCES core/imm_textbook_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_motion_model_test SOURCES core/motion_model_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_imm_filter_test SOURCES core/imm_filter_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_jet_test SOURCES core/jet_test.cc LIBS adsbtrack_core Ceres::ceres)
