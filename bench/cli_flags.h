@@ -14,6 +14,7 @@ DECLARE_string(dataset);
 DECLARE_int32(epochs);
 DECLARE_int32(max_iterations);     // cli_tune.cc: tune and train's joint fit
 DECLARE_int32(polish_iterations);  // cli_tune.cc: tune and train's joint fit
+DECLARE_int32(perturbation_rounds);  // cli_tune.cc: tune and train's joint fit
 
 namespace adsbtrack {
 // Throws UsageError unless --max_iterations and --polish_iterations are >= 1.

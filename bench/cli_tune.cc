@@ -31,6 +31,10 @@ DEFINE_int32(max_iterations, 30,
              "tune, train's joint fit: solver iterations per start (likelihood: 4x this)");
 DEFINE_int32(polish_iterations, 200,
              "tune, train's joint fit (rmse): iterations of the final solve from the best start");
+DEFINE_int32(perturbation_rounds, 4,
+             "tune, train's joint fit (rmse): clouds of 64 points (every sigma times up to "
+             "1.5 either way) before and after the polish, each restarting LM at its best "
+             "while that is lower; 0: none");
 
 namespace adsbtrack {
 namespace {
@@ -53,6 +57,7 @@ std::vector<std::string> SplitInputs(const std::string& list) {
 void ValidateIterationFlags() {
   if (FLAGS_max_iterations < 1) throw UsageError("--max_iterations must be >= 1");
   if (FLAGS_polish_iterations < 1) throw UsageError("--polish_iterations must be >= 1");
+  if (FLAGS_perturbation_rounds < 0) throw UsageError("--perturbation_rounds must be >= 0");
 }
 
 int RunTuneCommand() {
@@ -76,6 +81,7 @@ int RunTuneCommand() {
   options.threads = FLAGS_threads;
   options.max_iterations = FLAGS_max_iterations;
   options.polish_max_iterations = FLAGS_polish_iterations;
+  options.perturbation_rounds = FLAGS_perturbation_rounds;
   options.run.gap_s = FLAGS_gap_s;
   if (!FLAGS_init.empty()) options.init = ReadImmParameters(FLAGS_init).noise;
 

@@ -28,12 +28,13 @@ const std::vector<Command>& AllCommands() {
        &RunFilterCommand},
       {"tune",
        "tune --input=CSV[,CSV...] --output=JSON [--objective=rmse|likelihood] [--params=JSON] "
-       "[--init=JSON] [--starts=8] [--threads=2] [--max_iterations=30] [--polish_iterations=200]",
+       "[--init=JSON] [--starts=8] [--threads=2] [--max_iterations=30] [--polish_iterations=200] "
+       "[--perturbation_rounds=4]",
        "Ceres finds the constant parameters that minimise position RMSE: one flight gives its "
        "oracle (\"perfect\") parameters, several a joint fit (\"empirical\"); "
        "--objective=likelihood fits without truth",
        {"input", "output", "params", "objective", "starts", "threads", "init", "max_iterations",
-        "polish_iterations", "format", "central_meridian_deg", "gap_s", "strict"},
+        "polish_iterations", "perturbation_rounds", "format", "central_meridian_deg", "gap_s", "strict"},
        &RunTuneCommand},
       {"train",
        "train --dataset=DIR/dataset.json --output=MODEL [--epochs=15] [--params=EMPIRICAL.json] "
@@ -41,7 +42,8 @@ const std::vector<Command>& AllCommands() {
        "trains the RNN-enhanced IMM-KF end to end on the dataset's train split, selects on val",
        {"dataset", "output", "epochs", "params", "seed", "lr", "l1", "threads", "features",
         "hidden", "window", "sigma_factor", "chunk_windows", "horizon_windows",
-        "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations", "gap_s",
+        "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations",
+        "perturbation_rounds", "gap_s",
         "strict"},
        &RunTrainCommand},
       {"bench",

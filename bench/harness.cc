@@ -148,6 +148,7 @@ Json RunBenchmark(const BenchOptions& options) {
     tune.starts = 1;
     tune.max_iterations = 15;
     tune.polish_max_iterations = 20;
+    tune.perturbation_rounds = 0;
   }
 
   Json flights_json = Json::Array();

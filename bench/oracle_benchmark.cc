@@ -76,6 +76,7 @@ void BM_OracleOneStart(benchmark::State& state) {
   TuneOptions options;
   options.starts = 1;
   options.polish_max_iterations = 0;
+  options.perturbation_rounds = 0;
   RunOracleBenchmark(state, options);
 }
 BENCHMARK(BM_OracleOneStart)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);

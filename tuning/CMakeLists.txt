@@ -10,6 +10,7 @@ set(ADSBTRACK_TUNING_SOURCES
   likelihood_objective.cc
   multi_start.cc
   oracle.cc
+  perturbation_cloud.cc
   rmse_objective.cc
   synthetic_track.cc
   tune_result.cc

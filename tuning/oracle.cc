@@ -4,6 +4,7 @@
 #include <glog/logging.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 
 #include "tuning/bfgs_polish.h"
 #include "tuning/multi_start.h"
+#include "tuning/perturbation_cloud.h"
 #include "tuning/solver_progress.h"
 #include "tuning/rmse_objective.h"
 
@@ -114,6 +116,17 @@ std::string Termination(const ceres::Solver::Summary& summary) {
          summary.message;
 }
 
+StartReport Report(const std::string& label, const LocalSolve& solve) {
+  StartReport report;
+  report.label = label;
+  report.initial_objective = std::sqrt(2.0 * solve.summary.initial_cost);
+  report.final_objective = std::sqrt(2.0 * solve.summary.final_cost);
+  report.iterations = static_cast<int>(solve.summary.iterations.size());
+  report.termination = Termination(solve.summary);
+  report.time_s = solve.time_s;
+  return report;
+}
+
 }  // namespace
 
 TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParameters& initial,
@@ -160,19 +173,53 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
 
   size_t best = 0;
   for (size_t s = 0; s < solves.size(); ++s) {
-    const ceres::Solver::Summary& summary = solves[s].summary;
-    StartReport report;
-    report.label = candidates[selected[s]].label;
-    report.initial_objective = std::sqrt(2.0 * summary.initial_cost);
-    report.final_objective = std::sqrt(2.0 * summary.final_cost);
-    report.iterations = static_cast<int>(summary.iterations.size());
-    report.termination = Termination(summary);
-    report.time_s = solves[s].time_s;
-    result.starts.push_back(report);
-    result.iterations += report.iterations;
-    if (summary.final_cost < solves[best].summary.final_cost) best = s;
+    result.starts.push_back(Report(candidates[selected[s]].label, solves[s]));
+    result.iterations += result.starts.back().iterations;
+    if (solves[s].summary.final_cost < solves[best].summary.final_cost) best = s;
   }
   result.best_start = candidates[selected[best]].label;
+
+  LogSigmaVector theta = solves[best].log_sigma;
+  double rmse_m = EvaluatePooledRmse(tracks, settings, options.run,
+                                     FromLogSigma(theta.data()), source);
+  // Perturbation rounds (tuning/perturbation_cloud.h): while the best of a cloud around theta
+  // is lower, LM restarts there; at most options.perturbation_rounds per phase, one phase
+  // before the polish and one after it. Round r = 1, 2, ... (counted over both phases) draws
+  // with seed r.
+  int round = 0;
+  auto perturb = [&](const char* phase, bool after_polish) {
+    for (int r = 0; r < options.perturbation_rounds; ++r) {
+      ++round;
+      PerturbationCloudOptions cloud;
+      cloud.samples = options.perturbation_samples;
+      cloud.max_factor = options.perturbation_factor;
+      cloud.seed = static_cast<std::uint64_t>(round);
+      cloud.threads = options.threads;
+      cloud.observation_noise = source;
+      if (source == ObservationNoiseSource::kTrueColumns) cloud.held = ObservationSigmaIndices();
+      const CloudBest lower = BestOfPerturbationCloud(tracks, settings, options.run,
+                                                      options.bounds, theta, cloud);
+      if (options.progress) {
+        LOG(INFO) << "tune: perturbation round " << round << " (" << phase << "): best of "
+                  << cloud.samples << " at x" << cloud.max_factor << " " << lower.rmse_m
+                  << " m against " << rmse_m << " m";
+      }
+      if (!(lower.rmse_m < rmse_m)) return;
+      const std::string label = "perturbation " + std::to_string(round);
+      const LocalSolve solve =
+          SolveFrom(tracks, settings, options, residual_scale, lower.log_sigma, label);
+      result.starts.push_back(Report(label, solve));
+      result.iterations += result.starts.back().iterations;
+      const double solved_m = EvaluatePooledRmse(tracks, settings, options.run,
+                                                 FromLogSigma(solve.log_sigma.data()), source);
+      const bool solved_lower = solved_m < lower.rmse_m;  // false for NaN
+      theta = solved_lower ? solve.log_sigma : lower.log_sigma;
+      rmse_m = solved_lower ? solved_m : lower.rmse_m;
+      result.best_start = label;
+      if (after_polish) result.termination = label + ", LM " + Termination(solve.summary);
+    }
+  };
+  perturb("before the polish", false);
 
   BfgsPolishOptions polish;
   polish.max_iterations = options.polish_max_iterations;
@@ -181,12 +228,19 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   polish.label = "polish " + result.best_start;
   polish.observation_noise = source;
   if (source == ObservationNoiseSource::kTrueColumns) polish.held = ObservationSigmaIndices();
-  const BfgsPolishResult polished =
-      PolishWithBfgs(tracks, settings, options.run, residual_scale, options.bounds,
-                     solves[best].log_sigma, polish);
+  const BfgsPolishResult polished = PolishWithBfgs(tracks, settings, options.run,
+                                                   residual_scale, options.bounds, theta, polish);
   result.iterations += polished.iterations;
   result.termination = polished.termination;
-  result.parameters.noise = FromLogSigma(polished.log_sigma.data());
+  const double polished_m = EvaluatePooledRmse(tracks, settings, options.run,
+                                               FromLogSigma(polished.log_sigma.data()), source);
+  if (polished_m <= rmse_m) {
+    theta = polished.log_sigma;
+    rmse_m = polished_m;
+  }
+  perturb("after the polish", true);
+
+  result.parameters.noise = FromLogSigma(theta.data());
   result.rmse_after_m =
       EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise, source);
   result.final_objective = result.rmse_after_m;

@@ -14,9 +14,15 @@
 // std::threads (per start: max_iterations, function_tolerance 1e-7, parameter_tolerance
 // 1e-8; bounds by Ceres' projected line search with bisection); then a BFGS polish from
 // the best start's end (tuning/bfgs_polish.h, polish_max_iterations), which converges where
-// LM crawls: the residuals are large, so J^T J is a poor Hessian near the optimum. The
-// reported rmse_after_m is RmseResiduals<double> at the written sigmas: the figure
-// `adsbtrack filter --params` reproduces.
+// LM crawls: the residuals are large, so J^T J is a poor Hessian near the optimum. Before
+// and after the polish, perturbation rounds (tuning/perturbation_cloud.h; at most
+// perturbation_rounds each): a seeded cloud of perturbation_samples points, every sigma
+// times a log-uniform factor up to perturbation_factor (1.5) either way, is evaluated in
+// double, and while its best is lower than the current point LM restarts there. Where the
+// surface is smooth the first cloud finds nothing lower and costs 64 double passes; where
+// it is rough the local solvers stop on ridges that the cloud steps over (uav10-harsh
+// flight07: 4.494 -> 4.278 m). The reported rmse_after_m is RmseResiduals<double> at the
+// written sigmas: the figure `adsbtrack filter --params` reproduces.
 //
 // With TuneOptions::observation_noise = kTrueColumns (the `oracle-tv` bound) each row's
 // true noise replaces r_sigma (tuning/filter_pass.h) and only the six Q sigmas are solved

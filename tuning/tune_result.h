@@ -29,6 +29,13 @@ struct TuneOptions {
   int max_iterations = 30;          // per start
   int polish_max_iterations = 200;  // oracle: BFGS iterations of the final solve from the
                                     // best start (tuning/bfgs_polish.h); 0: no polish
+  // oracle: perturbation rounds (tuning/perturbation_cloud.h) per phase (before and after
+  // the polish), each a cloud of perturbation_samples points with every sigma times a
+  // log-uniform factor in [1/perturbation_factor, perturbation_factor]; LM restarts from
+  // the cloud's best while it is lower. 0: none.
+  int perturbation_rounds = 4;
+  int perturbation_samples = 64;
+  double perturbation_factor = 1.5;
   bool progress = true;             // LOG(INFO) per start and per iteration
   // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six
   // r_sigma stay at their start, held constant (a SubsetManifold), and only Q is solved.

@@ -87,12 +87,31 @@ TEST(Oracle, CommittedTestFlightIsNotBeatenByAPerturbationCloud) {
   ExpectNotBeatenByPerturbationCloud(tracks, oracle.parameters, oracle_rmse);
 }
 
+// A flight whose RMSE surface is rough (uav10-harsh flight07: gated outliers, dropped and
+// jittered messages): the 8 LM starts and the BFGS polish alone ended at 4.494 m, and 2 of
+// 40 perturbations by up to 1.5x were lower (4.420 m). The perturbation rounds
+// (tuning/perturbation_cloud.h) take it to 4.278 m, which this cloud does not beat.
+TEST(Oracle, RoughSurfaceFlightIsNotBeatenByAPerturbationCloud) {
+  const std::string path = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10-harsh/flight07.csv";
+  const std::vector<CartesianTrack> tracks = LoadTracks(path, "auto", LoadOptions()).tracks;
+  ASSERT_EQ(tracks.size(), 1u);
+  const TuneResult oracle = TuneOracle(tracks, ImmParameters(), QuietOptions());
+  const double oracle_rmse = FilterRmse(tracks, oracle.parameters);
+  EXPECT_NEAR(oracle.rmse_after_m, oracle_rmse, 1e-9 * oracle_rmse);
+  EXPECT_LT(oracle_rmse, 4.35);
+  ExpectNotBeatenByPerturbationCloud(tracks, oracle.parameters, oracle_rmse);
+}
+
 TEST(Oracle, ReportsTheSolverRecord) {
   const std::vector<CartesianTrack> tracks = {Flight(300, 15.0, 3.0, 5)};
   TuneOptions options = QuietOptions();
   options.starts = 2;
   const TuneResult result = TuneOracle(tracks, ImmParameters(), options);
-  EXPECT_EQ(result.starts.size(), 2u);
+  // The two LM starts, then one record per perturbation round that restarted LM.
+  ASSERT_GE(result.starts.size(), 2u);
+  for (size_t s = 2; s < result.starts.size(); ++s) {
+    EXPECT_EQ(result.starts[s].label.rfind("perturbation ", 0), 0u) << result.starts[s].label;
+  }
   EXPECT_GT(result.iterations, 0);
   EXPECT_GT(result.time_s, 0.0);
   EXPECT_FALSE(result.termination.empty());
