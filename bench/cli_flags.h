@@ -15,6 +15,7 @@ DECLARE_int32(epochs);
 DECLARE_int32(max_iterations);     // cli_tune.cc: tune and train's joint fit
 DECLARE_int32(polish_iterations);  // cli_tune.cc: tune and train's joint fit
 DECLARE_int32(perturbation_rounds);  // cli_tune.cc: tune and train's joint fit
+DECLARE_int32(kicks);                // cli_tune.cc: tune and train's joint fit
 
 namespace adsbtrack {
 // Throws UsageError unless --max_iterations and --polish_iterations are >= 1.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <sstream>
 #include <string>
@@ -127,6 +128,129 @@ StartReport Report(const std::string& label, const LocalSolve& solve) {
   return report;
 }
 
+// The oracle's state between its stages: the best point so far, and the counters the
+// stages share (perturbation rounds are numbered over the whole solve: round r draws with
+// seed r, kick k with seed kKickSeedBase + k).
+class OracleSearch {
+ public:
+  static constexpr std::uint64_t kKickSeedBase = 1000;
+
+  OracleSearch(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
+               const TuneOptions& options, double residual_scale, TuneResult* result)
+      : tracks_(tracks), settings_(settings), options_(options),
+        residual_scale_(residual_scale), result_(result) {}
+
+  double Rmse(const LogSigmaVector& theta) const {
+    return EvaluatePooledRmse(tracks_, settings_, options_.run, FromLogSigma(theta.data()),
+                              options_.observation_noise);
+  }
+
+  // The candidates of tuning/multi_start.h around `base`, screened by one double pass each;
+  // the indices of the `count` best.
+  std::vector<StartCandidate> Candidates(const NoiseParameters<double>& base,
+                                         const std::optional<NoiseParameters<double>>& init,
+                                         int count, std::vector<double>* screened,
+                                         std::vector<size_t>* selected) const {
+    std::vector<StartCandidate> candidates = CandidateStarts(base, init, options_.bounds);
+    if (options_.observation_noise == ObservationNoiseSource::kTrueColumns) {
+      candidates = QOnlyCandidates(std::move(candidates), base);
+    }
+    screened->assign(candidates.size(), kNaN);
+    for (size_t i = 0; i < candidates.size(); ++i) (*screened)[i] = Rmse(candidates[i].log_sigma);
+    *selected = SelectStarts(candidates, *screened, count);
+    return candidates;
+  }
+
+  LocalSolve Lm(const LogSigmaVector& start, const std::string& label) {
+    LocalSolve solve = SolveFrom(tracks_, settings_, options_, residual_scale_, start, label);
+    Record(label, solve);
+    return solve;
+  }
+
+  // From the end of an LM solve: perturbation rounds, the BFGS polish, perturbation rounds.
+  // Returns the best point reached and its RMSE; `label` names where it came from.
+  std::pair<LogSigmaVector, double> Descend(LogSigmaVector theta, std::string* label) {
+    double rmse_m = Rmse(theta);
+    Perturb("before the polish", false, &theta, &rmse_m, label);
+    BfgsPolishOptions polish;
+    polish.max_iterations = options_.polish_max_iterations;
+    polish.threads = options_.threads;
+    polish.progress = options_.progress;
+    polish.label = "polish " + *label;
+    polish.observation_noise = options_.observation_noise;
+    if (options_.observation_noise == ObservationNoiseSource::kTrueColumns) {
+      polish.held = ObservationSigmaIndices();
+    }
+    const BfgsPolishResult polished = PolishWithBfgs(tracks_, settings_, options_.run,
+                                                     residual_scale_, options_.bounds, theta,
+                                                     polish);
+    result_->iterations += polished.iterations;
+    termination_ = polished.termination;
+    const double polished_m = Rmse(polished.log_sigma);
+    if (polished_m <= rmse_m) {
+      theta = polished.log_sigma;
+      rmse_m = polished_m;
+    }
+    Perturb("after the polish", true, &theta, &rmse_m, label);
+    return {theta, rmse_m};
+  }
+
+  // A cloud of perturbation_samples points around theta at `factor` (seeded), its best.
+  CloudBest Cloud(const LogSigmaVector& theta, double factor, std::uint64_t seed) const {
+    PerturbationCloudOptions cloud;
+    cloud.samples = options_.perturbation_samples;
+    cloud.max_factor = factor;
+    cloud.seed = seed;
+    cloud.threads = options_.threads;
+    cloud.observation_noise = options_.observation_noise;
+    if (options_.observation_noise == ObservationNoiseSource::kTrueColumns) {
+      cloud.held = ObservationSigmaIndices();
+    }
+    return BestOfPerturbationCloud(tracks_, settings_, options_.run, options_.bounds, theta,
+                                   cloud);
+  }
+
+  const std::string& termination() const { return termination_; }
+
+ private:
+  // Perturbation rounds (tuning/perturbation_cloud.h): while the best of a cloud around theta
+  // is lower, LM restarts there; at most perturbation_rounds.
+  void Perturb(const char* phase, bool after_polish, LogSigmaVector* theta, double* rmse_m,
+               std::string* label) {
+    for (int r = 0; r < options_.perturbation_rounds; ++r) {
+      ++round_;
+      const CloudBest lower = Cloud(*theta, options_.perturbation_factor,
+                                    static_cast<std::uint64_t>(round_));
+      if (options_.progress) {
+        LOG(INFO) << "tune: perturbation round " << round_ << " (" << phase << "): best of "
+                  << options_.perturbation_samples << " at x" << options_.perturbation_factor
+                  << " " << lower.rmse_m << " m against " << *rmse_m << " m";
+      }
+      if (!(lower.rmse_m < *rmse_m)) return;
+      *label = "perturbation " + std::to_string(round_);
+      const LocalSolve solve = Lm(lower.log_sigma, *label);
+      const double solved_m = Rmse(solve.log_sigma);
+      const bool solved_lower = solved_m < lower.rmse_m;  // false for NaN
+      *theta = solved_lower ? solve.log_sigma : lower.log_sigma;
+      *rmse_m = solved_lower ? solved_m : lower.rmse_m;
+      if (after_polish) termination_ = *label + ", LM " + Termination(solve.summary);
+    }
+  }
+
+  void Record(const std::string& label, const LocalSolve& solve) {
+    result_->starts.push_back(Report(label, solve));
+    result_->iterations += result_->starts.back().iterations;
+  }
+
+  const std::vector<CartesianTrack>& tracks_;
+  const ImmSettings& settings_;
+  const TuneOptions& options_;
+  double residual_scale_;
+  TuneResult* result_;
+  int round_ = 0;
+  std::string termination_;
+};
+
 }  // namespace
 
 TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParameters& initial,
@@ -146,20 +270,13 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   result.rmse_before_m =
       EvaluatePooledRmse(tracks, settings, options.run, initial.noise, source);
   result.initial_objective = result.rmse_before_m;
+  OracleSearch search(tracks, settings, options, residual_scale, &result);
 
-  // Screening: one double evaluation per candidate.
-  std::vector<StartCandidate> candidates =
-      CandidateStarts(initial.noise, options.init, options.bounds);
-  if (source == ObservationNoiseSource::kTrueColumns) {
-    candidates = QOnlyCandidates(std::move(candidates), initial.noise);
-  }
-  std::vector<double> screened(candidates.size());
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    screened[i] = EvaluatePooledRmse(tracks, settings, options.run,
-                                     FromLogSigma(candidates[i].log_sigma.data()), source);
-  }
-  const std::vector<size_t> selected = SelectStarts(candidates, screened, options.starts);
-
+  // Multi-start: screening, then LM from the `starts` best on `threads` threads.
+  std::vector<double> screened;
+  std::vector<size_t> selected;
+  const std::vector<StartCandidate> candidates =
+      search.Candidates(initial.noise, options.init, options.starts, &screened, &selected);
   std::vector<LocalSolve> solves(selected.size());
   RunParallel(static_cast<int>(selected.size()), options.threads, [&](int s) {
     const StartCandidate& start = candidates[selected[static_cast<size_t>(s)]];
@@ -170,76 +287,52 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
     solves[static_cast<size_t>(s)] = SolveFrom(tracks, settings, options, residual_scale,
                                                start.log_sigma, start.label);
   });
-
   size_t best = 0;
   for (size_t s = 0; s < solves.size(); ++s) {
     result.starts.push_back(Report(candidates[selected[s]].label, solves[s]));
     result.iterations += result.starts.back().iterations;
     if (solves[s].summary.final_cost < solves[best].summary.final_cost) best = s;
   }
-  result.best_start = candidates[selected[best]].label;
+  std::string label = candidates[selected[best]].label;
+  auto [theta, rmse_m] = search.Descend(solves[best].log_sigma, &label);
+  std::string termination = search.termination();
 
-  LogSigmaVector theta = solves[best].log_sigma;
-  double rmse_m = EvaluatePooledRmse(tracks, settings, options.run,
-                                     FromLogSigma(theta.data()), source);
-  // Perturbation rounds (tuning/perturbation_cloud.h): while the best of a cloud around theta
-  // is lower, LM restarts there; at most options.perturbation_rounds per phase, one phase
-  // before the polish and one after it. Round r = 1, 2, ... (counted over both phases) draws
-  // with seed r.
-  int round = 0;
-  auto perturb = [&](const char* phase, bool after_polish) {
-    for (int r = 0; r < options.perturbation_rounds; ++r) {
-      ++round;
-      PerturbationCloudOptions cloud;
-      cloud.samples = options.perturbation_samples;
-      cloud.max_factor = options.perturbation_factor;
-      cloud.seed = static_cast<std::uint64_t>(round);
-      cloud.threads = options.threads;
-      cloud.observation_noise = source;
-      if (source == ObservationNoiseSource::kTrueColumns) cloud.held = ObservationSigmaIndices();
-      const CloudBest lower = BestOfPerturbationCloud(tracks, settings, options.run,
-                                                      options.bounds, theta, cloud);
-      if (options.progress) {
-        LOG(INFO) << "tune: perturbation round " << round << " (" << phase << "): best of "
-                  << cloud.samples << " at x" << cloud.max_factor << " " << lower.rmse_m
-                  << " m against " << rmse_m << " m";
-      }
-      if (!(lower.rmse_m < rmse_m)) return;
-      const std::string label = "perturbation " + std::to_string(round);
-      const LocalSolve solve =
-          SolveFrom(tracks, settings, options, residual_scale, lower.log_sigma, label);
-      result.starts.push_back(Report(label, solve));
-      result.iterations += result.starts.back().iterations;
-      const double solved_m = EvaluatePooledRmse(tracks, settings, options.run,
-                                                 FromLogSigma(solve.log_sigma.data()), source);
-      const bool solved_lower = solved_m < lower.rmse_m;  // false for NaN
-      theta = solved_lower ? solve.log_sigma : lower.log_sigma;
-      rmse_m = solved_lower ? solved_m : lower.rmse_m;
-      result.best_start = label;
-      if (after_polish) result.termination = label + ", LM " + Termination(solve.summary);
+  // Kicks (basin hopping; opt-in): a cloud at kick_factor around the best point, the
+  // candidate design of tuning/multi_start.h around the cloud's best, one LM start from the
+  // best screened candidate and the descent above; kept when it ends lower.
+  for (int k = 1; k <= options.kicks; ++k) {
+    const CloudBest kick =
+        search.Cloud(theta, options.kick_factor, OracleSearch::kKickSeedBase + k);
+    if (!std::isfinite(kick.rmse_m)) break;
+    std::vector<double> kick_screened;
+    std::vector<size_t> kick_selected;
+    const std::vector<StartCandidate> kick_candidates =
+        search.Candidates(FromLogSigma(kick.log_sigma.data()), std::nullopt, 1, &kick_screened,
+                          &kick_selected);
+    std::string kick_label = "kick " + std::to_string(k) + " " +
+                             kick_candidates[kick_selected[0]].label;
+    if (options.progress) {
+      LOG(INFO) << "tune: kick " << k << ": best of " << options.perturbation_samples << " at x"
+                << options.kick_factor << " " << kick.rmse_m << " m; LM from ["
+                << kick_label << "] " << kick_screened[kick_selected[0]] << " m";
     }
-  };
-  perturb("before the polish", false);
-
-  BfgsPolishOptions polish;
-  polish.max_iterations = options.polish_max_iterations;
-  polish.threads = options.threads;
-  polish.progress = options.progress;
-  polish.label = "polish " + result.best_start;
-  polish.observation_noise = source;
-  if (source == ObservationNoiseSource::kTrueColumns) polish.held = ObservationSigmaIndices();
-  const BfgsPolishResult polished = PolishWithBfgs(tracks, settings, options.run,
-                                                   residual_scale, options.bounds, theta, polish);
-  result.iterations += polished.iterations;
-  result.termination = polished.termination;
-  const double polished_m = EvaluatePooledRmse(tracks, settings, options.run,
-                                               FromLogSigma(polished.log_sigma.data()), source);
-  if (polished_m <= rmse_m) {
-    theta = polished.log_sigma;
-    rmse_m = polished_m;
+    const LocalSolve solve =
+        search.Lm(kick_candidates[kick_selected[0]].log_sigma, kick_label);
+    const auto [kick_theta, kick_rmse_m] = search.Descend(solve.log_sigma, &kick_label);
+    if (options.progress) {
+      LOG(INFO) << "tune: kick " << k << " ends at " << kick_rmse_m << " m against "
+                << rmse_m << " m";
+    }
+    if (kick_rmse_m < rmse_m) {
+      theta = kick_theta;
+      rmse_m = kick_rmse_m;
+      label = kick_label;
+      termination = search.termination();
+    }
   }
-  perturb("after the polish", true);
 
+  result.best_start = label;
+  result.termination = termination;
   result.parameters.noise = FromLogSigma(theta.data());
   result.rmse_after_m =
       EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise, source);

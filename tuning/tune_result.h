@@ -36,6 +36,12 @@ struct TuneOptions {
   int perturbation_rounds = 4;
   int perturbation_samples = 64;
   double perturbation_factor = 1.5;
+  // oracle, opt-in: kicks (basin hopping) after that descent, each a cloud at kick_factor
+  // around the best point, one LM start from the best screened candidate around the cloud's
+  // best, and the same descent; kept when lower. On the 20 flights of uav10 and uav10-harsh
+  // 3 kicks lowered 9 per-flight oracles (by up to 6 %), the mean by 0.75 %, at 2.5x the time.
+  int kicks = 0;
+  double kick_factor = 10.0;
   bool progress = true;             // LOG(INFO) per start and per iteration
   // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six
   // r_sigma stay at their start, held constant (a SubsetManifold), and only Q is solved.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -122,6 +123,33 @@ TEST(Oracle, ReportsTheSolverRecord) {
   const Json json = TuneResultToJson(result);
   ASSERT_NE(json.Find("rmse_total_m"), nullptr);
   EXPECT_DOUBLE_EQ(json.Find("rmse_total_m")->number(), result.rmse_after_m);
+}
+
+// Kicks (opt-in basin hopping) are kept only when they end lower: with the same seeds, N + 1
+// kicks repeat the N and add one, so the result can only go down as kicks are added. On
+// this flight the second kick ends higher (3.604 against 3.567 m), so keeping it
+// unconditionally fails here.
+TEST(Oracle, KicksKeepOnlyLowerBasins) {
+  const std::vector<CartesianTrack> tracks = {Flight(150, 15.0, 3.0, 11)};
+  TuneOptions options = QuietOptions();
+  options.starts = 1;
+  options.max_iterations = 10;
+  options.polish_max_iterations = 5;
+  options.perturbation_rounds = 1;
+  double previous_m = std::numeric_limits<double>::infinity();
+  for (int kicks = 0; kicks <= 2; ++kicks) {
+    options.kicks = kicks;
+    const TuneResult result = TuneOracle(tracks, ImmParameters(), options);
+    EXPECT_LE(result.rmse_after_m, previous_m) << kicks << " kicks";
+    EXPECT_NEAR(result.rmse_after_m, FilterRmse(tracks, result.parameters),
+                1e-9 * result.rmse_after_m);
+    int kick_solves = 0;
+    for (const StartReport& start : result.starts) {
+      kick_solves += start.label.rfind("kick ", 0) == 0;
+    }
+    EXPECT_EQ(kick_solves, kicks);
+    previous_m = result.rmse_after_m;
+  }
 }
 
 // Margin: the joint fit's mean RMSE over its training flights may exceed the mean of the
