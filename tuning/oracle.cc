@@ -128,9 +128,10 @@ StartReport Report(const std::string& label, const LocalSolve& solve) {
   return report;
 }
 
-// The oracle's state between its stages: the best point so far, and the counters the
-// stages share (perturbation rounds are numbered over the whole solve: round r draws with
-// seed r, kick k with seed kKickSeedBase + k).
+// The oracle's stages over one pool: screening, LM solves, the descent (perturbation
+// rounds, polish, rounds) and the clouds, recording every LM solve and iteration in the
+// TuneResult. Perturbation rounds are numbered over the whole solve (round r draws with
+// seed r); kick k's cloud draws with seed kKickSeedBase + k.
 class OracleSearch {
  public:
   static constexpr std::uint64_t kKickSeedBase = 1000;
@@ -145,8 +146,8 @@ class OracleSearch {
                               options_.observation_noise);
   }
 
-  // The candidates of tuning/multi_start.h around `base`, screened by one double pass each;
-  // the indices of the `count` best.
+  // The candidates of tuning/multi_start.h around `base`, each screened by one double pass
+  // (`screened`, in candidate order); `selected` gets the indices of the `count` best.
   std::vector<StartCandidate> Candidates(const NoiseParameters<double>& base,
                                          const std::optional<NoiseParameters<double>>& init,
                                          int count, std::vector<double>* screened,
