@@ -22,9 +22,11 @@
 namespace adsbtrack {
 namespace {
 
-// Positions of r_sigma in Theta's flat order (core/noise_parameters.h).
-std::vector<int> ObservationSigmaIndices() {
+// The components of Theta every stage holds constant: with kTrueColumns the positions of
+// r_sigma in Theta's flat order (core/noise_parameters.h), otherwise none.
+std::vector<int> HeldSigmas(ObservationNoiseSource source) {
   std::vector<int> indices;
+  if (source != ObservationNoiseSource::kTrueColumns) return indices;
   for (int i = kThetaSize - kObsDim; i < kThetaSize; ++i) indices.push_back(i);
   return indices;
 }
@@ -70,9 +72,9 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
     problem.SetParameterLowerBound(solve.log_sigma.data(), i, options.bounds.lower(i));
     problem.SetParameterUpperBound(solve.log_sigma.data(), i, options.bounds.upper(i));
   }
-  if (options.observation_noise == ObservationNoiseSource::kTrueColumns) {
-    problem.SetManifold(solve.log_sigma.data(),
-                        new ceres::SubsetManifold(kThetaSize, ObservationSigmaIndices()));
+  const std::vector<int> held = HeldSigmas(options.observation_noise);
+  if (!held.empty()) {
+    problem.SetManifold(solve.log_sigma.data(), new ceres::SubsetManifold(kThetaSize, held));
   }
   ceres::Solver::Options solver;
   solver.minimizer_type = ceres::TRUST_REGION;
@@ -179,9 +181,7 @@ class OracleSearch {
     polish.progress = options_.progress;
     polish.label = "polish " + *label;
     polish.observation_noise = options_.observation_noise;
-    if (options_.observation_noise == ObservationNoiseSource::kTrueColumns) {
-      polish.held = ObservationSigmaIndices();
-    }
+    polish.held = HeldSigmas(options_.observation_noise);
     const BfgsPolishResult polished = PolishWithBfgs(tracks_, settings_, options_.run,
                                                      residual_scale_, options_.bounds, theta,
                                                      polish);
@@ -204,11 +204,15 @@ class OracleSearch {
     cloud.seed = seed;
     cloud.threads = options_.threads;
     cloud.observation_noise = options_.observation_noise;
-    if (options_.observation_noise == ObservationNoiseSource::kTrueColumns) {
-      cloud.held = ObservationSigmaIndices();
-    }
+    cloud.held = HeldSigmas(options_.observation_noise);
     return BestOfPerturbationCloud(tracks_, settings_, options_.run, options_.bounds, theta,
                                    cloud);
+  }
+
+  // Adds a local solve to the result's record (starts, iterations).
+  void Record(const std::string& label, const LocalSolve& solve) {
+    result_->starts.push_back(Report(label, solve));
+    result_->iterations += result_->starts.back().iterations;
   }
 
   const std::string& termination() const { return termination_; }
@@ -236,11 +240,6 @@ class OracleSearch {
       *rmse_m = solved_lower ? solved_m : lower.rmse_m;
       if (after_polish) termination_ = *label + ", LM " + Termination(solve.summary);
     }
-  }
-
-  void Record(const std::string& label, const LocalSolve& solve) {
-    result_->starts.push_back(Report(label, solve));
-    result_->iterations += result_->starts.back().iterations;
   }
 
   const std::vector<CartesianTrack>& tracks_;
@@ -290,8 +289,7 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   });
   size_t best = 0;
   for (size_t s = 0; s < solves.size(); ++s) {
-    result.starts.push_back(Report(candidates[selected[s]].label, solves[s]));
-    result.iterations += result.starts.back().iterations;
+    search.Record(candidates[selected[s]].label, solves[s]);
     if (solves[s].summary.final_cost < solves[best].summary.final_cost) best = s;
   }
   std::string label = candidates[selected[best]].label;
@@ -335,8 +333,9 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   result.best_start = label;
   result.termination = termination;
   result.parameters.noise = FromLogSigma(theta.data());
-  result.rmse_after_m =
-      EvaluatePooledRmse(tracks, settings, options.run, result.parameters.noise, source);
+  // Every stage sets rmse_m by EvaluatePooledRmse at theta itself (OracleSearch::Rmse or
+  // the cloud's own evaluation), so it is the figure `filter --params` reproduces.
+  result.rmse_after_m = rmse_m;
   result.final_objective = result.rmse_after_m;
   result.time_s = SecondsSince(begin);
   return result;

@@ -65,6 +65,19 @@ void ExpectNotBeatenByPerturbationCloud(const std::vector<CartesianTrack>& track
   }
 }
 
+// `tune --input=data/<file>` as the command loads and tunes it (defaults), judged by the
+// filter path: the reported RMSE is the filter's, below `bound_m`, and not beaten by the cloud.
+void ExpectCommittedFlightOracle(const std::string& file, double bound_m) {
+  const std::string path = std::string(ADSBTRACK_SOURCE_DIR) + "/data/" + file;
+  const std::vector<CartesianTrack> tracks = LoadTracks(path, "auto", LoadOptions()).tracks;
+  ASSERT_EQ(tracks.size(), 1u);
+  const TuneResult oracle = TuneOracle(tracks, ImmParameters(), QuietOptions());
+  const double oracle_rmse = FilterRmse(tracks, oracle.parameters);
+  EXPECT_NEAR(oracle.rmse_after_m, oracle_rmse, 1e-9 * oracle_rmse);
+  EXPECT_LT(oracle_rmse, bound_m);
+  ExpectNotBeatenByPerturbationCloud(tracks, oracle.parameters, oracle_rmse);
+}
+
 TEST(Oracle, IsNotBeatenByAPerturbationCloud) {
   const std::vector<CartesianTrack> tracks = {Flight(500, 20.0, 3.0, 11)};
   const TuneResult oracle = TuneOracle(tracks, ImmParameters(), QuietOptions());
@@ -78,14 +91,7 @@ TEST(Oracle, IsNotBeatenByAPerturbationCloud) {
 // --input=data/uav10/flight10.csv` loads and tunes it (defaults), judged by the filter path.
 // Measured: oracle 3.59288 m, best of the 40 perturbed sets 3.6082 m.
 TEST(Oracle, CommittedTestFlightIsNotBeatenByAPerturbationCloud) {
-  const std::string path = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10/flight10.csv";
-  const std::vector<CartesianTrack> tracks = LoadTracks(path, "auto", LoadOptions()).tracks;
-  ASSERT_EQ(tracks.size(), 1u);
-  const TuneResult oracle = TuneOracle(tracks, ImmParameters(), QuietOptions());
-  const double oracle_rmse = FilterRmse(tracks, oracle.parameters);
-  EXPECT_NEAR(oracle.rmse_after_m, oracle_rmse, 1e-9 * oracle_rmse);
-  EXPECT_LT(oracle_rmse, 3.7);  // the bench's empirical filter: 3.88 m
-  ExpectNotBeatenByPerturbationCloud(tracks, oracle.parameters, oracle_rmse);
+  ExpectCommittedFlightOracle("uav10/flight10.csv", 3.7);  // bench's empirical: 3.88 m
 }
 
 // A flight whose RMSE surface is rough (uav10-harsh flight07: gated outliers, dropped and
@@ -93,14 +99,7 @@ TEST(Oracle, CommittedTestFlightIsNotBeatenByAPerturbationCloud) {
 // 40 perturbations by up to 1.5x were lower (4.420 m). The perturbation rounds
 // (tuning/perturbation_cloud.h) take it to 4.278 m, which this cloud does not beat.
 TEST(Oracle, RoughSurfaceFlightIsNotBeatenByAPerturbationCloud) {
-  const std::string path = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10-harsh/flight07.csv";
-  const std::vector<CartesianTrack> tracks = LoadTracks(path, "auto", LoadOptions()).tracks;
-  ASSERT_EQ(tracks.size(), 1u);
-  const TuneResult oracle = TuneOracle(tracks, ImmParameters(), QuietOptions());
-  const double oracle_rmse = FilterRmse(tracks, oracle.parameters);
-  EXPECT_NEAR(oracle.rmse_after_m, oracle_rmse, 1e-9 * oracle_rmse);
-  EXPECT_LT(oracle_rmse, 4.35);
-  ExpectNotBeatenByPerturbationCloud(tracks, oracle.parameters, oracle_rmse);
+  ExpectCommittedFlightOracle("uav10-harsh/flight07.csv", 4.35);
 }
 
 TEST(Oracle, ReportsTheSolverRecord) {
