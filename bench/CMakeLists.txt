@@ -21,6 +21,10 @@ target_compile_definitions(adsbtrack PRIVATE
 target_link_libraries(adsbtrack PRIVATE adsbtrack_tuning adsbtrack_data adsbtrack_core gflags
                       glog::glog ${CMAKE_DL_LIBS} adsbtrack_warnings)
 add_dependencies(adsbtrack adsbtrack_figures)
+get_property(ADSBTRACK_IMM_MODULES GLOBAL PROPERTY ADSBTRACK_IMM_MODULES)
+if(ADSBTRACK_IMM_MODULES)
+  add_dependencies(adsbtrack ${ADSBTRACK_IMM_MODULES})
+endif()
 
 if(ADSBTRACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -32,6 +36,9 @@ if(ADSBTRACK_BUILD_BENCHMARKS)
   add_executable(imm_benchmark imm_benchmark.cc)
   target_link_libraries(imm_benchmark PRIVATE adsbtrack_core benchmark::benchmark
                         adsbtrack_warnings adsbtrack_inlining)
+  if(ADSBTRACK_IMM_MODULES)
+    add_dependencies(imm_benchmark ${ADSBTRACK_IMM_MODULES})
+  endif()
   # Network inference cost per measurement (LSTM step, heads), double and float.
   add_executable(rnn_benchmark rnn_benchmark.cc)
   target_link_libraries(rnn_benchmark PRIVATE adsbtrack_core benchmark::benchmark

@@ -19,6 +19,7 @@
 #include "core/io/estimate_csv.h"
 #include "core/io/json.h"
 #include "core/io/params_json.h"
+#include "core/isa/imm_dispatch.h"
 #include "core/metrics.h"
 #include "core/row_progress.h"
 #include "core/rnn/model_file.h"
@@ -32,21 +33,25 @@ DEFINE_string(model, "", "RNN model file (for --method=rnn)");
 namespace adsbtrack {
 namespace {
 
-void RunMethod(const std::string& method, const CartesianTrack& track,
-               const ImmParameters& params, const RunOptions& options,
-               const rnn::RnnModel* model, FilterRun* run, RowProgress* progress) {
-  if (method == "raw") return RunRaw(track, run, progress);
-  if (method == "rnn") {  // the model carries its base sigmas and IMM settings
-    return rnn::RunRnnFilter(track, *model, rnn::ModelFeatureSet(*model, FLAGS_model),
-                             rnn::TrainedImmSettings(*model, FLAGS_model), options, run,
-                             progress);
-  }
-  if (method == "adaptive") {
+// Returns the instruction set the IMM ran on (isa::RunConstantImm: only the constant-noise
+// method has modules; the others run the portable code).
+isa::Isa RunMethod(const std::string& method, isa::Isa requested_isa,
+                   const CartesianTrack& track, const ImmParameters& params,
+                   const RunOptions& options, const rnn::RnnModel* model, FilterRun* run,
+                   RowProgress* progress) {
+  if (method == "raw") {
+    RunRaw(track, run, progress);
+  } else if (method == "rnn") {  // the model carries its base sigmas and IMM settings
+    rnn::RunRnnFilter(track, *model, rnn::ModelFeatureSet(*model, FLAGS_model),
+                      rnn::TrainedImmSettings(*model, FLAGS_model), options, run, progress);
+  } else if (method == "adaptive") {
     AdaptiveObservationNoise provider(params.noise, params.settings);
-    return RunImm(track, params.settings, options, &provider, run, progress);
+    RunImm(track, params.settings, options, &provider, run, progress);
+  } else {
+    return isa::RunConstantImm(requested_isa, track, params.settings, options, params.noise,
+                               run, progress);
   }
-  ConstantNoise provider(params.noise);
-  RunImm(track, params.settings, options, &provider, run, progress);
+  return isa::Isa::kPortable;
 }
 
 }  // namespace
@@ -68,6 +73,7 @@ int RunFilterCommand() {
   }
   RunOptions options;
   options.gap_s = FLAGS_gap_s;
+  const isa::Isa requested_isa = isa::IsaFromEnvironment();
 
   LoadOptions load_options;
   load_options.csv.strict = FLAGS_strict;
@@ -83,6 +89,7 @@ int RunFilterCommand() {
   std::vector<FilterRun> runs(n_tracks);
   std::vector<RowProgress> progress(n_tracks);
   std::exception_ptr filter_error;
+  isa::Isa isa_used = isa::Isa::kPortable;
   std::vector<EstimateTrack> estimate_tracks;
   for (size_t i = 0; i < n_tracks; ++i) {
     estimate_tracks.push_back({&inputs.tracks[i], &runs[i],
@@ -94,8 +101,8 @@ int RunFilterCommand() {
       size_t i = 0;
       try {
         for (; i < n_tracks; ++i) {
-          RunMethod(FLAGS_method, inputs.tracks[i], params, options, model ? &*model : nullptr,
-                    &runs[i], &progress[i]);
+          isa_used = RunMethod(FLAGS_method, requested_isa, inputs.tracks[i], params, options,
+                               model ? &*model : nullptr, &runs[i], &progress[i]);
         }
       } catch (...) {
         filter_error = std::current_exception();
@@ -130,6 +137,7 @@ int RunFilterCommand() {
     }
     Json json = ErrorMetricsToJson(ComputeErrorMetrics(pooled, pooled_run));
     json.Set("method", Json(FLAGS_method));
+    json.Set("isa", Json(isa::IsaName(isa_used)));
     json.Set("tracks", Json(static_cast<int>(inputs.tracks.size())));
     json.Set("messages", Json(static_cast<int>(pooled.samples.size())));
     json.Set("rows_read", Json(inputs.report.rows_read));

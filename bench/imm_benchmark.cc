@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/imm_filter.h"
+#include "core/isa/imm_dispatch.h"
 #include "core/track_filter.h"
 
 namespace adsbtrack {
@@ -63,6 +64,25 @@ void BM_FilterFlight100k(benchmark::State& state) {
                           static_cast<int64_t>(track.samples.size()));
 }
 BENCHMARK(BM_FilterFlight100k)->Unit(benchmark::kMillisecond);
+
+// The same run as `adsbtrack filter --method=imm` does it: on the best instruction set this
+// CPU runs (core/isa/imm_dispatch.h; ADSBTRACK_ISA chooses). The label says which ran.
+void BM_FilterFlight100kDispatched(benchmark::State& state) {
+  const CartesianTrack track = SyntheticTrack(100000);
+  const ImmParameters params;
+  const isa::Isa requested = isa::IsaFromEnvironment();
+  isa::Isa used = isa::Isa::kPortable;
+  for (auto _ : state) {
+    FilterRun run;
+    used = isa::RunConstantImm(requested, track, params.settings, RunOptions(), params.noise,
+                               &run);
+    benchmark::DoNotOptimize(run.rows.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(track.samples.size()));
+  state.SetLabel(isa::IsaName(used));
+}
+BENCHMARK(BM_FilterFlight100kDispatched)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace adsbtrack

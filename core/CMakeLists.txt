@@ -34,6 +34,9 @@ target_include_directories(adsbtrack_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_
 # Network inference (LSTM/FC/PReLU) for the RNN-enhanced filter.
 include(${CMAKE_CURRENT_SOURCE_DIR}/rnn/rnn.cmake OPTIONAL)
 
+# The constant-noise IMM for newer instruction sets, loaded at run time by `filter`.
+include(${CMAKE_CURRENT_SOURCE_DIR}/isa/isa.cmake)
+
 # Position-independent: the figures plugin (plots/CMakeLists.txt) links this library into a
 # shared module.
 set_target_properties(adsbtrack_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -18,9 +18,12 @@ namespace fs = std::filesystem;
 class FilterCli : public adsbtrack::testing::TempDirTest {
  protected:
   // Runs the binary; returns the exit status and captures stderr.
-  int Run(const std::string& args, std::string* err = nullptr) {
+  // `environment`: NAME=VALUE assignments put before the command.
+  int Run(const std::string& args, std::string* err = nullptr,
+          const std::string& environment = "") {
     const std::string err_path = (dir_ / "stderr.txt").string();
-    const std::string command = std::string(ADSBTRACK_BINARY) + " " + args + " 2>" + err_path;
+    const std::string command = (environment.empty() ? "" : environment + " ") +
+                                std::string(ADSBTRACK_BINARY) + " " + args + " 2>" + err_path;
     const int status = std::system(command.c_str());
     if (err != nullptr) {
       std::ifstream in(err_path);
@@ -122,6 +125,69 @@ TEST_F(FilterCli, MetricsReportTheErrorFiguresAgainstTruth) {
   // Raw error is +-3 m in x only: rmse_x = 3, rmse_total = 3 / sqrt(3).
   EXPECT_NE(json.str().find("\"rmse_x_m\": 3,"), std::string::npos) << json.str();
   EXPECT_NE(json.str().find("\"n\": 50"), std::string::npos) << json.str();
+}
+
+// ADSBTRACK_ISA (core/isa/imm_dispatch.h): the module's estimate is the portable one to
+// rounding, the metrics say which ran, and an unknown value is a usage error.
+TEST_F(FilterCli, InstructionSetModulesGiveThePortableEstimate) {
+  std::string text = "t,x,y,z,vx,vy,vz,tx,ty,tz,tvx,tvy,tvz\n";
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.7 * k + 0.3 * (k % 3);
+    const double noise = (k % 2 == 0) ? 3.0 : -3.0;
+    text += std::to_string(t) + "," + std::to_string(20.0 * t + noise) + "," +
+            std::to_string(0.01 * t * t - noise) + ",100,20," + std::to_string(0.02 * t) + ",0," +
+            std::to_string(20.0 * t) + "," + std::to_string(0.01 * t * t) + ",100,20," +
+            std::to_string(0.02 * t) + ",0\n";
+  }
+  const std::string input = Write("c.csv", text);
+  auto run = [&](const std::string& isa, std::string* estimate, std::string* metrics_text) {
+    const std::string output = (dir_ / ("o-" + isa + ".csv")).string();
+    const std::string metrics = (dir_ / ("m-" + isa + ".json")).string();
+    std::string err;
+    const int status = Run("filter --input=" + input + " --output=" + output + " --metrics=" +
+                               metrics,
+                           &err, "ADSBTRACK_ISA=" + isa);
+    std::ifstream e(output), m(metrics);
+    std::stringstream e_text, m_text;
+    e_text << e.rdbuf();
+    m_text << m.rdbuf();
+    *estimate = e_text.str();
+    *metrics_text = m_text.str();
+    return status;
+  };
+  std::string portable, portable_metrics, best, best_metrics;
+  ASSERT_EQ(run("portable", &portable, &portable_metrics), 0);
+  ASSERT_EQ(run("auto", &best, &best_metrics), 0);
+  EXPECT_NE(portable_metrics.find("\"isa\": \"portable\""), std::string::npos);
+  EXPECT_NE(best_metrics.find("\"isa\": \""), std::string::npos) << best_metrics;
+  // Same rows, every number within 1e-6 (printed with up to 17 digits).
+  std::istringstream a(portable), b(best);
+  std::string line_a, line_b;
+  int rows = 0;
+  while (std::getline(a, line_a)) {
+    ASSERT_TRUE(std::getline(b, line_b));
+    std::istringstream fa(line_a), fb(line_b);
+    std::string cell_a, cell_b;
+    while (std::getline(fa, cell_a, ',')) {
+      ASSERT_TRUE(std::getline(fb, cell_b, ','));
+      char* end_a = nullptr;
+      const double va = std::strtod(cell_a.c_str(), &end_a);
+      if (end_a == cell_a.c_str() || *end_a != '\0') {
+        EXPECT_EQ(cell_a, cell_b);  // header, flags
+      } else {
+        EXPECT_NEAR(va, std::strtod(cell_b.c_str(), nullptr), 1e-6) << line_a;
+      }
+    }
+    ++rows;
+  }
+  EXPECT_FALSE(std::getline(b, line_b));
+  EXPECT_EQ(rows, 401);
+
+  const std::string output = (dir_ / "bad-isa.csv").string();
+  std::string err;
+  EXPECT_EQ(Run("filter --input=" + input + " --output=" + output, &err, "ADSBTRACK_ISA=sse9"), 2);
+  EXPECT_NE(err.find("ADSBTRACK_ISA must be"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(output));
 }
 
 // Every feed format through `filter --format=auto`: finite estimates per aircraft.
