@@ -21,9 +21,9 @@ target_compile_definitions(adsbtrack PRIVATE
 target_link_libraries(adsbtrack PRIVATE adsbtrack_tuning adsbtrack_data adsbtrack_core gflags
                       glog::glog ${CMAKE_DL_LIBS} adsbtrack_warnings)
 add_dependencies(adsbtrack adsbtrack_figures)
-get_property(ADSBTRACK_IMM_MODULES GLOBAL PROPERTY ADSBTRACK_IMM_MODULES)
-if(ADSBTRACK_IMM_MODULES)
-  add_dependencies(adsbtrack ${ADSBTRACK_IMM_MODULES})
+get_property(ADSBTRACK_ISA_MODULES GLOBAL PROPERTY ADSBTRACK_ISA_MODULES)
+if(ADSBTRACK_ISA_MODULES)
+  add_dependencies(adsbtrack ${ADSBTRACK_ISA_MODULES})
 endif()
 
 if(ADSBTRACK_BUILD_BENCHMARKS)
@@ -36,8 +36,8 @@ if(ADSBTRACK_BUILD_BENCHMARKS)
   add_executable(imm_benchmark imm_benchmark.cc)
   target_link_libraries(imm_benchmark PRIVATE adsbtrack_core benchmark::benchmark
                         adsbtrack_warnings adsbtrack_inlining)
-  if(ADSBTRACK_IMM_MODULES)
-    add_dependencies(imm_benchmark ${ADSBTRACK_IMM_MODULES})
+  if(ADSBTRACK_ISA_MODULES)
+    add_dependencies(imm_benchmark ${ADSBTRACK_ISA_MODULES})
   endif()
   # Network inference cost per measurement (LSTM step, heads), double and float.
   add_executable(rnn_benchmark rnn_benchmark.cc)
@@ -47,4 +47,7 @@ if(ADSBTRACK_BUILD_BENCHMARKS)
   add_executable(oracle_benchmark oracle_benchmark.cc)
   target_link_libraries(oracle_benchmark PRIVATE adsbtrack_tuning benchmark::benchmark
                         adsbtrack_warnings)
+  if(ADSBTRACK_ISA_MODULES)
+    add_dependencies(oracle_benchmark ${ADSBTRACK_ISA_MODULES})
+  endif()
 endif()

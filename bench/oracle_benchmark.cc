@@ -5,14 +5,21 @@
 //                             (screening, --starts local LM solves, polish) on one thread
 //   BM_OracleOneStart         the same with one start and no polish: screening and a single
 //                             local LM solve (what one solve costs; not the oracle's design)
+//   ...Dispatched             the same as `adsbtrack tune` runs them: the Jet passes in the
+//                             best module this CPU runs (tuning/rmse_dispatch.h;
+//                             ADSBTRACK_ISA chooses; the label says which); the others
+//                             are the portable code, TuneOptions' default
 // Target: BM_OracleSolve <= 1 s on one core.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "core/isa/isa.h"
 #include "tuning/oracle.h"
+#include "tuning/rmse_dispatch.h"
 #include "tuning/rmse_objective.h"
 #include "tuning/synthetic_track.h"
 
@@ -35,12 +42,13 @@ void BM_RmseObjectiveDouble(benchmark::State& state) {
 }
 BENCHMARK(BM_RmseObjectiveDouble)->Arg(1000)->Unit(benchmark::kMillisecond);
 
-void BM_RmseJacobian(benchmark::State& state) {
+void RunJacobianBenchmark(benchmark::State& state, isa::Isa requested) {
   const std::vector<CartesianTrack> tracks = Flight(static_cast<int>(state.range(0)));
   const ImmParameters params;
   const int n = TotalTruthRows(tracks);
-  std::unique_ptr<ceres::CostFunction> cost(NewRmseCostFunction(
-      &tracks[0], params.settings, RunOptions(), 1.0 / std::sqrt(3.0 * n)));
+  const isa::Isa used = isa::ResolveRmseIsa(requested);
+  std::unique_ptr<ceres::CostFunction> cost(isa::NewRmseCostFunctionOn(
+      used, &tracks[0], params.settings, RunOptions(), 1.0 / std::sqrt(3.0 * n)));
   const LogSigmaVector log_sigma = ToLogSigma(params.noise);
   const double* parameters[] = {log_sigma.data()};
   std::vector<double> residuals(static_cast<size_t>(cost->num_residuals()));
@@ -49,8 +57,16 @@ void BM_RmseJacobian(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(cost->Evaluate(parameters, residuals.data(), jacobians));
   }
+  state.SetLabel(isa::IsaName(used));
 }
+
+void BM_RmseJacobian(benchmark::State& state) { RunJacobianBenchmark(state, isa::Isa::kPortable); }
 BENCHMARK(BM_RmseJacobian)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+void BM_RmseJacobianDispatched(benchmark::State& state) {
+  RunJacobianBenchmark(state, isa::IsaFromEnvironment());
+}
+BENCHMARK(BM_RmseJacobianDispatched)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 // TuneOracle on the synthetic flight with `options` (one thread, no progress lines); the
 // final RMSE and the solver iterations become counters.
@@ -60,17 +76,27 @@ void RunOracleBenchmark(benchmark::State& state, TuneOptions options) {
   options.progress = false;
   double rmse_m = 0.0;
   int iterations = 0;
+  std::string used;
   for (auto _ : state) {
     const TuneResult result = TuneOracle(tracks, ImmParameters(), options);
     rmse_m = result.rmse_after_m;
     iterations = result.iterations;
+    used = result.isa;
   }
   state.counters["rmse_total_m"] = rmse_m;
   state.counters["iterations"] = iterations;
+  state.SetLabel(used);
 }
 
 void BM_OracleSolve(benchmark::State& state) { RunOracleBenchmark(state, TuneOptions()); }
 BENCHMARK(BM_OracleSolve)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_OracleSolveDispatched(benchmark::State& state) {
+  TuneOptions options;
+  options.isa = isa::IsaFromEnvironment();
+  RunOracleBenchmark(state, options);
+}
+BENCHMARK(BM_OracleSolveDispatched)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_OracleOneStart(benchmark::State& state) {
   TuneOptions options;

@@ -11,6 +11,7 @@ set(ADSBTRACK_TUNING_SOURCES
   multi_start.cc
   oracle.cc
   perturbation_cloud.cc
+  rmse_dispatch.cc
   rmse_objective.cc
   synthetic_track.cc
   tune_result.cc
@@ -19,3 +20,10 @@ add_library(adsbtrack_tuning STATIC ${ADSBTRACK_TUNING_SOURCES})
 target_link_libraries(adsbtrack_tuning
   PUBLIC adsbtrack_core Ceres::ceres Threads::Threads
   PRIVATE adsbtrack_warnings adsbtrack_inlining)
+
+# The oracle's Jet pass for AVX2 and AVX-512 (tuning/isa/rmse_module.h), loaded by `tune`.
+adsbtrack_add_isa_modules(adsbtrack_rmse
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/isa/rmse_module.cc
+          ${CMAKE_CURRENT_SOURCE_DIR}/rmse_objective.cc
+          ${PROJECT_SOURCE_DIR}/core/track_filter.cc
+  LIBS Ceres::ceres)

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "tuning/multi_start.h"
+#include "tuning/rmse_dispatch.h"
 #include "tuning/rmse_objective.h"
 #include "tuning/solver_progress.h"
 
@@ -26,14 +27,14 @@ class PooledRmseFunction : public ceres::FirstOrderFunction {
  public:
   PooledRmseFunction(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
                      const RunOptions& run, double residual_scale, ObservationNoiseSource source,
-                     const LogSigmaBounds& bounds, int threads)
+                     const LogSigmaBounds& bounds, int threads, isa::Isa isa)
       : bounds_(bounds), threads_(threads) {
     for (const CartesianTrack& track : tracks) {
       if (CountTruthRows(track) == 0) continue;
       blocks_.emplace_back();
       Block& block = blocks_.back();
       block.cost.reset(
-          NewRmseCostFunction(&track, settings, run, residual_scale, source));
+          isa::NewRmseCostFunctionOn(isa, &track, settings, run, residual_scale, source));
       block.residuals.resize(static_cast<size_t>(block.cost->num_residuals()));
       block.jacobian.resize(block.residuals.size() * kThetaSize);
     }
@@ -108,7 +109,8 @@ BfgsPolishResult PolishWithBfgs(const std::vector<CartesianTrack>& tracks,
   }
 
   auto function = std::make_unique<PooledRmseFunction>(
-      tracks, settings, run, residual_scale, options.observation_noise, bounds, options.threads);
+      tracks, settings, run, residual_scale, options.observation_noise, bounds, options.threads,
+      options.isa);
   double start_cost = 0.0;
   if (!function->Evaluate(start.data(), &start_cost, nullptr)) {
     result.initial_cost = result.final_cost = std::numeric_limits<double>::quiet_NaN();

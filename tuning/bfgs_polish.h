@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/flight.h"
+#include "core/isa/isa.h"
 #include "core/noise_parameters.h"
 #include "core/track_filter.h"
 #include "tuning/filter_pass.h"
@@ -40,6 +41,7 @@ struct BfgsPolishOptions {
   std::string label = "polish";
   std::vector<int> held;            // components of theta held at the start (e.g. r_sigma)
   ObservationNoiseSource observation_noise = ObservationNoiseSource::kTheta;
+  isa::Isa isa = isa::Isa::kPortable;  // of the Jet passes (tuning/rmse_dispatch.h)
 };
 
 struct BfgsPolishResult {

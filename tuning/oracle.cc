@@ -16,6 +16,7 @@
 #include "tuning/bfgs_polish.h"
 #include "tuning/multi_start.h"
 #include "tuning/perturbation_cloud.h"
+#include "tuning/rmse_dispatch.h"
 #include "tuning/solver_progress.h"
 #include "tuning/rmse_objective.h"
 
@@ -64,8 +65,9 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   ceres::Problem problem;
   for (const CartesianTrack& track : tracks) {
     if (CountTruthRows(track) == 0) continue;
-    problem.AddResidualBlock(NewRmseCostFunction(&track, settings, options.run, residual_scale,
-                                                 options.observation_noise),
+    problem.AddResidualBlock(isa::NewRmseCostFunctionOn(options.isa, &track, settings,
+                                                        options.run, residual_scale,
+                                                        options.observation_noise),
                              nullptr, solve.log_sigma.data());
   }
   for (int i = 0; i < kThetaSize; ++i) {
@@ -181,6 +183,7 @@ class OracleSearch {
     polish.progress = options_.progress;
     polish.label = "polish " + *label;
     polish.observation_noise = options_.observation_noise;
+    polish.isa = options_.isa;
     polish.held = HeldSigmas(options_.observation_noise);
     const BfgsPolishResult polished = PolishWithBfgs(tracks_, settings_, options_.run,
                                                      residual_scale_, options_.bounds, theta,
@@ -254,8 +257,11 @@ class OracleSearch {
 }  // namespace
 
 TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParameters& initial,
-                      const TuneOptions& options) {
+                      const TuneOptions& requested_options) {
   const auto begin = std::chrono::steady_clock::now();
+  // kAuto resolved once, so that every residual block of every solve runs the same code.
+  TuneOptions options = requested_options;
+  options.isa = isa::ResolveRmseIsa(requested_options.isa);
   const int truth_rows = TotalTruthRows(tracks);
   if (truth_rows == 0) throw std::invalid_argument("TuneOracle: no row with truth");
   const double residual_scale = 1.0 / std::sqrt(3.0 * truth_rows);
@@ -266,6 +272,7 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   result.parameters = initial;
   result.tracks = static_cast<int>(tracks.size());
   result.truth_rows = truth_rows;
+  result.isa = isa::IsaName(options.isa);
   const ObservationNoiseSource source = options.observation_noise;
   result.rmse_before_m =
       EvaluatePooledRmse(tracks, settings, options.run, initial.noise, source);

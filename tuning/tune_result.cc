@@ -16,6 +16,7 @@ Json TuneResultToJson(const TuneResult& result) {
   json.Set("rmse_total_m", Json(result.rmse_after_m));
   json.Set("iterations", Json(result.iterations));
   json.Set("time_s", Json(result.time_s));
+  json.Set("isa", Json(result.isa));
   json.Set("termination", Json(result.termination));
   json.Set("best_start", Json(result.best_start));
   json.Set("tracks", Json(result.tracks));

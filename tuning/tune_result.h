@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/io/json.h"
+#include "core/isa/isa.h"
 #include "core/noise_parameters.h"
 #include "core/track_filter.h"
 #include "tuning/filter_pass.h"
@@ -46,6 +47,9 @@ struct TuneOptions {
   // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six
   // r_sigma stay at their start, held constant (a SubsetManifold), and only Q is solved.
   ObservationNoiseSource observation_noise = ObservationNoiseSource::kTheta;
+  // oracle: the instruction set of the Jet passes (tuning/rmse_dispatch.h). Portable by
+  // default: the same bits on every x86-64 machine (bench, tests); `tune` asks for kAuto.
+  isa::Isa isa = isa::Isa::kPortable;
 };
 
 struct StartReport {
@@ -72,6 +76,7 @@ struct TuneResult {
   int truth_rows = 0;
   int steps = 0;                     // likelihood terms (non-restart samples)
   std::vector<StartReport> starts;
+  std::string isa = "portable";      // oracle: where the Jet passes ran (core/isa/isa.h)
 };
 
 const char* TuneObjectiveName(TuneObjective objective);

@@ -10,7 +10,7 @@
 // for two instruction sets, and the linker keeps either copy (an AVX-512 copy executed on
 // an SSE2-only CPU faults). A module loaded with RTLD_LOCAL and linked -Bsymbolic with
 // hidden visibility keeps its copies to itself; core/isa/imm_dispatch.h picks the module
-// the CPU runs, or the portable code.
+// the CPU runs, or the portable code (core/isa/isa.h).
 //
 // ABI. C++ objects cross the boundary by pointer: both sides are compiled from the same
 // headers by the same compiler, with Eigen's alignment pinned to 16 bytes in the modules
@@ -51,6 +51,7 @@ int adsbtrack_run_constant_imm_v1(std::uint64_t layout_fingerprint, const void* 
 
 namespace adsbtrack::isa {
 
+inline constexpr const char* kImmModuleStem = "adsbtrack_imm";  // lib<stem>_<isa>.so
 inline constexpr const char* kRunConstantImmSymbol = "adsbtrack_run_constant_imm_v1";
 inline constexpr int kModuleLayoutMismatch = 3;
 

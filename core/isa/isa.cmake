@@ -1,32 +1,38 @@
-# The IMM modules of core/isa/imm_module.h: the constant-noise RunImm compiled for
-# x86-64-v3 (AVX2 + FMA) and x86-64-v4 (AVX-512) into build/lib, next to the figures
-# plugin, and the dispatcher that picks one at run time. Included by core/CMakeLists.txt.
-target_sources(adsbtrack_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/imm_dispatch.cc)
+# Shared modules of code compiled for x86-64-v3 (AVX2 + FMA) and x86-64-v4 (AVX-512) into
+# build/lib, next to the figures plugin, loaded at run time by core/isa/isa.h; here the
+# constant-noise IMM of `filter` (core/isa/imm_module.h). Included by core/CMakeLists.txt.
+target_sources(adsbtrack_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/isa.cc
+                                     ${CMAKE_CURRENT_LIST_DIR}/imm_dispatch.cc)
 target_link_libraries(adsbtrack_core PUBLIC ${CMAKE_DL_LIBS})
 
-# A native build (ADSBTRACK_NATIVE) is already compiled for its CPU; elsewhere than x86-64
-# there is nothing to dispatch to.
-if(NOT ADSBTRACK_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  include(CheckCXXCompilerFlag)
+# adsbtrack_add_isa_modules(<stem> SOURCES ... [LIBS ...]): lib<stem>_x86-64-v3.so and
+# lib<stem>_x86-64-v4.so, each every source compiled with that -march. A native build
+# (ADSBTRACK_NATIVE) is already compiled for its CPU, and elsewhere than x86-64 there is
+# nothing to dispatch to: no modules, and the dispatchers run the portable code.
+include(CheckCXXCompilerFlag)
+function(adsbtrack_add_isa_modules stem)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(ADSBTRACK_NATIVE OR NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    return()
+  endif()
   foreach(level v3 v4)
     check_cxx_compiler_flag(-march=x86-64-${level} ADSBTRACK_HAVE_MARCH_X86_64_${level})
     if(NOT ADSBTRACK_HAVE_MARCH_X86_64_${level})
       continue()
     endif()
-    set(module adsbtrack_imm_x86-64-${level})
-    add_library(${module} MODULE
-      ${CMAKE_CURRENT_LIST_DIR}/imm_module.cc
-      ${CMAKE_CURRENT_LIST_DIR}/../track_filter.cc)
+    set(module ${stem}_x86-64-${level})
+    add_library(${module} MODULE ${ARG_SOURCES})
     target_include_directories(${module} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_features(${module} PRIVATE cxx_std_17)
     # Eigen's alignment pinned to the portable build's 16 bytes: the objects that cross the
-    # boundary keep their layout (imm_module.h, LayoutFingerprint).
+    # boundary keep their layout (core/isa/imm_module.h, LayoutFingerprint).
     target_compile_definitions(${module} PRIVATE
       EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
     target_compile_options(${module} PRIVATE -march=x86-64-${level}
                            ${ADSBTRACK_INLINING_OPTIONS})
-    target_link_libraries(${module} PRIVATE Eigen3::Eigen Threads::Threads adsbtrack_warnings)
-    # Everything but the entry point stays inside, and binds to the module's own copies.
+    target_link_libraries(${module} PRIVATE Eigen3::Eigen Threads::Threads ${ARG_LIBS}
+                          adsbtrack_warnings)
+    # Everything but the entry points stays inside, and binds to the module's own copies.
     target_link_options(${module} PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
     if(NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND (ADSBTRACK_SANITIZE OR ADSBTRACK_FUZZ)))
       target_link_options(${module} PRIVATE -Wl,--no-undefined)
@@ -36,6 +42,9 @@ if(NOT ADSBTRACK_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64
       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
     # Built whenever a target that dispatches is (add_dependencies on this list).
-    set_property(GLOBAL APPEND PROPERTY ADSBTRACK_IMM_MODULES ${module})
+    set_property(GLOBAL APPEND PROPERTY ADSBTRACK_ISA_MODULES ${module})
   endforeach()
-endif()
+endfunction()
+
+adsbtrack_add_isa_modules(adsbtrack_imm
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/imm_module.cc ${CMAKE_CURRENT_LIST_DIR}/../track_filter.cc)
