@@ -125,7 +125,9 @@ int RunTrainCommand() {
     tune_options.max_iterations = FLAGS_max_iterations;
     tune_options.polish_max_iterations = FLAGS_polish_iterations;
     tune_options.perturbation_rounds = FLAGS_perturbation_rounds;
+    tune_options.perturbation_samples = FLAGS_perturbation_samples;
     tune_options.kicks = FLAGS_kicks;
+    tune_options.kick_factor = FLAGS_kick_factor;
     tune_options.run = run;
     const TuneResult fit = TuneOracle(train, ImmParameters(), tune_options);
     empirical = fit.parameters;

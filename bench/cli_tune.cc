@@ -14,6 +14,7 @@
 #include "bench/cli_flags.h"
 #include "core/errors.h"
 #include "core/io/json.h"
+#include "core/isa/isa.h"
 #include "core/io/load_tracks.h"
 #include "core/io/params_json.h"
 #include "tuning/likelihood_fit.h"
@@ -32,13 +33,24 @@ DEFINE_int32(max_iterations, 30,
 DEFINE_int32(polish_iterations, 200,
              "tune, train's joint fit (rmse): iterations of the final solve from the best start");
 DEFINE_int32(perturbation_rounds, 4,
-             "tune, train's joint fit (rmse): clouds of 64 points (every sigma times up to "
-             "1.5 either way) before and after the polish, each restarting LM at its best "
+             "tune, train's joint fit (rmse): clouds of --perturbation_samples points (every "
+             "sigma times up to 1.5 either way) before and after the polish, each restarting LM at its best "
              "while that is lower; 0: none");
-DEFINE_int32(kicks, 0,
+DEFINE_int32(perturbation_samples, 64,
+             "tune, train's joint fit (rmse): points per perturbation cloud (each one double "
+             "pass of the filter)");
+// The command's descent adds two local kicks by default (TuneOptions' library default, which
+// `bench` uses, has none): on the 20 flights of uav10 and uav10-harsh the per-flight oracles
+// average 3.5469 m with them against 3.5638 m without (x86-64-v4 module), none is higher, and
+// uav10 flight06's oracle goes from 3.634 m, where 1 of issue #4's 40 perturbations was lower
+// (3.623 m), to 3.541 m, where none of 80 (two seeds) is.
+DEFINE_int32(kicks, 2,
              "tune, train's joint fit (rmse): basin-hopping kicks after the descent (a cloud at "
-             "10x around the best point, LM from the best candidate there, kept when lower); "
-             "3 lowered the 20 uav10 oracles by 0.75 % on average at 2.5x the time");
+             "--kick_factor around the best point, LM from the best candidate there and the "
+             "same descent, kept when lower); 0: none");
+DEFINE_double(kick_factor, 1.5,
+              "tune, train's joint fit (rmse): the spread of a kick's cloud (every sigma times "
+              "up to this either way); 10 jumps to far basins at ~3x the time");
 
 namespace adsbtrack {
 namespace {
@@ -62,7 +74,9 @@ void ValidateIterationFlags() {
   if (FLAGS_max_iterations < 1) throw UsageError("--max_iterations must be >= 1");
   if (FLAGS_polish_iterations < 1) throw UsageError("--polish_iterations must be >= 1");
   if (FLAGS_perturbation_rounds < 0) throw UsageError("--perturbation_rounds must be >= 0");
+  if (FLAGS_perturbation_samples < 1) throw UsageError("--perturbation_samples must be >= 1");
   if (FLAGS_kicks < 0) throw UsageError("--kicks must be >= 0");
+  if (!(FLAGS_kick_factor > 1.0)) throw UsageError("--kick_factor must be > 1");
 }
 
 int RunTuneCommand() {
@@ -87,8 +101,11 @@ int RunTuneCommand() {
   options.max_iterations = FLAGS_max_iterations;
   options.polish_max_iterations = FLAGS_polish_iterations;
   options.perturbation_rounds = FLAGS_perturbation_rounds;
+  options.perturbation_samples = FLAGS_perturbation_samples;
   options.kicks = FLAGS_kicks;
+  options.kick_factor = FLAGS_kick_factor;
   options.run.gap_s = FLAGS_gap_s;
+  options.isa = isa::IsaFromEnvironment();  // the oracle's Jet passes (tuning/rmse_dispatch.h)
   if (!FLAGS_init.empty()) options.init = ReadImmParameters(FLAGS_init).noise;
 
   LoadOptions load_options;

@@ -29,13 +29,14 @@ const std::vector<Command>& AllCommands() {
       {"tune",
        "tune --input=CSV[,CSV...] --output=JSON [--objective=rmse|likelihood] [--params=JSON] "
        "[--init=JSON] [--starts=8] [--threads=2] [--max_iterations=30] [--polish_iterations=200] "
-       "[--perturbation_rounds=4] [--kicks=0]",
+       "[--perturbation_rounds=4] [--perturbation_samples=64] [--kicks=2] [--kick_factor=1.5]",
        "Ceres finds the constant parameters that minimise position RMSE: one flight gives its "
        "oracle (\"perfect\") parameters, several a joint fit (\"empirical\"); "
        "--objective=likelihood fits without truth",
        {"input", "output", "params", "objective", "starts", "threads", "init", "max_iterations",
-        "polish_iterations", "perturbation_rounds", "kicks", "format", "central_meridian_deg",
-        "gap_s", "strict"},
+        "polish_iterations", "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor",
+        "format",
+        "central_meridian_deg", "gap_s", "strict"},
        &RunTuneCommand},
       {"train",
        "train --dataset=DIR/dataset.json --output=MODEL [--epochs=15] [--params=EMPIRICAL.json] "
@@ -44,7 +45,7 @@ const std::vector<Command>& AllCommands() {
        {"dataset", "output", "epochs", "params", "seed", "lr", "l1", "threads", "features",
         "hidden", "window", "sigma_factor", "chunk_windows", "horizon_windows",
         "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations",
-        "perturbation_rounds", "kicks", "gap_s",
+        "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor", "gap_s",
         "strict"},
        &RunTrainCommand},
       {"bench",

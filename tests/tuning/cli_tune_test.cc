@@ -13,6 +13,7 @@
 
 #include "core/io/json.h"
 #include "tests/support/temp_dir_test.h"
+#include "tuning/rmse_dispatch.h"
 #include "tuning/synthetic_track.h"
 
 namespace adsbtrack {
@@ -38,8 +39,10 @@ class CliTune : public testing::TempDirTest {
     return Path(name);
   }
 
-  int Run(const std::string& args) {
-    const std::string command = std::string(ADSBTRACK_BINARY) + " " + args + " >" +
+  // `environment`: NAME=VALUE assignments put before the command.
+  int Run(const std::string& args, const std::string& environment = "") {
+    const std::string command = (environment.empty() ? "" : environment + " ") +
+                                std::string(ADSBTRACK_BINARY) + " " + args + " >" +
                                 Path("stdout.txt") + " 2>" + Path("stderr.txt");
     const int status = std::system(command.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -74,6 +77,9 @@ TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
   ASSERT_NE(params.Find("comment"), nullptr);
   const double tuned = params.Find("comment")->Find("rmse_total_m")->number();
   EXPECT_EQ(params.Find("comment")->Find("kind")->string(), "oracle");
+  // The Jet passes ran in the best module this CPU runs (tuning/rmse_dispatch.h).
+  EXPECT_EQ(params.Find("comment")->Find("isa")->string(),
+            isa::IsaName(isa::ResolveRmseIsa(isa::Isa::kAuto)));
   ASSERT_EQ(Run("filter --input=" + input + " --output=" + Path("e.csv") + " --params=" +
                 Path("p.json") + " --metrics=" + Path("m.json")),
             0)
@@ -86,7 +92,8 @@ TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
 TEST_F(CliTune, JointFitOverSeveralFilesAndInitStart) {
   const std::string a = WriteTrack("a.csv", Flight(200, 5), true);
   const std::string b = WriteTrack("b.csv", Flight(200, 9), true);
-  const std::string short_solves = " --max_iterations=8 --polish_iterations=8";
+  // No kicks (the command's default has two): the bound below counts the starts and polish.
+  const std::string short_solves = " --max_iterations=8 --polish_iterations=8 --kicks=0";
   ASSERT_EQ(Run("tune --input=" + a + " --output=" + Path("a.json") + " --starts=1" +
                 short_solves),
             0)
@@ -127,6 +134,8 @@ TEST_F(CliTune, BadFlagsExitTwo) {
   EXPECT_NE(Stderr().find("--max_iterations"), std::string::npos);
   EXPECT_EQ(Run("tune --input=" + input + out + " --polish_iterations=0"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out + " --no_such_flag=1"), 2);
+  EXPECT_EQ(Run("tune --input=" + input + out, "ADSBTRACK_ISA=avx9"), 2);
+  EXPECT_NE(Stderr().find("ADSBTRACK_ISA must be"), std::string::npos) << Stderr();
   EXPECT_EQ(Run("tune --input=" + input), 2);
   EXPECT_EQ(Run("tune --input=" + input + ",," + out), 2);
   EXPECT_EQ(Run("tune --input=" + Path("missing.csv") + out), 2);
