@@ -34,16 +34,16 @@ DEFINE_int32(polish_iterations, 200,
              "tune, train's joint fit (rmse): iterations of the final solve from the best start");
 DEFINE_int32(perturbation_rounds, 4,
              "tune, train's joint fit (rmse): clouds of --perturbation_samples points (every "
-             "sigma times up to 1.5 either way) before and after the polish, each restarting LM at its best "
-             "while that is lower; 0: none");
+             "sigma times up to 1.5 either way) before and after the polish, each restarting "
+             "LM at its best while that is lower; 0: none");
 DEFINE_int32(perturbation_samples, 64,
              "tune, train's joint fit (rmse): points per perturbation cloud (each one double "
              "pass of the filter)");
 // The command's descent adds two local kicks by default (TuneOptions' library default, which
 // `bench` uses, has none): on the 20 flights of uav10 and uav10-harsh the per-flight oracles
-// average 3.5469 m with them against 3.5638 m without (x86-64-v4 module), none is higher, and
-// uav10 flight06's oracle goes from 3.634 m, where 1 of issue #4's 40 perturbations was lower
-// (3.623 m), to 3.541 m, where none of 80 (two seeds) is.
+// average 3.5469 m with them against 3.5638 m without (x86-64-v4 module), 15 lower and none
+// higher, and uav10 flight06's oracle goes from 3.634 m, where 1 of issue #4's 40
+// perturbations was lower (3.623 m), to 3.541 m, where none of 80 (two seeds) is.
 DEFINE_int32(kicks, 2,
              "tune, train's joint fit (rmse): basin-hopping kicks after the descent (a cloud at "
              "--kick_factor around the best point, LM from the best candidate there and the "

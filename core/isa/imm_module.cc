@@ -3,31 +3,21 @@
 // exported; everything else, Eigen's and libstdc++'s inline code included, stays inside.
 #include "core/isa/imm_module.h"
 
-#include <cstring>
 #include <exception>
 
 #include "core/track_filter.h"
 
-namespace {
-
-void CopyMessage(const char* message, char* error, std::size_t error_size) {
-  if (error == nullptr || error_size == 0) return;
-  std::strncpy(error, message, error_size - 1);
-  error[error_size - 1] = '\0';
-}
-
-}  // namespace
-
 extern "C" __attribute__((visibility("default"))) int adsbtrack_run_constant_imm_v1(
-    std::uint64_t layout_fingerprint, const void* track, const void* settings,
-    const void* options, const void* noise, void* run, void* progress, char* error,
-    std::size_t error_size) {
+    std::uint64_t layout_fingerprint, const void* track, const void* settings, const void* options,
+    const void* noise, void* run, void* progress, char* error, std::size_t error_size) {
+  using adsbtrack::isa::CopyErrorMessage;
   if (layout_fingerprint != adsbtrack::isa::LayoutFingerprint()) {
-    CopyMessage("the IMM module was built with another object layout", error, error_size);
+    CopyErrorMessage("the IMM module was built with another object layout", error, error_size);
     return adsbtrack::isa::kModuleLayoutMismatch;
   }
   try {
-    adsbtrack::ConstantNoise provider(*static_cast<const adsbtrack::NoiseParameters<double>*>(noise));
+    adsbtrack::ConstantNoise provider(
+        *static_cast<const adsbtrack::NoiseParameters<double>*>(noise));
     adsbtrack::RunImm(*static_cast<const adsbtrack::CartesianTrack*>(track),
                       *static_cast<const adsbtrack::ImmSettings*>(settings),
                       *static_cast<const adsbtrack::RunOptions*>(options), &provider,
@@ -35,7 +25,7 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_run_constant_imm
                       static_cast<adsbtrack::RowProgress*>(progress));
     return 0;
   } catch (const std::exception& e) {
-    CopyMessage(e.what(), error, error_size);
+    CopyErrorMessage(e.what(), error, error_size);
     return 1;
   }
 }

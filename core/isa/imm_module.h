@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "core/flight.h"
 #include "core/noise_parameters.h"
@@ -36,8 +37,8 @@ extern "C" {
 // adsbtrack::CartesianTrack, ImmSettings, RunOptions, NoiseParameters<double>, FilterRun
 // and RowProgress (progress may be null). Returns 0 on success; 3 when layout_fingerprint
 // is not the module's own (nothing touched); 1 when RunImm threw (the message, NUL-
-// terminated and truncated to error_size, in `error`; the caller aborts the progress). The symbol name
-// carries the version: a change of the signature is a new symbol.
+// terminated and truncated to error_size, in `error`; the caller aborts the progress). The
+// symbol name carries the version: a change of the signature is a new symbol.
 typedef int (*AdsbtrackRunConstantImmV1)(std::uint64_t layout_fingerprint, const void* track,
                                          const void* settings, const void* options,
                                          const void* noise, void* run, void* progress,
@@ -54,6 +55,13 @@ namespace adsbtrack::isa {
 inline constexpr const char* kImmModuleStem = "adsbtrack_imm";  // lib<stem>_<isa>.so
 inline constexpr const char* kRunConstantImmSymbol = "adsbtrack_run_constant_imm_v1";
 inline constexpr int kModuleLayoutMismatch = 3;
+
+// A module's message into the caller's buffer: NUL-terminated, truncated to error_size.
+inline void CopyErrorMessage(const char* message, char* error, std::size_t error_size) {
+  if (error == nullptr || error_size == 0) return;
+  std::strncpy(error, message, error_size - 1);
+  error[error_size - 1] = '\0';
+}
 
 // FNV-1a over the sizes and alignments of every type that crosses the boundary (directly
 // or as a member) and Eigen's alignment bounds: what -march can change in these layouts.

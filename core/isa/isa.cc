@@ -41,8 +41,11 @@ Loaded Load(Isa isa, const std::string& stem, const char* symbol_name) {
   for (const std::string& path : CandidatePaths(file_name)) {
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
+      // dlerror's message names the file already ("PATH: cannot open shared object ...").
       const char* why = dlerror();
-      loaded.why_not += "\n  " + path + ": " + (why != nullptr ? why : "cannot load");
+      const std::string message = why != nullptr ? why : "cannot load";
+      loaded.why_not += "\n  " + (message.find(path) == std::string::npos ? path + ": " : "") +
+                        message;
       continue;
     }
     void* symbol = dlsym(handle, symbol_name);

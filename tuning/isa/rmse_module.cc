@@ -4,31 +4,20 @@
 
 #include <ceres/ceres.h>
 
-#include <cstring>
 #include <exception>
 #include <string>
 
 #include "core/isa/imm_module.h"
 #include "tuning/rmse_objective.h"
 
-namespace {
-
-void CopyMessage(const char* message, char* error, std::size_t error_size) {
-  if (error == nullptr || error_size == 0) return;
-  std::strncpy(error, message, error_size - 1);
-  error[error_size - 1] = '\0';
-}
-
-}  // namespace
-
 extern "C" __attribute__((visibility("default"))) int adsbtrack_rmse_evaluate_v1(
-    std::uint64_t layout_fingerprint, const void* track, const void* settings,
-    const void* options, double residual_scale, int source, int num_residuals,
-    const double* log_sigma, double* residuals, double* jacobian, char* error,
-    std::size_t error_size) {
+    std::uint64_t layout_fingerprint, const void* track, const void* settings, const void* options,
+    double residual_scale, int source, int num_residuals, const double* log_sigma,
+    double* residuals, double* jacobian, char* error, std::size_t error_size) {
   using adsbtrack::RmseResiduals;
+  using adsbtrack::isa::CopyErrorMessage;
   if (layout_fingerprint != adsbtrack::isa::LayoutFingerprint()) {
-    CopyMessage("the RMSE module was built with another object layout", error, error_size);
+    CopyErrorMessage("the RMSE module was built with another object layout", error, error_size);
     return adsbtrack::isa::kModuleLayoutMismatch;
   }
   if (track == nullptr) return 0;
@@ -38,10 +27,10 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_rmse_evaluate_v1
                           *static_cast<const adsbtrack::RunOptions*>(options), residual_scale,
                           static_cast<adsbtrack::ObservationNoiseSource>(source));
     if (functor.num_residuals() != num_residuals) {
-      CopyMessage(("the track has " + std::to_string(functor.num_residuals()) +
-                   " residuals, the caller expects " + std::to_string(num_residuals))
-                      .c_str(),
-                  error, error_size);
+      CopyErrorMessage(("the track has " + std::to_string(functor.num_residuals()) +
+                        " residuals, the caller expects " + std::to_string(num_residuals))
+                           .c_str(),
+                       error, error_size);
       return 1;
     }
     if (jacobian == nullptr) {
@@ -53,7 +42,7 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_rmse_evaluate_v1
     double* jacobians[] = {jacobian};
     return cost.Evaluate(parameters, residuals, jacobians) ? 0 : adsbtrack::isa::kRmseDiverged;
   } catch (const std::exception& e) {
-    CopyMessage(e.what(), error, error_size);
+    CopyErrorMessage(e.what(), error, error_size);
     return 1;
   }
 }
