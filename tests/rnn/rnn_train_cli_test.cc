@@ -154,7 +154,7 @@ TEST_F(CliTrain, DeterministicForASeedAndIndependentOfThreads) {
 TEST_F(CliTrain, WithoutParamsFitsTheEmpiricalParametersOnTheTrainSplit) {
   WriteDataset(90);
   ASSERT_EQ(Run("train --dataset=" + Path("dataset.json") + " --output=" + Path("m.json") +
-                " --epochs=1 --hidden=8 --max_iterations=5 --polish_iterations=5"),
+                " --epochs=1 --hidden=8 --max_iterations=5 --polish_iterations=5 --kicks=1"),
             0)
       << Stderr();
   const rnn::RnnModel model = rnn::LoadModel(Path("m.json"));

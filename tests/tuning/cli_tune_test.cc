@@ -69,7 +69,7 @@ class CliTune : public testing::TempDirTest {
 TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
   const std::string input = WriteTrack("flight.csv", Flight(400, 3, 150), true);
   ASSERT_EQ(Run("tune --input=" + input + " --output=" + Path("p.json") +
-                " --starts=2 --max_iterations=15 --polish_iterations=30"),
+                " --starts=2 --max_iterations=15 --polish_iterations=30 --kicks=1"),
             0)
       << Stderr();
   EXPECT_NE(Stderr().find("iteration"), std::string::npos);  // progress lines

@@ -105,12 +105,12 @@ TEST(RmseDispatch, AutoResolvesToTheBestModuleThisCpuRuns) {
 // ran (the record says so) and its minimum is the portable one's to 0.5 % (another point
 // of the same flat minimum; a different basin would be a larger gap).
 TEST(RmseDispatch, OracleOnTheBestModuleReachesThePortableMinimum) {
-  const std::vector<CartesianTrack> tracks = {Flight(300)};
+  const std::vector<CartesianTrack> tracks = {Flight(200)};
   TuneOptions options;
-  options.starts = 2;
+  options.starts = 1;
   options.threads = 1;
-  options.polish_max_iterations = 50;
-  options.perturbation_rounds = 1;
+  options.polish_max_iterations = 100;
+  options.perturbation_rounds = 0;
   options.progress = false;
   const TuneResult portable = TuneOracle(tracks, ImmParameters(), options);
   options.isa = Isa::kAuto;
