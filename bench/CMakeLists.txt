@@ -21,10 +21,7 @@ target_compile_definitions(adsbtrack PRIVATE
 target_link_libraries(adsbtrack PRIVATE adsbtrack_tuning adsbtrack_data adsbtrack_core gflags
                       glog::glog ${CMAKE_DL_LIBS} adsbtrack_warnings)
 add_dependencies(adsbtrack adsbtrack_figures)
-get_property(ADSBTRACK_ISA_MODULES GLOBAL PROPERTY ADSBTRACK_ISA_MODULES)
-if(ADSBTRACK_ISA_MODULES)
-  add_dependencies(adsbtrack ${ADSBTRACK_ISA_MODULES})
-endif()
+adsbtrack_depend_on_isa_modules(adsbtrack)
 
 if(ADSBTRACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -36,9 +33,7 @@ if(ADSBTRACK_BUILD_BENCHMARKS)
   add_executable(imm_benchmark imm_benchmark.cc)
   target_link_libraries(imm_benchmark PRIVATE adsbtrack_core benchmark::benchmark
                         adsbtrack_warnings adsbtrack_inlining)
-  if(ADSBTRACK_ISA_MODULES)
-    add_dependencies(imm_benchmark ${ADSBTRACK_ISA_MODULES})
-  endif()
+  adsbtrack_depend_on_isa_modules(imm_benchmark)
   # Network inference cost per measurement (LSTM step, heads), double and float.
   add_executable(rnn_benchmark rnn_benchmark.cc)
   target_link_libraries(rnn_benchmark PRIVATE adsbtrack_core benchmark::benchmark
@@ -47,7 +42,5 @@ if(ADSBTRACK_BUILD_BENCHMARKS)
   add_executable(oracle_benchmark oracle_benchmark.cc)
   target_link_libraries(oracle_benchmark PRIVATE adsbtrack_tuning benchmark::benchmark
                         adsbtrack_warnings)
-  if(ADSBTRACK_ISA_MODULES)
-    add_dependencies(oracle_benchmark ${ADSBTRACK_ISA_MODULES})
-  endif()
+  adsbtrack_depend_on_isa_modules(oracle_benchmark)
 endif()

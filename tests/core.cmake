@@ -14,10 +14,7 @@ adsbtrack_add_test(core_two_halves_test SOURCES core/two_halves_test.cc LIBS ads
 adsbtrack_add_test(core_row_progress_test SOURCES core/row_progress_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_small_ldlt_test SOURCES core/small_ldlt_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_imm_dispatch_test SOURCES core/imm_dispatch_test.cc LIBS adsbtrack_core)
-get_property(ADSBTRACK_ISA_MODULES GLOBAL PROPERTY ADSBTRACK_ISA_MODULES)
-if(ADSBTRACK_ISA_MODULES)
-  add_dependencies(core_imm_dispatch_test ${ADSBTRACK_ISA_MODULES})
-endif()
+adsbtrack_depend_on_isa_modules(core_imm_dispatch_test)
 adsbtrack_add_test(core_huge_page_allocator_test
   SOURCES core/huge_page_allocator_test.cc
   LIBS adsbtrack_core)

@@ -8,10 +8,7 @@ adsbtrack_add_test(tuning_bfgs_polish_test SOURCES tuning/bfgs_polish_test.cc
 adsbtrack_add_test(tuning_oracle_test SOURCES tuning/oracle_test.cc LIBS adsbtrack_tuning)
 adsbtrack_add_test(tuning_rmse_dispatch_test SOURCES tuning/rmse_dispatch_test.cc
                    LIBS adsbtrack_tuning)
-get_property(ADSBTRACK_ISA_MODULES GLOBAL PROPERTY ADSBTRACK_ISA_MODULES)
-if(ADSBTRACK_ISA_MODULES)
-  add_dependencies(tuning_rmse_dispatch_test ${ADSBTRACK_ISA_MODULES})
-endif()
+adsbtrack_depend_on_isa_modules(tuning_rmse_dispatch_test)
 adsbtrack_add_test(tuning_perturbation_cloud_test SOURCES tuning/perturbation_cloud_test.cc
   LIBS adsbtrack_tuning)
 adsbtrack_add_test(tuning_likelihood_test SOURCES tuning/likelihood_test.cc

@@ -41,10 +41,19 @@ function(adsbtrack_add_isa_modules stem)
       PREFIX "lib" OUTPUT_NAME ${module}
       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-    # Built whenever a target that dispatches is (add_dependencies on this list).
+    # adsbtrack_depend_on_isa_modules reads this list.
     set_property(GLOBAL APPEND PROPERTY ADSBTRACK_ISA_MODULES ${module})
   endforeach()
 endfunction()
 
 adsbtrack_add_isa_modules(adsbtrack_imm
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/imm_module.cc ${CMAKE_CURRENT_LIST_DIR}/../track_filter.cc)
+
+# adsbtrack_depend_on_isa_modules(<target>): every module is built whenever <target> is
+# (a target that dispatches at run time, or a test that loads the modules).
+function(adsbtrack_depend_on_isa_modules target)
+  get_property(modules GLOBAL PROPERTY ADSBTRACK_ISA_MODULES)
+  if(modules)
+    add_dependencies(${target} ${modules})
+  endif()
+endfunction()
