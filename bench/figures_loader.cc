@@ -3,29 +3,20 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/isa/isa.h"
 #include "plots/figures_plugin.h"
 
 namespace adsbtrack {
 namespace {
 
 std::vector<std::string> CandidatePaths() {
-  std::vector<std::string> paths;
   if (const char* env = std::getenv("ADSBTRACK_FIGURES_PLUGIN"); env != nullptr && *env) {
-    paths.emplace_back(env);  // the user's choice is the only place tried
-    return paths;
+    return {env};  // the user's choice is the only place tried
   }
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const std::filesystem::path dir = exe.parent_path();
-    paths.push_back((dir.parent_path() / "lib" / kAdsbtrackFiguresLibrary).string());
-    paths.push_back((dir / kAdsbtrackFiguresLibrary).string());
-  }
-  return paths;
+  return isa::LibraryCandidatePaths(kAdsbtrackFiguresLibrary);
 }
 
 // The entry point, resolved once per process; the module stays loaded until exit.

@@ -10,18 +10,16 @@
 namespace adsbtrack::isa {
 namespace {
 
-// The module's entry when it loads and accepts LayoutFingerprint(); else nullptr and why.
-AdsbtrackRmseEvaluateV1 Entry(Isa isa, std::string* why_not) {
-  const auto entry = reinterpret_cast<AdsbtrackRmseEvaluateV1>(
-      ModuleSymbol(isa, kRmseModuleStem, kRmseEvaluateSymbol, why_not));
-  if (entry == nullptr) return nullptr;
+// ChooseModule's acceptance: the module's layout check (rmse_module.h, track == nullptr).
+bool AcceptsLayout(void* symbol, std::string* why_not) {
   char error[256] = {0};
-  if (entry(LayoutFingerprint(), nullptr, nullptr, nullptr, 0.0, 0, 0, nullptr, nullptr,
-            nullptr, error, sizeof(error)) != 0) {
-    *why_not = error;
-    return nullptr;
+  if (reinterpret_cast<AdsbtrackRmseEvaluateV1>(symbol)(LayoutFingerprint(), nullptr, nullptr,
+                                                        nullptr, 0.0, 0, 0, nullptr, nullptr,
+                                                        nullptr, error, sizeof(error)) == 0) {
+    return true;
   }
-  return entry;
+  *why_not = error;
+  return false;
 }
 
 // One track's residual block, evaluated in the module (rmse_module.h's contract).
@@ -60,30 +58,20 @@ class ModuleRmseCostFunction final : public ceres::CostFunction {
 }  // namespace
 
 Isa ResolveRmseIsa(Isa requested) {
-  if (requested == Isa::kPortable) return Isa::kPortable;
-  std::string why_not;
-  for (const Isa isa : kModuleIsas) {
-    if (requested != Isa::kAuto && requested != isa) continue;
-    std::string module_why_not;
-    if (Entry(isa, &module_why_not) != nullptr) return isa;
-    why_not += std::string("\n") + IsaName(isa) + ": " + module_why_not;
-  }
-  if (requested == Isa::kAuto) return Isa::kPortable;
-  throw std::runtime_error(std::string("ADSBTRACK_ISA=") + IsaName(requested) +
-                           ": the RMSE module cannot run:" + why_not);
+  return ChooseModule(requested, kRmseModuleStem, kRmseEvaluateSymbol, AcceptsLayout).isa;
 }
 
 ceres::CostFunction* NewRmseCostFunctionOn(Isa isa, const CartesianTrack* track,
                                            const ImmSettings& settings,
                                            const RunOptions& options, double residual_scale,
                                            ObservationNoiseSource source) {
-  const Isa resolved = ResolveRmseIsa(isa);
-  if (resolved == Isa::kPortable) {
+  const ModuleChoice module =
+      ChooseModule(isa, kRmseModuleStem, kRmseEvaluateSymbol, AcceptsLayout);
+  if (module.symbol == nullptr) {
     return NewRmseCostFunction(track, settings, options, residual_scale, source);
   }
-  std::string why_not;
-  return new ModuleRmseCostFunction(Entry(resolved, &why_not), track, settings, options,
-                                    residual_scale, source);
+  return new ModuleRmseCostFunction(reinterpret_cast<AdsbtrackRmseEvaluateV1>(module.symbol),
+                                    track, settings, options, residual_scale, source);
 }
 
 }  // namespace adsbtrack::isa

@@ -8,32 +8,31 @@
 namespace adsbtrack::isa {
 
 Isa RunConstantImm(Isa requested, const CartesianTrack& track, const ImmSettings& settings,
-                   const RunOptions& options, const NoiseParameters<double>& noise,
-                   FilterRun* run, RowProgress* progress) {
-  std::string why_not;
-  for (const Isa isa : kModuleIsas) {
-    if (requested != Isa::kAuto && requested != isa) continue;
-    std::string module_why_not;
-    const auto entry = reinterpret_cast<AdsbtrackRunConstantImmV1>(
-        ModuleSymbol(isa, kImmModuleStem, kRunConstantImmSymbol, &module_why_not));
-    if (entry == nullptr) {
-      why_not += std::string("\n") + IsaName(isa) + ": " + module_why_not;
-      continue;
-    }
-    char error[1024] = {0};
-    const int status = entry(LayoutFingerprint(), &track, &settings, &options, &noise, run,
-                             progress, error, sizeof(error));
-    if (status == 0) return isa;
-    if (status != kModuleLayoutMismatch) throw std::runtime_error(error);
-    why_not += std::string("\n") + IsaName(isa) + ": " + error;  // nothing was touched
+                   const RunOptions& options, const NoiseParameters<double>& noise, FilterRun* run,
+                   RowProgress* progress) {
+  const ModuleChoice module = ChooseModule(
+      requested, kImmModuleStem, kRunConstantImmSymbol, [](void* symbol, std::string* why_not) {
+        char error[256] = {0};
+        if (reinterpret_cast<AdsbtrackRunConstantImmV1>(symbol)(
+                LayoutFingerprint(), nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, error,
+                sizeof(error)) == 0) {
+          return true;
+        }
+        *why_not = error;
+        return false;
+      });
+  if (module.symbol == nullptr) {
+    ConstantNoise provider(noise);
+    RunImm(track, settings, options, &provider, run, progress);
+    return Isa::kPortable;
   }
-  if (requested != Isa::kAuto && requested != Isa::kPortable) {
-    throw std::runtime_error(std::string("ADSBTRACK_ISA=") + IsaName(requested) +
-                             ": the module cannot run:" + why_not);
+  char error[1024] = {0};
+  if (reinterpret_cast<AdsbtrackRunConstantImmV1>(module.symbol)(
+          LayoutFingerprint(), &track, &settings, &options, &noise, run, progress, error,
+          sizeof(error)) != 0) {
+    throw std::runtime_error(error);
   }
-  ConstantNoise provider(noise);
-  RunImm(track, settings, options, &provider, run, progress);
-  return Isa::kPortable;
+  return module.isa;
 }
 
 }  // namespace adsbtrack::isa

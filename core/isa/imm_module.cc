@@ -15,6 +15,7 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_run_constant_imm
     CopyErrorMessage("the IMM module was built with another object layout", error, error_size);
     return adsbtrack::isa::kModuleLayoutMismatch;
   }
+  if (track == nullptr) return 0;
   try {
     adsbtrack::ConstantNoise provider(
         *static_cast<const adsbtrack::NoiseParameters<double>*>(noise));

@@ -33,8 +33,9 @@
 
 extern "C" {
 
-// RunImm(*track, *settings, *options, ConstantNoise(*noise), run, progress) on
-// adsbtrack::CartesianTrack, ImmSettings, RunOptions, NoiseParameters<double>, FilterRun
+// With track == nullptr: only the layout check (0, or 3 when layout_fingerprint is not the
+// module's own). Otherwise RunImm(*track, *settings, *options, ConstantNoise(*noise), run,
+// progress) on adsbtrack::CartesianTrack, ImmSettings, RunOptions, NoiseParameters<double>, FilterRun
 // and RowProgress (progress may be null). Returns 0 on success; 3 when layout_fingerprint
 // is not the module's own (nothing touched); 1 when RunImm threw (the message, NUL-
 // terminated and truncated to error_size, in `error`; the caller aborts the progress). The

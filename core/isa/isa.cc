@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -13,18 +14,6 @@
 
 namespace adsbtrack::isa {
 namespace {
-
-std::vector<std::string> CandidatePaths(const std::string& file_name) {
-  std::vector<std::string> paths;
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const std::filesystem::path dir = exe.parent_path();
-    paths.push_back((dir.parent_path() / "lib" / file_name).string());
-    paths.push_back((dir / file_name).string());
-  }
-  return paths;
-}
 
 struct Loaded {
   void* symbol = nullptr;
@@ -38,7 +27,7 @@ Loaded Load(Isa isa, const std::string& stem, const char* symbol_name) {
     return loaded;
   }
   const std::string file_name = "lib" + stem + "_" + IsaName(isa) + ".so";
-  for (const std::string& path : CandidatePaths(file_name)) {
+  for (const std::string& path : LibraryCandidatePaths(file_name)) {
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
       // dlerror's message names the file already ("PATH: cannot open shared object ...").
@@ -101,6 +90,18 @@ bool CpuSupports(Isa isa) {
 #endif
 }
 
+std::vector<std::string> LibraryCandidatePaths(const std::string& file_name) {
+  std::vector<std::string> paths;
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const std::filesystem::path dir = exe.parent_path();
+    paths.push_back((dir.parent_path() / "lib" / file_name).string());
+    paths.push_back((dir / file_name).string());
+  }
+  return paths;
+}
+
 void* ModuleSymbol(Isa isa, const std::string& stem, const char* symbol, std::string* why_not) {
   static std::mutex mutex;
   static std::map<std::pair<int, std::string>, Loaded> loaded;
@@ -110,6 +111,22 @@ void* ModuleSymbol(Isa isa, const std::string& stem, const char* symbol, std::st
   if (it == loaded.end()) it = loaded.emplace(key, Load(isa, stem, symbol)).first;
   if (it->second.symbol == nullptr && why_not != nullptr) *why_not = it->second.why_not;
   return it->second.symbol;
+}
+
+ModuleChoice ChooseModule(Isa requested, const std::string& stem, const char* symbol,
+                          const std::function<bool(void*, std::string*)>& accepts) {
+  if (requested == Isa::kPortable) return {};
+  std::string why_not;
+  for (const Isa isa : kModuleIsas) {
+    if (requested != Isa::kAuto && requested != isa) continue;
+    std::string module_why_not;
+    void* entry = ModuleSymbol(isa, stem, symbol, &module_why_not);
+    if (entry != nullptr && accepts(entry, &module_why_not)) return {isa, entry};
+    why_not += std::string("\n") + IsaName(isa) + ": " + module_why_not;
+  }
+  if (requested == Isa::kAuto) return {};
+  throw std::runtime_error(std::string("ADSBTRACK_ISA=") + IsaName(requested) + ": lib" + stem +
+                           "_" + IsaName(requested) + ".so cannot run:" + why_not);
 }
 
 }  // namespace adsbtrack::isa

@@ -8,7 +8,9 @@
 // executable (/proc/self/exe), as the figures plugin.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace adsbtrack::isa {
 
@@ -30,5 +32,23 @@ bool CpuSupports(Isa isa);
 // once per process with RTLD_LOCAL and kept until exit; nullptr when the CPU lacks `isa`
 // or no candidate loads, with every place tried and what failed in *why_not. Thread-safe.
 void* ModuleSymbol(Isa isa, const std::string& stem, const char* symbol, std::string* why_not);
+
+// Where a shared library `file_name` of this project is looked for: ../lib/<file_name> and
+// <file_name> beside the executable (/proc/self/exe); empty when that link cannot be read.
+std::vector<std::string> LibraryCandidatePaths(const std::string& file_name);
+
+// An entry point chosen by ChooseModule; symbol == nullptr: run the portable code.
+struct ModuleChoice {
+  Isa isa = Isa::kPortable;
+  void* symbol = nullptr;
+};
+
+// The module of lib<stem>_<isa>.so to run for `requested`: kPortable gives the portable
+// code; kAuto the first of kModuleIsas whose `symbol` loads and that `accepts` (the
+// module's layout check: false with the reason in its string), else the portable code; an
+// explicit x86-64-v3 / v4 that one, or std::runtime_error naming ADSBTRACK_ISA and every
+// reason it cannot run.
+ModuleChoice ChooseModule(Isa requested, const std::string& stem, const char* symbol,
+                          const std::function<bool(void*, std::string*)>& accepts);
 
 }  // namespace adsbtrack::isa
