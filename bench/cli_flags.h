@@ -17,6 +17,7 @@ DECLARE_int32(polish_iterations);  // cli_tune.cc: tune and train's joint fit
 DECLARE_int32(perturbation_rounds);  // cli_tune.cc: tune and train's joint fit
 DECLARE_int32(kicks);                // cli_tune.cc: tune and train's joint fit
 DECLARE_double(kick_factor);         // cli_tune.cc: tune and train's joint fit
+DECLARE_int32(final_cloud_samples);  // cli_tune.cc: tune and train's joint fit
 DECLARE_int32(perturbation_samples); // cli_tune.cc: tune and train's joint fit
 
 namespace adsbtrack {

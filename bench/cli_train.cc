@@ -127,6 +127,7 @@ int RunTrainCommand() {
     tune_options.perturbation_rounds = FLAGS_perturbation_rounds;
     tune_options.perturbation_samples = FLAGS_perturbation_samples;
     tune_options.kicks = FLAGS_kicks;
+    tune_options.final_cloud_samples = FLAGS_final_cloud_samples;
     tune_options.kick_factor = FLAGS_kick_factor;
     tune_options.run = run;
     const TuneResult fit = TuneOracle(train, ImmParameters(), tune_options);

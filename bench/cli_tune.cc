@@ -51,6 +51,10 @@ DEFINE_int32(kicks, 2,
 DEFINE_double(kick_factor, 1.5,
               "tune, train's joint fit (rmse): the spread of a kick's cloud (every sigma times "
               "up to this either way); 10 jumps to far basins at ~3x the time");
+DEFINE_int32(final_cloud_samples, 256,
+             "tune, train's joint fit (rmse): points of each final cloud (every sigma times up "
+             "to 1.5 either way) around the result after the kicks, restarting LM and the "
+             "descent at its best while that is lower (at most --perturbation_rounds); 0: none");
 
 namespace adsbtrack {
 namespace {
@@ -76,6 +80,7 @@ void ValidateIterationFlags() {
   if (FLAGS_perturbation_rounds < 0) throw UsageError("--perturbation_rounds must be >= 0");
   if (FLAGS_perturbation_samples < 1) throw UsageError("--perturbation_samples must be >= 1");
   if (FLAGS_kicks < 0) throw UsageError("--kicks must be >= 0");
+  if (FLAGS_final_cloud_samples < 0) throw UsageError("--final_cloud_samples must be >= 0");
   if (!(FLAGS_kick_factor > 1.0)) throw UsageError("--kick_factor must be > 1");
 }
 
@@ -103,6 +108,7 @@ int RunTuneCommand() {
   options.perturbation_rounds = FLAGS_perturbation_rounds;
   options.perturbation_samples = FLAGS_perturbation_samples;
   options.kicks = FLAGS_kicks;
+  options.final_cloud_samples = FLAGS_final_cloud_samples;
   options.kick_factor = FLAGS_kick_factor;
   options.run.gap_s = FLAGS_gap_s;
   options.isa = isa::IsaFromEnvironment();  // the oracle's Jet passes (tuning/rmse_dispatch.h)

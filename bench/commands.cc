@@ -29,13 +29,14 @@ const std::vector<Command>& AllCommands() {
       {"tune",
        "tune --input=CSV[,CSV...] --output=JSON [--objective=rmse|likelihood] [--params=JSON] "
        "[--init=JSON] [--starts=8] [--threads=2] [--max_iterations=30] [--polish_iterations=200] "
-       "[--perturbation_rounds=4] [--perturbation_samples=64] [--kicks=2] [--kick_factor=1.5]",
+       "[--perturbation_rounds=4] [--perturbation_samples=64] [--kicks=2] [--kick_factor=1.5] "
+       "[--final_cloud_samples=256]",
        "Ceres finds the constant parameters that minimise position RMSE: one flight gives its "
        "oracle (\"perfect\") parameters, several a joint fit (\"empirical\"); "
        "--objective=likelihood fits without truth",
        {"input", "output", "params", "objective", "starts", "threads", "init", "max_iterations",
         "polish_iterations", "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor",
-        "format",
+        "final_cloud_samples", "format",
         "central_meridian_deg", "gap_s", "strict"},
        &RunTuneCommand},
       {"train",
@@ -45,8 +46,8 @@ const std::vector<Command>& AllCommands() {
        {"dataset", "output", "epochs", "params", "seed", "lr", "l1", "threads", "features",
         "hidden", "window", "sigma_factor", "chunk_windows", "horizon_windows",
         "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations",
-        "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor", "gap_s",
-        "strict"},
+        "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor",
+        "final_cloud_samples", "gap_s", "strict"},
        &RunTrainCommand},
       {"bench",
        "bench --dataset=DIR/dataset.json --out=DIR [--protocol=paper|loo] [--quick] "

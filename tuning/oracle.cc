@@ -95,6 +95,12 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   // Its default cubic interpolation asks for the gradient at each trial point, a whole Jet
   // pass: 87 Jacobians for 31 iterations on the benchmark flight. Bisection needs costs
   // only (double passes); the same start took 0.80 instead of 1.36 s and ended lower.
+  // The line search is still ~38 % of a start (uav10 flight01, "params": 130 trial costs in
+  // 31 iterations). Without it (max_num_line_search_step_size_iterations = 0) a start costs
+  // half as much, but the best of the 8 starts ended higher on 11 of the 20 flights of
+  // uav10 and uav10-harsh (up to +14.8 %: uav10 flight06 3.986 against 3.471 m), and on 10
+  // with 60 iterations instead of 30 (the same time as now): its shorter steps find better
+  // basins.
   solver.line_search_interpolation_type = ceres::BISECTION;
   SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
     std::ostringstream text;
@@ -139,6 +145,7 @@ StartReport Report(const std::string& label, const LocalSolve& solve) {
 class OracleSearch {
  public:
   static constexpr std::uint64_t kKickSeedBase = 1000;
+  static constexpr std::uint64_t kFinalSeedBase = 2000;
 
   OracleSearch(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
                const TuneOptions& options, double residual_scale, TuneResult* result)
@@ -199,10 +206,11 @@ class OracleSearch {
     return {theta, rmse_m};
   }
 
-  // A cloud of perturbation_samples points around theta at `factor` (seeded), its best.
-  CloudBest Cloud(const LogSigmaVector& theta, double factor, std::uint64_t seed) const {
+  // A cloud of `samples` points around theta at `factor` (seeded), its best.
+  CloudBest Cloud(const LogSigmaVector& theta, double factor, std::uint64_t seed,
+                  int samples) const {
     PerturbationCloudOptions cloud;
-    cloud.samples = options_.perturbation_samples;
+    cloud.samples = samples;
     cloud.max_factor = factor;
     cloud.seed = seed;
     cloud.threads = options_.threads;
@@ -228,7 +236,8 @@ class OracleSearch {
     for (int r = 0; r < options_.perturbation_rounds; ++r) {
       ++round_;
       const CloudBest lower = Cloud(*theta, options_.perturbation_factor,
-                                    static_cast<std::uint64_t>(round_));
+                                    static_cast<std::uint64_t>(round_),
+                                    options_.perturbation_samples);
       if (options_.progress) {
         LOG(INFO) << "tune: perturbation round " << round_ << " (" << phase << "): best of "
                   << options_.perturbation_samples << " at x" << options_.perturbation_factor
@@ -307,8 +316,9 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   // candidate design of tuning/multi_start.h around the cloud's best, one LM start from the
   // best screened candidate and the descent above; kept when it ends lower.
   for (int k = 1; k <= options.kicks; ++k) {
-    const CloudBest kick =
-        search.Cloud(theta, options.kick_factor, OracleSearch::kKickSeedBase + k);
+    const CloudBest kick = search.Cloud(theta, options.kick_factor,
+                                        OracleSearch::kKickSeedBase + k,
+                                        options.perturbation_samples);
     if (!std::isfinite(kick.rmse_m)) break;
     std::vector<double> kick_screened;
     std::vector<size_t> kick_selected;
@@ -335,6 +345,30 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
       label = kick_label;
       termination = search.termination();
     }
+  }
+
+  // Final clouds (opt-in): final_cloud_samples points at perturbation_factor around the
+  // result, seeded kFinalSeedBase + f; from a lower best, LM, then the descent from the
+  // lower of LM's end and the cloud's point, which is then the result.
+  for (int f = 1; f <= options.perturbation_rounds && options.final_cloud_samples > 0; ++f) {
+    const CloudBest lower = search.Cloud(theta, options.perturbation_factor,
+                                         OracleSearch::kFinalSeedBase + f,
+                                         options.final_cloud_samples);
+    if (options.progress) {
+      LOG(INFO) << "tune: final cloud " << f << ": best of " << options.final_cloud_samples
+                << " at x" << options.perturbation_factor << " " << lower.rmse_m
+                << " m against " << rmse_m << " m";
+    }
+    if (!(lower.rmse_m < rmse_m)) break;
+    std::string final_label = "final cloud " + std::to_string(f);
+    const LocalSolve solve = search.Lm(lower.log_sigma, final_label);
+    const bool solved_lower = search.Rmse(solve.log_sigma) < lower.rmse_m;  // false for NaN
+    auto [final_theta, final_rmse_m] =
+        search.Descend(solved_lower ? solve.log_sigma : lower.log_sigma, &final_label);
+    theta = final_theta;
+    rmse_m = final_rmse_m;
+    label = final_label;
+    termination = search.termination();
   }
 
   result.best_start = label;

@@ -24,9 +24,12 @@
 // flight07: 4.494 -> 4.278 m). Opt-in kicks (TuneOptions::kicks, basin hopping: Wales &
 // Doye, J. Phys. Chem. A 101, 1997) then jump further: a cloud at kick_factor (10x) around
 // the best point, the candidate design around the cloud's best, LM from the best screened
-// one and the same descent, kept only when it ends lower. The reported rmse_after_m is
-// RmseResiduals<double> at the written sigmas: the figure `adsbtrack filter --params`
-// reproduces.
+// one and the same descent, kept only when it ends lower. Opt-in final clouds
+// (TuneOptions::final_cloud_samples, 256 in `tune`) then check the result against a denser
+// cloud at perturbation_factor, restarting LM and the descent at its best while that is
+// lower: the 64-point rounds miss lower regions that fill ~1 % of the 1.5x box.
+// The reported rmse_after_m is RmseResiduals<double> at the written sigmas: the figure
+// `adsbtrack filter --params` reproduces.
 //
 // With TuneOptions::observation_noise = kTrueColumns (the `oracle-tv` bound) each row's
 // true noise replaces r_sigma (tuning/filter_pass.h) and only the six Q sigmas are solved

@@ -43,6 +43,12 @@ struct TuneOptions {
   // 3 kicks lowered 9 per-flight oracles (by up to 6 %), the mean by 0.75 %, at 2.5x the time.
   int kicks = 0;
   double kick_factor = 10.0;
+  // oracle, opt-in: final clouds after the kicks, each of final_cloud_samples points at
+  // perturbation_factor around the result; while the best is lower, LM and the descent
+  // restart there (at most perturbation_rounds). The 64-point rounds miss lower regions that
+  // fill ~1 % of the 1.5x box: uav10-harsh flight01's oracle (3.7633 m) lost to 1 of 40
+  // random perturbations (3.7548 m). 0: none.
+  int final_cloud_samples = 0;
   bool progress = true;             // LOG(INFO) per start and per iteration
   // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six
   // r_sigma stay at their start, held constant (a SubsetManifold), and only Q is solved.

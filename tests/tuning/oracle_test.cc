@@ -151,6 +151,34 @@ TEST(Oracle, KicksKeepOnlyLowerBasins) {
   }
 }
 
+// Final clouds (opt-in; `tune` draws 256 points) restart LM and the descent where a denser
+// cloud around the result is lower. A crippled design (one LM start of 3 iterations, a
+// one-iteration polish, one-point rounds) ends far from a minimum; a 64-point final cloud
+// must then take it lower, record its LM solve, and report the RMSE the filter gives.
+TEST(Oracle, FinalCloudsRestartTheDescentWhereTheyAreLower) {
+  const std::vector<CartesianTrack> tracks = {Flight(150, 15.0, 3.0, 11)};
+  TuneOptions options = QuietOptions();
+  options.starts = 1;
+  options.max_iterations = 3;
+  options.polish_max_iterations = 1;
+  options.perturbation_rounds = 1;
+  options.perturbation_samples = 1;
+  const TuneResult without = TuneOracle(tracks, ImmParameters(), options);
+  options.final_cloud_samples = 64;
+  const TuneResult with = TuneOracle(tracks, ImmParameters(), options);
+  EXPECT_LT(with.rmse_after_m, without.rmse_after_m * (1.0 - 1e-6));
+  EXPECT_NEAR(with.rmse_after_m, FilterRmse(tracks, with.parameters), 1e-9 * with.rmse_after_m);
+  int final_solves = 0;
+  for (const StartReport& start : with.starts) {
+    final_solves += start.label.rfind("final cloud ", 0) == 0;
+  }
+  EXPECT_EQ(final_solves, 1);  // at most perturbation_rounds final clouds
+  EXPECT_EQ(with.best_start.rfind("final cloud 1", 0), 0u) << with.best_start;
+  for (const StartReport& start : without.starts) {
+    EXPECT_NE(start.label.rfind("final cloud ", 0), 0u) << start.label;
+  }
+}
+
 // Margin: the joint fit's mean RMSE over its training flights may exceed the mean of the
 // flights' own oracles by at most 15 % (these three flights differ threefold in
 // observation noise, 10 / 20 / 30 m, so no single Theta suits all: measured 11 %); and it minimises the pooled RMSE, so no single
