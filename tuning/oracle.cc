@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "tuning/bfgs_polish.h"
@@ -220,6 +221,22 @@ class OracleSearch {
                                    cloud);
   }
 
+  // Where LM from a cloud's best point (below the current RMSE) lands: the lower of LM's end
+  // and that point, since on a rough surface LM may end higher than it began.
+  struct Landing {
+    LogSigmaVector theta;
+    double rmse_m;
+    ceres::Solver::Summary lm;
+  };
+  Landing LmFromCloud(const CloudBest& lower, const std::string& label) {
+    LocalSolve solve = Lm(lower.log_sigma, label);
+    const double solved_m = Rmse(solve.log_sigma);
+    if (solved_m < lower.rmse_m) {  // false for NaN
+      return {solve.log_sigma, solved_m, std::move(solve.summary)};
+    }
+    return {lower.log_sigma, lower.rmse_m, std::move(solve.summary)};
+  }
+
   // Adds a local solve to the result's record (starts, iterations).
   void Record(const std::string& label, const LocalSolve& solve) {
     result_->starts.push_back(Report(label, solve));
@@ -245,12 +262,10 @@ class OracleSearch {
       }
       if (!(lower.rmse_m < *rmse_m)) return;
       *label = "perturbation " + std::to_string(round_);
-      const LocalSolve solve = Lm(lower.log_sigma, *label);
-      const double solved_m = Rmse(solve.log_sigma);
-      const bool solved_lower = solved_m < lower.rmse_m;  // false for NaN
-      *theta = solved_lower ? solve.log_sigma : lower.log_sigma;
-      *rmse_m = solved_lower ? solved_m : lower.rmse_m;
-      if (after_polish) termination_ = *label + ", LM " + Termination(solve.summary);
+      const Landing landing = LmFromCloud(lower, *label);
+      *theta = landing.theta;
+      *rmse_m = landing.rmse_m;
+      if (after_polish) termination_ = *label + ", LM " + Termination(landing.lm);
     }
   }
 
@@ -361,12 +376,8 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
     }
     if (!(lower.rmse_m < rmse_m)) break;
     std::string final_label = "final cloud " + std::to_string(f);
-    const LocalSolve solve = search.Lm(lower.log_sigma, final_label);
-    const bool solved_lower = search.Rmse(solve.log_sigma) < lower.rmse_m;  // false for NaN
-    auto [final_theta, final_rmse_m] =
-        search.Descend(solved_lower ? solve.log_sigma : lower.log_sigma, &final_label);
-    theta = final_theta;
-    rmse_m = final_rmse_m;
+    std::tie(theta, rmse_m) =
+        search.Descend(search.LmFromCloud(lower, final_label).theta, &final_label);
     label = final_label;
     termination = search.termination();
   }
