@@ -12,15 +12,16 @@ DECLARE_double(gap_s);
 DECLARE_bool(strict);
 DECLARE_string(dataset);
 DECLARE_int32(epochs);
-DECLARE_int32(max_iterations);     // cli_tune.cc: tune and train's joint fit
-DECLARE_int32(polish_iterations);  // cli_tune.cc: tune and train's joint fit
-DECLARE_int32(perturbation_rounds);  // cli_tune.cc: tune and train's joint fit
-DECLARE_int32(kicks);                // cli_tune.cc: tune and train's joint fit
-DECLARE_double(kick_factor);         // cli_tune.cc: tune and train's joint fit
-DECLARE_int32(final_cloud_samples);  // cli_tune.cc: tune and train's joint fit
-DECLARE_int32(perturbation_samples); // cli_tune.cc: tune and train's joint fit
 
 namespace adsbtrack {
-// Throws UsageError unless --max_iterations and --polish_iterations are >= 1.
+struct TuneOptions;  // tuning/tune_result.h
+
+// The oracle search's flags, shared by tune and train's joint fit (defined in cli_tune.cc):
+// throws UsageError unless --max_iterations and --polish_iterations are >= 1 and the
+// rounds, clouds and kicks are in range.
 void ValidateIterationFlags();
+
+// --max_iterations, --polish_iterations, --perturbation_rounds, --perturbation_samples,
+// --kicks, --kick_factor and --final_cloud_samples into `options`.
+void ApplySearchFlags(TuneOptions* options);
 }  // namespace adsbtrack

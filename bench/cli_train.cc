@@ -122,13 +122,7 @@ int RunTrainCommand() {
               << train.size() << " training flight(s)";
     TuneOptions tune_options;
     tune_options.threads = FLAGS_threads;
-    tune_options.max_iterations = FLAGS_max_iterations;
-    tune_options.polish_max_iterations = FLAGS_polish_iterations;
-    tune_options.perturbation_rounds = FLAGS_perturbation_rounds;
-    tune_options.perturbation_samples = FLAGS_perturbation_samples;
-    tune_options.kicks = FLAGS_kicks;
-    tune_options.final_cloud_samples = FLAGS_final_cloud_samples;
-    tune_options.kick_factor = FLAGS_kick_factor;
+    ApplySearchFlags(&tune_options);
     tune_options.run = run;
     const TuneResult fit = TuneOracle(train, ImmParameters(), tune_options);
     empirical = fit.parameters;

@@ -84,6 +84,16 @@ void ValidateIterationFlags() {
   if (!(FLAGS_kick_factor > 1.0)) throw UsageError("--kick_factor must be > 1");
 }
 
+void ApplySearchFlags(TuneOptions* options) {
+  options->max_iterations = FLAGS_max_iterations;
+  options->polish_max_iterations = FLAGS_polish_iterations;
+  options->perturbation_rounds = FLAGS_perturbation_rounds;
+  options->perturbation_samples = FLAGS_perturbation_samples;
+  options->kicks = FLAGS_kicks;
+  options->kick_factor = FLAGS_kick_factor;
+  options->final_cloud_samples = FLAGS_final_cloud_samples;
+}
+
 int RunTuneCommand() {
   if (FLAGS_input.empty()) throw UsageError("--input is required (CSV[,CSV...])");
   if (FLAGS_output.empty()) throw UsageError("--output is required");
@@ -103,13 +113,7 @@ int RunTuneCommand() {
   TuneOptions options;
   options.starts = FLAGS_starts;
   options.threads = FLAGS_threads;
-  options.max_iterations = FLAGS_max_iterations;
-  options.polish_max_iterations = FLAGS_polish_iterations;
-  options.perturbation_rounds = FLAGS_perturbation_rounds;
-  options.perturbation_samples = FLAGS_perturbation_samples;
-  options.kicks = FLAGS_kicks;
-  options.final_cloud_samples = FLAGS_final_cloud_samples;
-  options.kick_factor = FLAGS_kick_factor;
+  ApplySearchFlags(&options);
   options.run.gap_s = FLAGS_gap_s;
   options.isa = isa::IsaFromEnvironment();  // the oracle's Jet passes (tuning/rmse_dispatch.h)
   if (!FLAGS_init.empty()) options.init = ReadImmParameters(FLAGS_init).noise;
