@@ -2,6 +2,7 @@
 # readers and writers. Heavy Eigen instantiations for double live in few translation units.
 add_library(adsbtrack_core STATIC
   geodesy.cc
+  git_revision.cc
   metrics.cc
   track_builder.cc
   track_filter.cc
@@ -29,6 +30,10 @@ target_link_libraries(adsbtrack_core
 # raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
 set_source_files_properties(track_filter.cc PROPERTIES COMPILE_OPTIONS
                             "${ADSBTRACK_INLINING_OPTIONS}")
+# The revision compiled in (GitRevision's fallback) on its own translation unit, so that a
+# new commit recompiles this file only.
+set_source_files_properties(git_revision.cc PROPERTIES COMPILE_DEFINITIONS
+                            "ADSBTRACK_GIT_REVISION=\"${ADSBTRACK_GIT_REVISION}\"")
 target_include_directories(adsbtrack_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 # Network inference (LSTM/FC/PReLU) for the RNN-enhanced filter.

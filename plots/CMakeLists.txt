@@ -29,3 +29,10 @@ set_target_properties(adsbtrack_figures PROPERTIES
   PREFIX "lib" OUTPUT_NAME adsbtrack_figures
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# The plugin's loader (figures_loader.h): no OpenCV, linked into the executable, which
+# dlopen-s libadsbtrack_figures.so on first use.
+add_library(adsbtrack_figures_loader STATIC figures_loader.cc)
+target_link_libraries(adsbtrack_figures_loader
+  PUBLIC adsbtrack_core
+  PRIVATE ${CMAKE_DL_LIBS} adsbtrack_warnings)

@@ -3,7 +3,7 @@
 // The figures need OpenCV's imgcodecs, whose Debian build pulls in ~140 shared libraries
 // (GDAL, DICOM, HEIF, ...): loading them costs 0.12 s at every start of the executable,
 // a fifth of `adsbtrack filter` on a 10^5-row file. So the executable does not link OpenCV;
-// `plot` and `bench` dlopen this module when they draw (bench/figures_loader.h).
+// `plot` and `bench` dlopen this module when they draw (plots/figures_loader.h).
 //
 // The interface is C (no C++ types or exceptions cross the boundary) and versioned by the
 // symbol name: a change of the signature is a new symbol.

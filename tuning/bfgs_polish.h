@@ -8,7 +8,7 @@
 // (RMSE ~4 m at the optimum), so the Gauss-Newton Hessian J^T J misses the term
 // sum_i r_i Hess(r_i), and LM converges linearly with a poor rate near the optimum. BFGS
 // learns the whole Hessian from gradient differences (superlinear). On the 1000-step
-// synthetic flight of bench/oracle_benchmark.cc, from the same best start: LM polish 168
+// synthetic flight of bench/micro/oracle_benchmark.cc, from the same best start: LM polish 168
 // iterations, 11.7 s, |g|_inf 1.2e-2 at its end (RMSE 4.21982 m); BFGS 20 iterations,
 // 23 gradients, 0.52 s, |g|_inf 3.6e-6 (RMSE 4.21980 m).
 // Why not BFGS from the starts too: far from a minimum it is the slower and the worse. From

@@ -100,7 +100,7 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   // 31 iterations). Without it (max_num_line_search_step_size_iterations = 0) a start costs
   // half as much, but the best of the 8 starts ended higher on 11 of the 20 flights of
   // uav10 and uav10-harsh (up to +14.8 %: uav10 flight06 3.986 against 3.471 m), and on 10
-  // with 60 iterations instead of 30 (the same time as now): its shorter steps find better
+  // with 60 iterations instead of 30 (the same time as with the line search): its shorter steps find better
   // basins.
   solver.line_search_interpolation_type = ceres::BISECTION;
   SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {

@@ -93,7 +93,7 @@ class RmseResiduals {
 
 // The residual block of one track, for Problem::AddResidualBlock (caller owns the result):
 // ceres::AutoDiffCostFunction over RmseResiduals, Jet<double, 12> through the filter; every
-// Jacobian request is one whole Jet pass (bench/oracle_benchmark.cc: BM_RmseJacobian).
+// Jacobian request is one whole Jet pass (bench/micro/oracle_benchmark.cc: BM_RmseJacobian).
 ceres::CostFunction* NewRmseCostFunction(
     const CartesianTrack* track, const ImmSettings& settings, const RunOptions& options,
     double residual_scale, ObservationNoiseSource source = ObservationNoiseSource::kTheta);

@@ -1,5 +1,5 @@
 // The CI accuracy gate: regressions beyond the tolerance and non-determinism are caught.
-#include "bench/regression_gate.h"
+#include "bench/gate/regression_gate.h"
 
 #include <gtest/gtest.h>
 

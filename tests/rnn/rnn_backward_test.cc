@@ -1,5 +1,5 @@
 // The exact backward pass of the noise-parameter network over one window, checked against
-// sixth-order central differences of L(theta) = c^T u(theta) + lambda * sum |w| for every
+// 6th-order central differences of L(theta) = c^T u(theta) + lambda * sum |w| for every
 // parameter (small network) and for random entries of every block (paper size).
 #include "tuning/rnn_backward.h"
 
@@ -15,7 +15,7 @@ namespace adsbtrack::rnn {
 namespace {
 
 constexpr double kLambda = 1e-3;
-// Finite-difference step on each parameter. Sixth-order differences: truncation
+// Finite-difference step on each parameter. 6th-order differences: truncation
 // ~ h^6 f^(7) / 140 ~ 1e-20, rounding ~ eps |L| / h ~ 1e-12, far below the 1e-6 tolerance.
 constexpr double kStep = 1e-3;
 
@@ -50,7 +50,7 @@ Problem MakeProblem(const NetworkShape& shape, int window, std::uint64_t seed, d
   return p;
 }
 
-// Evaluates L(theta) and its sixth-order central differences. Buffers are reused so that a
+// Evaluates L(theta) and its 6th-order central differences. Buffers are reused so that a
 // paper-size network is not reallocated on every evaluation.
 class FiniteDifferences {
  public:

@@ -12,7 +12,7 @@
 #include "data/dataset.h"
 
 // --out and --seed are defined here; other commands that need them DECLARE them (or move
-// both definitions to bench/cli_flags.cc).
+// both definitions to cli/cli_flags.cc).
 DEFINE_string(out, "", "output directory (created if missing)");
 DEFINE_uint64(seed, 2024, "random seed: missions and every noise source derive from it");
 DEFINE_int32(count, 10, "number of flights (>= 1)");

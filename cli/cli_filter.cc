@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "bench/cli_flags.h"
+#include "cli/cli_flags.h"
 #include "core/io/load_tracks.h"
 #include "core/adaptive_noise.h"
 #include "core/errors.h"

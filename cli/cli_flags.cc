@@ -1,4 +1,4 @@
-#include "bench/cli_flags.h"
+#include "cli/cli_flags.h"
 
 #include <limits>
 

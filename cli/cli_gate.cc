@@ -1,13 +1,13 @@
-// adsbtrack gate: the CI accuracy regression gate (bench/regression_gate.h).
+// adsbtrack gate: the CI accuracy regression gate (bench/gate/regression_gate.h).
 #include <gflags/gflags.h>
 
 #include <iostream>
 
-#include "bench/regression_gate.h"
+#include "bench/gate/regression_gate.h"
 #include "core/errors.h"
 #include "core/io/json.h"
 
-DEFINE_string(baseline, "", "committed baseline results (bench/baseline.json)");
+DEFINE_string(baseline, "", "committed baseline results (bench/gate/baseline.json)");
 DEFINE_string(repeat, "", "a second results.json of the same seed: must be identical");
 DEFINE_double(tolerance_pct, 2.0, "allowed worsening of any method's total RMSE, percent");
 DECLARE_string(results);

@@ -10,7 +10,7 @@
 
 #include "core/errors.h"
 #include "core/io/json.h"
-#include "bench/figures_loader.h"
+#include "plots/figures_loader.h"
 
 DEFINE_string(results, "", "results.json written by `adsbtrack bench`");
 // --out is defined in cli_simulate.cc (one definition per program).

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/cli_flags.h"
+#include "cli/cli_flags.h"
 #include "core/errors.h"
 #include "core/io/json.h"
 #include "core/isa/isa.h"

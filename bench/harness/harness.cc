@@ -1,6 +1,6 @@
-#include "bench/harness.h"
+#include "bench/harness/harness.h"
 
-#include "bench/git_revision.h"
+#include "core/git_revision.h"
 
 #include <glog/logging.h>
 
@@ -21,7 +21,7 @@
 #include "core/metrics.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_filter.h"
-#include "bench/figures_loader.h"
+#include "plots/figures_loader.h"
 #include "tuning/multi_start.h"
 #include "tuning/oracle.h"
 #include "tuning/rnn_trainer.h"

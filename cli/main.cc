@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/command.h"
+#include "cli/command.h"
 #include "core/errors.h"
 
 namespace adsbtrack {

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/cli_flags.h"
-#include "bench/git_revision.h"
+#include "cli/cli_flags.h"
+#include "core/git_revision.h"
 #include "core/errors.h"
 #include "core/io/dataset_manifest.h"
 #include "core/io/json.h"
@@ -40,7 +40,7 @@ DEFINE_double(max_gradient_norm, 1.0,
               "train: clip each Adam step's gradient to this Euclidean norm (<= 0: no clipping)");
 DEFINE_string(window_loss, "mae",
               "train: window loss minimised: mae (paper) | mse (mean squared position error)");
-// --dataset and --epochs are shared (bench/cli_flags.h).
+// --dataset and --epochs are shared (cli/cli_flags.h).
 DECLARE_uint64(seed);    // cli_simulate.cc: initial weights derive from it
 DECLARE_int32(threads);  // cli_tune.cc: flights run on this many threads
 

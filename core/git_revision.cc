@@ -1,4 +1,4 @@
-#include "bench/git_revision.h"
+#include "core/git_revision.h"
 
 #include <array>
 #include <cstdio>

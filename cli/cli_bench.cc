@@ -1,11 +1,11 @@
-// adsbtrack bench: every method on a dataset (bench/harness.h).
+// adsbtrack bench: every method on a dataset (bench/harness/harness.h).
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
 #include <iostream>
 
-#include "bench/cli_flags.h"
-#include "bench/harness.h"
+#include "cli/cli_flags.h"
+#include "bench/harness/harness.h"
 #include "core/errors.h"
 
 DEFINE_string(protocol, "paper", "paper (the manifest's split) | loo (leave one out)");

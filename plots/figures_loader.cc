@@ -1,4 +1,4 @@
-#include "bench/figures_loader.h"
+#include "plots/figures_loader.h"
 
 #include <dlfcn.h>
 

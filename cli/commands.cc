@@ -1,5 +1,5 @@
-// The command table. Each entry's run function is defined in bench/cli_<name>.cc.
-#include "bench/command.h"
+// The command table. Each entry's run function is defined in cli/cli_<name>.cc.
+#include "cli/command.h"
 
 namespace adsbtrack {
 
@@ -57,7 +57,7 @@ const std::vector<Command>& AllCommands() {
        {"dataset", "out", "protocol", "quick", "epochs", "seed", "threads"},
        &RunBenchCommand},
       {"gate",
-       "gate --results=R.json --baseline=bench/baseline.json [--repeat=R2.json] "
+       "gate --results=R.json --baseline=bench/gate/baseline.json [--repeat=R2.json] "
        "[--tolerance_pct=2]",
        "CI accuracy gate: fails (exit 1) when a method's total RMSE worsens beyond the "
        "tolerance or two runs of one seed differ",

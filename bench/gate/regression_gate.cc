@@ -1,4 +1,4 @@
-#include "bench/regression_gate.h"
+#include "bench/gate/regression_gate.h"
 
 #include <cstdio>
 
