@@ -19,8 +19,9 @@ namespace adsbtrack {
 int RunBenchCommand() {
   if (FLAGS_dataset.empty()) throw UsageError("--dataset is required");
   if (FLAGS_out.empty()) throw UsageError("--out is required");
-  if (FLAGS_epochs < 1) throw UsageError("--epochs must be >= 1");
-  if (FLAGS_threads < 1) throw UsageError("--threads must be >= 1");
+  RequireFlagInRange("epochs", FLAGS_epochs, 1, 100000);
+  RequireFlagInRange("threads", FLAGS_threads, 1, 1024);
+  RequireOutputDirectory("out", FLAGS_out);
   BenchOptions options;
   options.dataset_path = FLAGS_dataset;
   options.out_dir = FLAGS_out;

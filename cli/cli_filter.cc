@@ -17,6 +17,7 @@
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/estimate_csv.h"
+#include "core/io/file_guard.h"
 #include "core/io/json.h"
 #include "core/io/params_json.h"
 #include "core/isa/imm_dispatch.h"
@@ -63,7 +64,8 @@ int RunFilterCommand() {
       FLAGS_method != "rnn") {
     throw UsageError("--method must be raw, imm, rnn or adaptive (got '" + FLAGS_method + "')");
   }
-  if (!(FLAGS_gap_s > 0.0)) throw UsageError("--gap_s must be > 0");
+  ValidateGridAndGapFlags();
+  CheckCommandFiles({FLAGS_input, FLAGS_params, FLAGS_model}, {FLAGS_output, FLAGS_metrics});
   const ImmParameters params =
       FLAGS_params.empty() ? ImmParameters() : ReadImmParameters(FLAGS_params);
   std::optional<rnn::RnnModel> model;
@@ -134,6 +136,7 @@ int RunFilterCommand() {
       events.failed_updates += runs[i].events.failed_updates;
       events.gated_messages += runs[i].events.gated_messages;
       events.gated_model_updates += runs[i].events.gated_model_updates;
+      events.non_finite_resets += runs[i].events.non_finite_resets;
     }
     Json json = ErrorMetricsToJson(ComputeErrorMetrics(pooled, pooled_run));
     json.Set("method", Json(FLAGS_method));
@@ -149,12 +152,19 @@ int RunFilterCommand() {
     json.Set("divergence_resets", Json(events.divergence_resets));
     json.Set("gated_messages", Json(events.gated_messages));
     json.Set("gated_model_updates", Json(events.gated_model_updates));
+    json.Set("non_finite_resets", Json(events.non_finite_resets));
     json.Set("failed_updates", Json(events.failed_updates));
     metrics_file = std::make_unique<AtomicFile>(FLAGS_metrics);
     metrics_file->stream() << json.Dump();
   }
-  output.Commit();
-  if (metrics_file) metrics_file->Commit();
+  CommitAll({&output, metrics_file.get()});  // both or neither
+  int non_finite_resets = 0;
+  for (const FilterRun& run : runs) non_finite_resets += run.events.non_finite_resets;
+  if (non_finite_resets > 0) {
+    LOG(WARNING) << "filter: " << non_finite_resets
+                 << " estimate(s) were not finite (time steps or sigmas too large); each "
+                    "track was restarted at that message (non_finite_resets in --metrics)";
+  }
   LOG(INFO) << "filter: " << FLAGS_method << " over " << inputs.tracks.size()
             << " track(s) written to " << FLAGS_output;
   return 0;

@@ -16,6 +16,19 @@ DECLARE_int32(epochs);
 namespace adsbtrack {
 struct TuneOptions;  // tuning/tune_result.h
 
+// Throws UsageError "--NAME must be in [lo, hi] (got V)" unless lo <= value <= hi.
+void RequireFlagInRange(const char* name, double value, double lo, double hi);
+
+// The longest --gap_s accepted: a year.
+constexpr double kMaxGapS = 3.2e7;
+
+// --central_meridian_deg unset or in [-180, 180]; --gap_s in (0, kMaxGapS].
+void ValidateGridAndGapFlags();
+
+// Throws UsageError when `dir` exists and is not a directory (--out of bench, simulate,
+// plot): a bad argument, exit status 2, not a failure to create it.
+void RequireOutputDirectory(const char* flag, const std::string& dir);
+
 // The oracle search's flags, shared by tune and train's joint fit (defined in cli_tune.cc):
 // throws UsageError unless --max_iterations and --polish_iterations are >= 1 and the
 // rounds, clouds and kicks are in range.

@@ -2,6 +2,7 @@
 #include <gflags/gflags.h>
 
 #include <iostream>
+#include <optional>
 
 #include "bench/gate/regression_gate.h"
 #include "core/errors.h"
@@ -18,8 +19,16 @@ int RunGateCommand() {
   if (FLAGS_results.empty()) throw UsageError("--results is required");
   if (FLAGS_baseline.empty()) throw UsageError("--baseline is required");
   if (!(FLAGS_tolerance_pct >= 0.0)) throw UsageError("--tolerance_pct must be >= 0");
+  if (!(FLAGS_tolerance_pct <= 1000.0)) throw UsageError("--tolerance_pct must be <= 1000");
   const Json results = Json::ParseFile(FLAGS_results);
   const Json baseline = Json::ParseFile(FLAGS_baseline);
+  ValidateResultsSummary(results, FLAGS_results);
+  ValidateResultsSummary(baseline, FLAGS_baseline);
+  std::optional<Json> repeat;
+  if (!FLAGS_repeat.empty()) {
+    repeat = Json::ParseFile(FLAGS_repeat);
+    ValidateResultsSummary(*repeat, FLAGS_repeat);
+  }
   bool ok = true;
   const std::vector<std::string> regressions =
       CompareWithBaseline(results, baseline, FLAGS_tolerance_pct);
@@ -27,17 +36,15 @@ int RunGateCommand() {
   ok = ok && regressions.empty();
   if (!FLAGS_repeat.empty()) {
     const std::vector<std::string> differences =
-        DifferencesIgnoringTimes(results, Json::ParseFile(FLAGS_repeat));
+        DifferencesIgnoringTimes(results, *repeat);
     for (size_t i = 0; i < differences.size() && i < 20; ++i) {
       std::cout << "gate: NOT DETERMINISTIC " << differences[i] << "\n";
     }
     ok = ok && differences.empty();
   }
-  if (const Json* summary = results.Find("summary")) {
-    for (const auto& [method, m] : summary->members()) {
-      std::cout << "gate: " << method << " total RMSE " << JsonNumber(m.Find("rmse_total_m")->number())
-                << " m\n";
-    }
+  for (const auto& [method, m] : results.Find("summary")->members()) {  // validated above
+    std::cout << "gate: " << method << " total RMSE "
+              << JsonNumber(m.Find("rmse_total_m")->number()) << " m\n";
   }
   std::cout << (ok ? "gate: passed" : "gate: FAILED") << " (tolerance " << FLAGS_tolerance_pct
             << " %)\n";

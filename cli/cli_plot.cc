@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_flags.h"
 #include "core/errors.h"
 #include "core/io/json.h"
 #include "plots/figures_loader.h"
@@ -21,6 +22,7 @@ namespace adsbtrack {
 int RunPlotCommand() {
   if (FLAGS_results.empty()) throw UsageError("--results=DIR/results.json is required");
   if (FLAGS_out.empty()) throw UsageError("--out=DIR is required");
+  RequireOutputDirectory("out", FLAGS_out);
   if (!std::filesystem::is_regular_file(FLAGS_results)) {
     throw InputError(FLAGS_results, 0, "", "cannot open");
   }

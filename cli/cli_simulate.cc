@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_flags.h"
 #include "core/errors.h"
 #include "data/dataset.h"
 
@@ -22,6 +23,8 @@ namespace adsbtrack {
 
 int RunSimulateCommand() {
   if (FLAGS_out.empty()) throw UsageError("--out=DIR is required");
+  RequireOutputDirectory("out", FLAGS_out);
+  RequireFlagInRange("count", FLAGS_count, 1, 100000);
   SimulationOptions options;
   options.out_dir = FLAGS_out;
   options.seed = FLAGS_seed;

@@ -18,6 +18,7 @@
 #include "cli/cli_flags.h"
 #include "core/git_revision.h"
 #include "core/errors.h"
+#include "core/io/file_guard.h"
 #include "core/io/dataset_manifest.h"
 #include "core/io/json.h"
 #include "core/io/params_json.h"
@@ -50,28 +51,25 @@ namespace {
 void ValidateFlags() {
   if (FLAGS_dataset.empty()) throw UsageError("--dataset is required (DIR/dataset.json)");
   if (FLAGS_output.empty()) throw UsageError("--output is required (the model file)");
-  if (FLAGS_epochs < 1) throw UsageError("--epochs must be >= 1");
-  if (!(FLAGS_lr > 0.0) || !std::isfinite(FLAGS_lr)) throw UsageError("--lr must be > 0");
-  if (!(FLAGS_l1 >= 0.0) || !std::isfinite(FLAGS_l1)) throw UsageError("--l1 must be >= 0");
+  RequireFlagInRange("epochs", FLAGS_epochs, 1, 100000);
+  if (!(FLAGS_lr > 0.0)) throw UsageError("--lr must be > 0");
+  RequireFlagInRange("lr", FLAGS_lr, 0.0, 1.0);
+  RequireFlagInRange("l1", FLAGS_l1, 0.0, 1.0);
   if (FLAGS_features != "paper" && FLAGS_features != "paper+mu") {
     throw UsageError("--features must be paper or paper+mu (got '" + FLAGS_features + "')");
   }
-  if (FLAGS_hidden < 1) throw UsageError("--hidden must be >= 1");
-  if (FLAGS_window < 1) throw UsageError("--window must be >= 1");
-  if (!(FLAGS_sigma_factor >= 1.0) || !std::isfinite(FLAGS_sigma_factor)) {
-    throw UsageError("--sigma_factor must be >= 1");
-  }
-  if (FLAGS_chunk_windows < 1) throw UsageError("--chunk_windows must be >= 1");
-  if (FLAGS_horizon_windows < 1) throw UsageError("--horizon_windows must be >= 1");
-  if (!std::isfinite(FLAGS_max_gradient_norm)) {
-    throw UsageError("--max_gradient_norm must be finite");
-  }
+  RequireFlagInRange("hidden", FLAGS_hidden, 1, 4096);
+  RequireFlagInRange("window", FLAGS_window, 1, 1000);
+  RequireFlagInRange("sigma_factor", FLAGS_sigma_factor, 1.0, 1e6);
+  RequireFlagInRange("chunk_windows", FLAGS_chunk_windows, 1, 100000);
+  RequireFlagInRange("horizon_windows", FLAGS_horizon_windows, 1, 10000);
+  RequireFlagInRange("max_gradient_norm", FLAGS_max_gradient_norm, -1e300, 1e300);
   if (FLAGS_window_loss != "mae" && FLAGS_window_loss != "mse") {
     throw UsageError("--window_loss must be mae or mse (got '" + FLAGS_window_loss + "')");
   }
-  if (FLAGS_threads < 1) throw UsageError("--threads must be >= 1");
+  RequireFlagInRange("threads", FLAGS_threads, 1, 1024);
   ValidateIterationFlags();
-  if (!(FLAGS_gap_s > 0.0)) throw UsageError("--gap_s must be > 0");
+  ValidateGridAndGapFlags();
 }
 
 Json Names(const std::vector<DatasetFlight>& flights) {
@@ -85,6 +83,11 @@ Json Names(const std::vector<DatasetFlight>& flights) {
 int RunTrainCommand() {
   ValidateFlags();
   const DatasetManifest manifest = ReadDatasetManifest(FLAGS_dataset);
+  {
+    std::vector<std::string> inputs = {FLAGS_params};
+    for (const DatasetFlight& flight : manifest.flights) inputs.push_back(flight.path);
+    CheckCommandFiles(inputs, {FLAGS_output});
+  }
   const std::vector<DatasetFlight> train_flights = manifest.Split("train");
   const std::vector<DatasetFlight> val_flights = manifest.Split("val");
   if (train_flights.empty()) {

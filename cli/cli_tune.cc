@@ -13,6 +13,7 @@
 
 #include "cli/cli_flags.h"
 #include "core/errors.h"
+#include "core/io/file_guard.h"
 #include "core/io/json.h"
 #include "core/isa/isa.h"
 #include "core/io/load_tracks.h"
@@ -75,13 +76,15 @@ std::vector<std::string> SplitInputs(const std::string& list) {
 }  // namespace
 
 void ValidateIterationFlags() {
-  if (FLAGS_max_iterations < 1) throw UsageError("--max_iterations must be >= 1");
-  if (FLAGS_polish_iterations < 1) throw UsageError("--polish_iterations must be >= 1");
-  if (FLAGS_perturbation_rounds < 0) throw UsageError("--perturbation_rounds must be >= 0");
-  if (FLAGS_perturbation_samples < 1) throw UsageError("--perturbation_samples must be >= 1");
-  if (FLAGS_kicks < 0) throw UsageError("--kicks must be >= 0");
-  if (FLAGS_final_cloud_samples < 0) throw UsageError("--final_cloud_samples must be >= 0");
+  // Upper bounds keep a typo from asking for days of solving: each is 10-100x the default.
+  RequireFlagInRange("max_iterations", FLAGS_max_iterations, 1, 10000);
+  RequireFlagInRange("polish_iterations", FLAGS_polish_iterations, 1, 100000);
+  RequireFlagInRange("perturbation_rounds", FLAGS_perturbation_rounds, 0, 100);
+  RequireFlagInRange("perturbation_samples", FLAGS_perturbation_samples, 1, 100000);
+  RequireFlagInRange("kicks", FLAGS_kicks, 0, 100);
+  RequireFlagInRange("final_cloud_samples", FLAGS_final_cloud_samples, 0, 100000);
   if (!(FLAGS_kick_factor > 1.0)) throw UsageError("--kick_factor must be > 1");
+  RequireFlagInRange("kick_factor", FLAGS_kick_factor, 1.0, 1e6);
 }
 
 void ApplySearchFlags(TuneOptions* options) {
@@ -100,13 +103,19 @@ int RunTuneCommand() {
   if (FLAGS_objective != "rmse" && FLAGS_objective != "likelihood") {
     throw UsageError("--objective must be rmse or likelihood (got '" + FLAGS_objective + "')");
   }
-  if (FLAGS_starts < 1) throw UsageError("--starts must be >= 1");
-  if (FLAGS_threads < 1) throw UsageError("--threads must be >= 1");
+  RequireFlagInRange("starts", FLAGS_starts, 1, 1000);
+  RequireFlagInRange("threads", FLAGS_threads, 1, 1024);
   ValidateIterationFlags();
-  if (!(FLAGS_gap_s > 0.0)) throw UsageError("--gap_s must be > 0");
+  ValidateGridAndGapFlags();
   const TuneObjective objective =
       FLAGS_objective == "rmse" ? TuneObjective::kRmse : TuneObjective::kLikelihood;
   const std::vector<std::string> files = SplitInputs(FLAGS_input);
+  {
+    std::vector<std::string> inputs = files;
+    inputs.push_back(FLAGS_params);
+    inputs.push_back(FLAGS_init);
+    CheckCommandFiles(inputs, {FLAGS_output});
+  }
   const ImmParameters initial =
       FLAGS_params.empty() ? ImmParameters() : ReadImmParameters(FLAGS_params);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "core/io/file_guard.h"
 #include "core/errors.h"
 
 namespace adsbtrack {
@@ -128,6 +129,7 @@ int Main(int argc, char** argv) {
   if (!SetFlags(*selected, flag_argc, flag_argv)) return 2;
   FLAGS_logtostderr = true;
   google::InitGoogleLogging(argv[0]);
+  EnableInputGuard();  // no output of this process may replace one of its inputs
   try {
     return selected->run();
   } catch (const InputError& error) {

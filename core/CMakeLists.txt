@@ -7,6 +7,8 @@ add_library(adsbtrack_core STATIC
   track_builder.cc
   track_filter.cc
   io/atomic_file.cc
+  io/file_guard.cc
+  io/input_file.cc
   io/csv_table.cc
   io/dataset_manifest.cc
   io/estimate_csv.cc
@@ -20,6 +22,7 @@ add_library(adsbtrack_core STATIC
   io/params_json.cc
   io/read_report.cc
   io/sbs_reader.cc
+  io/temporary_files.cc
 )
 target_include_directories(adsbtrack_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(adsbtrack_core PUBLIC cxx_std_17)

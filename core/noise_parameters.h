@@ -16,6 +16,12 @@ namespace adsbtrack {
 
 inline constexpr int kThetaSize = 12;
 
+// The sigmas a parameters file or model may set, in their natural units (m, m/s, m s^-3/2,
+// m s^-7/2): outside this range the covariances (sigma^2 dt^7 / 252 for the jerk noise
+// over a 30 s step, sigma^-2 in the likelihood) overflow or lose every digit.
+inline constexpr double kMinSigma = 1e-9;
+inline constexpr double kMaxSigma = 1e6;
+
 template <typename T>
 struct NoiseParameters {
   // Defaults: the peer reference's values (tests/golden/filterpy-imm-cv-cj/params.json).

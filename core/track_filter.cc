@@ -2,12 +2,24 @@
 
 #include <Eigen/Cholesky>
 
+#include <stdexcept>
+#include <string>
+
 namespace adsbtrack {
 
 double PositionNees(const ImmFilter<double>& filter, const Eigen::Vector3d& truth_m) {
   const Eigen::LLT<Eigen::Matrix3d> llt(filter.position_covariance());
   if (llt.info() != Eigen::Success) return kNaN;
   return llt.matrixL().solve(Eigen::Vector3d(filter.state().head<3>() - truth_m)).squaredNorm();
+}
+
+bool EstimateIsFinite(const EstimateRow& row) {
+  return row.state.allFinite() && row.variance.allFinite();
+}
+
+void ThrowNonFiniteRestart(double t_s) {
+  throw std::runtime_error("the filter state is not finite even after a restart at t = " +
+                           std::to_string(t_s) + " s: the noise parameters cannot be used");
 }
 
 void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress) {

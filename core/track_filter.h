@@ -69,6 +69,7 @@ struct RunEvents {
   int failed_updates = 0;      // steps where neither model could update (non-PD S)
   int gated_messages = 0;      // messages every model rejected (outliers)
   int gated_model_updates = 0; // single-model rejections
+  int non_finite_resets = 0;   // steps whose estimate was not finite: track restarted there
 };
 
 struct FilterRun {
@@ -94,6 +95,13 @@ class ConstantNoise {
  private:
   NoiseParameters<double> noise_;
 };
+
+// True when the row's state and variances are all finite (out of line: the check stays
+// off the filter's inlined hot path).
+bool EstimateIsFinite(const EstimateRow& row);
+// Throws std::runtime_error: the state is not finite even right after a restart at t_s, so
+// the noise parameters themselves cannot be used.
+[[noreturn]] void ThrowNonFiniteRestart(double t_s);
 
 // e^T P_pos^-1 e for the position error e = x_hat_pos - truth_pos; NaN when the fused
 // position covariance is not positive definite.
@@ -146,6 +154,21 @@ void RunImm(const CartesianTrack& track, const ImmSettings& settings, const RunO
     }
     row.state = filter.state().head<6>();
     row.variance = filter.position_velocity_variance();
+    // A non-finite estimate (dt or sigmas so large that a covariance overflows) is caught
+    // where it arises: the track restarts from this message, and the run counts it. A
+    // restart that is still not finite means the parameters themselves cannot be used.
+    if (!EstimateIsFinite(row)) {
+      ++run->events.non_finite_resets;
+      provider->Reset();
+      filter.Initialize(sample.obs, noise);
+      row.reinitialised = true;
+      row.gated = false;
+      row.nis_cv = row.nis_cj = kNaN;
+      consecutive_gated = 0;
+      row.state = filter.state().head<6>();
+      row.variance = filter.position_velocity_variance();
+      if (!EstimateIsFinite(row)) ThrowNonFiniteRestart(sample.t_s);
+    }
     row.mu = filter.mode_probabilities();
     if (sample.has_truth) row.nees = PositionNees(filter, sample.truth.head<3>());
     if constexpr (Provider::kReportsSigmas) run->sigmas[k] = noise.Flat();

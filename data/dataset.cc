@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 
 #include "core/errors.h"
@@ -85,6 +86,7 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
   const std::string name = normal.filename().string();
 
   std::vector<FlightSummary> summaries;
+  std::vector<std::unique_ptr<AtomicFile>> outputs;
   Json flights = Json::Array();
   for (int index = 0; index < options.count; ++index) {
     const Mission mission = GenerateMission(options.seed, index);
@@ -114,7 +116,11 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
             std::to_string(options.count) + ", mission " + mission.type + ", preset " +
             options.preset + ", seed " + std::to_string(options.seed),
         StationComment()};
-    WriteFlightCsv((out_dir / summary.file).string(), rows, comments);
+    // Every flight and dataset.json are committed together at the end (CommitAll): a
+    // failure (a full disk) leaves none of them, not flights without their manifest.
+    outputs.push_back(std::make_unique<AtomicFile>((out_dir / summary.file).string()));
+    outputs.back()->stream() << FormatFlightCsv(rows, comments);
+    outputs.back()->Finish();
     LOG(INFO) << "simulate: " << summary.file << " (" << summary.split << ", "
               << summary.mission_type << "): " << summary.rows << " rows, "
               << summary.duration_s << " s, range " << std::lround(summary.min_range_m) << "-"
@@ -151,7 +157,11 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
   generator.Set("preset", options.preset);
   manifest.Set("generator", generator);
   manifest.Set("flights", flights);
-  WriteFileAtomically((out_dir / "dataset.json").string(), manifest.Dump());
+  outputs.push_back(std::make_unique<AtomicFile>((out_dir / "dataset.json").string()));
+  outputs.back()->stream() << manifest.Dump();
+  std::vector<AtomicFile*> files;
+  for (const std::unique_ptr<AtomicFile>& output : outputs) files.push_back(output.get());
+  CommitAll(files);
   return summaries;
 }
 

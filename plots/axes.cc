@@ -21,18 +21,13 @@ int Px(double length, double scale) {
   return std::max(1, static_cast<int>(std::lround(length * scale)));
 }
 
-// Linear ticks with a given step inside [lo, hi].
-Ticks TicksWithStep(double lo, double hi, double step) {
+// Linear ticks with a given step inside [lo, hi] (the equal-aspect axes share one step);
+// the axis' own ticks when that step gives too few or too many.
+Ticks TicksWithStep(double lo, double hi, double step, const Ticks& own) {
   Ticks ticks;
   ticks.step = step;
-  const double first = std::ceil(lo / step - 1e-9);
-  const double last = std::floor(hi / step + 1e-9);
-  for (double k = first; k <= last; k += 1.0) {
-    double value = k * step;
-    if (std::fabs(value) < 1e-9 * step) value = 0.0;
-    ticks.major.push_back(value);
-  }
-  return ticks;
+  ticks.major = MultiplesOfStep(lo, hi, step);
+  return ticks.major.size() < 2 ? own : ticks;
 }
 
 const cv::Scalar kMinorGrid = Rgb(0xF1F1F1);
@@ -262,8 +257,8 @@ void Axes::ComputeTicks() {
   y_ticks_ = log_y_ ? LogTicks(y_lo_, y_hi_, y_target) : LinearTicks(y_lo_, y_hi_, y_target);
   if (equal_aspect_ && x_category_positions_.empty() && !log_y_) {
     const double step = std::max(x_ticks_.step, y_ticks_.step);
-    x_ticks_ = TicksWithStep(x_lo_, x_hi_, step);
-    y_ticks_ = TicksWithStep(y_lo_, y_hi_, step);
+    x_ticks_ = TicksWithStep(x_lo_, x_hi_, step, x_ticks_);
+    y_ticks_ = TicksWithStep(y_lo_, y_hi_, step, y_ticks_);
   }
 }
 
@@ -378,11 +373,14 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
     if (!std::isfinite(top_left.y) || !std::isfinite(bottom_right.y)) continue;
     const cv::Rect2d r(cv::Point2d(top_left.x, std::min(top_left.y, bottom_right.y)),
                        cv::Point2d(bottom_right.x, std::max(top_left.y, bottom_right.y)));
-    const cv::Rect clipped = cv::Rect(cv::Point(static_cast<int>(std::lround(r.x)),
-                                                static_cast<int>(std::lround(r.y))),
-                                      cv::Point(static_cast<int>(std::lround(r.x + r.width)),
-                                                static_cast<int>(std::lround(r.y + r.height)))) &
-                             cv::Rect(0, 0, roi.cols, roi.rows);
+    // Clamped to a margin around the plot before the conversion to int.
+    const auto px = [&](double v, int size) {
+      return static_cast<int>(std::lround(std::clamp(v, -1.0, size + 1.0)));
+    };
+    const cv::Rect clipped =
+        cv::Rect(cv::Point(px(r.x, roi.cols), px(r.y, roi.rows)),
+                 cv::Point(px(r.x + r.width, roi.cols), px(r.y + r.height, roi.rows))) &
+        cv::Rect(0, 0, roi.cols, roi.rows);
     if (!clipped.empty()) cv::rectangle(roi, clipped, bar.color, cv::FILLED);
   }
 

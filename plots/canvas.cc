@@ -12,9 +12,13 @@ namespace {
 constexpr int kShiftBits = 4;
 constexpr double kShiftScale = 1 << kShiftBits;
 
+// Pixel coordinates far outside any image (data far outside a zoomed axis) are clamped to
+// +-2^20 px before the conversion to 28.4 fixed point, which would overflow int.
+constexpr double kMaxPixel = 1 << 20;
+
 cv::Point Fixed(cv::Point2d p) {
-  return {static_cast<int>(std::lround(p.x * kShiftScale)),
-          static_cast<int>(std::lround(p.y * kShiftScale))};
+  return {static_cast<int>(std::lround(std::clamp(p.x, -kMaxPixel, kMaxPixel) * kShiftScale)),
+          static_cast<int>(std::lround(std::clamp(p.y, -kMaxPixel, kMaxPixel) * kShiftScale))};
 }
 
 bool Finite(cv::Point2d p) { return std::isfinite(p.x) && std::isfinite(p.y); }

@@ -10,6 +10,11 @@ namespace plots {
 
 std::pair<double, double> SafeRange(double lo, double hi) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || hi < lo) return {0.0, 1.0};
+  // Finite limits whose span overflows (-1e308 .. 1e308) are clamped to +-kMaxAxisValue,
+  // so that every later (hi - lo) / n is finite.
+  lo = std::max(lo, -kMaxAxisValue);
+  hi = std::min(hi, kMaxAxisValue);
+  if (hi < lo) return {0.0, 1.0};
   const double scale = std::max(std::fabs(lo), std::fabs(hi));
   if (hi - lo <= 1e-12 * std::max(scale, 1e-300)) {
     const double half = scale > 0.0 ? 0.1 * scale : 1.0;
@@ -47,30 +52,42 @@ double SmallerNiceStep(double step) {
   return 0.5 * magnitude;
 }
 
-std::vector<double> Multiples(double lo, double hi, double step) {
+}  // namespace
+
+std::vector<double> MultiplesOfStep(double lo, double hi, double step) {
   std::vector<double> values;
+  if (!(step > 0.0) || !std::isfinite(step)) return values;
   const double first = std::ceil(lo / step - 1e-9);
   const double last = std::floor(hi / step + 1e-9);
-  for (double k = first; k <= last; k += 1.0) {
-    double value = k * step;
+  if (!std::isfinite(first) || !std::isfinite(last) || !(last - first <= kMaxTicks)) {
+    return values;
+  }
+  const int count = static_cast<int>(last - first);
+  for (int i = 0; i <= count; ++i) {
+    double value = (first + i) * step;
     if (std::fabs(value) < 1e-9 * step) value = 0.0;
     values.push_back(std::clamp(value, lo, hi));
   }
   return values;
 }
 
-}  // namespace
-
 Ticks LinearTicks(double lo, double hi, int target_count) {
   std::tie(lo, hi) = SafeRange(lo, hi);
   const int count = std::max(1, target_count);
   Ticks ticks;
   ticks.step = NiceStep((hi - lo) / count);
-  ticks.major = Multiples(lo, hi, ticks.step);
-  // Rounding the step up can leave a single tick: refine until there are two.
-  while (ticks.major.size() < 2) {
+  ticks.major = MultiplesOfStep(lo, hi, ticks.step);
+  // Rounding the step up can leave a single tick: refine until there are two. A range too
+  // narrow for its magnitude (1e300 + [0, 1e285]) has no two representable nice multiples:
+  // after a bounded number of refinements the limits themselves are the ticks.
+  for (int refinement = 0; ticks.major.size() < 2; ++refinement) {
+    if (refinement == 64) {
+      ticks.step = hi - lo;
+      ticks.major = {lo, hi};
+      break;
+    }
     ticks.step = SmallerNiceStep(ticks.step);
-    ticks.major = Multiples(lo, hi, ticks.step);
+    ticks.major = MultiplesOfStep(lo, hi, ticks.step);
   }
   return ticks;
 }

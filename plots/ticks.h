@@ -24,9 +24,21 @@ struct Ticks {
   double step = 0.0;          // linear: spacing of `major`; log: decades between majors
 };
 
+// The largest magnitude an axis limit takes: 1e300, so that spans and steps stay finite.
+constexpr double kMaxAxisValue = 1e300;
+
 // Limits for data in [lo, hi]: degenerate ranges (lo == hi) are widened around the value
-// (by 10 % of |value|, or by 1 at zero); non-finite or inverted input gives [0, 1].
+// (by 10 % of |value|, or by 1 at zero); non-finite or inverted input gives [0, 1]; finite
+// limits beyond +-kMaxAxisValue are clamped to it.
 std::pair<double, double> SafeRange(double lo, double hi);
+
+// The most ticks an axis gets from MultiplesOfStep.
+constexpr double kMaxTicks = 1000.0;
+
+// The multiples of `step` inside [lo, hi], clamped into it; none when there would be more
+// than kMaxTicks + 1 (a step far below the range, or |lo / step| past 2^53, where k + 1
+// no longer advances) or `step` is not a finite positive number.
+std::vector<double> MultiplesOfStep(double lo, double hi, double step);
 
 // Nice linear ticks for [lo, hi] with about `target_count` intervals (>= 1).
 Ticks LinearTicks(double lo, double hi, int target_count);

@@ -1,6 +1,9 @@
 #include "bench/gate/regression_gate.h"
 
+#include <cmath>
 #include <cstdio>
+
+#include "core/errors.h"
 
 namespace adsbtrack {
 namespace {
@@ -55,6 +58,26 @@ void Compare(const Json& a, const Json& b, const std::string& path,
 }
 
 }  // namespace
+
+void ValidateResultsSummary(const Json& document, const std::string& source) {
+  const Json* summary = document.is_object() ? document.Find("summary") : nullptr;
+  if (summary == nullptr) throw InputError(source, document.line(), "summary", "missing");
+  if (!summary->is_object()) {
+    throw InputError(source, summary->line(), "summary", "not an object");
+  }
+  if (summary->size() == 0) throw InputError(source, summary->line(), "summary", "no method");
+  for (const auto& [method, entry] : summary->members()) {
+    const std::string path = "summary." + method;
+    if (!entry.is_object()) throw InputError(source, entry.line(), path, "not an object");
+    const Json* total = entry.Find("rmse_total_m");
+    const std::string field = path + ".rmse_total_m";
+    if (total == nullptr) throw InputError(source, entry.line(), field, "missing");
+    if (!total->is_number() || !std::isfinite(total->number())) {
+      throw InputError(source, total->line(), field, "not a finite number");
+    }
+    if (total->number() < 0.0) throw InputError(source, total->line(), field, "negative");
+  }
+}
 
 std::vector<std::string> CompareWithBaseline(const Json& results, const Json& baseline,
                                              double tolerance_pct) {

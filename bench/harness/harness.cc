@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -123,6 +125,8 @@ double Reduction(double value, double reference) {
 
 Json RunBenchmark(const BenchOptions& options) {
   const Clock::time_point start = Clock::now();
+  std::mutex outputs_mutex;  // the flight workers add their estimate files to `outputs`
+  std::vector<std::unique_ptr<AtomicFile>> outputs;
   if (options.protocol != "paper" && options.protocol != "loo") {
     throw UsageError("--protocol must be paper or loo (got '" + options.protocol + "')");
   }
@@ -260,10 +264,14 @@ Json RunBenchmark(const BenchOptions& options) {
         r.run_time_s = Seconds(method_start) + (method == "oracle" ? oracle_s : 0.0);
         r.metrics = ComputeErrorMetrics(data.track, r.run);
         r.estimate_csv = "estimates/" + data.flight.name + "_" + method + ".csv";
-        AtomicFile csv((fs::path(options.out_dir) / r.estimate_csv).string());
-        WriteEstimateCsv(csv.stream(),
+        auto csv = std::make_unique<AtomicFile>((fs::path(options.out_dir) / r.estimate_csv).string());
+        WriteEstimateCsv(csv->stream(),
                          {{&data.track, &r.run, data.grid ? &*data.grid : nullptr}}, false);
-        csv.Commit();
+        csv->Finish();
+        {
+          const std::lock_guard<std::mutex> lock(outputs_mutex);
+          outputs.push_back(std::move(csv));
+        }
         out.push_back(std::move(r));
       }
       LOG(INFO) << "bench: " << data.flight.name << ": done";
@@ -356,9 +364,19 @@ Json RunBenchmark(const BenchOptions& options) {
   results.Set("summary", summary);
   results.Set("wall_time_s", Json(Seconds(start)));
 
-  WriteFileAtomically((fs::path(options.out_dir) / "results.json").string(), results.Dump());
-  WriteFileAtomically((fs::path(options.out_dir) / "results.md").string(),
-                      ResultsMarkdown(results));
+  // The estimates, results.json and results.md are committed together (CommitAll): a
+  // failed run leaves none of them. The figures are drawn from the committed files.
+  outputs.push_back(
+      std::make_unique<AtomicFile>((fs::path(options.out_dir) / "results.json").string()));
+  outputs.back()->stream() << results.Dump();
+  outputs.push_back(
+      std::make_unique<AtomicFile>((fs::path(options.out_dir) / "results.md").string()));
+  outputs.back()->stream() << ResultsMarkdown(results);
+  {
+    std::vector<AtomicFile*> files;
+    for (const std::unique_ptr<AtomicFile>& output : outputs) files.push_back(output.get());
+    CommitAll(files);
+  }
   if (options.figures) {
     WriteAllFiguresWithPlugin(results, options.out_dir, options.out_dir, "results.json");
   }

@@ -2,16 +2,33 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/io/temporary_files.h"
+
 namespace adsbtrack {
+namespace {
+
+std::string NewTemporaryPath(const std::string& target) {
+  static std::atomic<unsigned> counter{0};
+  return target + ".tmp." + std::to_string(::getpid()) + "." +
+         std::to_string(counter.fetch_add(1, std::memory_order_relaxed));
+}
+
+}  // namespace
 
 AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)),
-      temporary_path_(path_ + ".tmp." + std::to_string(::getpid())),
-      stream_(temporary_path_, std::ios::binary | std::ios::trunc) {
-  if (!stream_) throw std::runtime_error(path_ + ": cannot create output file");
+    : path_(std::move(path)), claim_(ClaimOutputPath(path_)) {
+  temporary_path_ = NewTemporaryPath(claim_.target);
+  temporary_slot_ = RegisterTemporaryFile(temporary_path_);
+  stream_.open(temporary_path_, std::ios::binary | std::ios::trunc);
+  if (!stream_) {
+    UnregisterTemporaryFile(temporary_slot_);
+    ReleaseOutputPath(claim_);
+    throw std::runtime_error(path_ + ": cannot create output file");
+  }
   stream_.precision(17);
 }
 
@@ -20,16 +37,35 @@ AtomicFile::~AtomicFile() {
     stream_.close();
     std::remove(temporary_path_.c_str());
   }
+  UnregisterTemporaryFile(temporary_slot_);
+  ReleaseOutputPath(claim_);
+}
+
+void AtomicFile::Finish() {
+  if (finished_) return;
+  stream_.flush();
+  const bool written = static_cast<bool>(stream_);
+  stream_.close();
+  if (!written || !stream_) throw std::runtime_error(path_ + ": write failed (disk full?)");
+  finished_ = true;
 }
 
 void AtomicFile::Commit() {
-  stream_.flush();
-  if (!stream_) throw std::runtime_error(path_ + ": write failed");
-  stream_.close();
-  if (std::rename(temporary_path_.c_str(), path_.c_str()) != 0) {
+  if (committed_) return;
+  Finish();
+  if (std::rename(temporary_path_.c_str(), claim_.target.c_str()) != 0) {
     throw std::runtime_error(path_ + ": cannot rename temporary output into place");
   }
   committed_ = true;
+}
+
+void CommitAll(const std::vector<AtomicFile*>& files) {
+  for (AtomicFile* file : files) {
+    if (file != nullptr) file->Finish();
+  }
+  for (AtomicFile* file : files) {
+    if (file != nullptr) file->Commit();
+  }
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
+#include <string>
 #include <fstream>
 
 #include "core/errors.h"
+#include "core/io/input_file.h"
 
 namespace adsbtrack {
 
@@ -31,13 +35,18 @@ std::optional<double> ParseFiniteDouble(std::string_view field, std::string* why
     return std::nullopt;
   }
   if (result.ec == std::errc::result_out_of_range) {
-    // Underflow to a denormal or zero is harmless; overflow is not finite.
-    if (field.find_first_of("eE") != std::string_view::npos &&
-        field.find("e-") == std::string_view::npos && field.find("E-") == std::string_view::npos) {
+    // from_chars leaves `value` unset out of range, and the text alone does not tell
+    // overflow from underflow (a 310-digit integer overflows without an exponent, 1e-400
+    // underflows). strtod on the same (already validated) text returns +-HUGE_VAL on
+    // overflow, which is not finite, and 0 or a denormal on underflow, which is harmless.
+    const std::string text(field);
+    const double rounded = std::strtod(text.c_str(), nullptr);
+    if (!(std::fabs(rounded) < std::numeric_limits<double>::infinity()) ||
+        std::fabs(rounded) >= std::numeric_limits<double>::max()) {
       *why = "not finite";
       return std::nullopt;
     }
-    return 0.0;
+    return rounded;
   }
   if (result.ec != std::errc() ) {
     *why = "not a number";
@@ -63,11 +72,10 @@ CsvTable::CsvTable(std::istream& in, std::string name) : in_(in), name_(std::mov
 }
 
 std::unique_ptr<CsvTable> CsvTable::Open(const std::string& path) {
-  auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
-  if (!*file) throw InputError(path, 0, "", "cannot open file");
-  std::istream& stream = *file;
+  InputFile input = OpenInputFile(path);
+  std::istream& stream = *input.stream;
   auto table = std::make_unique<CsvTable>(stream, path);
-  table->owned_ = std::move(file);
+  table->owned_ = std::move(input.stream);
   return table;
 }
 

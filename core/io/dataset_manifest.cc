@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 
 #include "core/errors.h"
 #include "core/io/json.h"
@@ -70,8 +71,19 @@ DatasetManifest ReadDatasetManifest(const std::string& path) {
     flight.path = (directory / flight.file).string();
     flight.split = split->string();
     flight.name = std::filesystem::path(flight.file).stem().string();
-    if (!std::filesystem::exists(flight.path)) {
+    // status() with an error code: a symlink loop or an unreadable directory is bad
+    // input naming the entry (exit status 2), not a filesystem exception.
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(flight.path, error);
+    if (error && error != std::errc::no_such_file_or_directory) {
+      throw InputError(path, entry.line(), "flights.file",
+                       "cannot open " + flight.path + ": " + error.message());
+    }
+    if (!std::filesystem::exists(status)) {
       throw InputError(path, entry.line(), "flights.file", "no such file: " + flight.path);
+    }
+    if (std::filesystem::is_directory(status)) {
+      throw InputError(path, entry.line(), "flights.file", "is a directory: " + flight.path);
     }
     manifest.flights.push_back(flight);
   }

@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/io/csv_table.h"
+#include "core/io/input_file.h"
 
 namespace adsbtrack {
 namespace {
@@ -65,12 +66,18 @@ const char* FeedFormatName(FeedFormat format) {
 }
 
 FeedFormat DetectFeedFormat(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
+  PeekableInput input(path);
+  std::string peeked;
+  return DetectFeedFormat(input.stream(), path, &peeked);
+}
+
+FeedFormat DetectFeedFormat(std::istream& in, const std::string& path, std::string* peeked) {
   std::string line;
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    peeked->append(line);
+    if (!in.eof()) peeked->push_back('\n');
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line_number == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
     const std::string_view trimmed = TrimSpaces(line);

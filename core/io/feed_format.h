@@ -11,6 +11,7 @@
 // Header names are compared after trimming spaces and double quotes.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <string_view>
 
@@ -27,6 +28,9 @@ const char* FeedFormatName(FeedFormat format);
 // be opened, has no line to judge by, or matches none of the formats (the message says
 // which were tried).
 FeedFormat DetectFeedFormat(const std::string& path);
+// The same on an open stream: appends every byte it reads to *peeked, so that a caller
+// reading a pipe can replay them (core/io/input_file.h, PeekableInput).
+FeedFormat DetectFeedFormat(std::istream& in, const std::string& path, std::string* peeked);
 
 // `requested` unless it is kAuto, else DetectFeedFormat(path).
 FeedFormat ResolveFeedFormat(FeedFormat requested, const std::string& path);

@@ -66,6 +66,9 @@ void ValidateFeedReadOptions(const FeedReadOptions& options) {
 
 void SkipRecorder::Skip(int line, SkipReason reason, std::string_view field,
                         std::string_view what) {
+  if (options_.strict && reason != SkipReason::kMissingValue) {
+    throw InputError(report_->source, line, std::string(field), std::string(what));
+  }
   SkipTally& tally = report_->skipped[static_cast<std::size_t>(reason)];
   ++tally.count;
   if (static_cast<int>(tally.lines.size()) < options_.max_lines_kept) tally.lines.push_back(line);

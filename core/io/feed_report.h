@@ -90,6 +90,10 @@ struct FeedReadOptions {
   int max_line_warnings = 20;
   // Line numbers kept per skip reason in FeedReport::skipped[].lines.
   int max_lines_kept = 100;
+  // `--strict`: the first row skipped for a bad value (too few fields, not a number, not
+  // finite, out of range) is an InputError naming file, line and field. Missing values
+  // ("", NA, null) are still skipped: real feeds carry them in normal operation.
+  bool strict = false;
 };
 
 // Checks the options; throws UsageError naming the bad one.

@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/io/csv_table.h"
+#include "core/io/input_file.h"
 #include "core/two_halves.h"
 
 namespace adsbtrack {
@@ -148,9 +149,10 @@ size_t KeepRows(const CsvTable& table, const CsvReadOptions& options,
 
 }  // namespace
 
-Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, ReadReport* report) {
+Flight ReadFlightCsv(std::istream& in, const std::string& path, const CsvReadOptions& options,
+                     ReadReport* report) {
   *report = ReadReport();
-  const std::unique_ptr<CsvTable> table = CsvTable::Open(path);
+  const auto table = std::make_unique<CsvTable>(in, path);
   Flight flight;
   flight.source = path;
   const int t_col = RequireColumn(*table, "t_s");
@@ -243,10 +245,10 @@ Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, Rea
   return flight;
 }
 
-CartesianTrack ReadCartesianCsv(const std::string& path, const CsvReadOptions& options,
-                                ReadReport* report) {
+CartesianTrack ReadCartesianCsv(std::istream& in, const std::string& path,
+                                const CsvReadOptions& options, ReadReport* report) {
   *report = ReadReport();
-  const std::unique_ptr<CsvTable> table = CsvTable::Open(path);
+  const auto table = std::make_unique<CsvTable>(in, path);
   CartesianTrack track;
   track.source = path;
   static const char* kObsColumns[] = {"x", "y", "z", "vx", "vy", "vz"};
@@ -297,6 +299,17 @@ CartesianTrack ReadCartesianCsv(const std::string& path, const CsvReadOptions& o
                                       " skipped)");
   }
   return track;
+}
+
+Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, ReadReport* report) {
+  const InputFile input = OpenInputFile(path);
+  return ReadFlightCsv(*input.stream, path, options, report);
+}
+
+CartesianTrack ReadCartesianCsv(const std::string& path, const CsvReadOptions& options,
+                                ReadReport* report) {
+  const InputFile input = OpenInputFile(path);
+  return ReadCartesianCsv(*input.stream, path, options, report);
 }
 
 }  // namespace adsbtrack

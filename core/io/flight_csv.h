@@ -11,6 +11,7 @@
 // usable row, is an InputError.
 #pragma once
 
+#include <istream>
 #include <string>
 
 #include "core/flight.h"
@@ -22,9 +23,15 @@ struct CsvReadOptions {
   bool strict = false;  // first bad row is an InputError rather than skipped
 };
 
+// `path` ("-" for standard input) is opened with OpenInputFile (core/io/input_file.h).
 Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, ReadReport* report);
 CartesianTrack ReadCartesianCsv(const std::string& path, const CsvReadOptions& options,
                                 ReadReport* report);
+// The same from an open stream; `name` is the file named in messages.
+Flight ReadFlightCsv(std::istream& in, const std::string& name, const CsvReadOptions& options,
+                     ReadReport* report);
+CartesianTrack ReadCartesianCsv(std::istream& in, const std::string& name,
+                                const CsvReadOptions& options, ReadReport* report);
 
 // Plausibility limits for ADS-B values (shared by every reader).
 struct AdsbLimits {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/io/input_file.h"
 
 namespace adsbtrack {
 
@@ -339,11 +340,7 @@ Json Json::Parse(const std::string& text, const std::string& source) {
 }
 
 Json Json::ParseFile(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, 0, "", "cannot open file");
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  return Parse(contents.str(), path);
+  return Parse(ReadInputText(path), path);
 }
 
 }  // namespace adsbtrack

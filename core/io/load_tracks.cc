@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "core/io/feed_format.h"
 #include "core/io/feed_report.h"
+#include "core/io/input_file.h"
 #include "core/io/opensky_reader.h"
 #include "core/io/sbs_reader.h"
 
@@ -32,18 +33,28 @@ void AddFlights(const std::vector<Flight>& flights, const LoadOptions& options,
 
 LoadedTracks LoadTracks(const std::string& path, const std::string& format,
                         const LoadOptions& options) {
-  const FeedFormat resolved = ResolveFeedFormat(ParseFeedFormat(format), path);
+  // One open of the input, whatever it is: detection peeks at its first lines and the
+  // reader gets them again (a pipe is never opened twice, core/io/input_file.h).
+  PeekableInput input(path);
+  FeedFormat resolved = ParseFeedFormat(format);
+  if (resolved == FeedFormat::kAuto) {
+    std::string peeked;
+    resolved = DetectFeedFormat(input.stream(), path, &peeked);
+    input.Rewind(std::move(peeked));
+  }
+  std::istream& in = input.stream();
   LoadedTracks loaded;
   FeedReadOptions feed_options;
   feed_options.max_gap_s = options.gap_s;
+  feed_options.strict = options.csv.strict;  // every reader honours --strict
   switch (resolved) {
     case FeedFormat::kCartesian:
-      loaded.tracks.push_back(ReadCartesianCsv(path, options.csv, &loaded.report));
+      loaded.tracks.push_back(ReadCartesianCsv(in, path, options.csv, &loaded.report));
       loaded.grids.emplace_back();
       break;
     case FeedFormat::kFlight: {
       std::vector<Flight> flight;  // one, read in place (a copy of 10^5 messages is 17 MB)
-      flight.push_back(ReadFlightCsv(path, options.csv, &loaded.report));
+      flight.push_back(ReadFlightCsv(in, path, options.csv, &loaded.report));
       AddFlights(flight, options, &loaded);
       break;
     }
@@ -51,7 +62,7 @@ LoadedTracks LoadTracks(const std::string& path, const std::string& format,
       OpenSkyReadOptions opensky;
       opensky.feed = feed_options;
       FeedReport feed;
-      AddFlights(ReadOpenSkyFile(path, opensky, &feed), options, &loaded);
+      AddFlights(ReadOpenSky(in, path, opensky, &feed), options, &loaded);
       CopyFeedCounts(feed, &loaded.report);
       loaded.multi_aircraft = true;
       break;
@@ -60,7 +71,7 @@ LoadedTracks LoadTracks(const std::string& path, const std::string& format,
       SbsReadOptions sbs;
       sbs.feed = feed_options;
       FeedReport feed;
-      AddFlights(ReadSbsFile(path, sbs, &feed), options, &loaded);
+      AddFlights(ReadSbs(in, path, sbs, &feed), options, &loaded);
       CopyFeedCounts(feed, &loaded.report);
       loaded.multi_aircraft = true;
       break;

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/errors.h"
+#include "core/io/input_file.h"
 #include "core/io/csv_table.h"
 #include "core/io/feed_segmenter.h"
 
@@ -183,9 +184,8 @@ std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
 
 std::vector<Flight> ReadOpenSkyFile(const std::string& path, const OpenSkyReadOptions& options,
                                     FeedReport* report) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  return ReadOpenSky(in, path, options, report);
+  const InputFile input = OpenInputFile(path);
+  return ReadOpenSky(*input.stream, path, options, report);
 }
 
 }  // namespace adsbtrack

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/noise_parameters.h"
 #include "core/io/atomic_file.h"
 
 namespace adsbtrack {
@@ -31,8 +32,11 @@ Eigen::Matrix<double, n, 1> PositiveSigmas(const Json& value, const std::string&
   const std::vector<double> numbers = Numbers(value, source, key, n, allow_scalar);
   Eigen::Matrix<double, n, 1> sigmas;
   for (int i = 0; i < n; ++i) {
-    if (!(numbers[static_cast<size_t>(i)] > 0.0) || !std::isfinite(numbers[static_cast<size_t>(i)])) {
-      throw InputError(source, value.line(), key, "sigmas must be finite and > 0");
+    const double sigma = numbers[static_cast<size_t>(i)];
+    // Beyond these the covariances (sigma^2 x dt^5 / 20 ...) overflow or underflow.
+    if (!(sigma >= kMinSigma && sigma <= kMaxSigma)) {
+      throw InputError(source, value.line(), key,
+                       "sigmas must be in [1e-9, 1e6], got " + JsonNumber(sigma));
     }
     sigmas(i) = numbers[static_cast<size_t>(i)];
   }

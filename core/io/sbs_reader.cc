@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/io/input_file.h"
 #include "core/io/csv_table.h"
 #include "core/io/feed_segmenter.h"
 
@@ -369,9 +370,8 @@ std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
 
 std::vector<Flight> ReadSbsFile(const std::string& path, const SbsReadOptions& options,
                                 FeedReport* report) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  return ReadSbs(in, path, options, report);
+  const InputFile input = OpenInputFile(path);
+  return ReadSbs(*input.stream, path, options, report);
 }
 
 }  // namespace adsbtrack

@@ -9,9 +9,14 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/noise_parameters.h"
 
 namespace adsbtrack::rnn {
 namespace {
+
+constexpr double kMinNormalisationStd = 1e-9;
+constexpr double kMaxNormalisationStd = 1e9;
+constexpr double kMaxLogRange = 14.0;  // ln: each sigma moves by a factor of at most e^14 = 1.2e6
 
 const char* const kHeadActivation = "tanh";
 
@@ -267,9 +272,11 @@ RnnModel ModelFromJson(const Json& json, const std::string& source) {
   model.normalisation.std =
       in.Vector(*normalisation.Find("std"), "normalisation.std", shape.input_dim);
   for (int i = 0; i < shape.input_dim; ++i) {
-    if (!(model.normalisation.std(i) > 0.0)) {
+    // (x - mean) / std must stay finite for every finite input the filter produces.
+    if (!(model.normalisation.std(i) >= kMinNormalisationStd &&
+          model.normalisation.std(i) <= kMaxNormalisationStd)) {
       in.Fail(*normalisation.Find("std"), "normalisation.std[" + std::to_string(i) + "]",
-              "must be > 0, got " + JsonNumber(model.normalisation.std(i)));
+              "must be in [1e-9, 1e9], got " + JsonNumber(model.normalisation.std(i)));
     }
   }
 
@@ -280,13 +287,18 @@ RnnModel ModelFromJson(const Json& json, const std::string& source) {
   model.sigma_mapping.log_range =
       in.Vector(*mapping.Find("log_range"), "sigma_mapping.log_range", kNumOutputs);
   for (int i = 0; i < kNumOutputs; ++i) {
-    if (!(model.sigma_mapping.base_sigma(i) > 0.0)) {
+    // The sigmas the network can set, base x 10^(+-log_range), stay inside the range
+    // that params JSON accepts (core/noise_parameters.h: kMinSigma .. kMaxSigma, give or
+    // take the range), so the filter's covariances stay finite.
+    if (!(model.sigma_mapping.base_sigma(i) >= kMinSigma &&
+          model.sigma_mapping.base_sigma(i) <= kMaxSigma)) {
       in.Fail(*mapping.Find("base_sigma"), "sigma_mapping.base_sigma[" + std::to_string(i) + "]",
-              "must be > 0, got " + JsonNumber(model.sigma_mapping.base_sigma(i)));
+              "must be in [1e-9, 1e6], got " + JsonNumber(model.sigma_mapping.base_sigma(i)));
     }
-    if (!(model.sigma_mapping.log_range(i) >= 0.0)) {
+    if (!(model.sigma_mapping.log_range(i) >= 0.0 &&
+          model.sigma_mapping.log_range(i) <= kMaxLogRange)) {
       in.Fail(*mapping.Find("log_range"), "sigma_mapping.log_range[" + std::to_string(i) + "]",
-              "must be >= 0, got " + JsonNumber(model.sigma_mapping.log_range(i)));
+              "must be in [0, 14], got " + JsonNumber(model.sigma_mapping.log_range(i)));
     }
   }
 

@@ -216,13 +216,13 @@ TEST_F(RnnModelFileErrors, NonFiniteNumbersAreRejected) {
 TEST_F(RnnModelFileErrors, NonPositiveStdAndBaseSigmaAreRejected) {
   Json std_values = Json::ArrayOf(std::vector<double>{1, 1, 0.0, 1, 1, 1});
   doc_["normalisation"].Set("std", std_values);
-  EXPECT_NE(LoadError(doc_.Dump()).find("normalisation.std[2]: must be > 0, got 0"),
+  EXPECT_NE(LoadError(doc_.Dump()).find("normalisation.std[2]: must be in [1e-9, 1e9], got 0"),
             std::string::npos);
   doc_ = ModelToJson(MakeModel(5, 4, 24));
   std::vector<double> base(12, 1.0);
   base[4] = -0.5;
   doc_["sigma_mapping"].Set("base_sigma", Json::ArrayOf(base));
-  EXPECT_NE(LoadError(doc_.Dump()).find("sigma_mapping.base_sigma[4]: must be > 0, got -0.5"),
+  EXPECT_NE(LoadError(doc_.Dump()).find("sigma_mapping.base_sigma[4]: must be in [1e-9, 1e6], got -0.5"),
             std::string::npos);
 }
 

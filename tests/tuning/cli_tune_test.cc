@@ -133,7 +133,7 @@ TEST_F(CliTune, BadFlagsExitTwo) {
   EXPECT_EQ(Run("tune --input=" + input + out + " --max_iterations=0"), 2);
   EXPECT_NE(Stderr().find("--max_iterations"), std::string::npos);
   EXPECT_EQ(Run("tune --input=" + input + out + " --final_cloud_samples=-1"), 2);
-  EXPECT_NE(Stderr().find("--final_cloud_samples must be >= 0"), std::string::npos) << Stderr();
+  EXPECT_NE(Stderr().find("--final_cloud_samples must be in [0, 100000] (got -1)"), std::string::npos) << Stderr();
   EXPECT_EQ(Run("tune --input=" + input + out + " --polish_iterations=0"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out + " --no_such_flag=1"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out, "ADSBTRACK_ISA=avx9"), 2);
