@@ -102,8 +102,11 @@ TEST(RmseDispatch, AutoResolvesToTheBestModuleThisCpuRuns) {
 }
 
 // The same small oracle design on the portable code and on the best module: the module
-// ran (the record says so) and its minimum is the portable one's to 0.5 % (another point
-// of the same flat minimum; a different basin would be a larger gap).
+// ran (the record says so) and its minimum is no worse than the portable one's by more
+// than 0.5 %. The two differ in their last bits (FMA, summation order), so the multi-start
+// may follow another path: on the AVX-512 module it reaches another point of the same flat
+// minimum (within 0.5 %), on the AVX2 module a lower basin (4.672 against 4.733 m). A module
+// that broke the Jet pass would end far above.
 TEST(RmseDispatch, OracleOnTheBestModuleReachesThePortableMinimum) {
   const std::vector<CartesianTrack> tracks = {Flight(200)};
   TuneOptions options;
@@ -118,7 +121,7 @@ TEST(RmseDispatch, OracleOnTheBestModuleReachesThePortableMinimum) {
   EXPECT_EQ(portable.isa, "portable");
   EXPECT_EQ(best.isa, IsaName(ResolveRmseIsa(Isa::kAuto)));
   EXPECT_LT(best.rmse_after_m, best.rmse_before_m);
-  EXPECT_NEAR(best.rmse_after_m, portable.rmse_after_m, 5e-3 * portable.rmse_after_m);
+  EXPECT_LE(best.rmse_after_m, portable.rmse_after_m * (1.0 + 5e-3));
 }
 
 }  // namespace
