@@ -17,7 +17,8 @@ std::pair<double, double> SafeRange(double lo, double hi) {
   if (hi < lo) return {0.0, 1.0};
   const double scale = std::max(std::fabs(lo), std::fabs(hi));
   if (hi - lo <= 1e-12 * std::max(scale, 1e-300)) {
-    const double half = scale > 0.0 ? 0.1 * scale : 1.0;
+    // Magnitudes near the smallest doubles widen like zero: 10 % of a denormal is 0.
+    const double half = scale > 1e-290 ? 0.1 * scale : 1.0;
     return {lo - half, hi + half};
   }
   return {lo, hi};
@@ -98,6 +99,9 @@ Ticks LogTicks(double lo, double hi, int target_count) {
     lo = 1.0;
     hi = 10.0;
   }
+  // Decades of denormals or of 1e308 have no finite widening or log: clamp like SafeRange.
+  lo = std::clamp(lo, 1.0 / kMaxAxisValue, kMaxAxisValue);
+  hi = std::clamp(hi, 1.0 / kMaxAxisValue, kMaxAxisValue);
   if (hi / lo < 1.0 + 1e-9) {
     lo /= 2.0;
     hi *= 2.0;

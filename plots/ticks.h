@@ -43,7 +43,7 @@ std::vector<double> MultiplesOfStep(double lo, double hi, double step);
 // Nice linear ticks for [lo, hi] with about `target_count` intervals (>= 1).
 Ticks LinearTicks(double lo, double hi, int target_count);
 
-// Ticks for a log10 axis over [lo, hi] (both > 0).
+// Ticks for a log10 axis over [lo, hi] (both > 0; clamped to [1e-300, 1e300]).
 Ticks LogTicks(double lo, double hi, int target_count);
 
 // Tick label for `value` on a linear axis whose step is `step`: as many decimals as the

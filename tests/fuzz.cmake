@@ -2,10 +2,12 @@
 # every seed and recorded crash (always built and run by CTest), and, with ADSBTRACK_FUZZ=ON
 # and clang, one libFuzzer executable per reader, build/bin/fuzz_<target> (.ci/fuzz runs them).
 set(ADSBTRACK_FUZZ_TARGETS
-  flight_csv cartesian_csv opensky sbs params_json dataset_manifest model_file load_tracks)
+  flight_csv cartesian_csv opensky sbs params_json dataset_manifest model_file load_tracks
+  results_json axis_ticks)
 
 add_library(adsbtrack_fuzz_targets STATIC ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_targets.cc)
-target_link_libraries(adsbtrack_fuzz_targets PUBLIC adsbtrack_core PRIVATE adsbtrack_warnings)
+target_link_libraries(adsbtrack_fuzz_targets PUBLIC adsbtrack_core adsbtrack_gate adsbtrack_plots
+                      PRIVATE adsbtrack_warnings)
 
 adsbtrack_add_test(fuzz_regression_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_regression_test.cc

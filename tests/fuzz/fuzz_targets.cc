@@ -3,13 +3,16 @@
 #include <glog/logging.h>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <string_view>
 
+#include "bench/gate/regression_gate.h"
 #include "core/errors.h"
 #include "core/flight.h"
 #include "core/io/dataset_manifest.h"
@@ -22,6 +25,7 @@
 #include "core/noise_parameters.h"
 #include "core/rnn/model_file.h"
 #include "core/track_filter.h"
+#include "plots/ticks.h"
 
 namespace adsbtrack::fuzz {
 namespace {
@@ -343,12 +347,50 @@ void FuzzLoadTracks(const std::uint8_t* data, std::size_t size) {
   });
 }
 
+void FuzzResultsJson(const std::uint8_t* data, std::size_t size) {
+  ExpectingInputErrors([&] {
+    // The gate reads the document as results, as baseline and as repeat: after validation
+    // none of its comparisons may crash, and a document equals itself.
+    const Json document = Json::Parse(Bytes(data, size), "results.json");
+    ValidateResultsSummary(document, "results.json");
+    const std::vector<std::string> regressions = CompareWithBaseline(document, document, 0.0);
+    if (!regressions.empty()) Violation("a results document regresses against itself");
+    if (!DifferencesIgnoringTimes(document, document).empty()) {
+      Violation("a results document differs from itself");
+    }
+  });
+}
+
+void FuzzAxisTicks(const std::uint8_t* data, std::size_t size) {
+  // Two doubles (the data range) and a tick count from the bytes, as the figures get them
+  // from any estimate or results file: every range must give a bounded tick list inside
+  // the clamped range, without hanging.
+  double values[2] = {0.0, 0.0};
+  std::memcpy(values, data, std::min(size, sizeof(values)));
+  int target = 5;
+  if (size > sizeof(values)) target = static_cast<int>(data[sizeof(values)] % 40);
+  const auto [lo, hi] = plots::SafeRange(values[0], values[1]);
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi) || !std::isfinite(hi - lo)) {
+    Violation("SafeRange returned an unusable range");
+  }
+  const plots::Ticks linear = plots::LinearTicks(values[0], values[1], target);
+  if (linear.major.size() < 2 || linear.major.size() > plots::kMaxTicks + 1) {
+    Violation("LinearTicks: " + std::to_string(linear.major.size()) + " ticks");
+  }
+  for (double tick : linear.major) {
+    if (!(tick >= lo && tick <= hi)) Violation("LinearTicks: a tick outside the range");
+  }
+  const plots::Ticks log = plots::LogTicks(values[0], values[1], target);
+  if (log.major.size() + log.minor.size() > 10000) Violation("LogTicks: too many ticks");
+}
+
 const std::vector<FuzzTarget>& FuzzTargets() {
   static const std::vector<FuzzTarget> kTargets = {
       {"flight_csv", &FuzzFlightCsv},   {"cartesian_csv", &FuzzCartesianCsv},
       {"opensky", &FuzzOpenSky},        {"sbs", &FuzzSbs},
       {"params_json", &FuzzParamsJson}, {"dataset_manifest", &FuzzDatasetManifest},
       {"model_file", &FuzzModelFile},   {"load_tracks", &FuzzLoadTracks},
+      {"results_json", &FuzzResultsJson}, {"axis_ticks", &FuzzAxisTicks},
   };
   return kTargets;
 }

@@ -43,6 +43,8 @@ void FuzzParamsJson(const std::uint8_t* data, std::size_t size);     // ParseImm
 void FuzzDatasetManifest(const std::uint8_t* data, std::size_t size);  // ReadDatasetManifest
 void FuzzModelFile(const std::uint8_t* data, std::size_t size);      // rnn::ModelFromJson
 void FuzzLoadTracks(const std::uint8_t* data, std::size_t size);     // LoadTracks + RunImm
+void FuzzResultsJson(const std::uint8_t* data, std::size_t size);    // the gate's checks
+void FuzzAxisTicks(const std::uint8_t* data, std::size_t size);      // plots/ticks.h
 
 // Every target, in a fixed order.
 const std::vector<FuzzTarget>& FuzzTargets();

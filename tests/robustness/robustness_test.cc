@@ -77,13 +77,18 @@ TEST_F(Robustness, CrashGateOnAMethodWithoutItsTotalIsExitTwo) {
 // --- hang: axis ranges whose span overflows, or too narrow for their magnitude.
 TEST_F(Robustness, HangTicksOfRangesThatOverflowAreFewAndInside) {
   for (const auto& [lo, hi] : {std::pair{-1e308, 1e308}, std::pair{1e300, 1e300 * (1 + 1e-15)},
-                                std::pair{-1.7e308, -1e-300}}) {
+                                std::pair{-1.7e308, -1e-300}, std::pair{4.9e-324, 4.9e-324}}) {
     const adsbtrack::plots::Ticks ticks = adsbtrack::plots::LinearTicks(lo, hi, 6);
     ASSERT_GE(ticks.major.size(), 2u) << lo << " " << hi;
     EXPECT_LE(ticks.major.size(), adsbtrack::plots::kMaxTicks + 1);
     const auto range = adsbtrack::plots::SafeRange(lo, hi);
     EXPECT_TRUE(std::isfinite(range.second - range.first));
+    EXPECT_LT(range.first, range.second);
     for (double tick : ticks.major) EXPECT_TRUE(tick >= range.first && tick <= range.second);
+    if (lo > 0.0) {
+      const adsbtrack::plots::Ticks log = adsbtrack::plots::LogTicks(lo, hi, 6);
+      EXPECT_LE(log.major.size() + log.minor.size(), 10000u);
+    }
   }
 }
 
