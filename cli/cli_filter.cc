@@ -21,13 +21,15 @@
 #include "core/io/json.h"
 #include "core/io/params_json.h"
 #include "core/isa/imm_dispatch.h"
+#include "core/kf6d.h"
 #include "core/metrics.h"
 #include "core/row_progress.h"
 #include "core/rnn/model_file.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_filter.h"
 
-DEFINE_string(method, "imm", "raw | imm | rnn | adaptive");
+DEFINE_string(method, "imm",
+              "raw | imm | rnn | adaptive | kf6d (the traffic library's KalmanFilter6D)");
 DEFINE_string(metrics, "", "write the error figures (with truth) and filter health to this JSON");
 DEFINE_string(model, "", "RNN model file (for --method=rnn)");
 
@@ -42,6 +44,8 @@ isa::Isa RunMethod(const std::string& method, isa::Isa requested_isa,
                    RowProgress* progress) {
   if (method == "raw") {
     RunRaw(track, run, progress);
+  } else if (method == "kf6d") {  // its R and Q come from the track itself (core/kf6d.h)
+    RunKf6d(track, run, progress);
   } else if (method == "rnn") {  // the model carries its base sigmas and IMM settings
     rnn::RunRnnFilter(track, *model, rnn::ModelFeatureSet(*model, FLAGS_model),
                       rnn::TrainedImmSettings(*model, FLAGS_model), options, run, progress);
@@ -61,8 +65,9 @@ int RunFilterCommand() {
   if (FLAGS_input.empty()) throw UsageError("--input is required");
   if (FLAGS_output.empty()) throw UsageError("--output is required");
   if (FLAGS_method != "raw" && FLAGS_method != "imm" && FLAGS_method != "adaptive" &&
-      FLAGS_method != "rnn") {
-    throw UsageError("--method must be raw, imm, rnn or adaptive (got '" + FLAGS_method + "')");
+      FLAGS_method != "rnn" && FLAGS_method != "kf6d") {
+    throw UsageError("--method must be raw, imm, rnn, adaptive or kf6d (got '" + FLAGS_method +
+                     "')");
   }
   ValidateGridAndGapFlags();
   CheckCommandFiles({FLAGS_input, FLAGS_params, FLAGS_model}, {FLAGS_output, FLAGS_metrics});

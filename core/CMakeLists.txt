@@ -3,6 +3,7 @@
 add_library(adsbtrack_core STATIC
   geodesy.cc
   git_revision.cc
+  kf6d.cc
   metrics.cc
   track_builder.cc
   track_filter.cc

@@ -115,6 +115,7 @@ std::string MethodDisplayName(const std::string& method) {
   static const std::map<std::string, std::string> kNames = {
       {"truth", "truth"},
       {"raw", "raw ADS-B"},
+      {"kf6d", "traffic KalmanFilter6D"},
       {"imm", "IMM-KF"},
       {"empirical", "IMM-KF (empirical)"},
       {"oracle", "IMM-KF (oracle)"},
@@ -137,6 +138,9 @@ Style MethodStyle(const std::string& method, size_t index) {
     style.color = kSkyBlue;
     style.width_px = 2.0;
     style.marker_px = 3.5;
+  } else if (method == "kf6d") {  // the common practice: neutral grey
+    style.color = Rgb(0x8C8C8C);
+    style.width_px = 2.5;
   } else if (method == "empirical" || method == "imm") {
     style.color = kOrange;
   } else if (method == "oracle") {

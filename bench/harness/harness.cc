@@ -20,6 +20,7 @@
 #include "core/io/dataset_manifest.h"
 #include "core/io/estimate_csv.h"
 #include "core/io/params_json.h"
+#include "core/kf6d.h"
 #include "core/metrics.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_filter.h"
@@ -36,7 +37,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 const std::vector<std::string>& MethodNames() {
-  static const std::vector<std::string> kMethods = {"raw",      "empirical", "oracle",
+  static const std::vector<std::string> kMethods = {"raw",       "kf6d",     "empirical", "oracle",
                                                     "oracle-tv", "adaptive", "rnn"};
   return kMethods;
 }
@@ -227,6 +228,15 @@ Json RunBenchmark(const BenchOptions& options) {
         const Clock::time_point method_start = Clock::now();
         if (method == "raw") {
           r.run = RunRaw(data.track);
+        } else if (method == "kf6d") {
+          Kf6dNoise noise;
+          r.run = RunKf6d(data.track, &noise);
+          r.params = Json::Object();
+          r.params.Set("r_sigma", Json::ArrayOf(std::vector<double>{
+                                      std::sqrt(noise.r(0, 0)), std::sqrt(noise.r(1, 1)),
+                                      std::sqrt(noise.r(2, 2)), std::sqrt(noise.r(3, 3)),
+                                      std::sqrt(noise.r(4, 4)), std::sqrt(noise.r(5, 5))}));
+          r.params.Set("q_over_r", Json(0.1));
         } else if (method == "empirical") {
           ConstantNoise provider(empirical.parameters.noise);
           r.run = RunImm(data.track, empirical.parameters.settings, run_options, &provider);
