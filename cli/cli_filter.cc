@@ -27,11 +27,15 @@
 #include "core/rnn/model_file.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_filter.h"
+#include "core/track_noise_estimate.h"
 
 DEFINE_string(method, "imm",
               "raw | imm | rnn | adaptive | kf6d (the traffic library's KalmanFilter6D)");
 DEFINE_string(metrics, "", "write the error figures (with truth) and filter health to this JSON");
 DEFINE_string(model, "", "RNN model file (for --method=rnn)");
+DEFINE_bool(noise_estimate, true,
+            "without --params (imm, adaptive): estimate the observation noise from each track "
+            "(core/track_noise_estimate.h); false: the documented default parameters");
 
 namespace adsbtrack {
 namespace {
@@ -102,14 +106,23 @@ int RunFilterCommand() {
     estimate_tracks.push_back({&inputs.tracks[i], &runs[i],
                                inputs.grids[i] ? &*inputs.grids[i] : nullptr, &progress[i]});
   }
+  // Without --params, the constant-noise methods take each track's own noise estimate.
+  const bool estimate_noise = FLAGS_params.empty() && FLAGS_noise_estimate &&
+                              (FLAGS_method == "imm" || FLAGS_method == "adaptive");
+  std::vector<TrackNoiseEstimate> estimates;
+  if (estimate_noise) {
+    for (const CartesianTrack& track : inputs.tracks) estimates.push_back(EstimateTrackNoise(track));
+  }
   AtomicFile output(FLAGS_output);
   {
     std::thread filter_thread([&] {
       size_t i = 0;
       try {
         for (; i < n_tracks; ++i) {
-          isa_used = RunMethod(FLAGS_method, requested_isa, inputs.tracks[i], params, options,
-                               model ? &*model : nullptr, &runs[i], &progress[i]);
+          ImmParameters track_params = params;
+          if (estimate_noise) track_params.noise = estimates[i].noise;
+          isa_used = RunMethod(FLAGS_method, requested_isa, inputs.tracks[i], track_params,
+                               options, model ? &*model : nullptr, &runs[i], &progress[i]);
         }
       } catch (...) {
         filter_error = std::current_exception();
@@ -145,6 +158,26 @@ int RunFilterCommand() {
     }
     Json json = ErrorMetricsToJson(ComputeErrorMetrics(pooled, pooled_run));
     json.Set("method", Json(FLAGS_method));
+    // What the parameters were: a file, the documented defaults, or each track's estimate.
+    if (!FLAGS_params.empty()) {
+      json.Set("parameters", Json("file " + FLAGS_params));
+    } else if (estimate_noise) {
+      json.Set("parameters", Json("estimated from each track (core/track_noise_estimate.h)"));
+      Json per_track = Json::Array();
+      for (const TrackNoiseEstimate& estimate : estimates) {
+        Json entry = Json::Object();
+        entry.Set("sigma_vw", Json::ArrayOf(std::vector<double>(
+                                  estimate.noise.sigma_vw.data(), estimate.noise.sigma_vw.data() + 3)));
+        entry.Set("sigma_jw", Json::ArrayOf(std::vector<double>(
+                                  estimate.noise.sigma_jw.data(), estimate.noise.sigma_jw.data() + 3)));
+        entry.Set("r_sigma", Json::ArrayOf(std::vector<double>(
+                                 estimate.noise.r_sigma.data(), estimate.noise.r_sigma.data() + 6)));
+        per_track.Append(entry);
+      }
+      json.Set("estimated_noise", per_track);
+    } else if (FLAGS_method == "imm" || FLAGS_method == "adaptive") {
+      json.Set("parameters", Json("defaults"));
+    }
     json.Set("isa", Json(isa::IsaName(isa_used)));
     json.Set("tracks", Json(static_cast<int>(inputs.tracks.size())));
     json.Set("messages", Json(static_cast<int>(pooled.samples.size())));

@@ -7,6 +7,7 @@ add_library(adsbtrack_core STATIC
   metrics.cc
   track_builder.cc
   track_filter.cc
+  track_noise_estimate.cc
   io/atomic_file.cc
   io/file_guard.cc
   io/input_file.cc

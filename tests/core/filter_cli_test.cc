@@ -127,6 +127,34 @@ TEST_F(FilterCli, MetricsReportTheErrorFiguresAgainstTruth) {
   EXPECT_NE(json.str().find("\"n\": 50"), std::string::npos) << json.str();
 }
 
+// Without --params, `filter` estimates each track's noise (core/track_noise_estimate.h) and
+// says so; on the committed test flight that beats both the fixed defaults and raw.
+TEST_F(FilterCli, DefaultParametersAreEstimatedFromTheTrackAndReported) {
+  const std::string input = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10/flight10.csv";
+  auto total = [&](const std::string& extra, std::string* json_text) {
+    const std::string metrics = (dir_ / "m.json").string();
+    EXPECT_EQ(Run("filter " + extra + " --input=" + input + " --output=" +
+                  (dir_ / "o.csv").string() + " --metrics=" + metrics),
+              0);
+    std::ifstream in(metrics);
+    std::stringstream json;
+    json << in.rdbuf();
+    *json_text = json.str();
+    const size_t at = json_text->find("\"rmse_total_m\": ");
+    return at == std::string::npos ? 1e9 : std::stod(json_text->substr(at + 16));
+  };
+  std::string estimated, defaults, raw;
+  const double estimated_m = total("", &estimated);
+  const double defaults_m = total("--noise_estimate=false", &defaults);
+  const double raw_m = total("--method=raw", &raw);
+  EXPECT_NE(estimated.find("\"parameters\": \"estimated from each track"), std::string::npos)
+      << estimated;
+  EXPECT_NE(estimated.find("\"estimated_noise\": ["), std::string::npos) << estimated;
+  EXPECT_NE(defaults.find("\"parameters\": \"defaults\""), std::string::npos) << defaults;
+  EXPECT_LT(estimated_m, defaults_m);
+  EXPECT_LT(estimated_m, 0.5 * raw_m);
+}
+
 // ADSBTRACK_ISA (core/isa/imm_dispatch.h): the module's estimate is the portable one to
 // rounding, the metrics say which ran, and an unknown value is a usage error.
 TEST_F(FilterCli, InstructionSetModulesGiveThePortableEstimate) {

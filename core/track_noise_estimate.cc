@@ -1,0 +1,90 @@
+#include "core/track_noise_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace adsbtrack {
+namespace {
+
+// Median of `values` (reordered); NaN when empty.
+double Median(std::vector<double>* values) {
+  if (values->empty()) return kNaN;
+  const auto middle = values->begin() + static_cast<std::ptrdiff_t>(values->size() / 2);
+  std::nth_element(values->begin(), middle, values->end());
+  return *middle;
+}
+
+// 1.4826 MAD(d) / sqrt(20) of the third differences of component j.
+double ThirdDifferenceSigma(const CartesianTrack& track, int j, int* count) {
+  const auto& s = track.samples;
+  std::vector<double> d;
+  for (size_t k = 3; k < s.size(); ++k) {
+    d.push_back(s[k].obs(j) - 3.0 * s[k - 1].obs(j) + 3.0 * s[k - 2].obs(j) - s[k - 3].obs(j));
+  }
+  *count = static_cast<int>(d.size());
+  if (d.empty()) return kNaN;
+  std::vector<double> deviations = d;
+  const double median = Median(&deviations);
+  for (double& value : deviations) value = std::fabs(value - median);
+  return 1.4826 * Median(&deviations) / std::sqrt(20.0);
+}
+
+// Root mean square about zero of r_k = (p_{k+w} - p_{k-w} - integral of v) / (t_{k+w} - t_{k-w}),
+// the velocity integral by the trapezoid rule over the same messages (prefix sums: O(n)).
+double VelocityDisagreement(const CartesianTrack& track, int j, int window, int* count) {
+  const auto& s = track.samples;
+  const size_t w = static_cast<size_t>(window);
+  std::vector<double> integral(s.size(), 0.0);  // integral[k]: of v_j from t_0 to t_k
+  for (size_t k = 1; k < s.size(); ++k) {
+    integral[k] = integral[k - 1] +
+                  0.5 * (s[k].obs(j) + s[k - 1].obs(j)) * (s[k].t_s - s[k - 1].t_s);
+  }
+  std::vector<double> squares;
+  for (size_t k = w; k + w < s.size(); ++k) {
+    const double dt_s = s[k + w].t_s - s[k - w].t_s;
+    if (!(dt_s > 0.0)) continue;
+    const double displacement = s[k + w].obs(j - 3) - s[k - w].obs(j - 3);
+    const double r = (displacement - (integral[k + w] - integral[k - w])) / dt_s;
+    squares.push_back(r * r);
+  }
+  *count = static_cast<int>(squares.size());
+  if (squares.size() < 10) return kNaN;
+  return std::sqrt(Median(&squares) / 0.455);
+}
+
+double Clamp(double sigma) { return std::clamp(sigma, kMinSigma, kMaxSigma); }
+
+}  // namespace
+
+TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track) {
+  TrackNoiseEstimate estimate;
+  if (track.samples.size() < 8) return estimate;
+  estimate.noise.sigma_vw *= kProcessNoiseScale;
+  estimate.noise.sigma_jw *= kProcessNoiseScale;
+  for (int j = 0; j < 6; ++j) {
+    int count = 0;
+    const double sigma = ThirdDifferenceSigma(track, j, &count);
+    if (std::isfinite(sigma)) estimate.noise.r_sigma(j) = Clamp(sigma);
+    if (j < 3) estimate.position_samples = count;
+  }
+  for (int j = 3; j < 6; ++j) {
+    int count = 0;
+    const double disagreement =
+        VelocityDisagreement(track, j, kVelocityConsistencyWindow, &count);
+    estimate.velocity_samples = count;
+    if (!std::isfinite(disagreement)) continue;
+    // E[r^2] = b^2 + s_v^2 / (2w) + s_p^2 / (2 w^2) at 1 s steps: the bias b is what is left
+    // once the white parts are taken off, and R's velocity sigma is sqrt(s_v^2 + b^2).
+    const double w = kVelocityConsistencyWindow;
+    const double white_velocity = estimate.noise.r_sigma(j);
+    const double white_part = white_velocity * white_velocity / (2.0 * w) +
+                              estimate.noise.r_sigma(j - 3) * estimate.noise.r_sigma(j - 3) /
+                                  (2.0 * w * w);
+    const double bias_squared = std::max(disagreement * disagreement - white_part, 0.0);
+    estimate.noise.r_sigma(j) = Clamp(std::sqrt(white_velocity * white_velocity + bias_squared));
+  }
+  return estimate;
+}
+
+}  // namespace adsbtrack

@@ -1,0 +1,50 @@
+// Observation noise estimated from a track itself, without truth: what `filter` uses when no
+// parameters are given (`--params` absent), so that the default adapts to the receiver and
+// the aircraft instead of assuming the peer reference's 10 m / 1 m/s.
+//
+// Positions (x, y, z, m): the third difference d_k = o_k - 3 o_{k-1} + 3 o_{k-2} - o_{k-3}
+// of each component cancels any motion up to constant acceleration, and for white noise of
+// standard deviation s has variance 20 s^2. The estimate is the robust spread of d,
+// s = 1.4826 MAD(d) / sqrt(20) (the MAD of a Gaussian is 0.6745 sigma), so manoeuvres and
+// outliers, a minority of the differences, do not move it.
+//
+// Velocities (vx, vy, vz, m/s): the same third-difference spread, raised to the velocity's
+// disagreement with the positions where that is larger. Real ADS-B velocities carry biases
+// that no difference of the velocity series shows: heading where the track is meant (a
+// crab angle of 2-3 degrees, 7-10 m/s at 200 m/s) and vertical rates from another altitude
+// source (medians of -2.5 to -2.9 m/s on three of the eight ../shared/real-dev flights). A
+// filter told 1 m/s integrates such a bias into its positions. The disagreement is the mean
+// velocity error over 2w messages (w = 30),
+//   r_k = (p_{k+w} - p_{k-w} - integral_{t_{k-w}}^{t_{k+w}} v dt) / (t_{k+w} - t_{k-w}),
+// the integral by the trapezoid rule, which any motion passes (a turn included) and a bias
+// does not. At 1 s steps E[r^2] = b^2 + s_v^2 / (2w) + s_p^2 / (2 w^2); its value comes from
+// the median of r^2 (0.455 E[r^2] for a Gaussian), the white parts are taken off, and the
+// velocity sigma is sqrt(s_v^2 + b^2).
+//
+// Process noise: the defaults times kProcessNoiseScale (16), chosen on the development
+// flights of ../shared/real-dev (mean total RMSE 36.79, 32.62 and 32.57 m for 4, 16 and 64;
+// 16 is also better than 64 on 5 of the 8). With it `filter`'s default on data/uav10 is
+// 2.17-5.76 m per flight, against 2.33-6.86 m with the fixed defaults.
+#pragma once
+
+#include <string>
+
+#include "core/flight.h"
+#include "core/noise_parameters.h"
+
+namespace adsbtrack {
+
+struct TrackNoiseEstimate {
+  NoiseParameters<double> noise;
+  int position_samples = 0;   // third differences behind each position sigma
+  int velocity_samples = 0;   // disagreement terms behind each velocity sigma (0: none)
+};
+
+inline constexpr double kProcessNoiseScale = 16.0;
+inline constexpr int kVelocityConsistencyWindow = 30;
+
+// The estimate for `track`; sigmas outside [kMinSigma, kMaxSigma] are clamped, and a track
+// of fewer than 8 messages keeps the defaults (noise = NoiseParameters<double>()).
+TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track);
+
+}  // namespace adsbtrack
