@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace adsbtrack {
@@ -15,6 +16,9 @@ struct Command {
   const char* summary;             // what it does
   std::vector<std::string> flags;  // the flags it reads, for `adsbtrack <command> --help`
   int (*run)();
+  // This command's own description of a flag that several commands share (gflags keeps
+  // one text per flag, written for the command that defines it).
+  std::vector<std::pair<std::string, std::string>> flag_help = {};
 };
 
 // Every command, in the order `adsbtrack help` lists them.

@@ -48,14 +48,22 @@ const std::vector<Command>& AllCommands() {
         "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations",
         "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor",
         "final_cloud_samples", "gap_s", "strict"},
-       &RunTrainCommand},
+       &RunTrainCommand,
+       {{"seed", "the network's initial weights derive from it"},
+        {"threads", "training flights run on this many threads (the result does not depend "
+                    "on it)"},
+        {"max_iterations", "the joint fit (without --params): LM iterations per start"},
+        {"polish_iterations", "the joint fit (without --params): BFGS polish iterations"}}},
       {"bench",
        "bench --dataset=DIR/dataset.json --out=DIR [--protocol=paper|loo] [--quick] "
        "[--epochs=15] [--seed=N] [--threads=2]",
-       "every method (raw, empirical, oracle, oracle-tv, adaptive, rnn) on a dataset: "
+       "every method (raw, kf6d, empirical, oracle, oracle-tv, adaptive, rnn) on a dataset: "
        "results.json, results.md, estimate CSVs and figures",
        {"dataset", "out", "protocol", "quick", "epochs", "seed", "threads"},
-       &RunBenchCommand},
+       &RunBenchCommand,
+       {{"seed", "the RNN's initial weights derive from it (the dataset has its own seed)"},
+        {"threads", "threads for the joint fit, the RNN training and the per-flight oracles "
+                    "(the results do not depend on it)"}}},
       {"gate",
        "gate --results=R.json --baseline=bench/gate/baseline.json [--repeat=R2.json] "
        "[--tolerance_pct=2]",

@@ -3,6 +3,8 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -13,6 +15,7 @@
 #include "cli/command.h"
 #include "core/io/file_guard.h"
 #include "core/errors.h"
+#include "core/io/json.h"
 
 namespace adsbtrack {
 namespace {
@@ -26,14 +29,26 @@ void PrintHelp() {
             << "Exit status: 0 success, 2 bad usage or bad input, 1 other failure.\n";
 }
 
+// A flag's default as a user would write it: gflags prints a double with 17 digits
+// (0.00029999999999999997 for 3e-4); the shortest text that reads back to the same double.
+std::string DefaultAsWritten(const gflags::CommandLineFlagInfo& info) {
+  if (info.type != "double") return info.default_value;
+  const double value = std::strtod(info.default_value.c_str(), nullptr);
+  return std::isnan(value) ? "unset" : JsonNumber(value);
+}
+
 void PrintCommandHelp(const Command& command) {
   std::cout << "usage: adsbtrack " << command.usage << "\n\n" << command.summary
             << "\n\nflags:\n";
   for (const std::string& flag : command.flags) {
     gflags::CommandLineFlagInfo info;
     if (!gflags::GetCommandLineFlagInfo(flag.c_str(), &info)) continue;
+    std::string description = info.description;
+    for (const auto& [name, text] : command.flag_help) {
+      if (name == flag) description = text;
+    }
     std::cout << "  --" << info.name << " (" << info.type << ", default \""
-              << info.default_value << "\")\n      " << info.description << "\n";
+              << DefaultAsWritten(info) << "\")\n      " << description << "\n";
   }
 }
 

@@ -1,6 +1,8 @@
 // What the oracle (LM) and the likelihood fit (L-BFGS) share around a Ceres solve: wall
 // time, and one progress line per iteration, `tune [LABEL] iteration N: COST, |g| G`, whose
 // cost text each solver formats in its own unit (RMSE in metres, negative log-likelihood).
+// The iteration lines are verbose (`--v=1`): a default `tune` prints one line per start,
+// round, kick and cloud instead of 500-800 iteration lines.
 #pragma once
 
 #include <ceres/iteration_callback.h>
@@ -25,7 +27,7 @@ class SolverProgressLogger : public ceres::IterationCallback {
       : label_(std::move(label)), cost_text_(std::move(cost_text)) {}
 
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    LOG(INFO) << "tune [" << label_ << "] iteration " << summary.iteration << ": "
+    VLOG(1) << "tune [" << label_ << "] iteration " << summary.iteration << ": "
               << cost_text_(summary) << ", |g| " << summary.gradient_max_norm
               << (summary.step_is_successful ? "" : " (step rejected)");
     return ceres::SOLVER_CONTINUE;

@@ -72,7 +72,9 @@ TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
                 " --starts=2 --max_iterations=15 --polish_iterations=30 --kicks=1"),
             0)
       << Stderr();
-  EXPECT_NE(Stderr().find("iteration"), std::string::npos);  // progress lines
+  // One progress line per start by default; the solver's iteration lines only with --v=1.
+  EXPECT_NE(Stderr().find("tune: start 1/2"), std::string::npos) << Stderr();
+  EXPECT_EQ(Stderr().find("] iteration "), std::string::npos) << Stderr();
   const Json params = Json::ParseFile(Path("p.json"));
   ASSERT_NE(params.Find("comment"), nullptr);
   const double tuned = params.Find("comment")->Find("rmse_total_m")->number();
@@ -122,6 +124,27 @@ TEST_F(CliTune, InputWithoutTruthIsAnInputErrorForRmseButFineForLikelihood) {
   const Json params = Json::ParseFile(Path("p.json"));
   EXPECT_EQ(params.Find("comment")->Find("objective")->string(), "likelihood");
   EXPECT_TRUE(params.Find("comment")->Find("rmse_total_m")->is_null());
+}
+
+TEST_F(CliTune, VerboseOneShowsTheSolverIterations) {
+  const std::string input = WriteTrack("flight.csv", Flight(120, 5), true);
+  ASSERT_EQ(Run("tune --input=" + input + " --output=" + Path("p.json") +
+                " --starts=1 --max_iterations=2 --polish_iterations=1 --perturbation_rounds=0 "
+                "--kicks=0 --final_cloud_samples=0 --v=1"),
+            0)
+      << Stderr();
+  EXPECT_NE(Stderr().find("] iteration 1: rmse_total"), std::string::npos) << Stderr();
+}
+
+TEST_F(CliTune, HelpGivesEachCommandItsOwnFlagTextsAndDefaultsAsWritten) {
+  ASSERT_EQ(Run("train --help"), 0);
+  std::ifstream in(Path("stdout.txt"));
+  std::stringstream help;
+  help << in.rdbuf();
+  EXPECT_NE(help.str().find("--lr (double, default \"0.0003\")"), std::string::npos) << help.str();
+  EXPECT_NE(help.str().find("the network's initial weights derive from it"), std::string::npos);
+  EXPECT_EQ(help.str().find("missions and every noise source"), std::string::npos) << help.str();
+  EXPECT_EQ(help.str().find("tune: threads running the local solves"), std::string::npos);
 }
 
 TEST_F(CliTune, BadFlagsExitTwo) {
