@@ -111,16 +111,6 @@ OutputClaim ClaimOutputPath(const std::string& path) {
   return claim;
 }
 
-void CheckOutputPath(const std::string& path) {
-  Registry& registry = TheRegistry();
-  const std::lock_guard<std::mutex> lock(registry.mutex);
-  std::string target;
-  bool exists = false;
-  FileId id{};
-  const std::string why = Check(path, registry, &target, &exists, &id);
-  if (!why.empty()) throw UsageError(path + ": " + why);
-}
-
 void CheckCommandFiles(const std::vector<std::string>& inputs,
                        const std::vector<std::string>& outputs) {
   for (const std::string& input : inputs) RegisterInputFile(input);

@@ -50,9 +50,6 @@ OutputClaim ClaimOutputPath(const std::string& path);
 // Ends a claim.
 void ReleaseOutputPath(const OutputClaim& claim);
 
-// Checks `path` as ClaimOutputPath does, without claiming it.
-void CheckOutputPath(const std::string& path);
-
 // For a command before its work: records `inputs` (empty entries ignored) and checks that
 // `outputs` (empty entries ignored) obey the rules above, among themselves too. Throws
 // UsageError naming the first output refused.
