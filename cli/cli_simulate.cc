@@ -1,4 +1,4 @@
-// adsbtrack simulate --out=DIR [--seed=N] [--count=10] [--preset=paper]
+// adsbtrack simulate --out=DIR [--seed=N] [--count=10] [--preset=paper] [--noise_scale=1]
 // Fixed-wing UAV flights with ADS-B observations: DIR/flightNN.csv and DIR/dataset.json
 // (data/dataset.h, data/README.md).
 #include <gflags/gflags.h>
@@ -18,6 +18,7 @@ DEFINE_string(out, "", "output directory (created if missing)");
 DEFINE_uint64(seed, 2024, "random seed: missions and every noise source derive from it");
 DEFINE_int32(count, 10, "number of flights (>= 1)");
 DEFINE_string(preset, "paper", "observation noise preset: paper | harsh");
+DEFINE_double(noise_scale, 1.0, "every observation-noise sigma of the preset times this (> 0)");
 
 namespace adsbtrack {
 
@@ -30,6 +31,7 @@ int RunSimulateCommand() {
   options.seed = FLAGS_seed;
   options.count = FLAGS_count;
   options.preset = FLAGS_preset;
+  options.noise_scale = FLAGS_noise_scale;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<FlightSummary> flights = SimulateDataset(options);
   const double elapsed_s =

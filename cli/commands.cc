@@ -10,13 +10,14 @@ int RunTuneCommand();
 int RunBenchCommand();
 int RunGateCommand();
 int RunTrainCommand();
+int RunStudyCommand();
 
 const std::vector<Command>& AllCommands() {
   static const std::vector<Command> kCommands = {
-      {"simulate", "simulate --out=DIR [--seed=N] [--count=10] [--preset=paper]",
+      {"simulate", "simulate --out=DIR [--seed=N] [--count=10] [--preset=paper] [--noise_scale=1]",
        "fixed-wing UAV flights with ADS-B observations; writes DIR/dataset.json and one CSV "
        "per flight",
-       {"out", "seed", "count", "preset"},
+       {"out", "seed", "count", "preset", "noise_scale"},
        &RunSimulateCommand},
       {"filter",
        "filter --input=CSV --output=CSV [--method=imm] [--params=JSON] [--model=FILE] "
@@ -64,6 +65,24 @@ const std::vector<Command>& AllCommands() {
        {{"seed", "the RNN's initial weights derive from it (the dataset has its own seed)"},
         {"threads", "threads for the joint fit, the RNN training and the per-flight oracles "
                     "(the results do not depend on it)"}}},
+      {"study",
+       "study --out=DIR [--seed=N] [--test_seed=N] [--test_count=40] [--val_count=10] "
+       "[--train_sizes=7,30,100,300] [--noise_scales=0.3,1,3] [--epochs=15] [--features=paper] "
+       "[--threads=2] [--quick]",
+       "the multi-flight study: simulated test, validation and nested training sets from their "
+       "own seeds, every method per training size and noise regime; study.json, study.md, "
+       "figures; resumable (existing task outputs are kept)",
+       {"out", "seed", "test_seed", "test_count", "val_count", "train_sizes", "noise_scales",
+        "preset", "test_preset", "epochs", "features", "threads", "quick", "bootstrap_resamples"},
+       &RunStudyCommand,
+       {{"seed", "the training set's simulation seed (the validation set's is seed + 1) and the "
+                 "RNN's initial weights"},
+        {"threads", "tasks run side by side on this many cores (the results do not depend on "
+                    "it)"},
+        {"quick", "CI: small sets (6 test, 2 validation, sizes 3,6, noise x1 unless given), "
+                  "one tuning start, at most 3 epochs"},
+        {"preset", "the training and validation flights' observation noise preset: paper | "
+                   "harsh"}}},
       {"gate",
        "gate --results=R.json --baseline=bench/gate/baseline.json [--repeat=R2.json] "
        "[--tolerance_pct=2]",

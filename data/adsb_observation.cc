@@ -43,6 +43,17 @@ AdsbNoiseModel AdsbNoiseModel::Harsh() {
   return model;
 }
 
+AdsbNoiseModel AdsbNoiseModel::Scaled(double factor) const {
+  AdsbNoiseModel model = *this;
+  model.sigma_h_m *= factor;
+  model.sigma_h_m_per_km *= factor;
+  model.sigma_v_m *= factor;
+  model.sigma_v_m_per_km *= factor;
+  model.sigma_vel_mps *= factor;
+  model.sigma_vel_mps_per_km *= factor;
+  return model;
+}
+
 std::optional<AdsbNoiseModel> AdsbNoiseModel::FromPreset(const std::string& name) {
   if (name == "paper") return Paper();
   if (name == "harsh") return Harsh();

@@ -62,6 +62,10 @@ struct AdsbNoiseModel {
 
   static AdsbNoiseModel Paper();
   static AdsbNoiseModel Harsh();
+  // The same model with the six sigma coefficients (position, altitude and velocity, the
+  // constant and the per-km term of each) multiplied by `factor` (> 0): the noise regimes of
+  // `study --noise_scales`. Drops, jitter, outlier rate and quantisation are unchanged.
+  AdsbNoiseModel Scaled(double factor) const;
   // "paper" or "harsh"; std::nullopt for anything else.
   static std::optional<AdsbNoiseModel> FromPreset(const std::string& name);
 };

@@ -68,8 +68,12 @@ std::string FlightFileName(int index, int count) {
 std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
   if (options.count < 1) throw UsageError("--count must be at least 1");
   if (options.count > 999) throw UsageError("--count must be at most 999");
-  const std::optional<AdsbNoiseModel> noise = AdsbNoiseModel::FromPreset(options.preset);
-  if (!noise) throw UsageError("--preset must be paper or harsh, not '" + options.preset + "'");
+  const std::optional<AdsbNoiseModel> preset = AdsbNoiseModel::FromPreset(options.preset);
+  if (!preset) throw UsageError("--preset must be paper or harsh, not '" + options.preset + "'");
+  if (!(options.noise_scale > 0.0 && options.noise_scale <= 1000.0)) {
+    throw UsageError("--noise_scale must be in (0, 1000]");
+  }
+  const std::optional<AdsbNoiseModel> noise = preset->Scaled(options.noise_scale);
   if (options.out_dir.empty()) throw UsageError("--out is required");
   namespace fs = std::filesystem;
   const fs::path out_dir(options.out_dir);
@@ -114,7 +118,9 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
     const std::vector<std::string> comments = {
         "adsbtrack simulate: flight " + std::to_string(index + 1) + " of " +
             std::to_string(options.count) + ", mission " + mission.type + ", preset " +
-            options.preset + ", seed " + std::to_string(options.seed),
+            options.preset +
+            (options.noise_scale != 1.0 ? " x " + JsonNumber(options.noise_scale) : "") +
+            ", seed " + std::to_string(options.seed),
         StationComment()};
     // Every flight and dataset.json are committed together at the end (CommitAll): a
     // failure (a full disk) leaves none of them, not flights without their manifest.
@@ -155,6 +161,7 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
   }
   generator.Set("count", options.count);
   generator.Set("preset", options.preset);
+  if (options.noise_scale != 1.0) generator.Set("noise_scale", options.noise_scale);
   manifest.Set("generator", generator);
   manifest.Set("flights", flights);
   outputs.push_back(std::make_unique<AtomicFile>((out_dir / "dataset.json").string()));

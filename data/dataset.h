@@ -36,6 +36,9 @@ struct SimulationOptions {
   std::uint64_t seed = 2024;
   int count = 10;
   std::string preset = "paper";
+  // Every observation-noise sigma of the preset times this (AdsbNoiseModel::Scaled); the
+  // manifest's generator records it when it is not 1.
+  double noise_scale = 1.0;
 };
 
 struct FlightSummary {

@@ -5,6 +5,7 @@ add_library(adsbtrack_plots STATIC
   canvas.cc
   figures.cc
   results_figures.cc
+  study_figures.cc
   ticks.cc
   trajectory_3d.cc
 )

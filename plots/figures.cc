@@ -116,6 +116,7 @@ std::string MethodDisplayName(const std::string& method) {
       {"truth", "truth"},
       {"raw", "raw ADS-B"},
       {"kf6d", "traffic KalmanFilter6D"},
+      {"cv", "CV Kalman filter (joint fit)"},
       {"imm", "IMM-KF"},
       {"empirical", "IMM-KF (empirical)"},
       {"oracle", "IMM-KF (oracle)"},
@@ -141,6 +142,10 @@ Style MethodStyle(const std::string& method, size_t index) {
   } else if (method == "kf6d") {  // the common practice: neutral grey
     style.color = Rgb(0x8C8C8C);
     style.width_px = 2.5;
+  } else if (method == "cv") {  // the IMM's single-model ablation: black, dotted
+    style.color = kBlack;
+    style.width_px = 2.5;
+    style.line = LineStyle::kDotted;
   } else if (method == "empirical" || method == "imm") {
     style.color = kOrange;
   } else if (method == "oracle") {

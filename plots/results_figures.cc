@@ -10,6 +10,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv_table.h"
 #include "plots/figures.h"
+#include "plots/study_figures.h"
 
 namespace adsbtrack {
 namespace plots {
@@ -143,6 +144,10 @@ std::vector<std::pair<std::string, std::string>> RenderAllFigures(
     const Json& results, const std::string& results_dir, const std::string& results_name) {
   const Reader reader(results_name);
   if (!results.is_object()) throw reader.Error(results, "", "not a JSON object");
+  const Json* kind = results.Find("kind");
+  if (kind != nullptr && kind->is_string() && kind->string() == "study") {
+    return RenderStudyFigures(results, results_name);  // study.json (plots/study_figures.h)
+  }
   const Json& methods_json = reader.Array(results, "methods", "");
   std::vector<std::string> methods;
   for (size_t i = 0; i < methods_json.items().size(); ++i) {

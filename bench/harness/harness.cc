@@ -14,15 +14,13 @@
 #include <optional>
 #include <sstream>
 
-#include "core/adaptive_noise.h"
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_manifest.h"
 #include "core/io/estimate_csv.h"
 #include "core/io/params_json.h"
-#include "core/kf6d.h"
 #include "core/metrics.h"
-#include "core/rnn/rnn_noise_provider.h"
+#include "bench/harness/methods.h"
 #include "core/track_filter.h"
 #include "plots/figures_loader.h"
 #include "tuning/multi_start.h"
@@ -183,8 +181,6 @@ Json RunBenchmark(const BenchOptions& options) {
     trainer.run = run_options;
     const RnnTrainingResult trained = TrainRnn(train, val, empirical.parameters, trainer);
     const double train_s = Seconds(stage);
-    const rnn::FeatureSet features = rnn::ModelFeatureSet(trained.model, "trained model");
-    const ImmSettings rnn_settings = rnn::TrainedImmSettings(trained.model, "trained model");
     LOG(INFO) << "bench: RNN trained in " << train_s << " s (best epoch " << trained.best_epoch
               << ")";
     Json fold_json = Json::Object();
@@ -226,51 +222,19 @@ Json RunBenchmark(const BenchOptions& options) {
         MethodResult r;
         r.method = method;
         const Clock::time_point method_start = Clock::now();
-        if (method == "raw") {
-          r.run = RunRaw(data.track);
-        } else if (method == "kf6d") {
-          Kf6dNoise noise;
-          r.run = RunKf6d(data.track, &noise);
-          r.params = Json::Object();
-          r.params.Set("r_sigma", Json::ArrayOf(std::vector<double>{
-                                      std::sqrt(noise.r(0, 0)), std::sqrt(noise.r(1, 1)),
-                                      std::sqrt(noise.r(2, 2)), std::sqrt(noise.r(3, 3)),
-                                      std::sqrt(noise.r(4, 4)), std::sqrt(noise.r(5, 5))}));
-          r.params.Set("q_over_r", Json(0.1));
-        } else if (method == "empirical") {
-          ConstantNoise provider(empirical.parameters.noise);
-          r.run = RunImm(data.track, empirical.parameters.settings, run_options, &provider);
-          r.params = ImmParametersToJson(empirical.parameters);
-        } else if (method == "oracle") {
-          ConstantNoise provider(oracle.parameters.noise);
-          r.run = RunImm(data.track, oracle.parameters.settings, run_options, &provider);
-          r.params = ImmParametersToJson(oracle.parameters);
-          r.params.Set("fit", TuneResultToJson(oracle));
-        } else if (method == "oracle-tv") {
-          bool has_noise = !data.track.samples.empty();
-          for (const CartesianSample& s : data.track.samples) {
-            has_noise = has_noise && s.has_noise_sigma;
-          }
-          if (!has_noise) continue;  // a user's dataset without the simulator's columns
-          // Q refitted given the true R, from the oracle's parameters: the oracle's own Q
-          // was fitted together with a constant R and is not the best Q for the true one.
-          TuneOptions tv_tune = oracle_tune;
-          tv_tune.init.reset();
-          tv_tune.observation_noise = ObservationNoiseSource::kTrueColumns;
-          const TuneResult tv = TuneOracle({data.track}, oracle.parameters, tv_tune);
-          TrueObservationNoise provider(tv.parameters.noise);
-          r.run = RunImm(data.track, tv.parameters.settings, run_options, &provider);
-          r.params = ImmParametersToJson(tv.parameters);
-          r.params.Set("fit", TuneResultToJson(tv));
-        } else if (method == "adaptive") {
-          AdaptiveObservationNoise provider(empirical.parameters.noise, empirical.parameters.settings);
-          r.run = RunImm(data.track, empirical.parameters.settings, run_options, &provider);
-          r.params = ImmParametersToJson(empirical.parameters);
-          r.params.Set("window", Json(AdaptiveObservationNoise::kDefaultWindow));
-        } else {
-          r.run = rnn::RunRnnFilter(data.track, trained.model, features, rnn_settings,
-                                    run_options);
+        MethodInputs inputs;
+        inputs.empirical = &empirical.parameters;
+        inputs.oracle = &oracle.parameters;
+        inputs.model = &trained.model;
+        std::optional<TuneResult> tv;
+        if (method == "oracle-tv") {
+          if (!HasTrueNoiseColumns(data.track)) continue;  // a dataset without them
+          tv = FitOracleTv(data.track, oracle.parameters, oracle_tune);
+          inputs.oracle_tv = &tv->parameters;
         }
+        r.run = RunMethod(method, data.track, inputs, run_options, &r.params);
+        if (method == "oracle") r.params.Set("fit", TuneResultToJson(oracle));
+        if (tv) r.params.Set("fit", TuneResultToJson(*tv));
         r.run_time_s = Seconds(method_start) + (method == "oracle" ? oracle_s : 0.0);
         r.metrics = ComputeErrorMetrics(data.track, r.run);
         r.estimate_csv = "estimates/" + data.flight.name + "_" + method + ".csv";

@@ -1,0 +1,28 @@
+// The study's merge: every task output of a finished study (study.h) into one document,
+// and its tables.
+//
+// study.json: "config" (the options and seeds), "git_revision", "methods", "regimes": one
+// per noise scale with "flights" (per test flight and method: RMSE per axis and total, 3-D
+// MAE, NEES, NIS, restarts; per training size for the size-dependent methods), "sizes" (per
+// training size: the fitted parameters, the RNN's best epoch and epochs, task times, and
+// "summary": per method the mean and sample standard deviation of the total RMSE over the
+// test flights and the paired differences against the oracle and against the empirical
+// filter with their 95 % bootstrap intervals, bootstrap.h), "task_seconds" (the sum of every
+// task's own time).
+// The bootstrap uses the same seed for every comparison, so all methods are judged on the
+// same resampled sets of flights.
+#pragma once
+
+#include <string>
+
+#include "bench/harness/study.h"
+#include "core/io/json.h"
+
+namespace adsbtrack {
+
+// Reads the task outputs; throws std::runtime_error naming the first missing file.
+Json MergeStudy(const StudyOptions& options);
+
+std::string StudyMarkdown(const Json& study);
+
+}  // namespace adsbtrack
