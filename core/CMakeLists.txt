@@ -1,6 +1,7 @@
 # adsbtrack_core: the numerical core (models, KF, IMM, templated on the scalar), geodesy,
 # readers and writers. Heavy Eigen instantiations for double live in few translation units.
 add_library(adsbtrack_core STATIC
+  filter_job.cc
   geodesy.cc
   git_revision.cc
   kf6d.cc

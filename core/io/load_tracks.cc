@@ -1,5 +1,7 @@
 #include "core/io/load_tracks.h"
 
+#include <sstream>
+
 #include "core/errors.h"
 #include "core/io/feed_format.h"
 #include "core/io/feed_report.h"
@@ -29,20 +31,8 @@ void AddFlights(const std::vector<Flight>& flights, const LoadOptions& options,
   }
 }
 
-}  // namespace
-
-LoadedTracks LoadTracks(const std::string& path, const std::string& format,
-                        const LoadOptions& options) {
-  // One open of the input, whatever it is: detection peeks at its first lines and the
-  // reader gets them again (a pipe is never opened twice, core/io/input_file.h).
-  PeekableInput input(path);
-  FeedFormat resolved = ParseFeedFormat(format);
-  if (resolved == FeedFormat::kAuto) {
-    std::string peeked;
-    resolved = DetectFeedFormat(input.stream(), path, &peeked);
-    input.Rewind(std::move(peeked));
-  }
-  std::istream& in = input.stream();
+LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedFormat resolved,
+                           const LoadOptions& options) {
   LoadedTracks loaded;
   FeedReadOptions feed_options;
   feed_options.max_gap_s = options.gap_s;
@@ -80,6 +70,34 @@ LoadedTracks LoadTracks(const std::string& path, const std::string& format,
       throw UsageError("format could not be resolved");
   }
   return loaded;
+}
+
+}  // namespace
+
+LoadedTracks LoadTracks(const std::string& path, const std::string& format,
+                        const LoadOptions& options) {
+  // One open of the input, whatever it is: detection peeks at its first lines and the
+  // reader gets them again (a pipe is never opened twice, core/io/input_file.h).
+  PeekableInput input(path);
+  FeedFormat resolved = ParseFeedFormat(format);
+  if (resolved == FeedFormat::kAuto) {
+    std::string peeked;
+    resolved = DetectFeedFormat(input.stream(), path, &peeked);
+    input.Rewind(std::move(peeked));
+  }
+  return LoadFromStream(input.stream(), path, resolved, options);
+}
+
+LoadedTracks LoadTracksFromText(const std::string& text, const std::string& name,
+                                const std::string& format, const LoadOptions& options) {
+  FeedFormat resolved = ParseFeedFormat(format);
+  if (resolved == FeedFormat::kAuto) {
+    std::istringstream peek(text);
+    std::string peeked;
+    resolved = DetectFeedFormat(peek, name, &peeked);
+  }
+  std::istringstream in(text);
+  return LoadFromStream(in, name, resolved, options);
 }
 
 }  // namespace adsbtrack

@@ -36,4 +36,9 @@ struct LoadedTracks {
 LoadedTracks LoadTracks(const std::string& path, const std::string& format,
                         const LoadOptions& options);
 
+// The same from a file's contents held in memory (the Python module); `name` stands for
+// the file in messages.
+LoadedTracks LoadTracksFromText(const std::string& text, const std::string& name,
+                                const std::string& format, const LoadOptions& options);
+
 }  // namespace adsbtrack

@@ -1,0 +1,165 @@
+#include "core/filter_job.h"
+
+#include <exception>
+#include <thread>
+
+#include "core/adaptive_noise.h"
+#include "core/errors.h"
+#include "core/io/estimate_csv.h"
+#include "core/isa/imm_dispatch.h"
+#include "core/kf6d.h"
+#include "core/metrics.h"
+#include "core/rnn/rnn_noise_provider.h"
+
+namespace adsbtrack {
+namespace {
+
+// Returns the instruction set the IMM ran on (isa::RunConstantImm: only the constant-noise
+// method has modules; the others run the portable code).
+isa::Isa RunTrack(const FilterRequest& request, const CartesianTrack& track,
+                  const ImmParameters& params, FilterRun* run, RowProgress* progress) {
+  const std::string& method = request.method;
+  if (method == "raw") {
+    RunRaw(track, run, progress);
+  } else if (method == "kf6d") {  // its R and Q come from the track itself (core/kf6d.h)
+    RunKf6d(track, run, progress);
+  } else if (method == "rnn") {  // the model carries its base sigmas and IMM settings
+    const rnn::RnnModel& model = *request.model;
+    rnn::RunRnnFilter(track, model, rnn::ModelFeatureSet(model, request.model_source),
+                      rnn::TrainedImmSettings(model, request.model_source), request.run, run,
+                      progress);
+  } else if (method == "adaptive") {
+    AdaptiveObservationNoise provider(params.noise, params.settings);
+    RunImm(track, params.settings, request.run, &provider, run, progress);
+  } else {
+    return isa::RunConstantImm(request.isa, track, params.settings, request.run, params.noise,
+                               run, progress);
+  }
+  return isa::Isa::kPortable;
+}
+
+bool EstimatesNoise(const FilterRequest& request) {
+  return !request.params && request.noise_estimate &&
+         (request.method == "imm" || request.method == "adaptive");
+}
+
+Json SigmasJson(const double* values, int count) {
+  return Json::ArrayOf(std::vector<double>(values, values + count));
+}
+
+}  // namespace
+
+void ValidateFilterMethod(const std::string& m) {
+  if (m != "raw" && m != "imm" && m != "adaptive" && m != "rnn" && m != "kf6d") {
+    throw UsageError("--method must be raw, imm, rnn, adaptive or kf6d (got '" + m + "')");
+  }
+}
+
+void ValidateFilterRequest(const FilterRequest& request) {
+  ValidateFilterMethod(request.method);
+  const std::string& m = request.method;
+  if (m == "rnn" && request.model == nullptr) throw UsageError("--method=rnn needs --model=FILE");
+}
+
+FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& request,
+                          std::ostream& out) {
+  ValidateFilterRequest(request);
+  const size_t n_tracks = inputs.tracks.size();
+  FilterResult result;
+  result.runs.resize(n_tracks);
+  std::vector<RowProgress> progress(n_tracks);
+  std::vector<EstimateTrack> estimate_tracks;
+  for (size_t i = 0; i < n_tracks; ++i) {
+    estimate_tracks.push_back({&inputs.tracks[i], &result.runs[i],
+                               inputs.grids[i] ? &*inputs.grids[i] : nullptr, &progress[i]});
+  }
+  const bool estimate_noise = EstimatesNoise(request);
+  if (estimate_noise) {
+    for (const CartesianTrack& track : inputs.tracks) {
+      result.estimates.push_back(EstimateTrackNoise(track));
+    }
+  }
+  const ImmParameters params = request.params ? *request.params : ImmParameters();
+  std::exception_ptr filter_error;
+  std::thread filter_thread([&] {
+    size_t i = 0;
+    try {
+      for (; i < n_tracks; ++i) {
+        ImmParameters track_params = params;
+        if (estimate_noise) track_params.noise = result.estimates[i].noise;
+        result.isa_used =
+            RunTrack(request, inputs.tracks[i], track_params, &result.runs[i], &progress[i]);
+      }
+    } catch (...) {
+      filter_error = std::current_exception();
+      for (; i < n_tracks; ++i) progress[i].Abort();
+    }
+  });
+  try {
+    WriteEstimateCsv(out, estimate_tracks, inputs.multi_aircraft);
+  } catch (...) {
+    filter_thread.join();  // the filter reads inputs and fills runs: never unwind past it
+    if (filter_error) std::rethrow_exception(filter_error);
+    throw;
+  }
+  filter_thread.join();
+  if (filter_error) std::rethrow_exception(filter_error);
+  return result;
+}
+
+Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
+                       const FilterRequest& request) {
+  // All tracks pooled for the error figures; health counts summed.
+  CartesianTrack pooled;
+  FilterRun pooled_run;
+  RunEvents events;
+  for (size_t i = 0; i < inputs.tracks.size(); ++i) {
+    const FilterRun& run = result.runs[i];
+    pooled.samples.insert(pooled.samples.end(), inputs.tracks[i].samples.begin(),
+                          inputs.tracks[i].samples.end());
+    pooled_run.rows.insert(pooled_run.rows.end(), run.rows.begin(), run.rows.end());
+    events.reinitialisations += run.events.reinitialisations;
+    events.divergence_resets += run.events.divergence_resets;
+    events.failed_updates += run.events.failed_updates;
+    events.gated_messages += run.events.gated_messages;
+    events.gated_model_updates += run.events.gated_model_updates;
+    events.non_finite_resets += run.events.non_finite_resets;
+  }
+  Json json = ErrorMetricsToJson(ComputeErrorMetrics(pooled, pooled_run));
+  json.Set("method", Json(request.method));
+  // What the parameters were: a file, the documented defaults, or each track's estimate.
+  if (request.params) {
+    json.Set("parameters", Json(request.params_source.empty() ? std::string("given")
+                                                              : request.params_source));
+  } else if (EstimatesNoise(request)) {
+    json.Set("parameters", Json("estimated from each track (core/track_noise_estimate.h)"));
+    Json per_track = Json::Array();
+    for (const TrackNoiseEstimate& estimate : result.estimates) {
+      Json entry = Json::Object();
+      entry.Set("sigma_vw", SigmasJson(estimate.noise.sigma_vw.data(), 3));
+      entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
+      entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
+      per_track.Append(entry);
+    }
+    json.Set("estimated_noise", per_track);
+  } else if (request.method == "imm" || request.method == "adaptive") {
+    json.Set("parameters", Json("defaults"));
+  }
+  json.Set("isa", Json(isa::IsaName(result.isa_used)));
+  json.Set("tracks", Json(static_cast<int>(inputs.tracks.size())));
+  json.Set("messages", Json(static_cast<int>(pooled.samples.size())));
+  json.Set("rows_read", Json(inputs.report.rows_read));
+  json.Set("rows_skipped", Json(inputs.report.rows_skipped));
+  json.Set("skipped_lines", Json::ArrayOf(inputs.report.skipped_lines));
+  json.Set("duplicates_dropped", Json(inputs.report.duplicates));
+  json.Set("out_of_order_dropped", Json(inputs.report.out_of_order));
+  json.Set("gap_reinitialisations", Json(events.reinitialisations));
+  json.Set("divergence_resets", Json(events.divergence_resets));
+  json.Set("gated_messages", Json(events.gated_messages));
+  json.Set("gated_model_updates", Json(events.gated_model_updates));
+  json.Set("non_finite_resets", Json(events.non_finite_resets));
+  json.Set("failed_updates", Json(events.failed_updates));
+  return json;
+}
+
+}  // namespace adsbtrack
