@@ -82,6 +82,22 @@ add_subdirectory(plots)
 add_subdirectory(bench)
 add_subdirectory(cli)
 
+# The Python module (python/): on by default when pybind11 is found. Debian's interpreter
+# (/usr/bin/python3, the one python3-numpy and python3-pandas install into) unless
+# Python_EXECUTABLE says otherwise: a python3 earlier on PATH may lack them.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+option(ADSBTRACK_BUILD_PYTHON "Build the Python module (pybind11, numpy, pandas)" ${pybind11_FOUND})
+if(ADSBTRACK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# cmake --install: executable, libraries, headers and the CMake package.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/install.cmake)
+
 if(ADSBTRACK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -27,11 +27,12 @@ add_library(adsbtrack_core STATIC
   io/sbs_reader.cc
   io/temporary_files.cc
 )
-target_include_directories(adsbtrack_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(adsbtrack_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:include/adsbtrack>)
 target_compile_features(adsbtrack_core PUBLIC cxx_std_17)
 target_link_libraries(adsbtrack_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog Threads::Threads
-  PRIVATE adsbtrack_warnings)
+  PRIVATE $<BUILD_INTERFACE:adsbtrack_warnings>)
 # RunImm's translation unit only (CMakeLists.txt, adsbtrack_inlining): on the readers the
 # raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
 set_source_files_properties(track_filter.cc PROPERTIES COMPILE_OPTIONS

@@ -8,9 +8,12 @@ add_library(adsbtrack_data STATIC
   mission.cc
   scenario.cc
 )
-target_include_directories(adsbtrack_data PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(adsbtrack_data PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:include/adsbtrack>)
 target_compile_features(adsbtrack_data PUBLIC cxx_std_17)
-target_link_libraries(adsbtrack_data PUBLIC adsbtrack_core glog::glog PRIVATE adsbtrack_warnings)
+target_link_libraries(adsbtrack_data PUBLIC adsbtrack_core glog::glog PRIVATE $<BUILD_INTERFACE:adsbtrack_warnings>)
+# Position-independent: the Python module (python/) links it into a shared object.
+set_target_properties(adsbtrack_data PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The committed dataset must regenerate byte for byte whatever -march the tree is built
 # with: no fused multiply-add contraction in the simulator (with -march=native, GCC would
 # otherwise contract a*b+c into FMA and change the last bits of the trajectories).

@@ -19,7 +19,9 @@ set(ADSBTRACK_TUNING_SOURCES
 add_library(adsbtrack_tuning STATIC ${ADSBTRACK_TUNING_SOURCES})
 target_link_libraries(adsbtrack_tuning
   PUBLIC adsbtrack_core Ceres::ceres Threads::Threads
-  PRIVATE adsbtrack_warnings adsbtrack_inlining)
+  PRIVATE $<BUILD_INTERFACE:adsbtrack_warnings> $<BUILD_INTERFACE:adsbtrack_inlining>)
+# Position-independent: the Python module (python/) links it into a shared object.
+set_target_properties(adsbtrack_tuning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The oracle's Jet pass for AVX2 and AVX-512 (tuning/isa/rmse_module.h), loaded by `tune`.
 adsbtrack_add_isa_modules(adsbtrack_rmse

@@ -90,8 +90,20 @@ bool CpuSupports(Isa isa) {
 #endif
 }
 
+namespace {
+std::string& ModuleDirectory() {
+  static std::string directory;
+  return directory;
+}
+}  // namespace
+
+void SetModuleDirectory(const std::string& directory) { ModuleDirectory() = directory; }
+
 std::vector<std::string> LibraryCandidatePaths(const std::string& file_name) {
   std::vector<std::string> paths;
+  if (!ModuleDirectory().empty()) {
+    paths.push_back((std::filesystem::path(ModuleDirectory()) / file_name).string());
+  }
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
   if (!error) {

@@ -33,8 +33,13 @@ bool CpuSupports(Isa isa);
 // or no candidate loads, with every place tried and what failed in *why_not. Thread-safe.
 void* ModuleSymbol(Isa isa, const std::string& stem, const char* symbol, std::string* why_not);
 
-// Where a shared library `file_name` of this project is looked for: ../lib/<file_name> and
-// <file_name> beside the executable (/proc/self/exe); empty when that link cannot be read.
+// A directory searched before the executable's (the Python module, whose process is the
+// interpreter, names the installed or built lib/ here); empty: none. Call before the first
+// module is loaded.
+void SetModuleDirectory(const std::string& directory);
+
+// Where a shared library `file_name` of this project is looked for: the module directory
+// when set, then ../lib/<file_name> and <file_name> beside the executable (/proc/self/exe).
 std::vector<std::string> LibraryCandidatePaths(const std::string& file_name);
 
 // An entry point chosen by ChooseModule; symbol == nullptr: run the portable code.

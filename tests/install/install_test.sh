@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The installed package as a user meets it: `cmake --install` into a fresh prefix, the
+# example consumer (examples/filter_flight) configured with find_package(adsbtrack) against
+# that prefix only, built and run; its estimates must be the installed executable's, byte
+# for byte; the installed executable finds its figures plugin; the installed Python package
+# imports and filters (when the module was built).
+# Usage: install_test.sh SOURCE_DIR BUILD_DIR [PYTHON]
+set -euo pipefail
+source_dir="$1"
+build_dir="$2"
+python="${3:-}"
+work="$(mktemp -d "${TMPDIR:-/tmp}/adsbtrack_install_XXXXXX")"
+trap 'rm -rf "$work"' EXIT
+prefix="$work/prefix"
+
+cmake --install "$build_dir" --prefix "$prefix" >/dev/null
+test -x "$prefix/bin/adsbtrack"
+test -f "$prefix/lib/libadsbtrack_figures.so"
+test -f "$prefix/lib/cmake/adsbtrack/adsbtrackConfig.cmake" ||
+  test -f "$prefix"/lib/*/cmake/adsbtrack/adsbtrackConfig.cmake
+
+cmake -S "$source_dir/examples/filter_flight" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/consumer" -j2 >/dev/null
+
+flight="$source_dir/data/uav10/flight10.csv"
+"$work/consumer/filter_flight" "$flight" >"$work/consumer.csv" 2>"$work/consumer.err"
+grep -q "rmse_total_m" "$work/consumer.err"
+# The consumer runs outside the prefix, without the instruction-set modules: the portable code.
+ADSBTRACK_ISA=portable "$prefix/bin/adsbtrack" filter --input="$flight" --output="$work/cli.csv" \
+  2>/dev/null
+cmp "$work/consumer.csv" "$work/cli.csv"
+
+"$prefix/bin/adsbtrack" filter --input="$flight" --output="$work/cli-auto.csv" 2>/dev/null
+
+# The installed executable draws figures with the installed plugin.
+"$prefix/bin/adsbtrack" plot --results="$source_dir/bench/results/results.json" \
+  --out="$work/figures" 2>/dev/null
+test -f "$work/figures/rmse_bars.png"
+
+if [ -n "$python" ]; then
+  site="$prefix/lib/python3/dist-packages"
+  (cd "$work" && PYTHONPATH="$site" "$python" - "$flight" "$work/cli-auto.csv" <<'PY'
+import sys
+import pandas as pd
+import adsbtrack
+assert "/prefix/lib/python3/dist-packages/" in adsbtrack.__file__, adsbtrack.__file__
+flight = pd.read_csv(sys.argv[1], comment="#", float_precision="round_trip")
+estimates = adsbtrack.filter(flight)
+# The package points the loader at the prefix's lib/: the modules load where the CPU has them.
+cli = pd.read_csv(sys.argv[2], float_precision="round_trip")
+assert estimates.attrs["metrics"]["isa"] in ("portable", "x86-64-v3", "x86-64-v4")
+assert estimates[cli.columns].equals(cli), "the installed module and executable differ"
+PY
+  )
+fi
+echo "install_test: consumer and CLI agree; plugin and Python package found in $prefix"

@@ -1,0 +1,179 @@
+"""The Python module (python/adsbtrack): the CLI's results to the last bit, traffic's
+columns and units, the CLI's error messages, the GIL released. Run by CTest
+(tests/python.cmake) with PYTHONPATH at build/python and ADSBTRACK_BINARY set."""
+
+import json
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import adsbtrack
+
+BINARY = os.environ["ADSBTRACK_BINARY"]
+SOURCE = os.environ["ADSBTRACK_SOURCE_DIR"]
+SAMPLE = os.path.join(SOURCE, "data", "samples", "opensky-belevingsvlucht-head.csv")
+TINY_MODEL = os.path.join(SOURCE, "tests", "fuzz", "corpus", "model_file", "tiny_lstm.json")
+
+
+def cli(*args):
+    return subprocess.run([BINARY, *args], capture_output=True, text=True)
+
+
+def cli_filter(tmp_path, data, *flags):
+    """The CLI on the file the module reads: (estimates, metrics)."""
+    text, fmt = adsbtrack.input_text(data)
+    source = tmp_path / "input.csv"
+    source.write_text(text)
+    out, metrics = tmp_path / "est.csv", tmp_path / "m.json"
+    done = cli("filter", "--input=%s" % source, "--format=%s" % fmt, "--output=%s" % out,
+               "--metrics=%s" % metrics, *flags)
+    assert done.returncode == 0, done.stderr
+    frame = pd.read_csv(out, float_precision="round_trip", dtype={"icao24": str})
+    return frame, json.loads(metrics.read_text())
+
+
+def traffic_frame():
+    """The OpenSky sample in traffic's columns and units."""
+    raw = pd.read_csv(SAMPLE, dtype={"icao24": str})
+    return pd.DataFrame({
+        "timestamp": pd.to_datetime(raw["lastposupdate"], unit="s", utc=True),
+        "icao24": raw["icao24"],
+        "latitude": raw["lat"],
+        "longitude": raw["lon"],
+        "altitude": raw["baroaltitude"] / adsbtrack.FOOT_M,
+        "geoaltitude": raw["geoaltitude"] / adsbtrack.FOOT_M,
+        "groundspeed": raw["velocity"] / adsbtrack.KNOT_MPS,
+        "track": raw["heading"],
+        "vertical_rate": raw["vertrate"] / adsbtrack.FOOT_PER_MINUTE_MPS,
+    })
+
+
+@pytest.fixture(scope="module")
+def flight():
+    return adsbtrack.simulate(seed=7, count=1)[0]
+
+
+def test_simulate_is_the_cli_simulator(flight, tmp_path):
+    again = adsbtrack.simulate(seed=7, count=1)[0]
+    assert again.equals(flight)
+    assert {"t_s", "lon_deg", "lat_deg", "true_lon_deg", "noise_sigma_h_m"} <= set(flight.columns)
+    done = cli("simulate", "--out=%s" % tmp_path, "--seed=7", "--count=1")
+    assert done.returncode == 0, done.stderr
+    from_cli = pd.read_csv(tmp_path / "flight01.csv", comment="#", float_precision="round_trip")
+    assert from_cli.equals(flight)
+
+
+@pytest.mark.parametrize("method", ["imm", "adaptive", "kf6d", "raw"])
+def test_filter_gives_the_cli_estimates_to_the_last_bit(flight, tmp_path, method):
+    estimates = adsbtrack.filter(flight, method=method)
+    expected, metrics = cli_filter(tmp_path, flight, "--method=" + method)
+    assert estimates[expected.columns].equals(expected)
+    assert estimates.attrs["metrics"] == metrics
+    # Truth columns: the error figures (raw ADS-B is several times the filters' error).
+    assert estimates.attrs["metrics"]["rmse_total_m"] < (40.0 if method == "raw" else 10.0)
+
+
+def test_filter_with_params_from_tune_matches_the_cli(flight, tmp_path):
+    short = flight.iloc[:300].copy()
+    params = adsbtrack.tune(short, starts=1, max_iterations=3, polish_iterations=2,
+                            perturbation_rounds=0, kicks=0, final_cloud_samples=0, threads=1)
+    assert params["comment"]["objective"] == "rmse"  # truth columns: the oracle
+    text, _ = adsbtrack.input_text(short)
+    (tmp_path / "short.csv").write_text(text)
+    done = cli("tune", "--input=%s" % (tmp_path / "short.csv"), "--output=%s" % (tmp_path / "p.json"),
+               "--starts=1", "--max_iterations=3", "--polish_iterations=2",
+               "--perturbation_rounds=0", "--kicks=0", "--final_cloud_samples=0", "--threads=1")
+    assert done.returncode == 0, done.stderr
+    from_cli = json.loads((tmp_path / "p.json").read_text())
+    for key in ("sigma_vw", "sigma_jw", "r_sigma"):
+        assert params[key] == from_cli[key]
+    estimates = adsbtrack.filter(short, params=params)
+    expected, _ = cli_filter(tmp_path, short, "--params=%s" % (tmp_path / "p.json"))
+    assert estimates[expected.columns].equals(expected)
+
+
+def test_traffic_columns_and_units(tmp_path):
+    data = traffic_frame()
+    estimates = adsbtrack.filter(data)
+    expected, metrics = cli_filter(tmp_path, data)
+    assert estimates[expected.columns].equals(expected)
+    assert metrics["tracks"] == estimates.attrs["metrics"]["tracks"]
+    for column in ("timestamp", "latitude", "longitude", "altitude", "groundspeed", "track",
+                   "vertical_rate", "icao24"):
+        assert column in estimates.columns
+    assert pd.api.types.is_datetime64_any_dtype(estimates["timestamp"])
+    # The estimates follow the reports, in the reports' units (kt, ft, deg).
+    merged = estimates.merge(data, on="timestamp", suffixes=("", "_in"))
+    assert len(merged) > 0.9 * len(estimates)
+    assert np.median(np.abs(merged["groundspeed"] - merged["groundspeed_in"])) < 5.0
+    assert np.nanmedian(np.abs(merged["altitude"] - merged["geoaltitude"])) < 100.0
+    turn = (merged["track"] - merged["track_in"] + 180.0) % 360.0 - 180.0
+    assert np.median(np.abs(turn)) < 3.0
+
+
+def test_one_track_per_aircraft():
+    data = traffic_frame().iloc[:200].copy()
+    other = data.copy()
+    other["icao24"] = "abc123"
+    other["latitude"] += 0.5
+    estimates = adsbtrack.filter(pd.concat([data, other]))
+    assert estimates.attrs["metrics"]["tracks"] == 2
+    assert sorted(estimates["icao24"].unique()) == sorted(["abc123", data["icao24"].iloc[0]])
+
+
+def test_bad_input_raises_value_error_with_the_cli_message(flight, tmp_path):
+    bad = flight.iloc[:50].copy()
+    bad.loc[bad.index[3], "lat_deg"] = 95.0
+    with pytest.raises(ValueError) as raised:
+        adsbtrack.filter(bad, strict=True)
+    text, fmt = adsbtrack.input_text(bad)
+    (tmp_path / "bad.csv").write_text(text)
+    done = cli("filter", "--input=%s" % (tmp_path / "bad.csv"), "--format=" + fmt,
+               "--output=%s" % (tmp_path / "o.csv"), "--strict")
+    assert done.returncode == 2
+    message = str(raised.value)
+    assert message.startswith("<DataFrame>:5: lat_deg:"), message
+    assert message.replace("<DataFrame>", str(tmp_path / "bad.csv")) in done.stderr
+    with pytest.raises(ValueError, match="got t_s"):
+        adsbtrack.filter(flight[["t_s"]])
+    with pytest.raises(ValueError, match="method must be"):
+        adsbtrack.filter(flight, method="ekf")
+    with pytest.raises(ValueError, match="needs model"):
+        adsbtrack.filter(flight, method="rnn")
+
+
+def test_rnn_with_a_loaded_model(flight, tmp_path):
+    model = adsbtrack.load_model(TINY_MODEL)
+    assert model.path == TINY_MODEL
+    estimates = adsbtrack.filter(flight, method="rnn", model=model)
+    expected, _ = cli_filter(tmp_path, flight, "--method=rnn", "--model=" + TINY_MODEL)
+    assert estimates[expected.columns].equals(expected)
+    with pytest.raises(ValueError):
+        adsbtrack.load_model(os.path.join(SOURCE, "README.md"))
+
+
+def test_the_gil_is_released_while_tuning(flight):
+    done = threading.Event()
+
+    def work():
+        adsbtrack.tune(flight, starts=1, max_iterations=8, polish_iterations=2,
+                       perturbation_rounds=0, kicks=0, final_cloud_samples=0, threads=1)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    start = time.monotonic()
+    worker.start()
+    spins = 0
+    while not done.is_set():
+        spins += 1
+    worker.join()
+    elapsed = time.monotonic() - start
+    # Holding the GIL for the whole fit would leave this loop a few iterations per switch
+    # interval (5 ms); free, it runs millions of times a second.
+    assert elapsed > 0.2
+    assert spins / elapsed > 100000
