@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/io/csv_table.h"
 #include "core/io/json.h"
 #include "data/adsb_observation.h"
@@ -66,6 +67,36 @@ TEST(Simulate, SameSeedGivesByteIdenticalCsvAndOtherSeedDiffers) {
             Json::ParseFile((two / "dataset.json").string()).Find("flights")->Dump());
   fs::remove_all(one);
   fs::remove_all(two);
+}
+
+// --noise_scale: the same draws, every sigma and every deviation times the factor.
+TEST(Simulate, NoiseScaleMultipliesEverySigmaWithTheSameDraws) {
+  const FlightScenario scenario = FlightScenario::FromMission(GenerateMission(5, 1));
+  const AdsbNoiseModel paper = AdsbNoiseModel::Paper();
+  const std::vector<SimulatedRow> base = ObserveFlight(scenario, DatasetGrid(), paper, 5, 1);
+  const std::vector<SimulatedRow> scaled =
+      ObserveFlight(scenario, DatasetGrid(), paper.Scaled(2.5), 5, 1);
+  ASSERT_EQ(base.size(), scaled.size());
+  for (size_t k = 0; k < base.size(); ++k) {
+    const AdsbMessage& a = base[k].message;
+    const AdsbMessage& b = scaled[k].message;
+    ASSERT_DOUBLE_EQ(b.noise_sigma_h_m, 2.5 * a.noise_sigma_h_m) << k;
+    ASSERT_DOUBLE_EQ(b.noise_sigma_v_m, 2.5 * a.noise_sigma_v_m) << k;
+    ASSERT_DOUBLE_EQ(b.noise_sigma_vel_mps, 2.5 * a.noise_sigma_vel_mps) << k;
+    ASSERT_NEAR(b.alt_m - b.true_alt_m, 2.5 * (a.alt_m - a.true_alt_m), 1e-9) << k;
+  }
+  const fs::path dir = TempDir("scaled");
+  SimulationOptions options;
+  options.seed = 5;
+  options.count = 1;
+  options.noise_scale = 2.5;
+  options.out_dir = dir.string();
+  SimulateDataset(options);
+  const Json manifest = Json::ParseFile((dir / "dataset.json").string());
+  EXPECT_EQ(manifest.Find("generator")->Find("noise_scale")->number(), 2.5);
+  options.noise_scale = 0.0;
+  EXPECT_THROW(SimulateDataset(options), UsageError);
+  fs::remove_all(dir);
 }
 
 TEST(Simulate, SplitRuleIsTrainThenValThenTest) {
