@@ -12,6 +12,10 @@ Input tables (``data``) are pandas DataFrames in one of three layouts, or a file
     ``latitude``, ``longitude`` [deg], ``altitude`` [ft, barometric], ``groundspeed`` [kt],
     ``track`` [deg], ``vertical_rate`` [ft/min], optional ``icao24`` and ``geoaltitude`` [ft];
     one track per icao24 and continuous segment, as ``adsbtrack filter`` makes of a feed;
+  - OpenSky's state-vector columns (``time``, ``icao24``, ``lat``, ``lon``, ``velocity``,
+    ``heading``, ``vertrate``, ``baroaltitude``/``geoaltitude``, ...), as pandas reads the
+    CSV export (``read_csv(..., float_precision="round_trip")`` reads the same doubles as the
+    CLI, so the estimates are those of ``adsbtrack filter`` on the file);
   - the project's flight CSV columns (``t_s, lon_deg, lat_deg, alt_m, speed_mps,
     heading_deg, pitch_deg`` and optional truth), INTERFACES.md;
   - the Cartesian CSV columns (``t, x, y, z, vx, vy, vz``).
@@ -44,6 +48,7 @@ KNOT_MPS = 1852.0 / 3600.0
 FOOT_PER_MINUTE_MPS = 0.3048 / 60.0
 TRAFFIC_COLUMNS = ("timestamp", "latitude", "longitude", "altitude", "groundspeed", "track",
                    "vertical_rate")
+OPENSKY_COLUMNS = ("icao24", "lat", "lon", "velocity", "heading", "vertrate")
 FLIGHT_COLUMNS = ("t_s", "lon_deg", "lat_deg", "alt_m")
 CARTESIAN_COLUMNS = ("t", "x", "y", "z", "vx", "vy", "vz")
 # An aircraft address for traffic tables without icao24 (one aircraft).
@@ -62,14 +67,56 @@ def _layout(frame):
     columns = set(frame.columns)
     if all(c in columns for c in TRAFFIC_COLUMNS):
         return "traffic"
+    if all(c in columns for c in OPENSKY_COLUMNS) and ("time" in columns or
+                                                        "lastposupdate" in columns):
+        return "opensky"
     if all(c in columns for c in FLIGHT_COLUMNS):
         return "flight"
     if all(c in columns for c in CARTESIAN_COLUMNS):
         return "cartesian"
     raise ValueError(
         "data: a DataFrame with traffic's columns (" + ", ".join(TRAFFIC_COLUMNS) +
-        "), the flight CSV columns (" + ", ".join(FLIGHT_COLUMNS) + ", ...) or the Cartesian "
+        "), OpenSky's state-vector columns (time, " + ", ".join(OPENSKY_COLUMNS) + ", ...), "
+        "the flight CSV columns (" + ", ".join(FLIGHT_COLUMNS) + ", ...) or the Cartesian "
         "columns (" + ", ".join(CARTESIAN_COLUMNS) + "); got " + ", ".join(map(str, frame.columns)))
+
+
+# Columns that must be numbers when present (text in them is refused, as `--strict` would).
+_NUMERIC = {
+    "traffic": ("latitude", "longitude", "altitude", "geoaltitude", "groundspeed", "track",
+                "vertical_rate"),
+    "opensky": ("time", "lastposupdate", "lat", "lon", "velocity", "heading", "vertrate",
+                "baroaltitude", "geoaltitude"),
+    "flight": ("t_s", "lon_deg", "lat_deg", "alt_m", "speed_mps", "heading_deg", "pitch_deg",
+               "vrate_mps", "true_lon_deg", "true_lat_deg", "true_alt_m"),
+    "cartesian": CARTESIAN_COLUMNS,
+}
+_TIME = {"traffic": "timestamp", "opensky": "time", "flight": "t_s", "cartesian": "t"}
+
+
+def _checked(frame, layout):
+    """A copy with the numeric columns as float64; ValueError names a column with text in it
+    or a row without a time."""
+    frame = frame.copy()
+    for column in _NUMERIC[layout]:
+        if column not in frame.columns or column == "timestamp":
+            continue
+        try:
+            frame[column] = pd.to_numeric(frame[column]).astype(np.float64)
+        except (ValueError, TypeError) as error:
+            raise ValueError("data: column %s: %s" % (column, error)) from None
+    time = _TIME[layout]
+    if layout == "opensky" and "lastposupdate" in frame.columns:
+        time = "lastposupdate"
+    times = _seconds(frame[time]) if layout == "traffic" else frame[time]
+    missing = np.flatnonzero(pd.isna(times).to_numpy())
+    if len(missing):
+        raise ValueError("data: column %s: %d row(s) without a time, the first at row %d" %
+                         (time, len(missing), missing[0]))
+    if "icao24" in frame.columns and pd.api.types.is_numeric_dtype(frame["icao24"]):
+        # An address of decimal digits only was read as a number: back to six hex digits.
+        frame["icao24"] = frame["icao24"].map(lambda a: str(int(a)).zfill(6))
+    return frame
 
 
 def input_text(data):
@@ -85,6 +132,7 @@ def input_text(data):
     if not isinstance(data, pd.DataFrame):
         raise ValueError("data: a pandas DataFrame or a file path, not " + type(data).__name__)
     layout = _layout(data)
+    data = _checked(data, layout)
     if layout == "traffic":
         table = pd.DataFrame({
             "time": _seconds(data["timestamp"]).to_numpy(),

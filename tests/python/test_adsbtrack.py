@@ -177,3 +177,38 @@ def test_the_gil_is_released_while_tuning(flight):
     # interval (5 ms); free, it runs millions of times a second.
     assert elapsed > 0.2
     assert spins / elapsed > 100000
+
+
+def test_an_opensky_frame_gives_the_cli_estimates_on_the_original_file(tmp_path):
+    # As a user reads the export: pandas with the round-trip float parser.
+    frame = pd.read_csv(SAMPLE, float_precision="round_trip")
+    assert pd.api.types.is_numeric_dtype(frame["icao24"])  # "484506" read as a number
+    estimates = adsbtrack.filter(frame)
+    out = tmp_path / "est.csv"
+    done = cli("filter", "--input=" + SAMPLE, "--output=%s" % out)
+    assert done.returncode == 0, done.stderr
+    expected = pd.read_csv(out, float_precision="round_trip", dtype={"icao24": str})
+    assert estimates[expected.columns].equals(expected)
+    assert (estimates["icao24"] == "484506").all()
+
+
+def test_malformed_frames_raise_value_error():
+    data = traffic_frame().iloc[:100].copy()
+    with pytest.raises(ValueError, match="traffic's columns"):
+        adsbtrack.filter(data.drop(columns=["track"]))
+    no_time = data.copy()
+    no_time.loc[no_time.index[7], "timestamp"] = pd.NaT
+    with pytest.raises(ValueError, match="timestamp: 1 row"):
+        adsbtrack.filter(no_time)
+    text = data.copy()
+    text["groundspeed"] = text["groundspeed"].astype(object)
+    text.loc[text.index[3], "groundspeed"] = "fast"
+    with pytest.raises(ValueError, match="column groundspeed"):
+        adsbtrack.filter(text)
+    flight = adsbtrack.simulate(seed=7, count=1)[0].iloc[:50].copy()
+    flight["lat_deg"] = flight["lat_deg"].astype(object)
+    flight.loc[flight.index[2], "lat_deg"] = "north"
+    with pytest.raises(ValueError, match="column lat_deg"):
+        adsbtrack.filter(flight)
+    with pytest.raises(ValueError, match="DataFrame or a file path"):
+        adsbtrack.filter([1, 2, 3])
