@@ -163,7 +163,7 @@ def _params_text(params, name):
     raise ValueError(name + ": a dict with the parameters JSON's keys or a file path")
 
 
-def _estimates_frame(output, traffic_input, timestamp_like):
+def _estimates_frame(output, timestamps):
     frame = pd.read_csv(io.BytesIO(output["estimates_csv"]), float_precision="round_trip",
                         dtype={"icao24": str})
     if len(output["ground_speed_mps"]) == len(frame):
@@ -174,9 +174,10 @@ def _estimates_frame(output, traffic_input, timestamp_like):
         frame["groundspeed"] = output["ground_speed_mps"] / KNOT_MPS
         frame["track"] = output["track_deg"]
         frame["vertical_rate"] = output["vrate_mps"] / FOOT_PER_MINUTE_MPS
-        if traffic_input:
-            frame["timestamp"] = (pd.to_datetime(frame["t_s"], unit="s", utc=True)
-                                  if timestamp_like else frame["t_s"])
+        if timestamps == "datetime":  # UNIX seconds in, UTC datetimes out
+            frame["timestamp"] = pd.to_datetime(frame["t_s"], unit="s", utc=True)
+        elif timestamps == "seconds":
+            frame["timestamp"] = frame["t_s"]
     frame.attrs["metrics"] = json.loads(output["metrics_json"])
     return frame
 
@@ -188,7 +189,8 @@ def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30
     The columns are the estimate CSV's (t_s, x_m, ..., lon_deg, lat_deg, alt_m, mu_cv, mu_cj,
     and the sigmas for rnn/adaptive, the truth when the input has it), plus, for geodetic
     input, latitude, longitude, altitude [ft], groundspeed [kt], track [deg], vertical_rate
-    [ft/min] (and timestamp for traffic input). ``frame.attrs["metrics"]`` is what
+    [ft/min] and timestamp (UTC datetimes from traffic's datetimes and from OpenSky's UNIX
+    seconds). ``frame.attrs["metrics"]`` is what
     ``filter --metrics`` writes (what the parameters were, the tracks' health, the error
     figures when there is truth).
 
@@ -197,13 +199,18 @@ def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30
     model: an ``adsbtrack.Model`` (load_model) for method rnn.
     """
     text, detected = input_text(data)
-    traffic = isinstance(data, pd.DataFrame) and _layout(data) == "traffic"
-    timestamp_like = traffic and pd.api.types.is_datetime64_any_dtype(data["timestamp"])
+    layout = _layout(data) if isinstance(data, pd.DataFrame) else detected
+    timestamps = None
+    if layout == "opensky":
+        timestamps = "datetime"
+    elif layout == "traffic":
+        timestamps = ("datetime" if pd.api.types.is_datetime64_any_dtype(data["timestamp"])
+                      else "seconds")
     output = _adsbtrack._filter(text, "<DataFrame>" if isinstance(data, pd.DataFrame) else str(data),
                                 format or detected, method, _params_text(params, "params"),
                                 model, float(gap_s), bool(strict), bool(noise_estimate),
                                 central_meridian_deg)
-    return _estimates_frame(output, traffic, timestamp_like)
+    return _estimates_frame(output, timestamps)
 
 
 def _has_truth(data):
