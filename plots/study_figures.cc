@@ -97,11 +97,17 @@ Figure LearningCurve(const Json& regime, const std::vector<std::string>& methods
     }
     if (method == "raw" || x.empty()) continue;
     Style style = MethodStyle(method, m);
-    // The references that do not depend on the training set: dashed, no markers.
+    // The references that do not depend on the training set: dashed lines across the
+    // whole axis, no markers (so they show with a single training size too).
     const bool reference = method == "oracle" || method == "oracle-tv" || method == "kf6d";
     style.marker = reference ? Marker::kNone : Marker::kCircle;
-    if (reference) style.line = LineStyle::kDashed;
-    axes.Plot(x, mean, MethodDisplayName(method), style);
+    if (reference) {
+      style.line = LineStyle::kDashed;
+      const double x_last = static_cast<double>(sizes.size()) - 0.6;
+      axes.Plot({-0.4, x_last}, {mean.front(), mean.front()}, MethodDisplayName(method), style);
+    } else {
+      axes.Plot(x, mean, MethodDisplayName(method), style);
+    }
     ++drawn;
   }
   if (std::isfinite(y_lo) && y_hi > y_lo) axes.SetYLimits(0.97 * y_lo, y_hi);

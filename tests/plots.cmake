@@ -7,3 +7,5 @@ adsbtrack_add_test(plots_plot_command_test SOURCES plots/plot_command_test.cc
 if(TARGET adsbtrack)
   add_dependencies(plots_plot_command_test adsbtrack)
 endif()
+adsbtrack_add_test(plots_study_figures_test SOURCES plots/study_figures_test.cc
+                   LIBS adsbtrack_plots)
