@@ -9,6 +9,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/cli_flags.h"
@@ -18,9 +19,8 @@
 #include "core/isa/isa.h"
 #include "core/io/load_tracks.h"
 #include "core/io/params_json.h"
-#include "tuning/likelihood_fit.h"
-#include "tuning/oracle.h"
 #include "tuning/rmse_objective.h"
+#include "tuning/tune_job.h"
 #include "tuning/tune_result.h"
 
 DEFINE_string(objective, "rmse",
@@ -137,36 +137,17 @@ int RunTuneCommand() {
   Json inputs = Json::Array();
   for (const std::string& file : files) {
     LoadedTracks loaded = LoadTracks(file, FLAGS_format, load_options);
-    if (objective == TuneObjective::kRmse && TotalTruthRows(loaded.tracks) == 0) {
-      throw InputError(file, 0, "",
-                       "no truth (true_lon_deg/true_lat_deg/true_alt_m or tx/ty/tz): "
-                       "--objective=rmse needs the reference trajectory; "
-                       "--objective=likelihood does not");
-    }
     LOG(INFO) << "tune: " << file << ": " << loaded.tracks.size() << " track(s), "
               << TotalTruthRows(loaded.tracks) << " rows with truth";
-    for (CartesianTrack& track : loaded.tracks) tracks.push_back(std::move(track));
+    AddTuneInput(std::move(loaded), file, objective, &tracks);
     inputs.Append(Json(file));
-  }
-  size_t samples = 0;
-  for (const CartesianTrack& track : tracks) samples += track.samples.size();
-  if (objective == TuneObjective::kLikelihood && samples < 2 + tracks.size()) {
-    throw InputError(files.front(), 0, "", "too few messages for a likelihood fit");
   }
 
   LOG(INFO) << "tune: " << FLAGS_objective << " over " << tracks.size() << " track(s) from "
             << files.size() << " file(s), " << options.starts << " start(s) on "
             << options.threads << " thread(s)";
-  const TuneResult result = objective == TuneObjective::kRmse
-                                ? TuneOracle(tracks, initial, options)
-                                : FitLikelihood(tracks, initial, options);
-  Json info = TuneResultToJson(result);
-  info.Set("command", Json("tune"));
-  info.Set("inputs", inputs);
-  info.Set("kind", Json(objective == TuneObjective::kLikelihood ? "likelihood"
-                        : files.size() == 1                     ? "oracle"
-                                                                : "joint"));
-  info.Set("gap_s", Json(FLAGS_gap_s));
+  const TuneResult result = RunTune(tracks, files.front(), objective, initial, options);
+  const Json info = TuneRecord(result, "tune", inputs, files.size(), FLAGS_gap_s);
   WriteImmParameters(FLAGS_output, result.parameters, info);
   LOG(INFO) << "tune: " << TuneObjectiveName(result.objective) << " " << result.initial_objective
             << " -> " << result.final_objective << ", rmse_total " << result.rmse_before_m

@@ -26,9 +26,7 @@
 #include "core/rnn/model_file.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "data/dataset.h"
-#include "tuning/likelihood_fit.h"
-#include "tuning/oracle.h"
-#include "tuning/rmse_objective.h"
+#include "tuning/tune_job.h"
 #include "tuning/tune_result.h"
 
 namespace py = pybind11;
@@ -167,29 +165,11 @@ std::string Tune(const std::vector<std::string>& texts, const std::vector<std::s
     const LoadOptions load = MakeLoadOptions(gap_s, strict, central_meridian_deg);
     std::vector<CartesianTrack> tracks;
     for (size_t i = 0; i < texts.size(); ++i) {
-      LoadedTracks loaded = LoadTracksFromText(texts[i], names[i], format, load);
-      if (kind == TuneObjective::kRmse && TotalTruthRows(loaded.tracks) == 0) {
-        throw InputError(names[i], 0, "",
-                         "no truth (true_lon_deg/true_lat_deg/true_alt_m or tx/ty/tz): "
-                         "objective rmse needs the reference trajectory; likelihood does not");
-      }
-      for (CartesianTrack& track : loaded.tracks) tracks.push_back(std::move(track));
+      AddTuneInput(LoadTracksFromText(texts[i], names[i], format, load), names[i], kind, &tracks);
     }
-    size_t samples = 0;
-    for (const CartesianTrack& track : tracks) samples += track.samples.size();
-    if (kind == TuneObjective::kLikelihood && samples < 2 + tracks.size()) {
-      throw InputError(names.front(), 0, "", "too few messages for a likelihood fit");
-    }
-    const TuneResult result = kind == TuneObjective::kRmse
-                                  ? TuneOracle(tracks, initial, options)
-                                  : FitLikelihood(tracks, initial, options);
+    const TuneResult result = RunTune(tracks, names.front(), kind, initial, options);
     Json json = ImmParametersToJson(result.parameters);
-    Json info = TuneResultToJson(result);
-    info.Set("command", Json("adsbtrack.tune (Python)"));
-    info.Set("kind", Json(kind == TuneObjective::kLikelihood ? "likelihood"
-                          : texts.size() == 1                ? "oracle"
-                                                             : "joint"));
-    info.Set("gap_s", Json(gap_s));
+    const Json info = TuneRecord(result, "adsbtrack.tune (Python)", Json(), texts.size(), gap_s);
     json.Set("comment", info);
     return json.Dump();
   });

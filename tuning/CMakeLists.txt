@@ -14,6 +14,7 @@ set(ADSBTRACK_TUNING_SOURCES
   rmse_dispatch.cc
   rmse_objective.cc
   synthetic_track.cc
+  tune_job.cc
   tune_result.cc
 )
 add_library(adsbtrack_tuning STATIC ${ADSBTRACK_TUNING_SOURCES})

@@ -283,9 +283,9 @@ void RunMissing(const std::vector<fs::path>& outputs, int threads,
 }
 
 void RunRegime(const StudyOptions& o, double scale) {
-  const fs::path dir = fs::path(o.out_dir) / ("regime-" + RegimeKey(scale));
+  const fs::path dir = RegimeDirectory(o, scale);
   const std::string test_preset = o.test_preset.empty() ? o.preset : o.test_preset;
-  const int max_size = *std::max_element(o.train_sizes.begin(), o.train_sizes.end());
+  const int max_size = SortedTrainSizes(o).back();
   const LoadedSet test = SimulatedSet(dir / "data" / "test", o.test_seed, o.test_count,
                                       test_preset, scale);
   const LoadedSet val = SimulatedSet(dir / "data" / "val", o.seed + 1, o.val_count, o.preset,
@@ -304,11 +304,8 @@ void RunRegime(const StudyOptions& o, double scale) {
     TestFlightTask(test_outputs[i], test.names[i], test.tracks[i], tune);
   });
 
-  std::vector<int> sizes = o.train_sizes;
-  std::sort(sizes.begin(), sizes.end());
-  sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
   std::optional<ImmParameters> previous_empirical, previous_cv;
-  for (int n : sizes) {
+  for (int n : SortedTrainSizes(o)) {
     const fs::path size_dir = dir / ("n" + std::to_string(n));
     fs::create_directories(size_dir / "test");
     const std::vector<CartesianTrack> subset(train.tracks.begin(), train.tracks.begin() + n);
@@ -343,6 +340,17 @@ const std::vector<std::string>& StudyMethodNames() {
 }
 
 std::string RegimeKey(double noise_scale) { return JsonNumber(noise_scale); }
+
+std::string RegimeDirectory(const StudyOptions& options, double noise_scale) {
+  return (fs::path(options.out_dir) / ("regime-" + RegimeKey(noise_scale))).string();
+}
+
+std::vector<int> SortedTrainSizes(const StudyOptions& options) {
+  std::vector<int> sizes = options.train_sizes;
+  std::sort(sizes.begin(), sizes.end());
+  sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
+  return sizes;
+}
 
 Json RunStudy(const StudyOptions& options) {
   Validate(options);

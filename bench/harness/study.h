@@ -61,5 +61,9 @@ Json RunStudy(const StudyOptions& options);
 
 // "0.3", "1", "3": the regime's directory suffix and key.
 std::string RegimeKey(double noise_scale);
+// out_dir/regime-<RegimeKey>: the regime's task files.
+std::string RegimeDirectory(const StudyOptions& options, double noise_scale);
+// train_sizes ascending, each once: the order the tasks run and the merge reads them in.
+std::vector<int> SortedTrainSizes(const StudyOptions& options);
 
 }  // namespace adsbtrack

@@ -45,15 +45,8 @@ Json IntervalJson(const BootstrapInterval& interval) {
   return json;
 }
 
-std::vector<int> SortedSizes(const StudyOptions& o) {
-  std::vector<int> sizes = o.train_sizes;
-  std::sort(sizes.begin(), sizes.end());
-  sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
-  return sizes;
-}
-
 Json MergeRegime(const StudyOptions& o, double scale, double* task_seconds) {
-  const fs::path dir = fs::path(o.out_dir) / ("regime-" + RegimeKey(scale));
+  const fs::path dir = RegimeDirectory(o, scale);
   const Json manifest = ReadTaskOutput(dir / "data" / "test" / "dataset.json");
   std::vector<std::string> names;
   for (const Json& flight : manifest.Find("flights")->items()) {
@@ -79,7 +72,7 @@ Json MergeRegime(const StudyOptions& o, double scale, double* task_seconds) {
     flight_json[i].Set("by_size", Json::Object());
   }
   Json sizes = Json::Array();
-  for (int n : SortedSizes(o)) {
+  for (int n : SortedTrainSizes(o)) {
     const fs::path size_dir = dir / ("n" + std::to_string(n));
     const Json fit = ReadTaskOutput(size_dir / "fit.json");
     const Json cv_fit = ReadTaskOutput(size_dir / "cv_fit.json");
@@ -165,7 +158,7 @@ Json MergeStudy(const StudyOptions& options) {
   study.Set("kind", Json("study"));
   study.Set("config", ReadTaskOutput(fs::path(options.out_dir) / "study-config.json"));
   std::vector<double> scales = options.noise_scales;
-  study.Set("train_sizes", Json::ArrayOf(SortedSizes(options)));
+  study.Set("train_sizes", Json::ArrayOf(SortedTrainSizes(options)));
   study.Set("noise_scales", Json::ArrayOf(scales));
   study.Set("methods", Json::ArrayOf(StudyMethodNames()));
   study.Set("git_revision", Json(GitRevision(".")));
