@@ -33,6 +33,9 @@ target_compile_features(adsbtrack_core PUBLIC cxx_std_17)
 target_link_libraries(adsbtrack_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog Threads::Threads
   PRIVATE $<BUILD_INTERFACE:adsbtrack_warnings>)
+# nlohmann-json is header-only and used by io/json.cc alone: nothing of it is in a public
+# header, so consumers of the installed package do not need it.
+target_link_libraries(adsbtrack_core PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # RunImm's translation unit only (CMakeLists.txt, adsbtrack_inlining): on the readers the
 # raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
 set_source_files_properties(track_filter.cc PROPERTIES COMPILE_OPTIONS

@@ -3,6 +3,7 @@ adsbtrack_add_test(readers_test
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/readers/feed_format_test.cc
     ${CMAKE_CURRENT_LIST_DIR}/readers/feed_segmenter_test.cc
+    ${CMAKE_CURRENT_LIST_DIR}/readers/json_test.cc
     ${CMAKE_CURRENT_LIST_DIR}/readers/opensky_reader_test.cc
     ${CMAKE_CURRENT_LIST_DIR}/readers/sbs_reader_test.cc
   LIBS adsbtrack_core)

@@ -1,25 +1,54 @@
+// The project's JSON document model on nlohmann-json (Debian nlohmann-json3-dev):
+//   - parsing is nlohmann's SAX parser (RFC 8259 grammar, UTF-8 validation, escapes and
+//     surrogate pairs, number overflow) feeding a builder that records each value's line;
+//   - writing is nlohmann's serialiser for strings (escaping, UTF-8) inside this file's
+//     layout: two-space indentation, arrays of scalars on one line; doubles as the shortest
+//     correctly rounded text that reads back to the same double (JsonNumber).
+// nlohmann's own document type cannot carry source lines (3.11), which every schema error
+// names, so the tree stays adsbtrack::Json.
 #include "core/io/json.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <iterator>
+#include <string>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "core/io/input_file.h"
 
 namespace adsbtrack {
 
+namespace {
+
+// Scalars are written by nlohmann's serialiser; invalid UTF-8 in a string (a file name from
+// the user) is written as U+FFFD so that the document stays valid JSON.
+std::string DumpScalar(const nlohmann::json& scalar) {
+  return scalar.dump(-1, ' ', /*ensure_ascii=*/false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace
+
+// Not nlohmann's serialiser for doubles: its Grisu2 is round-trip but not always shortest
+// (7.668520346974391 comes out as 7.6685203469743914), and the committed results are
+// written with the shortest correctly rounded of 15, 16 or 17 significant digits.
 std::string JsonNumber(double value) {
   if (!std::isfinite(value)) return "null";
   char buffer[32];
+  // Integers below 2^53 are exact in a double and stay integers ("3", never "3.0").
   if (value == std::floor(value) && std::fabs(value) < 9007199254740992.0) {
-    std::snprintf(buffer, sizeof(buffer), "%.0f", value);  // integers stay integers
+    std::snprintf(buffer, sizeof(buffer), "%.0f", value);
     return buffer;
   }
-  // Shortest of 15, 16 or 17 significant digits that round-trips (17 always does).
-  for (int precision = 15; precision <= 17; ++precision) {
+  for (int precision = 15; precision <= 17; ++precision) {  // 17 always round-trips
     std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
     if (std::strtod(buffer, nullptr) == value) break;
   }
@@ -56,28 +85,6 @@ Json& Json::operator[](const std::string& key) {
 
 namespace {
 
-void AppendEscaped(const std::string& text, std::string* out) {
-  out->push_back('"');
-  for (const char c : text) {
-    switch (c) {
-      case '"': *out += "\\\""; break;
-      case '\\': *out += "\\\\"; break;
-      case '\n': *out += "\\n"; break;
-      case '\r': *out += "\\r"; break;
-      case '\t': *out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-          *out += buffer;
-        } else {
-          out->push_back(c);
-        }
-    }
-  }
-  out->push_back('"');
-}
-
 bool IsScalarArray(const std::vector<Json>& items) {
   for (const Json& item : items) {
     if (item.is_array() || item.is_object()) return false;
@@ -94,7 +101,7 @@ void Json::DumpTo(std::string* out, int indent, int depth) const {
     case Type::kNull: *out += "null"; return;
     case Type::kBool: *out += bool_ ? "true" : "false"; return;
     case Type::kNumber: *out += JsonNumber(number_); return;
-    case Type::kString: AppendEscaped(string_, out); return;
+    case Type::kString: *out += DumpScalar(nlohmann::json(string_)); return;
     case Type::kArray:
       if (items_.empty()) {
         *out += "[]";
@@ -125,7 +132,7 @@ void Json::DumpTo(std::string* out, int indent, int depth) const {
       *out += "{\n";
       for (size_t i = 0; i < members_.size(); ++i) {
         *out += pad;
-        AppendEscaped(members_[i].first, out);
+        *out += DumpScalar(nlohmann::json(members_[i].first));
         *out += ": ";
         members_[i].second.DumpTo(out, indent, depth + 1);
         *out += i + 1 < members_.size() ? ",\n" : "\n";
@@ -142,201 +149,188 @@ std::string Json::Dump(int indent) const {
   return out;
 }
 
+namespace {
+
+// Where the lexer is: `line` counts the newlines consumed so far (1-based); `token_line` is
+// the line of the last non-whitespace character read. nlohmann reads at most one character
+// past a token (a number's terminator, always adjacent), so when a SAX event fires,
+// token_line is the line of the token that caused it.
+struct LinePosition {
+  int line = 1;
+  int token_line = 1;
+};
+
+// A forward iterator over the text that keeps LinePosition up to date as nlohmann's input
+// adapter reads it (each character is dereferenced once, then the iterator is advanced).
+class LineCountingIterator {
+ public:
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  LineCountingIterator(const char* at, LinePosition* position) : at_(at), position_(position) {}
+  const char& operator*() const {
+    const char c = *at_;
+    if (c != ' ' && c != '\t' && c != '\r' && c != '\n') position_->token_line = position_->line;
+    return *at_;
+  }
+  LineCountingIterator& operator++() {
+    if (*at_ == '\n') ++position_->line;
+    ++at_;
+    return *this;
+  }
+  LineCountingIterator operator++(int) {
+    LineCountingIterator before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const LineCountingIterator& other) const { return at_ == other.at_; }
+  bool operator!=(const LineCountingIterator& other) const { return at_ != other.at_; }
+
+ private:
+  const char* at_;
+  LinePosition* position_;
+};
+
+}  // namespace
+
+// nlohmann SAX handler that builds the Json tree. Open containers are kept on a stack and
+// attached to their parent when they close (no pointers into growing vectors). Errors are
+// InputError naming the file, the line and the key path of the value being read
+// ("summary.raw.rmse_total_m", "flights[3]").
 class JsonParser {
  public:
-  JsonParser(const std::string& text, const std::string& source) : text_(text), source_(source) {}
+  static constexpr int kMaxDepth = 64;
 
-  Json ParseDocument() {
-    Json value = ParseValue(0);
-    SkipSpace();
-    if (pos_ != text_.size()) Fail("unexpected text after the JSON value");
-    return value;
+  JsonParser(const std::string& text, const std::string& source, const LinePosition* position)
+      : text_(text), source_(source), position_(position) {}
+
+  Json TakeDocument() { return std::move(root_); }
+
+  // SAX interface (nlohmann::json_sax<nlohmann::json>).
+  bool null() { return Add(Json()); }
+  bool boolean(bool value) { return Add(Json(value)); }
+  bool number_integer(std::int64_t value) { return Add(Json(static_cast<double>(value))); }
+  bool number_unsigned(std::uint64_t value) { return Add(Json(static_cast<double>(value))); }
+  bool number_float(double value, const std::string& /*text*/) { return Add(Json(value)); }
+  bool string(std::string& value) { return Add(Json(std::move(value))); }
+  bool binary(nlohmann::json::binary_t& /*value*/) { Fail("binary values are not JSON text"); }
+  bool start_object(std::size_t /*size*/) { return Open(Json::Object()); }
+  bool start_array(std::size_t /*size*/) { return Open(Json::Array()); }
+  bool end_object() { return Close(); }
+  bool end_array() { return Close(); }
+  bool key(std::string& key) {
+    Frame& frame = open_.back();
+    frame.key = key;
+    if (!frame.keys.insert(std::move(key)).second) {
+      Fail("duplicate key \"" + frame.key + "\"");
+    }
+    return true;
+  }
+  bool parse_error(std::size_t byte, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& error) {
+    throw InputError(source_, LineOfByte(byte), Path(), "invalid JSON: " + Explanation(error));
   }
 
  private:
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw InputError(source_, line_, "", "invalid JSON: " + what);
-  }
-
-  void SkipSpace() {
-    while (pos_ < text_.size()) {
-      const char c = text_[pos_];
-      if (c == '\n') {
-        ++line_;
-      } else if (c != ' ' && c != '\t' && c != '\r') {
-        return;
-      }
-      ++pos_;
-    }
-  }
-
-  Json ParseValue(int depth) {
-    if (depth > 64) Fail("nesting deeper than 64");
-    SkipSpace();
-    if (pos_ >= text_.size()) Fail("unexpected end of input");
-    const int line = line_;
+  struct Frame {
     Json value;
-    const char c = text_[pos_];
-    if (c == '{') {
-      value = ParseObject(depth);
-    } else if (c == '[') {
-      value = ParseArray(depth);
-    } else if (c == '"') {
-      value = Json(ParseString());
-    } else if (c == 't' || c == 'f' || c == 'n') {
-      value = ParseLiteral();
+    std::string key;                      // the member being read (objects)
+    std::unordered_set<std::string> keys; // members seen so far (objects): duplicates
+  };
+
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw InputError(source_, position_->token_line, Path(), "invalid JSON: " + what);
+  }
+
+  bool Open(Json container) {
+    if (static_cast<int>(open_.size()) >= kMaxDepth) {
+      Fail("nesting deeper than " + std::to_string(kMaxDepth));
+    }
+    container.line_ = position_->token_line;
+    open_.push_back(Frame{std::move(container), std::string(), {}});
+    return true;
+  }
+
+  bool Close() {
+    Json value = std::move(open_.back().value);
+    open_.pop_back();
+    return Attach(std::move(value));
+  }
+
+  bool Add(Json scalar) {
+    scalar.line_ = position_->token_line;
+    return Attach(std::move(scalar));
+  }
+
+  bool Attach(Json value) {
+    if (open_.empty()) {
+      root_ = std::move(value);
+      return true;
+    }
+    Frame& parent = open_.back();
+    if (parent.value.is_array()) {
+      parent.value.items_.push_back(std::move(value));
     } else {
-      value = Json(ParseNumber());
+      parent.value.members_.emplace_back(std::move(parent.key), std::move(value));
     }
-    value.line_ = line;
-    return value;
+    return true;
   }
 
-  Json ParseObject(int depth) {
-    Json object = Json::Object();
-    ++pos_;
-    SkipSpace();
-    if (pos_ < text_.size() && text_[pos_] == '}') {
-      ++pos_;
-      return object;
-    }
-    while (true) {
-      SkipSpace();
-      if (pos_ >= text_.size() || text_[pos_] != '"') Fail("expected a quoted key");
-      std::string key = ParseString();
-      if (object.Find(key) != nullptr) Fail("duplicate key \"" + key + "\"");
-      SkipSpace();
-      if (pos_ >= text_.size() || text_[pos_] != ':') Fail("expected ':' after a key");
-      ++pos_;
-      object.members_.emplace_back(std::move(key), ParseValue(depth + 1));
-      SkipSpace();
-      if (pos_ >= text_.size()) Fail("unexpected end of input in an object");
-      if (text_[pos_] == ',') {
-        ++pos_;
-        continue;
+  // The key path of the value being read: members by name, array items by index.
+  std::string Path() const {
+    std::string path;
+    for (const Frame& frame : open_) {
+      if (frame.value.is_array()) {
+        path += "[" + std::to_string(frame.value.items_.size()) + "]";
+      } else if (!frame.key.empty()) {
+        if (!path.empty()) path += ".";
+        path += frame.key;
       }
-      if (text_[pos_] == '}') {
-        ++pos_;
-        return object;
-      }
-      Fail("expected ',' or '}' in an object");
     }
+    return path;
   }
 
-  Json ParseArray(int depth) {
-    Json array = Json::Array();
-    ++pos_;
-    SkipSpace();
-    if (pos_ < text_.size() && text_[pos_] == ']') {
-      ++pos_;
-      return array;
-    }
-    while (true) {
-      array.items_.push_back(ParseValue(depth + 1));
-      SkipSpace();
-      if (pos_ >= text_.size()) Fail("unexpected end of input in an array");
-      if (text_[pos_] == ',') {
-        ++pos_;
-        continue;
-      }
-      if (text_[pos_] == ']') {
-        ++pos_;
-        return array;
-      }
-      Fail("expected ',' or ']' in an array");
-    }
+  // nlohmann counts bytes from 1; the line is 1 + the newlines before that byte.
+  int LineOfByte(std::size_t byte) const {
+    const std::size_t end = std::min(byte > 0 ? byte - 1 : 0, text_.size());
+    int line = 1;
+    for (std::size_t i = 0; i < end; ++i) line += text_[i] == '\n';
+    return line;
   }
 
-  std::string ParseString() {
-    ++pos_;  // opening quote
-    std::string out;
-    while (pos_ < text_.size()) {
-      const char c = text_[pos_++];
-      if (c == '"') return out;
-      if (c == '\n') Fail("newline inside a string");
-      if (c != '\\') {
-        out.push_back(c);
-        continue;
-      }
-      if (pos_ >= text_.size()) break;
-      const char e = text_[pos_++];
-      switch (e) {
-        case '"': out.push_back('"'); break;
-        case '\\': out.push_back('\\'); break;
-        case '/': out.push_back('/'); break;
-        case 'b': out.push_back('\b'); break;
-        case 'f': out.push_back('\f'); break;
-        case 'n': out.push_back('\n'); break;
-        case 'r': out.push_back('\r'); break;
-        case 't': out.push_back('\t'); break;
-        case 'u': {
-          if (pos_ + 4 > text_.size()) Fail("truncated \\u escape");
-          unsigned code = 0;
-          for (int i = 0; i < 4; ++i) {
-            const char h = text_[pos_++];
-            code <<= 4;
-            if (h >= '0' && h <= '9') code |= static_cast<unsigned>(h - '0');
-            else if (h >= 'a' && h <= 'f') code |= static_cast<unsigned>(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F') code |= static_cast<unsigned>(h - 'A' + 10);
-            else Fail("bad \\u escape");
-          }
-          // UTF-8 encode (surrogate pairs are kept as two code units).
-          if (code < 0x80) {
-            out.push_back(static_cast<char>(code));
-          } else if (code < 0x800) {
-            out.push_back(static_cast<char>(0xC0 | (code >> 6)));
-            out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
-          } else {
-            out.push_back(static_cast<char>(0xE0 | (code >> 12)));
-            out.push_back(static_cast<char>(0x80 | ((code >> 6) & 0x3F)));
-            out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
-          }
-          break;
-        }
-        default: Fail("bad escape in a string");
-      }
+  // nlohmann's message without its "[json.exception.parse_error.101] " tag and its "parse
+  // error at line 3, column 5: " (the line is ours; the rest says what was expected).
+  static std::string Explanation(const nlohmann::detail::exception& error) {
+    std::string what = error.what();
+    const std::size_t tag_end = what.find("] ");
+    if (what.rfind("[json.exception.", 0) == 0 && tag_end != std::string::npos) {
+      what = what.substr(tag_end + 2);
     }
-    Fail("unterminated string");
-  }
-
-  Json ParseLiteral() {
-    auto starts = [&](const char* word) {
-      return text_.compare(pos_, std::char_traits<char>::length(word), word) == 0;
-    };
-    if (starts("true")) { pos_ += 4; return Json(true); }
-    if (starts("false")) { pos_ += 5; return Json(false); }
-    if (starts("null")) { pos_ += 4; return Json(); }
-    Fail("unknown literal");
-  }
-
-  double ParseNumber() {
-    const size_t start = pos_;
-    if (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) ++pos_;
-    while (pos_ < text_.size()) {
-      const char c = text_[pos_];
-      if ((c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+') {
-        ++pos_;
-      } else {
-        break;
-      }
+    const std::size_t where_end = what.find(": ");
+    if (what.rfind("parse error", 0) == 0 && where_end != std::string::npos) {
+      what = what.substr(where_end + 2);
     }
-    if (pos_ == start) Fail("unexpected character '" + std::string(1, text_[pos_]) + "'");
-    const std::string token = text_.substr(start, pos_ - start);
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    if (end != token.c_str() + token.size()) Fail("bad number \"" + token + "\"");
-    if (!std::isfinite(value)) Fail("number out of range \"" + token + "\"");
-    return value;
+    return what;
   }
 
   const std::string& text_;
   const std::string& source_;
-  size_t pos_ = 0;
-  int line_ = 1;
+  const LinePosition* position_;
+  std::vector<Frame> open_;
+  Json root_;
 };
 
 Json Json::Parse(const std::string& text, const std::string& source) {
-  return JsonParser(text, source).ParseDocument();
+  LinePosition position;
+  JsonParser builder(text, source, &position);
+  const LineCountingIterator first(text.data(), &position);
+  const LineCountingIterator last(text.data() + text.size(), &position);
+  nlohmann::json::sax_parse(first, last, &builder, nlohmann::json::input_format_t::json,
+                            /*strict=*/true, /*ignore_comments=*/false);
+  return builder.TakeDocument();
 }
 
 Json Json::ParseFile(const std::string& path) {

@@ -1,8 +1,10 @@
-// A small JSON document model: parse with line numbers in errors, write deterministically.
+// The project's JSON document model: parsed by nlohmann-json with the line of every value
+// kept (schema errors name it), written deterministically (core/io/json.cc).
 //
-// Numbers are doubles (written with 17 significant digits, so they round-trip exactly);
-// objects keep their insertion order, so written files are stable and diffable.
-// Parse errors are InputError naming the file, the line and the key path.
+// Numbers are doubles, written as the shortest text that reads back to the same double
+// (integers below 2^53 without a fraction); objects keep their insertion order and reject
+// duplicate keys, so written files are stable and diffable. Parse errors are InputError
+// naming the file, the line and the key path (`r.json:7: summary.raw: invalid JSON: ...`).
 #pragma once
 
 #include <map>
@@ -79,7 +81,7 @@ class Json {
   int line_ = 0;
 };
 
-// Formats a double as JSON: shortest of %.17g that round-trips; non-finite -> null.
+// Formats a double as JSON: the shortest text that round-trips; non-finite -> null.
 std::string JsonNumber(double value);
 
 }  // namespace adsbtrack

@@ -203,13 +203,15 @@ TEST_F(RnnModelFileErrors, NonFiniteNumbersAreRejected) {
   doc_["weights"].Set("head_r_b", with_null);
   EXPECT_NE(LoadError(doc_.Dump()).find("weights.head_r_b[4]: expected a finite number, got null"),
             std::string::npos);
-  // A number that overflows a double is rejected by the parser, naming the file.
+  // A number that overflows a double is rejected by the parser, naming the file and key.
   doc_ = ModelToJson(MakeModel(5, 4, 24));
   std::string text = doc_.Dump();
   const std::string window = "\"window\": 3";
   text.replace(text.find(window), window.size(), "\"window\": 1e999");
   const std::string message = LoadError(text);
-  EXPECT_NE(message.find("number out of range"), std::string::npos) << message;
+  EXPECT_NE(message.find(": window: invalid JSON: number overflow parsing '1e999'"),
+            std::string::npos)
+      << message;
   EXPECT_EQ(message.rfind(TempPath("bad.json"), 0), 0u);
 }
 
