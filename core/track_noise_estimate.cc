@@ -75,14 +75,16 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track) {
     estimate.velocity_samples = count;
     if (!std::isfinite(disagreement)) continue;
     // E[r^2] = b^2 + s_v^2 / (2w) + s_p^2 / (2 w^2) at 1 s steps: the bias b is what is left
-    // once the white parts are taken off, and R's velocity sigma is sqrt(s_v^2 + b^2).
+    // once the white parts are taken off, and R's velocity sigma is
+    // sqrt(s_v^2 + kVelocityBiasMemory b^2) (the header says why the bias counts n times).
     const double w = kVelocityConsistencyWindow;
     const double white_velocity = estimate.noise.r_sigma(j);
     const double white_part = white_velocity * white_velocity / (2.0 * w) +
                               estimate.noise.r_sigma(j - 3) * estimate.noise.r_sigma(j - 3) /
                                   (2.0 * w * w);
     const double bias_squared = std::max(disagreement * disagreement - white_part, 0.0);
-    estimate.noise.r_sigma(j) = Clamp(std::sqrt(white_velocity * white_velocity + bias_squared));
+    estimate.noise.r_sigma(j) = Clamp(
+        std::sqrt(white_velocity * white_velocity + kVelocityBiasMemory * bias_squared));
   }
   return estimate;
 }

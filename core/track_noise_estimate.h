@@ -19,12 +19,17 @@
 // the integral by the trapezoid rule, which any motion passes (a turn included) and a bias
 // does not. At 1 s steps E[r^2] = b^2 + s_v^2 / (2w) + s_p^2 / (2 w^2); its value comes from
 // the median of r^2 (0.455 E[r^2] for a Gaussian), the white parts are taken off, and the
-// velocity sigma is sqrt(s_v^2 + b^2).
+// velocity sigma is sqrt(s_v^2 + n b^2) with n = kVelocityBiasMemory (9). A filter averages a
+// white error over the n or so messages of its memory and so cuts its variance n times; a
+// bias it cannot average, so told b^2 it trusts the velocities n times too much. Counting the
+// bias n times restores the weight it deserves. n = 9 was chosen on ../shared/real-dev (mean
+// total RMSE 32.62, 27.10, 25.63, 25.84, 27.73 and 31.81 m for n = 1, 4, 9, 25, 60 and 200);
+// on the simulated data/uav10, whose velocities carry no bias, it costs 0.3-1.1 %.
 //
 // Process noise: the defaults times kProcessNoiseScale (16), chosen on the development
-// flights of ../shared/real-dev (mean total RMSE 36.79, 32.62 and 32.57 m for 4, 16 and 64;
-// 16 is also better than 64 on 5 of the 8). With it `filter`'s default on data/uav10 is
-// 2.17-5.76 m per flight, against 2.33-6.86 m with the fixed defaults.
+// flights of ../shared/real-dev (mean total RMSE 25.94, 25.63 and 25.64 m for 8, 16 and 32).
+// With both, `filter`'s default on data/uav10 is 2.15-5.79 m per flight, against 2.33-6.86 m
+// with the fixed defaults.
 #pragma once
 
 #include <string>
@@ -42,6 +47,7 @@ struct TrackNoiseEstimate {
 
 inline constexpr double kProcessNoiseScale = 16.0;
 inline constexpr int kVelocityConsistencyWindow = 30;
+inline constexpr double kVelocityBiasMemory = 9.0;
 
 // The estimate for `track`; sigmas outside [kMinSigma, kMaxSigma] are clamped, and a track
 // of fewer than 8 messages keeps the defaults (noise = NoiseParameters<double>()).

@@ -52,6 +52,11 @@ TEST(TrackNoiseEstimate, AVelocityBiasRaisesThatVelocitySigmaOnly) {
   EXPECT_LT(unbiased.noise.r_sigma(3), 1.5);
   // The bias is invisible to the velocity's own differences but not to the positions.
   EXPECT_GT(biased.noise.r_sigma(3), 6.0);
+  // Counted kVelocityBiasMemory times (a filter cannot average a bias away). A constant bias
+  // makes r^2 = b^2 on every term, so the median / 0.455 (exact for a Gaussian r) reads it as
+  // b^2 / 0.455: sqrt(0.5^2 + 9 * 8^2 / 0.455) = 35.6 m/s.
+  const double expected_mps = std::sqrt(0.25 + kVelocityBiasMemory * 64.0 / 0.455);
+  EXPECT_NEAR(biased.noise.r_sigma(3), expected_mps, 0.05 * expected_mps);
   EXPECT_NEAR(biased.noise.r_sigma(4), unbiased.noise.r_sigma(4), 0.2);
   EXPECT_GT(biased.velocity_samples, 2000);
 }

@@ -1,0 +1,55 @@
+// `filter` with no parameters on the real recorded tracks of ../shared/real-dev (real
+// trajectories as truth, synthetic noise): better than raw ADS-B and than kf6d (the traffic
+// library's KalmanFilter6D) on every flight. Skipped where that development set is absent.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/io/json.h"
+#include "tests/support/temp_dir_test.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class RealDevDefault : public adsbtrack::testing::TempDirTest {
+ protected:
+  // Total RMSE of `filter --method=METHOD` (no parameters) on `flight`.
+  double FilterRmse(const fs::path& flight, const std::string& method) {
+    const std::string metrics = (dir_ / (method + ".json")).string();
+    const std::string command = std::string(ADSBTRACK_BINARY) + " filter --input=" +
+                                flight.string() + " --output=" + (dir_ / "est.csv").string() +
+                                " --metrics=" + metrics + " --method=" + method + " 2>/dev/null";
+    const int status = std::system(command.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
+    return adsbtrack::Json::ParseFile(metrics).Find("rmse_total_m")->number();
+  }
+};
+
+TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
+  const fs::path dev = fs::path(ADSBTRACK_SHARED_DIR) / "real-dev";
+  std::vector<fs::path> flights;
+  if (fs::is_directory(dev)) {
+    for (const auto& entry : fs::directory_iterator(dev)) {
+      if (entry.path().extension() == ".csv") flights.push_back(entry.path());
+    }
+  }
+  if (flights.empty()) GTEST_SKIP() << dev << ": no development flights here";
+  double sum_default_m = 0.0, sum_kf6d_m = 0.0;
+  for (const fs::path& flight : flights) {
+    const double default_m = FilterRmse(flight, "imm");
+    const double kf6d_m = FilterRmse(flight, "kf6d");
+    const double raw_m = FilterRmse(flight, "raw");
+    EXPECT_LT(default_m, kf6d_m) << flight.filename();
+    EXPECT_LT(default_m, raw_m) << flight.filename();
+    sum_default_m += default_m;
+    sum_kf6d_m += kf6d_m;
+  }
+  EXPECT_LT(sum_default_m, 0.9 * sum_kf6d_m);  // 25.63 against 29.76 m on the mean
+}
+
+}  // namespace
