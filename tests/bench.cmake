@@ -13,3 +13,6 @@ adsbtrack_add_test(bench_methods_test
 adsbtrack_add_test(bench_study_cli_test
   SOURCES bench/study_cli_test.cc
   LIBS adsbtrack_core)
+adsbtrack_add_test(bench_results_markdown_test
+  SOURCES bench/results_markdown_test.cc
+  LIBS adsbtrack_bench adsbtrack_core)

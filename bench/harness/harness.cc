@@ -329,6 +329,26 @@ Json RunBenchmark(const BenchOptions& options) {
   results.Set("git_revision",
               Json(GitRevision(fs::path(options.dataset_path).parent_path().string())));
   results.Set("dataset", Json(options.dataset_path));
+  results.Set("dataset_name", Json(manifest.name));
+  results.Set("dataset_flights", Json(static_cast<int>(manifest.flights.size())));
+  {
+    Json splits = Json::Object();
+    for (const char* split : {"train", "val", "test"}) {
+      splits.Set(split, Json(static_cast<int>(manifest.Split(split).size())));
+    }
+    results.Set("dataset_splits", splits);
+  }
+  // What each seed seeds: the data's simulation seed (from dataset.json's generator, null
+  // for a user's own flights) is not the bench's --seed, which seeds the RNN's weights.
+  results.Set("dataset_generator", manifest.generator);
+  {
+    Json seeds = Json::Object();
+    const Json* simulation =
+        manifest.generator.is_object() ? manifest.generator.Find("seed") : nullptr;
+    seeds.Set("simulation", simulation != nullptr ? *simulation : Json());
+    seeds.Set("rnn_weights", Json(static_cast<double>(options.seed)));
+    results.Set("seeds", seeds);
+  }
   results.Set("methods", Json::ArrayOf(present));
   results.Set("paper", Json::Object());
   results["paper"].Set("reduction_vs_raw_pct", Json(58.98));
@@ -357,19 +377,114 @@ Json RunBenchmark(const BenchOptions& options) {
   return results;
 }
 
+namespace {
+
+std::string MarkdownNumber(const Json* value, int decimals) {
+  if (value == nullptr || !value->is_number() || !std::isfinite(value->number())) return "n/a";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value->number());
+  return buffer;
+}
+
+// A seed or a count as written in the document ("?" when absent).
+std::string MarkdownInteger(const Json* value) {
+  if (value == nullptr || value->is_null()) return "?";
+  if (value->is_string()) return value->string();
+  return MarkdownNumber(value, 0);
+}
+
+// Sum of flights[].methods[method].events[key] over the test flights.
+int TestEventCount(const Json& results, const std::string& method, const char* key) {
+  const Json* flights = results.Find("flights");
+  if (flights == nullptr || !flights->is_array()) return 0;
+  int count = 0;
+  for (const Json& flight : flights->items()) {
+    const Json* split = flight.Find("split");
+    if (split != nullptr && split->is_string() && split->string() != "test") continue;
+    const Json* methods = flight.Find("methods");
+    const Json* entry = methods != nullptr ? methods->Find(method) : nullptr;
+    const Json* events = entry != nullptr ? entry->Find("events") : nullptr;
+    const Json* value = events != nullptr ? events->Find(key) : nullptr;
+    if (value != nullptr && value->is_number()) count += static_cast<int>(value->number());
+  }
+  return count;
+}
+
+}  // namespace
+
 std::string ResultsMarkdown(const Json& results) {
   std::ostringstream md;
-  auto number = [](const Json* value, int decimals) {
-    if (value == nullptr || !value->is_number()) return std::string("n/a");
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value->number());
-    return std::string(buffer);
-  };
+  const auto number = MarkdownNumber;
   const Json* summary = results.Find("summary");
-  const bool loo = results.Find("protocol")->string() == "loo";
+  const std::string protocol = results.Find("protocol")->string();
+  const bool loo = protocol == "loo";
+  const Json* quick_json = results.Find("quick");
+  const bool quick = quick_json != nullptr && quick_json->is_bool() && quick_json->boolean();
+  const Json* folds = results.Find("folds");
+  const size_t fold_count = folds != nullptr && folds->is_array() ? folds->items().size() : 0;
+  int test_flights = 0;
+  if (const Json* flights = results.Find("flights"); flights != nullptr && flights->is_array()) {
+    for (const Json& flight : flights->items()) {
+      const Json* split = flight.Find("split");
+      test_flights += split != nullptr && split->is_string() && split->string() == "test";
+    }
+  }
+
+  // What was run: the dataset, the protocol, the run's size and every seed, each named for
+  // what it seeds.
+  const Json* name = results.Find("dataset_name");
+  md << "# adsbtrack bench"
+     << (name != nullptr && name->is_string() && !name->string().empty() ? ": " + name->string()
+                                                                         : std::string())
+     << "\n\n";
+  md << "- Dataset: `" << results.Find("dataset")->string() << "`";
+  if (const Json* count = results.Find("dataset_flights"); count != nullptr) {
+    md << ", " << MarkdownInteger(count) << " flights";
+    if (const Json* splits = results.Find("dataset_splits"); splits != nullptr) {
+      md << " (" << MarkdownInteger(splits->Find("train")) << " train, "
+         << MarkdownInteger(splits->Find("val")) << " val, "
+         << MarkdownInteger(splits->Find("test")) << " test in the manifest)";
+    }
+  }
+  const Json* generator = results.Find("dataset_generator");
+  if (generator != nullptr && generator->is_object()) {
+    md << "; simulated by `adsbtrack simulate`, preset "
+       << (generator->Find("preset") != nullptr ? generator->Find("preset")->string() : "?");
+    if (const Json* scale = generator->Find("noise_scale"); scale != nullptr && scale->is_number()) {
+      md << ", noise x" << JsonNumber(scale->number());
+    }
+  } else if (generator != nullptr) {
+    md << "; not simulated (no generator in the manifest)";
+  }
+  md << ".\n";
+  if (loo) {
+    md << "- Protocol: loo (leave one out): each flight is the test flight once; of the others "
+          "the two that follow it validate and the rest train; " << fold_count
+       << " folds, " << test_flights << " test flights; figures are the mean +- standard "
+                                       "deviation over the folds.\n";
+  } else {
+    md << "- Protocol: paper (the manifest's split): the train flights fit the empirical "
+          "parameters and train the RNN, the val flights select the RNN's epoch; "
+       << test_flights << " test flight" << (test_flights == 1 ? "" : "s") << " scored.\n";
+  }
+  md << "- Run: " << (quick ? "--quick (one tuning start, cut-down fits, at most 3 RNN epochs: "
+                              "a CI check, not the reference figures)"
+                            : "full (not --quick): tune's defaults for every fit")
+     << "; RNN epochs " << number(results.Find("rnn_epochs"), 0) << ".\n";
+  const Json* seeds = results.Find("seeds");
+  md << "- Seeds: simulation "
+     << (seeds != nullptr ? MarkdownInteger(seeds->Find("simulation")) : std::string("?"))
+     << " (dataset.json's generator: the missions and every noise source of the data); "
+        "RNN weights "
+     << MarkdownInteger(seeds != nullptr ? seeds->Find("rnn_weights") : results.Find("seed"))
+     << " (bench --seed: the network's initial weights); the tuning's start design and "
+        "perturbation clouds use fixed seeds of their own.\n";
+  md << "- Revision " << results.Find("git_revision")->string() << ".\n\n";
+
   md << "| method | RMSE x (m) | RMSE y (m) | RMSE z (m) | RMSE total (m) | vs raw | vs oracle | "
-        "3D MAE (m) |\n";
-  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "3D MAE (m) | NEES | NIS | resets | gated |\n";
+  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  std::vector<std::string> diverged;
   for (const auto& [method, m] : summary->members()) {
     std::string total = number(m.Find("rmse_total_m"), 2);
     std::string vs_raw = number(m.Find("reduction_vs_raw_pct"), 2) + " %";
@@ -379,18 +494,64 @@ std::string ResultsMarkdown(const Json& results) {
       vs_raw += " +- " + number(m.Find("reduction_vs_raw_std_pct"), 1);
       vs_oracle += " +- " + number(m.Find("reduction_vs_oracle_std_pct"), 1);
     }
+    const int resets = TestEventCount(results, method, "divergence_resets");
+    const int gated = TestEventCount(results, method, "gated_messages");
+    if (resets > 0) diverged.push_back(method + " (" + std::to_string(resets) + ")");
     md << "| " << method << " | " << number(m.Find("rmse_x_m"), 2) << " | "
        << number(m.Find("rmse_y_m"), 2) << " | " << number(m.Find("rmse_z_m"), 2) << " | "
        << total << " | " << vs_raw << " | " << vs_oracle << " | "
-       << number(m.Find("mae_3d_m"), 2) << " |\n";
+       << number(m.Find("mae_3d_m"), 2) << " | " << number(m.Find("nees_mean"), 2) << " | "
+       << number(m.Find("nis_mean"), 2) << " | " << resets << (resets > 0 ? " (!)" : "")
+       << " | " << gated << " |\n";
   }
+
+  // Flags: an untrained RNN and a filter that diverged.
+  if (summary->Find("rnn") != nullptr && folds != nullptr && folds->is_array()) {
+    std::vector<std::string> untrained;
+    for (size_t f = 0; f < fold_count; ++f) {
+      const Json* best = folds->items()[f].Find("rnn_best_epoch");
+      if (best != nullptr && best->is_number() && best->number() == 0.0) {
+        untrained.push_back(std::to_string(f + 1));
+      }
+    }
+    if (!untrained.empty()) {
+      md << "\n**Untrained RNN**: validation selected epoch 0, the untrained network, ";
+      if (loo) {
+        md << "in " << untrained.size() << " of " << fold_count << " folds (";
+        for (size_t i = 0; i < untrained.size(); ++i) md << (i ? ", " : "") << untrained[i];
+        md << ")";
+      } else {
+        md << "so the rnn row is the network before training";
+      }
+      md << ".\n";
+    } else if (fold_count > 0) {
+      md << "\nRNN best epoch (selected on validation)" << (loo ? " per fold" : "") << ":";
+      for (size_t f = 0; f < fold_count; ++f) {
+        md << (f ? ", " : " ")
+           << MarkdownInteger(folds->items()[f].Find("rnn_best_epoch"));
+      }
+      md << ".\n";
+    }
+  }
+  if (!diverged.empty()) {
+    md << "\n**Diverged and reset** (divergence resets over the test flights): ";
+    for (size_t i = 0; i < diverged.size(); ++i) md << (i ? ", " : "") << diverged[i];
+    md << ". The filter re-initialised after persistent gating; its figures include the "
+          "restarts.\n";
+  }
+
   md << "\nReductions are 100 (1 - RMSE_total / RMSE_total(reference)); the paper reports "
-        "58.98 % against raw and 28.56 % against the oracle for its RNN-enhanced IMM-KF.\n";
-  md << "Protocol " << results.Find("protocol")->string() << (loo ? " (mean +- standard deviation "
-                                                                    "over the folds)" : "")
-     << ", RNN epochs " << number(results.Find("rnn_epochs"), 0) << ", seed "
-     << number(results.Find("seed"), 0) << ", revision "
-     << results.Find("git_revision")->string() << ".\n";
+        "58.98 % against raw and 28.56 % against the oracle for its RNN-enhanced IMM-KF. "
+        "NEES: mean of e^T P^-1 e over the position (3 when consistent); NIS: mean "
+        "mode-weighted innovation statistic (6 when consistent); n/a for methods without a "
+        "covariance. resets: divergence resets (re-initialisations after persistent gating); "
+        "gated: messages every model rejected; both summed over the test flights.\n";
+  md << "\nMethods:\n\n";
+  for (const auto& [method, m] : summary->members()) {
+    const std::string definition = MethodDefinition(method);
+    md << "- " << method << ": " << (definition.empty() ? "(no definition)" : definition)
+       << ".\n";
+  }
   return md.str();
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/adaptive_noise.h"
@@ -79,6 +81,29 @@ FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
   }
   if (params != nullptr) *params = ran_with;
   return run;
+}
+
+std::string MethodDefinition(const std::string& method) {
+  static const std::vector<std::pair<std::string, std::string>> kDefinitions = {
+      {"raw", "the ADS-B positions as received, no filter"},
+      {"kf6d", "the traffic library's KalmanFilter6D as ADS-B users run it: constant velocity "
+               "with a fixed 1 s step, R from the flight's own rolling residuals, Q from R"},
+      {"cv", "a single constant-velocity Kalman filter with its own joint fit over the training "
+             "flights (what the IMM itself adds)"},
+      {"empirical", "IMM-KF (CV + CJ), constant parameters from the joint fit over the "
+                    "training flights"},
+      {"oracle", "IMM-KF, constant parameters fitted on the test flight itself against its "
+                 "truth (a hindsight bound)"},
+      {"oracle-tv", "IMM-KF, the simulator's true per-message R and Q fitted on the test flight "
+                    "given it (hindsight: the best a noise-adapting method could do)"},
+      {"adaptive", "IMM-KF, R by residual covariance matching, Q and the starting R from "
+                   "empirical"},
+      {"rnn", "RNN-enhanced IMM-KF: an LSTM sets the 12 sigmas per window, trained on the "
+              "training flights, its epoch selected on validation"}};
+  for (const auto& [name, definition] : kDefinitions) {
+    if (name == method) return definition;
+  }
+  return "";
 }
 
 TuneResult FitOracleTv(const CartesianTrack& track, const ImmParameters& oracle,

@@ -45,6 +45,9 @@ bool HasTrueNoiseColumns(const CartesianTrack& track);
 FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
                     const MethodInputs& inputs, const RunOptions& options, Json* params);
 
+// One line defining `method` for the bench and study reports ("" for an unknown key).
+std::string MethodDefinition(const std::string& method);
+
 // The oracle-tv fit: Q refitted on `track` given its true per-message R, from the oracle's
 // parameters (the oracle's Q was fitted together with a constant R and is not the best Q
 // for the true one). `tune` as the oracle's.

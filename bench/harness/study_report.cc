@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "bench/harness/bootstrap.h"
+#include "bench/harness/methods.h"
 #include "core/git_revision.h"
 
 namespace adsbtrack {
@@ -196,6 +197,12 @@ std::string StudyMarkdown(const Json& study) {
         "reference. oracle and oracle-tv are hindsight bounds fitted on each test flight "
         "against its truth.\n";
   const std::vector<Json>& methods = study.Find("methods")->items();
+  md << "\nMethods:\n\n";
+  for (const Json& method : methods) {
+    const std::string definition = MethodDefinition(method.string());
+    md << "- " << method.string() << ": "
+       << (definition.empty() ? "(no definition)" : definition) << ".\n";
+  }
   for (const Json& regime : study.Find("regimes")->items()) {
     md << "\n## Noise x" << JsonNumber(regime.Find("noise_scale")->number()) << " ("
        << Fixed(regime.Find("test_flights")->number(), 0) << " test flights)\n";

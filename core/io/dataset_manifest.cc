@@ -52,6 +52,10 @@ DatasetManifest ReadDatasetManifest(const std::string& path) {
     manifest.central_meridian_deg =
         Number(*projection, "central_meridian_deg", path, "projection");
   }
+  if (const Json* generator = json.Find("generator");
+      generator != nullptr && generator->is_object()) {
+    manifest.generator = *generator;
+  }
   const Json* flights = json.Find("flights");
   if (flights == nullptr || !flights->is_array() || flights->size() == 0) {
     throw InputError(path, json.line(), "flights", "expected a non-empty array");

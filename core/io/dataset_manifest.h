@@ -1,6 +1,7 @@
 // dataset.json (INTERFACES.md): what `simulate` writes and `train` / `bench` read.
 //   {"name": "uav10", "ground_station": {"lat_deg", "lon_deg", "alt_m"},
 //    "projection": {"central_meridian_deg"}, "flights": [{"file", "split"}, ...]}
+// and, from `simulate`, "generator": {"command", "seed", "count", "preset"[, "noise_scale"]}.
 // `file` is relative to the manifest's directory; `split` is train, val or test.
 // ground_station and projection are optional (a user's own flights); when given, every
 // flight is projected through that one grid (origin = ground station, so ranges from the
@@ -13,6 +14,7 @@
 
 #include "core/flight.h"
 #include "core/geodesy.h"
+#include "core/io/json.h"
 #include "core/io/load_tracks.h"
 
 namespace adsbtrack {
@@ -30,6 +32,9 @@ struct DatasetManifest {
   std::optional<GeodeticPoint> ground_station;
   std::optional<double> central_meridian_deg;
   std::vector<DatasetFlight> flights;
+  // The manifest's "generator" object as written (null for a user's own flights): what
+  // simulated the data, with the simulation seed.
+  Json generator;
 
   std::vector<DatasetFlight> Split(const std::string& split) const;
   GridChoice Grid() const { return {central_meridian_deg, ground_station}; }

@@ -112,6 +112,9 @@ TEST_F(StudyCli, RunsResumesAndRecomputesTheSameResults) {
   EXPECT_TRUE(fs::exists(out / "paired_differences_x1.png"));
   const std::string merged = ReadFile(out / "study.json");
   EXPECT_NE(ReadFile(out / "study.md").find("| rnn |"), std::string::npos);
+  // One definition line per method.
+  EXPECT_NE(ReadFile(out / "study.md").find("\n- oracle-tv: IMM-KF, the simulator's true"),
+            std::string::npos);
 
   // A second run finds every task done: nothing is rewritten, the merge is the same.
   const auto before = TaskFiles(out);
