@@ -1,6 +1,9 @@
 #include "cli/cli_flags.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <sstream>
@@ -19,6 +22,31 @@ DEFINE_string(dataset, "", "dataset manifest (dataset.json, INTERFACES.md)");
 DEFINE_int32(epochs, 15, "RNN training epochs");
 
 namespace adsbtrack {
+
+std::string NumberAsWritten(double value) {
+  if (std::isnan(value)) return "unset";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  // The fewest significant digits that read back exactly.
+  char buffer[40];
+  int digits = 1;
+  for (; digits < 17; ++digits) {
+    std::snprintf(buffer, sizeof(buffer), "%.*e", digits - 1, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  std::snprintf(buffer, sizeof(buffer), "%.*e", digits - 1, value);
+  // buffer is [-]d[.ddd]e(+|-)XX: split mantissa and exponent.
+  const std::string text = buffer;
+  const size_t e = text.find('e');
+  std::string mantissa = text.substr(0, e);
+  const int exponent = std::atoi(text.c_str() + e + 1);
+  if (value != 0.0 && (exponent < -3 || exponent >= 6)) {
+    return mantissa + "e" + std::to_string(exponent);
+  }
+  // Fixed notation with exactly the digits needed.
+  const int decimals = std::max(0, digits - 1 - exponent);
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
+}
 
 void RequireFlagInRange(const char* name, double value, double lo, double hi) {
   if (value >= lo && value <= hi) return;  // false for NaN

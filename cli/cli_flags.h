@@ -3,6 +3,8 @@
 
 #include <gflags/gflags.h>
 
+#include <string>
+
 DECLARE_string(input);
 DECLARE_string(output);
 DECLARE_string(params);
@@ -15,6 +17,11 @@ DECLARE_int32(epochs);
 
 namespace adsbtrack {
 struct TuneOptions;  // tuning/tune_result.h
+
+// A flag's number as a user writes it: the shortest decimal text that reads back to the
+// same double, in exponent form outside [1e-3, 1e6) (3e-4, 1e-6, 3.2e7, 0.001, 30, 1.5)
+// where gflags prints 17 digits (0.00029999999999999997). NaN: "unset".
+std::string NumberAsWritten(double value);
 
 // Throws UsageError "--NAME must be in [lo, hi] (got V)" unless lo <= value <= hi.
 void RequireFlagInRange(const char* name, double value, double lo, double hi);

@@ -51,6 +51,9 @@ const std::vector<Command>& AllCommands() {
         "final_cloud_samples", "gap_s", "strict"},
        &RunTrainCommand,
        {{"seed", "the network's initial weights derive from it"},
+        {"output", "the model file (written to a temporary name, then renamed)"},
+        {"params", "the empirical parameters JSON (the first window's sigmas and the sigma "
+                   "mapping's base); default: the joint fit over the train split"},
         {"threads", "training flights run on this many threads (the result does not depend "
                     "on it)"},
         {"max_iterations", "the joint fit (without --params): LM iterations per start"},
@@ -82,7 +85,8 @@ const std::vector<Command>& AllCommands() {
         {"quick", "CI: small sets (6 test, 2 validation, sizes 3,6, noise x1 unless given), "
                   "one tuning start, at most 3 epochs"},
         {"preset", "the training and validation flights' observation noise preset: paper | "
-                   "harsh"}}},
+                   "harsh"},
+        {"features", "the RNN's inputs: paper (delta_k) | paper+mu (and mu_cj)"}}},
       {"gate",
        "gate --results=R.json --baseline=bench/gate/baseline.json [--repeat=R2.json] "
        "[--tolerance_pct=2]",

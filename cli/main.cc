@@ -3,7 +3,6 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -12,10 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_flags.h"
 #include "cli/command.h"
 #include "core/io/file_guard.h"
 #include "core/errors.h"
-#include "core/io/json.h"
 
 namespace adsbtrack {
 namespace {
@@ -29,12 +28,11 @@ void PrintHelp() {
             << "Exit status: 0 success, 2 bad usage or bad input, 1 other failure.\n";
 }
 
-// A flag's default as a user would write it: gflags prints a double with 17 digits
-// (0.00029999999999999997 for 3e-4); the shortest text that reads back to the same double.
+// A flag's default as a user would write it (cli/cli_flags.h, NumberAsWritten): gflags
+// prints a double with 17 digits (0.00029999999999999997 for 3e-4).
 std::string DefaultAsWritten(const gflags::CommandLineFlagInfo& info) {
   if (info.type != "double") return info.default_value;
-  const double value = std::strtod(info.default_value.c_str(), nullptr);
-  return std::isnan(value) ? "unset" : JsonNumber(value);
+  return NumberAsWritten(std::strtod(info.default_value.c_str(), nullptr));
 }
 
 void PrintCommandHelp(const Command& command) {

@@ -21,3 +21,5 @@ adsbtrack_depend_on_isa_modules(core_imm_dispatch_test)
 adsbtrack_add_test(core_huge_page_allocator_test
   SOURCES core/huge_page_allocator_test.cc
   LIBS adsbtrack_core)
+adsbtrack_add_test(core_cli_help_test SOURCES core/cli_help_test.cc LIBS adsbtrack_core)
+add_dependencies(core_cli_help_test adsbtrack)

@@ -27,7 +27,7 @@ struct LocalSolve {
 
 LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
                      const TuneOptions& options, const LogSigmaVector& start_log_sigma,
-                     const std::string& label) {
+                     const std::string& label, bool log_summary = true) {
   const auto begin = std::chrono::steady_clock::now();
   LocalSolve solve;
   solve.u = LogSigmaToBox(start_log_sigma, options.bounds);
@@ -51,7 +51,7 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   if (options.progress) solver.callbacks.push_back(&logger);
   ceres::Solve(solver, problem, solve.u.data(), &solve.summary);
   solve.time_s = SecondsSince(begin);
-  if (options.progress) {
+  if (options.progress && log_summary) {
     LOG(INFO) << "tune [" << label << "] " << solve.summary.iterations.size()
               << " iterations, nll " << solve.summary.initial_cost << " -> "
               << solve.summary.final_cost << ", "
@@ -95,14 +95,21 @@ TuneResult FitLikelihood(const std::vector<CartesianTrack>& tracks, const ImmPar
   const std::vector<size_t> selected = SelectStarts(candidates, screened, options.starts);
 
   std::vector<LocalSolve> solves(selected.size());
+  StartsEta eta(static_cast<int>(selected.size()));
   RunParallel(static_cast<int>(selected.size()), options.threads, [&](int s) {
     const StartCandidate& start = candidates[selected[static_cast<size_t>(s)]];
     if (options.progress) {
-      LOG(INFO) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
-                << "], nll " << screened[selected[static_cast<size_t>(s)]];
+      VLOG(1) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
+              << "], nll " << screened[selected[static_cast<size_t>(s)]];
     }
-    solves[static_cast<size_t>(s)] = SolveFrom(tracks, settings, options, start.log_sigma,
-                                               start.label);
+    LocalSolve& solve = solves[static_cast<size_t>(s)];
+    solve = SolveFrom(tracks, settings, options, start.log_sigma, start.label, false);
+    if (options.progress) {
+      LOG(INFO) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
+                << "] nll " << solve.summary.initial_cost << " -> " << solve.summary.final_cost
+                << ", " << solve.summary.iterations.size() << " iterations, " << solve.time_s
+                << " s (" << eta.Finish() << ")";
+    }
   });
 
   size_t best = 0;

@@ -59,7 +59,8 @@ struct LocalSolve {
 // One LM solve from `log_sigma`; every track with truth is one residual block.
 LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSettings& settings,
                      const TuneOptions& options, double residual_scale,
-                     const LogSigmaVector& start, const std::string& label) {
+                     const LogSigmaVector& start, const std::string& label,
+                     bool log_summary = true) {
   const auto begin = std::chrono::steady_clock::now();
   LocalSolve solve;
   solve.log_sigma = start;
@@ -113,7 +114,7 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   }
   ceres::Solve(solver, &problem, &solve.summary);
   solve.time_s = SecondsSince(begin);
-  if (options.progress) {
+  if (options.progress && log_summary) {
     LOG(INFO) << "tune [" << label << "] " << solve.summary.iterations.size() << " iterations, "
               << "rmse_total " << std::sqrt(2.0 * solve.summary.initial_cost) << " -> "
               << std::sqrt(2.0 * solve.summary.final_cost) << " m, "
@@ -309,14 +310,23 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   const std::vector<StartCandidate> candidates =
       search.Candidates(initial.noise, options.init, options.starts, &screened, &selected);
   std::vector<LocalSolve> solves(selected.size());
+  StartsEta eta(static_cast<int>(selected.size()));
   RunParallel(static_cast<int>(selected.size()), options.threads, [&](int s) {
     const StartCandidate& start = candidates[selected[static_cast<size_t>(s)]];
     if (options.progress) {
-      LOG(INFO) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
-                << "], rmse_total " << screened[selected[static_cast<size_t>(s)]] << " m";
+      VLOG(1) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
+              << "], rmse_total " << screened[selected[static_cast<size_t>(s)]] << " m";
     }
-    solves[static_cast<size_t>(s)] = SolveFrom(tracks, settings, options, residual_scale,
-                                               start.log_sigma, start.label);
+    LocalSolve& solve = solves[static_cast<size_t>(s)];
+    solve = SolveFrom(tracks, settings, options, residual_scale, start.log_sigma, start.label,
+                      false);
+    if (options.progress) {
+      LOG(INFO) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
+                << "] rmse_total " << std::sqrt(2.0 * solve.summary.initial_cost) << " -> "
+                << std::sqrt(2.0 * solve.summary.final_cost) << " m, "
+                << solve.summary.iterations.size() << " iterations, " << solve.time_s
+                << " s (" << eta.Finish() << ")";
+    }
   });
   size_t best = 0;
   for (size_t s = 0; s < solves.size(); ++s) {

@@ -1,8 +1,9 @@
 // What the oracle (LM) and the likelihood fit (L-BFGS) share around a Ceres solve: wall
 // time, and one progress line per iteration, `tune [LABEL] iteration N: COST, |g| G`, whose
 // cost text each solver formats in its own unit (RMSE in metres, negative log-likelihood).
-// The iteration lines are verbose (`--v=1`): a default `tune` prints one line per start,
-// round, kick and cloud instead of 500-800 iteration lines.
+// The iteration lines are verbose (`--v=1`): a default `tune` prints one line per start
+// (when it ends, with an ETA for the multi-start: StartsEta), round, kick and cloud instead
+// of 500-800 iteration lines.
 #pragma once
 
 #include <ceres/iteration_callback.h>
@@ -10,6 +11,8 @@
 
 #include <chrono>
 #include <functional>
+#include <mutex>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -18,6 +21,31 @@ namespace adsbtrack {
 inline double SecondsSince(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
+
+// The multi-start's progress: Finish() counts one of `total` starts done and returns
+// "k/N done, ETA T s", T = (wall time so far / starts done) x starts left (the starts run on
+// a pool, so the wall time already reflects the threads). Thread-safe.
+class StartsEta {
+ public:
+  explicit StartsEta(int total) : total_(total), begin_(std::chrono::steady_clock::now()) {}
+
+  std::string Finish() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    const double eta_s = SecondsSince(begin_) / done_ * (total_ - done_);
+    std::ostringstream text;
+    text.setf(std::ios::fixed);
+    text.precision(0);
+    text << done_ << "/" << total_ << " done, ETA " << eta_s << " s";
+    return text.str();
+  }
+
+ private:
+  std::mutex mutex_;
+  int total_;
+  int done_ = 0;
+  std::chrono::steady_clock::time_point begin_;
+};
 
 class SolverProgressLogger : public ceres::IterationCallback {
  public:

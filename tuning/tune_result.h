@@ -49,7 +49,7 @@ struct TuneOptions {
   // fill ~1 % of the 1.5x box: uav10-harsh flight01's oracle (3.7633 m) lost to 1 of 40
   // random perturbations (3.7548 m). 0: none.
   int final_cloud_samples = 0;
-  bool progress = true;             // LOG(INFO) per start and per iteration
+  bool progress = true;             // LOG(INFO) per start (ETA), round, kick; VLOG(1) per iteration
   // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six
   // r_sigma stay at their start, held constant (a SubsetManifold), and only Q is solved.
   ObservationNoiseSource observation_noise = ObservationNoiseSource::kTheta;

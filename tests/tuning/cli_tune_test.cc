@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -136,12 +137,36 @@ TEST_F(CliTune, VerboseOneShowsTheSolverIterations) {
   EXPECT_NE(Stderr().find("] iteration 1: rmse_total"), std::string::npos) << Stderr();
 }
 
+// The default log is one line per start (with an ETA), round, kick and cloud: a handful,
+// where the solver's per-iteration lines (--v=1) are several times as many.
+TEST_F(CliTune, DefaultLogIsShortWithOneLinePerStartAndAnEta) {
+  const std::string input = WriteTrack("flight.csv", Flight(200, 5), true);
+  const std::string args = "tune --input=" + input + " --output=" + Path("p.json") +
+                           " --starts=3 --max_iterations=10 --polish_iterations=20 --kicks=1"
+                           " --perturbation_rounds=1 --perturbation_samples=8"
+                           " --final_cloud_samples=8";
+  auto lines = [&] {
+    const std::string text = Stderr();
+    return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  };
+  ASSERT_EQ(Run(args), 0) << Stderr();
+  const int quiet = lines();
+  EXPECT_LE(quiet, 25) << Stderr();
+  for (int s = 1; s <= 3; ++s) {
+    EXPECT_NE(Stderr().find("tune: start " + std::to_string(s) + "/3 ["), std::string::npos)
+        << Stderr();
+  }
+  EXPECT_NE(Stderr().find("3/3 done, ETA 0 s"), std::string::npos) << Stderr();
+  ASSERT_EQ(Run(args + " --v=1"), 0) << Stderr();
+  EXPECT_GE(lines(), quiet + 20) << Stderr();
+}
+
 TEST_F(CliTune, HelpGivesEachCommandItsOwnFlagTextsAndDefaultsAsWritten) {
   ASSERT_EQ(Run("train --help"), 0);
   std::ifstream in(Path("stdout.txt"));
   std::stringstream help;
   help << in.rdbuf();
-  EXPECT_NE(help.str().find("--lr (double, default \"0.0003\")"), std::string::npos) << help.str();
+  EXPECT_NE(help.str().find("--lr (double, default \"3e-4\")"), std::string::npos) << help.str();
   EXPECT_NE(help.str().find("the network's initial weights derive from it"), std::string::npos);
   EXPECT_EQ(help.str().find("missions and every noise source"), std::string::npos) << help.str();
   EXPECT_EQ(help.str().find("tune: threads running the local solves"), std::string::npos);
