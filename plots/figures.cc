@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -88,7 +89,7 @@ size_t SharpestTurn(const Series& s) {
 
 void PlotTrack(Axes* axes, const Series& s, size_t index, double factor, bool labelled,
                double marker_scale) {
-  Style style = MethodStyle(s.method, index);
+  Style style = s.kind == SeriesKind::kTruth ? TruthUnderlayStyle() : MethodStyle(s.method, index);
   if (s.kind == SeriesKind::kObservation) {
     style.line = LineStyle::kNone;
     style.marker = Marker::kCircle;
@@ -98,10 +99,40 @@ void PlotTrack(Axes* axes, const Series& s, size_t index, double factor, bool la
              labelled ? MethodDisplayName(s.method) : "", style);
 }
 
-// Observations first, then estimates, truth last (on top).
-std::vector<size_t> DrawOrder(const std::vector<Series>& tracks) {
+// The p-quantile (0..1) of the finite values, by nearest rank; NaN when there are none.
+double FiniteQuantile(const std::vector<double>& values, double p) {
+  std::vector<double> finite;
+  for (double v : values) {
+    if (std::isfinite(v)) finite.push_back(v);
+  }
+  if (finite.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const size_t k = std::min(finite.size() - 1,
+                            static_cast<size_t>(std::ceil(p * static_cast<double>(finite.size()))) -
+                                (p > 0.0 ? 1 : 0));
+  std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(k), finite.end());
+  return finite[k];
+}
+
+// Order of the error lines: raw first (underneath), the RNN last (on top).
+std::vector<size_t> ErrorDrawOrder(const std::vector<ErrorSeries>& errors) {
   std::vector<size_t> order;
-  for (SeriesKind kind : {SeriesKind::kObservation, SeriesKind::kEstimate, SeriesKind::kTruth}) {
+  for (size_t i = 0; i < errors.size(); ++i) {
+    if (errors[i].method == "raw") order.push_back(i);
+  }
+  for (size_t i = 0; i < errors.size(); ++i) {
+    if (errors[i].method != "raw" && errors[i].method != "rnn") order.push_back(i);
+  }
+  for (size_t i = 0; i < errors.size(); ++i) {
+    if (errors[i].method == "rnn") order.push_back(i);
+  }
+  return order;
+}
+
+}  // namespace
+
+std::vector<size_t> TrajectoryDrawOrder(const std::vector<Series>& tracks) {
+  std::vector<size_t> order;
+  for (SeriesKind kind : {SeriesKind::kObservation, SeriesKind::kTruth, SeriesKind::kEstimate}) {
     for (size_t i = 0; i < tracks.size(); ++i) {
       if (tracks[i].kind == kind) order.push_back(i);
     }
@@ -109,7 +140,25 @@ std::vector<size_t> DrawOrder(const std::vector<Series>& tracks) {
   return order;
 }
 
-}  // namespace
+Style TruthUnderlayStyle() {
+  Style style;
+  style.color = Rgb(0x707070);
+  style.width_px = 1.5;
+  style.line = LineStyle::kSolid;
+  return style;
+}
+
+AxisRange FilterErrorRange(const std::vector<ErrorSeries>& errors) {
+  double hi = 0.0;
+  for (const ErrorSeries& e : errors) {
+    if (e.method == "raw") continue;
+    const double q = FiniteQuantile(e.error_3d_m, 0.99);
+    if (std::isfinite(q)) hi = std::max(hi, q);
+  }
+  AxisRange range;
+  if (hi > 0.0) range.hi = 1.1 * hi;
+  return range;
+}
 
 std::string MethodDisplayName(const std::string& method) {
   static const std::map<std::string, std::string> kNames = {
@@ -199,7 +248,7 @@ Figure TrajectoryTopFigure(const std::vector<Series>& tracks, const std::string&
       have_zoom = true;
     }
   }
-  for (size_t i : DrawOrder(tracks)) {
+  for (size_t i : TrajectoryDrawOrder(tracks)) {
     PlotTrack(&full, tracks[i], i, factor, true, 0.8);
     PlotTrack(&zoom, tracks[i], i, factor, false, 1.4);
   }
@@ -237,25 +286,37 @@ Figure Trajectory3dFigure(const std::vector<Series>& tracks, const std::string& 
 
 Figure Error3dFigure(const std::vector<ErrorSeries>& errors, const std::string& title,
                      cv::Size size) {
-  Figure figure(size.width, size.height, 1, 1);
+  // Raw ADS-B (0-120 m) would set a single axis's range and squeeze the filters (2-20 m)
+  // into its bottom sixth: the top panel shows every method, the bottom one the filters
+  // on their own range.
+  Figure figure(size.width, size.height, 2, 1);
   figure.SetTitle(title);
-  Axes& axes = figure.axes();
-  axes.SetXLabel("time t [s]");
-  axes.SetYLabel("3D position error [m]");
-  axes.SetYIncludesZero(true);
-  axes.SetMargins(0.0, 0.04);
-  // Raw first (underneath), the RNN last (on top).
-  std::vector<size_t> order;
-  for (size_t i = 0; i < errors.size(); ++i) {
-    if (errors[i].method == "raw") order.push_back(i);
+  figure.SetRowHeights({1.0, 1.5});
+  Axes& all = figure.axes(0, 0);
+  Axes& filters = figure.axes(1, 0);
+  all.SetTitle("every method, raw ADS-B included");
+  all.SetYIncludesZero(true);
+  all.SetMargins(0.0, 0.04);
+  all.SetXTickLabelsVisible(false);
+  const AxisRange range = FilterErrorRange(errors);
+  filters.SetTitle("the filters alone (the first steps, from the first message, run off the top)");
+  filters.SetYLimits(range.lo, range.hi);
+  filters.SetXLabel("time t [s]");
+  double t_lo = std::numeric_limits<double>::infinity();
+  double t_hi = -t_lo;
+  for (const ErrorSeries& e : errors) {
+    for (double t : e.t_s) {
+      if (!std::isfinite(t)) continue;
+      t_lo = std::min(t_lo, t);
+      t_hi = std::max(t_hi, t);
+    }
   }
-  for (size_t i = 0; i < errors.size(); ++i) {
-    if (errors[i].method != "raw" && errors[i].method != "rnn") order.push_back(i);
+  for (Axes* a : {&all, &filters}) {
+    a->SetYLabel("3D position error [m]");
+    a->SetLegend(LegendLocation::kOutsideRight);
+    if (t_hi > t_lo) a->SetXLimits(t_lo, t_hi);
   }
-  for (size_t i = 0; i < errors.size(); ++i) {
-    if (errors[i].method == "rnn") order.push_back(i);
-  }
-  for (size_t i : order) {
+  for (size_t i : ErrorDrawOrder(errors)) {
     const ErrorSeries& e = errors[i];
     Style style = MethodStyle(e.method, i);
     style.marker = Marker::kNone;
@@ -264,7 +325,9 @@ Figure Error3dFigure(const std::vector<ErrorSeries>& errors, const std::string& 
     const double mean = FiniteMean(e.error_3d_m);
     std::string label = MethodDisplayName(e.method);
     if (std::isfinite(mean)) label += "  (mean " + Fixed(mean, LabelDecimals(mean)) + " m)";
-    axes.Plot(e.t_s, e.error_3d_m, label, style);
+    const bool raw = e.method == "raw";
+    all.Plot(e.t_s, e.error_3d_m, raw ? label : "", style);
+    if (!raw) filters.Plot(e.t_s, e.error_3d_m, label, style);
   }
   return figure;
 }

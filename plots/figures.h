@@ -5,11 +5,15 @@
 //   TrajectoryTopFigure   top view, x east vs y north, equal aspect ratio (km above 3 km
 //                         extent), two panels: the whole flight, and a zoom (equal aspect)
 //                         on the sharpest turn of the truth, outlined on the first panel.
+//                         The truth is drawn underneath, thin and grey, the estimates on
+//                         top (TrajectoryDrawOrder), so a filter on the truth stays visible.
 //   Trajectory3dFigure    oblique 3D view through cv::projectPoints: back panes with grid,
 //                         ticks and labels on x, y, z; the truth's ground track on the floor.
 //                         Vertical scale is exaggerated (the box is half as high as wide)
 //                         and says so on the z label.
-//   Error3dFigure         3D position error |estimate - truth| per time step (paper Fig. 5a).
+//   Error3dFigure         3D position error |estimate - truth| per time step (paper Fig. 5a),
+//                         two panels: every method with raw ADS-B (0-120 m), then the
+//                         filters alone on the range FilterErrorRange gives them.
 //   RmseBarsFigure        RMSE x, y, z and total, grouped by axis, one bar per method with
 //                         its value (paper Fig. 5b). Grouping by axis keeps each method's
 //                         colour the one it has in every other figure.
@@ -58,6 +62,23 @@ struct SigmaHistory {
   std::array<std::vector<double>, 3> sigma_jw;          // CJ process noise, m s^-3.5
   std::vector<double> noise_sigma_h_m, noise_sigma_v_m, noise_sigma_vel_mps;  // truth
 };
+
+// The order the trajectory views draw `tracks` in (indices): observations, then the truth,
+// then the estimates on top.
+std::vector<size_t> TrajectoryDrawOrder(const std::vector<Series>& tracks);
+
+// The truth's style in the top view: under the estimates, thinner and lighter than they are.
+Style TruthUnderlayStyle();
+
+struct AxisRange {
+  double lo = 0.0, hi = 1.0;
+};
+
+// The y range of error_3d.png's filter panel: [0, 1.1 x the largest 99th percentile of a
+// filter's error], every method but the observations ("raw", SeriesKind::kObservation's
+// method) counted. The 1 % above it (the first steps, initialised from the first message)
+// runs off the top. [0, 1] without a finite filter error.
+AxisRange FilterErrorRange(const std::vector<ErrorSeries>& errors);
 
 // Display name for a method key ("rnn" -> "RNN-IMM-KF"); unknown keys pass through.
 std::string MethodDisplayName(const std::string& method);

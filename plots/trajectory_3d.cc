@@ -177,7 +177,7 @@ void DrawTrajectory3d(cv::Mat* image, const cv::Rect& cell, const FontSet& fonts
       legend.push_back({"truth, ground track and drop lines", GroundTrackStyle(), false});
     }
   }
-  for (SeriesKind kind : {SeriesKind::kObservation, SeriesKind::kEstimate, SeriesKind::kTruth}) {
+  for (SeriesKind kind : {SeriesKind::kObservation, SeriesKind::kTruth, SeriesKind::kEstimate}) {
     for (size_t i = 0; i < tracks.size(); ++i) {
       if (tracks[i].kind == kind) legend.push_back({MethodDisplayName(tracks[i].method), TrackStyle(tracks[i], i, s), false});
     }
@@ -283,7 +283,8 @@ void DrawTrajectory3d(cv::Mat* image, const cv::Rect& cell, const FontSet& fonts
     }
     DrawPolyline(image, ground, GroundTrackStyle());
   }
-  for (SeriesKind kind : {SeriesKind::kObservation, SeriesKind::kEstimate, SeriesKind::kTruth}) {
+  // The truth under the estimates, as in the top view (TrajectoryDrawOrder).
+  for (SeriesKind kind : {SeriesKind::kObservation, SeriesKind::kTruth, SeriesKind::kEstimate}) {
     for (size_t i = 0; i < tracks.size(); ++i) {
       const Series& series = tracks[i];
       if (series.kind != kind) continue;

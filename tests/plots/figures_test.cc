@@ -66,8 +66,43 @@ TEST(Figures, TrajectoryViewsDrawEverySeries) {
   for (const cv::Mat& image : {top, oblique}) {
     EXPECT_EQ(image.size(), cv::Size(1800, 1100));
     EXPECT_GT(CountColor(image, okabe_ito::kVermillion, 30.0), 1000);
-    EXPECT_GT(CountColor(image, okabe_ito::kBlack, 30.0), 1000);
   }
+  EXPECT_GT(CountColor(top, TruthUnderlayStyle().color, 30.0), 1000);
+  EXPECT_GT(CountColor(oblique, okabe_ito::kBlack, 30.0), 1000);
+}
+
+TEST(Figures, TrajectoryViewsDrawTheTruthFirstAndTheEstimatesOnTop) {
+  std::vector<Series> tracks = Circle(400);
+  Series raw = tracks[1];
+  raw.method = "raw";
+  raw.kind = SeriesKind::kObservation;
+  tracks.push_back(raw);
+  const std::vector<size_t> order = TrajectoryDrawOrder(tracks);  // truth, rnn, raw
+  ASSERT_EQ(order.size(), 3u);
+  EXPECT_EQ(order[0], 2u);  // the observations
+  EXPECT_EQ(order[1], 0u);  // the truth
+  EXPECT_EQ(order[2], 1u);  // the estimate, on top
+  EXPECT_LT(TruthUnderlayStyle().width_px, MethodStyle("empirical", 0).width_px);
+}
+
+TEST(Figures, TrajectoryTopShowsAnEstimateLyingOnTheTruth) {
+  std::vector<Series> tracks = Circle(400);
+  tracks[1].x_m = tracks[0].x_m;  // the estimate exactly on the truth
+  tracks[1].y_m = tracks[0].y_m;
+  Figure figure = TrajectoryTopFigure(tracks, "top");
+  const cv::Mat image = figure.Render();
+  // Midway along the truth in the whole-flight panel, and at the zoom's centre: the
+  // estimate's colour, not the truth's.
+  int on_estimate = 0, checked = 0;
+  for (size_t i = 10; i < 400; i += 20) {
+    const cv::Point2d p = figure.axes(0, 0).DataToPixel(tracks[0].x_m[i] * 1e-3,
+                                                         tracks[0].y_m[i] * 1e-3);
+    const cv::Vec3b pixel =
+        image.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
+    ++checked;
+    on_estimate += ColorDistance(pixel, okabe_ito::kVermillion) < 40.0;
+  }
+  EXPECT_GE(on_estimate, checked * 9 / 10) << on_estimate << " of " << checked;
 }
 
 TEST(Figures, Error3dDrawsOneLinePerMethod) {
@@ -91,6 +126,31 @@ TEST(Figures, Error3dDrawsOneLinePerMethod) {
                           okabe_ito::kBluishGreen),
             40.0);
   EXPECT_LE(axes.y_lo(), 0.0);  // error axis starts at zero
+}
+
+// Raw ADS-B errors reach 120 m, the filters' 20 m: the filter panel's range is the filters'.
+TEST(Figures, Error3dFilterPanelRangeIsSetByTheFiltersNotByRaw) {
+  ErrorSeries raw{"raw", {}, {}};
+  ErrorSeries empirical{"empirical", {}, {}};
+  ErrorSeries rnn{"rnn", {}, {}};
+  for (int i = 0; i < 1000; ++i) {
+    raw.t_s.push_back(i);
+    raw.error_3d_m.push_back(60.0 + 60.0 * std::sin(i * 0.37));
+    empirical.t_s.push_back(i);
+    // The first steps at the first message's error, as a filter starts.
+    empirical.error_3d_m.push_back(i < 3 ? 65.0 : 4.0 + 3.0 * std::sin(i * 0.1));
+    rnn.t_s.push_back(i);
+    rnn.error_3d_m.push_back(i < 3 ? 65.0 : 3.0 + 5.0 * std::fabs(std::cos(i * 0.05)));
+  }
+  const AxisRange range = FilterErrorRange({raw, empirical, rnn});
+  EXPECT_EQ(range.lo, 0.0);
+  EXPECT_GE(range.hi, 8.0);   // the rnn's largest steady error is visible
+  EXPECT_LE(range.hi, 10.0);  // neither raw (120 m) nor the first steps (65 m) set it
+  Figure figure = Error3dFigure({raw, empirical, rnn}, "error");
+  figure.Render();
+  EXPECT_DOUBLE_EQ(figure.axes(1, 0).y_hi(), range.hi);
+  EXPECT_GE(figure.axes(0, 0).y_hi(), 119.0);  // the panel with raw shows all of it
+  EXPECT_EQ(FilterErrorRange({raw}).hi, 1.0);  // no filter: a valid default
 }
 
 TEST(Figures, RmseBarsHaveTheMethodColourAndHeight) {
