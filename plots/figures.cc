@@ -90,6 +90,8 @@ size_t SharpestTurn(const Series& s) {
 void PlotTrack(Axes* axes, const Series& s, size_t index, double factor, bool labelled,
                double marker_scale) {
   Style style = s.kind == SeriesKind::kTruth ? TruthUnderlayStyle() : MethodStyle(s.method, index);
+  // Thinner estimates than elsewhere: those drawn first still show beside the later ones.
+  if (s.kind == SeriesKind::kEstimate) style.width_px *= 0.7;
   if (s.kind == SeriesKind::kObservation) {
     style.line = LineStyle::kNone;
     style.marker = Marker::kCircle;
@@ -142,7 +144,7 @@ std::vector<size_t> TrajectoryDrawOrder(const std::vector<Series>& tracks) {
 
 Style TruthUnderlayStyle() {
   Style style;
-  style.color = Rgb(0x707070);
+  style.color = okabe_ito::kBlack;  // kf6d is grey
   style.width_px = 1.5;
   style.line = LineStyle::kSolid;
   return style;
@@ -257,7 +259,9 @@ Figure TrajectoryTopFigure(const std::vector<Series>& tracks, const std::string&
     // on the whole-flight panel is what the zoom panel shows.
     const double plot_w = size.width / 2.0 - 190.0 * figure.fonts().scale;
     const double plot_h = size.height - 250.0 * figure.fonts().scale;
-    const double half_w_m = std::max(250.0, 0.07 * extent.span());
+    // About 300 m across on a 26 km flight: the filters lie within metres of the truth and of
+    // each other, which a window of kilometres (0.07 of the extent) drew as one line.
+    const double half_w_m = std::max(150.0, 0.006 * extent.span());
     const double half_h_m = half_w_m * plot_h / plot_w;
     const double x0 = (zx - half_w_m) * factor, x1 = (zx + half_w_m) * factor;
     const double y0 = (zy - half_h_m) * factor, y1 = (zy + half_h_m) * factor;
@@ -299,7 +303,7 @@ Figure Error3dFigure(const std::vector<ErrorSeries>& errors, const std::string& 
   all.SetMargins(0.0, 0.04);
   all.SetXTickLabelsVisible(false);
   const AxisRange range = FilterErrorRange(errors);
-  filters.SetTitle("the filters alone (the first steps, from the first message, run off the top)");
+  filters.SetTitle("the filters alone (their first steps run off the top)");
   filters.SetYLimits(range.lo, range.hi);
   filters.SetXLabel("time t [s]");
   double t_lo = std::numeric_limits<double>::infinity();

@@ -5,7 +5,7 @@
 //   TrajectoryTopFigure   top view, x east vs y north, equal aspect ratio (km above 3 km
 //                         extent), two panels: the whole flight, and a zoom (equal aspect)
 //                         on the sharpest turn of the truth, outlined on the first panel.
-//                         The truth is drawn underneath, thin and grey, the estimates on
+//                         The truth is drawn underneath, thin and solid, the estimates on
 //                         top (TrajectoryDrawOrder), so a filter on the truth stays visible.
 //   Trajectory3dFigure    oblique 3D view through cv::projectPoints: back panes with grid,
 //                         ticks and labels on x, y, z; the truth's ground track on the floor.
