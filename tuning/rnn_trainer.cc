@@ -488,7 +488,8 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
       LOG(INFO) << "train: epoch " << epoch << "/" << options.epochs << " train loss "
                 << record.train_loss_m << " m, val MAE " << record.val_mae_3d_m
                 << " m, val RMSE total " << record.val_rmse_total_m << " m, "
-                << record.seconds << " s, ETA " << eta << " s";
+                << std::lround(record.seconds * 10.0) / 10.0 << " s, ETA " << std::lround(eta)
+                << " s";
     }
   }
 

@@ -97,6 +97,8 @@ TEST_F(CliTrain, TrainsWritesTheRecordAndFiltersWithSigmaColumns) {
   WriteDataset();
   ASSERT_EQ(Run(Train("model.json", "--threads=2")), 0) << Stderr();
   EXPECT_NE(Stderr().find("epoch 2/2"), std::string::npos) << Stderr();
+  // One line per epoch with a whole-second ETA; the last one has nothing left.
+  EXPECT_NE(Stderr().find(" s, ETA 0 s"), std::string::npos) << Stderr();
   const rnn::RnnModel model = rnn::LoadModel(Path("model.json"));
   EXPECT_EQ(model.weights.shape.hidden, 16);
   EXPECT_EQ(model.window, 3);
