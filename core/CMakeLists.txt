@@ -24,8 +24,13 @@ add_library(adsbtrack_core STATIC
   io/opensky_reader.cc
   io/params_json.cc
   io/read_report.cc
+  io/sbs_merger.cc
   io/sbs_reader.cc
   io/temporary_files.cc
+  live/estimate_line.cc
+  live/feed_loop.cc
+  live/live_counts.cc
+  live/live_tracker.cc
 )
 target_include_directories(adsbtrack_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:include/adsbtrack>)

@@ -18,12 +18,9 @@ GaussKrugerGrid MakeGrid(const Flight& flight, const GridChoice& choice) {
   return GaussKrugerGrid(central_meridian_deg, origin);
 }
 
-namespace {
-
-// One message into the grid: one projection for the fix and its velocity, one for the
-// truth. Throws InputError (file, line, field) when a value has no finite grid image.
-CartesianSample ToSample(const AdsbMessage& m, const GaussKrugerGrid& grid, bool paper_form,
-                         const std::string& source) {
+CartesianSample ToCartesianSample(const AdsbMessage& m, const GaussKrugerGrid& grid,
+                                  VelocityForm form, const std::string& source) {
+  const bool paper_form = form == VelocityForm::kSpeedHeadingPitch;
   CartesianSample s;
   s.t_s = m.t_s;
   s.source_line = m.source_line;
@@ -64,8 +61,6 @@ CartesianSample ToSample(const AdsbMessage& m, const GaussKrugerGrid& grid, bool
   return s;
 }
 
-}  // namespace
-
 CartesianTrack ToCartesianTrack(const Flight& flight, const GaussKrugerGrid& grid) {
   CartesianTrack track;
   track.source = flight.source;
@@ -73,12 +68,12 @@ CartesianTrack ToCartesianTrack(const Flight& flight, const GaussKrugerGrid& gri
   track.geodetic = true;
   const size_t n = flight.messages.size();
   track.samples.resize(n);
-  const bool paper_form = flight.velocity_form == VelocityForm::kSpeedHeadingPitch;
   // Messages are independent: a long flight is converted in two halves on two threads.
   // The error reported is still the first bad message in file order.
   ForTwoHalves(n, kTwoHalvesFrom, [&](size_t begin, size_t end, int) {
     for (size_t k = begin; k < end; ++k) {
-      track.samples[k] = ToSample(flight.messages[k], grid, paper_form, flight.source);
+      track.samples[k] =
+          ToCartesianSample(flight.messages[k], grid, flight.velocity_form, flight.source);
     }
   });
   return track;

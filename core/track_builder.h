@@ -9,6 +9,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/flight.h"
@@ -22,6 +23,10 @@ struct GridChoice {
 };
 
 GaussKrugerGrid MakeGrid(const Flight& flight, const GridChoice& choice);
+// One message into the grid: one projection for the fix and its velocity, one for the
+// truth. Throws InputError (source, line, field) when a value has no finite grid image.
+CartesianSample ToCartesianSample(const AdsbMessage& message, const GaussKrugerGrid& grid,
+                                  VelocityForm form, const std::string& source);
 CartesianTrack ToCartesianTrack(const Flight& flight, const GaussKrugerGrid& grid);
 
 }  // namespace adsbtrack

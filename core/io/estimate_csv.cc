@@ -7,14 +7,10 @@
 #include "core/noise_parameters.h"
 
 namespace adsbtrack {
-namespace {
 
-// Appends ",value" (17 significant digits, or `decimals` fixed decimals when >= 0);
-// a non-finite value is an empty field.
 // The shortest text that reads back to the same double (std::to_chars), so files are
 // exact and small; fixed decimals for degrees.
-void Field(std::string* line, double value, int decimals = -1) {
-  line->push_back(',');
+void AppendEstimateNumber(std::string* line, double value, int decimals) {
   if (!std::isfinite(value)) return;
   char buffer[64];
   const std::to_chars_result result =
@@ -24,7 +20,45 @@ void Field(std::string* line, double value, int decimals = -1) {
   line->append(buffer, result.ptr);
 }
 
+namespace {
+
+void Field(std::string* line, double value, int decimals = -1) {
+  line->push_back(',');
+  AppendEstimateNumber(line, value, decimals);
+}
+
 }  // namespace
+
+std::string EstimateCsvHeader(bool with_icao24, bool has_sigmas, bool has_truth,
+                              bool has_noise) {
+  std::string header = with_icao24 ? "icao24,t_s" : "t_s";
+  header += ",x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,lon_deg,lat_deg,alt_m,mu_cv,mu_cj";
+  if (has_sigmas) {
+    for (const std::string& name : ThetaColumnNames()) header += "," + name;
+  }
+  if (has_truth) header += ",true_x_m,true_y_m,true_z_m";
+  if (has_noise) header += ",noise_sigma_h_m,noise_sigma_v_m,noise_sigma_vel_mps";
+  return header;
+}
+
+void AppendEstimateFields(std::string* line, const EstimateRow& row,
+                          const GaussKrugerGrid* grid) {
+  {
+    char buffer[64];
+    line->append(buffer, std::to_chars(buffer, buffer + sizeof(buffer), row.t_s).ptr);
+  }
+  for (int i = 0; i < 6; ++i) Field(line, row.state(i));
+  if (grid != nullptr) {
+    const GeodeticPoint p = grid->ToGeodetic(row.state.head<3>());
+    Field(line, p.lon_deg, 10);
+    Field(line, p.lat_deg, 10);
+    Field(line, p.alt_m);
+  } else {
+    *line += ",,,";
+  }
+  Field(line, row.mu(0));
+  Field(line, row.mu(1));
+}
 
 void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& tracks,
                       bool with_icao24) {
@@ -44,13 +78,7 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
       has_noise = has_noise || s.has_noise_sigma;
     }
   }
-  std::string header = with_icao24 ? "icao24,t_s" : "t_s";
-  header += ",x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,lon_deg,lat_deg,alt_m,mu_cv,mu_cj";
-  if (has_sigmas) {
-    for (const std::string& name : ThetaColumnNames()) header += "," + name;
-  }
-  if (has_truth) header += ",true_x_m,true_y_m,true_z_m";
-  if (has_noise) header += ",noise_sigma_h_m,noise_sigma_v_m,noise_sigma_vel_mps";
+  const std::string header = EstimateCsvHeader(with_icao24, has_sigmas, has_truth, has_noise);
   out << header << "\n";
   // Rows are appended to one buffer that goes to the stream in blocks of ~1 MB: one
   // stream call and one write(2) per block instead of a stream insertion per row.
@@ -72,21 +100,7 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
         line.clear();
       }
       if (with_icao24) line += t.track->icao24 + ",";
-      {
-        char buffer[64];
-        line.append(buffer, std::to_chars(buffer, buffer + sizeof(buffer), row.t_s).ptr);
-      }
-      for (int i = 0; i < 6; ++i) Field(&line, row.state(i));
-      if (t.grid != nullptr) {
-        const GeodeticPoint p = t.grid->ToGeodetic(row.state.head<3>());
-        Field(&line, p.lon_deg, 10);
-        Field(&line, p.lat_deg, 10);
-        Field(&line, p.alt_m);
-      } else {
-        line += ",,,";
-      }
-      Field(&line, row.mu(0));
-      Field(&line, row.mu(1));
+      AppendEstimateFields(&line, row, t.grid);
       if (has_sigmas) {
         for (int i = 0; i < kThetaSize; ++i) {
           Field(&line, t.run->has_sigmas ? t.run->sigmas[k](i) : kNaN);

@@ -29,6 +29,19 @@ struct EstimateTrack {
   const RowProgress* progress = nullptr;
 };
 
+// The header line (no line end) with the optional column groups above.
+std::string EstimateCsvHeader(bool with_icao24, bool has_sigmas, bool has_truth,
+                              bool has_noise);
+
+// Appends "t_s,x_m,...,mu_cj" of one row (no leading comma, no line end); the geodetic
+// columns from `grid`, empty when it is null.
+void AppendEstimateFields(std::string* line, const EstimateRow& row,
+                          const GaussKrugerGrid* grid);
+
+// Appends one value as the estimate CSV writes it: the shortest text that reads back to
+// the same double, or `decimals` fixed decimals when >= 0; nothing for a non-finite value.
+void AppendEstimateNumber(std::string* line, double value, int decimals = -1);
+
 // Writes one or several tracks (several: with the icao24 column first) to `out`.
 // Throws FilterAborted when a track's filling thread aborts.
 void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& tracks,

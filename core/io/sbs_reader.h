@@ -1,57 +1,17 @@
 // Reader for SBS-1 / BaseStation text, as dump1090 prints it on TCP port 30003, into
-// Flights, one per aircraft and continuous segment (feed_segmenter.h).
-//
-// One record per line, comma-separated, no header, no quoting (fields 1-based):
-//   1 MSG  2 type  3 session  4 aircraft  5 hex ident  6 flight  7 date generated
-//   8 time generated  9 date logged  10 time logged  11 callsign  12 altitude (ft)
-//   13 ground speed (kt)  14 track (deg)  15 lat  16 lon  17 vertical rate (ft/min)
-//   18 squawk  19 alert  20 emergency  21 spi  22 is on ground
-// Trailing fields may be empty or missing; flags are 0, -1 (true, dump1090) or 1 (true),
-// or empty. Dates are 2016/01/27, times 17:20:33.123. LF or CRLF; blank lines and lines
-// starting with '#' are skipped.
-//
-// Used records (anything else - MSG,1/2/5/6/7/8 and SEL, ID, AIR, STA, CLK - is ignored
-// and counted in FeedReport::ignored_records):
-//   MSG,3 airborne position: altitude, lat, lon (needs fields 1-16). is-on-ground true:
-//         dropped, counted in on_ground.
-//   MSG,4 airborne velocity: ground speed, track, vertical rate (needs fields 1-17).
-// Time t_s = date + time generated (fields 7, 8; fields 9, 10 when 7 or 8 is empty) read
-// as UTC, in UNIX seconds (timegm). Units: 1 ft = 0.3048 m, 1 kt = 1852/3600 m/s,
-// 1 ft/min = 0.3048/60 m/s.
-//
-// Merge rule, per aircraft (hex ident, case-insensitive, kept in lower case):
-//   - MSG,4 at t_v replaces the aircraft's latest velocity.
-//   - MSG,3 at t_p: if the latest velocity satisfies |t_p - t_v| <= max_velocity_age_s,
-//     one message (position of the MSG,3 at t_p, that velocity) is emitted at once.
-//     Otherwise the position waits: the next MSG,4 of that aircraft at t_v emits it (at t_p,
-//     with the new velocity) when t_v - t_p <= max_velocity_age_s. A waiting position that
-//     is superseded by a newer MSG,3, is too old for the next MSG,4, or is still waiting
-//     at the end of the file is dropped and counted in positions_without_velocity.
-//   Each MSG,3 is used at most once; a velocity may serve several positions.
-//
-// WARNING 1: dump1090 writes the generated/logged date and time in the receiver's local
-//   time zone; run it with TZ=UTC (as feeders usually do), or times are shifted.
-// WARNING 2: the altitude of MSG,3 is barometric (pressure altitude, 1013.25 hPa, 25 ft
-//   or 100 ft steps), not height above the WGS84 ellipsoid of lat/lon.
-// WARNING 3: dump1090 gives lat/lon to 5 decimals (about 1.1 m) and speed and track as
-//   whole knots and degrees: a quantisation floor under any filter's error.
+// Flights, one per aircraft and continuous segment (feed_segmenter.h). The format, the
+// used records, the merge rule and the warnings: core/io/sbs_merger.h.
 #pragma once
 
 #include <istream>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "core/flight.h"
 #include "core/io/feed_report.h"
+#include "core/io/sbs_merger.h"
 
 namespace adsbtrack {
-
-struct SbsReadOptions {
-  FeedReadOptions feed;
-  // Longest time between an MSG,3 position and the MSG,4 velocity merged with it. s, > 0.
-  double max_velocity_age_s = 10.0;
-};
 
 // Reads `path`. Throws InputError when it cannot be opened or yields no flight at all.
 // `report` may be null.
@@ -61,9 +21,5 @@ std::vector<Flight> ReadSbsFile(const std::string& path, const SbsReadOptions& o
 // The same from a stream; `name` is the file name used in messages and Flight::source.
 std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
                             const SbsReadOptions& options, FeedReport* report = nullptr);
-
-// UTC UNIX seconds of an SBS date "YYYY/MM/DD" and time "HH:MM:SS[.fff]" (also accepts
-// '-' in the date). False when either is malformed or out of range.
-bool ParseSbsDateTime(std::string_view date, std::string_view time, double* t_s);
 
 }  // namespace adsbtrack

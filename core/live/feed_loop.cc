@@ -1,0 +1,383 @@
+#include "core/live/feed_loop.h"
+
+#include <fcntl.h>
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "core/errors.h"
+
+namespace adsbtrack {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double WallClockS() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+int PollTimeoutMs(double seconds) {
+  if (!(seconds > 0.0)) return 0;
+  return static_cast<int>(std::min(std::ceil(seconds * 1000.0), 3.6e6));
+}
+
+// True when `stop_fd` is readable within `seconds` (false: the time passed).
+bool WaitForStop(int stop_fd, double seconds) {
+  const Clock::time_point until =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(seconds));
+  while (true) {
+    const double left_s = SecondsBetween(Clock::now(), until);
+    if (left_s <= 0.0) return false;
+    pollfd p{stop_fd, POLLIN, 0};
+    const int ready = poll(&p, stop_fd >= 0 ? 1 : 0, PollTimeoutMs(left_s));
+    if (ready > 0) return true;
+    if (ready < 0 && errno != EINTR) return false;
+  }
+}
+
+void WriteAll(int fd, const std::string& data) {
+  const char* p = data.data();
+  std::size_t left = data.size();
+  while (left > 0) {
+    const ssize_t n = write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("cannot write the estimates: ") +
+                               std::strerror(errno));
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+// A connected TCP socket, or -1 (reason in *why). `stop_fd` readable also gives -1.
+int Connect(const std::string& host, const std::string& port, int stop_fd, std::string* why,
+            bool* stopped) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  const int status = getaddrinfo(host.c_str(), port.c_str(), &hints, &found);
+  if (status != 0) {
+    *why = gai_strerror(status);
+    return -1;
+  }
+  int fd = -1;
+  for (addrinfo* a = found; a != nullptr && fd < 0; a = a->ai_next) {
+    fd = socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, a->ai_protocol);
+    if (fd < 0) {
+      *why = std::strerror(errno);
+      continue;
+    }
+    if (connect(fd, a->ai_addr, a->ai_addrlen) == 0) break;
+    if (errno == EINPROGRESS) {
+      pollfd p[2] = {{fd, POLLOUT, 0}, {stop_fd, POLLIN, 0}};
+      const int ready = poll(p, stop_fd >= 0 ? 2 : 1, 10000);
+      if (ready > 0 && (p[1].revents & POLLIN)) {
+        *stopped = true;
+        close(fd);
+        fd = -1;
+        break;
+      }
+      int error = ETIMEDOUT;
+      socklen_t length = sizeof(error);
+      if (ready > 0) getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length);
+      if (error == 0) break;
+      *why = std::strerror(error);
+    } else {
+      *why = std::strerror(errno);
+    }
+    close(fd);
+    fd = -1;
+  }
+  freeaddrinfo(found);
+  return fd;
+}
+
+// Lines out of the byte stream: whole lines straight from the read buffer, a line split
+// across reads through `carry_`.
+class LineSplitter {
+ public:
+  explicit LineSplitter(LiveTracker* tracker) : tracker_(tracker) {}
+
+  void Bytes(const char* data, std::size_t size) {
+    const char* end = data + size;
+    while (data < end) {
+      const char* newline = static_cast<const char*>(std::memchr(data, '\n', end - data));
+      if (newline == nullptr) {
+        Tail(data, end);
+        return;
+      }
+      if (discarding_) {
+        discarding_ = false;
+      } else if (!carry_.empty()) {
+        if (carry_.size() + (newline - data) > kMaxLineBytes) {
+          tracker_->RejectLongLine();
+        } else {
+          carry_.append(data, newline);
+          tracker_->Line(carry_);
+        }
+        carry_.clear();
+      } else if (static_cast<std::size_t>(newline - data) > kMaxLineBytes) {
+        tracker_->RejectLongLine();
+      } else {
+        tracker_->Line(std::string_view(data, newline - data));
+      }
+      data = newline + 1;
+    }
+  }
+
+  // The input ended or the connection was lost: a cut-off line is a reject.
+  void Cut() {
+    if (!carry_.empty() && carry_.find_first_not_of(" \t\r") != std::string::npos) {
+      tracker_->RejectPartialLine();
+    }
+    carry_.clear();
+    discarding_ = false;
+  }
+
+ private:
+  void Tail(const char* data, const char* end) {
+    if (discarding_) return;
+    if (carry_.size() + (end - data) > kMaxLineBytes) {
+      tracker_->RejectLongLine();
+      carry_.clear();
+      discarding_ = true;
+      return;
+    }
+    carry_.append(data, end);
+  }
+
+  LiveTracker* tracker_;
+  std::string carry_;
+  bool discarding_ = false;  // inside an over-long line, already counted
+};
+
+class Loop {
+ public:
+  Loop(const FeedLoopOptions& options, LiveTracker* tracker, std::string* out)
+      : options_(options), tracker_(tracker), out_(out), splitter_(tracker),
+        buffer_(kReadBytes) {
+    last_flush_ = last_status_ = Clock::now();
+  }
+
+  FeedLoopResult Run() {
+    WriteAll(options_.output_fd, tracker_->Preamble());
+    if (options_.input_fd >= 0) {
+      ++result_.connections;
+      Read(options_.input_fd);
+    } else {
+      Feed();
+    }
+    tracker_->Finish();
+    Flush();
+    result_.counts = tracker_->counts();
+    LOG(INFO) << "track: final: " << Status();
+    return result_;
+  }
+
+ private:
+  // Connect, read, and on loss back off and reconnect, until stopped or out of attempts.
+  void Feed() {
+    std::string host, port;
+    SplitHostPort(options_.connect, &host, &port);
+    double backoff_s = options_.initial_backoff_s;
+    for (int attempt = 0;; ++attempt) {
+      std::string why;
+      bool stopped = false;
+      const int fd = Connect(host, port, options_.stop_fd, &why, &stopped);
+      if (stopped) {
+        result_.stopped = true;
+        return;
+      }
+      if (fd >= 0) {
+        ++result_.connections;
+        LOG(INFO) << "track: connected to " << options_.connect;
+        const int64_t before = tracker_->counts().lines_in;
+        why = Read(fd);
+        close(fd);
+        if (result_.stopped) return;
+        if (tracker_->counts().lines_in > before) backoff_s = options_.initial_backoff_s;
+      }
+      if (options_.max_reconnects >= 0 && attempt >= options_.max_reconnects) {
+        LOG(WARNING) << "track: " << options_.connect << ": " << why
+                     << "; no reconnects left, stopping";
+        return;
+      }
+      ++result_.reconnect_attempts;
+      LOG(WARNING) << "track: " << options_.connect << ": " << why << "; retry "
+                   << (attempt + 1) << " in " << backoff_s << " s";
+      Flush();
+      if (WaitForStop(options_.stop_fd, backoff_s)) {
+        result_.stopped = true;
+        return;
+      }
+      backoff_s = std::min(2.0 * backoff_s, options_.max_backoff_s);
+    }
+  }
+
+  // Reads `fd` until its end, an error or stop; returns why it ended.
+  std::string Read(int fd) {
+    pollfd p[2] = {{fd, POLLIN, 0}, {options_.stop_fd, POLLIN, 0}};
+    const nfds_t count = options_.stop_fd >= 0 ? 2 : 1;
+    while (true) {
+      const Clock::time_point now = Clock::now();
+      double wait_s = options_.status_interval_s > 0.0
+                          ? options_.status_interval_s - SecondsBetween(last_status_, now)
+                          : 3600.0;
+      if (!out_->empty()) {
+        wait_s = std::min(wait_s, options_.flush_interval_s - SecondsBetween(last_flush_, now));
+      }
+      const int ready = poll(p, count, PollTimeoutMs(wait_s));
+      if (ready < 0 && errno != EINTR) return std::strerror(errno);
+      if (count == 2 && (p[1].revents & POLLIN)) {
+        result_.stopped = true;
+        splitter_.Cut();
+        return "stopped";
+      }
+      if (ready > 0 && (p[0].revents & (POLLIN | POLLHUP | POLLERR))) {
+        const ssize_t n = read(fd, buffer_.data(), buffer_.size());
+        if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+        if (n <= 0) {
+          const std::string why = n == 0 ? "end of input" : std::strerror(errno);
+          splitter_.Cut();
+          return why;
+        }
+        const Clock::time_point read_at = Clock::now();
+        const int64_t before = tracker_->counts().estimates_out;
+        splitter_.Bytes(buffer_.data(), static_cast<std::size_t>(n));
+        const int64_t made = tracker_->counts().estimates_out - before;
+        if (made > 0) unwritten_.emplace_back(read_at, made);
+        result_.peak_aircraft = std::max(result_.peak_aircraft, tracker_->aircraft_in_view());
+        const bool idle = static_cast<std::size_t>(n) < buffer_.size();
+        if (idle || out_->size() >= (std::size_t{1} << 20) ||
+            SecondsBetween(last_flush_, Clock::now()) >= options_.flush_interval_s) {
+          Flush();
+        }
+      } else if (!out_->empty() &&
+                 SecondsBetween(last_flush_, Clock::now()) >= options_.flush_interval_s) {
+        Flush();
+      }
+      if (options_.status_interval_s > 0.0 &&
+          SecondsBetween(last_status_, Clock::now()) >= options_.status_interval_s) {
+        LOG(INFO) << "track: " << Status();
+        last_status_ = Clock::now();
+        interval_latency_.Clear();
+        interval_lines_ = tracker_->counts().lines_in;
+      }
+    }
+  }
+
+  void Flush() {
+    if (!out_->empty()) {
+      WriteAll(options_.output_fd, *out_);
+      out_->clear();
+    }
+    last_flush_ = Clock::now();
+    for (const auto& [read_at, made] : unwritten_) {
+      const double latency_s = SecondsBetween(read_at, last_flush_);
+      if (options_.latency != nullptr) options_.latency->Add(latency_s, made);
+      interval_latency_.Add(latency_s, made);
+    }
+    unwritten_.clear();
+  }
+
+  std::string Status() {
+    const LiveCounts c = tracker_->counts();
+    const Clock::time_point now = Clock::now();
+    std::ostringstream s;
+    s << c.Summary() << "; aircraft " << tracker_->aircraft_in_view() << " (dropped "
+      << c.aircraft_dropped << ")";
+    const double interval_s = SecondsBetween(last_status_, now);
+    if (interval_s > 0.0) {
+      s << "; " << static_cast<int64_t>((c.lines_in - interval_lines_) / interval_s)
+        << " lines/s";
+    }
+    if (interval_latency_.count() > 0) {
+      s << "; lag p99 " << interval_latency_.Quantile(0.99) * 1e3 << " ms";
+    }
+    if (std::isfinite(tracker_->feed_clock_s())) {
+      s << "; feed age " << WallClockS() - tracker_->feed_clock_s() << " s";
+    }
+    return s.str();
+  }
+
+  const FeedLoopOptions& options_;
+  LiveTracker* tracker_;
+  std::string* out_;
+  LineSplitter splitter_;
+  std::vector<char> buffer_;
+  FeedLoopResult result_;
+  Clock::time_point last_flush_, last_status_;
+  std::vector<std::pair<Clock::time_point, int64_t>> unwritten_;  // reads not yet written
+  LatencyHistogram interval_latency_;
+  int64_t interval_lines_ = 0;
+};
+
+}  // namespace
+
+void LatencyHistogram::Add(double latency_s, int64_t count) {
+  const double bin = std::floor(latency_s / kBinS);
+  const int index = bin >= kBins ? kBins : std::max(0, static_cast<int>(bin));
+  bins_[index] += count;
+  count_ += count;
+  max_s_ = std::max(max_s_, latency_s);
+}
+
+double LatencyHistogram::Quantile(double q) const {
+  if (count_ == 0) return std::nan("");
+  const double target = q * static_cast<double>(count_);
+  int64_t seen = 0;
+  for (int i = 0; i <= kBins; ++i) {
+    seen += bins_[i];
+    if (static_cast<double>(seen) >= target) return i == kBins ? max_s_ : (i + 1) * kBinS;
+  }
+  return max_s_;
+}
+
+void LatencyHistogram::Clear() {
+  std::fill(bins_.begin(), bins_.end(), 0);
+  count_ = 0;
+  max_s_ = 0.0;
+}
+
+void SplitHostPort(const std::string& address, std::string* host, std::string* port) {
+  const std::size_t colon = address.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == address.size()) {
+    throw UsageError("--connect must be HOST:PORT (got '" + address + "')");
+  }
+  *host = address.substr(0, colon);
+  *port = address.substr(colon + 1);
+  if (host->size() >= 2 && host->front() == '[' && host->back() == ']') {
+    *host = host->substr(1, host->size() - 2);
+  }
+}
+
+FeedLoopResult RunFeedLoop(const FeedLoopOptions& options, LiveTracker* tracker) {
+  if (options.input_fd < 0 && options.connect.empty()) {
+    throw UsageError("the live tracker needs standard input or --connect=HOST:PORT");
+  }
+  std::string* out = tracker->output();
+  Loop loop(options, tracker, out);
+  return loop.Run();
+}
+
+}  // namespace adsbtrack

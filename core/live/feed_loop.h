@@ -1,0 +1,82 @@
+// The live tracker's I/O: bytes from standard input or a TCP feed, lines to the tracker,
+// estimates to an output descriptor, with a flush deadline, reconnects and a stop signal.
+//
+// One thread, one poll(2) over {input, stop}:
+//   - a read takes what the socket holds (up to kReadBytes); complete lines go to
+//     LiveTracker::Line, the unterminated tail waits for the next read (a tail longer than
+//     kMaxLineBytes is rejected and discarded up to its line end);
+//   - the estimates are written (write(2), all of them) when the read left the input empty
+//     (a short read: the tracker is idle), and otherwise at least every flush_interval_s;
+//   - end of input or an error on a TCP feed: the cut-off tail is rejected as a partial
+//     line, and the address is tried again after 0.5 s, 1 s, 2 s ... (at most
+//     max_backoff_s; reset once a connection delivers data), max_reconnects times (< 0:
+//     until stopped); each loss and retry is logged. Standard input ends at its end;
+//   - the stop descriptor readable (the CLI's signalfd for SIGINT / SIGTERM, a test's pipe)
+//     ends the loop: the tracker finishes, everything is written, the final status logged;
+//   - every status_interval_s a status line goes to the log (LOG(INFO)): the counts of
+//     live_counts.h, aircraft in view, the rate, the read -> written latency p99 of the
+//     interval and the feed's age (wall clock minus the newest message time).
+// Latency is measured per read: from the return of the read(2) that delivered a line to
+// the return of the write(2) that carried its estimate.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/live/live_counts.h"
+#include "core/live/live_tracker.h"
+
+namespace adsbtrack {
+
+inline constexpr std::size_t kReadBytes = std::size_t{1} << 18;
+
+// Read -> written latencies in 10 us bins up to 100 ms (and one overflow bin).
+class LatencyHistogram {
+ public:
+  static constexpr double kBinS = 1e-5;
+  static constexpr int kBins = 10000;
+  LatencyHistogram() : bins_(kBins + 1, 0) {}
+  void Add(double latency_s, int64_t count);
+  int64_t count() const { return count_; }
+  // The q-quantile (0 < q <= 1) in seconds, as the upper edge of its bin; NaN when empty.
+  double Quantile(double q) const;
+  double max_s() const { return max_s_; }
+  void Clear();
+
+ private:
+  std::vector<int64_t> bins_;
+  int64_t count_ = 0;
+  double max_s_ = 0.0;
+};
+
+struct FeedLoopOptions {
+  int input_fd = -1;          // >= 0: read this descriptor (standard input), no reconnects
+  std::string connect;        // otherwise HOST:PORT
+  int max_reconnects = -1;    // < 0: reconnect until stopped
+  double initial_backoff_s = 0.5;
+  double max_backoff_s = 30.0;
+  double flush_interval_s = 0.1;
+  double status_interval_s = 10.0;  // <= 0: only the final status line
+  int output_fd = 1;
+  int stop_fd = -1;           // readable: stop (never read here)
+  LatencyHistogram* latency = nullptr;  // optional: every estimate's read -> written time
+};
+
+struct FeedLoopResult {
+  LiveCounts counts;
+  bool stopped = false;       // ended by the stop descriptor
+  int connections = 0;        // successful connects (1 for standard input)
+  int reconnect_attempts = 0;
+  size_t peak_aircraft = 0;
+};
+
+// Splits "HOST:PORT" (HOST may be "[v6]"); throws UsageError when malformed.
+void SplitHostPort(const std::string& address, std::string* host, std::string* port);
+
+// Runs until the input ends (standard input; TCP with reconnects exhausted) or stop.
+// Throws std::runtime_error when the output cannot be written (a closed pipe: EPIPE; the
+// caller ignores SIGPIPE).
+FeedLoopResult RunFeedLoop(const FeedLoopOptions& options, LiveTracker* tracker);
+
+}  // namespace adsbtrack

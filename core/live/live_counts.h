@@ -1,0 +1,57 @@
+// What the live tracker (live_tracker.h) did with every line it was given, as 64-bit
+// counts (a feed at 10^5 lines/s passes 2^31 in six hours).
+//
+// Accounting invariant, at any moment between two lines:
+//   lines_in = estimates_out + velocity_records + ignored() + rejected() + pending_positions
+// lines_in counts every data line (not blank, not a '#' comment), a partial line at a
+// disconnect or at the end of input and an over-long line included. velocity_records are
+// the usable MSG,4 lines: their values ride on the estimates of the positions they merge
+// with. pending_positions are MSG,3 lines waiting for a velocity (at most one per
+// aircraft); Finish() turns each into a positions_without_velocity reject.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/io/feed_report.h"
+
+namespace adsbtrack {
+
+struct LiveCounts {
+  int64_t lines_in = 0;
+  int64_t estimates_out = 0;
+  int64_t velocity_records = 0;
+  // ignored: valid records the tracker does not use
+  int64_t ignored_records = 0;   // MSG,1/2/5/6/7/8, SEL, ID, AIR, STA, CLK
+  int64_t on_ground = 0;         // MSG,3 flagged on the ground
+  // rejected, by reason
+  std::array<int64_t, kSkipReasonCount> skipped{};  // malformed fields (SkipReason)
+  int64_t positions_without_velocity = 0;
+  int64_t duplicates = 0;        // same time as the aircraft's previous estimate
+  int64_t out_of_order = 0;      // earlier than the aircraft's previous estimate
+  int64_t unprojectable = 0;     // no finite image in the aircraft's grid
+  int64_t filter_failures = 0;   // not finite even after a restart: the track was dropped
+  int64_t partial_lines = 0;     // no line end before a disconnect or the end of input
+  int64_t long_lines = 0;        // longer than kMaxLineBytes: discarded up to its line end
+  int64_t pending_positions = 0;
+  // health, not part of the invariant
+  int64_t blank_lines = 0;       // blank or '#' lines, not data
+  int64_t aircraft_started = 0;
+  int64_t aircraft_dropped = 0;  // silent for longer than drop_after_s
+  int64_t reinitialisations = 0, divergence_resets = 0, non_finite_resets = 0;
+  int64_t gated_messages = 0;
+
+  int64_t ignored() const { return ignored_records + on_ground; }
+  int64_t rejected() const;
+  // True when the invariant above holds.
+  bool Balanced() const {
+    return lines_in ==
+           estimates_out + velocity_records + ignored() + rejected() + pending_positions;
+  }
+  // "in 120 out 55 velocity 50 ignored 5 rejected 10 (not a number 3, partial line 1, ...)
+  //  pending 0": every term of the invariant, reasons with a zero count left out.
+  std::string Summary() const;
+};
+
+}  // namespace adsbtrack

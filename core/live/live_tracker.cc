@@ -1,0 +1,282 @@
+#include "core/live/live_tracker.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+#include <unordered_map>
+#include <utility>
+
+#include "core/adaptive_noise.h"
+#include "core/errors.h"
+#include "core/imm_track_stepper.h"
+#include "core/io/csv_table.h"
+#include "core/rnn/rnn_noise_provider.h"
+#include "core/track_builder.h"
+
+namespace adsbtrack {
+
+// The raw method's stand-in provider: the stepper is not run, the observation is the row.
+struct RawObservation {
+  static constexpr bool kReportsSigmas = false;
+};
+
+// Every aircraft in view with its grid, provider and stepper. One virtual call per
+// message (Track); the filter step inside is the inlined stepper.
+class AircraftTable {
+ public:
+  virtual ~AircraftTable() = default;
+  // One merged position of `icao24`: appends its estimate to `out` or counts the reject.
+  virtual void Track(std::string_view icao24, const AdsbMessage& message, LiveCounts* counts,
+                     std::string* out) = 0;
+  // Drops every aircraft whose last estimate is before `before_t_s`; returns how many.
+  virtual size_t DropSilent(double before_t_s) = 0;
+  virtual size_t size() const = 0;
+};
+
+namespace {
+
+template <class Provider, class MakeProvider>
+class AircraftTableOf : public AircraftTable {
+ public:
+  AircraftTableOf(const ImmSettings& settings, const RunOptions& run,
+                  const EstimateLineWriter* writer, MakeProvider make_provider)
+      : settings_(settings), run_(run), writer_(writer),
+        make_provider_(std::move(make_provider)) {}
+
+  void Track(std::string_view icao24, const AdsbMessage& message, LiveCounts* counts,
+             std::string* out) override {
+    key_.assign(icao24.data(), icao24.size());
+    auto it = aircraft_.find(key_);
+    if (it == aircraft_.end()) {
+      const GaussKrugerGrid grid(message.lon_deg, {message.lat_deg, message.lon_deg, 0.0});
+      it = aircraft_.try_emplace(key_, grid, make_provider_(), settings_, run_).first;
+      ++counts->aircraft_started;
+    }
+    Aircraft& aircraft = it->second;
+    if (!std::isnan(aircraft.last_t_s)) {
+      if (message.t_s == aircraft.last_t_s) {
+        ++counts->duplicates;
+        return;
+      }
+      if (message.t_s < aircraft.last_t_s) {
+        ++counts->out_of_order;
+        return;
+      }
+    }
+    CartesianSample sample;
+    try {
+      sample = ToCartesianSample(message, aircraft.grid, VelocityForm::kGroundSpeedTrackVrate,
+                                 key_);
+    } catch (const InputError&) {
+      ++counts->unprojectable;
+      return;
+    }
+    EstimateRow row;
+    Eigen::Matrix<double, kThetaSize, 1> sigmas;
+    sigmas.setConstant(kNaN);
+    if constexpr (std::is_same_v<Provider, RawObservation>) {
+      row.t_s = sample.t_s;
+      row.state = sample.obs;
+      row.variance.setConstant(kNaN);
+      row.mu.setConstant(kNaN);
+    } else {
+      RunEvents events;
+      try {
+        aircraft.stepper.Step(sample, &aircraft.provider, &row, &events, &sigmas);
+      } catch (const std::runtime_error&) {  // ThrowNonFiniteRestart: unusable parameters
+        ++counts->filter_failures;
+        aircraft_.erase(it);
+        return;
+      }
+      counts->reinitialisations += events.reinitialisations;
+      counts->divergence_resets += events.divergence_resets;
+      counts->non_finite_resets += events.non_finite_resets;
+      counts->gated_messages += events.gated_messages;
+    }
+    aircraft.last_t_s = message.t_s;
+    writer_->Append(out, icao24, row, aircraft.grid, sigmas.data());
+    ++counts->estimates_out;
+  }
+
+  size_t DropSilent(double before_t_s) override {
+    size_t dropped = 0;
+    for (auto it = aircraft_.begin(); it != aircraft_.end();) {
+      if (it->second.last_t_s < before_t_s) {
+        it = aircraft_.erase(it);
+        ++dropped;
+      } else {
+        ++it;
+      }
+    }
+    return dropped;
+  }
+
+  size_t size() const override { return aircraft_.size(); }
+
+ private:
+  // The stepper stands in for nothing with the raw method (an empty type would do, but
+  // one layout keeps the table simple).
+  using Stepper = std::conditional_t<std::is_same_v<Provider, RawObservation>, RawObservation,
+                                     ImmTrackStepper<Provider>>;
+  struct Aircraft {
+    Aircraft(const GaussKrugerGrid& grid_in, Provider provider_in,
+             const ImmSettings& settings, const RunOptions& run)
+        : grid(grid_in), provider(std::move(provider_in)), stepper(MakeStepper(settings, run)) {}
+    static Stepper MakeStepper(const ImmSettings& settings, const RunOptions& run) {
+      if constexpr (std::is_same_v<Provider, RawObservation>) {
+        return RawObservation();
+      } else {
+        return Stepper(settings, run);
+      }
+    }
+    GaussKrugerGrid grid;
+    Provider provider;
+    Stepper stepper;
+    double last_t_s = kNaN;
+  };
+
+  ImmSettings settings_;
+  RunOptions run_;
+  const EstimateLineWriter* writer_;
+  MakeProvider make_provider_;
+  std::unordered_map<std::string, Aircraft> aircraft_;
+  std::string key_;
+};
+
+template <class Provider, class MakeProvider>
+std::unique_ptr<AircraftTable> MakeTable(const ImmSettings& settings, const RunOptions& run,
+                                         const EstimateLineWriter* writer,
+                                         MakeProvider make_provider) {
+  return std::make_unique<AircraftTableOf<Provider, MakeProvider>>(settings, run, writer,
+                                                                   std::move(make_provider));
+}
+
+bool ReportsSigmas(const std::string& method) { return method == "rnn" || method == "adaptive"; }
+
+}  // namespace
+
+void ValidateLiveTrackOptions(const LiveTrackOptions& options) {
+  const std::string& m = options.method;
+  if (m == "kf6d") {
+    throw UsageError("--method=kf6d derives its noise from the whole track: not available live");
+  }
+  if (m != "raw" && m != "imm" && m != "adaptive" && m != "rnn") {
+    throw UsageError("--method must be raw, imm, rnn or adaptive (got '" + m + "')");
+  }
+  if (m == "rnn" && options.model == nullptr) throw UsageError("--method=rnn needs --model=FILE");
+  if (!(options.drop_after_s > 0.0) || !std::isfinite(options.drop_after_s)) {
+    throw UsageError("--drop_after_s must be a positive number of seconds");
+  }
+  if (!(options.run.gap_s > 0.0)) throw UsageError("--gap_s must be positive");
+  ValidateSbsReadOptions(options.sbs);
+}
+
+LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& name,
+                         std::string* out)
+    : options_(options), out_(out), writer_(options.format, ReportsSigmas(options.method)) {
+  ValidateLiveTrackOptions(options_);
+  options_.sbs.feed.strict = false;  // a live feed is never stopped by one bad line
+  report_.source = name;
+  SbsMessageSink* sink = this;  // private base: converted here, in member scope
+  merger_ = std::make_unique<SbsLineMerger>(options_.sbs, &report_, sink);
+  const std::string& m = options_.method;
+  const ImmParameters& p = options_.params;
+  if (m == "raw") {
+    table_ = MakeTable<RawObservation>(p.settings, options_.run, &writer_,
+                                       [] { return RawObservation(); });
+  } else if (m == "adaptive") {
+    table_ = MakeTable<AdaptiveObservationNoise>(
+        p.settings, options_.run, &writer_,
+        [p] { return AdaptiveObservationNoise(p.noise, p.settings); });
+  } else if (m == "rnn") {
+    const rnn::RnnModel& model = *options_.model;
+    const rnn::FeatureSet features = rnn::ModelFeatureSet(model, options_.model_source);
+    table_ = MakeTable<rnn::RnnNoiseProvider>(
+        rnn::TrainedImmSettings(model, options_.model_source), options_.run, &writer_,
+        [&model, features] { return rnn::RnnNoiseProvider(model, features); });
+  } else {
+    table_ = MakeTable<ConstantNoise>(p.settings, options_.run, &writer_,
+                                      [p] { return ConstantNoise(p.noise); });
+  }
+}
+
+LiveTracker::~LiveTracker() = default;
+
+std::string LiveTracker::Preamble() const { return writer_.Preamble(); }
+
+void LiveTracker::Line(std::string_view text) {
+  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  if (line_number_ < INT_MAX) ++line_number_;
+  const std::string_view trimmed = TrimSpaces(text);
+  if (trimmed.empty() || trimmed.front() == '#') {
+    ++own_.blank_lines;
+    return;
+  }
+  merger_->Line(line_number_, trimmed);
+  // The merger's counts are int: fold them into the 64-bit base long before they overflow.
+  if (report_.rows_read >= (1 << 30)) FoldReport();
+}
+
+void LiveTracker::FoldReport() {
+  base_.lines_in += report_.rows_read;
+  base_.velocity_records += report_.velocity_records;
+  base_.ignored_records += report_.ignored_records;
+  base_.on_ground += report_.on_ground;
+  for (std::size_t i = 0; i < kSkipReasonCount; ++i) base_.skipped[i] += report_.skipped[i].count;
+  base_.positions_without_velocity += report_.positions_without_velocity;
+  const std::string source = report_.source;
+  report_ = FeedReport();
+  report_.source = source;
+}
+
+void LiveTracker::RejectPartialLine() {
+  ++own_.lines_in;
+  ++own_.partial_lines;
+}
+
+void LiveTracker::RejectLongLine() {
+  ++own_.lines_in;
+  ++own_.long_lines;
+}
+
+void LiveTracker::Finish() { merger_->Finish(); }
+
+void LiveTracker::Message(std::string_view icao24, const AdsbMessage& message) {
+  table_->Track(icao24, message, &own_, out_);
+  AdvanceClock(message.t_s);
+}
+
+void LiveTracker::AdvanceClock(double t_s) {
+  if (std::isnan(clock_s_)) {
+    clock_s_ = last_sweep_s_ = t_s;
+    return;
+  }
+  if (!(t_s > clock_s_)) return;
+  clock_s_ = std::min(t_s, clock_s_ + options_.run.gap_s);
+  if (clock_s_ - last_sweep_s_ < 1.0) return;
+  last_sweep_s_ = clock_s_;
+  const double before_t_s = clock_s_ - options_.drop_after_s;
+  own_.aircraft_dropped += static_cast<int64_t>(table_->DropSilent(before_t_s));
+  merger_->DropSilent(before_t_s);
+}
+
+LiveCounts LiveTracker::counts() const {
+  LiveCounts c = own_;
+  c.lines_in += base_.lines_in + report_.rows_read;
+  c.velocity_records = base_.velocity_records + report_.velocity_records;
+  c.ignored_records = base_.ignored_records + report_.ignored_records;
+  c.on_ground = base_.on_ground + report_.on_ground;
+  for (std::size_t i = 0; i < kSkipReasonCount; ++i) {
+    c.skipped[i] = base_.skipped[i] + report_.skipped[i].count;
+  }
+  c.positions_without_velocity =
+      base_.positions_without_velocity + report_.positions_without_velocity;
+  c.pending_positions = static_cast<int64_t>(merger_->pending_positions());
+  return c;
+}
+
+size_t LiveTracker::aircraft_in_view() const { return table_->size(); }
+
+}  // namespace adsbtrack

@@ -1,0 +1,106 @@
+// The live tracker: SBS-1 lines in, one estimate out per position message, at once.
+//
+// Per line (Line): the SBS parser and merge of core/io/sbs_merger.h (the file reader's
+// rules, the same range checks); each merged position goes to its aircraft's track:
+//   - a new aircraft gets a Gauss-Krueger grid with its central meridian and origin at its
+//     first fix (track_builder.h's MakeGrid without a dataset; the file reader instead
+//     shares one grid per file), a provider and an ImmTrackStepper (core/imm_track_stepper.h);
+//   - t_s equal to / earlier than the aircraft's previous estimate: rejected (duplicate /
+//     out of order), the segmenter's rule 1;
+//   - otherwise the stepper steps (gap, divergence and non-finite restarts as in RunImm;
+//     a gap longer than gap_s re-initialises where `filter` would start a new segment) and
+//     the estimate is appended to the output buffer (estimate_line.h).
+// Methods: imm (constant parameters: given, or the documented defaults
+// NoiseParameters<double>(), what `filter` falls back to when a track is too short to
+// estimate its noise: a whole-track estimate needs the track's future), adaptive (the
+// same base), rnn (the model's base sigmas and IMM settings), raw (the observation). kf6d
+// derives R and Q from the whole track and is not available live.
+//
+// Memory, O(aircraft in view): the feed clock c is the newest accepted position time,
+// advanced by at most gap_s per message (so one bad far-future time cannot age out every
+// aircraft at once). Whenever c passes a whole second, every aircraft and merge entry last
+// heard before c - drop_after_s is dropped; its last estimate was written when it was made.
+//
+// WARNING 1: estimate x, y, z are in each aircraft's own grid; compare aircraft by lon/lat.
+// WARNING 2: the feed clock is the messages' time, not the wall clock: an accelerated
+//   replay ages aircraft out at replay speed, and a stalled feed drops nobody.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "core/io/feed_report.h"
+#include "core/io/sbs_merger.h"
+#include "core/live/estimate_line.h"
+#include "core/live/live_counts.h"
+#include "core/noise_parameters.h"
+#include "core/rnn/model_file.h"
+#include "core/track_run.h"
+
+namespace adsbtrack {
+
+// Lines longer than this (SBS lines are about 100-150 bytes) are rejected unread.
+inline constexpr std::size_t kMaxLineBytes = 4096;
+
+struct LiveTrackOptions {
+  std::string method = "imm";       // raw | imm | adaptive | rnn
+  ImmParameters params;             // imm, adaptive
+  const rnn::RnnModel* model = nullptr;  // rnn
+  std::string model_source;
+  RunOptions run;                   // gap_s, divergence_steps
+  double drop_after_s = 300.0;      // silence before an aircraft is dropped, feed seconds
+  SbsReadOptions sbs;               // velocity age, warning caps
+  EstimateFormat format = EstimateFormat::kCsv;
+};
+
+// Throws UsageError for an unknown or unavailable method, rnn without a model, or a
+// non-positive drop_after_s / gap_s.
+void ValidateLiveTrackOptions(const LiveTrackOptions& options);
+
+class AircraftTable;  // live_tracker.cc
+
+class LiveTracker : private SbsMessageSink {
+ public:
+  // Estimates are appended to `*out`; the caller writes and clears it. `name` labels the
+  // line warnings ("-" or HOST:PORT).
+  LiveTracker(const LiveTrackOptions& options, const std::string& name, std::string* out);
+  ~LiveTracker() override;
+
+  // The CSV header line (empty for jsonl): write it once before the first estimate.
+  std::string Preamble() const;
+
+  // One line without its '\n' (a trailing '\r' is removed here). Never throws for bad input.
+  void Line(std::string_view text);
+  // A line cut off by a disconnect or the end of input (non-empty), or one longer than
+  // kMaxLineBytes: counted as rejected.
+  void RejectPartialLine();
+  void RejectLongLine();
+  // End of the input: every waiting position is rejected (positions_without_velocity).
+  void Finish();
+
+  LiveCounts counts() const;
+  // The buffer estimates are appended to (the constructor's `out`).
+  std::string* output() const { return out_; }
+  size_t aircraft_in_view() const;
+  double feed_clock_s() const { return clock_s_; }
+
+ private:
+  void Message(std::string_view icao24, const AdsbMessage& message) override;
+  void AdvanceClock(double t_s);
+  void FoldReport();
+
+  LiveTrackOptions options_;
+  std::string* out_;
+  FeedReport report_;  // the merger's counts since the last fold into base_
+  LiveCounts base_;    // the merger's counts folded from report_ (64-bit)
+  LiveCounts own_;     // the tracker's own counts
+  std::unique_ptr<SbsLineMerger> merger_;
+  std::unique_ptr<AircraftTable> table_;
+  EstimateLineWriter writer_;
+  double clock_s_ = kNaN;
+  double last_sweep_s_ = kNaN;
+  int line_number_ = 0;  // for warnings; saturates
+};
+
+}  // namespace adsbtrack
