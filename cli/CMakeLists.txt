@@ -6,6 +6,7 @@ add_executable(adsbtrack
   commands.cc
   cli_flags.cc
   cli_filter.cc
+  cli_track.cc
   cli_simulate.cc
   cli_plot.cc
   cli_tune.cc

@@ -4,6 +4,7 @@
 namespace adsbtrack {
 
 int RunFilterCommand();
+int RunTrackCommand();
 int RunSimulateCommand();
 int RunPlotCommand();
 int RunTuneCommand();
@@ -27,6 +28,17 @@ const std::vector<Command>& AllCommands() {
        {"input", "output", "method", "params", "model", "metrics", "format",
         "central_meridian_deg", "gap_s", "strict", "noise_estimate"},
        &RunFilterCommand},
+      {"track",
+       "track --output=FILE|- [--connect=HOST:PORT] [--format=csv|jsonl] [--method=imm] "
+       "[--params=JSON] [--model=FILE] [--drop_after_s=300] [--max_reconnects=-1]",
+       "live tracking: SBS-1 lines from standard input or a TCP feed (dump1090/readsb port "
+       "30003), one estimate per position written as soon as it is processed",
+       {"output", "connect", "format", "method", "params", "model", "drop_after_s",
+        "max_reconnects", "status_every_s", "gap_s"},
+       &RunTrackCommand,
+       {{"output", "estimates file, or - for standard output (written as they come)"},
+        {"format", "output format: csv | jsonl (auto: csv)"},
+        {"method", "raw | imm | rnn | adaptive (kf6d needs the whole track)"}}},
       {"tune",
        "tune --input=CSV[,CSV...] --output=JSON [--objective=rmse|likelihood] [--params=JSON] "
        "[--init=JSON] [--starts=8] [--threads=2] [--max_iterations=30] [--polish_iterations=200] "
