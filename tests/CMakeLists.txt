@@ -20,7 +20,7 @@ function(adsbtrack_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(module core data readers tuning rnn plots bench fuzz robustness python install)
+foreach(module core data readers live tuning rnn plots bench fuzz robustness python install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
   endif()

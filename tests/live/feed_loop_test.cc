@@ -1,0 +1,286 @@
+// The live tracker over a loopback socket: a replay server in the test streams a synthetic
+// SBS-1 feed of 2000 aircraft with known good and bad lines, cuts the connection in the
+// middle of a line and serves the rest on the reconnect; every line must be accounted for.
+// Then a stop request mid-feed, and the binary itself under SIGTERM.
+#include "core/live/feed_loop.h"
+
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/support/sbs_feed.h"
+
+extern char** environ;
+
+namespace adsbtrack {
+namespace {
+
+// Serves payloads[i] to the i-th connection on 127.0.0.1 (an ephemeral port), then closes
+// it; with hold_last, the last connection stays open until Release().
+class ReplayServer {
+ public:
+  explicit ReplayServer(std::vector<std::string> payloads, bool hold_last = false)
+      : payloads_(std::move(payloads)), hold_last_(hold_last) {
+    listen_fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    address.sin_port = 0;
+    EXPECT_EQ(bind(listen_fd_, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
+    EXPECT_EQ(listen(listen_fd_, 4), 0);
+    socklen_t length = sizeof(address);
+    getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&address), &length);
+    port_ = ntohs(address.sin_port);
+    thread_ = std::thread([this] { Serve(); });
+  }
+  ~ReplayServer() {
+    Release();
+    thread_.join();
+    close(listen_fd_);
+  }
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  void Release() { released_ = true; }
+
+ private:
+  void Serve() {
+    for (size_t i = 0; i < payloads_.size(); ++i) {
+      const int fd = accept(listen_fd_, nullptr, nullptr);
+      if (fd < 0) return;
+      const std::string& data = payloads_[i];
+      size_t sent = 0;
+      while (sent < data.size()) {
+        const ssize_t n = send(fd, data.data() + sent, std::min<size_t>(65536, data.size() - sent),
+                               MSG_NOSIGNAL);
+        if (n <= 0) break;
+        sent += static_cast<size_t>(n);
+      }
+      if (hold_last_ && i + 1 == payloads_.size()) {
+        while (!released_) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      close(fd);
+    }
+  }
+
+  std::vector<std::string> payloads_;
+  bool hold_last_;
+  int listen_fd_ = -1;
+  int port_ = 0;
+  std::atomic<bool> released_{false};
+  std::thread thread_;
+};
+
+int CountLines(const std::string& path) {
+  std::ifstream in(path);
+  int lines = 0;
+  std::string line;
+  while (std::getline(in, line)) ++lines;
+  return lines;
+}
+
+std::string TempPath(const std::string& name) {
+  return ::testing::TempDir() + "/" + name + "." + std::to_string(getpid());
+}
+
+struct Feed {
+  std::vector<std::string> lines;  // each with its '\n'
+  int64_t positions = 0, velocities = 0;
+  int64_t not_a_number = 0, too_few_fields = 0, out_of_range = 0, long_lines = 0;
+};
+
+// 2000 aircraft x 12 s of feed, a bad line after every 50 good ones (four kinds in turn)
+// and one line of 5000 bytes.
+Feed MakeFeed() {
+  Feed feed;
+  const int aircraft = 2000, seconds = 12;
+  int good = 0, bad = 0;
+  for (int step = 0; step < seconds; ++step) {
+    for (int a = 0; a < aircraft; ++a) {
+      std::istringstream pair(testing::SbsAircraftSecond(a, step));
+      std::string line;
+      while (std::getline(pair, line)) {
+        feed.lines.push_back(line + "\n");
+        (line.compare(0, 5, "MSG,3") == 0 ? feed.positions : feed.velocities) += 1;
+        if (++good % 50 != 0) continue;
+        switch (bad++ % 4) {
+          case 0: feed.lines.push_back("garbage !!\n"); ++feed.not_a_number; break;
+          case 1: feed.lines.push_back("MSG,3,1,1\n"); ++feed.too_few_fields; break;
+          case 2:
+            feed.lines.push_back(testing::SbsPosition("4000ab", testing::kFeedStartS + step,
+                                                      123.0, 8.0, 30000.0));
+            ++feed.out_of_range;
+            break;
+          default:
+            feed.lines.push_back(testing::SbsVelocity("4000ab", testing::kFeedStartS + step, 1,
+                                                      2, 3)
+                                     .replace(25, 0, "x"));  // "x2023/..." is not a date
+            ++feed.not_a_number;
+        }
+      }
+    }
+    if (step == 3) {
+      feed.lines.push_back(std::string(5000, 'x') + "\n");
+      ++feed.long_lines;
+    }
+  }
+  return feed;
+}
+
+TEST(FeedLoop, LoopbackReplayOf2000AircraftAccountsForEveryLine) {
+  Feed feed = MakeFeed();
+  // The cut: the first connection ends half-way through a velocity line, which is lost;
+  // the reconnect resumes at the next line (a TCP feed restarts at a line boundary).
+  size_t cut = feed.lines.size() / 2;
+  while (feed.lines[cut].compare(0, 5, "MSG,4") != 0 ||
+         feed.lines[cut].find("4000ab") != std::string::npos) {
+    ++cut;  // a good velocity line, not one of the bad ones
+  }
+  std::string first, second;
+  for (size_t i = 0; i < cut; ++i) first += feed.lines[i];
+  first += feed.lines[cut].substr(0, 30);
+  for (size_t i = cut + 1; i < feed.lines.size(); ++i) second += feed.lines[i];
+  ReplayServer server({first, second});
+
+  const std::string output = TempPath("loopback.csv");
+  FeedLoopOptions options;
+  options.connect = server.address();
+  options.max_reconnects = 1;
+  options.initial_backoff_s = 0.05;
+  options.status_interval_s = 0.0;
+  options.output_fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(options.output_fd, 0);
+  LatencyHistogram latency;
+  options.latency = &latency;
+  LiveTrackOptions track;
+  std::string out;
+  LiveTracker tracker(track, server.address(), &out);
+  const auto start = std::chrono::steady_clock::now();
+  const FeedLoopResult result = RunFeedLoop(options, &tracker);
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  close(options.output_fd);
+
+  const LiveCounts& c = result.counts;
+  EXPECT_EQ(result.connections, 2);
+  EXPECT_EQ(result.reconnect_attempts, 1);
+  EXPECT_FALSE(result.stopped);
+  EXPECT_EQ(c.estimates_out, feed.positions);
+  EXPECT_EQ(c.velocity_records, feed.velocities - 1);  // the one cut in half
+  EXPECT_EQ(c.partial_lines, 1);
+  EXPECT_EQ(c.long_lines, feed.long_lines);
+  EXPECT_EQ(c.skipped[static_cast<int>(SkipReason::kNotANumber)], feed.not_a_number);
+  EXPECT_EQ(c.skipped[static_cast<int>(SkipReason::kTooFewFields)], feed.too_few_fields);
+  EXPECT_EQ(c.skipped[static_cast<int>(SkipReason::kOutOfRange)], feed.out_of_range);
+  EXPECT_EQ(c.rejected(), feed.not_a_number + feed.too_few_fields + feed.out_of_range +
+                              feed.long_lines + 1);
+  EXPECT_EQ(c.ignored(), 0);
+  EXPECT_EQ(c.pending_positions, 0);
+  EXPECT_EQ(c.lines_in, static_cast<int64_t>(feed.lines.size()));  // cut line: partial
+  EXPECT_TRUE(c.Balanced()) << c.Summary();
+  EXPECT_GE(result.peak_aircraft, 2000u);
+  EXPECT_EQ(CountLines(output), feed.positions + 1);  // header + one row per estimate
+  EXPECT_EQ(latency.count(), feed.positions);
+  // Keeping up: far above a busy receiver's ~2000 lines/s even on a loaded CI core (the
+  // throughput target is the benchmark's, bench/micro/track_benchmark.cc). 0.05 s back-off.
+  const double lines_per_s = static_cast<double>(c.lines_in) / elapsed_s;
+  EXPECT_GT(lines_per_s, 20000.0) << elapsed_s << " s";
+  std::remove(output.c_str());
+}
+
+TEST(FeedLoop, StopFlushesEverythingReceivedAndEnds) {
+  const std::string feed = testing::SbsFeed(50, 10);  // 500 positions
+  ReplayServer server({feed}, /*hold_last=*/true);
+  int stop[2];
+  ASSERT_EQ(pipe(stop), 0);
+  const std::string output = TempPath("stop.csv");
+  FeedLoopOptions options;
+  options.connect = server.address();
+  options.status_interval_s = 0.0;
+  options.stop_fd = stop[0];
+  options.output_fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  LiveTrackOptions track;
+  std::string out;
+  LiveTracker tracker(track, server.address(), &out);
+  FeedLoopResult result;
+  std::thread loop([&] { result = RunFeedLoop(options, &tracker); });
+  for (int i = 0; i < 1000 && CountLines(output) < 501; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(write(stop[1], "x", 1), 1);
+  loop.join();
+  close(options.output_fd);
+  EXPECT_TRUE(result.stopped);
+  EXPECT_EQ(result.counts.estimates_out, 500);
+  EXPECT_TRUE(result.counts.Balanced()) << result.counts.Summary();
+  EXPECT_EQ(CountLines(output), 501);
+  close(stop[0]);
+  close(stop[1]);
+  std::remove(output.c_str());
+}
+
+TEST(FeedLoop, RefusedConnectionIsRetriedThenGivenUp) {
+  int port = 0;
+  {
+    ReplayServer server({});  // bound, then closed: nothing listens there afterwards
+    port = std::stoi(server.address().substr(10));
+  }
+  FeedLoopOptions options;
+  options.connect = "127.0.0.1:" + std::to_string(port);
+  options.max_reconnects = 2;
+  options.initial_backoff_s = 0.01;
+  options.status_interval_s = 0.0;
+  options.output_fd = open("/dev/null", O_WRONLY);
+  LiveTrackOptions track;
+  std::string out;
+  LiveTracker tracker(track, options.connect, &out);
+  const FeedLoopResult result = RunFeedLoop(options, &tracker);
+  close(options.output_fd);
+  EXPECT_EQ(result.connections, 0);
+  EXPECT_EQ(result.reconnect_attempts, 2);
+  EXPECT_EQ(result.counts.lines_in, 0);
+}
+
+// The reviewer's check through the binary: a feed with garbage, a cut, SIGTERM; exit 0 and
+// every estimate written.
+TEST(TrackCommand, SigtermFlushesAndExitsZero) {
+  std::string feed = testing::SbsFeed(100, 5);  // 500 positions
+  feed += "garbage\nMSG,3,1,1,4000aa,1,2023/11";   // a bad line and a cut-off one
+  ReplayServer server({feed}, /*hold_last=*/true);
+  const std::string output = TempPath("sigterm.csv");
+  const std::string connect = "--connect=" + server.address();
+  const std::string out_flag = "--output=" + output;
+  std::vector<std::string> args = {ADSBTRACK_BINARY, "track", connect, out_flag,
+                                   "--max_reconnects=0", "--status_every_s=0.2"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, ADSBTRACK_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  for (int i = 0; i < 1000 && CountLines(output) < 501; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(CountLines(output), 501);
+  std::remove(output.c_str());
+}
+
+}  // namespace
+}  // namespace adsbtrack
