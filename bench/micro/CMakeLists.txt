@@ -18,3 +18,8 @@ add_executable(oracle_benchmark oracle_benchmark.cc)
 target_link_libraries(oracle_benchmark PRIVATE adsbtrack_tuning benchmark::benchmark
                       adsbtrack_warnings)
 adsbtrack_depend_on_isa_modules(oracle_benchmark)
+# The live tracker from a loopback socket: lines/s, read -> written latency at 10,000
+# lines/s, memory over an hour of accelerated replay (docs/performance.md, "Live tracking").
+add_executable(track_benchmark track_benchmark.cc)
+target_link_libraries(track_benchmark PRIVATE adsbtrack_core benchmark::benchmark
+                      adsbtrack_warnings adsbtrack_inlining)
