@@ -38,9 +38,10 @@ target_compile_features(adsbtrack_core PUBLIC cxx_std_17)
 target_link_libraries(adsbtrack_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog Threads::Threads
   PRIVATE $<BUILD_INTERFACE:adsbtrack_warnings>)
-# RunImm's translation unit only (CMakeLists.txt, adsbtrack_inlining): on the readers the
+# RunImm's and the live tracker's (its stepper) translation units only (CMakeLists.txt,
+# adsbtrack_inlining; the live tracker's in-memory rate 276k -> 392k lines/s): on the readers the
 # raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
-set_source_files_properties(track_filter.cc PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(track_filter.cc live/live_tracker.cc PROPERTIES COMPILE_OPTIONS
                             "${ADSBTRACK_INLINING_OPTIONS}")
 # The revision compiled in (GitRevision's fallback) on its own translation unit, so that a
 # new commit recompiles this file only.
