@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -311,11 +312,13 @@ class Loop {
       s << "; " << static_cast<int64_t>((c.lines_in - interval_lines_) / interval_s)
         << " lines/s";
     }
+    s << std::fixed << std::setprecision(2);
     if (interval_latency_.count() > 0) {
       s << "; lag p99 " << interval_latency_.Quantile(0.99) * 1e3 << " ms";
     }
     if (std::isfinite(tracker_->feed_clock_s())) {
-      s << "; feed age " << WallClockS() - tracker_->feed_clock_s() << " s";
+      s << "; feed age " << std::setprecision(1) << WallClockS() - tracker_->feed_clock_s()
+        << " s";
     }
     return s.str();
   }
