@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "core/imm_track_stepper.h"
 #include "core/io/csv_table.h"
+#include "core/rnn/network.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_builder.h"
 
@@ -193,9 +194,12 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
   } else if (m == "rnn") {
     const rnn::RnnModel& model = *options_.model;
     const rnn::FeatureSet features = rnn::ModelFeatureSet(model, options_.model_source);
+    // One float copy of the weights for every aircraft (hidden 128: about 280 KB each).
+    std::shared_ptr<const rnn::NetworkWeightsF> weights =
+        std::make_shared<const rnn::NetworkWeightsF>(rnn::CastToFloat(model.weights));
     table_ = MakeTable<rnn::RnnNoiseProvider>(
         rnn::TrainedImmSettings(model, options_.model_source), options_.run, &writer_,
-        [&model, features] { return rnn::RnnNoiseProvider(model, features); });
+        [&model, features, weights] { return rnn::RnnNoiseProvider(model, features, weights); });
   } else {
     table_ = MakeTable<ConstantNoise>(p.settings, options_.run, &writer_,
                                       [p] { return ConstantNoise(p.noise); });

@@ -1,6 +1,7 @@
 #include "core/rnn/rnn_noise_provider.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/io/params_json.h"
@@ -55,7 +56,12 @@ ImmSettings TrainedImmSettings(const RnnModel& model, const std::string& source)
 }
 
 RnnNoiseProvider::RnnNoiseProvider(const RnnModel& model, FeatureSet features)
-    : weights_(CastToFloat(model.weights)),
+    : RnnNoiseProvider(model, features,
+                       std::make_shared<const NetworkWeightsF>(CastToFloat(model.weights))) {}
+
+RnnNoiseProvider::RnnNoiseProvider(const RnnModel& model, FeatureSet features,
+                                   std::shared_ptr<const NetworkWeightsF> weights)
+    : weights_(std::move(weights)),
       mapping_(model.sigma_mapping),
       window_(model.window),
       features_(features),
@@ -81,7 +87,7 @@ RnnNoiseProvider::RnnNoiseProvider(const RnnModel& model, FeatureSet features)
 }
 
 void RnnNoiseProvider::Reset() {
-  state_ = InitialState<float>(weights_.shape);
+  state_ = InitialState<float>(weights_->shape);
   noise_ = base_noise_;
   steps_ = 0;
 }
@@ -91,10 +97,10 @@ void RnnNoiseProvider::Observe(size_t, const CartesianSample& sample,
   ComputeFeatures(features_, sample.obs, filter.state().head<6>(),
                   filter.mode_probabilities()(kCjModel), &feature_);
   input_ = ((feature_ - mean_).cwiseProduct(inverse_std_)).cast<float>();
-  StepInto(weights_, input_, &state_, &workspace_);
+  StepInto(*weights_, input_, &state_, &workspace_);
   ++steps_;
   if (steps_ % window_ != 0) return;
-  const OutputVector<float> u = Heads(weights_, state_.h);
+  const OutputVector<float> u = Heads(*weights_, state_.h);
   noise_ = NoiseParameters<double>::FromFlat(mapping_.Sigmas(OutputVector<double>(u.cast<double>())));
 }
 

@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "core/flight.h"
@@ -68,6 +69,10 @@ class RnnNoiseProvider {
 
   // Throws std::invalid_argument when the features do not match the network's input_dim.
   RnnNoiseProvider(const RnnModel& model, FeatureSet features);
+  // The same with float weights converted once (CastToFloat(model.weights)) and shared by
+  // many providers: the live tracker's one per aircraft holds only its own LSTM state.
+  RnnNoiseProvider(const RnnModel& model, FeatureSet features,
+                   std::shared_ptr<const NetworkWeightsF> weights);
 
   const NoiseParameters<double>& NoiseFor(size_t, const CartesianSample&) const {
     return noise_;
@@ -79,7 +84,7 @@ class RnnNoiseProvider {
   int steps_since_reset() const { return steps_; }
 
  private:
-  NetworkWeightsF weights_;
+  std::shared_ptr<const NetworkWeightsF> weights_;  // immutable, shared
   SigmaMapping mapping_;
   int window_;
   FeatureSet features_;

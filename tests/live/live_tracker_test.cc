@@ -11,6 +11,8 @@
 #include "core/errors.h"
 #include "core/filter_job.h"
 #include "core/io/load_tracks.h"
+#include "core/rnn/model_file.h"
+#include "core/rnn/network.h"
 #include "tests/support/sbs_feed.h"
 
 namespace adsbtrack {
@@ -27,10 +29,29 @@ void Feed(LiveTracker* tracker, const std::string& text) {
   while (std::getline(in, line)) tracker->Line(line);
 }
 
+// A small untrained network (hidden 8) over the default parameters: its sigmas move with
+// its inputs, which is all the comparison needs.
+const rnn::RnnModel& SmallModel() {
+  static const rnn::RnnModel model = [] {
+    rnn::RnnModel m;
+    rnn::NetworkShape shape;
+    shape.hidden = 8;
+    shape.fc = 4;
+    m.weights = rnn::InitialiseWeights(shape, 5);
+    m.window = 3;
+    m.normalisation.mean = Eigen::VectorXd::Zero(6);
+    m.normalisation.std = Eigen::VectorXd::Constant(6, 5.0);
+    m.sigma_mapping.base_sigma = NoiseParameters<double>().Flat();
+    return m;
+  }();
+  return model;
+}
+
 std::string BatchCsv(const std::string& text, const std::string& method) {
   const LoadedTracks inputs = LoadTracksFromText(text, "feed.sbs", "sbs", LoadOptions());
   FilterRequest request;
   request.method = method;
+  request.model = &SmallModel();
   request.noise_estimate = false;  // the defaults: what the live tracker uses
   request.isa = isa::Isa::kPortable;
   std::ostringstream out;
@@ -41,6 +62,7 @@ std::string BatchCsv(const std::string& text, const std::string& method) {
 std::string LiveCsv(const std::string& text, const std::string& method) {
   LiveTrackOptions options;
   options.method = method;
+  options.model = &SmallModel();
   std::string out;
   LiveTracker tracker(options, "test", &out);
   out = tracker.Preamble();
@@ -61,7 +83,7 @@ std::string OneAircraftWithAGap() {
 
 TEST(LiveTracker, WritesTheBytesFilterWritesForOneAircraft) {
   const std::string text = OneAircraftWithAGap();
-  for (const std::string method : {"imm", "adaptive", "raw"}) {
+  for (const std::string method : {"imm", "adaptive", "rnn", "raw"}) {
     const std::string batch = BatchCsv(text, method);
     const std::string live = LiveCsv(text, method);
     ASSERT_EQ(std::count(live.begin(), live.end(), '\n'), 201) << method;
