@@ -28,7 +28,8 @@
 //     Otherwise the position waits: the next MSG,4 of that aircraft at t_v emits it (at t_p,
 //     with the new velocity) when t_v - t_p <= max_velocity_age_s. A waiting position that
 //     is superseded by a newer MSG,3, is too old for the next MSG,4, or is still waiting
-//     at the end of the file (Finish) or when its aircraft is dropped (DropSilent) is dropped and counted in positions_without_velocity.
+//     at the end of the input (Finish) or when its aircraft is dropped (DropSilent) is
+//     dropped and counted in positions_without_velocity.
 //   Each MSG,3 is used at most once; a velocity may serve several positions.
 //
 // WARNING 1: dump1090 writes the generated/logged date and time in the receiver's local

@@ -18,11 +18,6 @@
 
 namespace adsbtrack {
 
-// The raw method's stand-in provider: the stepper is not run, the observation is the row.
-struct RawObservation {
-  static constexpr bool kReportsSigmas = false;
-};
-
 // Every aircraft in view with its grid, provider and stepper. One virtual call per
 // message (Track); the filter step inside is the inlined stepper.
 class AircraftTable {
@@ -37,6 +32,11 @@ class AircraftTable {
 };
 
 namespace {
+
+// The raw method's stand-in provider: the stepper is not run, the observation is the row.
+struct RawObservation {
+  static constexpr bool kReportsSigmas = false;
+};
 
 template <class Provider, class MakeProvider>
 class AircraftTableOf : public AircraftTable {
@@ -104,7 +104,8 @@ class AircraftTableOf : public AircraftTable {
   size_t DropSilent(double before_t_s) override {
     size_t dropped = 0;
     for (auto it = aircraft_.begin(); it != aircraft_.end();) {
-      if (it->second.last_t_s < before_t_s) {
+      // NaN: an aircraft that never produced an estimate goes too.
+      if (!(it->second.last_t_s >= before_t_s)) {
         it = aircraft_.erase(it);
         ++dropped;
       } else {
