@@ -24,8 +24,13 @@ add_library(adsbtrack_core STATIC
   io/opensky_reader.cc
   io/params_json.cc
   io/read_report.cc
+  io/sbs_merger.cc
   io/sbs_reader.cc
   io/temporary_files.cc
+  live/estimate_line.cc
+  live/feed_loop.cc
+  live/live_counts.cc
+  live/live_tracker.cc
 )
 target_include_directories(adsbtrack_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:include/adsbtrack>)
@@ -36,9 +41,10 @@ target_link_libraries(adsbtrack_core
 # nlohmann-json is header-only and used by io/json.cc alone: nothing of it is in a public
 # header, so consumers of the installed package do not need it.
 target_link_libraries(adsbtrack_core PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# RunImm's translation unit only (CMakeLists.txt, adsbtrack_inlining): on the readers the
+# RunImm's and the live tracker's (its stepper) translation units only (CMakeLists.txt,
+# adsbtrack_inlining; the live tracker's in-memory rate 276k -> 392k lines/s): on the readers the
 # raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
-set_source_files_properties(track_filter.cc PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(track_filter.cc live/live_tracker.cc PROPERTIES COMPILE_OPTIONS
                             "${ADSBTRACK_INLINING_OPTIONS}")
 # The revision compiled in (GitRevision's fallback) on its own translation unit, so that a
 # new commit recompiles this file only.
