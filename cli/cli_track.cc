@@ -62,7 +62,10 @@ int RunTrackCommand() {
     std::string host, port;
     SplitHostPort(FLAGS_connect, &host, &port);
   }
-  if (!FLAGS_params.empty()) options.params = ReadImmParameters(FLAGS_params);
+  if (!FLAGS_params.empty()) {
+    options.params = ReadImmParameters(FLAGS_params);
+    options.params_given = true;
+  }
   std::optional<rnn::RnnModel> model;
   if (FLAGS_method == "rnn" && !FLAGS_model.empty()) {
     model = rnn::LoadModel(FLAGS_model);

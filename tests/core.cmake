@@ -12,6 +12,8 @@ adsbtrack_add_test(core_track_filter_test SOURCES core/track_filter_test.cc LIBS
 adsbtrack_add_test(core_kf6d_test SOURCES core/kf6d_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_real_dev_default_test SOURCES core/real_dev_default_test.cc
   LIBS adsbtrack_core)
+adsbtrack_add_test(core_online_track_noise_test SOURCES core/online_track_noise_test.cc
+  LIBS adsbtrack_core)
 adsbtrack_add_test(core_track_noise_estimate_test SOURCES core/track_noise_estimate_test.cc
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_csv_readers_test SOURCES core/csv_readers_test.cc LIBS adsbtrack_core)

@@ -13,6 +13,7 @@
 #include "core/imm_track_stepper.h"
 #include "core/io/csv_table.h"
 #include "core/rnn/network.h"
+#include "core/online_track_noise.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/track_builder.h"
 
@@ -201,9 +202,12 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
     table_ = MakeTable<rnn::RnnNoiseProvider>(
         rnn::TrainedImmSettings(model, options_.model_source), options_.run, &writer_,
         [&model, features, weights] { return rnn::RnnNoiseProvider(model, features, weights); });
-  } else {
+  } else if (options_.params_given) {
     table_ = MakeTable<ConstantNoise>(p.settings, options_.run, &writer_,
                                       [p] { return ConstantNoise(p.noise); });
+  } else {
+    table_ = MakeTable<OnlineTrackNoise>(p.settings, options_.run, &writer_,
+                                         [p] { return OnlineTrackNoise(p.noise); });
   }
 }
 

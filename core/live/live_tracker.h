@@ -10,10 +10,10 @@
 //   - otherwise the stepper steps (gap, divergence and non-finite restarts as in RunImm;
 //     a gap longer than gap_s re-initialises where `filter` would start a new segment) and
 //     the estimate is appended to the output buffer (estimate_line.h).
-// Methods: imm (constant parameters: given, or the documented defaults
-// NoiseParameters<double>(), what `filter` falls back to when a track is too short to
-// estimate its noise: a whole-track estimate needs the track's future), adaptive (the
-// same base), rnn (the model's base sigmas and IMM settings), raw (the observation). kf6d
+// Methods: imm (constant parameters when given; without them the causal noise estimate of
+// core/online_track_noise.h, `filter`'s whole-track estimate re-made every 30 messages from
+// the aircraft's last 600), adaptive (the given parameters or the documented defaults as
+// its base), rnn (the model's base sigmas and IMM settings), raw (the observation). kf6d
 // derives R and Q from the whole track and is not available live.
 //
 // Memory, O(aircraft in view): the feed clock c is the newest accepted position time,
@@ -46,6 +46,7 @@ inline constexpr std::size_t kMaxLineBytes = 4096;
 struct LiveTrackOptions {
   std::string method = "imm";       // raw | imm | adaptive | rnn
   ImmParameters params;             // imm, adaptive
+  bool params_given = false;        // false: imm estimates the noise online
   const rnn::RnnModel* model = nullptr;  // rnn
   std::string model_source;
   RunOptions run;                   // gap_s, divergence_steps

@@ -1,15 +1,23 @@
 // `filter` with no parameters on the real recorded tracks of ../shared/real-dev (real
 // trajectories as truth, synthetic noise): better than raw ADS-B and than kf6d (the traffic
-// library's KalmanFilter6D) on every flight. Skipped where that development set is absent.
+// library's KalmanFilter6D) on every flight; the live tracker's causal default
+// (core/online_track_noise.h) better than kf6d on the mean. Skipped where that development
+// set is absent. The figures are printed (docs/design.md quotes them).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/io/json.h"
+#include "core/io/load_tracks.h"
+#include "core/metrics.h"
+#include "core/online_track_noise.h"
+#include "core/track_filter.h"
 #include "tests/support/temp_dir_test.h"
 
 namespace {
@@ -30,7 +38,7 @@ class RealDevDefault : public adsbtrack::testing::TempDirTest {
   }
 };
 
-TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
+std::vector<fs::path> DevelopmentFlights() {
   const fs::path dev = fs::path(ADSBTRACK_SHARED_DIR) / "real-dev";
   std::vector<fs::path> flights;
   if (fs::is_directory(dev)) {
@@ -38,18 +46,47 @@ TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
       if (entry.path().extension() == ".csv") flights.push_back(entry.path());
     }
   }
-  if (flights.empty()) GTEST_SKIP() << dev << ": no development flights here";
+  std::sort(flights.begin(), flights.end());
+  return flights;
+}
+
+TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
+  const std::vector<fs::path> flights = DevelopmentFlights();
+  if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
   double sum_default_m = 0.0, sum_kf6d_m = 0.0;
   for (const fs::path& flight : flights) {
     const double default_m = FilterRmse(flight, "imm");
     const double kf6d_m = FilterRmse(flight, "kf6d");
     const double raw_m = FilterRmse(flight, "raw");
+    std::printf("%s: default %.2f m, kf6d %.2f m, raw %.2f m\n", flight.filename().c_str(),
+                default_m, kf6d_m, raw_m);
     EXPECT_LT(default_m, kf6d_m) << flight.filename();
     EXPECT_LT(default_m, raw_m) << flight.filename();
     sum_default_m += default_m;
     sum_kf6d_m += kf6d_m;
   }
   EXPECT_LT(sum_default_m, 0.9 * sum_kf6d_m);  // 25.63 against 29.76 m on the mean
+}
+
+TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
+  const std::vector<fs::path> flights = DevelopmentFlights();
+  if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
+  double sum_online_m = 0.0, sum_kf6d_m = 0.0;
+  for (const fs::path& flight : flights) {
+    const adsbtrack::LoadedTracks loaded =
+        adsbtrack::LoadTracks(flight.string(), "auto", adsbtrack::LoadOptions());
+    ASSERT_EQ(loaded.tracks.size(), 1u) << flight;
+    adsbtrack::OnlineTrackNoise provider;
+    const adsbtrack::FilterRun run = adsbtrack::RunImm(
+        loaded.tracks[0], adsbtrack::ImmSettings(), adsbtrack::RunOptions(), &provider);
+    const double online_m = adsbtrack::ComputeErrorMetrics(loaded.tracks[0], run).rmse_total_m;
+    const double kf6d_m = FilterRmse(flight, "kf6d");
+    std::printf("%s: live default %.2f m, kf6d %.2f m\n", flight.filename().c_str(), online_m,
+                kf6d_m);
+    sum_online_m += online_m;
+    sum_kf6d_m += kf6d_m;
+  }
+  EXPECT_LT(sum_online_m, 0.97 * sum_kf6d_m);  // 27.96 against 29.76 m on the mean
 }
 
 }  // namespace

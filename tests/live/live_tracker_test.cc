@@ -52,16 +52,18 @@ std::string BatchCsv(const std::string& text, const std::string& method) {
   FilterRequest request;
   request.method = method;
   request.model = &SmallModel();
-  request.noise_estimate = false;  // the defaults: what the live tracker uses
+  request.params = ImmParameters();  // the parameters LiveCsv gives the live tracker
   request.isa = isa::Isa::kPortable;
   std::ostringstream out;
   FilterTracks(inputs, request, out);
   return out.str();
 }
 
+// With the parameters given (the defaults), as `track --params=P.json` runs.
 std::string LiveCsv(const std::string& text, const std::string& method) {
   LiveTrackOptions options;
   options.method = method;
+  options.params_given = true;
   options.model = &SmallModel();
   std::string out;
   LiveTracker tracker(options, "test", &out);

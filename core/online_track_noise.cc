@@ -1,0 +1,40 @@
+#include "core/online_track_noise.h"
+
+#include "core/track_noise_estimate.h"
+
+namespace adsbtrack {
+
+OnlineTrackNoise::OnlineTrackNoise(const NoiseParameters<double>& defaults) : noise_(defaults) {
+  window_.reserve(kOnlineNoiseWindow);
+}
+
+void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmFilter<double>&) {
+  if (window_.size() < static_cast<size_t>(kOnlineNoiseWindow)) {
+    window_.push_back({sample.t_s, sample.obs});
+  } else {
+    window_[next_] = {sample.t_s, sample.obs};
+    next_ = (next_ + 1) % window_.size();
+  }
+  ++since_estimate_;
+  const bool first = estimates_ == 0 && window_.size() >= static_cast<size_t>(kOnlineFirstEstimate);
+  if (!first && since_estimate_ < kOnlineReestimateEvery) return;
+  if (window_.size() < static_cast<size_t>(kOnlineFirstEstimate)) return;
+  CartesianTrack recent;  // the window in time order: oldest at next_ once it is full
+  recent.samples.resize(window_.size());
+  for (size_t i = 0; i < window_.size(); ++i) {
+    const Message& m = window_[(next_ + i) % window_.size()];
+    recent.samples[i].t_s = m.t_s;
+    recent.samples[i].obs = m.obs;
+  }
+  noise_ = EstimateTrackNoise(recent).noise;
+  since_estimate_ = 0;
+  ++estimates_;
+}
+
+void OnlineTrackNoise::Reset() {
+  window_.clear();
+  next_ = 0;
+  since_estimate_ = 0;
+}
+
+}  // namespace adsbtrack

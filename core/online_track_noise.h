@@ -1,0 +1,58 @@
+// The truth-free noise estimate of `filter`'s default (core/track_noise_estimate.h) made
+// causal, for live tracking (`adsbtrack track` without --params): a provider for
+// ImmTrackStepper / RunImm (core/track_filter.h's provider concept) that re-estimates the
+// noise from the aircraft's own recent messages while it flies.
+//
+//   - messages 1 .. kOnlineFirstEstimate-1 of an aircraft: the documented defaults
+//     (NoiseParameters<double>(), the peer reference's 10 m / 1 m/s);
+//   - then every kOnlineReestimateEvery messages: EstimateTrackNoise over the last
+//     kOnlineNoiseWindow messages (a ring buffer), so R and Q follow the receiver and the
+//     aircraft with no look-ahead: the sigmas in force at message k come from messages < k;
+//   - a restart (gap, divergence, non-finite) empties the window, as third differences must
+//     not span a gap, and keeps the estimate in force (the aircraft is the same).
+//
+// Memory: kOnlineNoiseWindow x (t_s + 6 observations) = 33.6 KB per aircraft in view.
+// Cost: one estimate over the window (about 40 us) every 30 messages.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/flight.h"
+#include "core/imm_filter.h"
+#include "core/noise_parameters.h"
+
+namespace adsbtrack {
+
+inline constexpr int kOnlineNoiseWindow = 600;     // messages (10 min at 1 Hz)
+inline constexpr int kOnlineFirstEstimate = 30;    // messages before the first estimate
+inline constexpr int kOnlineReestimateEvery = 30;  // messages between estimates
+
+class OnlineTrackNoise {
+ public:
+  static constexpr bool kReportsSigmas = false;
+
+  explicit OnlineTrackNoise(const NoiseParameters<double>& defaults = NoiseParameters<double>());
+
+  const NoiseParameters<double>& NoiseFor(size_t, const CartesianSample&) const { return noise_; }
+  void Observe(size_t k, const CartesianSample& sample, const ImmFilter<double>& filter);
+  void Reset();
+
+  // The sigmas in force and how many estimates have been made.
+  const NoiseParameters<double>& noise() const { return noise_; }
+  int estimates() const { return estimates_; }
+
+ private:
+  struct Message {
+    double t_s;
+    Vector6d obs;
+  };
+
+  NoiseParameters<double> noise_;
+  std::vector<Message> window_;  // ring buffer of the last kOnlineNoiseWindow messages
+  size_t next_ = 0;              // where the next message goes once the window is full
+  int since_estimate_ = 0;       // messages since the last estimate (or the restart)
+  int estimates_ = 0;
+};
+
+}  // namespace adsbtrack

@@ -1,0 +1,100 @@
+// The causal noise estimate of `track`'s default (core/online_track_noise.h).
+#include "core/online_track_noise.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/track_filter.h"
+#include "core/track_noise_estimate.h"
+
+namespace adsbtrack {
+namespace {
+
+// A turning 1 Hz track with white position noise `sigma_m` and velocity noise 0.5 m/s.
+CartesianTrack NoisyTrack(double sigma_m, int steps, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  CartesianTrack track;
+  for (int k = 0; k < steps; ++k) {
+    const double t = k, w = 0.02;
+    CartesianSample sample;
+    sample.t_s = t;
+    sample.truth << 7500.0 * std::sin(w * t), 7500.0 * (1.0 - std::cos(w * t)), 1000.0,
+        150.0 * std::cos(w * t), 150.0 * std::sin(w * t), 0.0;
+    sample.has_truth = true;
+    sample.obs = sample.truth;
+    for (int j = 0; j < 3; ++j) sample.obs(j) += sigma_m * unit(rng);
+    for (int j = 3; j < 6; ++j) sample.obs(j) += 0.5 * unit(rng);
+    track.samples.push_back(sample);
+  }
+  return track;
+}
+
+CartesianTrack Slice(const CartesianTrack& track, size_t begin, size_t end) {
+  CartesianTrack part;
+  part.samples.assign(track.samples.begin() + static_cast<std::ptrdiff_t>(begin),
+                      track.samples.begin() + static_cast<std::ptrdiff_t>(end));
+  return part;
+}
+
+TEST(OnlineTrackNoise, StartsOnTheDefaultsAndEstimatesFromTheLastWindowOnly) {
+  const CartesianTrack track = NoisyTrack(40.0, 2000, 3);
+  const ImmFilter<double> unused{ImmSettings()};
+  OnlineTrackNoise provider;
+  const NoiseParameters<double> defaults;
+  for (int k = 0; k < kOnlineFirstEstimate - 1; ++k) {
+    provider.Observe(k, track.samples[k], unused);
+  }
+  EXPECT_EQ(provider.estimates(), 0);
+  EXPECT_EQ(provider.noise().r_sigma, defaults.r_sigma);
+  provider.Observe(kOnlineFirstEstimate - 1, track.samples[kOnlineFirstEstimate - 1], unused);
+  EXPECT_EQ(provider.estimates(), 1);
+  EXPECT_EQ(provider.noise().r_sigma,
+            EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate)).noise.r_sigma);
+  // After 1500 messages (an estimate falls due at 1500), the window is messages 900..1499.
+  for (size_t k = kOnlineFirstEstimate; k < 1500; ++k) provider.Observe(k, track.samples[k], unused);
+  const TrackNoiseEstimate last = EstimateTrackNoise(Slice(track, 1500 - kOnlineNoiseWindow, 1500));
+  EXPECT_EQ(provider.noise().r_sigma, last.noise.r_sigma);
+  EXPECT_EQ(provider.noise().sigma_vw, last.noise.sigma_vw);
+  EXPECT_NEAR(provider.noise().r_sigma(0), 40.0, 4.0);
+}
+
+TEST(OnlineTrackNoise, ARestartEmptiesTheWindowAndKeepsTheEstimate) {
+  const CartesianTrack track = NoisyTrack(25.0, 400, 5);
+  const ImmFilter<double> unused{ImmSettings()};
+  OnlineTrackNoise provider;
+  for (size_t k = 0; k < 300; ++k) provider.Observe(k, track.samples[k], unused);
+  const NoiseParameters<double> before = provider.noise();
+  const int estimates = provider.estimates();
+  provider.Reset();
+  EXPECT_EQ(provider.noise().r_sigma, before.r_sigma);
+  for (size_t k = 300; k < 300 + kOnlineFirstEstimate - 1; ++k) {
+    provider.Observe(k, track.samples[k], unused);
+  }
+  EXPECT_EQ(provider.estimates(), estimates);  // no estimate across the restart yet
+  provider.Observe(329, track.samples[329], unused);
+  EXPECT_EQ(provider.noise().r_sigma, EstimateTrackNoise(Slice(track, 300, 330)).noise.r_sigma);
+}
+
+TEST(OnlineTrackNoise, FiltersBetterThanTheFixedDefaultsWithoutLookingAhead) {
+  const CartesianTrack track = NoisyTrack(60.0, 1500, 7);
+  const ImmSettings settings;
+  ConstantNoise fixed{NoiseParameters<double>()};
+  OnlineTrackNoise online;
+  const FilterRun fixed_run = RunImm(track, settings, RunOptions(), &fixed);
+  const FilterRun online_run = RunImm(track, settings, RunOptions(), &online);
+  // Causal: the rows before message k are those of the track cut at k.
+  OnlineTrackNoise prefix_provider;
+  const FilterRun prefix = RunImm(Slice(track, 0, 700), settings, RunOptions(), &prefix_provider);
+  for (size_t k = 0; k < 700; ++k) ASSERT_EQ(prefix.rows[k].state, online_run.rows[k].state) << k;
+  double fixed_sq = 0.0, online_sq = 0.0;
+  for (size_t k = 100; k < track.samples.size(); ++k) {
+    fixed_sq += (fixed_run.rows[k].state.head<3>() - track.samples[k].truth.head<3>()).squaredNorm();
+    online_sq += (online_run.rows[k].state.head<3>() - track.samples[k].truth.head<3>()).squaredNorm();
+  }
+  EXPECT_LT(online_sq, 0.8 * fixed_sq);
+}
+
+}  // namespace
+}  // namespace adsbtrack
