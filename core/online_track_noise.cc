@@ -19,7 +19,9 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
   const bool first = estimates_ == 0 && window_.size() >= static_cast<size_t>(kOnlineFirstEstimate);
   if (!first && since_estimate_ < kOnlineReestimateEvery) return;
   if (window_.size() < static_cast<size_t>(kOnlineFirstEstimate)) return;
-  CartesianTrack recent;  // the window in time order: oldest at next_ once it is full
+  // The window in time order (oldest at next_ once it is full), in one scratch track per
+  // thread: no allocation per estimate, and no copy of the track per aircraft.
+  thread_local CartesianTrack recent;
   recent.samples.resize(window_.size());
   for (size_t i = 0; i < window_.size(); ++i) {
     const Message& m = window_[(next_ + i) % window_.size()];
