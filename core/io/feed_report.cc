@@ -64,10 +64,34 @@ void ValidateFeedReadOptions(const FeedReadOptions& options) {
   }
 }
 
+namespace {
+
+// `what` quotes the input's own bytes: control and non-ASCII bytes are written as \xNN so
+// that a binary line cannot garble the log or a terminal (SBS-1 is ASCII).
+std::string Printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte >= 0x7f) {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out.push_back(kHex[byte >> 4]);
+      out.push_back(kHex[byte & 0xf]);
+    } else {
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void SkipRecorder::Skip(int line, SkipReason reason, std::string_view field,
-                        std::string_view what) {
+                        std::string_view raw_what) {
+  const std::string what = Printable(raw_what);
   if (options_.strict && reason != SkipReason::kMissingValue) {
-    throw InputError(report_->source, line, std::string(field), std::string(what));
+    throw InputError(report_->source, line, std::string(field), what);
   }
   SkipTally& tally = report_->skipped[static_cast<std::size_t>(reason)];
   ++tally.count;
@@ -75,8 +99,7 @@ void SkipRecorder::Skip(int line, SkipReason reason, std::string_view field,
   if (reason == SkipReason::kMissingValue) return;
   if (warnings_printed_ < options_.max_line_warnings) {
     ++warnings_printed_;
-    LOG(WARNING) << InputError::Format(report_->source, line, std::string(field),
-                                       std::string(what));
+    LOG(WARNING) << InputError::Format(report_->source, line, std::string(field), what);
   } else {
     ++warnings_suppressed_;
   }

@@ -269,6 +269,21 @@ TEST(SbsReader, FileWithoutUsableRecordsIsAnInputError) {
   EXPECT_THROW(ReadSbsFile("/nonexistent/dir/feed.sbs", {}), InputError);
 }
 
+TEST(SbsReader, QuotesBinaryBytesOfABadLineAsHex) {
+  SbsReadOptions strict;
+  strict.feed.strict = true;
+  try {
+    Read(std::string("\x01\xff junk,1\n", 10) + Msg3("ABCDEF", 0.5, "10000", "52.0", "5.0"),
+         nullptr, strict);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("test.sbs:1: record type: '\\x01\\xff junk'"), std::string::npos)
+        << message;
+    EXPECT_EQ(message.find('\x01'), std::string::npos);
+  }
+}
+
 TEST(SbsReader, AcceptsCrlfLikeDump1090Writes) {
   std::string lf = Msg4("ABCDEF", 0.0, "200", "90", "0");
   for (int i = 1; i < 5; ++i) {
