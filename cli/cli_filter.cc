@@ -18,12 +18,17 @@
 #include "core/rnn/model_file.h"
 
 DEFINE_string(method, "imm",
-              "raw | imm | rnn | adaptive | kf6d (the traffic library's KalmanFilter6D)");
+              "raw | imm | rnn | adaptive | kf6d (the traffic library's KalmanFilter6D) | "
+              "kf6d-smoother (its KalmanSmoother6D, backward index aligned)");
 DEFINE_string(metrics, "", "write the error figures (with truth) and filter health to this JSON");
 DEFINE_string(model, "", "RNN model file (for --method=rnn)");
 DEFINE_bool(noise_estimate, true,
             "without --params (imm, adaptive): estimate the observation noise from each track "
             "(core/track_noise_estimate.h); false: the documented default parameters");
+
+DEFINE_bool(smooth, false,
+            "imm, adaptive: smooth each segment (between restarts) with the fixed-interval "
+            "IMM smoother (core/imm_smoother.h) and write the smoothed estimates");
 
 namespace adsbtrack {
 
@@ -50,6 +55,8 @@ int RunFilterCommand() {
   }
   request.run.gap_s = FLAGS_gap_s;
   request.noise_estimate = FLAGS_noise_estimate;
+  request.smooth = FLAGS_smooth;
+  ValidateFilterRequest(request);
   request.isa = isa::IsaFromEnvironment();
 
   LoadOptions load_options;

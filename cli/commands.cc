@@ -25,7 +25,7 @@ const std::vector<Command>& AllCommands() {
        "runs one filter over one flight (or every aircraft of a feed) and writes the "
        "estimates; with truth columns, --metrics writes the error figures",
        {"input", "output", "method", "params", "model", "metrics", "format",
-        "central_meridian_deg", "gap_s", "strict", "noise_estimate"},
+        "central_meridian_deg", "gap_s", "strict", "noise_estimate", "smooth"},
        &RunFilterCommand},
       {"tune",
        "tune --input=CSV[,CSV...] --output=JSON [--objective=rmse|likelihood] [--params=JSON] "

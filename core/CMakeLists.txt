@@ -8,6 +8,7 @@ add_library(adsbtrack_core STATIC
   metrics.cc
   track_builder.cc
   track_filter.cc
+  track_smoother.cc
   track_noise_estimate.cc
   io/atomic_file.cc
   io/file_guard.cc

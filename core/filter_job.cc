@@ -10,6 +10,7 @@
 #include "core/kf6d.h"
 #include "core/metrics.h"
 #include "core/rnn/rnn_noise_provider.h"
+#include "core/track_smoother.h"
 
 namespace adsbtrack {
 namespace {
@@ -23,6 +24,8 @@ isa::Isa RunTrack(const FilterRequest& request, const CartesianTrack& track,
     RunRaw(track, run, progress);
   } else if (method == "kf6d") {  // its R and Q come from the track itself (core/kf6d.h)
     RunKf6d(track, run, progress);
+  } else if (method == "kf6d-smoother") {
+    RunKf6dSmoother(track, run, progress);
   } else if (method == "rnn") {  // the model carries its base sigmas and IMM settings
     const rnn::RnnModel& model = *request.model;
     rnn::RunRnnFilter(track, model, rnn::ModelFeatureSet(model, request.model_source),
@@ -30,7 +33,14 @@ isa::Isa RunTrack(const FilterRequest& request, const CartesianTrack& track,
                       progress);
   } else if (method == "adaptive") {
     AdaptiveObservationNoise provider(params.noise, params.settings);
-    RunImm(track, params.settings, request.run, &provider, run, progress);
+    if (request.smooth) {
+      RunImmSmoother(track, params.settings, request.run, &provider, run, progress);
+    } else {
+      RunImm(track, params.settings, request.run, &provider, run, progress);
+    }
+  } else if (request.smooth) {  // imm: the portable core records what the smoother needs
+    ConstantNoise provider(params.noise);
+    RunImmSmoother(track, params.settings, request.run, &provider, run, progress);
   } else {
     return isa::RunConstantImm(request.isa, track, params.settings, request.run, params.noise,
                                run, progress);
@@ -50,8 +60,10 @@ Json SigmasJson(const double* values, int count) {
 }  // namespace
 
 void ValidateFilterMethod(const std::string& m) {
-  if (m != "raw" && m != "imm" && m != "adaptive" && m != "rnn" && m != "kf6d") {
-    throw UsageError("--method must be raw, imm, rnn, adaptive or kf6d (got '" + m + "')");
+  if (m != "raw" && m != "imm" && m != "adaptive" && m != "rnn" && m != "kf6d" &&
+      m != "kf6d-smoother") {
+    throw UsageError("--method must be raw, imm, rnn, adaptive, kf6d or kf6d-smoother (got '" +
+                     m + "')");
   }
 }
 
@@ -59,6 +71,10 @@ void ValidateFilterRequest(const FilterRequest& request) {
   ValidateFilterMethod(request.method);
   const std::string& m = request.method;
   if (m == "rnn" && request.model == nullptr) throw UsageError("--method=rnn needs --model=FILE");
+  if (request.smooth && m != "imm" && m != "adaptive") {
+    throw UsageError("--smooth applies to --method=imm or adaptive (got '" + m +
+                     "'; kf6d's smoother is --method=kf6d-smoother)");
+  }
 }
 
 FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& request,
@@ -144,6 +160,10 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
     json.Set("estimated_noise", per_track);
   } else if (request.method == "imm" || request.method == "adaptive") {
     json.Set("parameters", Json("defaults"));
+  }
+  if (request.smooth) {
+    json.Set("smoothed", Json(true));
+    json.Set("smoother", Json("IMM fixed-interval RTS smoother (Kim 1994), core/imm_smoother.h"));
   }
   json.Set("isa", Json(isa::IsaName(result.isa_used)));
   json.Set("tracks", Json(static_cast<int>(inputs.tracks.size())));

@@ -1,6 +1,7 @@
 // The work of `adsbtrack filter` on loaded tracks, shared by the command line and the
 // Python module (python/), so both give the same estimates to the last bit:
-//   - methods raw | imm | adaptive | rnn | kf6d on every track, in order;
+//   - methods raw | imm | adaptive | rnn | kf6d | kf6d-smoother on every track, in order;
+//   - with smooth, imm and adaptive write the IMM smoother's estimates (core/track_smoother.h);
 //   - without parameters, imm and adaptive take each track's own noise estimate
 //     (core/track_noise_estimate.h) unless noise_estimate is false (then the defaults);
 //   - the estimate CSV (core/io/estimate_csv.h) written while the tracks are filtered: a
@@ -32,6 +33,9 @@ struct FilterRequest {
   RunOptions run;
   bool noise_estimate = true;
   isa::Isa isa = isa::Isa::kAuto;           // the constant-noise IMM's instruction set
+  // imm, adaptive: each segment smoothed after it is filtered (core/track_smoother.h);
+  // the estimates written are the smoothed ones.
+  bool smooth = false;
 };
 
 struct FilterResult {
@@ -42,7 +46,8 @@ struct FilterResult {
 
 // Throws UsageError unless `method` is one of the five.
 void ValidateFilterMethod(const std::string& method);
-// Throws UsageError for an unknown method or rnn without a model.
+// Throws UsageError for an unknown method, rnn without a model, or smooth with a method
+// other than imm and adaptive.
 void ValidateFilterRequest(const FilterRequest& request);
 
 // Filters every track and writes the estimate CSV to `out`.

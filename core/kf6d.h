@@ -42,4 +42,16 @@ void RunKf6d(const CartesianTrack& track, FilterRun* run, RowProgress* progress 
              Kf6dNoise* noise = nullptr);
 FilterRun RunKf6d(const CartesianTrack& track, Kf6dNoise* noise = nullptr);
 
+// kf6d-smoother: traffic's KalmanSmoother6D with its backward index aligned (as
+// ../shared/peers/traffic_kf6d.py --smooth --aligned): the forward pass above; a backward
+// pass with A = I - I(k=3) over rows n-1 .. 0, started from the forward pass's last state
+// with 100 times its covariance (row n-1 only initialises it), with the same Q, R and fault
+// replacement; at every row the information-weighted fusion of the two,
+//   x = (P1^-1 + P2^-1)^-1 (P1^-1 x1 + P2^-1 x2) = x1 + P1 (P1 + P2)^-1 (x2 - x1),
+// computed in the second form (one LLT of P1 + P2). (traffic's own index keeps at row k the
+// backward estimate that has used row k + 1 and not row k.) Gated messages are the forward
+// pass's.
+void RunKf6dSmoother(const CartesianTrack& track, FilterRun* run,
+                     RowProgress* progress = nullptr);
+
 }  // namespace adsbtrack

@@ -25,3 +25,4 @@ adsbtrack_add_test(core_huge_page_allocator_test
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_cli_help_test SOURCES core/cli_help_test.cc LIBS adsbtrack_core)
 add_dependencies(core_cli_help_test adsbtrack)
+adsbtrack_add_test(core_imm_smoother_test SOURCES core/imm_smoother_test.cc LIBS adsbtrack_core)

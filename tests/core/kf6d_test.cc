@@ -60,6 +60,28 @@ TEST(Kf6d, ReproducesTheTrafficPeerOnTheCommittedTestFlight) {
   EXPECT_NEAR(metrics.rmse_total_m, 5.750, 0.005 * 5.750);
 }
 
+TEST(Kf6dSmoother, ReproducesTheAlignedTrafficPeerOnTheCommittedTestFlight) {
+  // traffic_kf6d.py --smooth --aligned on data/uav10/flight10.csv: 4.42 m (its tangent
+  // plane; here the dataset's grid), below the filter's 5.75 m.
+  const DatasetManifest manifest =
+      ReadDatasetManifest(ADSBTRACK_SOURCE_DIR "/data/uav10/dataset.json");
+  const CartesianTrack track = LoadDatasetTrack(manifest, manifest.Split("test").front());
+  FilterRun run;
+  RunKf6dSmoother(track, &run);
+  ASSERT_EQ(run.rows.size(), track.samples.size());
+  const ErrorMetrics metrics = ComputeErrorMetrics(track, run);
+  EXPECT_NEAR(metrics.rmse_total_m, 4.42, 0.01 * 4.42);
+  // At the last row the backward pass has only its initial state, the forward one (with
+  // 100 times the covariance): the fused estimate is the forward one.
+  const FilterRun forward = RunKf6d(track);
+  EXPECT_EQ(run.rows.back().state, forward.rows.back().state);
+  EXPECT_LT(metrics.rmse_total_m, ComputeErrorMetrics(track, forward).rmse_total_m);
+  for (const EstimateRow& row : run.rows) {
+    EXPECT_TRUE(EstimateIsFinite(row));
+    EXPECT_TRUE((row.variance.array() > 0.0).all());
+  }
+}
+
 TEST(Kf6d, NoiseIsTheRollingResidualSpreadAndQAFixedFractionOfIt) {
   const CartesianTrack track = StraightTrack(200);
   const Kf6dNoise noise = Kf6dNoiseFromTrack(track);
