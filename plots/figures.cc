@@ -173,7 +173,10 @@ std::string MethodDisplayName(const std::string& method) {
       {"oracle", "IMM-KF (oracle)"},
       {"oracle-tv", "IMM-KF (oracle, time-varying)"},
       {"adaptive", "adaptive IMM-KF"},
-      {"rnn", "RNN-IMM-KF"}};
+      {"rnn", "RNN-IMM-KF"},
+      {"kf6d-smoother", "traffic KalmanSmoother6D (aligned)"},
+      {"empirical-smoother", "IMM smoother (empirical)"},
+      {"oracle-smoother", "IMM smoother (oracle)"}};
   const auto it = kNames.find(method);
   return it == kNames.end() ? method : it->second;
 }

@@ -35,8 +35,10 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 const std::vector<std::string>& MethodNames() {
-  static const std::vector<std::string> kMethods = {"raw",       "kf6d",     "empirical", "oracle",
-                                                    "oracle-tv", "adaptive", "rnn"};
+  // The smoothers after the filters: offline methods (every message for every estimate).
+  static const std::vector<std::string> kMethods = {
+      "raw",      "kf6d", "empirical",     "oracle",
+      "oracle-tv", "adaptive", "rnn", "kf6d-smoother", "empirical-smoother", "oracle-smoother"};
   return kMethods;
 }
 

@@ -10,6 +10,7 @@
 #include "core/io/params_json.h"
 #include "core/kf6d.h"
 #include "core/rnn/rnn_noise_provider.h"
+#include "core/track_smoother.h"
 #include "tuning/oracle.h"
 
 namespace adsbtrack {
@@ -52,6 +53,22 @@ FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
     for (int i = 0; i < 6; ++i) r_sigma.push_back(std::sqrt(noise.r(i, i)));
     ran_with.Set("r_sigma", Json::ArrayOf(r_sigma));
     ran_with.Set("q_over_r", Json(0.1));
+  } else if (method == "kf6d-smoother") {
+    const Kf6dNoise noise = Kf6dNoiseFromTrack(track);
+    RunKf6dSmoother(track, &run);
+    ran_with = Json::Object();
+    std::vector<double> r_sigma;
+    for (int i = 0; i < 6; ++i) r_sigma.push_back(std::sqrt(noise.r(i, i)));
+    ran_with.Set("r_sigma", Json::ArrayOf(r_sigma));
+    ran_with.Set("q_over_r", Json(0.1));
+  } else if (method == "empirical-smoother" || method == "oracle-smoother") {
+    const bool empirical = method == "empirical-smoother";
+    const ImmParameters& p =
+        Need(empirical ? inputs.empirical : inputs.oracle, method);
+    ConstantNoise provider(p.noise);
+    RunImmSmoother(track, p.settings, options, &provider, &run);
+    ran_with = ImmParametersToJson(p);
+    ran_with.Set("smoother", Json("core/imm_smoother.h"));
   } else if (method == "empirical" || method == "cv" || method == "oracle") {
     const ImmParameters& p = Need(method == "empirical" ? inputs.empirical
                                   : method == "cv"      ? inputs.cv
@@ -99,7 +116,12 @@ std::string MethodDefinition(const std::string& method) {
       {"adaptive", "IMM-KF, R by residual covariance matching, Q and the starting R from "
                    "empirical"},
       {"rnn", "RNN-enhanced IMM-KF: an LSTM sets the 12 sigmas per window, trained on the "
-              "training flights, its epoch selected on validation"}};
+              "training flights, its epoch selected on validation"},
+      {"kf6d-smoother", "the traffic library's KalmanSmoother6D (kf6d forward, a backward pass, "
+                        "their information-weighted fusion), its backward index aligned"},
+      {"empirical-smoother", "the IMM fixed-interval smoother (filter --smooth) over the "
+                             "empirical IMM-KF: offline, every message used for every estimate"},
+      {"oracle-smoother", "the IMM fixed-interval smoother over the oracle IMM-KF (hindsight)"}};
   for (const auto& [name, definition] : kDefinitions) {
     if (name == method) return definition;
   }

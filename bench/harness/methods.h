@@ -10,6 +10,9 @@
 //   oracle-tv  IMM-KF with the simulator's true per-message R and Q fitted given it
 //   adaptive   IMM-KF, R by residual covariance matching, Q and starting R from empirical
 //   rnn        the RNN-enhanced IMM-KF
+//   kf6d-smoother       traffic's KalmanSmoother6D, backward index aligned (core/kf6d.h)
+//   empirical-smoother  the IMM smoother (core/imm_smoother.h) over the empirical IMM-KF
+//   oracle-smoother     the IMM smoother over the oracle IMM-KF
 #pragma once
 
 #include <string>

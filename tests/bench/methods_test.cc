@@ -10,6 +10,7 @@
 
 #include "core/imm_filter.h"
 #include "core/kalman.h"
+#include "core/metrics.h"
 #include "core/models/constant_velocity.h"
 #include "tuning/synthetic_track.h"
 
@@ -63,6 +64,26 @@ TEST(CvOnly, DiffersFromTheImmOnAManoeuvringTrack) {
     EXPECT_EQ(cv_run.rows[k].mu(1), 0.0);
   }
   EXPECT_GT(largest, 1e-3);
+}
+
+TEST(RunMethod, TheSmoothersBeatTheirFiltersOnAManoeuvringTrack) {
+  const CartesianTrack track = ManoeuvringTrack();
+  const ImmParameters imm;
+  MethodInputs inputs;
+  inputs.empirical = &imm;
+  inputs.oracle = &imm;
+  auto rmse = [&](const std::string& method) {
+    Json params;
+    const FilterRun run = RunMethod(method, track, inputs, RunOptions(), &params);
+    EXPECT_EQ(run.rows.size(), track.samples.size()) << method;
+    EXPECT_TRUE(params.is_object()) << method;
+    return ComputeErrorMetrics(track, run).rmse_total_m;
+  };
+  EXPECT_LT(rmse("empirical-smoother"), rmse("empirical"));
+  EXPECT_LT(rmse("oracle-smoother"), rmse("oracle"));
+  EXPECT_LT(rmse("kf6d-smoother"), rmse("kf6d"));
+  EXPECT_FALSE(MethodDefinition("empirical-smoother").empty());
+  EXPECT_FALSE(MethodDefinition("kf6d-smoother").empty());
 }
 
 TEST(RunMethod, RefusesAMethodWithoutItsInputs) {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/io/json.h"
 #include "tests/support/temp_dir_test.h"
 
 namespace {
@@ -96,6 +97,36 @@ TEST_F(FilterCli, NonStochasticTransitionIsRefused) {
   EXPECT_EQ(Run("filter --input=" + input + " --output=" + (dir_ / "o.csv").string() +
                     " --params=" + params, &err), 2);
   EXPECT_NE(err.find("trans"), std::string::npos) << err;
+}
+
+TEST_F(FilterCli, SmoothWritesTheSmoothedEstimatesAndSaysSo) {
+  // flight10 of uav10: the smoother below the filter, and the same estimate columns.
+  const std::string input = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10/flight10.csv";
+  auto run = [&](const std::string& extra, const std::string& name) {
+    std::string err;
+    EXPECT_EQ(Run("filter --input=" + input + " --output=" + (dir_ / (name + ".csv")).string() +
+                  " --metrics=" + (dir_ / (name + ".json")).string() + extra, &err), 0)
+        << err;
+    return adsbtrack::Json::ParseFile((dir_ / (name + ".json")).string());
+  };
+  const adsbtrack::Json filtered = run("", "filtered");
+  const adsbtrack::Json smoothed = run(" --smooth", "smoothed");
+  const adsbtrack::Json kf6d_smoothed = run(" --method=kf6d-smoother", "kf6d_smoother");
+  EXPECT_EQ(filtered.Find("smoothed"), nullptr);
+  ASSERT_NE(smoothed.Find("smoothed"), nullptr);
+  EXPECT_LT(smoothed.Find("rmse_total_m")->number(),
+            0.8 * filtered.Find("rmse_total_m")->number());  // 2.77 against 4.03 m
+  EXPECT_LT(smoothed.Find("rmse_total_m")->number(),
+            kf6d_smoothed.Find("rmse_total_m")->number());  // against 4.42 m
+  std::ifstream a(dir_ / "filtered.csv"), b(dir_ / "smoothed.csv");
+  std::string header_a, header_b;
+  std::getline(a, header_a);
+  std::getline(b, header_b);
+  EXPECT_EQ(header_a, header_b);
+  std::string err;
+  EXPECT_EQ(Run("filter --input=" + input + " --output=" + (dir_ / "x.csv").string() +
+                " --method=kf6d --smooth", &err), 2);
+  EXPECT_NE(err.find("--smooth"), std::string::npos) << err;
 }
 
 TEST_F(FilterCli, UsageErrorsAreExitTwo) {

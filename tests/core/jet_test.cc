@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/imm_filter.h"
+#include "core/imm_smoother.h"
 
 namespace adsbtrack {
 
@@ -88,6 +89,63 @@ TEST(ImmJet, LossGradientMatchesCentralDifferences) {
     const double numeric =
         (-shifted(2 * h) + 8 * shifted(h) - 8 * shifted(-h) + shifted(-2 * h)) / (12 * h);
     EXPECT_NEAR(loss.v(i), numeric, 1e-6 * std::max(1.0, std::fabs(numeric))) << "sigma " << i;
+  }
+}
+
+// The smoother is the same templated code: the mean squared position error of the
+// smoothed track differentiates through it (Jet against central differences).
+template <typename T>
+T SmoothedLoss(const std::vector<Sample>& track,
+               const Eigen::Matrix<T, kThetaSize, 1>& log_sigma) {
+  using std::exp;
+  Eigen::Matrix<T, kThetaSize, 1> sigma;
+  for (int i = 0; i < kThetaSize; ++i) sigma(i) = exp(log_sigma(i));
+  const NoiseParameters<T> noise = NoiseParameters<T>::FromFlat(sigma);
+  ImmSettings settings;
+  settings.trans << 0.9, 0.1, 0.2, 0.8;
+  ImmFilter<T> filter(settings);
+  std::vector<ImmSmootherInput<T>> steps(track.size());
+  for (size_t k = 0; k < track.size(); ++k) {
+    const ObsVector<T> obs = track[k].obs.cast<T>();
+    if (k == 0) {
+      filter.Initialize(obs, noise);
+    } else {
+      filter.Step(T(track[k].dt_s), obs, noise);
+    }
+    steps[k].filtered = filter.filter_state();
+    steps[k].dt_s = T(track[k].dt_s);
+    steps[k].noise = noise;
+  }
+  std::vector<ImmSmoothedState<T>> smoothed;
+  ImmSmooth(settings, steps, &smoothed);
+  T loss = T(0.0);
+  for (size_t k = 0; k < track.size(); ++k) {
+    loss += (smoothed[k].x.template head<3>() - track[k].truth_m.cast<T>()).squaredNorm();
+  }
+  return loss / T(static_cast<double>(track.size()));
+}
+
+TEST(ImmSmootherJet, SmoothedLossGradientMatchesCentralDifferences) {
+  const std::vector<Sample> track = MakeTrack();
+  Eigen::Matrix<double, kThetaSize, 1> log_sigma;
+  log_sigma << std::log(0.4), std::log(0.7), std::log(0.3), std::log(0.03), std::log(0.05),
+      std::log(0.02), std::log(6.0), std::log(8.0), std::log(5.0), std::log(0.5),
+      std::log(0.7), std::log(0.6);
+  Eigen::Matrix<Jet12, kThetaSize, 1> log_sigma_jet;
+  for (int i = 0; i < kThetaSize; ++i) log_sigma_jet(i) = Jet12(log_sigma(i), i);
+  const Jet12 loss = SmoothedLoss(track, log_sigma_jet);
+  EXPECT_NEAR(loss.a, SmoothedLoss(track, log_sigma), 1e-9 * loss.a);
+  EXPECT_LT(loss.a, Loss(track, log_sigma));  // smoothing helps here too
+  for (int i = 0; i < kThetaSize; ++i) {
+    const double h = 1e-3;
+    auto shifted = [&](double delta) {
+      Eigen::Matrix<double, kThetaSize, 1> x = log_sigma;
+      x(i) += delta;
+      return SmoothedLoss(track, x);
+    };
+    const double numeric =
+        (-shifted(2 * h) + 8 * shifted(h) - 8 * shifted(-h) + shifted(-2 * h)) / (12 * h);
+    EXPECT_NEAR(loss.v(i), numeric, 1e-5 * std::max(1.0, std::fabs(numeric))) << "sigma " << i;
   }
 }
 
