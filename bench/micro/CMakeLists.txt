@@ -18,3 +18,7 @@ add_executable(oracle_benchmark oracle_benchmark.cc)
 target_link_libraries(oracle_benchmark PRIVATE adsbtrack_tuning benchmark::benchmark
                       adsbtrack_warnings)
 adsbtrack_depend_on_isa_modules(oracle_benchmark)
+# The IMM smoother: its backward pass per step and filter --smooth's whole run.
+add_executable(imm_smoother_benchmark imm_smoother_benchmark.cc)
+target_link_libraries(imm_smoother_benchmark PRIVATE adsbtrack_core benchmark::benchmark
+                      adsbtrack_warnings adsbtrack_inlining)
