@@ -9,6 +9,7 @@ add_library(adsbtrack_core STATIC
   track_builder.cc
   track_filter.cc
   online_track_noise.cc
+  track_smoother.cc
   track_noise_estimate.cc
   io/atomic_file.cc
   io/file_guard.cc

@@ -23,3 +23,8 @@ adsbtrack_depend_on_isa_modules(oracle_benchmark)
 add_executable(track_benchmark track_benchmark.cc)
 target_link_libraries(track_benchmark PRIVATE adsbtrack_core benchmark::benchmark
                       adsbtrack_warnings adsbtrack_inlining)
+
+# The IMM smoother: its backward pass per step and filter --smooth's whole run.
+add_executable(imm_smoother_benchmark imm_smoother_benchmark.cc)
+target_link_libraries(imm_smoother_benchmark PRIVATE adsbtrack_core benchmark::benchmark
+                      adsbtrack_warnings adsbtrack_inlining)
