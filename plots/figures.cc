@@ -211,6 +211,13 @@ Style MethodStyle(const std::string& method, size_t index) {
   } else if (method == "rnn") {
     style.color = kVermillion;
     style.width_px = 3.5;
+  } else if (method == "kf6d-smoother") {  // the offline methods: colours no filter has
+    style.color = kBlack;
+    style.width_px = 2.0;
+  } else if (method == "empirical-smoother") {
+    style.color = Rgb(0x7A5C00);  // dark gold: empirical's orange, darkened
+  } else if (method == "oracle-smoother") {
+    style.color = Rgb(0x9AD9C4);  // pale green: oracle's green, lightened
   } else {
     style.color = PaletteColor(index + 1);
   }
