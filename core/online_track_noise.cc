@@ -16,9 +16,12 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
     next_ = (next_ + 1) % window_.size();
   }
   ++since_estimate_;
-  const bool first = estimates_ == 0 && window_.size() >= static_cast<size_t>(kOnlineFirstEstimate);
-  if (!first && since_estimate_ < kOnlineReestimateEvery) return;
-  if (window_.size() < static_cast<size_t>(kOnlineFirstEstimate)) return;
+  // The window and since_estimate_ grow together from a restart, so this is "first after
+  // kOnlineFirstEstimate messages, then every kOnlineReestimateEvery".
+  if (window_.size() < static_cast<size_t>(kOnlineFirstEstimate) ||
+      since_estimate_ < kOnlineReestimateEvery) {
+    return;
+  }
   // The window in time order (oldest at next_ once it is full), in one scratch track per
   // thread: no allocation per estimate, and no copy of the track per aircraft.
   thread_local CartesianTrack recent;

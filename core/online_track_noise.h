@@ -27,6 +27,8 @@ namespace adsbtrack {
 inline constexpr int kOnlineNoiseWindow = 600;     // messages (10 min at 1 Hz)
 inline constexpr int kOnlineFirstEstimate = 30;    // messages before the first estimate
 inline constexpr int kOnlineReestimateEvery = 30;  // messages between estimates
+static_assert(kOnlineReestimateEvery <= kOnlineFirstEstimate,
+              "the first estimate falls due kOnlineFirstEstimate messages after a start");
 
 class OnlineTrackNoise {
  public:
