@@ -21,7 +21,7 @@ isa::Isa RunTrack(const FilterRequest& request, const CartesianTrack& track,
                   const ImmParameters& params, FilterRun* run, RowProgress* progress) {
   const std::string& method = request.method;
   if (method == "raw") {
-    RunRaw(track, run, progress);
+    RunRaw(track, run, progress, request.run);
   } else if (method == "kf6d") {  // its R and Q come from the track itself (core/kf6d.h)
     RunKf6d(track, run, progress);
   } else if (method == "kf6d-smoother") {

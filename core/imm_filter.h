@@ -52,6 +52,20 @@ struct ImmStepInfo {
   bool all_gated() const { return gated[kCvModel] && gated[kCjModel]; }
 };
 
+// The IMM's predictive density of the observation before the update of step k, moment-
+// matched over the models (Bar-Shalom et al. 2001, 11.6.6; the mixture of step 2's
+// per-model predictions weighted by cbar_j):
+//   z_j = H x-_j,  S_j = H P-_j H^T + R,
+//   z = sum_j cbar_j z_j,  S = sum_j cbar_j (S_j + (z_j - z)(z_j - z)^T).
+// The innovation o - z and its NIS (o - z)^T S^-1 (o - z) are the filter's one-step
+// prediction error and its consistency, chi-square with 6 degrees of freedom when the
+// models are right (core/track_run.h, EstimateRow::nis).
+template <typename T>
+struct ImmPredictedObservation {
+  ObsVector<T> z = ObsVector<T>::Zero();
+  ObsMatrix<T> s = ObsMatrix<T>::Zero();
+};
+
 // Everything an ImmFilter carries between steps; Cast() moves it between scalar types
 // (double -> Jet to differentiate a window from a known state, Jet -> double by value).
 template <typename T>
@@ -111,8 +125,10 @@ class ImmFilter {
     Fuse();
   }
 
-  // One IMM cycle over the interval dt_s (seconds, >= 0) with the observation `obs`.
-  ImmStepInfo<T> Step(const T& dt_s, const ObsVector<T>& obs, const NoiseParameters<T>& noise) {
+  // One IMM cycle over the interval dt_s (seconds, >= 0) with the observation `obs`;
+  // `predicted`, when not null, receives the predictive moments of `obs` (above).
+  ImmStepInfo<T> Step(const T& dt_s, const ObsVector<T>& obs, const NoiseParameters<T>& noise,
+                      ImmPredictedObservation<T>* predicted = nullptr) {
     using std::exp;
     using std::log;
     // 1. Mixing, from mu = exp(log mu) (in [0, 1], summing to one: no overflow, and an
@@ -169,6 +185,7 @@ class ImmFilter {
     // 2. Model-matched prediction and update.
     KalmanPredict<ConstantVelocity>(dt_s, noise.sigma_vw, &x_cv_, &p_cv_);
     KalmanPredict<ConstantJerk>(dt_s, noise.sigma_jw, &x_cj_, &p_cj_);
+    if (predicted != nullptr) PredictObservation(log_cbar, noise.r_sigma, predicted);
     const double max_nis = settings_.gate_nis > 0.0 ? settings_.gate_nis
                                                     : std::numeric_limits<double>::infinity();
     const UpdateResult<T> cv =
@@ -297,6 +314,22 @@ class ImmFilter {
     out.weight[larger] = larger_weight;
     out.weight[smaller] = ratio * larger_weight;
     return out;
+  }
+
+  // ImmPredictedObservation from the predicted x-_j, P-_j (after step 2's prediction);
+  // cbar_j = exp(log cbar_j), a model no model can switch into weighing nothing.
+  void PredictObservation(const Eigen::Matrix<T, kNumModels, 1>& log_cbar,
+                          const ObsVector<T>& r_sigma, ImmPredictedObservation<T>* out) const {
+    using std::exp;
+    const T w_cv = exp(log_cbar(kCvModel));
+    const T w_cj = exp(log_cbar(kCjModel));
+    const ObsVector<T> z_cj = x_cj_.template head<kObsDim>();
+    out->z = w_cv * x_cv_ + w_cj * z_cj;
+    const ObsVector<T> d_cv = x_cv_ - out->z;
+    const ObsVector<T> d_cj = z_cj - out->z;
+    out->s = w_cv * (p_cv_ + d_cv * d_cv.transpose()) +
+             w_cj * (p_cj_.template topLeftCorner<kObsDim, kObsDim>() + d_cj * d_cj.transpose());
+    out->s.diagonal() += r_sigma.cwiseProduct(r_sigma);
   }
 
   // mu from log mu, then the combination.

@@ -13,8 +13,9 @@
 //   4. a non-finite fused state or variance restarts from o_k (non_finite_resets); a
 //      restart that is still not finite throws std::runtime_error (ThrowNonFiniteRestart);
 //   5. Provider::Observe(k, sample, filter).
-// The row gets t_s, the fused state and variances, mu, NIS, NEES (with truth) and the
-// restart / gated flags; with Provider::kReportsSigmas, `*sigmas` the 12 sigmas in force.
+// The row gets t_s, the fused state and variances, mu, the per-model NIS, the IMM's
+// innovation and its NIS (EstimateRow::nis), NEES (with truth) and the restart / gated
+// flags; with Provider::kReportsSigmas, `*sigmas` the 12 sigmas in force.
 //
 // State carried between steps: the filter, t_{k-1}, k and the gated run length, O(1) per
 // aircraft whatever the number of messages. The provider is passed to every Step (it is
@@ -26,6 +27,7 @@
 #include "core/flight.h"
 #include "core/imm_filter.h"
 #include "core/noise_parameters.h"
+#include "core/small_ldlt.h"
 #include "core/track_run.h"
 
 namespace adsbtrack {
@@ -57,7 +59,9 @@ class ImmTrackStepper {
       row->reinitialised = true;
       consecutive_gated_ = 0;
     } else {
-      const ImmStepInfo<double> info = filter_.Step(dt_s, sample.obs, noise);
+      ImmPredictedObservation<double> predicted;
+      const ImmStepInfo<double> info = filter_.Step(dt_s, sample.obs, noise, &predicted);
+      SetInnovation(sample.obs, predicted, row);
       if (!info.ok) ++events->failed_updates;
       row->gated = info.all_gated();
       consecutive_gated_ = row->gated ? consecutive_gated_ + 1 : 0;
@@ -80,7 +84,8 @@ class ImmTrackStepper {
       filter_.Initialize(sample.obs, noise);
       row->reinitialised = true;
       row->gated = false;
-      row->nis_cv = row->nis_cj = kNaN;
+      row->nis_cv = row->nis_cj = row->nis = kNaN;
+      row->innovation.setConstant(kNaN);
       consecutive_gated_ = 0;
       row->state = filter_.state().head<6>();
       row->variance = filter_.position_velocity_variance();
@@ -100,6 +105,15 @@ class ImmTrackStepper {
   size_t steps() const { return steps_; }
 
  private:
+  // row->innovation = o - z and row->nis = (o - z)^T S^-1 (o - z) (EstimateRow::nis); NaN
+  // when S is not positive definite.
+  static void SetInnovation(const ObsVector<double>& obs,
+                            const ImmPredictedObservation<double>& predicted, EstimateRow* row) {
+    row->innovation = obs - predicted.z;
+    SmallLdlt<double, kObsDim> ldlt;
+    row->nis = ldlt.Factor(predicted.s) ? ldlt.QuadraticForm(row->innovation) : kNaN;
+  }
+
   ImmFilter<double> filter_;
   RunOptions options_;
   size_t steps_ = 0;

@@ -22,7 +22,8 @@ void ThrowNonFiniteRestart(double t_s) {
                            std::to_string(t_s) + " s: the noise parameters cannot be used");
 }
 
-void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress) {
+void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress,
+            const RunOptions& options) {
   const size_t n = track.samples.size();
   *run = FilterRun();
   run->rows.resize(n);
@@ -32,6 +33,7 @@ void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress) 
     row.state = track.samples[k].obs;
     row.variance.setConstant(kNaN);
     row.mu.setConstant(kNaN);
+    row.reinitialised = RestartAt(track, k, 0, options) != Restart::kNone;
     if (progress != nullptr) progress->RowsFinished(k + 1);
   }
   if (progress != nullptr) progress->Publish(n);

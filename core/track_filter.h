@@ -63,8 +63,11 @@ FilterRun RunImm(const CartesianTrack& track, const ImmSettings& settings,
   return run;
 }
 
-// The raw method: the observation itself is the estimate. `run` and `progress` as RunImm's.
-void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress = nullptr);
+// The raw method: the observation itself is the estimate. `run` and `progress` as RunImm's;
+// rows are marked `reinitialised` where the restart rule's gap part restarts a filter
+// (the first row, dt above options.gap_s, negative or NaN).
+void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress = nullptr,
+            const RunOptions& options = RunOptions());
 FilterRun RunRaw(const CartesianTrack& track);
 
 }  // namespace adsbtrack

@@ -56,6 +56,18 @@ struct EstimateRow {
   // definite.
   double nees = kNaN;
   double nis_cv = kNaN, nis_cj = kNaN;   // normalised innovation squared per model
+  // The IMM's one-step prediction error before this row's update, in the grid frame:
+  // innovation = o_k - z with z, S the predictive moments of o_k mixed over the models
+  // with the predicted mode probabilities cbar (ImmPredictedObservation, imm_filter.h), and
+  //   nis = innovation^T S^-1 innovation   (S = L D L^T, small_ldlt.h),
+  // chi-square with 6 degrees of freedom when the models and noise are right. One number
+  // for the IMM rather than mu-weighted nis_cv, nis_cj: the mixture's S carries the spread
+  // between the models' predictions, which a weighted average of the per-model NIS leaves
+  // out, and the sum of chi-square variables weighted by mu is not chi-square. NaN on the
+  // first row of a (re)started track (no prediction) and for methods without one (raw,
+  // kf6d); the smoother keeps the forward filter's.
+  double nis = kNaN;
+  Vector6d innovation = Vector6d::Constant(kNaN);  // [x, y, z] m, [vx, vy, vz] m/s
   bool reinitialised = false;            // first row of a (re)started track
   bool gated = false;                    // every model rejected this message
 };
