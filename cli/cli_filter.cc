@@ -43,6 +43,7 @@ int RunFilterCommand() {
     throw UsageError("--method=rnn needs --model=FILE");
   }
   ValidateGridAndGapFlags();
+  const bool grid_per_track = GridPerTrackFromFlag();
   CheckCommandFiles({FLAGS_input, FLAGS_params, FLAGS_model}, {FLAGS_output, FLAGS_metrics});
   if (!FLAGS_params.empty()) {
     request.params = ReadImmParameters(FLAGS_params);
@@ -65,6 +66,7 @@ int RunFilterCommand() {
     load_options.grid.central_meridian_deg = FLAGS_central_meridian_deg;
   }
   load_options.gap_s = FLAGS_gap_s;
+  load_options.grid_per_track = grid_per_track;
   const LoadedTracks inputs = LoadTracks(FLAGS_input, FLAGS_format, load_options);
   AtomicFile output(FLAGS_output);
   const FilterResult result = FilterTracks(inputs, request, output.stream());

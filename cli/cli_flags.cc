@@ -18,6 +18,10 @@ DEFINE_double(central_meridian_deg, std::numeric_limits<double>::quiet_NaN(),
               "Gauss-Krueger central meridian; default: the first fix's longitude");
 DEFINE_double(gap_s, 30.0, "a gap between messages longer than this (s) re-initialises the track");
 DEFINE_bool(strict, false, "treat the first bad input row as an error instead of skipping it");
+DEFINE_string(origin, "file",
+              "grid of x_m, y_m: file (one grid at the file's first fix, shared by every "
+              "track) | track (each track's own grid, central meridian and origin at its "
+              "first fix)");
 DEFINE_string(dataset, "", "dataset manifest (dataset.json, INTERFACES.md)");
 DEFINE_int32(epochs, 15, "RNN training epochs");
 
@@ -61,6 +65,12 @@ void ValidateGridAndGapFlags() {
   }
   if (!(FLAGS_gap_s > 0.0)) throw UsageError("--gap_s must be > 0");
   RequireFlagInRange("gap_s", FLAGS_gap_s, 0.0, kMaxGapS);
+}
+
+bool GridPerTrackFromFlag() {
+  if (FLAGS_origin == "file") return false;
+  if (FLAGS_origin == "track") return true;
+  throw UsageError("--origin must be file or track (got '" + FLAGS_origin + "')");
 }
 
 void RequireOutputDirectory(const char* flag, const std::string& dir) {

@@ -12,6 +12,7 @@ DECLARE_string(format);
 DECLARE_double(central_meridian_deg);
 DECLARE_double(gap_s);
 DECLARE_bool(strict);
+DECLARE_string(origin);
 DECLARE_string(dataset);
 DECLARE_int32(epochs);
 
@@ -31,6 +32,9 @@ constexpr double kMaxGapS = 3.2e7;
 
 // --central_meridian_deg unset or in [-180, 180]; --gap_s in (0, kMaxGapS].
 void ValidateGridAndGapFlags();
+// --origin: false for file (one grid per file), true for track (one per track); throws
+// UsageError for anything else.
+bool GridPerTrackFromFlag();
 
 // Throws UsageError when `dir` exists and is not a directory (--out of bench, simulate,
 // plot): a bad argument, exit status 2, not a failure to create it.

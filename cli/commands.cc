@@ -22,11 +22,11 @@ const std::vector<Command>& AllCommands() {
        &RunSimulateCommand},
       {"filter",
        "filter --input=CSV --output=CSV [--method=imm] [--params=JSON] [--model=FILE] "
-       "[--metrics=JSON] [--format=auto]",
+       "[--metrics=JSON] [--format=auto] [--origin=file|track]",
        "runs one filter over one flight (or every aircraft of a feed) and writes the "
        "estimates; with truth columns, --metrics writes the error figures",
        {"input", "output", "method", "params", "model", "metrics", "format",
-        "central_meridian_deg", "gap_s", "strict", "noise_estimate", "smooth"},
+        "central_meridian_deg", "gap_s", "strict", "noise_estimate", "smooth", "origin"},
        &RunFilterCommand},
       {"track",
        "track --output=FILE|- [--connect=HOST:PORT] [--format=csv|jsonl] [--method=imm] "

@@ -83,9 +83,13 @@ FilterOutput Filter(const std::string& text, const std::string& name,
                                            const std::optional<std::string>& params_json,
                                            const PyModel* model, double gap_s, bool strict,
                                            bool noise_estimate,
-                                           std::optional<double> central_meridian_deg) {
+                                           std::optional<double> central_meridian_deg,
+                                           const std::string& origin) {
   ValidateFilterMethod(method);
   RequireGap(gap_s);
+  if (origin != "file" && origin != "track") {
+    throw UsageError("origin must be \"file\" or \"track\" (got '" + origin + "')");
+  }
   FilterRequest request;
   request.method = method;
   if (params_json) {
@@ -100,8 +104,9 @@ FilterOutput Filter(const std::string& text, const std::string& name,
   request.run.gap_s = gap_s;
   request.noise_estimate = noise_estimate;
   request.isa = isa::IsaFromEnvironment();
-  const LoadedTracks inputs =
-      LoadTracksFromText(text, name, format, MakeLoadOptions(gap_s, strict, central_meridian_deg));
+  LoadOptions load = MakeLoadOptions(gap_s, strict, central_meridian_deg);
+  load.grid_per_track = origin == "track";
+  const LoadedTracks inputs = LoadTracksFromText(text, name, format, load);
   std::ostringstream estimates;
   const FilterResult result = FilterTracks(inputs, request, estimates);
   FilterOutput out;
@@ -217,10 +222,10 @@ PYBIND11_MODULE(_adsbtrack, m) {
         [](const std::string& text, const std::string& name, const std::string& format,
            const std::string& method, const std::optional<std::string>& params_json,
            const std::shared_ptr<PyModel>& model, double gap_s, bool strict, bool noise_estimate,
-           std::optional<double> central_meridian_deg) {
+           std::optional<double> central_meridian_deg, const std::string& origin) {
           FilterOutput out = WithoutGil([&] {
             return Filter(text, name, format, method, params_json, model.get(), gap_s, strict,
-                          noise_estimate, central_meridian_deg);
+                          noise_estimate, central_meridian_deg, origin);
           });
           py::dict result;
           result["estimates_csv"] = py::bytes(out.estimates_csv);

@@ -2,32 +2,71 @@
 
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "core/noise_parameters.h"
 
 namespace adsbtrack {
 
-// The shortest text that reads back to the same double (std::to_chars), so files are
-// exact and small; fixed decimals for degrees.
+namespace {
+
+// A fixed-decimal text that rounded to zero ("-0.000") loses its sign.
+void DropNegativeZero(std::string* line, size_t start) {
+  if (start >= line->size() || (*line)[start] != '-') return;
+  for (size_t i = start + 1; i < line->size(); ++i) {
+    if ((*line)[i] != '0' && (*line)[i] != '.') return;
+  }
+  line->erase(start, 1);
+}
+
+}  // namespace
+
+// std::to_chars: the shortest text that reads back to the same double, or fixed decimals
+// (a buffer for the longest finite double in fixed form: 309 digits, sign, point, decimals).
 void AppendEstimateNumber(std::string* line, double value, int decimals) {
   if (!std::isfinite(value)) return;
-  char buffer[64];
+  char buffer[400];
   const std::to_chars_result result =
       decimals >= 0 ? std::to_chars(buffer, buffer + sizeof(buffer), value,
                                     std::chars_format::fixed, decimals)
                     : std::to_chars(buffer, buffer + sizeof(buffer), value);
+  const size_t start = line->size();
   line->append(buffer, result.ptr);
+  if (decimals >= 0) DropNegativeZero(line, start);
+}
+
+void AppendSignificantNumber(std::string* line, double value, int digits) {
+  if (!std::isfinite(value)) return;
+  char buffer[64];
+  const std::to_chars_result result = std::to_chars(
+      buffer, buffer + sizeof(buffer), value, std::chars_format::general, digits);
+  line->append(buffer, result.ptr);
+}
+
+const std::vector<std::string>& AnalysisColumnNames() {
+  static const std::vector<std::string> kNames = {
+      "segment",   "sigma_x_m", "sigma_y_m", "sigma_z_m",    "nis",          "innov_x_m",
+      "innov_y_m", "innov_z_m", "innov_vx_mps", "innov_vy_mps", "innov_vz_mps"};
+  return kNames;
 }
 
 namespace {
 
-void Field(std::string* line, double value, int decimals = -1) {
+void Field(std::string* line, double value, int decimals) {
   line->push_back(',');
   AppendEstimateNumber(line, value, decimals);
 }
 
 }  // namespace
+
+void AppendAnalysisFields(std::string* line, const EstimateRow& row, int segment) {
+  line->push_back(',');
+  line->append(std::to_string(segment));
+  for (int i = 0; i < 3; ++i) Field(line, std::sqrt(row.variance(i)), kMetreDecimals);
+  Field(line, row.nis, kNisDecimals);
+  for (int i = 0; i < 6; ++i) Field(line, row.innovation(i), kMetreDecimals);
+}
 
 std::string EstimateCsvHeader(bool with_icao24, bool has_sigmas, bool has_truth,
                               bool has_noise) {
@@ -38,6 +77,7 @@ std::string EstimateCsvHeader(bool with_icao24, bool has_sigmas, bool has_truth,
   }
   if (has_truth) header += ",true_x_m,true_y_m,true_z_m";
   if (has_noise) header += ",noise_sigma_h_m,noise_sigma_v_m,noise_sigma_vel_mps";
+  for (const std::string& name : AnalysisColumnNames()) header += "," + name;
   return header;
 }
 
@@ -47,17 +87,17 @@ void AppendEstimateFields(std::string* line, const EstimateRow& row,
     char buffer[64];
     line->append(buffer, std::to_chars(buffer, buffer + sizeof(buffer), row.t_s).ptr);
   }
-  for (int i = 0; i < 6; ++i) Field(line, row.state(i));
+  for (int i = 0; i < 6; ++i) Field(line, row.state(i), kMetreDecimals);
   if (grid != nullptr) {
     const GeodeticPoint p = grid->ToGeodetic(row.state.head<3>());
-    Field(line, p.lon_deg, 10);
-    Field(line, p.lat_deg, 10);
-    Field(line, p.alt_m);
+    Field(line, p.lon_deg, kDegreeDecimals);
+    Field(line, p.lat_deg, kDegreeDecimals);
+    Field(line, p.alt_m, kMetreDecimals);
   } else {
     *line += ",,,";
   }
-  Field(line, row.mu(0));
-  Field(line, row.mu(1));
+  Field(line, row.mu(0), kProbabilityDecimals);
+  Field(line, row.mu(1), kProbabilityDecimals);
 }
 
 void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& tracks,
@@ -85,7 +125,10 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
   constexpr size_t kBlockBytes = size_t{1} << 20;
   std::string line;
   line.reserve(kBlockBytes + 4096);
+  std::map<std::string, int> next_segment;  // per icao24 ("" without)
   for (const EstimateTrack& t : tracks) {
+    int& segment_counter = next_segment[with_icao24 ? t.track->icao24 : std::string()];
+    int segment = -1;
     const size_t n = t.track->samples.size();
     size_t ready = t.progress != nullptr ? 0 : n;  // rows that may be read
     if (t.progress == nullptr && t.run->rows.size() != n) {
@@ -99,21 +142,25 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
         out.write(line.data(), static_cast<std::streamsize>(line.size()));
         line.clear();
       }
+      if (k == 0 || row.reinitialised) segment = segment_counter++;
       if (with_icao24) line += t.track->icao24 + ",";
       AppendEstimateFields(&line, row, t.grid);
       if (has_sigmas) {
         for (int i = 0; i < kThetaSize; ++i) {
-          Field(&line, t.run->has_sigmas ? t.run->sigmas[k](i) : kNaN);
+          line.push_back(',');
+          AppendSignificantNumber(&line, t.run->has_sigmas ? t.run->sigmas[k](i) : kNaN,
+                                  kSigmaSignificantDigits);
         }
       }
       if (has_truth) {
-        for (int i = 0; i < 3; ++i) Field(&line, s.has_truth ? s.truth(i) : kNaN);
+        for (int i = 0; i < 3; ++i) Field(&line, s.has_truth ? s.truth(i) : kNaN, kMetreDecimals);
       }
       if (has_noise) {
-        Field(&line, s.noise_sigma_h_m);
-        Field(&line, s.noise_sigma_v_m);
-        Field(&line, s.noise_sigma_vel_mps);
+        Field(&line, s.noise_sigma_h_m, kMetreDecimals);
+        Field(&line, s.noise_sigma_v_m, kMetreDecimals);
+        Field(&line, s.noise_sigma_vel_mps, kMetreDecimals);
       }
+      AppendAnalysisFields(&line, row, segment);
       line.push_back('\n');
     }
   }

@@ -3,8 +3,29 @@
 //   [, the 12 sigmas in force (ThetaColumnNames)]           for rnn and adaptive
 //   [, true_x_m, true_y_m, true_z_m]                         when the input has truth
 //   [, noise_sigma_h_m, noise_sigma_v_m, noise_sigma_vel_mps] when the input has them
+//   , segment, sigma_x_m, sigma_y_m, sigma_z_m, nis,
+//     innov_x_m, innov_y_m, innov_z_m, innov_vx_mps, innov_vy_mps, innov_vz_mps   (always)
+// The analysis group (AnalysisColumnNames) closes every row, after the optional groups, so
+// a reader by position of today's leading columns or of the optional groups keeps working:
+//   segment      0, 1, 2 .. per aircraft (per file without icao24): the tracker's restarts,
+//                a new one at each track of a feed (gap) and at each row the filter
+//                re-initialises (gap, divergence, non-finite; core/track_run.h);
+//   sigma_*_m    sqrt of the estimate's position variances (the fused, or smoothed,
+//                covariance's diagonal), grid frame; empty for raw;
+//   nis, innov_* the IMM's one-step prediction error before the update and its NIS
+//                (EstimateRow::nis: 6 degrees of freedom); empty on a segment's first row
+//                and for raw, kf6d and kf6d-smoother; with --smooth, the forward filter's.
 // Grid frame as in core/geodesy.h; geodetic columns empty for Cartesian input. NaN (e.g.
 // mu for the raw method) is written as an empty field.
+// Numbers (the constants below), one rule for filter, bench, study and track:
+//   t_s                                 as read (the shortest text that reads back)
+//   metres, m/s (positions, velocities, alt_m, truth, noise columns, sigma_*_m, innov_*)
+//                                       3 decimals: 1 mm, 1 mm/s
+//   lon_deg, lat_deg                    9 decimals: 1e-9 degree, 0.1 mm
+//   mu_cv, mu_cj                        6 decimals
+//   nis                                 3 decimals
+//   the 12 sigmas in force              6 significant digits (they span 1e-9 .. 1e6)
+// A value that rounds to zero is written without a sign ("0.000", never "-0.000").
 #pragma once
 
 #include <optional>
@@ -38,11 +59,27 @@ std::string EstimateCsvHeader(bool with_icao24, bool has_sigmas, bool has_truth,
 void AppendEstimateFields(std::string* line, const EstimateRow& row,
                           const GaussKrugerGrid* grid);
 
-// Appends one value as the estimate CSV writes it: the shortest text that reads back to
-// the same double, or `decimals` fixed decimals when >= 0; nothing for a non-finite value.
-void AppendEstimateNumber(std::string* line, double value, int decimals = -1);
+// The resolutions above.
+inline constexpr int kMetreDecimals = 3;
+inline constexpr int kDegreeDecimals = 9;
+inline constexpr int kProbabilityDecimals = 6;
+inline constexpr int kNisDecimals = 3;
+inline constexpr int kSigmaSignificantDigits = 6;
 
-// Writes one or several tracks (several: with the icao24 column first) to `out`.
+// Appends one value as the estimate CSV writes it: the shortest text that reads back to
+// the same double when decimals < 0, otherwise `decimals` fixed decimals; nothing for a
+// non-finite value.
+void AppendEstimateNumber(std::string* line, double value, int decimals = -1);
+// `digits` significant digits (shortest form, as %g without trailing zeros).
+void AppendSignificantNumber(std::string* line, double value, int digits);
+
+// segment, sigma_x_m, .., innov_vz_mps: the always-present closing group.
+const std::vector<std::string>& AnalysisColumnNames();
+// Appends ",segment,sigma_x_m,...,innov_vz_mps" of one row.
+void AppendAnalysisFields(std::string* line, const EstimateRow& row, int segment);
+
+// Writes one or several tracks (several: with the icao24 column first) to `out`; the
+// segment column counts per icao24 in the order of `tracks`.
 // Throws FilterAborted when a track's filling thread aborts.
 void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& tracks,
                       bool with_icao24);

@@ -20,12 +20,16 @@ void CopyFeedCounts(const FeedReport& feed, ReadReport* report) {
   report->out_of_order = feed.out_of_order;
 }
 
-// One grid per file, so every aircraft of a feed shares the frame of its first fix.
+// One grid per file, so every aircraft of a feed shares the frame of its first fix; or
+// one per track (grid_per_track), each in the frame of its own first fix.
 void AddFlights(const std::vector<Flight>& flights, const LoadOptions& options,
                 LoadedTracks* loaded) {
   if (flights.empty()) return;
-  const GaussKrugerGrid grid = MakeGrid(flights.front(), options.grid);
+  const GaussKrugerGrid file_grid = MakeGrid(flights.front(), options.grid);
   for (const Flight& flight : flights) {
+    const GaussKrugerGrid grid =
+        options.grid_per_track && !flight.messages.empty() ? MakeGrid(flight, options.grid)
+                                                           : file_grid;
     loaded->tracks.push_back(ToCartesianTrack(flight, grid));
     loaded->grids.emplace_back(grid);
   }

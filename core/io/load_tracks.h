@@ -4,8 +4,10 @@
 // opensky (state-vector export), sbs (BaseStation / dump1090 port 30003), or auto (sniffed
 // from the first non-comment line). Feeds with several aircraft give one track per
 // aircraft and continuous segment (multi_aircraft = true: estimates carry icao24).
-// Geodetic input is projected through one Gauss-Krueger grid per file (track_builder.h);
-// grids[i] is empty for Cartesian input.
+// Geodetic input is projected through one Gauss-Krueger grid per file (track_builder.h),
+// or with LoadOptions::grid_per_track through one per track, whose central meridian and
+// origin are the track's own first fix (unless `grid` fixes them); grids[i] is empty for
+// Cartesian input.
 #pragma once
 
 #include <optional>
@@ -24,6 +26,7 @@ struct LoadOptions {
   CsvReadOptions csv;
   GridChoice grid;
   double gap_s = 30.0;  // feeds: a longer gap starts a new segment
+  bool grid_per_track = false;  // `filter --origin=track`
 };
 
 struct LoadedTracks {

@@ -1,5 +1,9 @@
 #include "core/live/estimate_line.h"
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "core/errors.h"
 #include "core/io/estimate_csv.h"
 #include "core/noise_parameters.h"
@@ -10,12 +14,18 @@ namespace {
 const char* const kStateKeys[6] = {"x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps"};
 
 // ,"key":value  (null when not finite)
-void JsonField(std::string* out, const char* key, double value, int decimals = -1) {
+// decimals < 0: the shortest round-trip text; significant > 0: that many digits instead.
+void JsonField(std::string* out, const char* key, double value, int decimals,
+               int significant = 0) {
   out->append(",\"");
   out->append(key);
   out->append("\":");
   const std::size_t before = out->size();
-  AppendEstimateNumber(out, value, decimals);
+  if (significant > 0) {
+    AppendSignificantNumber(out, value, significant);
+  } else {
+    AppendEstimateNumber(out, value, decimals);
+  }
   if (out->size() == before) out->append("null");
 }
 
@@ -37,7 +47,7 @@ std::string EstimateLineWriter::Preamble() const {
 
 void EstimateLineWriter::Append(std::string* out, std::string_view icao24,
                                 const EstimateRow& row, const GaussKrugerGrid& grid,
-                                const double* sigmas) const {
+                                const double* sigmas, int segment) const {
   if (format_ == EstimateFormat::kCsv) {
     out->append(icao24);
     out->push_back(',');
@@ -45,26 +55,40 @@ void EstimateLineWriter::Append(std::string* out, std::string_view icao24,
     if (with_sigmas_) {
       for (int i = 0; i < kThetaSize; ++i) {
         out->push_back(',');
-        AppendEstimateNumber(out, sigmas[i]);
+        AppendSignificantNumber(out, sigmas[i], kSigmaSignificantDigits);
       }
     }
+    AppendAnalysisFields(out, row, segment);
     out->push_back('\n');
     return;
   }
   out->append("{\"icao24\":\"");
   out->append(icao24);  // six hex digits, or '~' and six: nothing to escape
   out->append("\"");
-  JsonField(out, "t_s", row.t_s);
-  for (int i = 0; i < 6; ++i) JsonField(out, kStateKeys[i], row.state(i));
+  JsonField(out, "t_s", row.t_s, -1);
+  for (int i = 0; i < 6; ++i) JsonField(out, kStateKeys[i], row.state(i), kMetreDecimals);
   const GeodeticPoint p = grid.ToGeodetic(row.state.head<3>());
-  JsonField(out, "lon_deg", p.lon_deg, 10);
-  JsonField(out, "lat_deg", p.lat_deg, 10);
-  JsonField(out, "alt_m", p.alt_m);
-  JsonField(out, "mu_cv", row.mu(0));
-  JsonField(out, "mu_cj", row.mu(1));
+  JsonField(out, "lon_deg", p.lon_deg, kDegreeDecimals);
+  JsonField(out, "lat_deg", p.lat_deg, kDegreeDecimals);
+  JsonField(out, "alt_m", p.alt_m, kMetreDecimals);
+  JsonField(out, "mu_cv", row.mu(0), kProbabilityDecimals);
+  JsonField(out, "mu_cj", row.mu(1), kProbabilityDecimals);
   if (with_sigmas_) {
     const auto& names = ThetaColumnNames();
-    for (int i = 0; i < kThetaSize; ++i) JsonField(out, names[i].c_str(), sigmas[i]);
+    for (int i = 0; i < kThetaSize; ++i) {
+      JsonField(out, names[i].c_str(), sigmas[i], -1, kSigmaSignificantDigits);
+    }
+  }
+  // The analysis group, as AppendAnalysisFields writes it.
+  const std::vector<std::string>& names = AnalysisColumnNames();
+  out->append(",\"segment\":");
+  out->append(std::to_string(segment));
+  for (int i = 0; i < 3; ++i) {
+    JsonField(out, names[1 + i].c_str(), std::sqrt(row.variance(i)), kMetreDecimals);
+  }
+  JsonField(out, names[4].c_str(), row.nis, kNisDecimals);
+  for (int i = 0; i < 6; ++i) {
+    JsonField(out, names[5 + i].c_str(), row.innovation(i), kMetreDecimals);
   }
   out->append("}\n");
 }

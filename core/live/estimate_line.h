@@ -2,6 +2,8 @@
 // (core/io/estimate_csv.h) with the aircraft first:
 //   csv    icao24,t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,lon_deg,lat_deg,alt_m,mu_cv,mu_cj
 //          [,the 12 sigmas in force (ThetaColumnNames)]   (rnn, adaptive)
+//          ,segment,sigma_x_m,..,innov_vz_mps (AnalysisColumnNames; segment counts the
+//          aircraft's restarts since the tracker first saw it)
 //          one header line first; a non-finite value is an empty field;
 //   jsonl  one object per line with the same names as keys, in the same order;
 //          a non-finite value is null.
@@ -30,9 +32,9 @@ class EstimateLineWriter {
   std::string Preamble() const;
 
   // Appends one estimate and its line end. `sigmas` (kThetaSize values) is read only
-  // with_sigmas.
+  // with_sigmas; `segment` is the row's segment column.
   void Append(std::string* out, std::string_view icao24, const EstimateRow& row,
-              const GaussKrugerGrid& grid, const double* sigmas) const;
+              const GaussKrugerGrid& grid, const double* sigmas, int segment) const;
 
  private:
   EstimateFormat format_;

@@ -83,6 +83,10 @@ class AircraftTableOf : public AircraftTable {
       row.state = sample.obs;
       row.variance.setConstant(kNaN);
       row.mu.setConstant(kNaN);
+      // The gap part of the restart rule, as RunRaw marks it.
+      row.reinitialised = RestartBetween(std::isnan(aircraft.last_t_s) ? 0 : 1,
+                                         aircraft.last_t_s, sample.t_s, 0,
+                                         run_) != Restart::kNone;
     } else {
       RunEvents events;
       try {
@@ -98,7 +102,8 @@ class AircraftTableOf : public AircraftTable {
       counts->gated_messages += events.gated_messages;
     }
     aircraft.last_t_s = message.t_s;
-    writer_->Append(out, icao24, row, aircraft.grid, sigmas.data());
+    if (row.reinitialised) ++aircraft.segment;
+    writer_->Append(out, icao24, row, aircraft.grid, sigmas.data(), aircraft.segment);
     ++counts->estimates_out;
   }
 
@@ -138,6 +143,7 @@ class AircraftTableOf : public AircraftTable {
     Provider provider;
     Stepper stepper;
     double last_t_s = kNaN;
+    int segment = -1;  // the estimate CSV's segment: restarts since first seen
   };
 
   ImmSettings settings_;

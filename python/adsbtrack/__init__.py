@@ -183,11 +183,12 @@ def _estimates_frame(output, timestamps):
 
 
 def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30.0,
-           strict=False, noise_estimate=True, central_meridian_deg=None):
+           strict=False, noise_estimate=True, central_meridian_deg=None, origin="file"):
     """Filters every track of ``data``; returns the estimates as a DataFrame.
 
     The columns are the estimate CSV's (t_s, x_m, ..., lon_deg, lat_deg, alt_m, mu_cv, mu_cj,
-    and the sigmas for rnn/adaptive, the truth when the input has it), plus, for geodetic
+    the sigmas for rnn/adaptive, the truth when the input has it, then segment, sigma_x_m ..
+    sigma_z_m, nis and innov_x_m .. innov_vz_mps), plus, for geodetic
     input, latitude, longitude, altitude [ft], groundspeed [kt], track [deg], vertical_rate
     [ft/min] and timestamp (UTC datetimes from traffic's datetimes and from OpenSky's UNIX
     seconds). ``frame.attrs["metrics"]`` is what
@@ -196,7 +197,9 @@ def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30
 
     method: imm | adaptive | rnn | kf6d | raw. params: a dict with the parameters JSON's keys
     (what ``tune`` returns) or a path; None: each track's own noise estimate (imm, adaptive).
-    model: an ``adsbtrack.Model`` (load_model) for method rnn.
+    model: an ``adsbtrack.Model`` (load_model) for method rnn. origin: "file" (one grid for
+    every track, the command line's default) or "track" (each track's own grid at its first
+    fix, ``filter --origin=track``).
     """
     text, detected = input_text(data)
     layout = _layout(data) if isinstance(data, pd.DataFrame) else detected
@@ -209,7 +212,7 @@ def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30
     output = _adsbtrack._filter(text, "<DataFrame>" if isinstance(data, pd.DataFrame) else str(data),
                                 format or detected, method, _params_text(params, "params"),
                                 model, float(gap_s), bool(strict), bool(noise_estimate),
-                                central_meridian_deg)
+                                central_meridian_deg, str(origin))
     return _estimates_frame(output, timestamps)
 
 

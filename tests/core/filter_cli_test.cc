@@ -219,7 +219,8 @@ TEST_F(FilterCli, InstructionSetModulesGiveThePortableEstimate) {
   ASSERT_EQ(run("auto", &best, &best_metrics), 0);
   EXPECT_NE(portable_metrics.find("\"isa\": \"portable\""), std::string::npos);
   EXPECT_NE(best_metrics.find("\"isa\": \""), std::string::npos) << best_metrics;
-  // Same rows, every number within 1e-6 (printed with up to 17 digits).
+  // Same rows, every number within 1e-6 before rounding: written to 3 decimals
+  // (core/io/estimate_csv.h), a difference of rounding can move the last decimal by one.
   std::istringstream a(portable), b(best);
   std::string line_a, line_b;
   int rows = 0;
@@ -234,7 +235,7 @@ TEST_F(FilterCli, InstructionSetModulesGiveThePortableEstimate) {
       if (end_a == cell_a.c_str() || *end_a != '\0') {
         EXPECT_EQ(cell_a, cell_b);  // header, flags
       } else {
-        EXPECT_NEAR(va, std::strtod(cell_b.c_str(), nullptr), 1e-6) << line_a;
+        EXPECT_NEAR(va, std::strtod(cell_b.c_str(), nullptr), 1e-3 + 1e-6) << line_a;
       }
     }
     ++rows;

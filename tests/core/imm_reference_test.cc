@@ -135,11 +135,13 @@ TEST_F(ImmReference, CommandLineMatchesPeer) {
       worst = std::max(worst, std::fabs(value - expected_[k].x(i)));
     }
     const double mu_cv = std::stod(std::string(record.fields[static_cast<size_t>(table->Column("mu_cv"))]));
-    EXPECT_NEAR(mu_cv, expected_[k].mu_cv, 1e-6);
+    // The file carries 6 decimals of mu and 3 of metres (core/io/estimate_csv.h): the peer
+    // to 1e-6 plus half a unit of the last decimal written.
+    EXPECT_NEAR(mu_cv, expected_[k].mu_cv, 1e-6 + 0.5e-6);
     ++k;
   }
   EXPECT_EQ(k, expected_.size());
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst, 1e-6 + 0.5e-3);
   std::filesystem::remove_all(dir);
 }
 

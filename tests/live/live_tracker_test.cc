@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/filter_job.h"
@@ -91,6 +92,33 @@ TEST(LiveTracker, WritesTheBytesFilterWritesForOneAircraft) {
     ASSERT_EQ(std::count(live.begin(), live.end(), '\n'), 201) << method;
     EXPECT_EQ(live, batch) << method;
   }
+}
+
+// Several aircraft: `filter --origin=track` gives each aircraft the grid the live tracker
+// gives it (its first fix), so the rows are the same bytes; `filter` groups them per track
+// where the live tracker interleaves them in time.
+TEST(LiveTracker, WritesTheRowsFilterOriginTrackWritesForSeveralAircraft) {
+  std::string text;
+  for (int step = 0; step < 60; ++step) {
+    for (int aircraft = 0; aircraft < 3; ++aircraft) text += SbsAircraftSecond(aircraft, step);
+  }
+  LoadOptions load;
+  load.grid_per_track = true;
+  const LoadedTracks inputs = LoadTracksFromText(text, "feed.sbs", "sbs", load);
+  ASSERT_EQ(inputs.tracks.size(), 3u);
+  FilterRequest request;
+  request.params = ImmParameters();
+  request.isa = isa::Isa::kPortable;
+  std::ostringstream batch;
+  FilterTracks(inputs, request, batch);
+  const auto sorted_lines = [](const std::string& csv) {
+    std::vector<std::string> lines;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    std::sort(lines.begin() + 1, lines.end());
+    return lines;
+  };
+  EXPECT_EQ(sorted_lines(LiveCsv(text, "imm")), sorted_lines(batch.str()));
 }
 
 TEST(LiveTracker, JsonLinesCarryTheCsvValues) {

@@ -192,6 +192,23 @@ def test_an_opensky_frame_gives_the_cli_estimates_on_the_original_file(tmp_path)
     assert (estimates["icao24"] == "484506").all()
 
 
+def test_origin_track_gives_the_cli_estimates_and_local_grids(tmp_path):
+    data = traffic_frame().iloc[:200].copy()
+    other = data.copy()
+    other["icao24"] = "abc123"
+    other["latitude"] += 7.0  # 780 km north: x_m, y_m of the shared grid are far from 0
+    both = pd.concat([data, other])
+    estimates = adsbtrack.filter(both, origin="track")
+    expected, _ = cli_filter(tmp_path, both, "--origin=track")
+    assert estimates[expected.columns].equals(expected)
+    first = estimates.groupby(["icao24", "segment"]).head(1)
+    assert (first[["x_m", "y_m"]].abs() < 100.0).all().all()
+    shared = adsbtrack.filter(both)
+    assert shared.groupby("icao24")["y_m"].first().abs().max() > 7e5
+    with pytest.raises(ValueError, match="origin"):
+        adsbtrack.filter(both, origin="aircraft")
+
+
 def test_malformed_frames_raise_value_error():
     data = traffic_frame().iloc[:100].copy()
     with pytest.raises(ValueError, match="traffic's columns"):
