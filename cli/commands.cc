@@ -108,10 +108,20 @@ const std::vector<Command>& AllCommands() {
        "tolerance or two runs of one seed differ",
        {"results", "baseline", "repeat", "tolerance_pct"},
        &RunGateCommand},
-      {"plot", "plot --results=DIR/results.json --out=DIR",
-       "the figures again from saved results, off-screen, PNG",
-       {"results", "out"},
-       &RunPlotCommand},
+      {"plot",
+       "plot --results=DIR/results.json --out=DIR | plot --estimates=EST.csv [--input=RAW] "
+       "[--track=ICAO24[:SEGMENT]] [--max_tracks=20] --out=DIR",
+       "the figures again from saved results, or per track of an estimate CSV (top view, "
+       "altitude, NIS, mode probabilities, innovations); off-screen, PNG",
+       {"results", "out", "estimates", "input", "format", "origin", "central_meridian_deg",
+        "gap_s", "track", "max_tracks"},
+       &RunPlotCommand,
+       {{"input", "with --estimates: the raw messages they were made from (any format filter "
+                  "reads), drawn as dots"},
+        {"origin", "with --input: the --origin filter had (file | track), so that the raw "
+                   "messages are projected into the estimates' grid"},
+        {"central_meridian_deg", "with --input: the --central_meridian_deg filter had"},
+        {"gap_s", "with --input: the --gap_s filter had (how the feed is split into tracks)"}}},
   };
   return kCommands;
 }

@@ -3,6 +3,7 @@
 add_library(adsbtrack_plots STATIC
   axes.cc
   canvas.cc
+  estimate_figures.cc
   figures.cc
   results_figures.cc
   study_figures.cc

@@ -176,7 +176,8 @@ std::string MethodDisplayName(const std::string& method) {
       {"rnn", "RNN-IMM-KF"},
       {"kf6d-smoother", "traffic KalmanSmoother6D (aligned)"},
       {"empirical-smoother", "IMM smoother (empirical)"},
-      {"oracle-smoother", "IMM smoother (oracle)"}};
+      {"oracle-smoother", "IMM smoother (oracle)"},
+      {"estimate", "estimate"}};
   const auto it = kNames.find(method);
   return it == kNames.end() ? method : it->second;
 }
@@ -218,6 +219,8 @@ Style MethodStyle(const std::string& method, size_t index) {
     style.color = Rgb(0x7A5C00);  // dark gold: empirical's orange, darkened
   } else if (method == "oracle-smoother") {
     style.color = Rgb(0x9AD9C4);  // pale green: oracle's green, lightened
+  } else if (method == "estimate") {  // plot --estimates: the one estimate of a file
+    style.color = kVermillion;
   } else {
     style.color = PaletteColor(index + 1);
   }

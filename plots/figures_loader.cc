@@ -19,30 +19,36 @@ std::vector<std::string> CandidatePaths() {
   return isa::LibraryCandidatePaths(kAdsbtrackFiguresLibrary);
 }
 
-// The entry point, resolved once per process; the module stays loaded until exit.
-AdsbtrackWriteAllFiguresV1 LoadPlugin() {
-  static AdsbtrackWriteAllFiguresV1 entry = nullptr;
-  if (entry != nullptr) return entry;
+// The plugin's symbol `name`, the plugin loaded once per process (it stays loaded until
+// exit).
+void* LoadPluginSymbol(const char* name) {
+  static void* handle = nullptr;
   std::string tried;
-  for (const std::string& path : CandidatePaths()) {
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      const char* why = dlerror();
-      tried += "\n  " + path + ": " + (why != nullptr ? why : "cannot load");
-      continue;
+  if (handle == nullptr) {
+    for (const std::string& path : CandidatePaths()) {
+      void* candidate = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (candidate == nullptr) {
+        const char* why = dlerror();
+        tried += "\n  " + path + ": " + (why != nullptr ? why : "cannot load");
+        continue;
+      }
+      if (dlsym(candidate, name) == nullptr) {
+        tried += "\n  " + path + ": no symbol " + name;
+        dlclose(candidate);
+        continue;
+      }
+      handle = candidate;
+      break;
     }
-    void* symbol = dlsym(handle, kAdsbtrackFiguresSymbol);
-    if (symbol == nullptr) {
-      tried += "\n  " + path + ": no symbol " + kAdsbtrackFiguresSymbol;
-      dlclose(handle);
-      continue;
-    }
-    entry = reinterpret_cast<AdsbtrackWriteAllFiguresV1>(symbol);
-    return entry;
   }
-  throw std::runtime_error(
-      "the figures need the OpenCV plugin libadsbtrack_figures.so (built with the "
-      "adsbtrack target; set ADSBTRACK_FIGURES_PLUGIN to its path); tried:" + tried);
+  void* symbol = handle != nullptr ? dlsym(handle, name) : nullptr;
+  if (symbol == nullptr) {
+    throw std::runtime_error(
+        "the figures need the OpenCV plugin libadsbtrack_figures.so (built with the "
+        "adsbtrack target; set ADSBTRACK_FIGURES_PLUGIN to its path) with the symbol " +
+        std::string(name) + "; tried:" + tried);
+  }
+  return symbol;
 }
 
 void CollectPath(const char* path, void* context) {
@@ -55,13 +61,26 @@ std::vector<std::string> WriteAllFiguresWithPlugin(const Json& results,
                                                    const std::string& results_dir,
                                                    const std::string& out_dir,
                                                    const std::string& results_name) {
-  const AdsbtrackWriteAllFiguresV1 write_all = LoadPlugin();
+  const auto write_all =
+      reinterpret_cast<AdsbtrackWriteAllFiguresV1>(LoadPluginSymbol(kAdsbtrackFiguresSymbol));
   std::vector<std::string> written;
   char error[4096] = {0};
   const std::string text = results.Dump(0);
   const int status = write_all(text.c_str(), results_dir.c_str(), out_dir.c_str(),
                                results_name.c_str(), &CollectPath, &written, error,
                                sizeof(error));
+  if (status == 2) throw InputError(InputError::Formatted{}, error);
+  if (status != 0) throw std::runtime_error(error);
+  return written;
+}
+
+std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request, size_t* skipped) {
+  const auto write = reinterpret_cast<AdsbtrackWriteEstimateFiguresV1>(
+      LoadPluginSymbol(kAdsbtrackEstimateFiguresSymbol));
+  std::vector<std::string> written;
+  char error[4096] = {0};
+  const std::string text = request.Dump(0);
+  const int status = write(text.c_str(), &CollectPath, &written, skipped, error, sizeof(error));
   if (status == 2) throw InputError(InputError::Formatted{}, error);
   if (status != 0) throw std::runtime_error(error);
   return written;

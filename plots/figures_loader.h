@@ -19,4 +19,8 @@ std::vector<std::string> WriteAllFiguresWithPlugin(const Json& results,
                                                    const std::string& out_dir,
                                                    const std::string& results_name);
 
+// plots/estimate_figures.h through the plugin; `request` as figures_plugin.h's
+// adsbtrack_write_estimate_figures_v1 reads it. Errors as above.
+std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request, size_t* skipped);
+
 }  // namespace adsbtrack

@@ -1,4 +1,5 @@
-// libadsbtrack_figures.so: WriteAllFigures behind the C interface of figures_plugin.h.
+// libadsbtrack_figures.so: WriteAllFigures and WriteEstimateFigures behind the C interface
+// of figures_plugin.h.
 #include "plots/figures_plugin.h"
 
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/io/json.h"
+#include "plots/estimate_figures.h"
 #include "plots/results_figures.h"
 
 namespace {
@@ -18,21 +20,21 @@ void CopyMessage(const char* message, char* error, size_t error_size) {
   error[error_size - 1] = '\0';
 }
 
-}  // namespace
-
-extern "C" __attribute__((visibility("default"))) int adsbtrack_write_all_figures_v1(
-    const char* results_json, const char* results_dir, const char* out_dir,
-    const char* results_name, AdsbtrackFigureWritten written, void* context, char* error,
-    size_t error_size) {
+// Runs `write` (returning the paths written), reports each path, and turns exceptions into
+// the interface's statuses: 2 for bad input or usage, 1 for anything else.
+template <class Write>
+int Guarded(Write write, AdsbtrackFigureWritten written, void* context, char* error,
+            size_t error_size) {
   try {
-    const adsbtrack::Json results = adsbtrack::Json::Parse(results_json, results_name);
-    const std::vector<std::string> paths =
-        adsbtrack::plots::WriteAllFigures(results, results_dir, out_dir, results_name);
+    const std::vector<std::string> paths = write();
     if (written != nullptr) {
       for (const std::string& path : paths) written(path.c_str(), context);
     }
     return 0;
   } catch (const adsbtrack::InputError& e) {
+    CopyMessage(e.what(), error, error_size);
+    return 2;
+  } catch (const adsbtrack::UsageError& e) {
     CopyMessage(e.what(), error, error_size);
     return 2;
   } catch (const std::exception& e) {
@@ -42,4 +44,41 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_write_all_figure
     CopyMessage("unknown error while drawing the figures", error, error_size);
     return 1;
   }
+}
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) int adsbtrack_write_all_figures_v1(
+    const char* results_json, const char* results_dir, const char* out_dir,
+    const char* results_name, AdsbtrackFigureWritten written, void* context, char* error,
+    size_t error_size) {
+  return Guarded(
+      [&] {
+        const adsbtrack::Json results = adsbtrack::Json::Parse(results_json, results_name);
+        return adsbtrack::plots::WriteAllFigures(results, results_dir, out_dir, results_name);
+      },
+      written, context, error, error_size);
+}
+
+extern "C" __attribute__((visibility("default"))) int adsbtrack_write_estimate_figures_v1(
+    const char* request_json, AdsbtrackFigureWritten written, void* context, size_t* skipped,
+    char* error, size_t error_size) {
+  return Guarded(
+      [&] {
+        const adsbtrack::Json json = adsbtrack::Json::Parse(request_json, "plot request");
+        adsbtrack::plots::EstimateFigureRequest request;
+        request.estimates_path = json.Find("estimates")->string();
+        request.input_path = json.Find("input")->string();
+        request.input_format = json.Find("format")->string();
+        request.load.grid_per_track = json.Find("origin")->string() == "track";
+        if (const adsbtrack::Json* meridian = json.Find("central_meridian_deg")) {
+          request.load.grid.central_meridian_deg = meridian->number();
+        }
+        request.load.gap_s = json.Find("gap_s")->number();
+        request.track = json.Find("track")->string();
+        request.max_tracks = static_cast<int>(json.Find("max_tracks")->number());
+        request.out_dir = json.Find("out")->string();
+        return adsbtrack::plots::WriteEstimateFigures(request, skipped);
+      },
+      written, context, error, error_size);
 }

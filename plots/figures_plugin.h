@@ -26,6 +26,19 @@ typedef int (*AdsbtrackWriteAllFiguresV1)(const char* results_json, const char* 
                                           AdsbtrackFigureWritten written, void* context,
                                           char* error, size_t error_size);
 
+// The figures of a filtered recording (plots/estimate_figures.h). `request_json` is an
+// object: "estimates" (path), "input" (path or ""), "format", "origin" ("file" | "track"),
+// "central_meridian_deg" (number, absent for the default), "gap_s", "track" (selection),
+// "max_tracks", "out" (directory). `skipped` receives the tracks max_tracks left out.
+// Returns and reports as AdsbtrackWriteAllFiguresV1; either every figure is written or none.
+typedef int (*AdsbtrackWriteEstimateFiguresV1)(const char* request_json,
+                                               AdsbtrackFigureWritten written, void* context,
+                                               size_t* skipped, char* error, size_t error_size);
+
+int adsbtrack_write_estimate_figures_v1(const char* request_json, AdsbtrackFigureWritten written,
+                                        void* context, size_t* skipped, char* error,
+                                        size_t error_size);
+
 int adsbtrack_write_all_figures_v1(const char* results_json, const char* results_dir,
                                    const char* out_dir, const char* results_name,
                                    AdsbtrackFigureWritten written, void* context, char* error,
@@ -33,4 +46,6 @@ int adsbtrack_write_all_figures_v1(const char* results_json, const char* results
 }
 
 inline constexpr const char* kAdsbtrackFiguresSymbol = "adsbtrack_write_all_figures_v1";
+inline constexpr const char* kAdsbtrackEstimateFiguresSymbol =
+    "adsbtrack_write_estimate_figures_v1";
 inline constexpr const char* kAdsbtrackFiguresLibrary = "libadsbtrack_figures.so";

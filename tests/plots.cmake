@@ -9,3 +9,8 @@ if(TARGET adsbtrack)
 endif()
 adsbtrack_add_test(plots_study_figures_test SOURCES plots/study_figures_test.cc
                    LIBS adsbtrack_plots)
+adsbtrack_add_test(plots_plot_estimates_test SOURCES plots/plot_estimates_test.cc
+                   LIBS adsbtrack_plots)
+if(TARGET adsbtrack)
+  add_dependencies(plots_plot_estimates_test adsbtrack adsbtrack_figures)
+endif()

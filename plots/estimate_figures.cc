@@ -1,0 +1,418 @@
+#include "plots/estimate_figures.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/csv_table.h"
+#include "plots/figures.h"
+
+namespace adsbtrack {
+namespace plots {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kGridAgreement_m = 1.0;  // raw grid vs estimate grid, see the header
+
+const char* const kNumericColumns[] = {
+    "t_s",       "x_m",       "y_m",       "z_m",          "lon_deg",      "lat_deg",
+    "alt_m",     "mu_cv",     "mu_cj",     "sigma_z_m",    "nis",          "innov_x_m",
+    "innov_y_m", "innov_z_m", "innov_vx_mps", "innov_vy_mps", "innov_vz_mps", "true_x_m",
+    "true_y_m",  "true_z_m"};
+const char* const kRequired[] = {"t_s", "x_m", "y_m", "z_m"};
+const char* const kInnovationColumns[] = {"innov_x_m",    "innov_y_m",    "innov_z_m",
+                                          "innov_vx_mps", "innov_vy_mps", "innov_vz_mps"};
+const char* const kInnovationLabels[] = {"x east [m]",     "y north [m]",    "z up [m]",
+                                         "vx east [m/s]", "vy north [m/s]", "vz up [m/s]"};
+
+// One (icao24, segment) of the estimate CSV.
+struct EstimateTrackRows {
+  std::string icao24;
+  long segment = 0;
+  std::map<std::string, std::vector<double>> columns;  // the present kNumericColumns
+  std::vector<int> lines;                              // the file line of each row
+  const std::vector<double>& Column(const std::string& name) const {
+    static const std::vector<double> kEmpty;
+    const auto it = columns.find(name);
+    return it == columns.end() ? kEmpty : it->second;
+  }
+  bool Has(const std::string& name) const { return columns.count(name) > 0; }
+  size_t rows() const { return lines.size(); }
+};
+
+std::vector<EstimateTrackRows> ReadTracks(const std::string& path) {
+  std::unique_ptr<CsvTable> csv = CsvTable::Open(path);
+  for (const char* name : kRequired) {
+    if (csv->Column(name) < 0) throw InputError(path, csv->header_line(), name, "missing column");
+  }
+  std::vector<std::pair<std::string, int>> numeric;
+  for (const char* name : kNumericColumns) {
+    const int column = csv->Column(name);
+    if (column >= 0) numeric.emplace_back(name, column);
+  }
+  const int icao_column = csv->Column("icao24");
+  const int segment_column = csv->Column("segment");
+  auto field_of = [](const CsvRecord& record, int column) {
+    return column >= 0 && static_cast<size_t>(column) < record.fields.size()
+               ? TrimSpaces(record.fields[static_cast<size_t>(column)])
+               : std::string_view();
+  };
+  std::vector<EstimateTrackRows> tracks;
+  std::map<std::pair<std::string, long>, size_t> index;
+  CsvRecord record;
+  while (csv->Next(&record)) {
+    const std::string icao24(field_of(record, icao_column));
+    if (icao_column >= 0 && icao24.empty()) throw InputError(path, record.line, "icao24", "empty");
+    long segment = 0;
+    if (segment_column >= 0) {
+      const std::string_view text = field_of(record, segment_column);
+      const char* end = text.data() + text.size();
+      const std::from_chars_result parsed = std::from_chars(text.data(), end, segment);
+      if (text.empty() || parsed.ec != std::errc() || parsed.ptr != end || segment < 0) {
+        throw InputError(path, record.line, "segment", "not a non-negative integer");
+      }
+    }
+    const auto [it, added] = index.try_emplace({icao24, segment}, tracks.size());
+    if (added) {
+      tracks.emplace_back();
+      tracks.back().icao24 = icao24;
+      tracks.back().segment = segment;
+      for (const auto& [name, column] : numeric) tracks.back().columns[name];
+    }
+    EstimateTrackRows& track = tracks[it->second];
+    for (const auto& [name, column] : numeric) {
+      double value = kNaN;
+      const std::string_view field = field_of(record, column);
+      if (!field.empty()) {
+        std::string why;
+        const std::optional<double> parsed = ParseFiniteDouble(field, &why);
+        if (!parsed) throw InputError(path, record.line, name, why);
+        value = *parsed;
+      } else if (name == "t_s") {
+        throw InputError(path, record.line, name, "empty");
+      }
+      track.columns[name].push_back(value);
+    }
+    track.lines.push_back(record.line);
+  }
+  if (tracks.empty()) throw InputError(path, 0, "", "no data rows");
+  return tracks;
+}
+
+// The raw fixes of one estimate track, in the raw input's grid.
+struct RawPoints {
+  std::vector<double> t_s, x_m, y_m, z_m;
+};
+
+long long MicrosecondKey(double t_s) { return std::llround(t_s * 1e6); }
+
+RawPoints MatchRaw(const LoadedTracks& raw, const EstimateTrackRows& track,
+                   const std::string& estimates_path) {
+  RawPoints points;
+  const std::vector<double>& t = track.Column("t_s");
+  const double t_first = t.front(), t_last = t.back();
+  std::map<long long, size_t> row_at;
+  for (size_t i = 0; i < t.size(); ++i) row_at.emplace(MicrosecondKey(t[i]), i);
+  bool checked = false;
+  for (size_t r = 0; r < raw.tracks.size(); ++r) {
+    const CartesianTrack& source = raw.tracks[r];
+    if (!track.icao24.empty() && source.icao24 != track.icao24) continue;
+    for (const CartesianSample& s : source.samples) {
+      if (!(s.t_s >= t_first && s.t_s <= t_last)) continue;
+      points.t_s.push_back(s.t_s);
+      points.x_m.push_back(s.obs(0));
+      points.y_m.push_back(s.obs(1));
+      points.z_m.push_back(s.obs(2));
+      const auto row = row_at.find(MicrosecondKey(s.t_s));
+      if (checked || row == row_at.end() || !raw.grids[r] || !track.Has("lon_deg")) continue;
+      const size_t i = row->second;
+      const double lon = track.Column("lon_deg")[i], lat = track.Column("lat_deg")[i];
+      if (!std::isfinite(lon) || !std::isfinite(lat)) continue;
+      checked = true;
+      const Eigen::Vector3d p = raw.grids[r]->ToGrid({lat, lon, 0.0});
+      const double dx = p(0) - track.Column("x_m")[i], dy = p(1) - track.Column("y_m")[i];
+      if (!(std::hypot(dx, dy) <= kGridAgreement_m)) {
+        throw InputError(estimates_path, track.lines[i], "x_m",
+                         "not in the grid of --input (" + std::to_string(std::hypot(dx, dy)) +
+                             " m off): give plot the --origin and --central_meridian_deg "
+                             "that filter had");
+      }
+    }
+  }
+  return points;
+}
+
+std::vector<double> Relative(const std::vector<double>& t_s, double t0) {
+  std::vector<double> out(t_s.size());
+  for (size_t i = 0; i < t_s.size(); ++i) out[i] = t_s[i] - t0;
+  return out;
+}
+
+std::string Describe(const EstimateTrackRows& track) {
+  return (track.icao24.empty() ? std::string("track") : track.icao24) + " segment " +
+         std::to_string(track.segment);
+}
+
+std::string TimeLabel(double t0) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "time since t_s = %.3f [s]", t0);
+  return buffer;
+}
+
+Style EstimateStyle() { return MethodStyle("estimate", 0); }
+
+Style RawStyle() {
+  Style style = MethodStyle("raw", 0);
+  style.line = LineStyle::kNone;
+  style.marker = Marker::kCircle;
+  style.marker_px *= 0.8;
+  return style;
+}
+
+Figure TopFigure(const EstimateTrackRows& track, const RawPoints* raw, const std::string& name) {
+  std::vector<Series> series;
+  if (track.Has("true_x_m")) {
+    series.push_back({"truth", SeriesKind::kTruth, track.Column("t_s"), track.Column("true_x_m"),
+                      track.Column("true_y_m"), track.Column("true_z_m")});
+  }
+  // The estimate before raw: without truth, the zoom follows the first series.
+  series.push_back({"estimate", SeriesKind::kEstimate, track.Column("t_s"), track.Column("x_m"),
+                    track.Column("y_m"), track.Column("z_m")});
+  if (raw != nullptr) {
+    series.push_back({"raw", SeriesKind::kObservation, raw->t_s, raw->x_m, raw->y_m, raw->z_m});
+  }
+  return TrajectoryTopFigure(series, name + ": top view");
+}
+
+Figure AltitudeFigure(const EstimateTrackRows& track, const RawPoints* raw, double t0,
+                      const std::string& name) {
+  Figure figure;
+  figure.SetTitle(name + ": altitude");
+  Axes& axes = figure.axes();
+  axes.SetXLabel(TimeLabel(t0));
+  axes.SetYLabel("z (altitude) [m]");
+  const std::vector<double> t = Relative(track.Column("t_s"), t0);
+  if (raw != nullptr) axes.Plot(Relative(raw->t_s, t0), raw->z_m, MethodDisplayName("raw"), RawStyle());
+  if (track.Has("true_z_m")) {
+    axes.Plot(t, track.Column("true_z_m"), "truth", TruthUnderlayStyle());
+  }
+  const std::vector<double>& z = track.Column("z_m");
+  if (track.Has("sigma_z_m")) {
+    const std::vector<double>& sigma = track.Column("sigma_z_m");
+    std::vector<double> lo(z.size()), hi(z.size());
+    for (size_t i = 0; i < z.size(); ++i) {
+      lo[i] = z[i] - 2.0 * sigma[i];
+      hi[i] = z[i] + 2.0 * sigma[i];
+    }
+    Style band = EstimateStyle();
+    band.width_px = 1.5;
+    band.line = LineStyle::kDotted;
+    axes.Plot(t, lo, "estimate +-2 sigma_z", band);
+    axes.Plot(t, hi, "", band);
+  }
+  axes.Plot(t, z, "estimate", EstimateStyle());
+  axes.SetLegend(LegendLocation::kOutsideRight);
+  return figure;
+}
+
+Figure NisFigure(const EstimateTrackRows& track, double t0, const std::string& name) {
+  Figure figure;
+  const std::vector<double> t = Relative(track.Column("t_s"), t0);
+  const std::vector<double>& nis = track.Column("nis");
+  size_t finite = 0, inside = 0;
+  for (double v : nis) {
+    if (!std::isfinite(v)) continue;
+    ++finite;
+    if (v >= kChiSquare6Lower95 && v <= kChiSquare6Upper95) ++inside;
+  }
+  char title[256];
+  if (finite > 0) {
+    std::snprintf(title, sizeof(title),
+                  ": NIS, %.1f %% of %zu steps in the chi-square(6) 95 %% band",
+                  100.0 * static_cast<double>(inside) / static_cast<double>(finite), finite);
+  } else {
+    std::snprintf(title, sizeof(title), ": NIS (none in the file)");
+  }
+  figure.SetTitle(name + title);
+  Axes& axes = figure.axes();
+  axes.SetLogY(true);
+  axes.SetXLabel(TimeLabel(t0));
+  axes.SetYLabel("NIS (6 degrees of freedom)");
+  Style points = EstimateStyle();
+  points.line = LineStyle::kNone;
+  points.marker = Marker::kCircle;
+  points.marker_px = 3.0;
+  axes.Plot(t, nis, "NIS", points);
+  Style band;
+  band.color = kSpineGrey;
+  band.width_px = 2.0;
+  band.line = LineStyle::kDashed;
+  const double t_lo = t.empty() ? 0.0 : t.front(), t_hi = t.empty() ? 1.0 : t.back();
+  axes.Plot({t_lo, t_hi}, {kChiSquare6Lower95, kChiSquare6Lower95},
+            "chi-square(6) 95 % band [1.24, 14.45]", band);
+  axes.Plot({t_lo, t_hi}, {kChiSquare6Upper95, kChiSquare6Upper95}, "", band);
+  axes.SetLegend(LegendLocation::kOutsideRight);
+  return figure;
+}
+
+Figure ModeFigure(const EstimateTrackRows& track, double t0, const std::string& name) {
+  Figure figure;
+  figure.SetTitle(name + ": mode probabilities");
+  Axes& axes = figure.axes();
+  axes.SetXLabel(TimeLabel(t0));
+  axes.SetYLabel("mode probability");
+  axes.SetYLimits(-0.02, 1.02);
+  const std::vector<double> t = Relative(track.Column("t_s"), t0);
+  Style cv;
+  cv.color = okabe_ito::kBlue;
+  cv.width_px = 2.5;
+  Style cj;
+  cj.color = okabe_ito::kVermillion;
+  cj.width_px = 2.5;
+  axes.Plot(t, track.Column("mu_cv"), "mu_cv (constant velocity)", cv);
+  axes.Plot(t, track.Column("mu_cj"), "mu_cj (constant jerk)", cj);
+  axes.SetLegend(LegendLocation::kOutsideRight);
+  return figure;
+}
+
+// The p-quantile (0..1) of the sorted finite values, by nearest rank.
+double SortedQuantile(const std::vector<double>& sorted, double p) {
+  const size_t k = std::min(sorted.size() - 1,
+                            static_cast<size_t>(p * static_cast<double>(sorted.size())));
+  return sorted[k];
+}
+
+// Fixes the y limits to the central 99 % of `values` (padded by 10 % of that span) when the
+// extremes lie more than two spans beyond it, so that a gated outlier's kilometres do not
+// flatten the metres of every other step; returns the number of values off the axis.
+size_t RobustYLimits(Axes* axes, const std::vector<double>& values) {
+  std::vector<double> sorted;
+  for (double v : values) {
+    if (std::isfinite(v)) sorted.push_back(v);
+  }
+  if (sorted.size() < 20) return 0;
+  std::sort(sorted.begin(), sorted.end());
+  const double lo = SortedQuantile(sorted, 0.005), hi = SortedQuantile(sorted, 0.995);
+  const double span = hi - lo;
+  if (!(span > 0.0) || (sorted.front() >= lo - 2.0 * span && sorted.back() <= hi + 2.0 * span)) {
+    return 0;
+  }
+  const double y_lo = lo - 0.1 * span, y_hi = hi + 0.1 * span;
+  axes->SetYLimits(y_lo, y_hi);
+  return static_cast<size_t>(std::count_if(sorted.begin(), sorted.end(), [&](double v) {
+    return v < y_lo || v > y_hi;
+  }));
+}
+
+Figure InnovationFigure(const EstimateTrackRows& track, double t0, const std::string& name) {
+  Figure figure(1800, 1100, 3, 2);
+  figure.SetTitle(name + ": innovations o - z before each update (grid frame)");
+  const std::vector<double> t = Relative(track.Column("t_s"), t0);
+  Style style = EstimateStyle();
+  style.width_px = 1.5;
+  for (int i = 0; i < 6; ++i) {
+    Axes& axes = figure.axes(i % 3, i / 3);
+    axes.SetYLabel(kInnovationLabels[i]);
+    axes.SetLegend(LegendLocation::kNone);
+    if (i % 3 == 2) {
+      axes.SetXLabel(TimeLabel(t0));
+    } else {
+      axes.SetXTickLabelsVisible(false);
+    }
+    const std::vector<double>& innovation = track.Column(kInnovationColumns[i]);
+    axes.Plot(t, innovation, "", style);
+    const size_t off_axis = RobustYLimits(&axes, innovation);
+    if (off_axis > 0) axes.SetTitle(std::to_string(off_axis) + " beyond the axis");
+  }
+  return figure;
+}
+
+bool Selected(const EstimateTrackRows& track, const std::string& selection) {
+  if (selection.empty()) return true;
+  const size_t colon = selection.find(':');
+  const std::string name = track.icao24.empty() ? std::string("track") : track.icao24;
+  if (selection.substr(0, colon) != name) return false;
+  return colon == std::string::npos || selection.substr(colon + 1) == std::to_string(track.segment);
+}
+
+}  // namespace
+
+std::string TrackFilePrefix(const std::string& icao24, long segment) {
+  std::string prefix = icao24.empty() ? std::string("track") : icao24;
+  for (char& c : prefix) {
+    const bool keep = (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') ||
+                      (c >= 'a' && c <= 'z') || c == '~' || c == '_';
+    if (!keep) c = '_';
+  }
+  return prefix + "-" + std::to_string(segment);
+}
+
+std::vector<std::pair<std::string, std::string>> RenderEstimateFigures(
+    const EstimateFigureRequest& request, size_t* skipped) {
+  const std::vector<EstimateTrackRows> tracks = ReadTracks(request.estimates_path);
+  std::vector<const EstimateTrackRows*> chosen;
+  for (const EstimateTrackRows& track : tracks) {
+    if (Selected(track, request.track)) chosen.push_back(&track);
+  }
+  if (chosen.empty()) {
+    throw InputError(request.estimates_path, 0, "icao24",
+                     "no track matches --track=" + request.track);
+  }
+  size_t left_out = 0;
+  if (chosen.size() > static_cast<size_t>(request.max_tracks)) {
+    left_out = chosen.size() - static_cast<size_t>(request.max_tracks);
+    chosen.resize(static_cast<size_t>(request.max_tracks));
+  }
+  if (skipped != nullptr) *skipped = left_out;
+  std::optional<LoadedTracks> raw;
+  if (!request.input_path.empty()) {
+    raw = LoadTracks(request.input_path, request.input_format, request.load);
+  }
+  std::vector<std::pair<std::string, std::string>> pngs;
+  for (const EstimateTrackRows* track : chosen) {
+    std::optional<RawPoints> points;
+    if (raw) points = MatchRaw(*raw, *track, request.estimates_path);
+    const RawPoints* raw_points = points ? &*points : nullptr;
+    const double t0 = track->Column("t_s").front();
+    const std::string name = Describe(*track);
+    const std::string prefix = TrackFilePrefix(track->icao24, track->segment);
+    pngs.emplace_back(prefix + "_top.png", TopFigure(*track, raw_points, name).EncodePng());
+    pngs.emplace_back(prefix + "_altitude.png",
+                      AltitudeFigure(*track, raw_points, t0, name).EncodePng());
+    pngs.emplace_back(prefix + "_nis.png", NisFigure(*track, t0, name).EncodePng());
+    pngs.emplace_back(prefix + "_mode_probabilities.png",
+                      ModeFigure(*track, t0, name).EncodePng());
+    pngs.emplace_back(prefix + "_innovations.png", InnovationFigure(*track, t0, name).EncodePng());
+  }
+  return pngs;
+}
+
+std::vector<std::string> WriteEstimateFigures(const EstimateFigureRequest& request,
+                                              size_t* skipped) {
+  const std::vector<std::pair<std::string, std::string>> pngs =
+      RenderEstimateFigures(request, skipped);
+  std::filesystem::create_directories(request.out_dir);
+  std::vector<std::unique_ptr<AtomicFile>> files;
+  std::vector<AtomicFile*> pointers;
+  std::vector<std::string> written;
+  for (const auto& [name, bytes] : pngs) {
+    const std::string path = (std::filesystem::path(request.out_dir) / name).string();
+    files.push_back(std::make_unique<AtomicFile>(path));
+    files.back()->stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    pointers.push_back(files.back().get());
+    written.push_back(path);
+  }
+  CommitAll(pointers);  // every figure or none
+  return written;
+}
+
+}  // namespace plots
+}  // namespace adsbtrack
