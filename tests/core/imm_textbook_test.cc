@@ -336,8 +336,10 @@ TEST_F(ImmTextbookCli, CommandLineMatchesAtIrregularIntervalsWithAsymmetricParam
     ++k;
   }
   EXPECT_EQ(k, expected.size());
-  EXPECT_LT(worst_state, 1e-6);
-  EXPECT_LT(worst_mu, 1e-6);
+  // The file carries 3 decimals of metres and 6 of mu (core/io/estimate_csv.h): the
+  // textbook filter to 1e-6 plus half a unit of the last decimal written.
+  EXPECT_LT(worst_state, 1e-6 + 0.5e-3);
+  EXPECT_LT(worst_mu, 1e-6 + 0.5e-6);
 }
 
 }  // namespace
