@@ -18,7 +18,8 @@
 
 DEFINE_string(results, "", "results.json written by `adsbtrack bench`");
 DEFINE_string(estimates, "",
-              "an estimate CSV (filter, track, bench): the figures of each of its tracks");
+              "an estimate CSV, as filter, track and bench write it; the figures of each of "
+              "its tracks");
 DEFINE_string(track, "",
               "with --estimates: only this track, ICAO24 or ICAO24:SEGMENT (a file without "
               "icao24: track:SEGMENT)");

@@ -157,8 +157,8 @@ std::vector<double> Relative(const std::vector<double>& t_s, double t0) {
 }
 
 std::string Describe(const EstimateTrackRows& track) {
-  return (track.icao24.empty() ? std::string("track") : track.icao24) + " segment " +
-         std::to_string(track.segment);
+  const std::string segment = "segment " + std::to_string(track.segment);
+  return track.icao24.empty() ? segment : track.icao24 + " " + segment;
 }
 
 std::string TimeLabel(double t0) {
