@@ -23,6 +23,13 @@ DEFINE_string(noise_scales, "0.3,1,3",
               "study: noise regimes, each the preset's sigmas times this (--quick: 1)");
 DEFINE_string(test_preset, "", "study: the test flights' preset (default: --preset): a shifted test set");
 DEFINE_int32(bootstrap_resamples, 10000, "study: bootstrap resamples of each interval");
+DEFINE_bool(list_tasks, false,
+            "study: print the task graph as JSON (id, kind, after, cores, done) and run nothing");
+DEFINE_string(task, "",
+              "study: run this one task (an id from --list_tasks) if its output is missing");
+DEFINE_bool(merge_only, false,
+            "study: merge finished tasks into study.json, study.md and the figures; refuses "
+            "when a task output is missing");
 DECLARE_string(out);
 DECLARE_uint64(seed);
 DECLARE_int32(threads);
@@ -82,7 +89,19 @@ int RunStudyCommand() {
   options.features = FLAGS_features;
   options.threads = FLAGS_threads;
   options.bootstrap_resamples = FLAGS_bootstrap_resamples;
-  const Json study = RunStudy(options);
+  if (static_cast<int>(FLAGS_list_tasks) + static_cast<int>(!FLAGS_task.empty()) +
+          static_cast<int>(FLAGS_merge_only) > 1) {
+    throw UsageError("--list_tasks, --task and --merge_only exclude one another");
+  }
+  if (FLAGS_list_tasks) {
+    std::cout << StudyTasksJson(options).Dump() << "\n";
+    return 0;
+  }
+  if (!FLAGS_task.empty()) {
+    RunStudyTask(options, FLAGS_task);
+    return 0;
+  }
+  const Json study = FLAGS_merge_only ? MergeStudyOutputs(options) : RunStudy(options);
   std::cout << StudyMarkdown(study);
   return 0;
 }

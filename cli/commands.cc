@@ -85,12 +85,14 @@ const std::vector<Command>& AllCommands() {
       {"study",
        "study --out=DIR [--seed=N] [--test_seed=N] [--test_count=40] [--val_count=10] "
        "[--train_sizes=7,30,100,300] [--noise_scales=0.3,1,3] [--epochs=15] [--features=paper] "
-       "[--threads=2] [--quick]",
+       "[--threads=2] [--quick] [--list_tasks | --task=ID | --merge_only]",
        "the multi-flight study: simulated test, validation and nested training sets from their "
        "own seeds, every method per training size and noise regime; study.json, study.md, "
-       "figures; resumable (existing task outputs are kept)",
+       "figures; resumable (existing task outputs are kept). --list_tasks, --task and "
+       "--merge_only run it piece by piece (python3 -m adsbtrack.distributed does so on Dask)",
        {"out", "seed", "test_seed", "test_count", "val_count", "train_sizes", "noise_scales",
-        "preset", "test_preset", "epochs", "features", "threads", "quick", "bootstrap_resamples"},
+        "preset", "test_preset", "epochs", "features", "threads", "quick", "bootstrap_resamples",
+        "list_tasks", "task", "merge_only"},
        &RunStudyCommand,
        {{"seed", "the training set's simulation seed (the validation set's is seed + 1) and the "
                  "RNN's initial weights"},

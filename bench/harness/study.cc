@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 
 #include "bench/harness/methods.h"
@@ -271,63 +275,225 @@ void SizedFlightTask(const fs::path& path, const std::string& name, const Cartes
   WriteFileAtomically(path.string(), out.Dump());
 }
 
-// Runs task(i) for every i whose output is missing, on `threads` cores.
-void RunMissing(const std::vector<fs::path>& outputs, int threads,
-                const std::function<void(size_t)>& task) {
-  std::vector<size_t> missing;
-  for (size_t i = 0; i < outputs.size(); ++i) {
-    if (!fs::exists(outputs[i])) missing.push_back(i);
-  }
-  RunParallel(static_cast<int>(missing.size()), threads,
-              [&](int k) { task(missing[static_cast<size_t>(k)]); });
-}
+// Where a regime's task outputs are (relative to out_dir) and what each flight is called.
+struct RegimeLayout {
+  double scale = 1.0;
+  std::string dir;  // "regime-<key>", relative to out_dir
+  std::string test_set, val_set, train_set;  // dataset.json of each simulated set
+  std::vector<std::string> test_names;       // "flight01", ... (data/dataset.h's file names)
+};
 
-void RunRegime(const StudyOptions& o, double scale) {
-  const fs::path dir = RegimeDirectory(o, scale);
-  const std::string test_preset = o.test_preset.empty() ? o.preset : o.test_preset;
-  const int max_size = SortedTrainSizes(o).back();
-  const LoadedSet test = SimulatedSet(dir / "data" / "test", o.test_seed, o.test_count,
-                                      test_preset, scale);
-  const LoadedSet val = SimulatedSet(dir / "data" / "val", o.seed + 1, o.val_count, o.preset,
-                                     scale);
+RegimeLayout Layout(const StudyOptions& o, double scale) {
+  RegimeLayout layout;
+  layout.scale = scale;
+  layout.dir = "regime-" + RegimeKey(scale);
+  layout.test_set = layout.dir + "/data/test/dataset.json";
+  layout.val_set = layout.dir + "/data/val/dataset.json";
   // The training set of the largest size; a study resumed with a larger size simulates it
   // again (the first flights are the same: flight i depends on the seed and i only).
-  fs::path train_dir = dir / "data" / ("train-" + std::to_string(max_size));
-  const LoadedSet train = SimulatedSet(train_dir, o.seed, max_size, o.preset, scale);
+  layout.train_set =
+      layout.dir + "/data/train-" + std::to_string(SortedTrainSizes(o).back()) + "/dataset.json";
+  for (int i = 0; i < o.test_count; ++i) {
+    layout.test_names.push_back(fs::path(FlightFileName(i, o.test_count)).stem().string());
+  }
+  return layout;
+}
+
+std::string SizeDirectory(const RegimeLayout& layout, int n) {
+  return layout.dir + "/n" + std::to_string(n);
+}
+
+// What the tasks read, loaded once per process: a local study runs many tasks, a task run
+// on its own (--task) loads only what it needs. Thread-safe; loading holds the lock.
+class TaskInputs {
+ public:
+  explicit TaskInputs(const StudyOptions& o) : o_(o) {}
+
+  const LoadedSet& Set(const std::string& id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = sets_[id];
+    if (!slot) slot = std::make_unique<LoadedSet>(LoadSet(id));
+    return *slot;
+  }
+  const ImmParameters& Parameters(const std::string& id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = parameters_[id];
+    if (!slot) {
+      const std::string path = Path(id);
+      slot = std::make_unique<ImmParameters>(
+          ParseImmParameters(*Json::ParseFile(path).Find("parameters"), path));
+    }
+    return *slot;
+  }
+  // The model of `rnn_json_id` (n<N>/rnn.json, written after n<N>/rnn.model).
+  const rnn::RnnModel& Model(const std::string& rnn_json_id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = models_[rnn_json_id];
+    if (!slot) {
+      const fs::path model = fs::path(Path(rnn_json_id)).parent_path() / "rnn.model";
+      slot = std::make_unique<rnn::RnnModel>(rnn::LoadModel(model.string()));
+    }
+    return *slot;
+  }
+  std::string Path(const std::string& id) const { return (fs::path(o_.out_dir) / id).string(); }
+
+ private:
+  LoadedSet LoadSet(const std::string& id) const {
+    const std::string path = Path(id);
+    const DatasetManifest manifest = ReadDatasetManifest(path);
+    LoadedSet set;
+    for (const DatasetFlight& flight : manifest.flights) {
+      set.names.push_back(flight.name);
+      set.tracks.push_back(LoadDatasetTrack(manifest, flight));
+    }
+    return set;
+  }
+
+  const StudyOptions& o_;
+  std::mutex mutex_;
+  std::map<std::string, std::unique_ptr<LoadedSet>> sets_;
+  std::map<std::string, std::unique_ptr<ImmParameters>> parameters_;
+  std::map<std::string, std::unique_ptr<rnn::RnnModel>> models_;
+};
+
+// A task with how to run it.
+struct PlannedTask {
+  StudyTask task;
+  std::function<void(TaskInputs&)> run;
+};
+
+// The tasks of one regime in the order a local study runs them (every task after those it
+// reads): the three simulated sets, the per-flight oracles, then per training size the two
+// joint fits, the training and the per-flight scoring.
+void PlanRegime(const StudyOptions& o, double scale, std::vector<PlannedTask>* plan) {
+  const RegimeLayout layout = Layout(o, scale);
+  const std::string test_preset = o.test_preset.empty() ? o.preset : o.test_preset;
+  const int max_size = SortedTrainSizes(o).back();
+  auto add = [&](std::string id, std::string kind, std::vector<std::string> after, int cores,
+                 std::function<void(TaskInputs&)> run) {
+    plan->push_back({StudyTask{std::move(id), std::move(kind), std::move(after), cores},
+                     std::move(run)});
+  };
+  auto simulate = [&](const std::string& id, std::uint64_t seed, int count,
+                      const std::string& preset) {
+    add(id, "simulate", {}, 1, [=](TaskInputs& in) {
+      SimulatedSet(fs::path(in.Path(id)).parent_path(), seed, count, preset, scale);
+    });
+  };
+  simulate(layout.test_set, o.test_seed, o.test_count, test_preset);
+  simulate(layout.val_set, o.seed + 1, o.val_count, o.preset);
+  simulate(layout.train_set, o.seed, max_size, o.preset);
 
   const TuneOptions tune = BaseTune(o);
-  fs::create_directories(dir / "test");
-  std::vector<fs::path> test_outputs;
-  for (const std::string& name : test.names) test_outputs.push_back(dir / "test" / (name + ".json"));
-  LOG(INFO) << "study: regime x" << RegimeKey(scale) << ": per-flight oracles";
-  RunMissing(test_outputs, o.threads, [&](size_t i) {
-    TestFlightTask(test_outputs[i], test.names[i], test.tracks[i], tune);
-  });
-
-  std::optional<ImmParameters> previous_empirical, previous_cv;
-  for (int n : SortedTrainSizes(o)) {
-    const fs::path size_dir = dir / ("n" + std::to_string(n));
-    fs::create_directories(size_dir / "test");
-    const std::vector<CartesianTrack> subset(train.tracks.begin(), train.tracks.begin() + n);
-    const ImmParameters empirical = FitTask(size_dir / "fit.json", subset, ImmParameters(),
-                                            previous_empirical, JointTune(o, n), "empirical");
-    ImmParameters cv_start = CvOnlyParameters();
-    const ImmParameters cv = FitTask(size_dir / "cv_fit.json", subset, cv_start, previous_cv,
-                                     JointTune(o, n), "cv");
-    previous_empirical = empirical;
-    previous_cv = cv;
-    const rnn::RnnModel model = TrainTask(size_dir, subset, val.tracks, empirical, o);
-    MethodInputs inputs;
-    inputs.empirical = &empirical;
-    inputs.cv = &cv;
-    inputs.model = &model;
-    std::vector<fs::path> outputs;
-    for (const std::string& name : test.names) {
-      outputs.push_back(size_dir / "test" / (name + ".json"));
-    }
-    RunMissing(outputs, o.threads, [&](size_t i) {
-      SizedFlightTask(outputs[i], test.names[i], test.tracks[i], inputs, tune.run);
+  for (size_t i = 0; i < layout.test_names.size(); ++i) {
+    const std::string id = layout.dir + "/test/" + layout.test_names[i] + ".json";
+    add(id, "oracle", {layout.test_set}, 1, [=](TaskInputs& in) {
+      const LoadedSet& test = in.Set(layout.test_set);
+      TestFlightTask(in.Path(id), test.names[i], test.tracks[i], tune);
     });
+  }
+
+  std::string previous_fit, previous_cv;
+  for (int n : SortedTrainSizes(o)) {
+    const std::string size_dir = SizeDirectory(layout, n);
+    const std::string fit_id = size_dir + "/fit.json";
+    const std::string cv_id = size_dir + "/cv_fit.json";
+    const std::string rnn_id = size_dir + "/rnn.json";
+    const TuneOptions joint = JointTune(o, n);
+    auto fit = [&](const std::string& id, const std::string& previous, bool cv) {
+      std::vector<std::string> after = {layout.train_set};
+      if (!previous.empty()) after.push_back(previous);
+      add(id, cv ? "cv_fit" : "fit", after, o.threads, [=](TaskInputs& in) {
+        const LoadedSet& train = in.Set(layout.train_set);
+        const std::vector<CartesianTrack> subset(train.tracks.begin(), train.tracks.begin() + n);
+        std::optional<ImmParameters> start;
+        if (!previous.empty()) start = in.Parameters(previous);
+        FitTask(in.Path(id), subset, cv ? CvOnlyParameters() : ImmParameters(), start, joint,
+                cv ? "cv" : "empirical");
+      });
+    };
+    fit(fit_id, previous_fit, false);
+    fit(cv_id, previous_cv, true);
+    previous_fit = fit_id;
+    previous_cv = cv_id;
+    add(rnn_id, "train", {layout.train_set, layout.val_set, fit_id}, o.threads,
+        [=, &o](TaskInputs& in) {
+          const LoadedSet& train = in.Set(layout.train_set);
+          const std::vector<CartesianTrack> subset(train.tracks.begin(),
+                                                   train.tracks.begin() + n);
+          TrainTask(fs::path(in.Path(rnn_id)).parent_path(), subset, in.Set(layout.val_set).tracks,
+                    in.Parameters(fit_id), o);
+        });
+    for (size_t i = 0; i < layout.test_names.size(); ++i) {
+      const std::string id = size_dir + "/test/" + layout.test_names[i] + ".json";
+      add(id, "score", {layout.test_set, fit_id, cv_id, rnn_id}, 1, [=](TaskInputs& in) {
+        MethodInputs inputs;
+        inputs.empirical = &in.Parameters(fit_id);
+        inputs.cv = &in.Parameters(cv_id);
+        inputs.model = &in.Model(rnn_id);
+        const LoadedSet& test = in.Set(layout.test_set);
+        SizedFlightTask(in.Path(id), test.names[i], test.tracks[i], inputs, tune.run);
+      });
+    }
+  }
+}
+
+std::vector<PlannedTask> Plan(const StudyOptions& o) {
+  std::vector<PlannedTask> plan;
+  for (double scale : o.noise_scales) PlanRegime(o, scale, &plan);
+  return plan;
+}
+
+bool Done(const StudyOptions& o, const StudyTask& task) {
+  return fs::exists(fs::path(o.out_dir) / task.id);
+}
+
+// Runs one planned task once every task it reads is done (UsageError naming the first that
+// is not); a done task is skipped.
+void RunPlanned(const StudyOptions& o, const PlannedTask& planned, TaskInputs& inputs) {
+  if (Done(o, planned.task)) return;
+  for (const std::string& before : planned.task.after) {
+    if (!fs::exists(fs::path(o.out_dir) / before)) {
+      throw UsageError("study: task " + planned.task.id + " reads " + before +
+                       ", which is not done yet (run that task first)");
+    }
+  }
+  fs::create_directories((fs::path(o.out_dir) / planned.task.id).parent_path());
+  planned.run(inputs);
+  if (!Done(o, planned.task)) {
+    throw std::logic_error("study: task " + planned.task.id + " did not write its output");
+  }
+}
+
+// Whether consecutive tasks of this kind run side by side, a flight a core.
+bool RunsSideBySide(const StudyTask& task) { return task.kind == "oracle" || task.kind == "score"; }
+
+// Every missing task in plan order; runs of per-flight tasks of one kind on `threads`
+// cores side by side (they read only earlier tasks' outputs).
+void RunAll(const StudyOptions& o, const std::vector<PlannedTask>& plan) {
+  TaskInputs inputs(o);
+  size_t i = 0;
+  while (i < plan.size()) {
+    if (!RunsSideBySide(plan[i].task)) {
+      RunPlanned(o, plan[i], inputs);
+      ++i;
+      continue;
+    }
+    size_t end = i;
+    std::vector<size_t> missing;
+    while (end < plan.size() && plan[end].task.kind == plan[i].task.kind &&
+           fs::path(plan[end].task.id).parent_path() == fs::path(plan[i].task.id).parent_path()) {
+      if (!Done(o, plan[end].task)) missing.push_back(end);
+      ++end;
+    }
+    if (!missing.empty()) {
+      LOG(INFO) << "study: " << missing.size() << " " << plan[i].task.kind << " tasks in "
+                << fs::path(plan[i].task.id).parent_path().string();
+    }
+    RunParallel(static_cast<int>(missing.size()), o.threads, [&](int k) {
+      RunPlanned(o, plan[missing[static_cast<size_t>(k)]], inputs);
+    });
+    i = end;
   }
 }
 
@@ -357,21 +523,91 @@ Json RunStudy(const StudyOptions& options) {
   const Clock::time_point start = Clock::now();
   fs::create_directories(options.out_dir);
   CheckConfig(options);
-  for (double scale : options.noise_scales) RunRegime(options, scale);
-  const Json study = MergeStudy(options);
+  RunAll(options, Plan(options));
+  const Json study = MergeStudyOutputs(options);
+  LOG(INFO) << "study: done in " << Seconds(start) << " s (this run)";
+  return study;
+}
+
+std::vector<StudyTask> StudyTasks(const StudyOptions& options) {
+  Validate(options);
+  std::vector<StudyTask> tasks;
+  for (const PlannedTask& planned : Plan(options)) tasks.push_back(planned.task);
+  return tasks;
+}
+
+bool StudyTaskDone(const StudyOptions& options, const StudyTask& task) {
+  return Done(options, task);
+}
+
+Json StudyTasksJson(const StudyOptions& options) {
+  Validate(options);
+  fs::create_directories(options.out_dir);
+  CheckConfig(options);
+  Json tasks = Json::Array();
+  for (const StudyTask& task : StudyTasks(options)) {
+    Json entry = Json::Object();
+    entry.Set("id", Json(task.id));
+    entry.Set("kind", Json(task.kind));
+    entry.Set("after", Json::ArrayOf(task.after));
+    entry.Set("cores", Json(task.cores));
+    entry.Set("done", Json(Done(options, task)));
+    tasks.Append(entry);
+  }
+  Json out = Json::Object();
+  out.Set("out", Json(fs::absolute(options.out_dir).lexically_normal().string()));
+  out.Set("tasks", tasks);
+  return out;
+}
+
+void RunStudyTask(const StudyOptions& options, const std::string& id) {
+  Validate(options);
+  fs::create_directories(options.out_dir);
+  CheckConfig(options);
+  const std::vector<PlannedTask> plan = Plan(options);
+  for (const PlannedTask& planned : plan) {
+    if (planned.task.id != id) continue;
+    TaskInputs inputs(options);
+    RunPlanned(options, planned, inputs);
+    return;
+  }
+  throw UsageError("--task: '" + id + "' is not a task of this study (--list_tasks lists them)");
+}
+
+Json MergeStudyOutputs(const StudyOptions& options) {
+  Validate(options);
+  if (!fs::exists(fs::path(options.out_dir) / "study-config.json")) {
+    throw UsageError("study merge: " + options.out_dir +
+                     " holds no study-config.json: no task of this study has run there");
+  }
+  CheckConfig(options);
+  std::vector<std::string> missing;
+  for (const StudyTask& task : StudyTasks(options)) {
+    if (!Done(options, task)) missing.push_back(task.id);
+  }
+  if (!missing.empty()) {
+    std::string list;
+    for (size_t i = 0; i < missing.size() && i < 10; ++i) list += (i ? ", " : "") + missing[i];
+    if (missing.size() > 10) list += ", ... (" + std::to_string(missing.size() - 10) + " more)";
+    throw UsageError("study merge: " + std::to_string(missing.size()) +
+                     " task outputs are missing under " + options.out_dir + ": " + list);
+  }
+  const StudyMerge merged = MergeStudy(options);
   {
     AtomicFile json((fs::path(options.out_dir) / "study.json").string());
-    json.stream() << study.Dump();
+    json.stream() << merged.study.Dump();
+    AtomicFile times((fs::path(options.out_dir) / "study-times.json").string());
+    times.stream() << merged.times.Dump();
     AtomicFile md((fs::path(options.out_dir) / "study.md").string());
-    md.stream() << StudyMarkdown(study);
-    CommitAll({&json, &md});
+    md.stream() << StudyMarkdown(merged.study);
+    CommitAll({&json, &times, &md});
   }
   if (options.figures) {
-    WriteAllFiguresWithPlugin(study, options.out_dir, options.out_dir, "study.json");
+    WriteAllFiguresWithPlugin(merged.study, options.out_dir, options.out_dir, "study.json");
   }
-  LOG(INFO) << "study: done in " << Seconds(start) << " s (this run); every task's time: "
-            << study.Find("task_seconds")->number() << " s";
-  return study;
+  LOG(INFO) << "study: every task's own time: " << merged.times.Find("task_seconds")->number()
+            << " s (study-times.json)";
+  return merged.study;
 }
 
 }  // namespace adsbtrack

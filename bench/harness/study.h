@@ -20,9 +20,11 @@
 //   n<N>/rnn.model, rnn.json  the RNN trained on them, selected on val (rnn.json last)
 //   n<N>/test/<flight>.json empirical, cv, adaptive, rnn on one test flight
 // Tasks of one kind run on `threads` cores side by side (a flight a core); a fit or a
-// training uses the cores itself. The merge (study_report.h) reads the files in a fixed
-// order, so the same files give the same study.json and study.md bytes whatever order the
-// tasks ran in. out_dir/study-config.json records the options the outputs depend on; a
+// training uses the cores itself. Each task can also run alone (`study --task=ID`, what the
+// Dask driver python/adsbtrack/distributed.py submits), reading its inputs from the files of
+// the tasks before it. The merge (study_report.h) reads the files in a fixed order, so the
+// same files give the same study.json and study.md bytes whatever order the tasks ran in,
+// and, as study.json holds no wall times, so does any run of the same study. out_dir/study-config.json records the options the outputs depend on; a
 // resumed study with other options is refused.
 #pragma once
 
@@ -56,8 +58,31 @@ struct StudyOptions {
 const std::vector<std::string>& StudyMethodNames();
 
 // Validates the options (UsageError), runs every missing task, merges, writes
-// out_dir/study.json, study.md and the figures; returns the study document.
+// out_dir/study.json, study-times.json, study.md and the figures; returns the study document.
 Json RunStudy(const StudyOptions& options);
+
+// One task: its id is its output's path relative to out_dir (for a training, the rnn.json
+// written after rnn.model), e.g. "regime-1/n7/fit.json".
+struct StudyTask {
+  std::string id;
+  std::string kind;                // simulate | oracle | fit | cv_fit | train | score
+  std::vector<std::string> after;  // the tasks whose outputs it reads
+  int cores = 1;                   // threads it runs on
+};
+
+// Every task of the study, each after those it reads (the order a local run takes).
+std::vector<StudyTask> StudyTasks(const StudyOptions& options);
+bool StudyTaskDone(const StudyOptions& options, const StudyTask& task);
+// {"out": absolute out_dir, "tasks": [{"id", "kind", "after", "cores", "done"}]}, after
+// writing (or checking) out_dir/study-config.json: what `study --list_tasks` prints and
+// python/adsbtrack/distributed.py submits.
+Json StudyTasksJson(const StudyOptions& options);
+// Runs task `id` unless its output exists; UsageError for an unknown id or a task whose
+// inputs are not done.
+void RunStudyTask(const StudyOptions& options, const std::string& id);
+// The merge alone: UsageError naming the missing task outputs unless every task is done;
+// writes study.json, study-times.json, study.md and the figures; returns the study document.
+Json MergeStudyOutputs(const StudyOptions& options);
 
 // "0.3", "1", "3": the regime's directory suffix and key.
 std::string RegimeKey(double noise_scale);

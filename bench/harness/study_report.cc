@@ -21,6 +21,61 @@ namespace fs = std::filesystem;
 // The bootstrap seed of every comparison (the same resampled flight sets for all methods).
 constexpr std::uint64_t kBootstrapSeed = 20261217;
 
+// Wall-time keys of task outputs: a task's time differs from run to run, so study.json holds
+// none of them and study-times.json all.
+bool IsTimingKey(const std::string& key) {
+  const std::string suffix = "time_s";
+  return key == "seconds" ||
+         (key.size() >= suffix.size() &&
+          key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0);
+}
+
+// `json` without its timing keys, at every depth.
+Json WithoutTimes(const Json& json) {
+  if (json.is_object()) {
+    Json out = Json::Object();
+    for (const auto& [key, value] : json.members()) {
+      if (!IsTimingKey(key)) out.Set(key, WithoutTimes(value));
+    }
+    return out;
+  }
+  if (json.is_array()) {
+    Json out = Json::Array();
+    for (const Json& item : json.items()) out.Append(WithoutTimes(item));
+    return out;
+  }
+  return json;
+}
+
+// Collects task times while the regimes are merged: per task id (its output's path relative
+// to out_dir) its own wall time, and their sum.
+class TaskTimes {
+ public:
+  void Add(const fs::path& out_dir, const fs::path& output, double seconds) {
+    tasks_.Set(fs::relative(output, out_dir).generic_string(), Json(seconds));
+    total_ += seconds;
+  }
+  Json ToJson() const {
+    Json times = Json::Object();
+    times.Set("task_seconds", Json(total_));
+    times.Set("tasks", tasks_);
+    return times;
+  }
+
+ private:
+  Json tasks_ = Json::Object();
+  double total_ = 0.0;
+};
+
+// The sum of the methods' run_time_s of a per-flight task.
+double MethodSeconds(const Json& methods) {
+  double seconds = 0.0;
+  for (const auto& [method, record] : methods.members()) {
+    seconds += record.Find("run_time_s")->number();
+  }
+  return seconds;
+}
+
 Json ReadTaskOutput(const fs::path& path) {
   if (!fs::exists(path)) {
     throw std::runtime_error("study merge: " + path.string() +
@@ -46,23 +101,21 @@ Json IntervalJson(const BootstrapInterval& interval) {
   return json;
 }
 
-Json MergeRegime(const StudyOptions& o, double scale, double* task_seconds) {
+Json MergeRegime(const StudyOptions& o, double scale, TaskTimes* times) {
   const fs::path dir = RegimeDirectory(o, scale);
+  const fs::path out_dir(o.out_dir);
   const Json manifest = ReadTaskOutput(dir / "data" / "test" / "dataset.json");
   std::vector<std::string> names;
   for (const Json& flight : manifest.Find("flights")->items()) {
     names.push_back(fs::path(flight.Find("file")->string()).stem().string());
   }
-  auto add_seconds = [&](const Json& methods) {
-    for (const auto& [method, record] : methods.members()) {
-      *task_seconds += record.Find("run_time_s")->number();
-    }
-  };
   // Size-independent methods, per flight.
   std::vector<Json> fixed;
   for (const std::string& name : names) {
-    fixed.push_back(ReadTaskOutput(dir / "test" / (name + ".json")));
-    add_seconds(*fixed.back().Find("methods"));
+    const fs::path path = dir / "test" / (name + ".json");
+    const Json output = ReadTaskOutput(path);
+    times->Add(out_dir, path, MethodSeconds(*output.Find("methods")));
+    fixed.push_back(WithoutTimes(output));
   }
   Json flights = Json::Array();
   std::vector<Json> flight_json(names.size(), Json::Object());
@@ -75,18 +128,21 @@ Json MergeRegime(const StudyOptions& o, double scale, double* task_seconds) {
   Json sizes = Json::Array();
   for (int n : SortedTrainSizes(o)) {
     const fs::path size_dir = dir / ("n" + std::to_string(n));
-    const Json fit = ReadTaskOutput(size_dir / "fit.json");
-    const Json cv_fit = ReadTaskOutput(size_dir / "cv_fit.json");
-    const Json rnn = ReadTaskOutput(size_dir / "rnn.json");
-    *task_seconds += fit.Find("seconds")->number() + cv_fit.Find("seconds")->number() +
-                     rnn.Find("seconds")->number();
+    Json fit, cv_fit, rnn;
+    for (const auto& [file, json] : {std::pair<const char*, Json*>{"fit.json", &fit},
+                                     {"cv_fit.json", &cv_fit}, {"rnn.json", &rnn}}) {
+      const Json output = ReadTaskOutput(size_dir / file);
+      times->Add(out_dir, size_dir / file, output.Find("seconds")->number());
+      *json = WithoutTimes(output);
+    }
     // Per method, the total RMSE on every test flight in flight order.
     std::map<std::string, std::vector<double>> totals;
     for (size_t i = 0; i < names.size(); ++i) {
       const fs::path path = size_dir / "test" / (names[i] + ".json");
-      const Json sized = ReadTaskOutput(path);
+      const Json output = ReadTaskOutput(path);
+      times->Add(out_dir, path, MethodSeconds(*output.Find("methods")));
+      const Json sized = WithoutTimes(output);
       const Json& methods = *sized.Find("methods");
-      add_seconds(methods);
       flight_json[i]["by_size"].Set(std::to_string(n), methods);
       for (const std::string& method : StudyMethodNames()) {
         const Json& source = methods.Find(method) != nullptr ? methods : *fixed[i].Find("methods");
@@ -129,11 +185,6 @@ Json MergeRegime(const StudyOptions& o, double scale, double* task_seconds) {
     size.Set("cv", *cv_fit.Find("parameters"));
     size.Set("rnn_best_epoch", *rnn.Find("best_epoch"));
     size.Set("rnn_epochs", *rnn.Find("epochs"));
-    Json seconds = Json::Object();
-    seconds.Set("empirical_fit", *fit.Find("seconds"));
-    seconds.Set("cv_fit", *cv_fit.Find("seconds"));
-    seconds.Set("rnn_training", *rnn.Find("seconds"));
-    size.Set("seconds", seconds);
     size.Set("summary", summary);
     sizes.Append(size);
   }
@@ -154,7 +205,7 @@ std::string Fixed(double value, int decimals, bool sign = false) {
 
 }  // namespace
 
-Json MergeStudy(const StudyOptions& options) {
+StudyMerge MergeStudy(const StudyOptions& options) {
   Json study = Json::Object();
   study.Set("kind", Json("study"));
   study.Set("config", ReadTaskOutput(fs::path(options.out_dir) / "study-config.json"));
@@ -163,12 +214,11 @@ Json MergeStudy(const StudyOptions& options) {
   study.Set("noise_scales", Json::ArrayOf(scales));
   study.Set("methods", Json::ArrayOf(StudyMethodNames()));
   study.Set("git_revision", Json(GitRevision(".")));
-  double task_seconds = 0.0;
+  TaskTimes times;
   Json regimes = Json::Array();
-  for (double scale : scales) regimes.Append(MergeRegime(options, scale, &task_seconds));
+  for (double scale : scales) regimes.Append(MergeRegime(options, scale, &times));
   study.Set("regimes", regimes);
-  study.Set("task_seconds", Json(task_seconds));
-  return study;
+  return {study, times.ToJson()};
 }
 
 std::string StudyMarkdown(const Json& study) {
@@ -187,8 +237,7 @@ std::string StudyMarkdown(const Json& study) {
      << text("train_seed") << ", preset " << text("preset") << "); RNN " << text("epochs")
      << " epochs, features " << text("features") << ", weights seed " << text("seed")
      << "; quick: " << text("quick") << ". Revision " << study.Find("git_revision")->string()
-     << "; every task's own time summed: " << Fixed(study.Find("task_seconds")->number() / 60.0, 1)
-     << " min.\n\n";
+     << " (the tasks' wall times are in study-times.json).\n\n";
   md << "Each cell: mean total RMSE over the test flights (m) +- their standard deviation; the "
         "paired difference to the oracle and to the empirical filter (m) with the 95 % "
         "percentile bootstrap interval over test flights ("

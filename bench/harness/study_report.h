@@ -4,11 +4,13 @@
 // study.json: "config" (the options and seeds), "git_revision", "methods", "regimes": one
 // per noise scale with "flights" (per test flight and method: RMSE per axis and total, 3-D
 // MAE, NEES, NIS, restarts; per training size for the size-dependent methods), "sizes" (per
-// training size: the fitted parameters, the RNN's best epoch and epochs, task times, and
-// "summary": per method the mean and sample standard deviation of the total RMSE over the
+// training size: the fitted parameters, the RNN's best epoch and epochs, and "summary": per method the mean and sample standard deviation of the total RMSE over the
 // test flights and the paired differences against the oracle and against the empirical
-// filter with their 95 % bootstrap intervals, bootstrap.h), "task_seconds" (the sum of every
-// task's own time).
+// filter with their 95 % bootstrap intervals, bootstrap.h). No wall times: the same task
+// outputs give the same bytes, and so do two runs of the same study on any machine or
+// executor (local cores, Dask).
+// study-times.json: "tasks" (per task id, its own wall time in s) and "task_seconds" (their
+// sum): what the study cost.
 // The bootstrap uses the same seed for every comparison, so all methods are judged on the
 // same resampled sets of flights.
 #pragma once
@@ -20,8 +22,13 @@
 
 namespace adsbtrack {
 
+struct StudyMerge {
+  Json study;  // study.json
+  Json times;  // study-times.json
+};
+
 // Reads the task outputs; throws std::runtime_error naming the first missing file.
-Json MergeStudy(const StudyOptions& options);
+StudyMerge MergeStudy(const StudyOptions& options);
 
 std::string StudyMarkdown(const Json& study);
 

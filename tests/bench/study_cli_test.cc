@@ -30,7 +30,10 @@ std::map<std::string, fs::file_time_type> TaskFiles(const fs::path& dir) {
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = entry.path().filename().string();
-    if (name == "study.json" || name == "study.md" || entry.path().extension() == ".png") continue;
+    if (name == "study.json" || name == "study.md" || name == "study-times.json" ||
+        entry.path().extension() == ".png") {
+      continue;
+    }
     files[fs::relative(entry.path(), dir).string()] = entry.last_write_time();
   }
   return files;
@@ -122,14 +125,73 @@ TEST_F(StudyCli, RunsResumesAndRecomputesTheSameResults) {
   EXPECT_EQ(TaskFiles(out), before);
   EXPECT_EQ(ReadFile(out / "study.json"), merged);
 
+  // study.json holds no wall times; study-times.json has every task's.
+  EXPECT_EQ(ResultsOnly(out / "study.json"), merged);
+  const adsbtrack::Json times = adsbtrack::Json::ParseFile((out / "study-times.json").string());
+  EXPECT_EQ(times.Find("tasks")->members().size(), 3u + 2u * (3u + 3u));  // oracles; per size
+  EXPECT_GT(times.Find("task_seconds")->number(), 0.0);
+
   // Tasks redone in another order (a size-dependent flight task, then a size-independent
-  // one, each from scratch) give the same results (their wall times aside).
-  const std::string results = ResultsOnly(out / "study.json");
+  // one, each from scratch, the second on its own with --task) give the same bytes.
   fs::remove(out / "regime-1" / "n3" / "test" / "flight02.json");
   fs::remove(out / "regime-1" / "test" / "flight03.json");
   fs::remove(out / "study.json");
+  ASSERT_EQ(Run(SmallArgs() + " --task=regime-1/test/flight03.json", &err), 0) << err;
+  EXPECT_FALSE(fs::exists(out / "study.json"));
   ASSERT_EQ(Run(SmallArgs(), &err), 0) << err;
-  EXPECT_EQ(ResultsOnly(out / "study.json"), results);
+  EXPECT_EQ(ReadFile(out / "study.json"), merged);
+}
+
+TEST_F(StudyCli, ListsItsTasksEachAfterThoseItReads) {
+  std::string err;
+  ASSERT_EQ(Run(SmallArgs() + " --list_tasks", &err), 0) << err;
+  const adsbtrack::Json listing =
+      adsbtrack::Json::Parse(ReadFile(dir_ / "stdout.txt"), "stdout");
+  const std::vector<adsbtrack::Json>& tasks = listing.Find("tasks")->items();
+  // 3 simulated sets, 3 oracles, and per size (2, then 3) two fits, a training and 3 scorings.
+  ASSERT_EQ(tasks.size(), 3u + 3u + 2u * 6u);
+  std::map<std::string, size_t> position;
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    const std::string id = tasks[i].Find("id")->string();
+    EXPECT_TRUE(position.emplace(id, i).second) << "twice: " << id;
+    EXPECT_FALSE(tasks[i].Find("done")->boolean());
+    for (const adsbtrack::Json& before : tasks[i].Find("after")->items()) {
+      ASSERT_TRUE(position.count(before.string())) << id << " reads a later task";
+    }
+  }
+  EXPECT_EQ(tasks[0].Find("id")->string(), "regime-1/data/test/dataset.json");
+  EXPECT_EQ(tasks[6].Find("id")->string(), "regime-1/n2/fit.json");
+  // The second size's fit starts from the first's.
+  const adsbtrack::Json& n3_fit = tasks[12];
+  EXPECT_EQ(n3_fit.Find("id")->string(), "regime-1/n3/fit.json");
+  EXPECT_EQ(n3_fit.Find("after")->items()[1].string(), "regime-1/n2/fit.json");
+  // Listing ran nothing but the options' record.
+  EXPECT_TRUE(fs::exists(dir_ / "study" / "study-config.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "study" / "regime-1"));
+}
+
+TEST_F(StudyCli, RunsOneTaskOnlyOnceItsInputsAreDone) {
+  std::string err;
+  const std::string oracle = " --task=regime-1/test/flight01.json";
+  EXPECT_EQ(Run(SmallArgs() + oracle, &err), 2);
+  EXPECT_NE(err.find("reads regime-1/data/test/dataset.json, which is not done"),
+            std::string::npos) << err;
+  EXPECT_EQ(Run(SmallArgs() + " --task=regime-1/n9/fit.json", &err), 2);
+  EXPECT_NE(err.find("is not a task of this study"), std::string::npos) << err;
+  ASSERT_EQ(Run(SmallArgs() + " --task=regime-1/data/test/dataset.json", &err), 0) << err;
+  EXPECT_TRUE(fs::exists(dir_ / "study" / "regime-1" / "data" / "test" / "flight03.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "study" / "regime-1" / "data" / "val"));
+  ASSERT_EQ(Run(SmallArgs() + " --list_tasks", &err), 0) << err;
+  const adsbtrack::Json listing =
+      adsbtrack::Json::Parse(ReadFile(dir_ / "stdout.txt"), "stdout");
+  EXPECT_TRUE(listing.Find("tasks")->items()[0].Find("done")->boolean());
+  EXPECT_FALSE(listing.Find("tasks")->items()[1].Find("done")->boolean());
+  // The merge refuses the incomplete set and names what is missing.
+  EXPECT_EQ(Run(SmallArgs() + " --merge_only", &err), 2);
+  EXPECT_NE(err.find("17 task outputs are missing"), std::string::npos) << err;
+  EXPECT_NE(err.find("regime-1/data/val/dataset.json"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "study" / "study.json"));
+  EXPECT_EQ(Run(SmallArgs() + " --merge_only --list_tasks", &err), 2);
 }
 
 TEST_F(StudyCli, RefusesToResumeWithOtherOptions) {
