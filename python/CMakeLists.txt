@@ -15,13 +15,21 @@ adsbtrack_depend_on_isa_modules(_adsbtrack)
 # The pure-Python part next to it, and where the instruction-set modules are relative to
 # the package directory: build/python/adsbtrack -> build/lib; installed,
 # P/lib/python3/dist-packages/adsbtrack -> P/lib.
-configure_file(adsbtrack/__init__.py ${CMAKE_BINARY_DIR}/python/adsbtrack/__init__.py COPYONLY)
+# The executable relative to it likewise (the Dask driver, adsbtrack/distributed.py, runs it):
+# build/bin; installed, P/bin.
+include(GNUInstallDirs)
+set(ADSBTRACK_PYTHON_SOURCES adsbtrack/__init__.py adsbtrack/distributed.py)
+foreach(source ${ADSBTRACK_PYTHON_SOURCES})
+  configure_file(${source} ${CMAKE_BINARY_DIR}/python/${source} COPYONLY)
+endforeach()
 set(ADSBTRACK_LIBRARY_DIR_FROM_PACKAGE "../../lib")
+set(ADSBTRACK_BINARY_FROM_PACKAGE "../../bin/adsbtrack")
 configure_file(adsbtrack/_paths.py.in ${CMAKE_BINARY_DIR}/python/adsbtrack/_paths.py @ONLY)
 set(ADSBTRACK_LIBRARY_DIR_FROM_PACKAGE "../../..")
+set(ADSBTRACK_BINARY_FROM_PACKAGE "../../../../${CMAKE_INSTALL_BINDIR}/adsbtrack")
 configure_file(adsbtrack/_paths.py.in ${CMAKE_BINARY_DIR}/python/install/_paths.py @ONLY)
 
 set(ADSBTRACK_PYTHON_DIR lib/python3/dist-packages/adsbtrack)
 install(TARGETS _adsbtrack LIBRARY DESTINATION ${ADSBTRACK_PYTHON_DIR})
-install(FILES adsbtrack/__init__.py ${CMAKE_BINARY_DIR}/python/install/_paths.py
+install(FILES ${ADSBTRACK_PYTHON_SOURCES} ${CMAKE_BINARY_DIR}/python/install/_paths.py
         DESTINATION ${ADSBTRACK_PYTHON_DIR})
