@@ -169,6 +169,12 @@ CsvLines CsvTable::ReadRemainingLines() {
   text.resize(used);
   in_.setstate(std::ios::eofbit);
   lines.lines_.reserve(static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  IndexLines(used, &lines);
+  return lines;
+}
+
+void CsvTable::IndexLines(size_t used, CsvLines* lines) {
+  const std::vector<char, HugePageAllocator<char>>& text = lines->text_;
   size_t begin = 0;
   while (begin < used) {
     const void* newline = std::memchr(text.data() + begin, '\n', used - begin);
@@ -180,11 +186,43 @@ CsvLines CsvTable::ReadRemainingLines() {
     if (size > 0 && text[begin + size - 1] == '\r') --size;
     const std::string_view trimmed = TrimSpaces(std::string_view(text.data() + begin, size));
     if (!trimmed.empty() && trimmed.front() != '#') {
-      lines.lines_.push_back({line_number_, begin, size});
+      lines->lines_.push_back({line_number_, begin, size});
     }
     begin = end + 1;
   }
-  return lines;
+}
+
+bool CsvTable::ReadLines(size_t max_bytes, CsvLines* lines) {
+  std::vector<char, HugePageAllocator<char>>& text = lines->text_;
+  lines->lines_.clear();
+  text.assign(carry_.begin(), carry_.end());
+  carry_.clear();
+  std::streambuf& buffer = *in_.rdbuf();
+  bool at_end = false;
+  size_t cut = 0;  // text[0, cut) are whole lines
+  while (true) {
+    const size_t used = text.size();
+    const size_t want = std::max<size_t>(max_bytes, 1);
+    text.resize(used + want);
+    const std::streamsize got =
+        buffer.sgetn(text.data() + used, static_cast<std::streamsize>(want));
+    text.resize(used + static_cast<size_t>(std::max<std::streamsize>(got, 0)));
+    if (got < static_cast<std::streamsize>(want)) at_end = true;
+    if (at_end) {
+      cut = text.size();
+      break;
+    }
+    const auto last_newline = std::find(text.rbegin(), text.rend(), '\n');
+    if (last_newline != text.rend()) {  // a line longer than max_bytes reads on
+      cut = static_cast<size_t>(text.rend() - last_newline);
+      break;
+    }
+  }
+  if (at_end) in_.setstate(std::ios::eofbit);
+  carry_.assign(text.data() + cut, text.size() - cut);
+  text.resize(cut);
+  IndexLines(cut, lines);
+  return !(at_end && cut == 0);
 }
 
 bool CsvTable::Next(CsvRecord* record) {

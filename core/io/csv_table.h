@@ -64,6 +64,11 @@ class CsvTable {
   // Every remaining data record at once (blank and comment lines dropped, CRLF handled as
   // Next does); Next() returns false afterwards.
   CsvLines ReadRemainingLines();
+  // The next data lines, read as a stream: about `max_bytes` of input (at least one whole
+  // line), cut after the last complete line; the cut line's start is kept for the next
+  // call. Line numbers continue across calls. Returns false, with `*lines` empty, once
+  // the input is exhausted. Holds at most max_bytes plus one line of the input.
+  bool ReadLines(size_t max_bytes, CsvLines* lines);
 
   // Splits one line into fields (the rules above); quoted fields are unquoted into
   // *unquoted, which is cleared first.
@@ -72,6 +77,8 @@ class CsvTable {
 
  private:
   bool ReadLine();
+  // Splits text_[0, used) of `lines` into its data lines (blank and comment lines dropped).
+  void IndexLines(size_t used, CsvLines* lines);
 
   std::istream& in_;
   std::unique_ptr<std::istream> owned_;
@@ -82,6 +89,7 @@ class CsvTable {
   std::string line_;
   std::string unquoted_;  // storage for fields that needed unquoting
   std::vector<std::string_view> fields_;
+  std::string carry_;  // ReadLines: the start of a line cut at the end of the last read
 };
 
 // Strict number parsing for a field: the whole field must be a finite number.

@@ -147,6 +147,140 @@ size_t KeepRows(const CsvTable& table, const CsvReadOptions& options,
   return first_kept;
 }
 
+// The flight CSV's columns, found by name in the header (-1: absent).
+struct FlightColumns {
+  explicit FlightColumns(const CsvTable& table)
+      : t(RequireColumn(table, "t_s")),
+        lon(RequireColumn(table, "lon_deg")),
+        lat(RequireColumn(table, "lat_deg")),
+        alt(RequireColumn(table, "alt_m")),
+        speed(RequireColumn(table, "speed_mps")),
+        heading(RequireColumn(table, "heading_deg")),
+        pitch(table.Column("pitch_deg")),
+        vrate(table.Column("vrate_mps")),
+        true_lon(table.Column("true_lon_deg")),
+        true_lat(table.Column("true_lat_deg")),
+        true_alt(table.Column("true_alt_m")),
+        true_speed(table.Column("true_speed_mps")),
+        true_heading(table.Column("true_heading_deg")),
+        true_pitch(table.Column("true_pitch_deg")),
+        sigma_h(table.Column("noise_sigma_h_m")),
+        sigma_v(table.Column("noise_sigma_v_m")),
+        sigma_vel(table.Column("noise_sigma_vel_mps")),
+        icao(table.Column("icao24")) {
+    if (pitch < 0 && vrate < 0) {
+      throw InputError(table.name(), table.header_line(), "pitch_deg",
+                       "missing required column (or vrate_mps for ground speed + vertical rate)");
+    }
+  }
+  VelocityForm velocity_form() const {
+    return pitch >= 0 ? VelocityForm::kSpeedHeadingPitch : VelocityForm::kGroundSpeedTrackVrate;
+  }
+  int t, lon, lat, alt, speed, heading, pitch, vrate;
+  int true_lon, true_lat, true_alt, true_speed, true_heading, true_pitch;
+  int sigma_h, sigma_v, sigma_vel, icao;
+};
+
+// One flight CSV row into *m (every field set); the row's error, if any.
+std::optional<RowError> ParseFlightRow(const CsvTable& table, const FlightColumns& c,
+                                       const CsvRecord& record, AdsbMessage* out) {
+  if (auto error = FieldCountError(table, record)) return error;
+  RowParser row(table, record);
+  AdsbMessage& m = *out;
+  m.source_line = record.line;
+  m.t_s = row.Required(c.t);
+  m.lon_deg = row.Required(c.lon);
+  m.lat_deg = row.Required(c.lat);
+  m.alt_m = row.Required(c.alt);
+  m.speed_mps = row.Required(c.speed);
+  m.heading_deg = row.Required(c.heading);
+  if (c.pitch >= 0) {
+    m.pitch_deg = row.Required(c.pitch);
+  } else {
+    m.vrate_mps = row.Required(c.vrate);
+  }
+  row.Check(std::fabs(m.lat_deg) <= 90.0, c.lat, "latitude outside [-90, 90]");
+  row.Check(std::fabs(m.lon_deg) <= 180.0, c.lon, "longitude outside [-180, 180]");
+  row.Check(m.alt_m >= AdsbLimits::kMinAltM && m.alt_m <= AdsbLimits::kMaxAltM, c.alt,
+            "altitude outside [-500, 25000] m");
+  row.Check(m.speed_mps >= 0.0 && m.speed_mps <= AdsbLimits::kMaxSpeedMps, c.speed,
+            "speed outside [0, 600] m/s");
+  if (c.pitch >= 0) {
+    row.Check(std::fabs(m.pitch_deg) <= 90.0, c.pitch, "pitch outside [-90, 90]");
+  } else {
+    row.Check(std::fabs(m.vrate_mps) <= AdsbLimits::kMaxSpeedMps, c.vrate,
+              "vertical rate outside [-600, 600] m/s");
+  }
+  if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
+  m.true_lon_deg = row.Optional(c.true_lon);
+  m.true_lat_deg = row.Optional(c.true_lat);
+  m.true_alt_m = row.Optional(c.true_alt);
+  m.has_truth = std::isfinite(m.true_lon_deg) && std::isfinite(m.true_lat_deg) &&
+                std::isfinite(m.true_alt_m) && std::fabs(m.true_lat_deg) <= 90.0 &&
+                std::fabs(m.true_lon_deg) <= 180.0;
+  m.true_speed_mps = row.Optional(c.true_speed);
+  m.true_heading_deg = row.Optional(c.true_heading);
+  m.true_pitch_deg = row.Optional(c.true_pitch);
+  m.noise_sigma_h_m = row.Optional(c.sigma_h);
+  m.noise_sigma_v_m = row.Optional(c.sigma_v);
+  m.noise_sigma_vel_mps = row.Optional(c.sigma_vel);
+  m.has_noise_sigma =
+      m.noise_sigma_h_m > 0.0 && m.noise_sigma_v_m > 0.0 && m.noise_sigma_vel_mps > 0.0;
+  return std::nullopt;
+}
+
+// The Cartesian CSV's columns.
+struct CartesianColumns {
+  explicit CartesianColumns(const CsvTable& table) : t(RequireColumn(table, "t")) {
+    static const char* kObsColumns[] = {"x", "y", "z", "vx", "vy", "vz"};
+    static const char* kTruthColumns[] = {"tx", "ty", "tz", "tvx", "tvy", "tvz"};
+    for (int i = 0; i < 6; ++i) {
+      obs[i] = RequireColumn(table, kObsColumns[i]);
+      truth[i] = table.Column(kTruthColumns[i]);
+    }
+    truth_position = truth[0] >= 0 && truth[1] >= 0 && truth[2] >= 0;
+  }
+  int t;
+  int obs[6];
+  int truth[6];
+  bool truth_position;
+};
+
+std::optional<RowError> ParseCartesianRow(const CsvTable& table, const CartesianColumns& c,
+                                          const CsvRecord& record, CartesianSample* out) {
+  if (auto error = FieldCountError(table, record)) return error;
+  RowParser row(table, record);
+  CartesianSample& s = *out;
+  s.source_line = record.line;
+  s.t_s = row.Required(c.t);
+  for (int j = 0; j < 6; ++j) s.obs(j) = row.Required(c.obs[j]);
+  if (!row.failed()) {
+    for (int j = 0; j < 3; ++j) {
+      row.Check(std::fabs(s.obs(j)) < 1e7, c.obs[j], "position beyond 10000 km");
+      row.Check(std::fabs(s.obs(3 + j)) <= AdsbLimits::kMaxSpeedMps, c.obs[3 + j],
+                "velocity component beyond 600 m/s");
+    }
+  }
+  if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
+  if (c.truth_position) {
+    bool finite = true;
+    for (int j = 0; j < 6; ++j) {
+      const double value = c.truth[j] >= 0 ? row.Optional(c.truth[j]) : 0.0;
+      s.truth(j) = std::isfinite(value) ? value : 0.0;
+      if (j < 3 && !std::isfinite(value)) finite = false;
+    }
+    s.has_truth = finite;
+  }
+  return std::nullopt;
+}
+
+// A reader that found no row it could use: the InputError every reader gives.
+[[noreturn]] void ThrowNoUsableRow(const std::string& path, const ReadReport& report) {
+  throw InputError(path, 0, "", "no usable row (" + std::to_string(report.rows_read) +
+                                    " data rows, " + std::to_string(report.rows_skipped) +
+                                    " skipped)");
+}
+
 }  // namespace
 
 Flight ReadFlightCsv(std::istream& in, const std::string& path, const CsvReadOptions& options,
@@ -155,93 +289,23 @@ Flight ReadFlightCsv(std::istream& in, const std::string& path, const CsvReadOpt
   const auto table = std::make_unique<CsvTable>(in, path);
   Flight flight;
   flight.source = path;
-  const int t_col = RequireColumn(*table, "t_s");
-  const int lon_col = RequireColumn(*table, "lon_deg");
-  const int lat_col = RequireColumn(*table, "lat_deg");
-  const int alt_col = RequireColumn(*table, "alt_m");
-  const int speed_col = RequireColumn(*table, "speed_mps");
-  const int heading_col = RequireColumn(*table, "heading_deg");
-  const int pitch_col = table->Column("pitch_deg");
-  const int vrate_col = table->Column("vrate_mps");
-  if (pitch_col < 0 && vrate_col < 0) {
-    throw InputError(path, table->header_line(), "pitch_deg",
-                     "missing required column (or vrate_mps for ground speed + vertical rate)");
-  }
-  flight.velocity_form =
-      pitch_col >= 0 ? VelocityForm::kSpeedHeadingPitch : VelocityForm::kGroundSpeedTrackVrate;
-  const int true_lon_col = table->Column("true_lon_deg");
-  const int true_lat_col = table->Column("true_lat_deg");
-  const int true_alt_col = table->Column("true_alt_m");
-  const int true_speed_col = table->Column("true_speed_mps");
-  const int true_heading_col = table->Column("true_heading_deg");
-  const int true_pitch_col = table->Column("true_pitch_deg");
-  const int sigma_h_col = table->Column("noise_sigma_h_m");
-  const int sigma_v_col = table->Column("noise_sigma_v_m");
-  const int sigma_vel_col = table->Column("noise_sigma_vel_mps");
-  const int icao_col = table->Column("icao24");
-
+  const FlightColumns columns(*table);
+  flight.velocity_form = columns.velocity_form();
   const CsvLines lines = table->ReadRemainingLines();
   flight.messages.resize(lines.size());
-  const auto errors = ParseRows(lines, [&](size_t i, const CsvRecord& record)
-                                           -> std::optional<RowError> {
-    if (auto error = FieldCountError(*table, record)) return error;
-    RowParser row(*table, record);
-    AdsbMessage& m = flight.messages[i];
-    m.source_line = record.line;
-    m.t_s = row.Required(t_col);
-    m.lon_deg = row.Required(lon_col);
-    m.lat_deg = row.Required(lat_col);
-    m.alt_m = row.Required(alt_col);
-    m.speed_mps = row.Required(speed_col);
-    m.heading_deg = row.Required(heading_col);
-    if (pitch_col >= 0) {
-      m.pitch_deg = row.Required(pitch_col);
-    } else {
-      m.vrate_mps = row.Required(vrate_col);
-    }
-    row.Check(std::fabs(m.lat_deg) <= 90.0, lat_col, "latitude outside [-90, 90]");
-    row.Check(std::fabs(m.lon_deg) <= 180.0, lon_col, "longitude outside [-180, 180]");
-    row.Check(m.alt_m >= AdsbLimits::kMinAltM && m.alt_m <= AdsbLimits::kMaxAltM, alt_col,
-              "altitude outside [-500, 25000] m");
-    row.Check(m.speed_mps >= 0.0 && m.speed_mps <= AdsbLimits::kMaxSpeedMps, speed_col,
-              "speed outside [0, 600] m/s");
-    if (pitch_col >= 0) {
-      row.Check(std::fabs(m.pitch_deg) <= 90.0, pitch_col, "pitch outside [-90, 90]");
-    } else {
-      row.Check(std::fabs(m.vrate_mps) <= AdsbLimits::kMaxSpeedMps, vrate_col,
-                "vertical rate outside [-600, 600] m/s");
-    }
-    if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
-    m.true_lon_deg = row.Optional(true_lon_col);
-    m.true_lat_deg = row.Optional(true_lat_col);
-    m.true_alt_m = row.Optional(true_alt_col);
-    m.has_truth = std::isfinite(m.true_lon_deg) && std::isfinite(m.true_lat_deg) &&
-                  std::isfinite(m.true_alt_m) && std::fabs(m.true_lat_deg) <= 90.0 &&
-                  std::fabs(m.true_lon_deg) <= 180.0;
-    m.true_speed_mps = row.Optional(true_speed_col);
-    m.true_heading_deg = row.Optional(true_heading_col);
-    m.true_pitch_deg = row.Optional(true_pitch_col);
-    m.noise_sigma_h_m = row.Optional(sigma_h_col);
-    m.noise_sigma_v_m = row.Optional(sigma_v_col);
-    m.noise_sigma_vel_mps = row.Optional(sigma_vel_col);
-    m.has_noise_sigma = m.noise_sigma_h_m > 0.0 && m.noise_sigma_v_m > 0.0 &&
-                        m.noise_sigma_vel_mps > 0.0;
-    return std::nullopt;
+  const auto errors = ParseRows(lines, [&](size_t i, const CsvRecord& record) {
+    return ParseFlightRow(*table, columns, record, &flight.messages[i]);
   });
   const size_t first_kept = KeepRows(*table, options, errors, &flight.messages, report);
-  if (icao_col >= 0 && first_kept < lines.size()) {  // the flight's icao24: its first row's
+  if (columns.icao >= 0 && first_kept < lines.size()) {  // the flight's icao24: its first row's
     CsvRecord record;
     std::string scratch;
     lines.Record(first_kept, &record, &scratch);
-    flight.icao24 = std::string(TrimSpaces(record.fields[static_cast<size_t>(icao_col)]));
+    flight.icao24 = std::string(TrimSpaces(record.fields[static_cast<size_t>(columns.icao)]));
   }
   report->rows_used = static_cast<int>(flight.messages.size());
   report->LogSummary(path);
-  if (flight.messages.empty()) {
-    throw InputError(path, 0, "", "no usable row (" + std::to_string(report->rows_read) +
-                                      " data rows, " + std::to_string(report->rows_skipped) +
-                                      " skipped)");
-  }
+  if (flight.messages.empty()) ThrowNoUsableRow(path, *report);
   return flight;
 }
 
@@ -251,54 +315,103 @@ CartesianTrack ReadCartesianCsv(std::istream& in, const std::string& path,
   const auto table = std::make_unique<CsvTable>(in, path);
   CartesianTrack track;
   track.source = path;
-  static const char* kObsColumns[] = {"x", "y", "z", "vx", "vy", "vz"};
-  static const char* kTruthColumns[] = {"tx", "ty", "tz", "tvx", "tvy", "tvz"};
-  const int t_col = RequireColumn(*table, "t");
-  int obs_cols[6];
-  int truth_cols[6];
-  for (int i = 0; i < 6; ++i) {
-    obs_cols[i] = RequireColumn(*table, kObsColumns[i]);
-    truth_cols[i] = table->Column(kTruthColumns[i]);
-  }
-  const bool truth_position = truth_cols[0] >= 0 && truth_cols[1] >= 0 && truth_cols[2] >= 0;
+  const CartesianColumns columns(*table);
   const CsvLines lines = table->ReadRemainingLines();
   track.samples.resize(lines.size());
-  const auto errors = ParseRows(lines, [&](size_t i, const CsvRecord& record)
-                                           -> std::optional<RowError> {
-    if (auto error = FieldCountError(*table, record)) return error;
-    RowParser row(*table, record);
-    CartesianSample& s = track.samples[i];
-    s.source_line = record.line;
-    s.t_s = row.Required(t_col);
-    for (int j = 0; j < 6; ++j) s.obs(j) = row.Required(obs_cols[j]);
-    if (!row.failed()) {
-      for (int j = 0; j < 3; ++j) {
-        row.Check(std::fabs(s.obs(j)) < 1e7, obs_cols[j], "position beyond 10000 km");
-        row.Check(std::fabs(s.obs(3 + j)) <= AdsbLimits::kMaxSpeedMps, obs_cols[3 + j],
-                  "velocity component beyond 600 m/s");
-      }
-    }
-    if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
-    if (truth_position) {
-      bool finite = true;
-      for (int j = 0; j < 6; ++j) {
-        const double value = truth_cols[j] >= 0 ? row.Optional(truth_cols[j]) : 0.0;
-        s.truth(j) = std::isfinite(value) ? value : 0.0;
-        if (j < 3 && !std::isfinite(value)) finite = false;
-      }
-      s.has_truth = finite;
-    }
-    return std::nullopt;
+  const auto errors = ParseRows(lines, [&](size_t i, const CsvRecord& record) {
+    return ParseCartesianRow(*table, columns, record, &track.samples[i]);
   });
   KeepRows(*table, options, errors, &track.samples, report);
   report->rows_used = static_cast<int>(track.samples.size());
   report->LogSummary(path);
-  if (track.samples.empty()) {
-    throw InputError(path, 0, "", "no usable row (" + std::to_string(report->rows_read) +
-                                      " data rows, " + std::to_string(report->rows_skipped) +
-                                      " skipped)");
-  }
+  if (track.samples.empty()) ThrowNoUsableRow(path, *report);
   return track;
+}
+
+struct CsvTrackStream::State {
+  State(std::istream& in, const std::string& path, Kind kind_in, const CsvReadOptions& options_in,
+        const GridChoice& grid_choice_in)
+      : table(in, path), kind(kind_in), options(options_in), grid_choice(grid_choice_in) {
+    if (kind == Kind::kFlight) {
+      flight_columns.emplace(table);
+    } else {
+      cartesian_columns.emplace(table);
+    }
+  }
+  CsvTable table;
+  Kind kind;
+  CsvReadOptions options;
+  GridChoice grid_choice;
+  std::optional<FlightColumns> flight_columns;
+  std::optional<CartesianColumns> cartesian_columns;
+  std::optional<GaussKrugerGrid> grid;
+  ReadReport report;
+  bool have_last = false;  // the last kept row's time, for AcceptTime across blocks
+  double last_t_s = 0.0;
+  bool finished = false;
+  CsvLines lines;
+  CsvRecord record;
+  std::string scratch;
+};
+
+CsvTrackStream::CsvTrackStream(std::istream& in, const std::string& name, Kind kind,
+                               const CsvReadOptions& options, const GridChoice& grid)
+    : state_(std::make_unique<State>(in, name, kind, options, grid)) {}
+
+CsvTrackStream::~CsvTrackStream() = default;
+
+const ReadReport& CsvTrackStream::report() const { return state_->report; }
+
+const GaussKrugerGrid* CsvTrackStream::grid() const {
+  return state_->grid ? &*state_->grid : nullptr;
+}
+
+bool CsvTrackStream::ReadBlock(size_t max_bytes, Samples* samples) {
+  State& st = *state_;
+  if (st.finished) return false;
+  if (!st.table.ReadLines(max_bytes, &st.lines)) {
+    st.finished = true;
+    st.report.LogSummary(st.table.name());
+    if (st.report.rows_used == 0) ThrowNoUsableRow(st.table.name(), st.report);
+    return false;
+  }
+  const std::string& path = st.table.name();
+  AdsbMessage message;
+  CartesianSample sample;
+  // The order of KeepRows: count the row, reject it if bad, drop it if it does not advance.
+  for (size_t i = 0; i < st.lines.size(); ++i) {
+    st.lines.Record(i, &st.record, &st.scratch);
+    ++st.report.rows_read;
+    std::optional<RowError> error;
+    if (st.kind == Kind::kFlight) {
+      message = AdsbMessage();
+      error = ParseFlightRow(st.table, *st.flight_columns, st.record, &message);
+    } else {
+      sample = CartesianSample();
+      error = ParseCartesianRow(st.table, *st.cartesian_columns, st.record, &sample);
+    }
+    if (error) {
+      RejectRow(st.table, *error, st.options, &st.report);
+      continue;
+    }
+    const double t_s = st.kind == Kind::kFlight ? message.t_s : sample.t_s;
+    if (!AcceptTime(t_s, st.last_t_s, st.have_last, &st.report)) continue;
+    st.have_last = true;
+    st.last_t_s = t_s;
+    ++st.report.rows_used;
+    if (st.kind == Kind::kFlight) {
+      if (!st.grid) {
+        Flight first;
+        first.messages.push_back(message);
+        st.grid.emplace(MakeGrid(first, st.grid_choice));
+      }
+      samples->push_back(
+          ToCartesianSample(message, *st.grid, st.flight_columns->velocity_form(), path));
+    } else {
+      samples->push_back(sample);
+    }
+  }
+  return true;
 }
 
 Flight ReadFlightCsv(const std::string& path, const CsvReadOptions& options, ReadReport* report) {

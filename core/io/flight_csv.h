@@ -12,10 +12,13 @@
 #pragma once
 
 #include <istream>
+#include <memory>
 #include <string>
 
 #include "core/flight.h"
+#include "core/geodesy.h"
 #include "core/io/read_report.h"
+#include "core/track_builder.h"
 
 namespace adsbtrack {
 
@@ -32,6 +35,35 @@ Flight ReadFlightCsv(std::istream& in, const std::string& name, const CsvReadOpt
                      ReadReport* report);
 CartesianTrack ReadCartesianCsv(std::istream& in, const std::string& name,
                                 const CsvReadOptions& options, ReadReport* report);
+
+// A flight or Cartesian CSV read as a stream, one block of lines at a time (the streaming
+// `filter`, core/filter_stream.h): the same samples, checks, messages and counts as
+// ReadFlightCsv + ToCartesianTrack (or ReadCartesianCsv) on the whole file, holding at
+// most one block of the input text. A flight CSV's grid is made from its first kept row
+// (MakeGrid). Errors come in file order: a bad row under `strict`, or a row with no finite
+// grid image, throws when its block is read.
+class CsvTrackStream {
+ public:
+  enum class Kind { kFlight, kCartesian };
+  using Samples = decltype(CartesianTrack::samples);
+
+  // Reads the header (InputError for a missing required column, as the readers above).
+  CsvTrackStream(std::istream& in, const std::string& name, Kind kind,
+                 const CsvReadOptions& options, const GridChoice& grid);
+  ~CsvTrackStream();
+
+  // Appends the kept samples of the next ~max_bytes of input to *samples (possibly none);
+  // false at the end of the input, when the report is logged, or InputError "no usable
+  // row" when no row was kept.
+  bool ReadBlock(size_t max_bytes, Samples* samples);
+  const ReadReport& report() const;
+  // The track's grid once a row was kept; null before, and always for Cartesian input.
+  const GaussKrugerGrid* grid() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // Plausibility limits for ADS-B values (shared by every reader).
 struct AdsbLimits {
