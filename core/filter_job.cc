@@ -15,10 +15,16 @@
 namespace adsbtrack {
 namespace {
 
+Json SigmasJson(const double* values, int count) {
+  return Json::ArrayOf(std::vector<double>(values, values + count));
+}
+
+}  // namespace
+
 // Returns the instruction set the IMM ran on (isa::RunConstantImm: only the constant-noise
 // method has modules; the others run the portable code).
-isa::Isa RunTrack(const FilterRequest& request, const CartesianTrack& track,
-                  const ImmParameters& params, FilterRun* run, RowProgress* progress) {
+isa::Isa FilterOneTrack(const FilterRequest& request, const CartesianTrack& track,
+                        const ImmParameters& params, FilterRun* run, RowProgress* progress) {
   const std::string& method = request.method;
   if (method == "raw") {
     RunRaw(track, run, progress);
@@ -48,16 +54,10 @@ isa::Isa RunTrack(const FilterRequest& request, const CartesianTrack& track,
   return isa::Isa::kPortable;
 }
 
-bool EstimatesNoise(const FilterRequest& request) {
+bool EstimatesTrackNoise(const FilterRequest& request) {
   return !request.params && request.noise_estimate &&
          (request.method == "imm" || request.method == "adaptive");
 }
-
-Json SigmasJson(const double* values, int count) {
-  return Json::ArrayOf(std::vector<double>(values, values + count));
-}
-
-}  // namespace
 
 void ValidateFilterMethod(const std::string& m) {
   if (m != "raw" && m != "imm" && m != "adaptive" && m != "rnn" && m != "kf6d" &&
@@ -89,7 +89,7 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
     estimate_tracks.push_back({&inputs.tracks[i], &result.runs[i],
                                inputs.grids[i] ? &*inputs.grids[i] : nullptr, &progress[i]});
   }
-  const bool estimate_noise = EstimatesNoise(request);
+  const bool estimate_noise = EstimatesTrackNoise(request);
   if (estimate_noise) {
     for (const CartesianTrack& track : inputs.tracks) {
       result.estimates.push_back(EstimateTrackNoise(track));
@@ -104,7 +104,7 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
         ImmParameters track_params = params;
         if (estimate_noise) track_params.noise = result.estimates[i].noise;
         result.isa_used =
-            RunTrack(request, inputs.tracks[i], track_params, &result.runs[i], &progress[i]);
+            FilterOneTrack(request, inputs.tracks[i], track_params, &result.runs[i], &progress[i]);
       }
     } catch (...) {
       filter_error = std::current_exception();
@@ -123,17 +123,17 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
   return result;
 }
 
-Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
-                       const FilterRequest& request) {
-  // All tracks pooled for the error figures; health counts summed.
-  CartesianTrack pooled;
-  FilterRun pooled_run;
-  RunEvents events;
+FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& result) {
+  FilterSummary summary;
+  ErrorMetricsAccumulator errors;  // all tracks pooled, in order; health counts summed
+  RunEvents& events = summary.events;
   for (size_t i = 0; i < inputs.tracks.size(); ++i) {
     const FilterRun& run = result.runs[i];
-    pooled.samples.insert(pooled.samples.end(), inputs.tracks[i].samples.begin(),
-                          inputs.tracks[i].samples.end());
-    pooled_run.rows.insert(pooled_run.rows.end(), run.rows.begin(), run.rows.end());
+    const auto& samples = inputs.tracks[i].samples;
+    for (size_t k = 0; k < samples.size() && k < run.rows.size(); ++k) {
+      errors.Add(samples[k], run.rows[k]);
+    }
+    summary.messages += static_cast<long long>(samples.size());
     events.reinitialisations += run.events.reinitialisations;
     events.divergence_resets += run.events.divergence_resets;
     events.failed_updates += run.events.failed_updates;
@@ -141,16 +141,31 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
     events.gated_model_updates += run.events.gated_model_updates;
     events.non_finite_resets += run.events.non_finite_resets;
   }
-  Json json = ErrorMetricsToJson(ComputeErrorMetrics(pooled, pooled_run));
+  summary.errors = errors.Result();
+  summary.tracks = static_cast<int>(inputs.tracks.size());
+  summary.report = inputs.report;
+  summary.estimates = result.estimates;
+  summary.isa_used = result.isa_used;
+  return summary;
+}
+
+Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
+                       const FilterRequest& request) {
+  return FilterMetricsJson(SummariseFilter(inputs, result), request);
+}
+
+Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& request) {
+  const RunEvents& events = summary.events;
+  Json json = ErrorMetricsToJson(summary.errors);
   json.Set("method", Json(request.method));
   // What the parameters were: a file, the documented defaults, or each track's estimate.
   if (request.params) {
     json.Set("parameters", Json(request.params_source.empty() ? std::string("given")
                                                               : request.params_source));
-  } else if (EstimatesNoise(request)) {
+  } else if (EstimatesTrackNoise(request)) {
     json.Set("parameters", Json("estimated from each track (core/track_noise_estimate.h)"));
     Json per_track = Json::Array();
-    for (const TrackNoiseEstimate& estimate : result.estimates) {
+    for (const TrackNoiseEstimate& estimate : summary.estimates) {
       Json entry = Json::Object();
       entry.Set("sigma_vw", SigmasJson(estimate.noise.sigma_vw.data(), 3));
       entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
@@ -158,6 +173,12 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
       per_track.Append(entry);
     }
     json.Set("estimated_noise", per_track);
+    if (summary.noise_estimate_window > 0) {  // only when a track was longer than it
+      json.Set("noise_estimate_window", Json(static_cast<double>(summary.noise_estimate_window)));
+      json.Set("noise_estimate_note",
+               Json("tracks longer than noise_estimate_window messages: estimated from their "
+                    "first noise_estimate_window messages (core/filter_stream.h)"));
+    }
   } else if (request.method == "imm" || request.method == "adaptive") {
     json.Set("parameters", Json("defaults"));
   }
@@ -165,14 +186,14 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
     json.Set("smoothed", Json(true));
     json.Set("smoother", Json("IMM fixed-interval RTS smoother (Kim 1994), core/imm_smoother.h"));
   }
-  json.Set("isa", Json(isa::IsaName(result.isa_used)));
-  json.Set("tracks", Json(static_cast<int>(inputs.tracks.size())));
-  json.Set("messages", Json(static_cast<int>(pooled.samples.size())));
-  json.Set("rows_read", Json(inputs.report.rows_read));
-  json.Set("rows_skipped", Json(inputs.report.rows_skipped));
-  json.Set("skipped_lines", Json::ArrayOf(inputs.report.skipped_lines));
-  json.Set("duplicates_dropped", Json(inputs.report.duplicates));
-  json.Set("out_of_order_dropped", Json(inputs.report.out_of_order));
+  json.Set("isa", Json(isa::IsaName(summary.isa_used)));
+  json.Set("tracks", Json(summary.tracks));
+  json.Set("messages", Json(static_cast<double>(summary.messages)));
+  json.Set("rows_read", Json(summary.report.rows_read));
+  json.Set("rows_skipped", Json(summary.report.rows_skipped));
+  json.Set("skipped_lines", Json::ArrayOf(summary.report.skipped_lines));
+  json.Set("duplicates_dropped", Json(summary.report.duplicates));
+  json.Set("out_of_order_dropped", Json(summary.report.out_of_order));
   json.Set("gap_reinitialisations", Json(events.reinitialisations));
   json.Set("divergence_resets", Json(events.divergence_resets));
   json.Set("gated_messages", Json(events.gated_messages));

@@ -17,6 +17,7 @@
 #include "core/io/json.h"
 #include "core/io/load_tracks.h"
 #include "core/isa/isa.h"
+#include "core/metrics.h"
 #include "core/noise_parameters.h"
 #include "core/rnn/model_file.h"
 #include "core/track_filter.h"
@@ -44,11 +45,36 @@ struct FilterResult {
   isa::Isa isa_used = isa::Isa::kPortable;
 };
 
+// What the --metrics document is made of, for loaded and streamed input alike: the error
+// figures over every track in order (running sums, core/metrics.h), the health counts
+// summed, and what the parameters were.
+struct FilterSummary {
+  ErrorMetrics errors;
+  RunEvents events;                           // summed over the tracks
+  int tracks = 0;
+  long long messages = 0;                     // samples filtered, over every track
+  ReadReport report;
+  std::vector<TrackNoiseEstimate> estimates;  // one per track when the noise was estimated
+  // Nonzero: the noise estimate of a track longer than this came from its first this many
+  // messages (the streaming reader's window, core/filter_stream.h).
+  size_t noise_estimate_window = 0;
+  isa::Isa isa_used = isa::Isa::kPortable;
+};
+
 // Throws UsageError unless `method` is one of the five.
 void ValidateFilterMethod(const std::string& method);
 // Throws UsageError for an unknown method, rnn without a model, or smooth with a method
 // other than imm and adaptive.
 void ValidateFilterRequest(const FilterRequest& request);
+
+// Whether the request estimates each track's noise (no parameters, imm or adaptive, and
+// noise_estimate).
+bool EstimatesTrackNoise(const FilterRequest& request);
+
+// One track with the request's method into *run (RowProgress as RunImm's); returns the
+// instruction set the IMM ran on.
+isa::Isa FilterOneTrack(const FilterRequest& request, const CartesianTrack& track,
+                        const ImmParameters& params, FilterRun* run, RowProgress* progress);
 
 // Filters every track and writes the estimate CSV to `out`.
 FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& request,
@@ -58,5 +84,7 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
 // parameters were, and the tracks' health counts.
 Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
                        const FilterRequest& request);
+FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& result);
+Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& request);
 
 }  // namespace adsbtrack

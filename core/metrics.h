@@ -28,6 +28,22 @@ struct ErrorMetrics {
 };
 
 ErrorMetrics ComputeErrorMetrics(const CartesianTrack& track, const FilterRun& run);
+
+// The same figures as running sums, one (sample, row) pair at a time in track order, with
+// no per-row storage (the streaming `filter`): after adding the rows of ComputeErrorMetrics'
+// tracks in the same order, Result() is its result to the bit, without the per-row series
+// (error_3d_m, t_s stay empty).
+class ErrorMetricsAccumulator {
+ public:
+  void Add(const CartesianSample& sample, const EstimateRow& row);
+  ErrorMetrics Result() const;
+
+ private:
+  Eigen::Vector3d sum_squared_ = Eigen::Vector3d::Zero();  // m^2 per axis
+  double sum_norm_ = 0.0;                                  // m
+  double nees_sum_ = 0.0, nis_sum_ = 0.0;
+  int n_ = 0, nees_count_ = 0, nees_inside_ = 0, nis_count_ = 0;
+};
 Json ErrorMetricsToJson(const ErrorMetrics& metrics);
 
 }  // namespace adsbtrack

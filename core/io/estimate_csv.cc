@@ -60,6 +60,26 @@ void AppendEstimateFields(std::string* line, const EstimateRow& row,
   Field(line, row.mu(1));
 }
 
+void AppendEstimateLine(std::string* line, const EstimateColumns& columns,
+                        const std::string& icao24, const EstimateRow& row,
+                        const CartesianSample& s, const GaussKrugerGrid* grid,
+                        const double* sigmas) {
+  if (columns.with_icao24) *line += icao24 + ",";
+  AppendEstimateFields(line, row, grid);
+  if (columns.has_sigmas) {
+    for (int i = 0; i < kThetaSize; ++i) Field(line, sigmas != nullptr ? sigmas[i] : kNaN);
+  }
+  if (columns.has_truth) {
+    for (int i = 0; i < 3; ++i) Field(line, s.has_truth ? s.truth(i) : kNaN);
+  }
+  if (columns.has_noise) {
+    Field(line, s.noise_sigma_h_m);
+    Field(line, s.noise_sigma_v_m);
+    Field(line, s.noise_sigma_vel_mps);
+  }
+  line->push_back('\n');
+}
+
 void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& tracks,
                       bool with_icao24) {
   bool has_sigmas = false;
@@ -78,6 +98,7 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
       has_noise = has_noise || s.has_noise_sigma;
     }
   }
+  const EstimateColumns columns{with_icao24, has_sigmas, has_truth, has_noise};
   const std::string header = EstimateCsvHeader(with_icao24, has_sigmas, has_truth, has_noise);
   out << header << "\n";
   // Rows are appended to one buffer that goes to the stream in blocks of ~1 MB: one
@@ -99,22 +120,8 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
         out.write(line.data(), static_cast<std::streamsize>(line.size()));
         line.clear();
       }
-      if (with_icao24) line += t.track->icao24 + ",";
-      AppendEstimateFields(&line, row, t.grid);
-      if (has_sigmas) {
-        for (int i = 0; i < kThetaSize; ++i) {
-          Field(&line, t.run->has_sigmas ? t.run->sigmas[k](i) : kNaN);
-        }
-      }
-      if (has_truth) {
-        for (int i = 0; i < 3; ++i) Field(&line, s.has_truth ? s.truth(i) : kNaN);
-      }
-      if (has_noise) {
-        Field(&line, s.noise_sigma_h_m);
-        Field(&line, s.noise_sigma_v_m);
-        Field(&line, s.noise_sigma_vel_mps);
-      }
-      line.push_back('\n');
+      AppendEstimateLine(&line, columns, t.track->icao24, row, s, t.grid,
+                         t.run->has_sigmas ? t.run->sigmas[k].data() : nullptr);
     }
   }
   out.write(line.data(), static_cast<std::streamsize>(line.size()));

@@ -42,6 +42,22 @@ void AppendEstimateFields(std::string* line, const EstimateRow& row,
 // the same double, or `decimals` fixed decimals when >= 0; nothing for a non-finite value.
 void AppendEstimateNumber(std::string* line, double value, int decimals = -1);
 
+// Which optional column groups a file has (the header's arguments).
+struct EstimateColumns {
+  bool with_icao24 = false;
+  bool has_sigmas = false;
+  bool has_truth = false;
+  bool has_noise = false;
+};
+
+// Appends one whole row with its line end, in the columns of `columns`: `icao24` (with
+// with_icao24), the estimate fields, the 12 sigmas from `sigmas` (empty fields when null),
+// the sample's truth and noise columns.
+void AppendEstimateLine(std::string* line, const EstimateColumns& columns,
+                        const std::string& icao24, const EstimateRow& row,
+                        const CartesianSample& sample, const GaussKrugerGrid* grid,
+                        const double* sigmas);
+
 // Writes one or several tracks (several: with the icao24 column first) to `out`.
 // Throws FilterAborted when a track's filling thread aborts.
 void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& tracks,

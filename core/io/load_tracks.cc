@@ -74,18 +74,27 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
 
 }  // namespace
 
-LoadedTracks LoadTracks(const std::string& path, const std::string& format,
-                        const LoadOptions& options) {
+FeedFormat ResolveInputFormat(PeekableInput* input, const std::string& format) {
   // One open of the input, whatever it is: detection peeks at its first lines and the
   // reader gets them again (a pipe is never opened twice, core/io/input_file.h).
-  PeekableInput input(path);
   FeedFormat resolved = ParseFeedFormat(format);
   if (resolved == FeedFormat::kAuto) {
     std::string peeked;
-    resolved = DetectFeedFormat(input.stream(), path, &peeked);
-    input.Rewind(std::move(peeked));
+    resolved = DetectFeedFormat(input->stream(), input->name(), &peeked);
+    input->Rewind(std::move(peeked));
   }
-  return LoadFromStream(input.stream(), path, resolved, options);
+  return resolved;
+}
+
+LoadedTracks LoadTracks(PeekableInput* input, FeedFormat resolved, const LoadOptions& options) {
+  return LoadFromStream(input->stream(), input->name(), resolved, options);
+}
+
+LoadedTracks LoadTracks(const std::string& path, const std::string& format,
+                        const LoadOptions& options) {
+  PeekableInput input(path);
+  const FeedFormat resolved = ResolveInputFormat(&input, format);
+  return LoadTracks(&input, resolved, options);
 }
 
 LoadedTracks LoadTracksFromText(const std::string& text, const std::string& name,

@@ -14,7 +14,9 @@
 
 #include "core/flight.h"
 #include "core/geodesy.h"
+#include "core/io/feed_format.h"
 #include "core/io/flight_csv.h"
+#include "core/io/input_file.h"
 #include "core/io/read_report.h"
 #include "core/track_builder.h"
 
@@ -35,6 +37,11 @@ struct LoadedTracks {
 
 LoadedTracks LoadTracks(const std::string& path, const std::string& format,
                         const LoadOptions& options);
+
+// The two steps of LoadTracks on an input opened once: its format (`format` "auto":
+// detected from its first lines, which the reader then gets again), then the tracks.
+FeedFormat ResolveInputFormat(PeekableInput* input, const std::string& format);
+LoadedTracks LoadTracks(PeekableInput* input, FeedFormat resolved, const LoadOptions& options);
 
 // The same from a file's contents held in memory (the Python module); `name` stands for
 // the file in messages.
