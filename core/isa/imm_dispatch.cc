@@ -7,10 +7,8 @@
 
 namespace adsbtrack::isa {
 
-Isa RunConstantImm(Isa requested, const CartesianTrack& track, const ImmSettings& settings,
-                   const RunOptions& options, const NoiseParameters<double>& noise, FilterRun* run,
-                   RowProgress* progress) {
-  const ModuleChoice module = ChooseModule(
+ModuleChoice ChooseImmModule(Isa requested) {
+  return ChooseModule(
       requested, kImmModuleStem, kRunConstantImmSymbol, [](void* symbol, std::string* why_not) {
         char error[256] = {0};
         if (reinterpret_cast<AdsbtrackRunConstantImmV1>(symbol)(
@@ -21,6 +19,12 @@ Isa RunConstantImm(Isa requested, const CartesianTrack& track, const ImmSettings
         *why_not = error;
         return false;
       });
+}
+
+Isa RunConstantImm(Isa requested, const CartesianTrack& track, const ImmSettings& settings,
+                   const RunOptions& options, const NoiseParameters<double>& noise, FilterRun* run,
+                   RowProgress* progress) {
+  const ModuleChoice module = ChooseImmModule(requested);
   if (module.symbol == nullptr) {
     ConstantNoise provider(noise);
     RunImm(track, settings, options, &provider, run, progress);

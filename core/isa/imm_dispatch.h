@@ -19,6 +19,10 @@
 
 namespace adsbtrack::isa {
 
+// The IMM module to run for `requested` (ChooseModule with the module's layout check):
+// symbol == nullptr means the portable code.
+ModuleChoice ChooseImmModule(Isa requested);
+
 // RunImm(track, settings, options, ConstantNoise(noise), run, progress) with `requested`
 // (kAuto: the best available). Returns the instruction set that ran (never kAuto). Throws
 // std::runtime_error when an explicitly requested module is unavailable, and whatever the

@@ -5,6 +5,7 @@
 
 #include <exception>
 
+#include "core/imm_track_stepper.h"
 #include "core/track_filter.h"
 
 extern "C" __attribute__((visibility("default"))) int adsbtrack_run_constant_imm_v1(
@@ -29,4 +30,47 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_run_constant_imm
     CopyErrorMessage(e.what(), error, error_size);
     return 1;
   }
+}
+
+namespace {
+
+// The stepper and its provider, owned by the module (allocated and freed here).
+struct ModuleStepper {
+  ModuleStepper(const adsbtrack::ImmSettings& settings, const adsbtrack::RunOptions& options,
+                const adsbtrack::NoiseParameters<double>& noise)
+      : provider(noise), stepper(settings, options) {}
+  adsbtrack::ConstantNoise provider;
+  adsbtrack::ImmTrackStepper<adsbtrack::ConstantNoise> stepper;
+};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) void* adsbtrack_imm_stepper_new_v1(
+    std::uint64_t layout_fingerprint, const void* settings, const void* options,
+    const void* noise) {
+  if (layout_fingerprint != adsbtrack::isa::LayoutFingerprint()) return nullptr;
+  return new ModuleStepper(*static_cast<const adsbtrack::ImmSettings*>(settings),
+                           *static_cast<const adsbtrack::RunOptions*>(options),
+                           *static_cast<const adsbtrack::NoiseParameters<double>*>(noise));
+}
+
+extern "C" __attribute__((visibility("default"))) int adsbtrack_imm_stepper_run_v1(
+    void* stepper, const void* samples, std::size_t n, void* rows, void* events, char* error,
+    std::size_t error_size) {
+  auto* self = static_cast<ModuleStepper*>(stepper);
+  const auto* in = static_cast<const adsbtrack::CartesianSample*>(samples);
+  auto* out = static_cast<adsbtrack::EstimateRow*>(rows);
+  auto* counts = static_cast<adsbtrack::RunEvents*>(events);
+  try {
+    for (std::size_t k = 0; k < n; ++k) self->stepper.Step(in[k], &self->provider, &out[k], counts);
+    return 0;
+  } catch (const std::exception& e) {
+    adsbtrack::isa::CopyErrorMessage(e.what(), error, error_size);
+    return 1;
+  }
+}
+
+extern "C" __attribute__((visibility("default"))) void adsbtrack_imm_stepper_delete_v1(
+    void* stepper) {
+  delete static_cast<ModuleStepper*>(stepper);
 }

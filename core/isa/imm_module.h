@@ -45,6 +45,20 @@ typedef int (*AdsbtrackRunConstantImmV1)(std::uint64_t layout_fingerprint, const
                                          const void* noise, void* run, void* progress,
                                          char* error, std::size_t error_size);
 
+// The constant-noise ImmTrackStepper (core/imm_track_stepper.h) as an object of the module,
+// for a track filtered in consecutive blocks (core/block_filter.h): New makes one from
+// ImmSettings, RunOptions and NoiseParameters<double> (null when layout_fingerprint is not
+// the module's own); Run steps it over samples[0, n) (CartesianSample), writing rows[0, n)
+// (EstimateRow, each EstimateRow() on entry) and counting into *events (RunEvents); it
+// returns 0, or 1 with the message in `error` when a step threw; Delete frees it.
+typedef void* (*AdsbtrackImmStepperNewV1)(std::uint64_t layout_fingerprint,
+                                          const void* settings, const void* options,
+                                          const void* noise);
+typedef int (*AdsbtrackImmStepperRunV1)(void* stepper, const void* samples, std::size_t n,
+                                        void* rows, void* events, char* error,
+                                        std::size_t error_size);
+typedef void (*AdsbtrackImmStepperDeleteV1)(void* stepper);
+
 int adsbtrack_run_constant_imm_v1(std::uint64_t layout_fingerprint, const void* track,
                                   const void* settings, const void* options, const void* noise,
                                   void* run, void* progress, char* error,
@@ -55,6 +69,9 @@ namespace adsbtrack::isa {
 
 inline constexpr const char* kImmModuleStem = "adsbtrack_imm";  // lib<stem>_<isa>.so
 inline constexpr const char* kRunConstantImmSymbol = "adsbtrack_run_constant_imm_v1";
+inline constexpr const char* kImmStepperNewSymbol = "adsbtrack_imm_stepper_new_v1";
+inline constexpr const char* kImmStepperRunSymbol = "adsbtrack_imm_stepper_run_v1";
+inline constexpr const char* kImmStepperDeleteSymbol = "adsbtrack_imm_stepper_delete_v1";
 inline constexpr int kModuleLayoutMismatch = 3;
 
 // A module's message into the caller's buffer: NUL-terminated, truncated to error_size.
