@@ -10,6 +10,7 @@
 #include "cli/cli_flags.h"
 #include "core/errors.h"
 #include "core/filter_job.h"
+#include "core/filter_stream.h"
 #include "core/io/atomic_file.h"
 #include "core/io/file_guard.h"
 #include "core/io/load_tracks.h"
@@ -65,23 +66,23 @@ int RunFilterCommand() {
     load_options.grid.central_meridian_deg = FLAGS_central_meridian_deg;
   }
   load_options.gap_s = FLAGS_gap_s;
-  const LoadedTracks inputs = LoadTracks(FLAGS_input, FLAGS_format, load_options);
+  // A flight or Cartesian CSV is read as a stream, a feed loaded (core/filter_stream.h).
   AtomicFile output(FLAGS_output);
-  const FilterResult result = FilterTracks(inputs, request, output.stream());
+  const FilterSummary summary =
+      FilterInput(FLAGS_input, FLAGS_format, load_options, request, output.stream());
   std::unique_ptr<AtomicFile> metrics_file;
   if (!FLAGS_metrics.empty()) {
     metrics_file = std::make_unique<AtomicFile>(FLAGS_metrics);
-    metrics_file->stream() << FilterMetricsJson(inputs, result, request).Dump();
+    metrics_file->stream() << FilterMetricsJson(summary, request).Dump();
   }
   CommitAll({&output, metrics_file.get()});  // both or neither
-  int non_finite_resets = 0;
-  for (const FilterRun& run : result.runs) non_finite_resets += run.events.non_finite_resets;
+  const int non_finite_resets = summary.events.non_finite_resets;
   if (non_finite_resets > 0) {
     LOG(WARNING) << "filter: " << non_finite_resets
                  << " estimate(s) were not finite (time steps or sigmas too large); each "
                     "track was restarted at that message (non_finite_resets in --metrics)";
   }
-  LOG(INFO) << "filter: " << FLAGS_method << " over " << inputs.tracks.size()
+  LOG(INFO) << "filter: " << FLAGS_method << " over " << summary.tracks
             << " track(s) written to " << FLAGS_output;
   return 0;
 }

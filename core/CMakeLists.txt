@@ -1,7 +1,9 @@
 # adsbtrack_core: the numerical core (models, KF, IMM, templated on the scalar), geodesy,
 # readers and writers. Heavy Eigen instantiations for double live in few translation units.
 add_library(adsbtrack_core STATIC
+  block_filter.cc
   filter_job.cc
+  filter_stream.cc
   geodesy.cc
   git_revision.cc
   kf6d.cc
@@ -43,10 +45,10 @@ target_link_libraries(adsbtrack_core
 # nlohmann-json is header-only and used by io/json.cc alone: nothing of it is in a public
 # header, so consumers of the installed package do not need it.
 target_link_libraries(adsbtrack_core PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# RunImm's and the live tracker's (its stepper) translation units only (CMakeLists.txt,
+# RunImm's, the block filters' and the live tracker's (their steppers) translation units only (CMakeLists.txt,
 # adsbtrack_inlining; the live tracker's in-memory rate 276k -> 392k lines/s): on the readers the
 # raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
-set_source_files_properties(track_filter.cc live/live_tracker.cc PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(track_filter.cc block_filter.cc live/live_tracker.cc PROPERTIES COMPILE_OPTIONS
                             "${ADSBTRACK_INLINING_OPTIONS}")
 # The revision compiled in (GitRevision's fallback) on its own translation unit, so that a
 # new commit recompiles this file only.

@@ -8,6 +8,7 @@ adsbtrack_add_test(core_imm_filter_test SOURCES core/imm_filter_test.cc LIBS ads
 adsbtrack_add_test(core_jet_test SOURCES core/jet_test.cc LIBS adsbtrack_core Ceres::ceres)
 adsbtrack_add_test(core_geodesy_test SOURCES core/geodesy_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_filter_cli_test SOURCES core/filter_cli_test.cc LIBS adsbtrack_core)
+adsbtrack_add_test(core_filter_stream_test SOURCES core/filter_stream_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_track_filter_test SOURCES core/track_filter_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_kf6d_test SOURCES core/kf6d_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_real_dev_default_test SOURCES core/real_dev_default_test.cc

@@ -249,6 +249,46 @@ TEST_F(FilterCli, InstructionSetModulesGiveThePortableEstimate) {
   EXPECT_FALSE(fs::exists(output));
 }
 
+// The streaming reader reads a pipe in one pass: the same bytes through standard input, a
+// pipe named /dev/stdin and the file itself, for every single-track format and a feed.
+TEST_F(FilterCli, APipeGivesTheBytesOfTheFile) {
+  const std::string source = ADSBTRACK_SOURCE_DIR;
+  const std::string inputs[] = {source + "/data/uav10-harsh/flight02.csv",
+                                source + "/tests/golden/filterpy-imm-cv-cj/input.csv",
+                                source + "/data/samples/opensky-belevingsvlucht-head.csv"};
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  for (const std::string& input : inputs) {
+    for (const std::string method : {"imm", "adaptive"}) {
+      SCOPED_TRACE(input + " " + method);
+      const std::string flags = " --method=" + method;
+      const std::string file_out = Path("file.csv"), file_metrics = Path("file.json");
+      ASSERT_EQ(Run("filter --input=" + input + " --output=" + file_out +
+                    " --metrics=" + file_metrics + flags),
+                0);
+      const std::string pipe_out = Path("pipe.csv"), pipe_metrics = Path("pipe.json");
+      ASSERT_EQ(Run("filter --input=- --output=" + pipe_out + " --metrics=" + pipe_metrics + flags,
+                    nullptr, "cat " + input + " |"),
+                0);
+      const std::string stdin_out = Path("stdin.csv"), stdin_metrics = Path("stdin.json");
+      ASSERT_EQ(Run("filter --input=/dev/stdin --output=" + stdin_out + " --metrics=" +
+                        stdin_metrics + flags,
+                    nullptr, "cat " + input + " |"),
+                0);
+      const std::string expected = read(file_out);
+      EXPECT_GT(expected.size(), 1000u);
+      EXPECT_EQ(read(pipe_out), expected);
+      EXPECT_EQ(read(stdin_out), expected);
+      EXPECT_EQ(read(pipe_metrics), read(file_metrics));
+      EXPECT_EQ(read(stdin_metrics), read(file_metrics));
+    }
+  }
+}
+
 // Every feed format through `filter --format=auto`: finite estimates per aircraft.
 TEST_F(FilterCli, RealFeedsAreTrackedPerAircraftWithFiniteOutput) {
   for (const std::string& input :
