@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/live/line_splitter.h"
 
 namespace adsbtrack {
 namespace {
@@ -113,69 +114,10 @@ int Connect(const std::string& host, const std::string& port, int stop_fd, std::
   return fd;
 }
 
-// Lines out of the byte stream: whole lines straight from the read buffer, a line split
-// across reads through `carry_`.
-class LineSplitter {
- public:
-  explicit LineSplitter(LiveTracker* tracker) : tracker_(tracker) {}
-
-  void Bytes(const char* data, std::size_t size) {
-    const char* end = data + size;
-    while (data < end) {
-      const char* newline = static_cast<const char*>(std::memchr(data, '\n', end - data));
-      if (newline == nullptr) {
-        Tail(data, end);
-        return;
-      }
-      if (discarding_) {
-        discarding_ = false;
-      } else if (!carry_.empty()) {
-        if (carry_.size() + (newline - data) > kMaxLineBytes) {
-          tracker_->RejectLongLine();
-        } else {
-          carry_.append(data, newline);
-          tracker_->Line(carry_);
-        }
-        carry_.clear();
-      } else if (static_cast<std::size_t>(newline - data) > kMaxLineBytes) {
-        tracker_->RejectLongLine();
-      } else {
-        tracker_->Line(std::string_view(data, newline - data));
-      }
-      data = newline + 1;
-    }
-  }
-
-  // The input ended or the connection was lost: a cut-off line is a reject.
-  void Cut() {
-    if (!carry_.empty() && carry_.find_first_not_of(" \t\r") != std::string::npos) {
-      tracker_->RejectPartialLine();
-    }
-    carry_.clear();
-    discarding_ = false;
-  }
-
- private:
-  void Tail(const char* data, const char* end) {
-    if (discarding_) return;
-    if (carry_.size() + (end - data) > kMaxLineBytes) {
-      tracker_->RejectLongLine();
-      carry_.clear();
-      discarding_ = true;
-      return;
-    }
-    carry_.append(data, end);
-  }
-
-  LiveTracker* tracker_;
-  std::string carry_;
-  bool discarding_ = false;  // inside an over-long line, already counted
-};
-
 class Loop {
  public:
   Loop(const FeedLoopOptions& options, LiveTracker* tracker, std::string* out)
-      : options_(options), tracker_(tracker), out_(out), splitter_(tracker),
+      : options_(options), tracker_(tracker), out_(out), splitter_(tracker, kMaxLineBytes),
         buffer_(kReadBytes) {
     last_flush_ = last_status_ = Clock::now();
   }
@@ -326,7 +268,7 @@ class Loop {
   const FeedLoopOptions& options_;
   LiveTracker* tracker_;
   std::string* out_;
-  LineSplitter splitter_;
+  LineSplitter<LiveTracker> splitter_;
   std::vector<char> buffer_;
   FeedLoopResult result_;
   Clock::time_point last_flush_, last_status_;

@@ -22,6 +22,8 @@
 #include "core/io/opensky_reader.h"
 #include "core/io/params_json.h"
 #include "core/io/sbs_reader.h"
+#include "core/live/line_splitter.h"
+#include "core/live/live_tracker.h"
 #include "core/noise_parameters.h"
 #include "core/rnn/model_file.h"
 #include "core/track_filter.h"
@@ -384,6 +386,59 @@ void FuzzAxisTicks(const std::uint8_t* data, std::size_t size) {
   if (log.major.size() + log.minor.size() > 10000) Violation("LogTicks: too many ticks");
 }
 
+namespace {
+
+// Records what a LineSplitter hands out, in order.
+struct LineEvents {
+  void Line(std::string_view text) {
+    events.push_back("line " + std::string(text));
+    lines.emplace_back(text);
+  }
+  void RejectLongLine() { events.emplace_back("long"); }
+  void RejectPartialLine() { events.emplace_back("partial"); }
+  std::vector<std::string> events;
+  std::vector<std::string> lines;
+};
+
+}  // namespace
+
+void FuzzLineSplitter(const std::uint8_t* data, std::size_t size) {
+  // Byte 0: the line limit (255: the live tracker's kMaxLineBytes, else 1-64 bytes, so that
+  // short inputs reach the long-line paths); byte 1: the seed of the chunk lengths; the
+  // rest: the stream.
+  if (size < 2) return;
+  const std::size_t max_line_bytes =
+      data[0] == 255 ? kMaxLineBytes : 1 + static_cast<std::size_t>(data[0] % 64);
+  std::uint32_t state = data[1];
+  const char* bytes = reinterpret_cast<const char*>(data + 2);
+  const std::size_t n = size - 2;
+  // The whole stream in one chunk: the reference.
+  LineEvents whole;
+  LineSplitter<LineEvents> one(&whole, max_line_bytes);
+  one.Bytes(bytes, n);
+  one.Cut();
+  // The same bytes in chunks of 0-96 bytes.
+  LineEvents chunked;
+  LineSplitter<LineEvents> many(&chunked, max_line_bytes);
+  for (std::size_t at = 0; at < n;) {
+    state = state * 1103515245u + 12345u;
+    const std::size_t length = std::min<std::size_t>((state >> 16) % 97, n - at);
+    many.Bytes(bytes + at, length);
+    if (many.carried_bytes() > max_line_bytes) Violation("LineSplitter carries over the limit");
+    at += length;
+  }
+  many.Cut();
+  if (chunked.events != whole.events) {
+    Violation("LineSplitter: chunks cut elsewhere gave other lines (" +
+              std::to_string(chunked.events.size()) + " against " +
+              std::to_string(whole.events.size()) + " events)");
+  }
+  for (const std::string& line : whole.lines) {
+    if (line.size() > max_line_bytes) Violation("LineSplitter: a line over the limit");
+    if (line.find('\n') != std::string::npos) Violation("LineSplitter: a newline in a line");
+  }
+}
+
 const std::vector<FuzzTarget>& FuzzTargets() {
   static const std::vector<FuzzTarget> kTargets = {
       {"flight_csv", &FuzzFlightCsv},   {"cartesian_csv", &FuzzCartesianCsv},
@@ -391,6 +446,7 @@ const std::vector<FuzzTarget>& FuzzTargets() {
       {"params_json", &FuzzParamsJson}, {"dataset_manifest", &FuzzDatasetManifest},
       {"model_file", &FuzzModelFile},   {"load_tracks", &FuzzLoadTracks},
       {"results_json", &FuzzResultsJson}, {"axis_ticks", &FuzzAxisTicks},
+      {"line_splitter", &FuzzLineSplitter},
   };
   return kTargets;
 }

@@ -45,6 +45,9 @@ void FuzzModelFile(const std::uint8_t* data, std::size_t size);      // rnn::Mod
 void FuzzLoadTracks(const std::uint8_t* data, std::size_t size);     // LoadTracks + RunImm
 void FuzzResultsJson(const std::uint8_t* data, std::size_t size);    // the gate's checks
 void FuzzAxisTicks(const std::uint8_t* data, std::size_t size);      // plots/ticks.h
+// core/live/line_splitter.h (adsbtrack track's lines out of socket reads): any cut of the
+// chunks gives the same lines and rejects as one chunk; no line over the limit.
+void FuzzLineSplitter(const std::uint8_t* data, std::size_t size);
 
 // Every target, in a fixed order.
 const std::vector<FuzzTarget>& FuzzTargets();
