@@ -90,62 +90,94 @@ class FilterStage {
       : request_(request), options_(options), in_(in), out_(out), head_info_(head_info) {}
 
   void Run() {
-    const bool whole_track = !IsBlockFilterable(request_);
-    // The head: up to `window` samples, or the whole track for the whole-track methods.
-    BlockPtr head = std::make_unique<StreamBlock>();
+    if (!IsBlockFilterable(request_)) {
+      RunWholeTrack();
+      return;
+    }
+    const bool estimate = EstimatesTrackNoise(request_);
+    ImmParameters params = request_.params ? *request_.params : ImmParameters();
+    // Without an estimate the head is filtered as it arrives (reading and filtering
+    // overlap); with one, once the head is complete.
+    std::unique_ptr<BlockFilter> filter;
+    if (!estimate) filter = MakeBlockFilter(request_, params);
+    std::vector<BlockPtr> head;  // the first blocks, at least `window` samples when so many
+    size_t head_samples = 0;
     bool ended = false;
-    while (whole_track || head->samples.size() < options_.window) {
+    while (head_samples < options_.window) {
       BlockPtr block;
       if (!in_->Pop(&block)) {
         ended = true;
         break;
       }
-      head->grid = block->grid;
-      head->samples.insert(head->samples.end(), block->samples.begin(), block->samples.end());
+      NoteColumns(block->samples);
+      if (filter) Filter(filter.get(), block.get());
+      head_samples += block->samples.size();
+      head.push_back(std::move(block));
     }
     // A track that fills the window exactly is whole: look one block ahead to know.
     BlockPtr next;
     if (!ended && !in_->Pop(&next)) ended = true;
-    CartesianTrack track;  // the head as a track (estimate and whole-track methods)
-    track.samples = std::move(head->samples);
-    track.geodetic = head->grid != nullptr;
-    for (const CartesianSample& s : track.samples) {
-      head_info_->columns.has_truth = head_info_->columns.has_truth || s.has_truth;
-      head_info_->columns.has_noise = head_info_->columns.has_noise || s.has_noise_sigma;
-    }
-    ImmParameters params = request_.params ? *request_.params : ImmParameters();
-    if (EstimatesTrackNoise(request_)) {
+    if (estimate) {
+      CartesianTrack track;  // a copy of the head, for EstimateTrackNoise only
+      track.samples.reserve(head_samples);
+      for (const BlockPtr& block : head) {
+        track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
+      }
       head_info_->estimate = EstimateTrackNoise(track);
       head_info_->estimate_from_window = !ended;
       params.noise = head_info_->estimate->noise;
+      track = CartesianTrack();
+      filter = MakeBlockFilter(request_, params);
+      for (const BlockPtr& block : head) Filter(filter.get(), block.get());
     }
-    if (whole_track) {
-      isa_ = FilterOneTrack(request_, track, params, &head->run, nullptr);
-      events_ = head->run.events;
-      head_info_->columns.has_sigmas = head->run.has_sigmas;
-      head->samples = std::move(track.samples);
-      out_->Push(std::move(head));
-      return;
+    // The reader threw "no usable row" before an empty head could get here.
+    head_info_->columns.has_sigmas = !head.empty() && head.front()->run.has_sigmas;
+    for (BlockPtr& block : head) {
+      if (!out_->Push(std::move(block))) return;
     }
-    std::unique_ptr<BlockFilter> filter = MakeBlockFilter(request_, params);
-    head->samples = std::move(track.samples);
-    Filter(filter.get(), head.get());
-    head_info_->columns.has_sigmas = head->run.has_sigmas;
-    if (!out_->Push(std::move(head))) return;
     BlockPtr block = std::move(next);
     while (block != nullptr || in_->Pop(&block)) {
       Filter(filter.get(), block.get());
       if (!out_->Push(std::move(block))) return;
       block = nullptr;
     }
-    isa_ = filter->isa();
-    events_ = filter->events();
   }
 
   isa::Isa isa() const { return isa_; }
   const RunEvents& events() const { return events_; }
 
  private:
+  // kf6d, kf6d-smoother, --smooth: the whole track as the head, one run over it.
+  void RunWholeTrack() {
+    BlockPtr whole = std::make_unique<StreamBlock>();
+    CartesianTrack track;
+    BlockPtr block;
+    while (in_->Pop(&block)) {
+      whole->grid = block->grid;
+      track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
+    }
+    track.geodetic = whole->grid != nullptr;
+    NoteColumns(track.samples);
+    ImmParameters params = request_.params ? *request_.params : ImmParameters();
+    if (EstimatesTrackNoise(request_)) {
+      head_info_->estimate = EstimateTrackNoise(track);
+      params.noise = head_info_->estimate->noise;
+    }
+    isa_ = FilterOneTrack(request_, track, params, &whole->run, nullptr);
+    events_ = whole->run.events;
+    head_info_->columns.has_sigmas = whole->run.has_sigmas;
+    whole->samples = std::move(track.samples);
+    out_->Push(std::move(whole));
+  }
+
+  void NoteColumns(const CsvTrackStream::Samples& samples) {
+    EstimateColumns& columns = head_info_->columns;
+    for (const CartesianSample& s : samples) {
+      columns.has_truth = columns.has_truth || s.has_truth;
+      columns.has_noise = columns.has_noise || s.has_noise_sigma;
+    }
+  }
+
   void Filter(BlockFilter* filter, StreamBlock* block) {
     filter->Run(block->samples.data(), block->samples.size(), &block->run);
     isa_ = filter->isa();

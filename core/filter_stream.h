@@ -5,12 +5,14 @@
 // Pipeline: three threads joined by bounded queues (core/bounded_queue.h):
 //   reader   CsvTrackStream::ReadBlock: ~block_bytes of text -> parsed, checked and
 //            projected samples (core/io/flight_csv.h);
-//   filter   the first `window` samples (or all, when the input is shorter) are held as
-//            the head; then the head and every later block are filtered by one
-//            BlockFilter (core/block_filter.h) and passed on with their rows;
+//   filter   the blocks of the first `window` samples (or all, when the input is shorter)
+//            are held as the head; every block, the head's first, is filtered by one
+//            BlockFilter (core/block_filter.h), the head's as they arrive or, when the
+//            noise is estimated from the head, once it is complete; the head is passed on
+//            when it is complete, every later block as soon as it is filtered;
 //   writer   the caller's thread formats each row (core/io/estimate_csv.h) and adds it to
 //            the metrics' running sums (core/metrics.h), then frees the block.
-// Samples held at any time: at most window + (2 queue_blocks + 3) blocks, whatever the
+// Samples held at any time: at most window + (2 queue_blocks + 5) blocks, whatever the
 // length of the input (StreamStats::peak_live_samples counts them; a test bounds it).
 //
 // Bytes. The head decides what needs more than one row:

@@ -135,7 +135,7 @@ TEST(FilterStream, HoldsABoundedNumberOfSamplesWhateverTheTrackLength) {
   // head holds the window plus at most one block; 2 queues, the reader's, the filter's and
   // the writer's block are the rest.
   const size_t block_samples = options.block_bytes / 40 + 1;
-  const size_t bound = options.window + (2 * options.queue_blocks + 4) * block_samples;
+  const size_t bound = options.window + (2 * options.queue_blocks + 5) * block_samples;
   for (const bool params : {true, false}) {
     SCOPED_TRACE(params ? "params" : "noise estimate");
     StreamStats stats;
