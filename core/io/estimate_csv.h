@@ -78,6 +78,22 @@ const std::vector<std::string>& AnalysisColumnNames();
 // Appends ",segment,sigma_x_m,...,innov_vz_mps" of one row.
 void AppendAnalysisFields(std::string* line, const EstimateRow& row, int segment);
 
+// Which optional column groups a file has (the header's arguments).
+struct EstimateColumns {
+  bool with_icao24 = false;
+  bool has_sigmas = false;
+  bool has_truth = false;
+  bool has_noise = false;
+};
+
+// Appends one whole row with its line end, in the columns of `columns`: `icao24` (with
+// with_icao24), the estimate fields, the 12 sigmas from `sigmas` (empty fields when null),
+// the sample's truth and noise columns, and the closing group with `segment`.
+void AppendEstimateLine(std::string* line, const EstimateColumns& columns,
+                        const std::string& icao24, const EstimateRow& row,
+                        const CartesianSample& sample, const GaussKrugerGrid* grid,
+                        const double* sigmas, int segment);
+
 // Writes one or several tracks (several: with the icao24 column first) to `out`; the
 // segment column counts per icao24 in the order of `tracks`.
 // Throws FilterAborted when a track's filling thread aborts.
