@@ -49,6 +49,9 @@ struct ImmStepInfo {
   // log cbar_j, the predicted mode probabilities of step 1 (what the mixture predictive
   // density log sum_j cbar_j L_j needs); -inf for a model no model can switch into.
   T log_cbar[kNumModels] = {T(0.0), T(0.0)};
+  // The fused pre-update innovation sum_j cbar_j (o - H x_j^-) = o - sum_j cbar_j H x_j^-
+  // (x_j^- model j's prediction after mixing; position m, velocity m/s).
+  ObsVector<T> innovation = ObsVector<T>::Zero();
   bool all_gated() const { return gated[kCvModel] && gated[kCjModel]; }
 };
 
@@ -108,6 +111,7 @@ class ImmFilter {
     }
     using std::log;
     for (int j = 0; j < kNumModels; ++j) log_mu_(j) = T(log(settings_.mu0(j)));
+    last_step_ = ImmStepInfo<T>();
     Fuse();
   }
 
@@ -120,6 +124,7 @@ class ImmFilter {
     // sums and ratios of probabilities, one log per model. A model that no model can
     // switch into (cbar_j = 0) keeps its own estimate (omega = identity column).
     Eigen::Matrix<T, kNumModels, 1> log_cbar;
+    Eigen::Matrix<T, kNumModels, 1> cbar_j;
     Eigen::Matrix<T, kNumModels, kNumModels> omega;
     for (int j = 0; j < kNumModels; ++j) {
       T flows[kNumModels];  // trans_ij mu_i
@@ -128,6 +133,7 @@ class ImmFilter {
         flows[i] = T(settings_.trans(i, j)) * mu_(i);
         cbar += flows[i];
       }
+      cbar_j(j) = cbar;
       const bool reachable = cbar > T(0.0);
       log_cbar(j) = reachable ? T(log(cbar)) : NegativeInfinity();
       const T inverse_cbar = reachable ? T(T(1.0) / cbar) : T(0.0);
@@ -189,6 +195,7 @@ class ImmFilter {
     info.ok = cv.ok || cj.ok;
     info.log_cbar[kCvModel] = log_cbar(kCvModel);
     info.log_cbar[kCjModel] = log_cbar(kCjModel);
+    info.innovation = cbar_j(kCvModel) * cv.innovation + cbar_j(kCjModel) * cj.innovation;
     if (info.ok && !info.all_gated()) {
       T terms[kNumModels];
       terms[kCvModel] = cv.ok ? T(log_cbar(kCvModel) + cv.log_likelihood) : NegativeInfinity();
@@ -206,8 +213,13 @@ class ImmFilter {
       log_mu_ = log_cbar;
       Fuse();
     }
+    last_step_ = info;
     return info;
   }
+
+  // What the last Step reported; all zeros (ok = false) after Initialize or
+  // set_filter_state, before any Step.
+  const ImmStepInfo<T>& last_step() const { return last_step_; }
 
   // Fused 12-state estimate [p, v, a, j] and mode probabilities after the last step.
   const CjState<T>& state() const { return x_fused_; }
@@ -252,6 +264,7 @@ class ImmFilter {
     x_cj_ = state.x_cj;
     p_cj_ = state.p_cj;
     log_mu_ = state.log_mu;
+    last_step_ = ImmStepInfo<T>();
     Fuse();
   }
 
@@ -320,6 +333,7 @@ class ImmFilter {
   Eigen::Matrix<T, kNumModels, 1> log_mu_ = Eigen::Matrix<T, kNumModels, 1>::Zero();
   Eigen::Matrix<T, kNumModels, 1> mu_ = Eigen::Matrix<T, kNumModels, 1>::Constant(T(0.5));
   CjState<T> x_fused_ = CjState<T>::Zero();
+  ImmStepInfo<T> last_step_;
 };
 
 }  // namespace adsbtrack
