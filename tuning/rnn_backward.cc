@@ -103,9 +103,13 @@ void BackwardWindow(const NetworkWeights& weights, const WindowCache& cache,
   Eigen::VectorXd dh = weights.fc_w.transpose() * dz;
   Eigen::VectorXd dc = Eigen::VectorXd::Zero(hidden);
 
-  // LSTM, back through the window; the initial state is a constant.
-  Eigen::VectorXd dgates(4 * hidden);
-  for (size_t k = cache.states.size(); k-- > 0;) {
+  // LSTM, back through the window; the initial state is a constant. The gate gradients of
+  // every step first, then the weight gradients in one pass over each matrix, each entry
+  // getting the same additions in the same order (k = tau..1) as one outer product per step
+  // would give it (bit-identical), with one pass over dW_h instead of tau.
+  const size_t steps = cache.states.size();
+  std::vector<Eigen::VectorXd> dgates(steps, Eigen::VectorXd(4 * hidden));
+  for (size_t k = steps; k-- > 0;) {
     const LstmState& previous = k == 0 ? cache.initial_state : cache.states[k - 1];
     const Eigen::VectorXd& c = cache.states[k].c;
     const Eigen::VectorXd& gates = cache.gates[k];
@@ -116,16 +120,27 @@ void BackwardWindow(const NetworkWeights& weights, const WindowCache& cache,
     const Eigen::ArrayXd t = c.array().tanh();
     const Eigen::ArrayXd d_o = dh.array() * t;
     dc.array() += dh.array() * o * (1.0 - t.square());
-    dgates.segment(0, hidden) = (dc.array() * gg * i * (1.0 - i)).matrix();
-    dgates.segment(hidden, hidden) = (dc.array() * previous.c.array() * f * (1.0 - f)).matrix();
-    dgates.segment(2 * hidden, hidden) = (dc.array() * i * (1.0 - gg.square())).matrix();
-    dgates.segment(3 * hidden, hidden) = (d_o * o * (1.0 - o)).matrix();
+    Eigen::VectorXd& d = dgates[k];
+    d.segment(0, hidden) = (dc.array() * gg * i * (1.0 - i)).matrix();
+    d.segment(hidden, hidden) = (dc.array() * previous.c.array() * f * (1.0 - f)).matrix();
+    d.segment(2 * hidden, hidden) = (dc.array() * i * (1.0 - gg.square())).matrix();
+    d.segment(3 * hidden, hidden) = (d_o * o * (1.0 - o)).matrix();
     dc.array() *= f;
-    g.lstm_w_x.noalias() += dgates * cache.inputs[k].transpose();
-    g.lstm_w_h.noalias() += dgates * previous.h.transpose();
-    g.lstm_b += dgates;
-    dh.noalias() = weights.lstm_w_h.transpose() * dgates;
+    if (k > 0) dh.noalias() = weights.lstm_w_h.transpose() * d;
   }
+  const Eigen::Index inputs = weights.shape.input_dim;
+  for (Eigen::Index j = 0; j < inputs; ++j) {
+    auto column = g.lstm_w_x.col(j);
+    for (size_t k = steps; k-- > 0;) column += cache.inputs[k](j) * dgates[k];
+  }
+  for (Eigen::Index j = 0; j < hidden; ++j) {
+    auto column = g.lstm_w_h.col(j);
+    for (size_t k = steps; k-- > 0;) {
+      const LstmState& previous = k == 0 ? cache.initial_state : cache.states[k - 1];
+      column += previous.h(j) * dgates[k];
+    }
+  }
+  for (size_t k = steps; k-- > 0;) g.lstm_b += dgates[k];
 }
 
 double AddL1Regularisation(const NetworkWeights& weights, double lambda,
