@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "bench/harness/study_report.h"
 #include "cli/cli_flags.h"
 #include "core/errors.h"
+#include "core/rnn/rnn_noise_provider.h"
 
 DEFINE_uint64(test_seed, 1000, "study: the test set's simulation seed (never --seed or --seed + 1)");
 DEFINE_int32(test_count, 40, "study: test flights (--quick: 6)");
@@ -29,6 +31,7 @@ DECLARE_int32(threads);
 DECLARE_bool(quick);
 DECLARE_string(preset);
 DECLARE_string(features);
+DECLARE_int32(batch_flights);
 
 namespace adsbtrack {
 namespace {
@@ -79,7 +82,13 @@ int RunStudyCommand() {
   options.preset = FLAGS_preset;
   options.test_preset = FLAGS_test_preset;
   options.epochs = FLAGS_epochs;
-  options.features = FLAGS_features;
+  try {
+    options.features = rnn::FeatureSetName(rnn::ParseFeatureSet(FLAGS_features));
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("--features: ") + error.what());
+  }
+  RequireFlagInRange("batch_flights", FLAGS_batch_flights, 0, 1000000);
+  options.batch_flights = FLAGS_batch_flights;
   options.threads = FLAGS_threads;
   options.bootstrap_resamples = FLAGS_bootstrap_resamples;
   const Json study = RunStudy(options);

@@ -29,11 +29,19 @@
 
 DEFINE_double(lr, 3e-4, "train: Adam learning rate");
 DEFINE_double(l1, 1e-6, "train: L1 regularisation weight on the weight matrices");
-DEFINE_string(features, "paper", "train: network inputs: paper (delta_k) | paper+mu (and mu_cj)");
+DEFINE_string(features, "paper",
+              "train: network inputs, groups joined by '+': paper (delta_k = o_k - H x_k), "
+              "innov (pre-update innovation), nis (log1p of each model's NIS), mu (mu_cj), "
+              "dt, speed (|v_hat|); e.g. paper+innov+nis+mu+dt+speed (docs/rnn.md)");
 DEFINE_int32(hidden, 128, "train: LSTM hidden size");
 DEFINE_int32(window, 3, "train: sliding window tau (measurements per sigma update)");
 DEFINE_double(sigma_factor, 10.0, "train: each sigma ranges over base/factor .. base*factor");
-DEFINE_int32(chunk_windows, 8, "train: windows per Adam step (all training flights in lockstep)");
+DEFINE_int32(chunk_windows, 8,
+             "train: windows per Adam step (the mini-batch's flights in lockstep)");
+DEFINE_int32(batch_flights, 0,
+             "train: flights per mini-batch, in a new order every epoch from --seed; one Adam "
+             "step per batch_flights flights x chunk_windows windows (0: all training flights, "
+             "in order)");
 DEFINE_int32(horizon_windows, 2,
              "train: windows of loss differentiated w.r.t. each window's sigmas, the filter "
              "state carried as Jets across them (1 = the paper's one-window truncation)");
@@ -55,9 +63,12 @@ void ValidateFlags() {
   if (!(FLAGS_lr > 0.0)) throw UsageError("--lr must be > 0");
   RequireFlagInRange("lr", FLAGS_lr, 0.0, 1.0);
   RequireFlagInRange("l1", FLAGS_l1, 0.0, 1.0);
-  if (FLAGS_features != "paper" && FLAGS_features != "paper+mu") {
-    throw UsageError("--features must be paper or paper+mu (got '" + FLAGS_features + "')");
+  try {
+    rnn::ParseFeatureSet(FLAGS_features);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("--features: ") + error.what());
   }
+  RequireFlagInRange("batch_flights", FLAGS_batch_flights, 0, 1000000);
   RequireFlagInRange("hidden", FLAGS_hidden, 1, 4096);
   RequireFlagInRange("window", FLAGS_window, 1, 1000);
   RequireFlagInRange("sigma_factor", FLAGS_sigma_factor, 1.0, 1e6);
@@ -142,6 +153,7 @@ int RunTrainCommand() {
   options.l1_lambda = FLAGS_l1;
   options.sigma_factor = FLAGS_sigma_factor;
   options.chunk_windows = FLAGS_chunk_windows;
+  options.batch_flights = FLAGS_batch_flights;
   options.horizon_windows = FLAGS_horizon_windows;
   options.max_gradient_norm = FLAGS_max_gradient_norm;
   options.loss = FLAGS_window_loss == "mse" ? WindowLoss::kMeanSquared : WindowLoss::kMeanAbsolute;
@@ -151,7 +163,10 @@ int RunTrainCommand() {
   LOG(INFO) << "train: " << train.size() << " train / " << val.size() << " val flight(s), "
             << options.epochs << " epochs, lr " << options.learning_rate << ", l1 "
             << options.l1_lambda << ", seed " << options.seed << ", hidden "
-            << options.shape.hidden << ", features " << FLAGS_features << ", horizon "
+            << options.shape.hidden << ", features " << rnn::FeatureSetName(options.features)
+            << ", batch " << (options.batch_flights > 0 ? std::to_string(options.batch_flights)
+                                                        : std::string("all"))
+            << " flight(s), horizon "
             << options.horizon_windows << " window(s), clip " << options.max_gradient_norm
             << ", loss " << FLAGS_window_loss << ", "
             << options.threads << " thread(s)";
@@ -171,7 +186,8 @@ int RunTrainCommand() {
   const EpochRecord& best = result.epochs[static_cast<size_t>(result.best_epoch)];
   LOG(INFO) << "train: best epoch " << result.best_epoch << " (val RMSE total "
             << best.val_rmse_total_m << " m, untrained " << result.epochs.front().val_rmse_total_m
-            << " m), " << result.seconds << " s; wrote " << FLAGS_output;
+            << " m), " << result.seconds << " s, " << result.steps << " training steps at "
+            << std::lround(result.steps_per_second) << " /s; wrote " << FLAGS_output;
   return 0;
 }
 

@@ -56,10 +56,11 @@ const std::vector<Command>& AllCommands() {
        &RunTuneCommand},
       {"train",
        "train --dataset=DIR/dataset.json --output=MODEL [--epochs=15] [--params=EMPIRICAL.json] "
-       "[--seed=N] [--lr=3e-4] [--l1=1e-6] [--threads=2] [--features=paper] [--horizon_windows=2]",
+       "[--seed=N] [--lr=3e-4] [--l1=1e-6] [--threads=2] [--features=paper] [--horizon_windows=2] "
+       "[--batch_flights=0]",
        "trains the RNN-enhanced IMM-KF end to end on the dataset's train split, selects on val",
        {"dataset", "output", "epochs", "params", "seed", "lr", "l1", "threads", "features",
-        "hidden", "window", "sigma_factor", "chunk_windows", "horizon_windows",
+        "hidden", "window", "sigma_factor", "chunk_windows", "batch_flights", "horizon_windows",
         "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations",
         "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor",
         "final_cloud_samples", "gap_s", "strict"},
@@ -85,12 +86,13 @@ const std::vector<Command>& AllCommands() {
       {"study",
        "study --out=DIR [--seed=N] [--test_seed=N] [--test_count=40] [--val_count=10] "
        "[--train_sizes=7,30,100,300] [--noise_scales=0.3,1,3] [--epochs=15] [--features=paper] "
-       "[--threads=2] [--quick]",
+       "[--batch_flights=0] [--threads=2] [--quick]",
        "the multi-flight study: simulated test, validation and nested training sets from their "
        "own seeds, every method per training size and noise regime; study.json, study.md, "
        "figures; resumable (existing task outputs are kept)",
        {"out", "seed", "test_seed", "test_count", "val_count", "train_sizes", "noise_scales",
-        "preset", "test_preset", "epochs", "features", "threads", "quick", "bootstrap_resamples"},
+        "preset", "test_preset", "epochs", "features", "batch_flights", "threads", "quick",
+        "bootstrap_resamples"},
        &RunStudyCommand,
        {{"seed", "the training set's simulation seed (the validation set's is seed + 1) and the "
                  "RNN's initial weights"},
@@ -100,7 +102,10 @@ const std::vector<Command>& AllCommands() {
                   "one tuning start, at most 3 epochs"},
         {"preset", "the training and validation flights' observation noise preset: paper | "
                    "harsh"},
-        {"features", "the RNN's inputs: paper (delta_k) | paper+mu (and mu_cj)"}}},
+        {"features", "the RNN's inputs, groups joined by '+': paper, innov, nis, mu, dt, speed "
+                     "(train --help, docs/rnn.md)"},
+        {"batch_flights", "the RNN's flights per mini-batch (0: all training flights); "
+                          "recorded in study-config.json when not 0"}}},
       {"gate",
        "gate --results=R.json --baseline=bench/gate/baseline.json [--repeat=R2.json] "
        "[--tolerance_pct=2]",

@@ -6,7 +6,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
+#include <mutex>
+#include <optional>
+#include <numeric>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -25,13 +30,16 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Eigen::VectorXd NormalisedFeatures(rnn::FeatureSet features, const Vector6d& obs,
-                                   const Vector6d& fused_pv, double mu_cj,
+// ComputeFeatures (core/rnn/rnn_noise_provider.h) of the filter after step k, normalised.
+template <typename T>
+Eigen::VectorXd NormalisedFeatures(rnn::FeatureSet features, const Vector6d& obs, double dt_s,
+                                   const ImmFilter<T>& filter,
                                    const rnn::InputNormalisation& normalisation) {
-  // Inline storage (at most 7 features): with the Jet-inlining flags GCC otherwise warns
-  // that the heap pointer of a VectorXd could be null when the 6-entry head is written.
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 7, 1> feature(rnn::FeatureDimension(features));
-  rnn::ComputeFeatures(features, obs, fused_pv, mu_cj, &feature);
+  // Inline storage (at most kMaxFeatureDimension features): with the Jet-inlining flags GCC
+  // otherwise warns that the heap pointer of a VectorXd could be null when it is written.
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, rnn::kMaxFeatureDimension, 1> feature(
+      rnn::FeatureDimension(features));
+  rnn::ComputeFeatures(features, obs, dt_s, filter, &feature);
   return normalisation.Apply(feature);
 }
 
@@ -90,15 +98,135 @@ Validation Validate(const std::vector<CartesianTrack>& val, const rnn::RnnModel&
   return result;
 }
 
-// Per training flight: where it is in the epoch and its share of the chunk's gradient.
+// The flights' shuffle: its own generator (one per random source), seeded from the weights'
+// seed with this salt.
+constexpr std::uint64_t kShuffleSeedSalt = 0x5eedf1195ULL;
+
+// Fisher-Yates with j = rng() mod (i + 1) (a bias below 2^-50 for any flight count), written
+// out so that the order does not depend on the standard library's shuffle.
+void ShuffleFlights(std::vector<int>* order, std::mt19937_64* rng) {
+  for (size_t i = order->size(); i-- > 1;) {
+    const size_t j = static_cast<size_t>((*rng)() % static_cast<std::uint64_t>(i + 1));
+    std::swap((*order)[i], (*order)[j]);
+  }
+}
+
+// Runs compute(i, buffer) for i in [0, count) on `threads` threads, i taken in increasing
+// order, each into a zeroed buffer of `size` entries from a pool of 2 * threads, and
+// reduce(i, buffer) in the order i = 0, 1, ... (under a lock, by the thread that completes
+// the sequence). So at most 2 * threads buffers exist whatever `count`, and the reduction is
+// the same sequence of operations for every thread count and timing. The first exception
+// (in item order) is rethrown after all threads joined, and nothing is reduced after it.
+// No deadlock: the lowest unreduced item has been taken (items are taken in order) and is
+// still running, so it frees a buffer.
+template <class Compute, class Reduce>
+void ForEachReducedInOrder(int count, int threads, Eigen::Index size, const Compute& compute,
+                           const Reduce& reduce) {
+  if (count <= 0) return;
+  threads = std::max(1, std::min(threads, count));
+  std::vector<Eigen::VectorXd> pool(static_cast<size_t>(2 * threads));
+  std::vector<int> free_buffers;
+  for (int b = static_cast<int>(pool.size()); b-- > 0;) free_buffers.push_back(b);
+  std::vector<int> done(static_cast<size_t>(count), -1);  // buffer of a finished item
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(count));
+  std::mutex mutex;
+  std::condition_variable buffer_freed;
+  int next_item = 0;
+  int next_reduce = 0;
+  bool failed = false;
+  auto worker = [&] {
+    while (true) {
+      int item = 0;
+      int buffer = 0;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        buffer_freed.wait(lock, [&] { return next_item >= count || failed || !free_buffers.empty(); });
+        if (next_item >= count || failed) return;
+        item = next_item++;
+        buffer = free_buffers.back();
+        free_buffers.pop_back();
+      }
+      Eigen::VectorXd& values = pool[static_cast<size_t>(buffer)];
+      std::exception_ptr error;
+      try {
+        if (values.size() != size) values.resize(size);
+        values.setZero();
+        compute(item, &values);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      done[static_cast<size_t>(item)] = buffer;
+      if (error) {
+        errors[static_cast<size_t>(item)] = error;
+        failed = true;
+      }
+      while (!failed && next_reduce < count && done[static_cast<size_t>(next_reduce)] >= 0) {
+        const int reduced = done[static_cast<size_t>(next_reduce)];
+        reduce(next_reduce, pool[static_cast<size_t>(reduced)]);
+        free_buffers.push_back(reduced);
+        ++next_reduce;
+      }
+      if (failed) free_buffers.push_back(buffer);
+      buffer_freed.notify_all();
+    }
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool_threads;
+    for (int t = 0; t < threads; ++t) pool_threads.emplace_back(worker);
+    for (std::thread& thread : pool_threads) thread.join();
+  }
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+}
+
+// Per training flight: where it is in the epoch, and its losses in the current chunk.
 struct FlightProgress {
   TrainingCursor cursor;
   bool in_segment = false;    // a window of the current segment has run
   ImmFilterState<double> filter_state;
   rnn::WindowCache previous;  // forward pass of the last window processed
-  Eigen::VectorXd gradient;
   double loss_sum = 0.0;
   int loss_count = 0;
+  long steps = 0;             // samples run through the Jet filter as a training window
+  std::vector<Vector6d>* estimates = nullptr;  // when set, every sample's fused estimate
+};
+
+// RunImm's provider for the normalisation: the constant empirical sigmas, and the sums of
+// the features (ComputeFeatures, with dt as RnnNoiseProvider forms it) after every step.
+class FeatureRecorder {
+ public:
+  static constexpr bool kReportsSigmas = false;
+
+  FeatureRecorder(const NoiseParameters<double>& noise, rnn::FeatureSet features,
+                  Eigen::VectorXd* sum, Eigen::VectorXd* sum_sq, double* n)
+      : noise_(noise), features_(features), sum_(sum), sum_sq_(sum_sq), n_(n),
+        feature_(rnn::FeatureDimension(features)) {}
+
+  const NoiseParameters<double>& NoiseFor(size_t, const CartesianSample&) const { return noise_; }
+  void Observe(size_t, const CartesianSample& sample, const ImmFilter<double>& filter) {
+    const double dt_s = steps_ == 0 ? 0.0 : sample.t_s - previous_t_s_;
+    previous_t_s_ = sample.t_s;
+    ++steps_;
+    rnn::ComputeFeatures(features_, sample.obs, dt_s, filter, &feature_);
+    *sum_ += feature_;
+    *sum_sq_ += feature_.cwiseProduct(feature_);
+    *n_ += 1.0;
+  }
+  void Reset() { steps_ = 0; }
+
+ private:
+  NoiseParameters<double> noise_;
+  rnn::FeatureSet features_;
+  Eigen::VectorXd* sum_;
+  Eigen::VectorXd* sum_sq_;
+  double* n_;
+  Eigen::VectorXd feature_;
+  int steps_ = 0;
+  double previous_t_s_ = 0.0;
 };
 
 void ValidateOptions(const RnnTrainerOptions& options) {
@@ -114,6 +242,10 @@ void ValidateOptions(const RnnTrainerOptions& options) {
     throw std::invalid_argument("rnn trainer: sigma factor must be finite and >= 1");
   }
   if (options.chunk_windows < 1) throw std::invalid_argument("rnn trainer: chunk must be >= 1");
+  if (options.batch_flights < 0) {
+    throw std::invalid_argument("rnn trainer: batch_flights must be >= 0 (0: all flights)");
+  }
+  if (options.features.empty()) throw std::invalid_argument("rnn trainer: no feature group");
   if (options.threads < 1) throw std::invalid_argument("rnn trainer: threads must be >= 1");
   if (options.horizon_windows < 1) {
     throw std::invalid_argument("rnn trainer: horizon_windows must be >= 1");
@@ -143,6 +275,9 @@ void AdvanceFlight(const CartesianTrack& track, const rnn::NetworkWeights& weigh
       WindowResult first = RunFirstWindow(track, window, settings, base, normalisation,
                                           features, options, &p->cursor);
       p->filter_state = first.end_state;
+      if (p->estimates != nullptr) {
+        p->estimates->insert(p->estimates->end(), first.estimates.begin(), first.estimates.end());
+      }
       p->previous =
           rnn::ForwardWindow(weights, rnn::InitialState<double>(weights.shape), first.inputs);
       p->in_segment = true;
@@ -156,8 +291,14 @@ void AdvanceFlight(const CartesianTrack& track, const rnn::NetworkWeights& weigh
       p->loss_sum += step.loss_m;
       ++p->loss_count;
     }
+    p->steps += static_cast<long>(step.end - step.begin);
+    if (p->estimates != nullptr) {
+      p->estimates->insert(p->estimates->end(), step.estimates.begin(), step.estimates.end());
+    }
     p->filter_state = step.end_state;
-    p->previous = rnn::ForwardWindow(weights, p->previous.final_state(), step.inputs);
+    p->previous = step.forward.has_value()
+                      ? std::move(*step.forward)
+                      : rnn::ForwardWindow(weights, p->previous.final_state(), step.inputs);
   }
 }
 
@@ -175,18 +316,10 @@ rnn::InputNormalisation ComputeNormalisation(const std::vector<CartesianTrack>& 
   const int dim = rnn::FeatureDimension(features);
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(dim);
   Eigen::VectorXd sum_sq = Eigen::VectorXd::Zero(dim);
-  Eigen::VectorXd feature(dim);
   double n = 0.0;
   for (const CartesianTrack& track : tracks) {
-    ConstantNoise provider(empirical.noise);
-    const FilterRun run = RunImm(track, empirical.settings, options, &provider);
-    for (size_t k = 0; k < track.samples.size(); ++k) {
-      rnn::ComputeFeatures(features, track.samples[k].obs, run.rows[k].state,
-                           run.rows[k].mu(kCjModel), &feature);
-      sum += feature;
-      sum_sq += feature.cwiseProduct(feature);
-      n += 1.0;
-    }
+    FeatureRecorder recorder(empirical.noise, features, &sum, &sum_sq, &n);
+    RunImm(track, empirical.settings, options, &recorder);
   }
   rnn::InputNormalisation normalisation;
   normalisation.mean = Eigen::VectorXd::Zero(dim);
@@ -230,9 +363,9 @@ WindowResult RunFirstWindow(const CartesianTrack& track, int window, const ImmSe
       abs_sum += (fused.head<3>() - sample.truth.head<3>()).cwiseAbs().sum();
       ++result.truth_rows;
     }
-    result.inputs.push_back(NormalisedFeatures(features, sample.obs, fused,
-                                               filter.mode_probabilities()(kCjModel),
-                                               normalisation));
+    const double dt_s = k == result.begin ? 0.0 : sample.t_s - track.samples[k - 1].t_s;
+    result.inputs.push_back(NormalisedFeatures(features, sample.obs, dt_s, filter, normalisation));
+    result.estimates.push_back(fused);
   }
   result.end = k;
   cursor->next = k;
@@ -245,13 +378,14 @@ namespace {
 
 // One window of the Jet filter from cursor->next (which must not restart): at most `window`
 // samples, ending before the next restart. Returns the window loss of kind `loss` as a Jet
-// (zero without truth); *mae_sum / *truth_rows receive the MAE sum and the truth count, and
-// `inputs` (when not null) the normalised features of the value part.
+// (zero without truth); *mae_sum / *truth_rows receive the MAE sum and the truth count,
+// `inputs` (when not null) the normalised features of the value part and `estimates` (when
+// not null) its fused position-velocity estimates.
 Jet RunJetWindow(const CartesianTrack& track, int window, const NoiseParameters<Jet>& noise,
                  WindowLoss loss, const rnn::InputNormalisation& normalisation,
                  rnn::FeatureSet features, const RunOptions& options, ImmFilter<Jet>* filter,
                  TrainingCursor* cursor, double* mae_sum, int* truth_rows,
-                 std::vector<Eigen::VectorXd>* inputs) {
+                 std::vector<Eigen::VectorXd>* inputs, std::vector<Vector6d>* estimates) {
   Jet loss_sum(0.0);
   *mae_sum = 0.0;
   *truth_rows = 0;
@@ -260,8 +394,8 @@ Jet RunJetWindow(const CartesianTrack& track, int window, const NoiseParameters<
   for (; k < track.samples.size() && k < begin + static_cast<size_t>(window); ++k) {
     if (k > begin && RestartsAt(track, k, cursor->consecutive_gated, options)) break;
     const CartesianSample& sample = track.samples[k];
-    const ImmStepInfo<Jet> info =
-        filter->Step(Jet(sample.t_s - track.samples[k - 1].t_s), sample.obs.cast<Jet>(), noise);
+    const double dt_s = sample.t_s - track.samples[k - 1].t_s;
+    const ImmStepInfo<Jet> info = filter->Step(Jet(dt_s), sample.obs.cast<Jet>(), noise);
     cursor->consecutive_gated = info.all_gated() ? cursor->consecutive_gated + 1 : 0;
     if (sample.has_truth) {
       for (int a = 0; a < 3; ++a) {
@@ -272,11 +406,12 @@ Jet RunJetWindow(const CartesianTrack& track, int window, const NoiseParameters<
       ++*truth_rows;
     }
     if (inputs != nullptr) {
+      inputs->push_back(NormalisedFeatures(features, sample.obs, dt_s, *filter, normalisation));
+    }
+    if (estimates != nullptr) {
       Vector6d fused;
       for (int i = 0; i < 6; ++i) fused(i) = filter->state()(i).a;
-      inputs->push_back(NormalisedFeatures(features, sample.obs, fused,
-                                           filter->mode_probabilities()(kCjModel).a,
-                                           normalisation));
+      estimates->push_back(fused);
     }
   }
   cursor->next = k;
@@ -314,7 +449,7 @@ WindowResult RunTrainingWindow(const rnn::NetworkWeights& weights,
   double mae_sum = 0.0;
   Jet objective = RunJetWindow(track, window, noise, gradient_options.loss, normalisation,
                                features, options, &filter, cursor, &mae_sum,
-                               &result.truth_rows, &result.inputs);
+                               &result.truth_rows, &result.inputs, &result.estimates);
   result.end = cursor->next;
   result.end_state = filter.filter_state().Cast<double>();
   if (result.truth_rows == 0) return result;
@@ -336,9 +471,10 @@ WindowResult RunTrainingWindow(const rnn::NetworkWeights& weights,
       if (static_cast<size_t>(j) > fixed->size()) break;
       later = (*fixed)[static_cast<size_t>(j - 1)];
     } else {
-      const rnn::WindowCache cache = rnn::ForwardWindow(weights, lstm, last_inputs);
+      rnn::WindowCache cache = rnn::ForwardWindow(weights, lstm, last_inputs);
       later = mapping.Sigmas(cache.u);
       lstm = cache.final_state();
+      if (j == 1) result.forward = std::move(cache);  // window w's own forward pass
     }
     result.later_sigmas.push_back(later);
     const Eigen::Matrix<Jet, kThetaSize, 1> later_jet = later.cast<Jet>();
@@ -348,7 +484,7 @@ WindowResult RunTrainingWindow(const rnn::NetworkWeights& weights,
     int later_rows = 0;
     objective += RunJetWindow(track, window, later_noise, gradient_options.loss,
                               normalisation, features, options, &filter, &look, &later_mae,
-                              &later_rows, fixed != nullptr ? nullptr : &inputs);
+                              &later_rows, fixed != nullptr ? nullptr : &inputs, nullptr);
     last_inputs = std::move(inputs);
   }
 
@@ -396,8 +532,6 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
   const int parameter_count = rnn::ParameterCount(shape);
   const int flights = static_cast<int>(train.size());
 
-  std::vector<FlightProgress> progress(train.size());
-
   AdamOptions adam_options;
   adam_options.learning_rate = options.learning_rate;
   adam_options.max_gradient_norm = options.max_gradient_norm;
@@ -428,49 +562,71 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
   }
 
   const size_t chunk = static_cast<size_t>(options.chunk_windows);
+  const int batch = options.batch_flights <= 0 ? flights : std::min(options.batch_flights, flights);
+  // The flights' order, shuffled every epoch when there are several batches; one batch (the
+  // default) keeps the flight order.
+  std::vector<int> order(static_cast<size_t>(flights));
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 shuffle_rng(options.seed ^ kShuffleSeedSalt);
+  long total_steps = 0;
+  double total_step_seconds = 0.0;
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     const auto epoch_start = std::chrono::steady_clock::now();
     double epoch_loss_sum = 0.0;
     int epoch_loss_count = 0;
-    for (FlightProgress& p : progress) {
-      p = FlightProgress();
-      p.gradient = Eigen::VectorXd::Zero(parameter_count);
-    }
-    auto any_left = [&] {
-      for (size_t f = 0; f < train.size(); ++f) {
-        if (progress[f].cursor.next < train[f].samples.size()) return true;
+    long epoch_steps = 0;
+    if (batch < flights) ShuffleFlights(&order, &shuffle_rng);
+    for (int first = 0; first < flights; first += batch) {
+      const std::vector<int> members(order.begin() + first,
+                                     order.begin() + std::min(first + batch, flights));
+      const int size = static_cast<int>(members.size());
+      std::vector<FlightProgress> progress(members.size());
+      auto any_left = [&] {
+        for (int m = 0; m < size; ++m) {
+          const size_t f = static_cast<size_t>(members[static_cast<size_t>(m)]);
+          if (progress[static_cast<size_t>(m)].cursor.next < train[f].samples.size()) return true;
+        }
+        return false;
+      };
+      while (any_left()) {
+        const rnn::NetworkWeights& weights = model.weights;
+        Eigen::VectorXd gradient = Eigen::VectorXd::Zero(parameter_count);
+        int count = 0;
+        ForEachReducedInOrder(
+            size, options.threads, parameter_count,
+            [&](int m, Eigen::VectorXd* flight_gradient) {
+              FlightProgress& p = progress[static_cast<size_t>(m)];
+              p.loss_sum = 0.0;
+              p.loss_count = 0;
+              AdvanceFlight(train[static_cast<size_t>(members[static_cast<size_t>(m)])], weights,
+                            mapping, settings, empirical.noise, normalisation, options.features,
+                            options.window, options.run, chunk, &p, flight_gradient,
+                            gradient_options);
+            },
+            [&](int m, const Eigen::VectorXd& flight_gradient) {
+              const FlightProgress& p = progress[static_cast<size_t>(m)];
+              gradient += flight_gradient;
+              count += p.loss_count;
+              epoch_loss_sum += p.loss_sum;
+            });
+        epoch_loss_count += count;
+        if (count == 0) continue;
+        gradient /= static_cast<double>(count);
+        rnn::AddL1Regularisation(model.weights, options.l1_lambda, &gradient);
+        adam.Step(gradient, &parameters);
+        rnn::UnpackParameters(parameters, &model.weights);
       }
-      return false;
-    };
-    while (any_left()) {
-      const rnn::NetworkWeights& weights = model.weights;
-      ForEachFlight(flights, options.threads, [&](int f) {
-        FlightProgress& p = progress[static_cast<size_t>(f)];
-        p.gradient.setZero();
-        p.loss_sum = 0.0;
-        p.loss_count = 0;
-        AdvanceFlight(train[static_cast<size_t>(f)], weights, mapping, settings, empirical.noise,
-                      normalisation, options.features, options.window, options.run, chunk, &p,
-                      &p.gradient, gradient_options);
-      });
-      Eigen::VectorXd gradient = Eigen::VectorXd::Zero(parameter_count);
-      int count = 0;
-      for (const FlightProgress& p : progress) {
-        gradient += p.gradient;
-        count += p.loss_count;
-        epoch_loss_sum += p.loss_sum;
-      }
-      epoch_loss_count += count;
-      if (count == 0) continue;
-      gradient /= static_cast<double>(count);
-      rnn::AddL1Regularisation(model.weights, options.l1_lambda, &gradient);
-      adam.Step(gradient, &parameters);
-      rnn::UnpackParameters(parameters, &model.weights);
+      for (const FlightProgress& p : progress) epoch_steps += p.steps;
     }
+    const double step_seconds = SecondsSince(epoch_start);
+    total_steps += epoch_steps;
+    total_step_seconds += step_seconds;
 
     EpochRecord record;
     record.epoch = epoch;
     record.train_loss_m = epoch_loss_count > 0 ? epoch_loss_sum / epoch_loss_count : kNaN;
+    record.steps = epoch_steps;
+    record.step_seconds = step_seconds;
     record_validation(&record);
     record.seconds = SecondsSince(epoch_start);
     result.epochs.push_back(record);
@@ -488,13 +644,16 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
       LOG(INFO) << "train: epoch " << epoch << "/" << options.epochs << " train loss "
                 << record.train_loss_m << " m, val MAE " << record.val_mae_3d_m
                 << " m, val RMSE total " << record.val_rmse_total_m << " m, "
-                << std::lround(record.seconds * 10.0) / 10.0 << " s, ETA " << std::lround(eta)
-                << " s";
+                << std::lround(epoch_steps / std::max(step_seconds, 1e-9))
+                << " training steps/s, " << std::lround(record.seconds * 10.0) / 10.0
+                << " s, ETA " << std::lround(eta) << " s";
     }
   }
 
   model.weights = best_weights;
   result.seconds = SecondsSince(start_time);
+  result.steps = total_steps;
+  result.steps_per_second = total_step_seconds > 0.0 ? total_steps / total_step_seconds : 0.0;
   Json& training = model.training;
   training.Set("seconds", Json(result.seconds));
   training.Set("epochs", Json(options.epochs));
@@ -503,6 +662,8 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
   training.Set("seed", Json(static_cast<unsigned long>(options.seed)));
   training.Set("sigma_factor", Json(options.sigma_factor));
   training.Set("chunk_windows", Json(options.chunk_windows));
+  training.Set("batch_flights", Json(options.batch_flights));
+  training.Set("training_steps", Json(static_cast<double>(total_steps)));
   training.Set("horizon_windows", Json(options.horizon_windows));
   training.Set("max_gradient_norm", Json(options.max_gradient_norm));
   training.Set("window_loss", Json(options.loss == WindowLoss::kMeanSquared ? "mse" : "mae"));
@@ -535,6 +696,22 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
 }  // namespace adsbtrack
 
 namespace adsbtrack {
+
+std::vector<Vector6d> TrainingForwardEstimates(const CartesianTrack& track,
+                                               const rnn::RnnModel& model,
+                                               const ImmParameters& empirical,
+                                               rnn::FeatureSet features,
+                                               const RunOptions& options) {
+  std::vector<Vector6d> estimates;
+  FlightProgress p;
+  p.estimates = &estimates;
+  const NoiseParameters<double> base =
+      NoiseParameters<double>::FromFlat(model.sigma_mapping.base_sigma);
+  AdvanceFlight(track, model.weights, model.sigma_mapping, empirical.settings, base,
+                model.normalisation, features, model.window, options, track.samples.size(), &p,
+                nullptr, GradientOptions());
+  return estimates;
+}
 
 double MeanWindowLoss(const std::vector<CartesianTrack>& tracks, const rnn::RnnModel& model,
                       const ImmParameters& empirical, rnn::FeatureSet features,

@@ -46,19 +46,28 @@
 // matches the validation criterion (RMSE). The reported losses (train_loss_m,
 // WindowResult::loss_m, MeanWindowLoss) are always the MAE of window w.
 //
-// Optimisation. All training flights advance in lockstep over chunks of `chunk_windows`
-// windows (default 8). Per chunk the objective is
+// Optimisation. The training flights are taken in mini-batches of `batch_flights` flights
+// (0, the default: all of them, in flight order; otherwise a new order every epoch from the
+// seed, cut into consecutive batches, the last one smaller). The flights of a batch advance
+// in lockstep over chunks of `chunk_windows` windows (default 8) until the batch's flights
+// end; then the next batch starts. So a step's mini-batch is batch_flights flights x
+// chunk_windows windows. Per step the objective is
 //   J = (1/M) sum over the M (flight, window) pairs with a loss of L_w  +  lambda sum |W|
 // (L1 over the weight matrices, rnn_backward.h), L_w replaced by O_w when H > 1; the
-// per-flight gradient sums are reduced in flight order, and Adam takes one step per chunk,
+// per-flight gradient sums are reduced in the batch's flight order, and Adam takes one step,
 // its gradient's Euclidean norm first clipped to max_gradient_norm when that is > 0
 // (tuning/adam.h). Before each chunk, every flight's cached
 // forward pass of its last window is recomputed with the current weights from its stored
 // initial state and inputs, so each chunk's gradient is exact for the weights it updates.
 //
-// Parallelism and determinism. Flight i is processed by thread i mod threads (std::thread);
-// each flight's arithmetic is independent of the thread that runs it and the reduction order
-// is fixed, so the result depends on the seed only, never on the thread count or timing.
+// Parallelism, memory and determinism. The flights of a step are handed to `threads` threads
+// in batch order as threads become free; each flight's gradient goes into one of 2 x threads
+// buffers, which is added to the step's sum as soon as every earlier flight's has been
+// (ForEachReducedInOrder). Each flight's arithmetic is independent of the thread that runs
+// it and the reduction order is fixed, so the result depends on the seed only, never on the
+// thread count or timing. Memory: the tracks (doubles), per flight of the current batch its
+// cursor, filter state and last window's forward pass (~20 kB at hidden 128), and 2 x
+// threads gradient vectors; the Jet filters exist only while a window runs.
 // Initial weights: InitialiseWeights(shape, seed).
 //
 // Normalisation: mean and standard deviation of the features over all samples of the
@@ -79,6 +88,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/flight.h"
@@ -105,6 +115,7 @@ struct RnnTrainerOptions {
   double l1_lambda = 1e-6;
   double sigma_factor = rnn::kDefaultSigmaFactor;
   int chunk_windows = 8;          // windows per Adam step
+  int batch_flights = 0;          // flights per mini-batch; 0: all training flights
   int horizon_windows = 2;        // H: windows of loss per sigma_w (1 = paper's truncation)
   double max_gradient_norm = 1.0; // Adam clipping of the chunk gradient; <= 0: none
   WindowLoss loss = WindowLoss::kMeanAbsolute;
@@ -119,7 +130,10 @@ struct EpochRecord {
   double train_loss_m = kNaN;     // mean L_w over the epoch's windows (no L1 term)
   double val_mae_3d_m = kNaN;
   double val_rmse_total_m = kNaN;
-  double seconds = 0.0;
+  double seconds = 0.0;           // the whole epoch, validation included
+  long steps = 0;                 // training steps: samples run through the Jet filter as
+                                  // window w >= 1 (forward, horizon, backward)
+  double step_seconds = 0.0;      // the epoch without its validation
 };
 
 struct RnnTrainingResult {
@@ -127,6 +141,8 @@ struct RnnTrainingResult {
   std::vector<EpochRecord> epochs;
   int best_epoch = 0;
   double seconds = 0.0;
+  long steps = 0;                 // training steps over all epochs (EpochRecord::steps)
+  double steps_per_second = 0.0;  // steps / the epochs' time without validation
 };
 
 // Throws std::invalid_argument for bad options or no training flight with truth.
@@ -140,6 +156,17 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
 double MeanWindowLoss(const std::vector<CartesianTrack>& tracks, const rnn::RnnModel& model,
                       const ImmParameters& empirical, rnn::FeatureSet features,
                       const RunOptions& options);
+
+// The trainer's forward pass over one track at the model's weights: every sample's fused
+// position-velocity estimate as training computes it (the first window of a segment on the
+// base sigmas in double, later windows on the network's sigmas from double weights, the Jet
+// filter's value part). The inference provider runs float weights: its estimates agree to
+// the float rounding of the sigmas (tests/rnn/rnn_features_test.cc).
+std::vector<Vector6d> TrainingForwardEstimates(const CartesianTrack& track,
+                                               const rnn::RnnModel& model,
+                                               const ImmParameters& empirical,
+                                               rnn::FeatureSet features,
+                                               const RunOptions& options);
 
 // Feature statistics of `tracks` filtered with `empirical` (see above).
 rnn::InputNormalisation ComputeNormalisation(const std::vector<CartesianTrack>& tracks,
@@ -165,6 +192,7 @@ struct WindowResult {
   size_t begin = 0, end = 0;            // samples [begin, end)
   ImmFilterState<double> end_state;
   std::vector<Eigen::VectorXd> inputs;  // normalised features, one per sample
+  std::vector<Vector6d> estimates;      // fused position-velocity estimate, one per sample
   double loss_m = 0.0;                  // L_w as defined above (0 without truth)
   int truth_rows = 0;
   // RunTrainingWindow only: the objective O_w differentiated (sum of the horizon's window
@@ -172,6 +200,9 @@ struct WindowResult {
   // (fewer when the horizon ends at a restart or the end of the track).
   double objective = 0.0;
   std::vector<rnn::OutputVector<double>> later_sigmas;
+  // Window w's forward pass (the LSTM over `inputs` from previous.final_state()), when the
+  // horizon computed it for window w+1's sigmas; the caller reuses it for window w+1.
+  std::optional<rnn::WindowCache> forward;
 };
 
 // How RunTrainingWindow forms its objective. `fixed_later_sigmas`, when not null, replaces

@@ -46,6 +46,8 @@ Json ConfigJson(const StudyOptions& o) {
   config.Set("test_preset", Json(o.test_preset.empty() ? o.preset : o.test_preset));
   config.Set("epochs", Json(o.quick ? std::min(o.epochs, 3) : o.epochs));
   config.Set("features", Json(o.features));
+  // Recorded only when set, so that studies made before the option existed still resume.
+  if (o.batch_flights != 0) config.Set("batch_flights", Json(o.batch_flights));
   config.Set("quick", Json(o.quick));
   config.Set("bootstrap_resamples", Json(o.bootstrap_resamples));
   return config;
@@ -80,9 +82,10 @@ void Validate(const StudyOptions& o) {
   if (o.bootstrap_resamples < 100) throw UsageError("--bootstrap_resamples must be at least 100");
   try {
     rnn::ParseFeatureSet(o.features);
-  } catch (const std::invalid_argument&) {
-    throw UsageError("--features must be paper or paper+mu (got '" + o.features + "')");
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("--features: ") + error.what());
   }
+  if (o.batch_flights < 0) throw UsageError("--batch_flights must be at least 0 (0: all)");
 }
 
 // Writes out_dir/study-config.json, or checks an existing one against the options.
@@ -234,6 +237,7 @@ rnn::RnnModel TrainTask(const fs::path& dir, const std::vector<CartesianTrack>& 
   trainer.seed = o.seed;
   trainer.threads = o.threads;
   trainer.features = rnn::ParseFeatureSet(o.features);
+  trainer.batch_flights = o.batch_flights;
   const RnnTrainingResult trained = TrainRnn(train, val, empirical, trainer);
   rnn::SaveModel(model_path.string(), trained.model);
   Json epochs = Json::Array();

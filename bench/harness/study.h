@@ -46,6 +46,7 @@ struct StudyOptions {
   std::string test_preset;         // test flights; empty: preset
   int epochs = 15;
   std::string features = "paper";  // the RNN's inputs (rnn::ParseFeatureSet)
+  int batch_flights = 0;           // the RNN's flights per mini-batch (0: all)
   int threads = 2;
   bool quick = false;              // CI: 1 tuning start, short polish, at most 3 epochs
   int bootstrap_resamples = 10000;

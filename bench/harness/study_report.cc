@@ -185,7 +185,10 @@ std::string StudyMarkdown(const Json& study) {
      << ", preset " << text("test_preset") << "); validation: " << text("val_count")
      << " flights (seed " << text("val_seed") << "); nested training sets (seed "
      << text("train_seed") << ", preset " << text("preset") << "); RNN " << text("epochs")
-     << " epochs, features " << text("features") << ", weights seed " << text("seed")
+     << " epochs, features " << text("features")
+     << (config.Find("batch_flights") != nullptr ? ", batch " + text("batch_flights") + " flights"
+                                                 : std::string())
+     << ", weights seed " << text("seed")
      << "; quick: " << text("quick") << ". Revision " << study.Find("git_revision")->string()
      << "; every task's own time summed: " << Fixed(study.Find("task_seconds")->number() / 60.0, 1)
      << " min.\n\n";

@@ -8,24 +8,51 @@
 
 namespace adsbtrack::rnn {
 
-const char* FeatureSetName(FeatureSet features) {
-  switch (features) {
-    case FeatureSet::kPaper:
-      return "paper";
-    case FeatureSet::kPaperPlusMu:
-      return "paper+mu";
+std::string FeatureSetName(FeatureSet features) {
+  std::string name;
+  for (int g = 0; g < kNumFeatureGroups; ++g) {
+    if (!features.Has(static_cast<FeatureGroup>(g))) continue;
+    if (!name.empty()) name += '+';
+    name += kFeatureGroupNames[g];
   }
-  return "paper";
+  return name;
 }
 
 FeatureSet ParseFeatureSet(const std::string& name) {
-  if (name == "paper") return FeatureSet::kPaper;
-  if (name == "paper+mu") return FeatureSet::kPaperPlusMu;
-  throw std::invalid_argument("unknown feature set '" + name + "' (paper | paper+mu)");
+  std::string groups;
+  for (int g = 0; g < kNumFeatureGroups; ++g) {
+    groups += std::string(g == 0 ? "" : ", ") + kFeatureGroupNames[g];
+  }
+  FeatureSet features;
+  size_t begin = 0;
+  while (true) {
+    const size_t end = std::min(name.find('+', begin), name.size());
+    const std::string part = name.substr(begin, end - begin);
+    int found = -1;
+    for (int g = 0; g < kNumFeatureGroups; ++g) {
+      if (part == kFeatureGroupNames[g]) found = g;
+    }
+    if (found < 0) {
+      throw std::invalid_argument("unknown feature group '" + part + "' in feature set '" + name +
+                                  "' (groups joined by '+': " + groups + ")");
+    }
+    const FeatureGroup group = static_cast<FeatureGroup>(found);
+    if (features.Has(group)) {
+      throw std::invalid_argument("feature group '" + part + "' twice in '" + name + "'");
+    }
+    features = features.With(group);
+    if (end == name.size()) break;
+    begin = end + 1;
+  }
+  return features;
 }
 
 int FeatureDimension(FeatureSet features) {
-  return features == FeatureSet::kPaperPlusMu ? 7 : 6;
+  int dimension = 0;
+  for (int g = 0; g < kNumFeatureGroups; ++g) {
+    if (features.Has(static_cast<FeatureGroup>(g))) dimension += kFeatureGroupSizes[g];
+  }
+  return dimension;
 }
 
 FeatureSet ModelFeatureSet(const RnnModel& model, const std::string& source) {
@@ -90,12 +117,14 @@ void RnnNoiseProvider::Reset() {
   state_ = InitialState<float>(weights_->shape);
   noise_ = base_noise_;
   steps_ = 0;
+  previous_t_s_ = 0.0;
 }
 
 void RnnNoiseProvider::Observe(size_t, const CartesianSample& sample,
                                const ImmFilter<double>& filter) {
-  ComputeFeatures(features_, sample.obs, filter.state().head<6>(),
-                  filter.mode_probabilities()(kCjModel), &feature_);
+  const double dt_s = steps_ == 0 ? 0.0 : sample.t_s - previous_t_s_;
+  previous_t_s_ = sample.t_s;
+  ComputeFeatures(features_, sample.obs, dt_s, filter, &feature_);
   input_ = ((feature_ - mean_).cwiseProduct(inverse_std_)).cast<float>();
   StepInto(*weights_, input_, &state_, &workspace_);
   ++steps_;

@@ -187,6 +187,31 @@ TEST_F(CliTrain, BadFlagsAndMissingInputsExitTwo) {
   EXPECT_FALSE(fs::exists(Path("m.json")));
 }
 
+TEST_F(CliTrain, EveryFeatureSetAndMiniBatchesTrainAndFilter) {
+  WriteDataset(90);
+  ASSERT_EQ(Run(Train("all.json", "--features=speed+dt+mu+nis+innov+paper --batch_flights=2")),
+            0)
+      << Stderr();
+  EXPECT_NE(Stderr().find("training steps/s"), std::string::npos) << Stderr();
+  const rnn::RnnModel model = rnn::LoadModel(Path("all.json"));
+  EXPECT_EQ(model.training.Find("features")->string(), "paper+innov+nis+mu+dt+speed");
+  EXPECT_EQ(model.training.Find("batch_flights")->number(), 2.0);
+  EXPECT_EQ(model.weights.shape.input_dim, 17);
+  EXPECT_EQ(model.normalisation.mean.size(), 17);
+  ASSERT_EQ(Run("filter --method=rnn --model=" + Path("all.json") + " --input=" + Path("f5.csv") +
+                " --output=" + Path("est.csv") + " --metrics=" + Path("metrics.json")),
+            0)
+      << Stderr();
+  EXPECT_GT(Json::ParseFile(Path("metrics.json")).Find("rmse_total_m")->number(), 0.0);
+  const std::string base = "train --dataset=" + Path("dataset.json") + " --output=" +
+                           Path("m.json") + " --params=" + Path("params.json");
+  EXPECT_EQ(Run(base + " --features=paper+paper"), 2);
+  EXPECT_NE(Stderr().find("twice"), std::string::npos) << Stderr();
+  EXPECT_EQ(Run(base + " --features=paper+range"), 2);
+  EXPECT_EQ(Run(base + " --batch_flights=-1"), 2);
+  EXPECT_FALSE(fs::exists(Path("m.json")));
+}
+
 TEST_F(CliTrain, FilterRnnNeedsAValidModel) {
   WriteDataset(30);
   const std::string filter =

@@ -88,6 +88,45 @@ TEST(RnnTrainer, DeterministicForASeedAndIndependentOfThreads) {
   EXPECT_NE(rnn::PackParameters(a.model.weights), rnn::PackParameters(d.model.weights));
 }
 
+TEST(RnnTrainer, OneBatchOfAllFlightsIsTheDefault) {
+  const std::vector<CartesianTrack> train = Tracks(3, 20, 150);
+  const std::vector<CartesianTrack> val = Tracks(1, 90, 150);
+  RnnTrainerOptions options = SmallOptions();
+  const RnnTrainingResult all = TrainRnn(train, val, ImmParameters(), options);
+  options.batch_flights = 3;
+  const RnnTrainingResult three = TrainRnn(train, val, ImmParameters(), options);
+  options.batch_flights = 50;
+  const RnnTrainingResult more = TrainRnn(train, val, ImmParameters(), options);
+  EXPECT_EQ(rnn::PackParameters(all.model.weights), rnn::PackParameters(three.model.weights));
+  EXPECT_EQ(rnn::PackParameters(all.model.weights), rnn::PackParameters(more.model.weights));
+  EXPECT_EQ(all.epochs[2].train_loss_m, three.epochs[2].train_loss_m);
+}
+
+TEST(RnnTrainer, MiniBatchesAreDeterministicForASeedAndIndependentOfThreads) {
+  const std::vector<CartesianTrack> train = Tracks(5, 40, 120);
+  const std::vector<CartesianTrack> val = Tracks(1, 95, 120);
+  RnnTrainerOptions options = SmallOptions();
+  options.batch_flights = 2;  // batches of 2, 2, 1 flights, a new order each epoch
+  options.threads = 2;
+  const RnnTrainingResult a = TrainRnn(train, val, ImmParameters(), options);
+  options.threads = 1;
+  const RnnTrainingResult b = TrainRnn(train, val, ImmParameters(), options);
+  options.threads = 3;
+  const RnnTrainingResult c = TrainRnn(train, val, ImmParameters(), options);
+  EXPECT_EQ(Comparable(a.model), Comparable(b.model));
+  EXPECT_EQ(Comparable(a.model), Comparable(c.model));
+  options.batch_flights = 0;
+  const RnnTrainingResult full = TrainRnn(train, val, ImmParameters(), options);
+  EXPECT_NE(rnn::PackParameters(a.model.weights), rnn::PackParameters(full.model.weights));
+  // Every sample after a segment's first window is a training step, in every epoch.
+  long steps = 0;
+  for (const CartesianTrack& track : train) steps += static_cast<long>(track.samples.size()) - 3;
+  EXPECT_EQ(a.epochs[1].steps, steps);
+  EXPECT_EQ(a.steps, 2 * steps);
+  EXPECT_EQ(full.steps, 2 * steps);
+  EXPECT_GT(a.steps_per_second, 0.0);
+}
+
 TEST(RnnTrainer, KeepsTheBestEpochOnValidation) {
   const std::vector<CartesianTrack> train = Tracks(2, 30, 150);
   const std::vector<CartesianTrack> val = Tracks(1, 70, 150);
@@ -123,6 +162,9 @@ TEST(RnnTrainer, RejectsBadOptions) {
   EXPECT_THROW(TrainRnn(train, {}, ImmParameters(), options), std::invalid_argument);
   options = SmallOptions();
   options.epochs = 0;
+  EXPECT_THROW(TrainRnn(train, {}, ImmParameters(), options), std::invalid_argument);
+  options = SmallOptions();
+  options.batch_flights = -1;
   EXPECT_THROW(TrainRnn(train, {}, ImmParameters(), options), std::invalid_argument);
   options = SmallOptions();
   std::vector<CartesianTrack> no_truth = train;
