@@ -402,7 +402,9 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
     for (size_t i = 1; i < points.size(); ++i) {
       const double length = cv::norm(points[i] - points[i - 1]);
       if (!std::isfinite(length) || length < 40.0) continue;
-      const int pieces = std::min(200, static_cast<int>(length / 20.0));
+      // At most 200 pieces; the length (finite, but up to ~1e308 px for a huge value) is
+      // clamped before the conversion to int, which would overflow.
+      const int pieces = static_cast<int>(std::min(200.0, length / 20.0));
       for (int k = 1; k < pieces; ++k) {
         occupied.push_back(points[i - 1] + (points[i] - points[i - 1]) * (static_cast<double>(k) / pieces) +
                            origin);
