@@ -14,6 +14,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv_table.h"
 #include "plots/figures.h"
+#include "plots/results_figures.h"
 
 namespace adsbtrack {
 namespace plots {
@@ -89,17 +90,8 @@ std::vector<EstimateTrackRows> ReadTracks(const std::string& path) {
     }
     EstimateTrackRows& track = tracks[it->second];
     for (const auto& [name, column] : numeric) {
-      double value = kNaN;
-      const std::string_view field = field_of(record, column);
-      if (!field.empty()) {
-        std::string why;
-        const std::optional<double> parsed = ParseFiniteDouble(field, &why);
-        if (!parsed) throw InputError(path, record.line, name, why);
-        value = *parsed;
-      } else if (name == "t_s") {
-        throw InputError(path, record.line, name, "empty");
-      }
-      track.columns[name].push_back(value);
+      track.columns[name].push_back(
+          EstimateCsvValue(field_of(record, column), path, record.line, name));
     }
     track.lines.push_back(record.line);
   }

@@ -102,6 +102,18 @@ const std::vector<double>& EstimateTable::Column(const std::string& name) const 
   return it == columns.end() ? kEmpty : it->second;
 }
 
+double EstimateCsvValue(std::string_view field, const std::string& path, int line,
+                        const std::string& name) {
+  if (field.empty()) {
+    if (name == "t_s") throw InputError(path, line, name, "empty");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::string why;
+  const std::optional<double> parsed = ParseFiniteDouble(field, &why);
+  if (!parsed) throw InputError(path, line, name, why);
+  return *parsed;
+}
+
 EstimateTable ReadEstimateCsv(const std::string& path) {
   std::unique_ptr<CsvTable> csv = CsvTable::Open(path);
   EstimateTable table;
@@ -120,19 +132,10 @@ EstimateTable ReadEstimateCsv(const std::string& path) {
   CsvRecord record;
   while (csv->Next(&record)) {
     for (const auto& [name, column] : wanted) {
-      double value = kNaN;
       const std::string_view field = static_cast<size_t>(column) < record.fields.size()
                                          ? TrimSpaces(record.fields[static_cast<size_t>(column)])
                                          : std::string_view();
-      if (!field.empty()) {
-        std::string why;
-        const std::optional<double> parsed = ParseFiniteDouble(field, &why);
-        if (!parsed) throw InputError(path, record.line, name, why);
-        value = *parsed;
-      } else if (name == "t_s") {
-        throw InputError(path, record.line, name, "empty");
-      }
-      table.columns[name].push_back(value);
+      table.columns[name].push_back(EstimateCsvValue(field, path, record.line, name));
     }
     ++table.rows;
   }

@@ -22,6 +22,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct EstimateTable {
 // Reads an estimate CSV. Throws InputError when it cannot be read, lacks t_s/x_m/y_m/z_m,
 // or a field is not a number.
 EstimateTable ReadEstimateCsv(const std::string& path);
+
+// One numeric field of an estimate CSV (column `name` at `line` of `path`): NaN when empty
+// (the CSV's non-finite value), InputError when it is not a finite number or t_s is empty.
+double EstimateCsvValue(std::string_view field, const std::string& path, int line,
+                        const std::string& name);
 
 // Renders every figure; returns (file name, PNG bytes). `results_name` names
 // results.json in error messages.
