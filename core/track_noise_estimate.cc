@@ -15,7 +15,41 @@ double Median(std::vector<double>* values) {
   return *middle;
 }
 
-// 1.4826 MAD(d) / sqrt(20) of the third differences of component j.
+// The steps o_k - o_{k-1} of component j, against a lattice: a quantised series (a
+// barometric altitude in 25 ft, a vertical rate in 64 ft/min) only ever steps by multiples
+// of its quantum. `quantum` is the smallest step that is not a repeat (repeats: at most 1e-9
+// relative, which absorbs the projection's rounding) when at least 90 % of the other steps
+// are integer multiples of it (within 1 %), NaN otherwise; for a continuous series the
+// smallest step is a chance value that the other steps are not multiples of.
+struct StepLattice {
+  bool never_changes = true;
+  double quantum = kNaN;
+};
+
+StepLattice StepLatticeOf(const CartesianTrack& track, int j) {
+  const auto& s = track.samples;
+  std::vector<double> steps;
+  for (size_t k = 1; k < s.size(); ++k) {
+    const double step = std::fabs(s[k].obs(j) - s[k - 1].obs(j));
+    if (step > 1e-9 * std::max(1.0, std::fabs(s[k].obs(j)))) steps.push_back(step);
+  }
+  StepLattice lattice;
+  if (steps.empty()) return lattice;
+  lattice.never_changes = false;
+  const double smallest = *std::min_element(steps.begin(), steps.end());
+  size_t multiples = 0;
+  for (const double step : steps) {
+    const double ratio = step / smallest;
+    if (std::fabs(ratio - std::round(ratio)) < 0.01) ++multiples;
+  }
+  if (10 * multiples >= 9 * steps.size()) lattice.quantum = smallest;
+  return lattice;
+}
+
+// 1.4826 MAD(d) / sqrt(20) of the third differences of component j. A quantised component
+// (StepLatticeOf) held between its steps has a MAD of about 0 while its error is uniform
+// over one quantum q, so its spread is at least q / sqrt(12). NaN when there are no
+// differences or the series never changes (nothing to estimate from).
 double ThirdDifferenceSigma(const CartesianTrack& track, int j, int* count) {
   const auto& s = track.samples;
   std::vector<double> d;
@@ -27,7 +61,11 @@ double ThirdDifferenceSigma(const CartesianTrack& track, int j, int* count) {
   std::vector<double> deviations = d;
   const double median = Median(&deviations);
   for (double& value : deviations) value = std::fabs(value - median);
-  return 1.4826 * Median(&deviations) / std::sqrt(20.0);
+  const double mad_sigma = 1.4826 * Median(&deviations) / std::sqrt(20.0);
+  const StepLattice lattice = StepLatticeOf(track, j);
+  if (lattice.never_changes) return kNaN;
+  if (!std::isfinite(lattice.quantum)) return mad_sigma;
+  return std::max(mad_sigma, lattice.quantum / std::sqrt(12.0));
 }
 
 // Root mean square about zero of r_k = (p_{k+w} - p_{k-w} - integral of v) / (t_{k+w} - t_{k-w}),

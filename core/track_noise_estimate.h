@@ -6,7 +6,11 @@
 // of each component cancels any motion up to constant acceleration, and for white noise of
 // standard deviation s has variance 20 s^2. The estimate is the robust spread of d,
 // s = 1.4826 MAD(d) / sqrt(20) (the MAD of a Gaussian is 0.6745 sigma), so manoeuvres and
-// outliers, a minority of the differences, do not move it.
+// outliers, a minority of the differences, do not move it. A quantised component (25 ft of
+// barometric altitude, 64 ft/min of vertical rate) held between its steps has a MAD of about
+// 0 while its error is uniform over one quantum q: when 90 % of a component's steps are
+// multiples of its smallest step q, its spread is at least q / sqrt(12); a component that
+// never changes keeps its default.
 //
 // Velocities (vx, vy, vz, m/s): the same third-difference spread, raised to the velocity's
 // disagreement with the positions where that is larger. Real ADS-B velocities carry biases

@@ -78,5 +78,24 @@ TEST(TrackNoiseEstimate, ANoiselessTrackGivesTheSmallestSigmaNotZero) {
   }
 }
 
+// Barometric altitude at cruise: 25 ft steps, held for minutes, so most third differences
+// are exactly 0. The spread is then that of the quantisation, q / sqrt(12) (2.2 m), not the
+// smallest sigma (which made the filter reject every later altitude change as an outlier).
+TEST(TrackNoiseEstimate, AQuantisedConstantAltitudeGetsTheQuantisationSpread) {
+  const double quantum_m = 25.0 * 0.3048;
+  CartesianTrack track = NoisyTrack(20.0, 0.5, 0.0, 2000, 5);
+  for (size_t k = 0; k < track.samples.size(); ++k) {
+    const double level_m = 10000.0 + (k >= 1500 ? quantum_m : 0.0);  // one step at k = 1500
+    track.samples[k].obs(2) = level_m;
+    track.samples[k].obs(5) = 0.0;  // vertical rate: never changes
+  }
+  const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
+  EXPECT_NEAR(estimate.noise.r_sigma(2), quantum_m / std::sqrt(12.0), 1e-9);
+  // A component that never changes carries no information about its noise: the default.
+  EXPECT_EQ(estimate.noise.r_sigma(5), NoiseParameters<double>().r_sigma(5));
+  // The continuous components are unchanged by the floor (their smallest step is tiny).
+  EXPECT_NEAR(estimate.noise.r_sigma(0), 20.0, 0.08 * 20.0);
+}
+
 }  // namespace
 }  // namespace adsbtrack
