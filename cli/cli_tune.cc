@@ -26,7 +26,9 @@
 DEFINE_string(objective, "rmse",
               "tune: rmse (against the truth columns) | likelihood (innovation "
               "log-likelihood, no truth needed)");
-DEFINE_int32(starts, 8, "tune: local solves from the best of the screened multi-start design");
+DEFINE_int32(starts, 0,
+             "tune: local solves from the best of the screened multi-start design; 0: 8 for rmse, "
+             "2 for likelihood");
 DEFINE_int32(threads, 2, "tune: threads running the local solves");
 DEFINE_string(init, "", "tune: parameters JSON whose sigmas are an extra start (e.g. empirical)");
 DEFINE_int32(max_iterations, 30,
@@ -103,7 +105,7 @@ int RunTuneCommand() {
   if (FLAGS_objective != "rmse" && FLAGS_objective != "likelihood") {
     throw UsageError("--objective must be rmse or likelihood (got '" + FLAGS_objective + "')");
   }
-  RequireFlagInRange("starts", FLAGS_starts, 1, 1000);
+  RequireFlagInRange("starts", FLAGS_starts, 0, 1000);
   RequireFlagInRange("threads", FLAGS_threads, 1, 1024);
   ValidateIterationFlags();
   ValidateGridAndGapFlags();
@@ -116,8 +118,8 @@ int RunTuneCommand() {
     inputs.push_back(FLAGS_init);
     CheckCommandFiles(inputs, {FLAGS_output});
   }
-  const ImmParameters initial =
-      FLAGS_params.empty() ? ImmParameters() : ReadImmParameters(FLAGS_params);
+  std::optional<ImmParameters> params;
+  if (!FLAGS_params.empty()) params = ReadImmParameters(FLAGS_params);
 
   TuneOptions options;
   options.starts = FLAGS_starts;
@@ -144,16 +146,24 @@ int RunTuneCommand() {
   }
 
   LOG(INFO) << "tune: " << FLAGS_objective << " over " << tracks.size() << " track(s) from "
-            << files.size() << " file(s), " << options.starts << " start(s) on "
-            << options.threads << " thread(s)";
-  const TuneResult result = RunTune(tracks, files.front(), objective, initial, options);
+            << files.size() << " file(s), "
+            << (options.starts > 0 ? options.starts : DefaultStarts(objective))
+            << " start(s) on " << options.threads << " thread(s)";
+  const TuneResult result = RunTune(tracks, files.front(), objective, params, options);
   const Json info = TuneRecord(result, "tune", inputs, files.size(), FLAGS_gap_s);
   WriteImmParameters(FLAGS_output, result.parameters, info);
   LOG(INFO) << "tune: " << TuneObjectiveName(result.objective) << " " << result.initial_objective
             << " -> " << result.final_objective << ", rmse_total " << result.rmse_before_m
             << " -> " << result.rmse_after_m << " m, " << result.iterations << " iterations, "
             << result.time_s << " s, best start [" << result.best_start << "], "
-            << result.termination << "; wrote " << FLAGS_output;
+            << result.termination << ", from the " << result.base << "; wrote "
+            << FLAGS_output;
+  for (const std::string& sigma : result.at_bounds) {
+    LOG(WARNING) << "tune: " << sigma << " ended on its bound: the "
+                 << TuneObjectiveName(result.objective)
+                 << " does not determine it inside the box (tuning/log_sigma.h), so its value is "
+                    "the bound's, not the data's; see \"at_bounds\" in " << FLAGS_output;
+  }
   return 0;
 }
 

@@ -141,18 +141,19 @@ std::string Tune(const std::vector<std::string>& texts, const std::vector<std::s
       throw UsageError("objective must be rmse or likelihood (got '" + objective + "')");
     }
     if (texts.empty()) throw UsageError("no flight to tune on");
-    if (starts < 1 || threads < 1 || max_iterations < 1 || polish_iterations < 1 ||
+    if (starts < 0 || threads < 1 || max_iterations < 1 || polish_iterations < 1 ||
         perturbation_rounds < 0 || perturbation_samples < 1 || kicks < 0 || !(kick_factor > 1.0) ||
         final_cloud_samples < 0) {
-      throw UsageError("starts, threads, max_iterations, polish_iterations, perturbation_samples "
-                       "must be >= 1, perturbation_rounds, kicks, final_cloud_samples >= 0, "
+      throw UsageError("threads, max_iterations, polish_iterations, perturbation_samples "
+                       "must be >= 1, starts (0: the objective's default), perturbation_rounds, "
+                       "kicks, final_cloud_samples >= 0, "
                        "kick_factor > 1");
     }
     RequireGap(gap_s);
     const TuneObjective kind =
         objective == "rmse" ? TuneObjective::kRmse : TuneObjective::kLikelihood;
-    const ImmParameters initial =
-        params_json ? ParametersFromJsonText(*params_json, "params") : ImmParameters();
+    std::optional<ImmParameters> params;
+    if (params_json) params = ParametersFromJsonText(*params_json, "params");
     TuneOptions options;
     options.starts = starts;
     options.threads = threads;
@@ -172,7 +173,7 @@ std::string Tune(const std::vector<std::string>& texts, const std::vector<std::s
     for (size_t i = 0; i < texts.size(); ++i) {
       AddTuneInput(LoadTracksFromText(texts[i], names[i], format, load), names[i], kind, &tracks);
     }
-    const TuneResult result = RunTune(tracks, names.front(), kind, initial, options);
+    const TuneResult result = RunTune(tracks, names.front(), kind, params, options);
     Json json = ImmParametersToJson(result.parameters);
     const Json info = TuneRecord(result, "adsbtrack.tune (Python)", Json(), texts.size(), gap_s);
     json.Set("comment", info);

@@ -8,8 +8,10 @@
 // model) it is minimised exactly as a ceres::GradientProblem: L-BFGS (rank 20) with a
 // Wolfe line search, gradient by ceres::AutoDiffFirstOrderFunction<.., 12> through the
 // filter. Multi-start as in tuning/multi_start.h (screened by NLL); the best final NLL wins.
-// Per start: max_iterations x 4, function_tolerance 1e-10, parameter_tolerance 1e-10,
-// gradient_tolerance 1e-8.
+// Per start: max_iterations x 4, function_tolerance 1e-7, parameter_tolerance 1e-10,
+// gradient_tolerance 1e-8. The caller (tuning/tune_job.h's RunTune) builds the start design
+// around the track's own noise estimate when no parameters are given, and reports the sigmas
+// that end on a bound.
 //
 // Property (tested): on a simulated flight with constant observation noise the recovered
 // position sigmas are within 10 % of the true ones on 2000 steps.

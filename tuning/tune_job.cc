@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/track_noise_estimate.h"
 #include "tuning/likelihood_fit.h"
 #include "tuning/oracle.h"
 #include "tuning/rmse_objective.h"
@@ -20,16 +21,38 @@ void AddTuneInput(LoadedTracks loaded, const std::string& name, TuneObjective ob
   for (CartesianTrack& track : loaded.tracks) pool->push_back(std::move(track));
 }
 
+int DefaultStarts(TuneObjective objective) {
+  return objective == TuneObjective::kRmse ? 8 : 2;
+}
+
+NoiseParameters<double> PooledTrackNoiseEstimate(const std::vector<CartesianTrack>& pool) {
+  const CartesianTrack* longest = nullptr;
+  for (const CartesianTrack& track : pool) {
+    if (longest == nullptr || track.samples.size() > longest->samples.size()) longest = &track;
+  }
+  return longest == nullptr ? NoiseParameters<double>() : EstimateTrackNoise(*longest).noise;
+}
+
 TuneResult RunTune(const std::vector<CartesianTrack>& pool, const std::string& first_name,
-                   TuneObjective objective, const ImmParameters& initial,
-                   const TuneOptions& options) {
+                   TuneObjective objective, const std::optional<ImmParameters>& params,
+                   TuneOptions options) {
   size_t samples = 0;
   for (const CartesianTrack& track : pool) samples += track.samples.size();
   if (objective == TuneObjective::kLikelihood && samples < 2 + pool.size()) {
     throw InputError(first_name, 0, "", "too few messages for a likelihood fit");
   }
-  return objective == TuneObjective::kRmse ? TuneOracle(pool, initial, options)
-                                           : FitLikelihood(pool, initial, options);
+  if (options.starts == 0) options.starts = DefaultStarts(objective);
+  ImmParameters initial = params.value_or(ImmParameters());
+  std::string base = params ? "params" : "defaults";
+  if (!params && objective == TuneObjective::kLikelihood) {
+    initial.noise = PooledTrackNoiseEstimate(pool);
+    base = "track noise estimate";
+  }
+  TuneResult result = objective == TuneObjective::kRmse ? TuneOracle(pool, initial, options)
+                                                        : FitLikelihood(pool, initial, options);
+  result.base = base;
+  result.at_bounds = SigmasAtBounds(result.parameters.noise, options.bounds);
+  return result;
 }
 
 Json TuneRecord(const TuneResult& result, const std::string& command, const Json& input_names,
@@ -41,6 +64,10 @@ Json TuneRecord(const TuneResult& result, const std::string& command, const Json
                         : inputs == 1                                 ? "oracle"
                                                                       : "joint"));
   info.Set("gap_s", Json(gap_s));
+  info.Set("base", Json(result.base));
+  Json at_bounds = Json::Array();
+  for (const std::string& sigma : result.at_bounds) at_bounds.Append(Json(sigma));
+  info.Set("at_bounds", at_bounds);
   return info;
 }
 

@@ -3,6 +3,7 @@
 // record.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,24 @@ namespace adsbtrack {
 void AddTuneInput(LoadedTracks loaded, const std::string& name, TuneObjective objective,
                   std::vector<CartesianTrack>* pool);
 
-// The fit over the pool: the oracle / joint fit (rmse) or the likelihood fit. Throws
-// InputError naming `first_name` when a likelihood fit has too few messages.
+// The local solves when options.starts is 0: 8 for rmse (its surface has many poor minima,
+// tuning/tune_result.h), 2 for likelihood (one per thread: the best screened start and the
+// track noise estimate).
+int DefaultStarts(TuneObjective objective);
+
+// The noise estimate (core/track_noise_estimate.h) of the pool's longest track, what
+// `filter` uses by default; the defaults for an empty pool.
+NoiseParameters<double> PooledTrackNoiseEstimate(const std::vector<CartesianTrack>& pool);
+
+// The fit over the pool: the oracle / joint fit (rmse) or the likelihood fit, its start
+// design built around `params` (--params) when given. Without them an rmse fit starts from
+// the defaults and a likelihood fit from PooledTrackNoiseEstimate, so that tuning a
+// recording starts where `filter`'s default stands. result.base says which, and
+// result.at_bounds names the sigmas that ended on a bound. options.starts 0: DefaultStarts.
+// Throws InputError naming `first_name` when a likelihood fit has too few messages.
 TuneResult RunTune(const std::vector<CartesianTrack>& pool, const std::string& first_name,
-                   TuneObjective objective, const ImmParameters& initial,
-                   const TuneOptions& options);
+                   TuneObjective objective, const std::optional<ImmParameters>& params,
+                   TuneOptions options);
 
 // The record `tune` writes under the parameters' "comment": the fit, the command, the
 // inputs' names when `input_names` is an array (null: left out), the kind (likelihood, oracle

@@ -1,5 +1,8 @@
 #include "tuning/tune_result.h"
 
+#include <cmath>
+#include <sstream>
+
 namespace adsbtrack {
 
 const char* TuneObjectiveName(TuneObjective objective) {
@@ -35,6 +38,25 @@ Json TuneResultToJson(const TuneResult& result) {
   }
   json.Set("starts", starts);
   return json;
+}
+
+std::vector<std::string> SigmasAtBounds(const NoiseParameters<double>& noise,
+                                        const LogSigmaBounds& bounds) {
+  static const char* const kNames[kThetaSize] = {
+      "sigma_vw_x", "sigma_vw_y", "sigma_vw_z", "sigma_jw_x", "sigma_jw_y", "sigma_jw_z",
+      "r_sigma_x",  "r_sigma_y",  "r_sigma_z",  "r_sigma_vx", "r_sigma_vy", "r_sigma_vz"};
+  const LogSigmaVector log_sigma = ToLogSigma(noise);
+  std::vector<std::string> names;
+  for (int i = 0; i < kThetaSize; ++i) {
+    const bool lower = log_sigma(i) <= bounds.lower(i) + kAtBoundLogTolerance;
+    const bool upper = log_sigma(i) >= bounds.upper(i) - kAtBoundLogTolerance;
+    if (!lower && !upper) continue;
+    std::ostringstream name;
+    name << kNames[i] << " (" << (lower ? "lower, " : "upper, ")
+         << std::exp(lower ? bounds.lower(i) : bounds.upper(i)) << ")";
+    names.push_back(name.str());
+  }
+  return names;
 }
 
 }  // namespace adsbtrack

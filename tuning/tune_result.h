@@ -83,7 +83,20 @@ struct TuneResult {
   int steps = 0;                     // likelihood terms (non-restart samples)
   std::vector<StartReport> starts;
   std::string isa = "portable";      // oracle: where the Jet passes ran (core/isa/isa.h)
+  // What the start design was built around: "params" (given), "defaults", or "track noise
+  // estimate" (a likelihood fit without params: core/track_noise_estimate.h).
+  std::string base = "params";
+  // The sigmas of the result that ended on a bound of tuning/log_sigma.h (SigmasAtBounds):
+  // the objective does not determine them inside the box, so they are the box's, not the
+  // data's. Reported, never silent.
+  std::vector<std::string> at_bounds;
 };
+
+// The names (NoiseParameters' flat order: sigma_vw_x .. r_sigma_vz) and side of the sigmas
+// within kAtBoundLogTolerance (0.1 %) of a bound, e.g. "sigma_jw_z (lower, 0.0001)".
+inline constexpr double kAtBoundLogTolerance = 1e-3;
+std::vector<std::string> SigmasAtBounds(const NoiseParameters<double>& noise,
+                                        const LogSigmaBounds& bounds);
 
 const char* TuneObjectiveName(TuneObjective objective);
 Json TuneResultToJson(const TuneResult& result);

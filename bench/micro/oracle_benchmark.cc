@@ -5,6 +5,7 @@
 //                             (screening, --starts local LM solves, polish) on one thread
 //   BM_OracleOneStart         the same with one start and no polish: screening and a single
 //                             local LM solve (what one solve costs; not the oracle's design)
+//   BM_LikelihoodTune         `tune --objective=likelihood` on 1500-6000 messages
 //   ...Dispatched             the same as `adsbtrack tune` runs them: the Jet passes in the
 //                             best module this CPU runs (tuning/rmse_dispatch.h;
 //                             ADSBTRACK_ISA chooses; the label says which); the others
@@ -14,6 +15,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "tuning/rmse_dispatch.h"
 #include "tuning/rmse_objective.h"
 #include "tuning/synthetic_track.h"
+#include "tuning/tune_job.h"
 
 namespace adsbtrack {
 namespace {
@@ -106,6 +109,31 @@ void BM_OracleOneStart(benchmark::State& state) {
   RunOracleBenchmark(state, options);
 }
 BENCHMARK(BM_OracleOneStart)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// `tune --objective=likelihood` without parameters as the command runs it (RunTune: the
+// design around the track's noise estimate, DefaultStarts = 2 local L-BFGS solves on 2
+// threads), wall time; the truth columns are ignored by the fit. Target: <= 5 s at 1500
+// messages, linear in the messages.
+void BM_LikelihoodTune(benchmark::State& state) {
+  const std::vector<CartesianTrack> tracks = Flight(static_cast<int>(state.range(0)));
+  TuneOptions options;
+  options.starts = 0;
+  options.threads = 2;
+  options.progress = false;
+  int iterations = 0;
+  for (auto _ : state) {
+    iterations = RunTune(tracks, "synthetic", TuneObjective::kLikelihood, std::nullopt, options)
+                     .iterations;
+  }
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_LikelihoodTune)
+    ->Arg(1500)
+    ->Arg(3000)
+    ->Arg(6000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 }  // namespace adsbtrack

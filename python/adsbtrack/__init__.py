@@ -226,7 +226,7 @@ def _has_truth(data):
     return False
 
 
-def tune(data, objective=None, params=None, init=None, *, starts=8, threads=2,
+def tune(data, objective=None, params=None, init=None, *, starts=0, threads=2,
          max_iterations=30, polish_iterations=200, perturbation_rounds=4,
          perturbation_samples=64, kicks=2, kick_factor=1.5, final_cloud_samples=256,
          gap_s=30.0, strict=False, format=None, central_meridian_deg=None):
@@ -234,8 +234,10 @@ def tune(data, objective=None, params=None, init=None, *, starts=8, threads=2,
 
     data: one table or path (one flight: its oracle, or its likelihood fit) or a list of them
     (a joint fit). objective: "rmse" (needs truth columns) or "likelihood" (needs none);
-    None picks rmse when every table has truth. The dict has the parameters JSON's keys and
-    a "comment" with the fit's record; pass it to ``filter(params=...)``.
+    None picks rmse when every table has truth. starts=0: 8 for rmse, 2 for likelihood.
+    Without params a likelihood fit starts from the track's own noise estimate (``filter``'s
+    default). The dict has the parameters JSON's keys and a "comment" with the fit's record
+    (its "at_bounds" names any sigma that ended on a bound); pass it to ``filter(params=...)``.
     """
     tables = data if isinstance(data, (list, tuple)) else [data]
     if objective is None:

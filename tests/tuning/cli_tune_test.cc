@@ -127,6 +127,41 @@ TEST_F(CliTune, InputWithoutTruthIsAnInputErrorForRmseButFineForLikelihood) {
   EXPECT_TRUE(params.Find("comment")->Find("rmse_total_m")->is_null());
 }
 
+// Without --params a likelihood fit builds its design around the track's own noise estimate
+// (where `filter`'s default stands), runs the objective's default of 2 starts, and names in
+// "at_bounds" (and on standard error) any sigma that ended on a bound. A height held exactly
+// (z constant, vz 0) makes the likelihood grow without limit as its sigmas shrink: they end
+// on their lower bounds.
+TEST_F(CliTune, LikelihoodStartsFromTheTrackEstimateAndReportsBounds) {
+  CartesianTrack track = Flight(300, 4);
+  for (CartesianSample& sample : track.samples) {
+    sample.obs(2) = 1000.0;
+    sample.obs(5) = 0.0;
+  }
+  const std::string input = WriteTrack("notruth.csv", track, false);
+  ASSERT_EQ(Run("tune --objective=likelihood --input=" + input + " --output=" + Path("p.json")),
+            0)
+      << Stderr();
+  const Json comment = *Json::ParseFile(Path("p.json")).Find("comment");
+  EXPECT_EQ(comment.Find("base")->string(), "track noise estimate");
+  EXPECT_EQ(comment.Find("starts")->size(), 2u);
+  ASSERT_TRUE(comment.Find("at_bounds")->is_array());
+  EXPECT_GE(comment.Find("at_bounds")->size(), 1u) << Stderr();
+  for (size_t i = 0; i < comment.Find("at_bounds")->size(); ++i) {
+    const std::string sigma = comment.Find("at_bounds")->items()[i].string();
+    EXPECT_NE(Stderr().find("tune: " + sigma + " ended on its bound"), std::string::npos)
+        << sigma << "\n" << Stderr();
+  }
+  // With --params the design is built around them, and --starts is honoured.
+  ASSERT_EQ(Run("tune --objective=likelihood --starts=1 --params=" + Path("p.json") +
+                " --input=" + input + " --output=" + Path("q.json")),
+            0)
+      << Stderr();
+  const Json given = *Json::ParseFile(Path("q.json")).Find("comment");
+  EXPECT_EQ(given.Find("base")->string(), "params");
+  EXPECT_EQ(given.Find("starts")->size(), 1u);
+}
+
 TEST_F(CliTune, VerboseOneShowsTheSolverIterations) {
   const std::string input = WriteTrack("flight.csv", Flight(120, 5), true);
   ASSERT_EQ(Run("tune --input=" + input + " --output=" + Path("p.json") +
@@ -176,7 +211,7 @@ TEST_F(CliTune, BadFlagsExitTwo) {
   const std::string input = WriteTrack("flight.csv", Flight(50, 1), true);
   const std::string out = " --output=" + Path("p.json");
   EXPECT_EQ(Run("tune --input=" + input + out + " --objective=mae"), 2);
-  EXPECT_EQ(Run("tune --input=" + input + out + " --starts=0"), 2);
+  EXPECT_EQ(Run("tune --input=" + input + out + " --starts=-1"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out + " --threads=0"), 2);
   EXPECT_EQ(Run("tune --input=" + input + out + " --max_iterations=0"), 2);
   EXPECT_NE(Stderr().find("--max_iterations"), std::string::npos);

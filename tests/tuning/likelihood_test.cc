@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "tuning/likelihood_objective.h"
 #include "tuning/synthetic_track.h"
+#include "tuning/tune_result.h"
 
 namespace adsbtrack {
 namespace {
@@ -56,6 +58,20 @@ TEST(BoxTransform, StaysInsideTheBoundsAndInvertsInside) {
 
 // Known constant observation noise on 2000 steps: position sigmas within 10 %, velocity
 // sigmas within 15 %, starting from the defaults (10 m, 1 m/s).
+// The bound report: a sigma within 0.1 % (in log) of a bound of tuning/log_sigma.h is named
+// with its side and value; one 1 % inside is not.
+TEST(SigmasAtBounds, NamesTheSigmasOnABoundWithTheirSide) {
+  NoiseParameters<double> noise;
+  EXPECT_TRUE(SigmasAtBounds(noise, DefaultLogSigmaBounds()).empty());
+  noise.sigma_jw(2) = 1e-4 * 1.0005;  // 0.05 % above the lower bound
+  noise.r_sigma(0) = 1e3;             // on the upper bound of a position sigma
+  noise.r_sigma(4) = 1e2 / 1.01;      // 1 % inside: not reported
+  const std::vector<std::string> names = SigmasAtBounds(noise, DefaultLogSigmaBounds());
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_EQ(names[0], "sigma_jw_z (lower, 0.0001)");
+  EXPECT_EQ(names[1], "r_sigma_x (upper, 1000)");
+}
+
 TEST(LikelihoodFit, RecoversKnownObservationNoise) {
   SyntheticTrackOptions flight;
   flight.steps = 2000;
