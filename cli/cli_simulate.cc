@@ -1,5 +1,5 @@
 // adsbtrack simulate --out=DIR [--seed=N] [--count=10] [--preset=paper] [--noise_scale=1]
-// Fixed-wing UAV flights with ADS-B observations: DIR/flightNN.csv and DIR/dataset.json
+// Simulated fixed-wing flights (UAVs, light aircraft, airliners) with ADS-B observations: DIR/flightNN.csv and DIR/dataset.json
 // (data/dataset.h, data/README.md).
 #include <gflags/gflags.h>
 #include <glog/logging.h>
@@ -17,7 +17,9 @@
 DEFINE_string(out, "", "output directory (created if missing)");
 DEFINE_uint64(seed, 2024, "random seed: missions and every noise source derive from it");
 DEFINE_int32(count, 10, "number of flights (>= 1)");
-DEFINE_string(preset, "paper", "observation noise preset: paper | harsh");
+DEFINE_string(preset, "paper",
+              "aircraft and observation noise: paper | harsh | light | airliner | broad "
+              "(data/traffic_preset.h)");
 DEFINE_double(noise_scale, 1.0, "every observation-noise sigma of the preset times this (> 0)");
 
 namespace adsbtrack {

@@ -16,8 +16,8 @@ int RunStudyCommand();
 const std::vector<Command>& AllCommands() {
   static const std::vector<Command> kCommands = {
       {"simulate", "simulate --out=DIR [--seed=N] [--count=10] [--preset=paper] [--noise_scale=1]",
-       "fixed-wing UAV flights with ADS-B observations; writes DIR/dataset.json and one CSV "
-       "per flight",
+       "fixed-wing flights (UAVs; light aircraft and airliners with --preset=light|airliner|"
+       "broad) with ADS-B observations; writes DIR/dataset.json and one CSV per flight",
        {"out", "seed", "count", "preset", "noise_scale"},
        &RunSimulateCommand},
       {"filter",
@@ -101,8 +101,8 @@ const std::vector<Command>& AllCommands() {
                     "it)"},
         {"quick", "CI: small sets (6 test, 2 validation, sizes 3,6, noise x1 unless given), "
                   "one tuning start, at most 3 epochs"},
-        {"preset", "the training and validation flights' observation noise preset: paper | "
-                   "harsh"},
+        {"preset", "the training and validation flights' simulation preset: paper | harsh | "
+                   "light | airliner | broad"},
         {"features", "the RNN's inputs, groups joined by '+': paper, innov, nis, mu, dt, speed "
                      "(train --help, docs/rnn.md)"},
         {"batch_flights", "the RNN's flights per mini-batch (0: all training flights); "

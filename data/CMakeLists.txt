@@ -2,11 +2,13 @@
 # observation model, the flight CSV writer and `adsbtrack simulate`'s dataset writer.
 add_library(adsbtrack_data STATIC
   adsb_observation.cc
+  aircraft_class.cc
   dataset.cc
   fixed_wing.cc
   flight_csv_writer.cc
   mission.cc
   scenario.cc
+  traffic_preset.cc
 )
 target_include_directories(adsbtrack_data PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:include/adsbtrack>)

@@ -16,6 +16,7 @@
 #include "data/flight_csv_writer.h"
 #include "data/mission.h"
 #include "data/scenario.h"
+#include "data/traffic_preset.h"
 
 namespace adsbtrack {
 
@@ -68,12 +69,15 @@ std::string FlightFileName(int index, int count) {
 std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
   if (options.count < 1) throw UsageError("--count must be at least 1");
   if (options.count > 999) throw UsageError("--count must be at most 999");
-  const std::optional<AdsbNoiseModel> preset = AdsbNoiseModel::FromPreset(options.preset);
-  if (!preset) throw UsageError("--preset must be paper or harsh, not '" + options.preset + "'");
+  const std::optional<TrafficPreset> preset = TrafficPresetFromName(options.preset);
+  if (!preset) {
+    throw UsageError("--preset must be " + TrafficPresetList() + ", not '" + options.preset +
+                     "'");
+  }
   if (!(options.noise_scale > 0.0 && options.noise_scale <= 1000.0)) {
     throw UsageError("--noise_scale must be in (0, 1000]");
   }
-  const std::optional<AdsbNoiseModel> noise = preset->Scaled(options.noise_scale);
+  const AdsbNoiseModel noise = preset->noise.Scaled(options.noise_scale);
   if (options.out_dir.empty()) throw UsageError("--out is required");
   namespace fs = std::filesystem;
   const fs::path out_dir(options.out_dir);
@@ -93,15 +97,22 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
   std::vector<std::unique_ptr<AtomicFile>> outputs;
   Json flights = Json::Array();
   for (int index = 0; index < options.count; ++index) {
-    const Mission mission = GenerateMission(options.seed, index);
+    const FlightDraw draw = DrawFlight(*preset, options.seed, index);
+    const Mission mission =
+        GenerateMission(options.seed, index, ProfileOf(draw.aircraft_class));
     const FlightScenario scenario = FlightScenario::FromMission(mission);
+    // paper and harsh: the model itself (factor 1 exactly), so their files stay as committed.
+    const AdsbNoiseModel flight_noise =
+        draw.noise_factor == 1.0 ? noise : noise.Scaled(draw.noise_factor);
     const std::vector<SimulatedRow> rows =
-        ObserveFlight(scenario, grid, *noise, options.seed, index);
+        ObserveFlight(scenario, grid, flight_noise, options.seed, index);
 
     FlightSummary summary;
     summary.file = FlightFileName(index, options.count);
     summary.split = SplitForFlight(index, options.count);
     summary.mission_type = mission.type;
+    summary.aircraft_class = mission.aircraft_class;
+    summary.noise_factor = draw.noise_factor;
     summary.rows = static_cast<int>(rows.size());
     summary.duration_s = rows.back().message.t_s - rows.front().message.t_s;
     summary.min_range_m = summary.max_range_m = rows.front().true_range_m;
@@ -120,6 +131,10 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
             std::to_string(options.count) + ", mission " + mission.type + ", preset " +
             options.preset +
             (options.noise_scale != 1.0 ? " x " + JsonNumber(options.noise_scale) : "") +
+            (preset->records_flight_draws ? ", aircraft " + mission.aircraft_class +
+                                                ", noise_factor " +
+                                                JsonNumber(draw.noise_factor)
+                                          : "") +
             ", seed " + std::to_string(options.seed),
         StationComment()};
     // Every flight and dataset.json are committed together at the end (CommitAll): a
@@ -137,6 +152,10 @@ std::vector<FlightSummary> SimulateDataset(const SimulationOptions& options) {
     flight.Set("file", summary.file);
     flight.Set("split", summary.split);
     flight.Set("mission", summary.mission_type);
+    if (preset->records_flight_draws) {
+      flight.Set("aircraft_class", summary.aircraft_class);
+      flight.Set("noise_factor", summary.noise_factor);
+    }
     flights.Append(flight);
     summaries.push_back(summary);
   }

@@ -6,8 +6,12 @@
 // convergence there is about +0.69 deg. UAV heights are altitudes (z of the grid).
 //
 // Files: DIR/flightNN.csv (NN = 01, 02, ...; three digits from 100 flights) and
-// DIR/dataset.json (INTERFACES.md). Flight i (0-based) uses GenerateMission(seed, i) and
-// ObserveFlight(..., seed, i). Every file is written atomically, the manifest last.
+// DIR/dataset.json (INTERFACES.md). Flight i (0-based) uses DrawFlight(preset, seed, i)
+// (its aircraft class and noise factor, data/traffic_preset.h), GenerateMission(seed, i,
+// class profile) and ObserveFlight(..., seed, i) with the preset's noise times noise_scale
+// times the factor. Presets other than paper and harsh record "aircraft_class" and
+// "noise_factor" in each flight entry and in the CSV's first comment line. Every file is
+// written atomically, the manifest last.
 //
 // Split rule (SplitForFlight): with n flights, n_test = round(0.1 n) and
 // n_val = round(0.2 n), each at least 1 when n >= 3; for n = 2 one train and one val; for
@@ -35,7 +39,7 @@ struct SimulationOptions {
   std::string out_dir;
   std::uint64_t seed = 2024;
   int count = 10;
-  std::string preset = "paper";
+  std::string preset = "paper";  // a TrafficPresetNames() entry (data/traffic_preset.h)
   // Every observation-noise sigma of the preset times this (AdsbNoiseModel::Scaled); the
   // manifest's generator records it when it is not 1.
   double noise_scale = 1.0;
@@ -45,6 +49,8 @@ struct FlightSummary {
   std::string file;
   std::string split;
   std::string mission_type;
+  std::string aircraft_class;  // data/aircraft_class.h
+  double noise_factor = 1.0;   // the flight's sigmas over the preset's (x noise_scale)
   int rows = 0;
   double duration_s = 0.0;
   double min_range_m = 0.0;

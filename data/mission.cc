@@ -10,7 +10,7 @@ namespace adsbtrack {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-constexpr double kMinHeightM = 100.0;
+constexpr double kMinHeightM = 100.0;   // UAV heights; other classes map them
 constexpr double kMaxHeightM = 1500.0;
 constexpr double kMinDurationS = 600.0;
 constexpr double kMaxDurationS = 1500.0;
@@ -18,8 +18,6 @@ constexpr double kMaxDurationS = 1500.0;
 double TurnRadiusM(double airspeed_mps, double bank_rad) {
   return airspeed_mps * airspeed_mps / (kStandardGravityMps2 * std::tan(bank_rad));
 }
-
-double ClampHeight(double height_m) { return std::clamp(height_m, kMinHeightM, kMaxHeightM); }
 
 // Builds legs and estimates the flying time as it goes.
 //
@@ -29,13 +27,18 @@ double ClampHeight(double height_m) { return std::clamp(height_m, kMinHeightM, k
 // the order GCC gave the committed datasets, so they regenerate byte for byte.
 class MissionBuilder {
  public:
-  MissionBuilder(std::mt19937_64* engine, double start_north_m, double start_east_m)
-      : engine_(*engine), north_m_(start_north_m), east_m_(start_east_m) {
+  MissionBuilder(std::mt19937_64* engine, const AircraftClassProfile& profile,
+                 double start_north_m, double start_east_m)
+      : engine_(*engine), profile_(profile), north_m_(start_north_m), east_m_(start_east_m) {
     start_north_m_ = start_north_m;
     start_east_m_ = start_east_m;
   }
 
   double U(double lo, double hi) { return Uniform(engine_, lo, hi); }
+
+  double ClampHeight(double height_m) const {
+    return std::clamp(height_m, profile_.HeightM(kMinHeightM), profile_.HeightM(kMaxHeightM));
+  }
 
   void Waypoint(double north_m, double east_m, double height_m, double airspeed_mps,
                 double bank_deg) {
@@ -55,6 +58,9 @@ class MissionBuilder {
   void Orbit(double north_m, double east_m, double radius_m, int direction, double time_s,
              double height_m, double airspeed_mps, double bank_deg) {
     MissionLeg leg;
+    // An orbit the class cannot fly at its bank limit widens to 1.5 turn radii (never for
+    // the UAV: its orbits are at least 400 m, 1.5 R <= 230 m).
+    radius_m = std::max(radius_m, 1.5 * TurnRadiusM(airspeed_mps, bank_deg * kDegToRad));
     leg.kind = LegKind::kOrbit;
     leg.north_m = north_m;
     leg.east_m = east_m;
@@ -77,6 +83,10 @@ class MissionBuilder {
   Mission Finish(const std::string& type, double duration_s) {
     Mission mission;
     mission.type = type;
+    mission.aircraft_class = profile_.name;
+    mission.gains.flight_path_angle_min_rad = -profile_.flight_path_angle_limit_deg * kDegToRad;
+    mission.gains.flight_path_angle_max_rad = profile_.flight_path_angle_limit_deg * kDegToRad;
+    mission.gains.airspeed_p = profile_.airspeed_p_per_s;
     mission.legs = legs_;
     const MissionLeg& first = legs_.front();
     const double heading_rad =
@@ -93,6 +103,7 @@ class MissionBuilder {
 
  private:
   std::mt19937_64& engine_;
+  const AircraftClassProfile& profile_;
   double north_m_;
   double east_m_;
   double start_north_m_ = 0.0;
@@ -109,124 +120,128 @@ void PolarPoint(double range_m, double bearing_rad, double lateral_m, double* no
   *east_m = range_m * std::sin(bearing_rad) + lateral_m * std::cos(bearing_rad);
 }
 
-Mission OutboundSurvey(std::mt19937_64* engine) {
+Mission OutboundSurvey(std::mt19937_64* engine, const AircraftClassProfile& c) {
   const double bearing_rad = Uniform(*engine, 0.0, 2.0 * M_PI);
-  const double r0_m = Uniform(*engine, 1000.0, 2500.0);
-  const double r1_m = Uniform(*engine, 32000.0, 38000.0);
+  const double r0_m = Uniform(*engine, c.RangeM(1000.0), c.RangeM(2500.0));
+  const double r1_m = Uniform(*engine, c.RangeM(32000.0), c.RangeM(38000.0));
   double n0 = 0.0, e0 = 0.0;
   PolarPoint(r0_m, bearing_rad, 0.0, &n0, &e0);
-  MissionBuilder builder(engine, n0, e0);
+  MissionBuilder builder(engine, c, n0, e0);
   const int steps = 6 + static_cast<int>(builder.U(0.0, 3.0));
-  double height_m = builder.U(150.0, 400.0);
+  double height_m = builder.U(c.HeightM(150.0), c.HeightM(400.0));
   for (int i = 1; i <= steps; ++i) {
     const double range_m = r0_m + (r1_m - r0_m) * i / steps;
     const double side = (i % 2 == 1) ? 1.0 : -1.0;
-    const double lateral_m = i == steps ? 0.0 : side * builder.U(800.0, 2000.0);
+    const double lateral_m = i == steps ? 0.0 : side * builder.U(c.ManoeuvreM(800.0), c.ManoeuvreM(2000.0));
     double north_m = 0.0, east_m = 0.0;
     PolarPoint(range_m, bearing_rad, lateral_m, &north_m, &east_m);
-    height_m = ClampHeight(height_m + builder.U(-100.0, 250.0));
-    const double bank_deg = builder.U(25.0, 45.0);
-    const double airspeed_mps = builder.U(20.0, 35.0);
+    height_m = builder.ClampHeight(height_m +
+                                   builder.U(c.HeightStepM(-100.0), c.HeightStepM(250.0)));
+    const double bank_deg = builder.U(c.BankDeg(25.0), c.BankDeg(45.0));
+    const double airspeed_mps = builder.U(c.AirspeedMps(20.0), c.AirspeedMps(35.0));
     builder.Waypoint(north_m, east_m, height_m, airspeed_mps, bank_deg);
   }
   return builder.Finish("outbound_survey", builder.estimated_time_s() + builder.U(60.0, 200.0));
 }
 
-Mission Inbound(std::mt19937_64* engine) {
+Mission Inbound(std::mt19937_64* engine, const AircraftClassProfile& c) {
   const double bearing_rad = Uniform(*engine, 0.0, 2.0 * M_PI);
-  const double r0_m = Uniform(*engine, 32000.0, 38000.0);
-  const double r1_m = Uniform(*engine, 2000.0, 4000.0);
+  const double r0_m = Uniform(*engine, c.RangeM(32000.0), c.RangeM(38000.0));
+  const double r1_m = Uniform(*engine, c.RangeM(2000.0), c.RangeM(4000.0));
   double n0 = 0.0, e0 = 0.0;
   PolarPoint(r0_m, bearing_rad, 0.0, &n0, &e0);
-  MissionBuilder builder(engine, n0, e0);
+  MissionBuilder builder(engine, c, n0, e0);
   const int steps = 6 + static_cast<int>(builder.U(0.0, 3.0));
-  const double h0_m = builder.U(1000.0, 1500.0);
-  const double h1_m = builder.U(150.0, 400.0);
+  const double h0_m = builder.U(c.HeightM(1000.0), c.HeightM(1500.0));
+  const double h1_m = builder.U(c.HeightM(150.0), c.HeightM(400.0));
   for (int i = 1; i <= steps; ++i) {
     const double range_m = r0_m + (r1_m - r0_m) * i / steps;
     const double side = (i % 2 == 1) ? 1.0 : -1.0;
-    const double lateral_m = i == steps ? 0.0 : side * builder.U(800.0, 2000.0);
+    const double lateral_m = i == steps ? 0.0 : side * builder.U(c.ManoeuvreM(800.0), c.ManoeuvreM(2000.0));
     double north_m = 0.0, east_m = 0.0;
     PolarPoint(range_m, bearing_rad, lateral_m, &north_m, &east_m);
-    const double height_m = h0_m + (h1_m - h0_m) * i / steps + builder.U(-50.0, 50.0);
-    const double bank_deg = builder.U(25.0, 45.0);
-    const double airspeed_mps = builder.U(20.0, 35.0);
+    const double height_m = h0_m + (h1_m - h0_m) * i / steps + builder.U(c.HeightStepM(-50.0), c.HeightStepM(50.0));
+    const double bank_deg = builder.U(c.BankDeg(25.0), c.BankDeg(45.0));
+    const double airspeed_mps = builder.U(c.AirspeedMps(20.0), c.AirspeedMps(35.0));
     builder.Waypoint(north_m, east_m, height_m, airspeed_mps, bank_deg);
   }
   double north_m = 0.0, east_m = 0.0;
   PolarPoint(r1_m, bearing_rad, 0.0, &north_m, &east_m);
   const double orbit_time_s = builder.U(150.0, 300.0);
-  const double orbit_airspeed_mps = builder.U(18.0, 25.0);
+  const double orbit_airspeed_mps = builder.U(c.AirspeedMps(18.0), c.AirspeedMps(25.0));
   const int direction = builder.U(0.0, 1.0) < 0.5 ? 1 : -1;
-  const double radius_m = builder.U(400.0, 800.0);
+  const double radius_m = builder.U(c.ManoeuvreM(400.0), c.ManoeuvreM(800.0));
   builder.Orbit(north_m, east_m, radius_m, direction, orbit_time_s, h1_m, orbit_airspeed_mps,
-                35.0);
+                c.BankDeg(35.0));
   return builder.Finish("inbound", builder.estimated_time_s());
 }
 
-Mission FarOrbit(std::mt19937_64* engine) {
+Mission FarOrbit(std::mt19937_64* engine, const AircraftClassProfile& c) {
   const double bearing_rad = Uniform(*engine, 0.0, 2.0 * M_PI);
-  const double r0_m = Uniform(*engine, 12000.0, 20000.0);
+  const double r0_m = Uniform(*engine, c.RangeM(12000.0), c.RangeM(20000.0));
   double n0 = 0.0, e0 = 0.0;
   PolarPoint(r0_m, bearing_rad, 0.0, &n0, &e0);
-  MissionBuilder builder(engine, n0, e0);
+  MissionBuilder builder(engine, c, n0, e0);
   double north_m = 0.0, east_m = 0.0;
-  const double height_m = builder.U(400.0, 1000.0);
-  const double out_lateral_m = builder.U(-3000.0, 3000.0);
-  const double out_range_m = builder.U(26000.0, 30000.0);
+  const double height_m = builder.U(c.HeightM(400.0), c.HeightM(1000.0));
+  const double out_lateral_m = builder.U(c.ManoeuvreM(-3000.0), c.ManoeuvreM(3000.0));
+  const double out_range_m = builder.U(c.RangeM(26000.0), c.RangeM(30000.0));
   PolarPoint(out_range_m, bearing_rad, out_lateral_m, &north_m, &east_m);
-  builder.Waypoint(north_m, east_m, height_m, builder.U(25.0, 35.0), 30.0);
+  builder.Waypoint(north_m, east_m, height_m, builder.U(c.AirspeedMps(25.0), c.AirspeedMps(35.0)),
+                   c.BankDeg(30.0));
   double centre_north_m = 0.0, centre_east_m = 0.0;
-  const double centre_lateral_m = builder.U(-2000.0, 2000.0);
-  const double centre_range_m = builder.U(30000.0, 36000.0);
+  const double centre_lateral_m = builder.U(c.ManoeuvreM(-2000.0), c.ManoeuvreM(2000.0));
+  const double centre_range_m = builder.U(c.RangeM(30000.0), c.RangeM(36000.0));
   PolarPoint(centre_range_m, bearing_rad, centre_lateral_m, &centre_north_m, &centre_east_m);
   const int direction = builder.U(0.0, 1.0) < 0.5 ? 1 : -1;
-  const double outer_airspeed_mps = builder.U(20.0, 30.0);
+  const double outer_airspeed_mps = builder.U(c.AirspeedMps(20.0), c.AirspeedMps(30.0));
   const double outer_time_s = builder.U(300.0, 500.0);
-  const double outer_radius_m = builder.U(1000.0, 2500.0);
+  const double outer_radius_m = builder.U(c.ManoeuvreM(1000.0), c.ManoeuvreM(2500.0));
   builder.Orbit(centre_north_m, centre_east_m, outer_radius_m, direction, outer_time_s,
-                height_m, outer_airspeed_mps, 35.0);
+                height_m, outer_airspeed_mps, c.BankDeg(35.0));
   const double climb_sign = builder.U(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
-  const double climb_m = climb_sign * builder.U(200.0, 500.0);
-  const double inner_airspeed_mps = builder.U(15.0, 35.0);
+  const double climb_m = climb_sign * builder.U(c.HeightStepM(200.0), c.HeightStepM(500.0));
+  const double inner_airspeed_mps = builder.U(c.AirspeedMps(15.0), c.AirspeedMps(35.0));
   const double inner_time_s = builder.U(200.0, 400.0);
-  const double inner_radius_m = builder.U(600.0, 1000.0);
+  const double inner_radius_m = builder.U(c.ManoeuvreM(600.0), c.ManoeuvreM(1000.0));
   builder.Orbit(centre_north_m, centre_east_m, inner_radius_m, -direction, inner_time_s,
-                height_m + climb_m, inner_airspeed_mps, 40.0);
-  const double back_lateral_m = builder.U(-3000.0, 3000.0);
-  const double back_range_m = builder.U(5000.0, 10000.0);
+                height_m + climb_m, inner_airspeed_mps, c.BankDeg(40.0));
+  const double back_lateral_m = builder.U(c.ManoeuvreM(-3000.0), c.ManoeuvreM(3000.0));
+  const double back_range_m = builder.U(c.RangeM(5000.0), c.RangeM(10000.0));
   PolarPoint(back_range_m, bearing_rad, back_lateral_m, &north_m, &east_m);
-  const double back_airspeed_mps = builder.U(28.0, 35.0);
-  const double back_height_m = builder.U(200.0, 600.0);
-  builder.Waypoint(north_m, east_m, back_height_m, back_airspeed_mps, 30.0);
+  const double back_airspeed_mps = builder.U(c.AirspeedMps(28.0), c.AirspeedMps(35.0));
+  const double back_height_m = builder.U(c.HeightM(200.0), c.HeightM(600.0));
+  builder.Waypoint(north_m, east_m, back_height_m, back_airspeed_mps, c.BankDeg(30.0));
   return builder.Finish("far_orbit", builder.estimated_time_s());
 }
 
-Mission Racetrack(std::mt19937_64* engine) {
+Mission Racetrack(std::mt19937_64* engine, const AircraftClassProfile& c) {
   const double bearing_rad = Uniform(*engine, 0.0, 2.0 * M_PI);
   double centre_north_m = 0.0, centre_east_m = 0.0;
-  PolarPoint(Uniform(*engine, 3000.0, 9000.0), bearing_rad, 0.0, &centre_north_m,
-             &centre_east_m);
+  PolarPoint(Uniform(*engine, c.RangeM(3000.0), c.RangeM(9000.0)), bearing_rad, 0.0,
+             &centre_north_m, &centre_east_m);
   const double axis_rad = Uniform(*engine, 0.0, M_PI);
-  const double half_length_m = Uniform(*engine, 1500.0, 3000.0);
-  const double half_width_m = Uniform(*engine, 150.0, 300.0);
+  const double half_length_m = Uniform(*engine, c.ManoeuvreM(1500.0), c.ManoeuvreM(3000.0));
+  const double half_width_m = Uniform(*engine, c.ManoeuvreM(150.0), c.ManoeuvreM(300.0));
   // Corners in flying order: along the axis, across, back, across.
   const double along[4] = {half_length_m, half_length_m, -half_length_m, -half_length_m};
   const double across[4] = {half_width_m, -half_width_m, -half_width_m, half_width_m};
   double n0 = 0.0, e0 = 0.0;
   PolarPoint(-half_length_m, axis_rad, half_width_m, &n0, &e0);
-  MissionBuilder builder(engine, centre_north_m + n0, centre_east_m + e0);
+  MissionBuilder builder(engine, c, centre_north_m + n0, centre_east_m + e0);
   const double duration_s = builder.U(600.0, 1000.0);
-  const double base_height_m = builder.U(300.0, 800.0);
+  const double base_height_m = builder.U(c.HeightM(300.0), c.HeightM(800.0));
   for (int lap = 0; builder.estimated_time_s() < duration_s + 300.0; ++lap) {
     const bool slow = lap % 2 == 0;
-    const double airspeed_mps = slow ? builder.U(15.0, 20.0) : builder.U(28.0, 35.0);
-    const double height_m = base_height_m + (slow ? -1.0 : 1.0) * builder.U(150.0, 300.0);
+    const double airspeed_mps = slow ? builder.U(c.AirspeedMps(15.0), c.AirspeedMps(20.0))
+                                     : builder.U(c.AirspeedMps(28.0), c.AirspeedMps(35.0));
+    const double height_m =
+        base_height_m + (slow ? -1.0 : 1.0) * builder.U(c.HeightStepM(150.0), c.HeightStepM(300.0));
     for (int corner = 0; corner < 4; ++corner) {
       double north_m = 0.0, east_m = 0.0;
       PolarPoint(along[corner], axis_rad, across[corner], &north_m, &east_m);
       builder.Waypoint(centre_north_m + north_m, centre_east_m + east_m, height_m,
-                       airspeed_mps, 45.0);
+                       airspeed_mps, c.BankDeg(45.0));
     }
   }
   return builder.Finish("racetrack", duration_s);
@@ -248,16 +263,21 @@ const std::vector<std::string>& MissionTypeNames() {
 }
 
 Mission GenerateMission(std::uint64_t seed, int flight_index) {
+  return GenerateMission(seed, flight_index, ProfileOf(AircraftClass::kUav));
+}
+
+Mission GenerateMission(std::uint64_t seed, int flight_index,
+                        const AircraftClassProfile& profile) {
   std::mt19937_64 engine = MakeEngine(seed, flight_index, RandomSource::kMission);
   switch (flight_index % 4) {
     case 0:
-      return OutboundSurvey(&engine);
+      return OutboundSurvey(&engine, profile);
     case 1:
-      return Inbound(&engine);
+      return Inbound(&engine, profile);
     case 2:
-      return FarOrbit(&engine);
+      return FarOrbit(&engine, profile);
     default:
-      return Racetrack(&engine);
+      return Racetrack(&engine, profile);
   }
 }
 

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "data/aircraft_class.h"
 #include "data/fixed_wing.h"
 
 namespace adsbtrack {
@@ -42,8 +43,16 @@ struct MissionLeg {
   double orbit_time_s = 0.0;     // time on the circle before the next leg
 };
 
+// The guidance-model gains used for UAV missions: MATLAB's defaults with the flight-path
+// angle limited to +-15 deg (a realistic small-UAV climb and descent limit).
+FixedWingGains MissionFixedWingGains();
+
 struct Mission {
   std::string type;  // a MissionTypeName()
+  std::string aircraft_class = "uav";  // an AircraftClassNames() entry
+  // The class's guidance-model gains (flight-path-angle limit and airspeed gain,
+  // data/aircraft_class.h).
+  FixedWingGains gains = MissionFixedWingGains();
   FixedWingState initial_state = FixedWingState::Zero();
   std::vector<MissionLeg> legs;
   SteadyWind wind;
@@ -79,10 +88,6 @@ class Autopilot {
   double orbit_clock_start_s_ = -1.0;  // < 0: not yet on the circle
 };
 
-// The guidance-model gains used for missions: MATLAB's defaults with the flight-path angle
-// limited to +-15 deg (a realistic small-UAV climb and descent limit).
-FixedWingGains MissionFixedWingGains();
-
 // Mission types, chosen by flight index: type = kMissionTypes[flight_index % 4].
 //   outbound_survey  from 1-2.5 km out to 32-38 km along a bearing, zigzag survey legs,
 //                    climbing in steps, 20-35 m/s;
@@ -97,5 +102,9 @@ const std::vector<std::string>& MissionTypeNames();
 
 // Generates flight `flight_index` (0-based) from the seed (RandomSource::kMission).
 Mission GenerateMission(std::uint64_t seed, int flight_index);
+// The same mission type and draws flown by another aircraft class: every drawn bound
+// mapped through `profile` (data/aircraft_class.h); the UAV profile gives the mission above.
+Mission GenerateMission(std::uint64_t seed, int flight_index,
+                        const AircraftClassProfile& profile);
 
 }  // namespace adsbtrack

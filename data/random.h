@@ -27,6 +27,8 @@ enum class RandomSource : std::uint64_t {
   kDrop = 5,                // dropped messages (harsh)
   kJitter = 6,              // timestamp jitter (harsh)
   kOutlier = 7,             // outlier selection (harsh)
+  kAircraftClass = 8,       // the flight's aircraft class (broad)
+  kNoiseFactor = 9,         // the flight's observation-noise factor (broad)
 };
 
 inline std::uint64_t SplitMix64(std::uint64_t x) {

@@ -35,7 +35,7 @@ FlightScenario FlightScenario::FromMission(const Mission& mission, double step_s
       [autopilot](double t_s, const FixedWingState& state) {
         return autopilot->Update(t_s, state);
       },
-      MissionFixedWingGains(), mission.wind, mission.duration_s, step_s);
+      mission.gains, mission.wind, mission.duration_s, step_s);
 }
 
 int FlightScenario::StepIndex(double t_s) const {

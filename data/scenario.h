@@ -42,7 +42,7 @@ class FlightScenario {
   // Integrates from t = 0 (state `initial`) to duration_s.
   FlightScenario(const FixedWingState& initial, Commander commander, const FixedWingGains& gains,
                  const SteadyWind& wind, double duration_s, double step_s = kDefaultStepS);
-  // A mission flown by its Autopilot with MissionFixedWingGains().
+  // A mission flown by its Autopilot with the mission's gains.
   static FlightScenario FromMission(const Mission& mission, double step_s = kDefaultStepS);
 
   double duration_s() const { return duration_s_; }

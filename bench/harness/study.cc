@@ -20,7 +20,7 @@
 #include "core/metrics.h"
 #include "core/rnn/model_file.h"
 #include "core/rnn/rnn_noise_provider.h"
-#include "data/adsb_observation.h"
+#include "data/traffic_preset.h"
 #include "data/dataset.h"
 #include "plots/figures_loader.h"
 #include "tuning/multi_start.h"
@@ -77,8 +77,9 @@ void Validate(const StudyOptions& o) {
                      "validation sets' seeds): the test flights would be training flights");
   }
   for (const std::string& preset : {o.preset, o.test_preset}) {
-    if (!preset.empty() && !AdsbNoiseModel::FromPreset(preset)) {
-      throw UsageError("--preset and --test_preset must be paper or harsh, not '" + preset + "'");
+    if (!preset.empty() && !TrafficPresetFromName(preset)) {
+      throw UsageError("--preset and --test_preset must be " + TrafficPresetList() + ", not '" +
+                       preset + "'");
     }
   }
   if (o.epochs < 1) throw UsageError("--epochs must be at least 1");

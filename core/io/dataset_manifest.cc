@@ -75,6 +75,19 @@ DatasetManifest ReadDatasetManifest(const std::string& path) {
     flight.path = (directory / flight.file).string();
     flight.split = split->string();
     flight.name = std::filesystem::path(flight.file).stem().string();
+    if (const Json* aircraft = entry.Find("aircraft_class"); aircraft != nullptr) {
+      if (!aircraft->is_string() || aircraft->string().empty()) {
+        throw InputError(path, entry.line(), "flights.aircraft_class", "expected a class name");
+      }
+      flight.aircraft_class = aircraft->string();
+    }
+    if (entry.Find("noise_factor") != nullptr) {
+      const double factor = Number(entry, "noise_factor", path, "flights");
+      if (!(factor > 0.0 && std::isfinite(factor))) {
+        throw InputError(path, entry.line(), "flights.noise_factor", "expected a positive number");
+      }
+      flight.noise_factor = factor;
+    }
     // status() with an error code: a symlink loop or an unreadable directory is bad
     // input naming the entry (exit status 2), not a filesystem exception.
     std::error_code error;

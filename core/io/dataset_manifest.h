@@ -1,7 +1,8 @@
 // dataset.json (INTERFACES.md): what `simulate` writes and `train` / `bench` read.
 //   {"name": "uav10", "ground_station": {"lat_deg", "lon_deg", "alt_m"},
 //    "projection": {"central_meridian_deg"}, "flights": [{"file", "split"}, ...]}
-// and, from `simulate`, "generator": {"command", "seed", "count", "preset"[, "noise_scale"]}.
+// and, from `simulate`, "generator": {"command", "seed", "count", "preset"[, "noise_scale"]}
+// and per flight "mission" (ignored) [, "aircraft_class", "noise_factor"].
 // `file` is relative to the manifest's directory; `split` is train, val or test.
 // ground_station and projection are optional (a user's own flights); when given, every
 // flight is projected through that one grid (origin = ground station, so ranges from the
@@ -24,6 +25,11 @@ struct DatasetFlight {
   std::string path;  // resolved against the manifest's directory
   std::string split;
   std::string name;  // file name without directory and extension
+  // From `simulate` presets other than paper and harsh (data/traffic_preset.h): the
+  // flight's aircraft class ("uav", "light", "airliner") and the factor on every
+  // observation-noise sigma; empty and unset otherwise.
+  std::string aircraft_class;
+  std::optional<double> noise_factor;
 };
 
 struct DatasetManifest {
