@@ -260,9 +260,10 @@ def tune(data, objective=None, params=None, init=None, *, starts=0, threads=2,
 
 
 def simulate(seed=2024, count=10, preset="paper", noise_scale=1.0, out_dir=None):
-    """Simulated UAV flights (``adsbtrack simulate``): a list of DataFrames, one per flight,
-    with the flight CSV's columns (truth and the noise sigmas included);
-    ``frame.attrs`` holds its file name, split and mission. With ``out_dir`` the dataset
+    """Simulated flights (``adsbtrack simulate``; preset paper, harsh, light, airliner or
+    broad): a list of DataFrames, one per flight, with the flight CSV's columns (truth and
+    the noise sigmas included); ``frame.attrs`` holds its file name, split and mission (and,
+    under light, airliner and broad, aircraft_class and noise_factor). With ``out_dir`` the dataset
     (dataset.json and the CSVs) is also kept there."""
     def read(directory):
         manifest_path = _adsbtrack._simulate(directory, int(seed), int(count), str(preset),

@@ -204,6 +204,26 @@ TEST_F(StudyCli, RefusesToResumeWithOtherOptions) {
   EXPECT_FALSE(fs::exists(out / "regime-1"));
 }
 
+// A broad training distribution with a shifted test set: the test set's simulation task
+// writes single-class flights with their class recorded; an unknown preset is refused with
+// the names it could be.
+TEST_F(StudyCli, SimulatesTheTrafficPresetsItIsGiven) {
+  std::string err;
+  const std::string args = SmallArgs() + " --preset=broad --test_preset=airliner";
+  ASSERT_EQ(Run(args + " --task=regime-1/data/test/dataset.json", &err), 0) << err;
+  const adsbtrack::Json manifest = adsbtrack::Json::ParseFile(
+      (dir_ / "study" / "regime-1" / "data" / "test" / "dataset.json").string());
+  EXPECT_EQ(manifest.Find("generator")->Find("preset")->string(), "airliner");
+  ASSERT_EQ(manifest.Find("flights")->size(), 3u);
+  for (const adsbtrack::Json& flight : manifest.Find("flights")->items()) {
+    EXPECT_EQ(flight.Find("aircraft_class")->string(), "airliner");
+  }
+  EXPECT_EQ(Run(SmallArgs() + " --test_preset=glider --list_tasks", &err), 2);
+  EXPECT_NE(err.find("paper | harsh | light | airliner | broad, not 'glider'"),
+            std::string::npos)
+      << err;
+}
+
 TEST_F(StudyCli, RefusesATestSeedThatIsATrainingOrValidationSeed) {
   std::string err;
   EXPECT_EQ(Run(SmallArgs() + " --seed=7 --test_seed=8", &err), 2);
