@@ -35,7 +35,7 @@ AircraftClassProfile MakeProfile(AircraftClass id, const char* name, double min_
 
 const AircraftClassProfile& ProfileOf(AircraftClass aircraft_class) {
   // Range scales keep the farthest point (outbound_survey's end, far_orbit's outer circle,
-  // each with its loiter or orbit radius) within ~100 km; airspeed gains keep the
+  // each with its loiter or orbit radius) near 100 km (data/aircraft_class.h); airspeed gains keep the
   // acceleration between legs near 3 m/s^2 (light 0.1 x 30 m/s, airliner 0.03 x 120 m/s).
   static const AircraftClassProfile kProfiles[] = {
       MakeProfile(AircraftClass::kUav, "uav", 15.0, 35.0, 100.0, 1500.0, 45.0, 1.0, 1.0, 15.0,

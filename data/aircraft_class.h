@@ -18,10 +18,13 @@
 // +-flight_path_angle_limit_deg, so |dh/dt| <= Va_max sin(gamma_max); the airspeed loop's
 // gain airspeed_p_per_s sets the longitudinal acceleration k_Va (Va_c - Va).
 //
-// Envelopes (Va_max = 35 * speed_scale + speed_offset_mps):
-//   uav       15-35 m/s,   100-1500 m,  bank <= 45 deg, gamma <= 15 deg
-//   light     45-75 m/s,   300-3000 m,  bank <= 30 deg, climb <= 75 sin(3.8 deg) = 5.0 m/s
-//   airliner  120-240 m/s, 3000-11000 m, bank <= 25 deg, climb <= 240 sin(3.5 deg) = 14.7 m/s
+// Envelopes (Va_max = 35 * speed_scale + speed_offset_mps) and scales (range, manoeuvre):
+//   uav       15-35 m/s,   100-1500 m,  bank <= 45 deg, gamma <= 15 deg         (1, 1)
+//   light     45-75 m/s,   300-3000 m,  bank <= 30 deg, climb <= 75 sin(3.8 deg)
+//             = 5.0 m/s                                                      (2.5, 4)
+//   airliner  120-240 m/s, 3000-11000 m, bank <= 25 deg, climb <= 240 sin(3.5 deg)
+//             = 14.7 m/s                                                     (2, 10)
+// Farthest points over 80 flights of each class (seed 77): light 98 km, airliner 105 km.
 // Hovering is not modelled (the guidance model is fixed-wing: Va > 0 in every equation).
 #pragma once
 
