@@ -88,7 +88,9 @@ class Autopilot {
   double orbit_clock_start_s_ = -1.0;  // < 0: not yet on the circle
 };
 
-// Mission types, chosen by flight index: type = kMissionTypes[flight_index % 4].
+// Mission types, chosen by flight index: type = kMissionTypes[flight_index % 4]. The
+// distances, heights, speeds and banks below are the UAV's; another aircraft class flies
+// them mapped through its profile (data/aircraft_class.h).
 //   outbound_survey  from 1-2.5 km out to 32-38 km along a bearing, zigzag survey legs,
 //                    climbing in steps, 20-35 m/s;
 //   inbound          from 32-38 km back to 2-4 km, zigzag legs, descending, then an orbit
