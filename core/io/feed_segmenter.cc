@@ -2,12 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace adsbtrack {
+namespace {
 
-FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report)
-    : options_(options), report_(report) {}
+// Adds between two scans for aircraft that left view: the scan costs O(aircraft in view),
+// so per message it is O(aircraft in view / kScanEvery).
+constexpr size_t kScanEvery = 512;
+
+}  // namespace
+
+FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
+                             SegmentSpill* spill)
+    : options_(options), report_(report), spill_(spill) {}
 
 void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& message) {
   if (last_ == nullptr || last_->icao24 != icao24) {
@@ -28,44 +37,114 @@ void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& message) {
     }
     if (message.t_s - aircraft.last_t_s > options_.max_gap_s) Close(&aircraft);
   }
+  if (!aircraft.has_segment) {
+    aircraft.has_segment = true;
+    aircraft.segment = segments_.size();
+    Segment segment;
+    segment.aircraft = &aircraft;
+    segment.first_t_s = message.t_s;
+    segments_.push_back(std::move(segment));
+  }
   aircraft.open.push_back(message);
   aircraft.last_t_s = message.t_s;
+  ++segments_[aircraft.segment].messages;
+  if (spill_ == nullptr) return;
+  ++buffered_;
+  if (!aircraft.in_view) {
+    aircraft.in_view = true;
+    in_view_.push_back(&aircraft);
+    stats_.peak_aircraft_in_view = std::max(stats_.peak_aircraft_in_view, in_view_.size());
+  }
+  stats_.peak_buffered_messages = std::max(stats_.peak_buffered_messages, buffered_);
+  if (aircraft.open.size() >= kSpillMessages) Flush(&aircraft);
+  if (!(clock_t_s_ >= message.t_s)) clock_t_s_ = message.t_s;
+  if (++adds_since_scan_ >= kScanEvery) {
+    adds_since_scan_ = 0;
+    LeaveView(clock_t_s_);
+  }
+}
+
+void FeedSegmenter::Flush(Aircraft* aircraft) {
+  if (spill_ == nullptr || aircraft->open.empty()) return;
+  spill_->Append(aircraft->segment, aircraft->open.data(), aircraft->open.size());
+  buffered_ -= aircraft->open.size();
+  aircraft->open.clear();
+}
+
+void FeedSegmenter::LeaveView(double clock_t_s) {
+  for (size_t i = 0; i < in_view_.size();) {
+    Aircraft* aircraft = in_view_[i];
+    if (clock_t_s - aircraft->last_t_s > options_.max_gap_s) {
+      Flush(aircraft);
+      aircraft->open = FeedMessages();  // its capacity too
+      aircraft->in_view = false;
+      in_view_[i] = in_view_.back();
+      in_view_.pop_back();
+    } else {
+      ++i;
+    }
+  }
 }
 
 void FeedSegmenter::Close(Aircraft* aircraft) {
-  if (aircraft->open.empty()) return;
-  if (static_cast<int>(aircraft->open.size()) < options_.min_segment_messages) {
+  if (!aircraft->has_segment) return;
+  aircraft->has_segment = false;
+  Segment& segment = segments_[aircraft->segment];
+  if (static_cast<int>(segment.messages) < options_.min_segment_messages) {
     ++report_->short_segments;
-    report_->messages_in_short_segments += static_cast<int>(aircraft->open.size());
-    aircraft->open.clear();
+    report_->messages_in_short_segments += static_cast<int>(segment.messages);
+    buffered_ -= spill_ != nullptr ? aircraft->open.size() : 0;
+    aircraft->open.clear();  // a spilled run of it stays unread in the spill
     return;
   }
-  Flight flight;
-  flight.source = report_->source;
-  flight.icao24 = aircraft->icao24;
-  flight.velocity_form = VelocityForm::kGroundSpeedTrackVrate;
-  flight.messages = std::move(aircraft->open);
-  aircraft->open = {};
-  flights_.push_back(std::move(flight));
+  segment.kept = true;
+  if (spill_ != nullptr) {
+    Flush(aircraft);
+  } else {
+    segment.held = std::move(aircraft->open);
+    aircraft->open = {};
+  }
+}
+
+std::vector<FeedSegment> FeedSegmenter::FinishSegments() {
+  for (auto& entry : aircraft_) Close(&entry.second);
+  in_view_.clear();
+  std::vector<FeedSegment> kept;
+  for (size_t id = 0; id < segments_.size(); ++id) {
+    const Segment& segment = segments_[id];
+    if (segment.kept) {
+      kept.push_back({segment.aircraft->icao24, segment.first_t_s, id, segment.messages});
+    }
+  }
+  // An aircraft's segments start at distinct times: the order is total.
+  std::sort(kept.begin(), kept.end(), [](const FeedSegment& a, const FeedSegment& b) {
+    if (a.icao24 != b.icao24) return a.icao24 < b.icao24;
+    return a.first_t_s < b.first_t_s;
+  });
+  report_->segments = static_cast<int>(kept.size());
+  report_->messages_used = 0;
+  report_->aircraft = 0;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    report_->messages_used += static_cast<int>(kept[i].messages);
+    if (i == 0 || kept[i].icao24 != kept[i - 1].icao24) ++report_->aircraft;
+  }
+  last_ = nullptr;
+  return kept;
 }
 
 std::vector<Flight> FeedSegmenter::Finish() {
-  for (auto& entry : aircraft_) Close(&entry.second);
-  std::sort(flights_.begin(), flights_.end(), [](const Flight& a, const Flight& b) {
-    if (a.icao24 != b.icao24) return a.icao24 < b.icao24;
-    return a.messages.front().t_s < b.messages.front().t_s;
-  });
-  report_->segments = static_cast<int>(flights_.size());
-  report_->messages_used = 0;
-  std::string previous;
-  report_->aircraft = 0;
-  for (const Flight& flight : flights_) {
-    report_->messages_used += static_cast<int>(flight.messages.size());
-    if (report_->aircraft == 0 || flight.icao24 != previous) ++report_->aircraft;
-    previous = flight.icao24;
+  if (spill_ != nullptr) throw std::logic_error("FeedSegmenter::Finish: the messages were spilled");
+  std::vector<Flight> flights;
+  for (const FeedSegment& kept : FinishSegments()) {
+    Flight flight;
+    flight.source = report_->source;
+    flight.icao24 = kept.icao24;
+    flight.velocity_form = VelocityForm::kGroundSpeedTrackVrate;
+    flight.messages = std::move(segments_[kept.id].held);
+    flights.push_back(std::move(flight));
   }
-  last_ = nullptr;
-  return std::move(flights_);
+  segments_.clear();
+  return flights;
 }
 
 }  // namespace adsbtrack

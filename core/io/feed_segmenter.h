@@ -1,4 +1,4 @@
-// Splits a multi-aircraft stream of decoded messages into Flights: one per aircraft
+// Splits a multi-aircraft stream of decoded messages into segments: one per aircraft
 // (icao24) and per continuous segment.
 //
 // Rules, applied per aircraft in the order messages are added (file order):
@@ -8,11 +8,24 @@
 //   2. t_s - t_prev > max_gap_s (strictly): the open segment is closed and a new one begins.
 //   3. A closed segment with fewer than min_segment_messages messages is dropped and
 //      counted (short_segments, messages_in_short_segments).
-// Flights come out sorted by icao24, then by start time. Every Flight has
+// Segments come out sorted by icao24, then by start time. Every Flight has
 // velocity_form = kGroundSpeedTrackVrate, icao24 set and source = the file name.
-// Cost: O(1) expected per message (hash map of open segments), O(S log S) for S segments.
+//
+// Where the messages are held:
+//   - in memory (no spill): every segment's messages until Finish, which returns them as
+//     Flights (the loaded readers);
+//   - with a SegmentSpill (the streaming `filter`, core/feed_stream.h): only the open
+//     buffers of the aircraft in view. A buffer goes to the spill when it reaches
+//     kSpillMessages, when its segment closes, and when its aircraft leaves view: the feed
+//     clock (the latest kept t_s) passes its last message by more than max_gap_s. Leaving
+//     view does not close the segment: a late message of the aircraft (a feed out of
+//     order across aircraft) still follows rules 1 and 2, so the segments are the
+//     in-memory ones, message for message. Per aircraft heard, a record of its last time
+//     and open segment stays (about 100 bytes); per segment, an index entry.
+// Cost: O(1) expected per message (hash map of aircraft), O(S log S) for S segments.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -24,32 +37,83 @@
 
 namespace adsbtrack {
 
+using FeedMessages = decltype(Flight::messages);
+
+// Receives the messages of segment `segment` (ids 0, 1, .. in order of creation) in time
+// order, a run at a time; a segment may come in several runs.
+class SegmentSpill {
+ public:
+  virtual ~SegmentSpill() = default;
+  virtual void Append(size_t segment, const AdsbMessage* messages, size_t count) = 0;
+};
+
+// A kept segment: its aircraft, first time, id (SegmentSpill::Append's) and length.
+struct FeedSegment {
+  std::string icao24;
+  double first_t_s = kNaN;
+  size_t id = 0;
+  size_t messages = 0;
+};
+
+struct SegmenterStats {
+  size_t peak_buffered_messages = 0;  // the most messages held in open buffers at once
+  size_t peak_aircraft_in_view = 0;   // the most aircraft with a buffer at once
+};
+
 class FeedSegmenter {
  public:
-  // `report` must outlive the segmenter; its source names the flights.
-  FeedSegmenter(const FeedReadOptions& options, FeedReport* report);
+  // Messages of an aircraft in view held before they go to the spill.
+  static constexpr size_t kSpillMessages = 1024;
+
+  // `report` must outlive the segmenter; its source names the flights. `spill` (may be
+  // null: everything in memory) must outlive it too.
+  FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
+                SegmentSpill* spill = nullptr);
 
   // Offers one message of aircraft `icao24` (t_s finite).
   void Add(std::string_view icao24, const AdsbMessage& message);
 
-  // Closes every open segment, fills the report's segment counts, messages_used and
-  // aircraft, and returns the flights. Call once.
+  // Closes every open segment (the spill gets the last buffers), fills the report's
+  // segment counts, messages_used and aircraft, and returns the kept segments sorted by
+  // icao24, then start time. Call once.
+  std::vector<FeedSegment> FinishSegments();
+  // Without a spill: FinishSegments, then the segments as Flights. Call once.
   std::vector<Flight> Finish();
+
+  const SegmenterStats& stats() const { return stats_; }
 
  private:
   struct Aircraft {
     std::string icao24;
     double last_t_s = kNaN;
-    decltype(Flight::messages) open;  // the segment being built
+    bool has_segment = false;  // an open segment, possibly with an empty buffer
+    size_t segment = 0;        // its index in segments_
+    bool in_view = false;      // listed in in_view_
+    FeedMessages open;         // the open segment's messages not yet spilled
+  };
+  struct Segment {
+    const Aircraft* aircraft = nullptr;
+    double first_t_s = kNaN;
+    size_t messages = 0;
+    bool kept = false;           // closed with at least min_segment_messages
+    FeedMessages held;           // without a spill: every message
   };
   void Close(Aircraft* aircraft);
+  void Flush(Aircraft* aircraft);
+  void LeaveView(double clock_t_s);
 
   const FeedReadOptions& options_;
   FeedReport* report_;
+  SegmentSpill* spill_;
   std::unordered_map<std::string, Aircraft> aircraft_;
   Aircraft* last_ = nullptr;  // consecutive rows usually share the aircraft
   std::string key_;           // reused lookup key
-  std::vector<Flight> flights_;
+  std::vector<Segment> segments_;
+  std::vector<Aircraft*> in_view_;  // with a spill: aircraft whose buffer is in use
+  double clock_t_s_ = kNaN;         // the latest kept t_s
+  size_t adds_since_scan_ = 0;
+  size_t buffered_ = 0;             // messages in open buffers
+  SegmenterStats stats_;
 };
 
 }  // namespace adsbtrack

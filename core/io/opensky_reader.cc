@@ -89,14 +89,11 @@ const char* AltitudeSourceName(AltitudeSource source) {
   return "unknown";
 }
 
-std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
-                                const OpenSkyReadOptions& options, FeedReport* report) {
-  ValidateFeedReadOptions(options.feed);
-  FeedReport local;
-  FeedReport& r = report != nullptr ? *report : local;
-  r = FeedReport();
-  r.source = name;
+namespace {
 
+// Every row of `in` into `segmenter`, whose report is `r`.
+void ReadRows(std::istream& in, const std::string& name, const OpenSkyReadOptions& options,
+              FeedReport& r, FeedSegmenter& segmenter) {
   CsvTable table(in, name);
   const OpenSkyColumns c = FindColumns(table, options.altitude);
   const char* const time_name = c.lastposupdate >= 0 ? "lastposupdate" : "time";
@@ -104,7 +101,6 @@ std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
   const std::size_t fields_needed = static_cast<std::size_t>(c.max_index) + 1;
 
   SkipRecorder skips(options.feed, &r);
-  FeedSegmenter segmenter(options.feed, &r);
   CsvRecord record;
   while (table.Next(&record)) {
     ++r.rows_read;
@@ -176,10 +172,47 @@ std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
     segmenter.Add(icao24, m);
   }
   skips.Finish();
-  std::vector<Flight> flights = segmenter.Finish();
+}
+
+void LogAndCheckSegments(const std::string& name, const FeedReport& r, bool empty) {
   LOG(INFO) << r.Summary();
-  if (flights.empty()) throw InputError(name, 0, "", "no usable rows (" + r.Counts() + ")");
+  if (empty) throw InputError(name, 0, "", "no usable rows (" + r.Counts() + ")");
+}
+
+FeedReport& ResetReport(const std::string& name, const OpenSkyReadOptions& options,
+                        FeedReport* report, FeedReport* local) {
+  ValidateFeedReadOptions(options.feed);
+  FeedReport& r = report != nullptr ? *report : *local;
+  r = FeedReport();
+  r.source = name;
+  return r;
+}
+
+}  // namespace
+
+std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
+                                const OpenSkyReadOptions& options, FeedReport* report) {
+  FeedReport local;
+  FeedReport& r = ResetReport(name, options, report, &local);
+  FeedSegmenter segmenter(options.feed, &r);
+  ReadRows(in, name, options, r, segmenter);
+  std::vector<Flight> flights = segmenter.Finish();
+  LogAndCheckSegments(name, r, flights.empty());
   return flights;
+}
+
+std::vector<FeedSegment> ReadOpenSkySegments(std::istream& in, const std::string& name,
+                                             const OpenSkyReadOptions& options,
+                                             SegmentSpill* spill, FeedReport* report,
+                                             SegmenterStats* stats) {
+  FeedReport local;
+  FeedReport& r = ResetReport(name, options, report, &local);
+  FeedSegmenter segmenter(options.feed, &r, spill);
+  ReadRows(in, name, options, r, segmenter);
+  std::vector<FeedSegment> segments = segmenter.FinishSegments();
+  if (stats != nullptr) *stats = segmenter.stats();
+  LogAndCheckSegments(name, r, segments.empty());
+  return segments;
 }
 
 std::vector<Flight> ReadOpenSkyFile(const std::string& path, const OpenSkyReadOptions& options,

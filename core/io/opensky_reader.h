@@ -39,6 +39,7 @@
 
 #include "core/flight.h"
 #include "core/io/feed_report.h"
+#include "core/io/feed_segmenter.h"
 
 namespace adsbtrack {
 
@@ -62,6 +63,15 @@ std::vector<Flight> ReadOpenSkyFile(const std::string& path, const OpenSkyReadOp
 std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
                                 const OpenSkyReadOptions& options,
                                 FeedReport* report = nullptr);
+
+// The same rows for the streaming `filter` (core/feed_stream.h): the messages go to
+// `spill` as their aircraft leave view (core/io/feed_segmenter.h); returns the kept
+// segments, sorted as ReadOpenSky's flights, and their ids in the spill. Throws as
+// ReadOpenSky. `report` and `stats` may be null.
+std::vector<FeedSegment> ReadOpenSkySegments(std::istream& in, const std::string& name,
+                                             const OpenSkyReadOptions& options,
+                                             SegmentSpill* spill, FeedReport* report = nullptr,
+                                             SegmenterStats* stats = nullptr);
 
 // "geo-else-baro" | "geo" | "baro"; anything else is a UsageError.
 AltitudeSource ParseAltitudeSource(const std::string& text);

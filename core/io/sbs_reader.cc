@@ -24,16 +24,9 @@ class SegmenterSink : public SbsMessageSink {
   FeedSegmenter* segmenter_;
 };
 
-}  // namespace
-
-std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
-                            const SbsReadOptions& options, FeedReport* report) {
-  ValidateSbsReadOptions(options);
-  FeedReport local;
-  FeedReport& r = report != nullptr ? *report : local;
-  r = FeedReport();
-  r.source = name;
-  FeedSegmenter segmenter(options.feed, &r);
+// Every line of `in` through the merger into `segmenter`, whose report is `r`.
+void ReadLines(std::istream& in, const SbsReadOptions& options, FeedReport& r,
+               FeedSegmenter& segmenter) {
   SegmenterSink sink(&segmenter);
   SbsLineMerger merger(options, &r, &sink);
   std::string line;
@@ -47,12 +40,48 @@ std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
     merger.Line(line_number, trimmed);
   }
   merger.Finish();
-  std::vector<Flight> flights = segmenter.Finish();
+}
+
+void LogAndCheckSegments(const std::string& name, const FeedReport& r, bool empty) {
   LOG(INFO) << r.Summary();
-  if (flights.empty()) {
+  if (empty) {
     throw InputError(name, 0, "", "no usable MSG,3/MSG,4 records (" + r.Counts() + ")");
   }
+}
+
+FeedReport& ResetReport(const std::string& name, const SbsReadOptions& options,
+                        FeedReport* report, FeedReport* local) {
+  ValidateSbsReadOptions(options);
+  FeedReport& r = report != nullptr ? *report : *local;
+  r = FeedReport();
+  r.source = name;
+  return r;
+}
+
+}  // namespace
+
+std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
+                            const SbsReadOptions& options, FeedReport* report) {
+  FeedReport local;
+  FeedReport& r = ResetReport(name, options, report, &local);
+  FeedSegmenter segmenter(options.feed, &r);
+  ReadLines(in, options, r, segmenter);
+  std::vector<Flight> flights = segmenter.Finish();
+  LogAndCheckSegments(name, r, flights.empty());
   return flights;
+}
+
+std::vector<FeedSegment> ReadSbsSegments(std::istream& in, const std::string& name,
+                                         const SbsReadOptions& options, SegmentSpill* spill,
+                                         FeedReport* report, SegmenterStats* stats) {
+  FeedReport local;
+  FeedReport& r = ResetReport(name, options, report, &local);
+  FeedSegmenter segmenter(options.feed, &r, spill);
+  ReadLines(in, options, r, segmenter);
+  std::vector<FeedSegment> segments = segmenter.FinishSegments();
+  if (stats != nullptr) *stats = segmenter.stats();
+  LogAndCheckSegments(name, r, segments.empty());
+  return segments;
 }
 
 std::vector<Flight> ReadSbsFile(const std::string& path, const SbsReadOptions& options,

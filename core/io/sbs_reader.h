@@ -9,6 +9,7 @@
 
 #include "core/flight.h"
 #include "core/io/feed_report.h"
+#include "core/io/feed_segmenter.h"
 #include "core/io/sbs_merger.h"
 
 namespace adsbtrack {
@@ -21,5 +22,14 @@ std::vector<Flight> ReadSbsFile(const std::string& path, const SbsReadOptions& o
 // The same from a stream; `name` is the file name used in messages and Flight::source.
 std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
                             const SbsReadOptions& options, FeedReport* report = nullptr);
+
+// The same lines for the streaming `filter` (core/feed_stream.h): the merged messages go
+// to `spill` as their aircraft leave view (core/io/feed_segmenter.h); returns the kept
+// segments, sorted as ReadSbs's flights, and their ids in the spill. Throws as ReadSbs.
+// `report` and `stats` may be null.
+std::vector<FeedSegment> ReadSbsSegments(std::istream& in, const std::string& name,
+                                         const SbsReadOptions& options, SegmentSpill* spill,
+                                         FeedReport* report = nullptr,
+                                         SegmenterStats* stats = nullptr);
 
 }  // namespace adsbtrack
