@@ -123,23 +123,27 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
   return result;
 }
 
+void AddTrackToSummary(const CartesianTrack& track, const FilterRun& run,
+                       ErrorMetricsAccumulator* errors, FilterSummary* summary) {
+  const auto& samples = track.samples;
+  for (size_t k = 0; k < samples.size() && k < run.rows.size(); ++k) {
+    errors->Add(samples[k], run.rows[k]);
+  }
+  summary->messages += static_cast<long long>(samples.size());
+  RunEvents& events = summary->events;
+  events.reinitialisations += run.events.reinitialisations;
+  events.divergence_resets += run.events.divergence_resets;
+  events.failed_updates += run.events.failed_updates;
+  events.gated_messages += run.events.gated_messages;
+  events.gated_model_updates += run.events.gated_model_updates;
+  events.non_finite_resets += run.events.non_finite_resets;
+}
+
 FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& result) {
   FilterSummary summary;
   ErrorMetricsAccumulator errors;  // all tracks pooled, in order; health counts summed
-  RunEvents& events = summary.events;
   for (size_t i = 0; i < inputs.tracks.size(); ++i) {
-    const FilterRun& run = result.runs[i];
-    const auto& samples = inputs.tracks[i].samples;
-    for (size_t k = 0; k < samples.size() && k < run.rows.size(); ++k) {
-      errors.Add(samples[k], run.rows[k]);
-    }
-    summary.messages += static_cast<long long>(samples.size());
-    events.reinitialisations += run.events.reinitialisations;
-    events.divergence_resets += run.events.divergence_resets;
-    events.failed_updates += run.events.failed_updates;
-    events.gated_messages += run.events.gated_messages;
-    events.gated_model_updates += run.events.gated_model_updates;
-    events.non_finite_resets += run.events.non_finite_resets;
+    AddTrackToSummary(inputs.tracks[i], result.runs[i], &errors, &summary);
   }
   summary.errors = errors.Result();
   summary.tracks = static_cast<int>(inputs.tracks.size());

@@ -85,6 +85,11 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
 Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
                        const FilterRequest& request);
 FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& result);
+// One filtered track into the pooled figures: its rows added to *errors (the tracks in the
+// estimate CSV's order make the loaded and streamed sums the same), its messages and
+// events to *summary.
+void AddTrackToSummary(const CartesianTrack& track, const FilterRun& run,
+                       ErrorMetricsAccumulator* errors, FilterSummary* summary);
 Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& request);
 
 }  // namespace adsbtrack

@@ -12,14 +12,6 @@
 namespace adsbtrack {
 namespace {
 
-void CopyFeedCounts(const FeedReport& feed, ReadReport* report) {
-  report->rows_read = feed.rows_read;
-  report->rows_used = feed.messages_used;
-  report->rows_skipped = feed.skipped_total();
-  report->duplicates = feed.duplicates;
-  report->out_of_order = feed.out_of_order;
-}
-
 // One grid per file, so every aircraft of a feed shares the frame of its first fix; or
 // one per track (grid_per_track), each in the frame of its own first fix.
 void AddFlights(const std::vector<Flight>& flights, const LoadOptions& options,
@@ -38,9 +30,7 @@ void AddFlights(const std::vector<Flight>& flights, const LoadOptions& options,
 LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedFormat resolved,
                            const LoadOptions& options) {
   LoadedTracks loaded;
-  FeedReadOptions feed_options;
-  feed_options.max_gap_s = options.gap_s;
-  feed_options.strict = options.csv.strict;  // every reader honours --strict
+  const FeedReadOptions feed_options = FeedReadOptionsFor(options);
   switch (resolved) {
     case FeedFormat::kCartesian:
       loaded.tracks.push_back(ReadCartesianCsv(in, path, options.csv, &loaded.report));
@@ -57,7 +47,7 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
       opensky.feed = feed_options;
       FeedReport feed;
       AddFlights(ReadOpenSky(in, path, opensky, &feed), options, &loaded);
-      CopyFeedCounts(feed, &loaded.report);
+      loaded.report = FeedReadReport(feed);
       loaded.multi_aircraft = true;
       break;
     }
@@ -66,7 +56,7 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
       sbs.feed = feed_options;
       FeedReport feed;
       AddFlights(ReadSbs(in, path, sbs, &feed), options, &loaded);
-      CopyFeedCounts(feed, &loaded.report);
+      loaded.report = FeedReadReport(feed);
       loaded.multi_aircraft = true;
       break;
     }
@@ -77,6 +67,23 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
 }
 
 }  // namespace
+
+FeedReadOptions FeedReadOptionsFor(const LoadOptions& options) {
+  FeedReadOptions feed;
+  feed.max_gap_s = options.gap_s;
+  feed.strict = options.csv.strict;  // every reader honours --strict
+  return feed;
+}
+
+ReadReport FeedReadReport(const FeedReport& feed) {
+  ReadReport report;
+  report.rows_read = feed.rows_read;
+  report.rows_used = feed.messages_used;
+  report.rows_skipped = feed.skipped_total();
+  report.duplicates = feed.duplicates;
+  report.out_of_order = feed.out_of_order;
+  return report;
+}
 
 FeedFormat ResolveInputFormat(PeekableInput* input, const std::string& format) {
   // One open of the input, whatever it is: detection peeks at its first lines and the

@@ -17,6 +17,7 @@
 #include "core/flight.h"
 #include "core/geodesy.h"
 #include "core/io/feed_format.h"
+#include "core/io/feed_report.h"
 #include "core/io/flight_csv.h"
 #include "core/io/input_file.h"
 #include "core/io/read_report.h"
@@ -45,6 +46,12 @@ LoadedTracks LoadTracks(const std::string& path, const std::string& format,
 // detected from its first lines, which the reader then gets again), then the tracks.
 FeedFormat ResolveInputFormat(PeekableInput* input, const std::string& format);
 LoadedTracks LoadTracks(PeekableInput* input, FeedFormat resolved, const LoadOptions& options);
+
+// What LoadTracks hands a feed reader (OpenSky, SBS-1): gap_s and strict.
+FeedReadOptions FeedReadOptionsFor(const LoadOptions& options);
+// A feed reader's counts as LoadTracks reports them (rows, messages used, skipped,
+// duplicates, out of order).
+ReadReport FeedReadReport(const FeedReport& feed);
 
 // The same from a file's contents held in memory (the Python module); `name` stands for
 // the file in messages.
