@@ -2,6 +2,7 @@
 # readers and writers. Heavy Eigen instantiations for double live in few translation units.
 add_library(adsbtrack_core STATIC
   block_filter.cc
+  feed_stream.cc
   filter_job.cc
   filter_stream.cc
   geodesy.cc
@@ -30,6 +31,7 @@ add_library(adsbtrack_core STATIC
   io/read_report.cc
   io/sbs_merger.cc
   io/sbs_reader.cc
+  io/segment_spool.cc
   io/temporary_files.cc
   live/estimate_line.cc
   live/feed_loop.cc

@@ -13,6 +13,7 @@
 
 #include "core/block_filter.h"
 #include "core/bounded_queue.h"
+#include "core/feed_stream.h"
 #include "core/io/estimate_csv.h"
 #include "core/metrics.h"
 #include "core/track_noise_estimate.h"
@@ -322,9 +323,7 @@ FilterSummary FilterInput(const std::string& path, const std::string& format,
                           load.csv, load.grid);
     return FilterTrackStream(&reader, request, out, options);
   }
-  const LoadedTracks inputs = LoadTracks(&input, resolved, load);
-  const FilterResult result = FilterTracks(inputs, request, out);
-  return SummariseFilter(inputs, result);
+  return FilterFeedStream(input.stream(), path, resolved, load, request, out);
 }
 
 }  // namespace adsbtrack

@@ -60,7 +60,8 @@ FilterSummary FilterTrackStream(CsvTrackStream* reader, const FilterRequest& req
                                 StreamStats* stats = nullptr);
 
 // `filter`'s input, whatever it is: a flight or Cartesian CSV through FilterTrackStream,
-// a feed with several aircraft (OpenSky, SBS-1) loaded whole (LoadTracks + FilterTracks).
+// a feed with several aircraft (OpenSky, SBS-1) through FilterFeedStream
+// (core/feed_stream.h).
 FilterSummary FilterInput(const std::string& path, const std::string& format,
                           const LoadOptions& load, const FilterRequest& request,
                           std::ostream& out, const StreamOptions& options = {});

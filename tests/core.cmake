@@ -9,6 +9,7 @@ adsbtrack_add_test(core_jet_test SOURCES core/jet_test.cc LIBS adsbtrack_core Ce
 adsbtrack_add_test(core_geodesy_test SOURCES core/geodesy_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_filter_cli_test SOURCES core/filter_cli_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_filter_stream_test SOURCES core/filter_stream_test.cc LIBS adsbtrack_core)
+adsbtrack_add_test(core_feed_stream_test SOURCES core/feed_stream_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_track_filter_test SOURCES core/track_filter_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_estimate_csv_test SOURCES core/estimate_csv_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_kf6d_test SOURCES core/kf6d_test.cc LIBS adsbtrack_core)

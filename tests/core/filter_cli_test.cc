@@ -251,12 +251,14 @@ TEST_F(FilterCli, InstructionSetModulesGiveThePortableEstimate) {
 }
 
 // The streaming reader reads a pipe in one pass: the same bytes through standard input, a
-// pipe named /dev/stdin and the file itself, for every single-track format and a feed.
+// pipe named /dev/stdin and the file itself, for every single-track format and both feeds
+// (format detection peeks at a pipe and replays it, core/io/input_file.h).
 TEST_F(FilterCli, APipeGivesTheBytesOfTheFile) {
   const std::string source = ADSBTRACK_SOURCE_DIR;
   const std::string inputs[] = {source + "/data/uav10-harsh/flight02.csv",
                                 source + "/tests/golden/filterpy-imm-cv-cj/input.csv",
-                                source + "/data/samples/opensky-belevingsvlucht-head.csv"};
+                                source + "/data/samples/opensky-belevingsvlucht-head.csv",
+                                source + "/tests/readers/data/sbs_sample.txt"};
   auto read = [](const std::string& path) {
     std::ifstream in(path);
     std::stringstream text;

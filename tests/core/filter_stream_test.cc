@@ -14,21 +14,14 @@
 #include "core/filter_stream.h"
 #include "core/io/flight_csv.h"
 #include "core/io/load_tracks.h"
+#include "tests/support/filter_outputs.h"
 
 namespace adsbtrack {
 namespace {
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-struct Output {
-  std::string csv;
-  std::string metrics;
-};
+using Output = testing::FilterOutput;
+using testing::ReadText;
+using testing::Request;
 
 Output Loaded(const std::string& text, const std::string& format, const FilterRequest& request) {
   const LoadedTracks inputs = LoadTracksFromText(text, "in.csv", format, LoadOptions());
@@ -44,17 +37,6 @@ Output Streamed(const std::string& text, CsvTrackStream::Kind kind, const Filter
   std::ostringstream csv;
   const FilterSummary summary = FilterTrackStream(&reader, request, csv, options, stats);
   return {csv.str(), FilterMetricsJson(summary, request).Dump()};
-}
-
-FilterRequest Request(const std::string& method, bool with_params, bool smooth = false) {
-  FilterRequest request;
-  request.method = method;
-  if (with_params) {
-    request.params = ImmParameters();
-    request.params_source = "given";
-  }
-  request.smooth = smooth;
-  return request;
 }
 
 // Small blocks (about 20 flight rows) and queues: every block boundary case is crossed.

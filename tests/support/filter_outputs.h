@@ -1,0 +1,37 @@
+// What the tests comparing two `filter` paths share: an input file's bytes, a request for
+// a method, and the two documents a run writes (estimate CSV and metrics JSON).
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/filter_job.h"
+
+namespace adsbtrack::testing {
+
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+struct FilterOutput {
+  std::string csv;
+  std::string metrics;
+};
+
+// `method` with the documented default parameters (with_params) or without parameters.
+inline FilterRequest Request(const std::string& method, bool with_params, bool smooth = false) {
+  FilterRequest request;
+  request.method = method;
+  if (with_params) {
+    request.params = ImmParameters();
+    request.params_source = "given";
+  }
+  request.smooth = smooth;
+  return request;
+}
+
+}  // namespace adsbtrack::testing
