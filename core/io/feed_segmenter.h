@@ -63,7 +63,7 @@ struct SegmenterStats {
 class FeedSegmenter {
  public:
   // Messages of an aircraft in view held before they go to the spill.
-  static constexpr size_t kSpillMessages = 1024;
+  static constexpr size_t kSpillMessages = 256;
 
   // `report` must outlive the segmenter; its source names the flights. `spill` (may be
   // null: everything in memory) must outlive it too.
