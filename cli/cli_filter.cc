@@ -68,7 +68,7 @@ int RunFilterCommand() {
   }
   load_options.gap_s = FLAGS_gap_s;
   load_options.grid_per_track = grid_per_track;
-  // A flight or Cartesian CSV is read as a stream, a feed loaded (core/filter_stream.h).
+  // Every input is read as a stream (core/filter_stream.h, core/feed_stream.h).
   AtomicFile output(FLAGS_output);
   const FilterSummary summary =
       FilterInput(FLAGS_input, FLAGS_format, load_options, request, output.stream());
