@@ -75,7 +75,7 @@ int RunFilterCommand() {
   std::unique_ptr<AtomicFile> metrics_file;
   if (!FLAGS_metrics.empty()) {
     metrics_file = std::make_unique<AtomicFile>(FLAGS_metrics);
-    metrics_file->stream() << FilterMetricsJson(summary, request).Dump();
+    WriteFilterMetricsJson(metrics_file->stream(), summary, request);
   }
   CommitAll({&output, metrics_file.get()});  // both or neither
   const int non_finite_resets = summary.events.non_finite_resets;

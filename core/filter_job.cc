@@ -158,7 +158,19 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
   return FilterMetricsJson(SummariseFilter(inputs, result), request);
 }
 
-Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& request) {
+namespace {
+
+Json EstimateEntry(const TrackNoiseEstimate& estimate) {
+  Json entry = Json::Object();
+  entry.Set("sigma_vw", SigmasJson(estimate.noise.sigma_vw.data(), 3));
+  entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
+  entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
+  return entry;
+}
+
+// The metrics document; without `with_estimates`, estimated_noise is an empty array.
+Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
+                     bool with_estimates) {
   const RunEvents& events = summary.events;
   Json json = ErrorMetricsToJson(summary.errors);
   json.Set("method", Json(request.method));
@@ -169,12 +181,10 @@ Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& reques
   } else if (EstimatesTrackNoise(request)) {
     json.Set("parameters", Json("estimated from each track (core/track_noise_estimate.h)"));
     Json per_track = Json::Array();
-    for (const TrackNoiseEstimate& estimate : summary.estimates) {
-      Json entry = Json::Object();
-      entry.Set("sigma_vw", SigmasJson(estimate.noise.sigma_vw.data(), 3));
-      entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
-      entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
-      per_track.Append(entry);
+    if (with_estimates) {
+      for (const TrackNoiseEstimate& estimate : summary.estimates) {
+        per_track.Append(EstimateEntry(estimate));
+      }
     }
     json.Set("estimated_noise", per_track);
     if (summary.noise_estimate_window > 0) {  // only when a track was longer than it
@@ -205,6 +215,38 @@ Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& reques
   json.Set("non_finite_resets", Json(events.non_finite_resets));
   json.Set("failed_updates", Json(events.failed_updates));
   return json;
+}
+
+}  // namespace
+
+Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& request) {
+  return MetricsDocument(summary, request, true);
+}
+
+void WriteFilterMetricsJson(std::ostream& out, const FilterSummary& summary,
+                            const FilterRequest& request) {
+  const std::string text = MetricsDocument(summary, request, false).Dump();
+  // The placeholder: a top-level member (two spaces in), unique since a string value
+  // cannot hold a raw line end.
+  const std::string placeholder = "\n  \"estimated_noise\": []";
+  const size_t at = text.find(placeholder);
+  if (at == std::string::npos || summary.estimates.empty()) {
+    out << text;
+    return;
+  }
+  const size_t value_at = at + placeholder.size() - 2;  // the "[]"
+  out.write(text.data(), static_cast<std::streamsize>(value_at));
+  out << "[\n";
+  std::string entry;
+  for (size_t i = 0; i < summary.estimates.size(); ++i) {
+    entry.assign(4, ' ');  // the array's items are at depth 2
+    EstimateEntry(summary.estimates[i]).DumpTo(&entry, 2, 2);
+    entry += i + 1 < summary.estimates.size() ? ",\n" : "\n";
+    out << entry;
+  }
+  out << "  ]";
+  out.write(text.data() + value_at + 2,
+            static_cast<std::streamsize>(text.size() - value_at - 2));
 }
 
 }  // namespace adsbtrack

@@ -91,5 +91,10 @@ FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& re
 void AddTrackToSummary(const CartesianTrack& track, const FilterRun& run,
                        ErrorMetricsAccumulator* errors, FilterSummary* summary);
 Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& request);
+// Writes FilterMetricsJson(summary, request).Dump() to `out`, the estimated_noise entries
+// dumped one at a time instead of held as one document (about 2 kB per track: 40 MB for a
+// feed of 16,000 segments).
+void WriteFilterMetricsJson(std::ostream& out, const FilterSummary& summary,
+                            const FilterRequest& request);
 
 }  // namespace adsbtrack

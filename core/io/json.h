@@ -63,6 +63,10 @@ class Json {
 
   // Serialises with two-space indentation; arrays of numbers stay on one line.
   std::string Dump(int indent = 2) const;
+  // Appends the value as Dump writes it at nesting `depth` (0: the document; its members'
+  // values are at 1), without the final line end: a large document can be written a piece
+  // at a time.
+  void DumpTo(std::string* out, int indent, int depth) const;
 
   // Parses `text`; `source` names the file in error messages. Throws InputError.
   static Json Parse(const std::string& text, const std::string& source);
@@ -70,7 +74,6 @@ class Json {
 
  private:
   friend class JsonParser;
-  void DumpTo(std::string* out, int indent, int depth) const;
 
   Type type_ = Type::kNull;
   bool bool_ = false;

@@ -60,7 +60,10 @@ Output Streamed(const std::string& text, FeedFormat format, const FilterRequest&
   std::istream in(&pieces);
   std::ostringstream csv;
   const FilterSummary summary = FilterFeedStream(in, "feed", format, load, request, csv, stats);
-  return {csv.str(), FilterMetricsJson(summary, request).Dump()};
+  // `filter`'s writer of the metrics: the loaded path's FilterMetricsJson bytes.
+  std::ostringstream metrics;
+  WriteFilterMetricsJson(metrics, summary, request);
+  return {csv.str(), metrics.str()};
 }
 
 struct Feed {
