@@ -68,14 +68,14 @@ int RunFilterCommand() {
   }
   load_options.gap_s = FLAGS_gap_s;
   load_options.grid_per_track = grid_per_track;
-  // A flight or Cartesian CSV is read as a stream, a feed loaded (core/filter_stream.h).
+  // Every input is read as a stream (core/filter_stream.h, core/feed_stream.h).
   AtomicFile output(FLAGS_output);
   const FilterSummary summary =
       FilterInput(FLAGS_input, FLAGS_format, load_options, request, output.stream());
   std::unique_ptr<AtomicFile> metrics_file;
   if (!FLAGS_metrics.empty()) {
     metrics_file = std::make_unique<AtomicFile>(FLAGS_metrics);
-    metrics_file->stream() << FilterMetricsJson(summary, request).Dump();
+    WriteFilterMetricsJson(metrics_file->stream(), summary, request);
   }
   CommitAll({&output, metrics_file.get()});  // both or neither
   const int non_finite_resets = summary.events.non_finite_resets;

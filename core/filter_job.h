@@ -85,6 +85,16 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
 Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
                        const FilterRequest& request);
 FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& result);
+// One filtered track into the pooled figures: its rows added to *errors (the tracks in the
+// estimate CSV's order make the loaded and streamed sums the same), its messages and
+// events to *summary.
+void AddTrackToSummary(const CartesianTrack& track, const FilterRun& run,
+                       ErrorMetricsAccumulator* errors, FilterSummary* summary);
 Json FilterMetricsJson(const FilterSummary& summary, const FilterRequest& request);
+// Writes FilterMetricsJson(summary, request).Dump() to `out`, the estimated_noise entries
+// dumped one at a time instead of held as one document (about 2 kB per track: 40 MB for a
+// feed of 16,000 segments).
+void WriteFilterMetricsJson(std::ostream& out, const FilterSummary& summary,
+                            const FilterRequest& request);
 
 }  // namespace adsbtrack
