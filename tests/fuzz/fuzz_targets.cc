@@ -14,6 +14,8 @@
 
 #include "bench/gate/regression_gate.h"
 #include "core/errors.h"
+#include "core/feed_stream.h"
+#include "core/filter_job.h"
 #include "core/flight.h"
 #include "core/io/dataset_manifest.h"
 #include "core/io/flight_csv.h"
@@ -349,6 +351,49 @@ void FuzzLoadTracks(const std::uint8_t* data, std::size_t size) {
   });
 }
 
+void FuzzFeedStream(const std::uint8_t* data, std::size_t size) {
+  // Byte 0 picks the feed format (even: SBS-1, odd: OpenSky); the rest is the feed. The
+  // streamed `filter` and the loaded one must agree: both refuse it as bad input, or both
+  // write the same estimate CSV and metrics bytes.
+  if (size == 0) return;
+  const bool sbs = data[0] % 2 == 0;
+  const std::string text = Bytes(data + 1, size - 1);
+  FilterRequest request;
+  request.method = "imm";
+  std::string loaded_csv, loaded_metrics;
+  bool loaded_ok = false;
+  ExpectingInputErrors([&] {
+    const LoadedTracks inputs =
+        LoadTracksFromText(text, "feed", sbs ? "sbs" : "opensky", LoadOptions());
+    std::ostringstream csv;
+    const FilterResult result = FilterTracks(inputs, request, csv);
+    loaded_metrics = FilterMetricsJson(inputs, result, request).Dump();
+    loaded_csv = csv.str();
+    loaded_ok = true;
+  });
+  std::string streamed_csv, streamed_metrics;
+  bool streamed_ok = false;
+  ExpectingInputErrors([&] {
+    std::istringstream in(text);
+    std::ostringstream csv;
+    const FilterSummary summary =
+        FilterFeedStream(in, "feed", sbs ? FeedFormat::kSbs : FeedFormat::kOpenSky,
+                         LoadOptions(), request, csv);
+    std::ostringstream metrics;
+    WriteFilterMetricsJson(metrics, summary, request);
+    streamed_csv = csv.str();
+    streamed_metrics = metrics.str();
+    streamed_ok = true;
+  });
+  if (loaded_ok != streamed_ok) {
+    Violation(std::string("the streamed feed filter ") + (streamed_ok ? "accepts" : "refuses") +
+              " a feed the loaded one " + (loaded_ok ? "accepts" : "refuses"));
+  }
+  if (loaded_ok && (loaded_csv != streamed_csv || loaded_metrics != streamed_metrics)) {
+    Violation("the streamed feed filter's bytes differ from the loaded one's");
+  }
+}
+
 void FuzzResultsJson(const std::uint8_t* data, std::size_t size) {
   ExpectingInputErrors([&] {
     // The gate reads the document as results, as baseline and as repeat: after validation
@@ -446,7 +491,7 @@ const std::vector<FuzzTarget>& FuzzTargets() {
       {"params_json", &FuzzParamsJson}, {"dataset_manifest", &FuzzDatasetManifest},
       {"model_file", &FuzzModelFile},   {"load_tracks", &FuzzLoadTracks},
       {"results_json", &FuzzResultsJson}, {"axis_ticks", &FuzzAxisTicks},
-      {"line_splitter", &FuzzLineSplitter},
+      {"line_splitter", &FuzzLineSplitter}, {"feed_stream", &FuzzFeedStream},
   };
   return kTargets;
 }

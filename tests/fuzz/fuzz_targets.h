@@ -48,6 +48,9 @@ void FuzzAxisTicks(const std::uint8_t* data, std::size_t size);      // plots/ti
 // core/live/line_splitter.h (adsbtrack track's lines out of socket reads): any cut of the
 // chunks gives the same lines and rejects as one chunk; no line over the limit.
 void FuzzLineSplitter(const std::uint8_t* data, std::size_t size);
+// core/feed_stream.h against the loaded path (LoadTracksFromText + FilterTracks): both
+// refuse the feed, or both give the same estimate CSV and metrics bytes.
+void FuzzFeedStream(const std::uint8_t* data, std::size_t size);
 
 // Every target, in a fixed order.
 const std::vector<FuzzTarget>& FuzzTargets();
