@@ -29,6 +29,7 @@
 #include "core/noise_parameters.h"
 #include "core/rnn/model_file.h"
 #include "core/track_filter.h"
+#include "plots/estimate_figures.h"
 #include "plots/ticks.h"
 
 namespace adsbtrack::fuzz {
@@ -394,6 +395,20 @@ void FuzzFeedStream(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+void FuzzEstimateFigures(const std::uint8_t* data, std::size_t size) {
+  // `plot --estimates` on any bytes as the estimate CSV: it draws every figure of at most
+  // two tracks (rendered in memory, never written) or refuses the file as bad input.
+  const std::string path = ScratchFile("estimates.csv", data, size);
+  ExpectingInputErrors([&] {
+    plots::EstimateFigureRequest request;
+    request.estimates_path = path;
+    request.max_tracks = 2;
+    for (const auto& [name, png] : plots::RenderEstimateFigures(request)) {
+      if (png.size() < 8 || png.compare(1, 3, "PNG") != 0) Violation(name + " is not a PNG");
+    }
+  });
+}
+
 void FuzzResultsJson(const std::uint8_t* data, std::size_t size) {
   ExpectingInputErrors([&] {
     // The gate reads the document as results, as baseline and as repeat: after validation
@@ -492,6 +507,7 @@ const std::vector<FuzzTarget>& FuzzTargets() {
       {"model_file", &FuzzModelFile},   {"load_tracks", &FuzzLoadTracks},
       {"results_json", &FuzzResultsJson}, {"axis_ticks", &FuzzAxisTicks},
       {"line_splitter", &FuzzLineSplitter}, {"feed_stream", &FuzzFeedStream},
+      {"estimate_figures", &FuzzEstimateFigures},
   };
   return kTargets;
 }

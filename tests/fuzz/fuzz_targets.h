@@ -51,6 +51,8 @@ void FuzzLineSplitter(const std::uint8_t* data, std::size_t size);
 // core/feed_stream.h against the loaded path (LoadTracksFromText + FilterTracks): both
 // refuse the feed, or both give the same estimate CSV and metrics bytes.
 void FuzzFeedStream(const std::uint8_t* data, std::size_t size);
+// plots/estimate_figures.h (`plot --estimates`): any estimate CSV is drawn or refused.
+void FuzzEstimateFigures(const std::uint8_t* data, std::size_t size);
 
 // Every target, in a fixed order.
 const std::vector<FuzzTarget>& FuzzTargets();
