@@ -35,9 +35,7 @@ class AircraftTable {
 namespace {
 
 // The raw method's stand-in provider: the stepper is not run, the observation is the row.
-struct RawObservation {
-  static constexpr bool kReportsSigmas = false;
-};
+struct RawObservation {};
 
 template <class Provider, class MakeProvider>
 class AircraftTableOf : public AircraftTable {
