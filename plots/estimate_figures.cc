@@ -20,7 +20,6 @@ namespace adsbtrack {
 namespace plots {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kGridAgreement_m = 1.0;  // raw grid vs estimate grid, see the header
 
 const char* const kNumericColumns[] = {
