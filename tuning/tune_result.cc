@@ -42,9 +42,6 @@ Json TuneResultToJson(const TuneResult& result) {
 
 std::vector<std::string> SigmasAtBounds(const NoiseParameters<double>& noise,
                                         const LogSigmaBounds& bounds) {
-  static const char* const kNames[kThetaSize] = {
-      "sigma_vw_x", "sigma_vw_y", "sigma_vw_z", "sigma_jw_x", "sigma_jw_y", "sigma_jw_z",
-      "r_sigma_x",  "r_sigma_y",  "r_sigma_z",  "r_sigma_vx", "r_sigma_vy", "r_sigma_vz"};
   const LogSigmaVector log_sigma = ToLogSigma(noise);
   std::vector<std::string> names;
   for (int i = 0; i < kThetaSize; ++i) {
@@ -52,7 +49,7 @@ std::vector<std::string> SigmasAtBounds(const NoiseParameters<double>& noise,
     const bool upper = log_sigma(i) >= bounds.upper(i) - kAtBoundLogTolerance;
     if (!lower && !upper) continue;
     std::ostringstream name;
-    name << kNames[i] << " (" << (lower ? "lower, " : "upper, ")
+    name << ThetaColumnNames()[static_cast<size_t>(i)] << " (" << (lower ? "lower, " : "upper, ")
          << std::exp(lower ? bounds.lower(i) : bounds.upper(i)) << ")";
     names.push_back(name.str());
   }

@@ -92,7 +92,7 @@ struct TuneResult {
   std::vector<std::string> at_bounds;
 };
 
-// The names (NoiseParameters' flat order: sigma_vw_x .. r_sigma_vz) and side of the sigmas
+// The names (ThetaColumnNames: sigma_vw_x .. r_sigma_vz_mps) and side of the sigmas
 // within kAtBoundLogTolerance (0.1 %) of a bound, e.g. "sigma_jw_z (lower, 0.0001)".
 inline constexpr double kAtBoundLogTolerance = 1e-3;
 std::vector<std::string> SigmasAtBounds(const NoiseParameters<double>& noise,

@@ -69,7 +69,7 @@ TEST(SigmasAtBounds, NamesTheSigmasOnABoundWithTheirSide) {
   const std::vector<std::string> names = SigmasAtBounds(noise, DefaultLogSigmaBounds());
   ASSERT_EQ(names.size(), 2u);
   EXPECT_EQ(names[0], "sigma_jw_z (lower, 0.0001)");
-  EXPECT_EQ(names[1], "r_sigma_x (upper, 1000)");
+  EXPECT_EQ(names[1], "r_sigma_x_m (upper, 1000)");
 }
 
 TEST(LikelihoodFit, RecoversKnownObservationNoise) {
