@@ -64,6 +64,13 @@ void ValidateFeedReadOptions(const FeedReadOptions& options) {
   }
 }
 
+FeedReport& StartFeedReport(const std::string& name, FeedReport* report, FeedReport* local) {
+  FeedReport& r = report != nullptr ? *report : *local;
+  r = FeedReport();
+  r.source = name;
+  return r;
+}
+
 namespace {
 
 // `what` quotes the input's own bytes: control and non-ASCII bytes are written as \xNN so

@@ -99,6 +99,9 @@ struct FeedReadOptions {
 // Checks the options; throws UsageError naming the bad one.
 void ValidateFeedReadOptions(const FeedReadOptions& options);
 
+// The report a reader fills: *report when given, else *local; emptied and named `name`.
+FeedReport& StartFeedReport(const std::string& name, FeedReport* report, FeedReport* local);
+
 // Counts skipped rows into a FeedReport and prints the capped per-line warnings as
 // `file:line: field: reason` (InputError::Format).
 class SkipRecorder {

@@ -182,10 +182,7 @@ void LogAndCheckSegments(const std::string& name, const FeedReport& r, bool empt
 FeedReport& ResetReport(const std::string& name, const OpenSkyReadOptions& options,
                         FeedReport* report, FeedReport* local) {
   ValidateFeedReadOptions(options.feed);
-  FeedReport& r = report != nullptr ? *report : *local;
-  r = FeedReport();
-  r.source = name;
-  return r;
+  return StartFeedReport(name, report, local);
 }
 
 }  // namespace

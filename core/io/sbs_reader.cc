@@ -52,10 +52,7 @@ void LogAndCheckSegments(const std::string& name, const FeedReport& r, bool empt
 FeedReport& ResetReport(const std::string& name, const SbsReadOptions& options,
                         FeedReport* report, FeedReport* local) {
   ValidateSbsReadOptions(options);
-  FeedReport& r = report != nullptr ? *report : *local;
-  r = FeedReport();
-  r.source = name;
-  return r;
+  return StartFeedReport(name, report, local);
 }
 
 }  // namespace
