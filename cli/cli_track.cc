@@ -81,6 +81,9 @@ int RunTrackCommand() {
   loop.input_fd = FLAGS_connect.empty() ? STDIN_FILENO : -1;
   loop.max_reconnects = FLAGS_max_reconnects;
   loop.status_interval_s = FLAGS_status_every_s;
+  // Built before the output is opened: a model or method it refuses leaves no file behind.
+  std::string out;
+  LiveTracker tracker(options, FLAGS_connect.empty() ? "stdin" : FLAGS_connect, &out);
   // A live output is a stream (tail -f, a pipe): written as it grows, not renamed at the end.
   int output_fd = STDOUT_FILENO;
   if (FLAGS_output != "-") {
@@ -93,8 +96,6 @@ int RunTrackCommand() {
   signal(SIGPIPE, SIG_IGN);  // a closed reader is EPIPE from write(2): an error, not a kill
   loop.stop_fd = BlockStopSignals();
 
-  std::string out;
-  LiveTracker tracker(options, FLAGS_connect.empty() ? "stdin" : FLAGS_connect, &out);
   const FeedLoopResult result = RunFeedLoop(loop, &tracker);
   if (output_fd != STDOUT_FILENO && close(output_fd) != 0) {
     throw std::runtime_error("cannot close " + FLAGS_output + ": " + std::strerror(errno));

@@ -24,6 +24,7 @@
 #include "core/io/params_json.h"
 #include "core/rnn/model_file.h"
 #include "core/rnn/rnn_noise_provider.h"
+#include "core/rnn/track_scaling.h"
 #include "tuning/oracle.h"
 #include "tuning/rnn_trainer.h"
 
@@ -36,6 +37,11 @@ DEFINE_string(features, "paper",
 DEFINE_int32(hidden, 128, "train: LSTM hidden size");
 DEFINE_int32(window, 3, "train: sliding window tau (measurements per sigma update)");
 DEFINE_double(sigma_factor, 10.0, "train: each sigma ranges over base/factor .. base*factor");
+DEFINE_string(sigma_base, "model",
+              "train: where each flight's sigmas are centred: model (the empirical parameters, "
+              "the paper) | track (each track's own noise estimate, as filter's default, with "
+              "scale-free inputs; no joint fit, --params gives only the IMM settings; "
+              "core/rnn/track_scaling.h)");
 DEFINE_int32(chunk_windows, 8,
              "train: windows per Adam step (the mini-batch's flights in lockstep)");
 DEFINE_int32(batch_flights, 0,
@@ -72,6 +78,11 @@ void ValidateFlags() {
   RequireFlagInRange("hidden", FLAGS_hidden, 1, 4096);
   RequireFlagInRange("window", FLAGS_window, 1, 1000);
   RequireFlagInRange("sigma_factor", FLAGS_sigma_factor, 1.0, 1e6);
+  try {
+    rnn::ParseSigmaBase(FLAGS_sigma_base);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("--sigma_base: ") + error.what());
+  }
   RequireFlagInRange("chunk_windows", FLAGS_chunk_windows, 1, 100000);
   RequireFlagInRange("horizon_windows", FLAGS_horizon_windows, 1, 10000);
   RequireFlagInRange("max_gradient_norm", FLAGS_max_gradient_norm, -1e300, 1e300);
@@ -126,11 +137,16 @@ int RunTrainCommand() {
 
   RunOptions run;
   run.gap_s = FLAGS_gap_s;
+  const rnn::SigmaBase sigma_base = rnn::ParseSigmaBase(FLAGS_sigma_base);
   ImmParameters empirical;
   Json empirical_source;
   if (!FLAGS_params.empty()) {
     empirical = ReadImmParameters(FLAGS_params);
     empirical_source = Json(FLAGS_params);
+  } else if (sigma_base == rnn::SigmaBase::kTrack) {
+    // Every flight is centred on its own noise estimate: no joint fit is needed, and the
+    // defaults' sigmas are only the nominal base written to the model.
+    empirical_source = Json("defaults (--sigma_base=track: each track's own noise estimate)");
   } else {
     LOG(INFO) << "train: no --params; joint fit of the empirical parameters over the "
               << train.size() << " training flight(s)";
@@ -152,6 +168,7 @@ int RunTrainCommand() {
   options.learning_rate = FLAGS_lr;
   options.l1_lambda = FLAGS_l1;
   options.sigma_factor = FLAGS_sigma_factor;
+  options.sigma_base = sigma_base;
   options.chunk_windows = FLAGS_chunk_windows;
   options.batch_flights = FLAGS_batch_flights;
   options.horizon_windows = FLAGS_horizon_windows;
@@ -164,6 +181,7 @@ int RunTrainCommand() {
             << options.epochs << " epochs, lr " << options.learning_rate << ", l1 "
             << options.l1_lambda << ", seed " << options.seed << ", hidden "
             << options.shape.hidden << ", features " << rnn::FeatureSetName(options.features)
+            << ", sigma base " << rnn::SigmaBaseName(options.sigma_base)
             << ", batch " << (options.batch_flights > 0 ? std::to_string(options.batch_flights)
                                                         : std::string("all"))
             << " flight(s), horizon "

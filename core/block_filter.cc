@@ -12,6 +12,7 @@
 #include "core/isa/imm_dispatch.h"
 #include "core/isa/imm_module.h"
 #include "core/rnn/rnn_noise_provider.h"
+#include "core/rnn/track_scaling.h"
 
 namespace adsbtrack {
 namespace {
@@ -122,10 +123,15 @@ std::unique_ptr<BlockFilter> MakeBlockFilter(const FilterRequest& request,
   const std::string& method = request.method;
   if (method == "raw") return std::make_unique<RawBlockFilter>();
   if (method == "rnn") {  // as FilterOneTrack: the model carries its sigmas and settings
+    // A track-centred model's base is params.noise, the head's estimate (EstimatesTrackNoise).
     const rnn::RnnModel& model = *request.model;
+    const rnn::FeatureSet features = rnn::ModelFeatureSet(model, request.model_source);
+    const rnn::TrackScaling scaling = rnn::ScalingFor(
+        model, features, rnn::ModelSigmaBase(model, request.model_source), params.noise);
     return std::make_unique<ProviderBlockFilter<rnn::RnnNoiseProvider>>(
-        rnn::TrainedImmSettings(model, request.model_source), request.run, model,
-        rnn::ModelFeatureSet(model, request.model_source));
+        rnn::TrainedImmSettings(model, request.model_source), request.run, model, features,
+        std::make_shared<const rnn::NetworkWeightsF>(rnn::CastToFloat(model.weights)),
+        scaling.base, scaling.mapping, scaling.normalisation);
   }
   if (method == "adaptive") {
     return std::make_unique<ProviderBlockFilter<AdaptiveObservationNoise>>(

@@ -10,6 +10,7 @@
 #include "core/kf6d.h"
 #include "core/metrics.h"
 #include "core/rnn/rnn_noise_provider.h"
+#include "core/rnn/track_scaling.h"
 #include "core/track_smoother.h"
 
 namespace adsbtrack {
@@ -33,8 +34,12 @@ isa::Isa FilterOneTrack(const FilterRequest& request, const CartesianTrack& trac
   } else if (method == "kf6d-smoother") {
     RunKf6dSmoother(track, run, progress);
   } else if (method == "rnn") {  // the model carries its base sigmas and IMM settings
+    // A track-centred model's base is params.noise, the track's estimate (EstimatesTrackNoise).
     const rnn::RnnModel& model = *request.model;
-    rnn::RunRnnFilter(track, model, rnn::ModelFeatureSet(model, request.model_source),
+    const rnn::FeatureSet features = rnn::ModelFeatureSet(model, request.model_source);
+    const rnn::TrackScaling scaling = rnn::ScalingFor(
+        model, features, rnn::ModelSigmaBase(model, request.model_source), params.noise);
+    rnn::RunRnnFilter(track, model, features, scaling,
                       rnn::TrainedImmSettings(model, request.model_source), request.run, run,
                       progress);
   } else if (method == "adaptive") {
@@ -55,6 +60,10 @@ isa::Isa FilterOneTrack(const FilterRequest& request, const CartesianTrack& trac
 }
 
 bool EstimatesTrackNoise(const FilterRequest& request) {
+  if (request.method == "rnn") {
+    return request.model != nullptr &&
+           rnn::ModelSigmaBase(*request.model, request.model_source) == rnn::SigmaBase::kTrack;
+  }
   return !request.params && request.noise_estimate &&
          (request.method == "imm" || request.method == "adaptive");
 }
@@ -179,7 +188,10 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
     json.Set("parameters", Json(request.params_source.empty() ? std::string("given")
                                                               : request.params_source));
   } else if (EstimatesTrackNoise(request)) {
-    json.Set("parameters", Json("estimated from each track (core/track_noise_estimate.h)"));
+    json.Set("parameters",
+             Json(request.method == "rnn"
+                      ? "the network's factors on each track's estimate (core/rnn/track_scaling.h)"
+                      : "estimated from each track (core/track_noise_estimate.h)"));
     Json per_track = Json::Array();
     if (with_estimates) {
       for (const TrackNoiseEstimate& estimate : summary.estimates) {

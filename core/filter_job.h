@@ -67,8 +67,9 @@ void ValidateFilterMethod(const std::string& method);
 // other than imm and adaptive.
 void ValidateFilterRequest(const FilterRequest& request);
 
-// Whether the request estimates each track's noise (no parameters, imm or adaptive, and
-// noise_estimate).
+// Whether the request estimates each track's noise: no parameters, imm or adaptive, and
+// noise_estimate; or rnn with a model centred on the track (training.sigma_base "track",
+// core/rnn/track_scaling.h), whose base is that estimate.
 bool EstimatesTrackNoise(const FilterRequest& request);
 
 // One track with the request's method into *run (RowProgress as RunImm's); returns the

@@ -11,5 +11,6 @@ adsbtrack_add_test(rnn_train_gradient_test SOURCES rnn/rnn_train_gradient_test.c
                    LIBS adsbtrack_tuning)
 adsbtrack_add_test(rnn_train_run_test SOURCES rnn/rnn_train_run_test.cc LIBS adsbtrack_tuning)
 adsbtrack_add_test(rnn_features_test SOURCES rnn/rnn_features_test.cc LIBS adsbtrack_tuning)
+adsbtrack_add_test(rnn_track_scaling_test SOURCES rnn/track_scaling_test.cc LIBS adsbtrack_tuning)
 adsbtrack_add_test(rnn_train_cli_test SOURCES rnn/rnn_train_cli_test.cc LIBS adsbtrack_tuning)
 add_dependencies(rnn_train_cli_test adsbtrack)

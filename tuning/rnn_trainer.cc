@@ -18,6 +18,7 @@
 
 #include "core/io/params_json.h"
 #include "core/metrics.h"
+#include "core/track_noise_estimate.h"
 #include "tuning/adam.h"
 #include "tuning/filter_pass.h"
 
@@ -201,10 +202,12 @@ class FeatureRecorder {
  public:
   static constexpr bool kReportsSigmas = false;
 
+  // Each feature is divided by `scale` (rnn::FeatureScale; ones for a model-based base).
   FeatureRecorder(const NoiseParameters<double>& noise, rnn::FeatureSet features,
-                  Eigen::VectorXd* sum, Eigen::VectorXd* sum_sq, double* n)
-      : noise_(noise), features_(features), sum_(sum), sum_sq_(sum_sq), n_(n),
-        feature_(rnn::FeatureDimension(features)) {}
+                  const Eigen::VectorXd& scale, Eigen::VectorXd* sum, Eigen::VectorXd* sum_sq,
+                  double* n)
+      : noise_(noise), features_(features), inverse_scale_(scale.cwiseInverse()), sum_(sum),
+        sum_sq_(sum_sq), n_(n), feature_(rnn::FeatureDimension(features)) {}
 
   const NoiseParameters<double>& NoiseFor(size_t, const CartesianSample&) const { return noise_; }
   void Observe(size_t, const CartesianSample& sample, const ImmFilter<double>& filter) {
@@ -212,6 +215,7 @@ class FeatureRecorder {
     previous_t_s_ = sample.t_s;
     ++steps_;
     rnn::ComputeFeatures(features_, sample.obs, dt_s, filter, &feature_);
+    feature_ = feature_.cwiseProduct(inverse_scale_);
     *sum_ += feature_;
     *sum_sq_ += feature_.cwiseProduct(feature_);
     *n_ += 1.0;
@@ -221,6 +225,7 @@ class FeatureRecorder {
  private:
   NoiseParameters<double> noise_;
   rnn::FeatureSet features_;
+  Eigen::VectorXd inverse_scale_;
   Eigen::VectorXd* sum_;
   Eigen::VectorXd* sum_sq_;
   double* n_;
@@ -312,14 +317,23 @@ bool RestartsAt(const CartesianTrack& track, size_t k, int consecutive_gated,
 rnn::InputNormalisation ComputeNormalisation(const std::vector<CartesianTrack>& tracks,
                                              const ImmParameters& empirical,
                                              rnn::FeatureSet features,
-                                             const RunOptions& options) {
+                                             const RunOptions& options,
+                                             rnn::SigmaBase sigma_base) {
   const int dim = rnn::FeatureDimension(features);
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(dim);
   Eigen::VectorXd sum_sq = Eigen::VectorXd::Zero(dim);
   double n = 0.0;
   for (const CartesianTrack& track : tracks) {
-    FeatureRecorder recorder(empirical.noise, features, &sum, &sum_sq, &n);
-    RunImm(track, empirical.settings, options, &recorder);
+    if (sigma_base == rnn::SigmaBase::kModel) {
+      FeatureRecorder recorder(empirical.noise, features, Eigen::VectorXd::Ones(dim), &sum,
+                               &sum_sq, &n);
+      RunImm(track, empirical.settings, options, &recorder);
+    } else {
+      const NoiseParameters<double> base = EstimateTrackNoise(track).noise;
+      FeatureRecorder recorder(base, features, rnn::FeatureScale(features, base.r_sigma), &sum,
+                               &sum_sq, &n);
+      RunImm(track, empirical.settings, options, &recorder);
+    }
   }
   rnn::InputNormalisation normalisation;
   normalisation.mean = Eigen::VectorXd::Zero(dim);
@@ -519,16 +533,24 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
   RnnTrainingResult result;
   rnn::RnnModel& model = result.model;
   model.window = options.window;
-  model.normalisation = ComputeNormalisation(train, empirical, options.features, options.run);
+  model.normalisation = ComputeNormalisation(train, empirical, options.features, options.run,
+                                             options.sigma_base);
   model.sigma_mapping = rnn::SigmaMapping::WithFactor(empirical.noise.Flat(), options.sigma_factor);
   model.weights = rnn::InitialiseWeights(shape, options.seed);
   model.training = Json::Object();
   model.training.Set("features", Json(rnn::FeatureSetName(options.features)));
+  model.training.Set("sigma_base", Json(rnn::SigmaBaseName(options.sigma_base)));
   model.training.Set("imm_settings", ImmParametersToJson(empirical));
 
   const ImmSettings& settings = empirical.settings;
-  const rnn::SigmaMapping& mapping = model.sigma_mapping;
-  const rnn::InputNormalisation& normalisation = model.normalisation;
+  // Each training flight's base, mapping and normalisation (the model's own, or centred on
+  // the flight's noise estimate: core/rnn/track_scaling.h).
+  std::vector<rnn::TrackScaling> scalings;
+  scalings.reserve(train.size());
+  for (const CartesianTrack& track : train) {
+    scalings.push_back(
+        rnn::ScalingForTrack(model, options.features, options.sigma_base, track));
+  }
   const int parameter_count = rnn::ParameterCount(shape);
   const int flights = static_cast<int>(train.size());
 
@@ -598,10 +620,11 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
               FlightProgress& p = progress[static_cast<size_t>(m)];
               p.loss_sum = 0.0;
               p.loss_count = 0;
-              AdvanceFlight(train[static_cast<size_t>(members[static_cast<size_t>(m)])], weights,
-                            mapping, settings, empirical.noise, normalisation, options.features,
-                            options.window, options.run, chunk, &p, flight_gradient,
-                            gradient_options);
+              const size_t f = static_cast<size_t>(members[static_cast<size_t>(m)]);
+              const rnn::TrackScaling& scaling = scalings[f];
+              AdvanceFlight(train[f], weights, scaling.mapping, settings, scaling.base,
+                            scaling.normalisation, options.features, options.window,
+                            options.run, chunk, &p, flight_gradient, gradient_options);
             },
             [&](int m, const Eigen::VectorXd& flight_gradient) {
               const FlightProgress& p = progress[static_cast<size_t>(m)];
@@ -661,6 +684,7 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
   training.Set("l1", Json(options.l1_lambda));
   training.Set("seed", Json(static_cast<unsigned long>(options.seed)));
   training.Set("sigma_factor", Json(options.sigma_factor));
+  training.Set("sigma_base", Json(rnn::SigmaBaseName(options.sigma_base)));
   training.Set("chunk_windows", Json(options.chunk_windows));
   training.Set("batch_flights", Json(options.batch_flights));
   training.Set("training_steps", Json(static_cast<double>(total_steps)));
@@ -705,11 +729,11 @@ std::vector<Vector6d> TrainingForwardEstimates(const CartesianTrack& track,
   std::vector<Vector6d> estimates;
   FlightProgress p;
   p.estimates = &estimates;
-  const NoiseParameters<double> base =
-      NoiseParameters<double>::FromFlat(model.sigma_mapping.base_sigma);
-  AdvanceFlight(track, model.weights, model.sigma_mapping, empirical.settings, base,
-                model.normalisation, features, model.window, options, track.samples.size(), &p,
-                nullptr, GradientOptions());
+  const rnn::TrackScaling scaling =
+      rnn::ScalingForTrack(model, features, rnn::ModelSigmaBase(model, "model"), track);
+  AdvanceFlight(track, model.weights, scaling.mapping, empirical.settings, scaling.base,
+                scaling.normalisation, features, model.window, options, track.samples.size(),
+                &p, nullptr, GradientOptions());
   return estimates;
 }
 
@@ -718,11 +742,12 @@ double MeanWindowLoss(const std::vector<CartesianTrack>& tracks, const rnn::RnnM
                       const RunOptions& options) {
   double sum = 0.0;
   int count = 0;
-  const NoiseParameters<double> base = NoiseParameters<double>::FromFlat(model.sigma_mapping.base_sigma);
+  const rnn::SigmaBase sigma_base = rnn::ModelSigmaBase(model, "model");
   for (const CartesianTrack& track : tracks) {
     FlightProgress p;
-    AdvanceFlight(track, model.weights, model.sigma_mapping, empirical.settings, base,
-                  model.normalisation, features, model.window, options, track.samples.size(),
+    const rnn::TrackScaling scaling = rnn::ScalingForTrack(model, features, sigma_base, track);
+    AdvanceFlight(track, model.weights, scaling.mapping, empirical.settings, scaling.base,
+                  scaling.normalisation, features, model.window, options, track.samples.size(),
                   &p, nullptr, GradientOptions());
     sum += p.loss_sum;
     count += p.loss_count;

@@ -73,6 +73,11 @@
 // Normalisation: mean and standard deviation of the features over all samples of the
 // training flights filtered with the empirical parameters (std < 1e-9 is replaced by 1).
 //
+// Sigma base (RnnTrainerOptions::sigma_base, core/rnn/track_scaling.h): with kTrack every
+// flight's base sigmas are its own noise estimate instead of `empirical`'s noise (which then
+// only gives the IMM settings), and its features are divided by its observation sigmas, in
+// the normalisation statistics, the windows and validation alike.
+//
 // Validation after each epoch (and before the first, epoch 0 = the untrained network): the
 // inference provider itself (RunRnnFilter) over the validation flights; pooled total RMSE
 // (the paper's figure, core/metrics.h) and 3-D MAE. The model kept is the one with the
@@ -98,6 +103,7 @@
 #include "core/rnn/network.h"
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/rnn/sigma_mapping.h"
+#include "core/rnn/track_scaling.h"
 #include "core/track_filter.h"
 #include "tuning/rnn_backward.h"
 
@@ -114,6 +120,9 @@ struct RnnTrainerOptions {
   double learning_rate = 3e-4;
   double l1_lambda = 1e-6;
   double sigma_factor = rnn::kDefaultSigmaFactor;
+  // kModel: every flight centred on `empirical` (the paper); kTrack: each flight on its own
+  // noise estimate, with scale-free inputs (core/rnn/track_scaling.h).
+  rnn::SigmaBase sigma_base = rnn::SigmaBase::kModel;
   int chunk_windows = 8;          // windows per Adam step
   int batch_flights = 0;          // flights per mini-batch; 0: all training flights
   int horizon_windows = 2;        // H: windows of loss per sigma_w (1 = paper's truncation)
@@ -168,11 +177,13 @@ std::vector<Vector6d> TrainingForwardEstimates(const CartesianTrack& track,
                                                rnn::FeatureSet features,
                                                const RunOptions& options);
 
-// Feature statistics of `tracks` filtered with `empirical` (see above).
+// Feature statistics of `tracks` filtered with `empirical` (see above); with kTrack, each
+// track filtered with its own noise estimate and its features divided by rnn::FeatureScale.
 rnn::InputNormalisation ComputeNormalisation(const std::vector<CartesianTrack>& tracks,
                                              const ImmParameters& empirical,
                                              rnn::FeatureSet features,
-                                             const RunOptions& options);
+                                             const RunOptions& options,
+                                             rnn::SigmaBase sigma_base = rnn::SigmaBase::kModel);
 
 // Where a flight's run stands between windows: the next sample, and the count of
 // consecutive fully gated messages (RunImm's divergence rule).

@@ -15,6 +15,7 @@
 #include "core/rnn/network.h"
 #include "core/online_track_noise.h"
 #include "core/rnn/rnn_noise_provider.h"
+#include "core/rnn/track_scaling.h"
 #include "core/track_builder.h"
 
 namespace adsbtrack {
@@ -200,6 +201,14 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
   } else if (m == "rnn") {
     const rnn::RnnModel& model = *options_.model;
     const rnn::FeatureSet features = rnn::ModelFeatureSet(model, options_.model_source);
+    if (rnn::ModelSigmaBase(model, options_.model_source) == rnn::SigmaBase::kTrack) {
+      // Its base is a spread over the whole track (core/rnn/track_scaling.h), which a live
+      // aircraft does not have yet.
+      throw InputError(options_.model_source, 0, "training.sigma_base",
+                       "a model centred on the track's noise estimate (\"track\") needs the "
+                       "whole track: run it with `filter`, or train one with "
+                       "--sigma_base=model for `track`");
+    }
     // One float copy of the weights for every aircraft (hidden 128: about 280 KB each).
     std::shared_ptr<const rnn::NetworkWeightsF> weights =
         std::make_shared<const rnn::NetworkWeightsF>(rnn::CastToFloat(model.weights));

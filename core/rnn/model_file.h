@@ -11,7 +11,9 @@
 //                "fc_w": [[H] x F], "fc_b": [F], "prelu_slope": [F],
 //                "head_qcv_w": [[F] x 3], "head_qcv_b": [3], "head_qcj_w": [[F] x 3],
 //                "head_qcj_b": [3], "head_r_w": [[F] x 6], "head_r_b": [6]},
-//    "training": {free-form: epochs, lr, seed, l1, dataset, flights, losses, ...},
+//    "training": {free-form: epochs, lr, seed, l1, dataset, flights, losses, ...; read back:
+//                 "features" (rnn_noise_provider.h), "imm_settings", and "sigma_base"
+//                 (track_scaling.h: "model" when absent, "track": base_sigma is only nominal)},
 //    "git_revision": "..."}
 //
 // Matrices are nested arrays, one inner array per row (row-major). Every key above is

@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/io/params_json.h"
+#include "core/rnn/track_scaling.h"
 
 namespace adsbtrack::rnn {
 
@@ -88,13 +89,22 @@ RnnNoiseProvider::RnnNoiseProvider(const RnnModel& model, FeatureSet features)
 
 RnnNoiseProvider::RnnNoiseProvider(const RnnModel& model, FeatureSet features,
                                    std::shared_ptr<const NetworkWeightsF> weights)
+    : RnnNoiseProvider(model, features, std::move(weights),
+                       NoiseParameters<double>::FromFlat(model.sigma_mapping.base_sigma),
+                       model.sigma_mapping, model.normalisation) {}
+
+RnnNoiseProvider::RnnNoiseProvider(const RnnModel& model, FeatureSet features,
+                                   std::shared_ptr<const NetworkWeightsF> weights,
+                                   const NoiseParameters<double>& base,
+                                   const SigmaMapping& mapping,
+                                   const InputNormalisation& normalisation)
     : weights_(std::move(weights)),
-      mapping_(model.sigma_mapping),
+      mapping_(mapping),
       window_(model.window),
       features_(features),
-      mean_(model.normalisation.mean),
-      inverse_std_(model.normalisation.std.cwiseInverse()),
-      base_noise_(NoiseParameters<double>::FromFlat(model.sigma_mapping.base_sigma)),
+      mean_(normalisation.mean),
+      inverse_std_(normalisation.std.cwiseInverse()),
+      base_noise_(base),
       noise_(base_noise_) {
   const int input_dim = model.weights.shape.input_dim;
   if (FeatureDimension(features) != input_dim) {
@@ -136,7 +146,17 @@ void RnnNoiseProvider::Observe(size_t, const CartesianSample& sample,
 void RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
                   const ImmSettings& settings, const RunOptions& options, FilterRun* run,
                   RowProgress* progress) {
-  RnnNoiseProvider provider(model, features);
+  RunRnnFilter(track, model, features,
+               ScalingForTrack(model, features, ModelSigmaBase(model, "model"), track), settings,
+               options, run, progress);
+}
+
+void RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
+                  const TrackScaling& scaling, const ImmSettings& settings,
+                  const RunOptions& options, FilterRun* run, RowProgress* progress) {
+  RnnNoiseProvider provider(model, features,
+                            std::make_shared<const NetworkWeightsF>(CastToFloat(model.weights)),
+                            scaling.base, scaling.mapping, scaling.normalisation);
   RunImm(track, settings, options, &provider, run, progress);
 }
 

@@ -155,6 +155,12 @@ class RnnNoiseProvider {
   // many providers: the live tracker's one per aircraft holds only its own LSTM state.
   RnnNoiseProvider(const RnnModel& model, FeatureSet features,
                    std::shared_ptr<const NetworkWeightsF> weights);
+  // The same centred on one track's base and normalisation (track_scaling.h) instead of the
+  // model's own: what a model with training.sigma_base "track" runs with.
+  RnnNoiseProvider(const RnnModel& model, FeatureSet features,
+                   std::shared_ptr<const NetworkWeightsF> weights,
+                   const NoiseParameters<double>& base, const SigmaMapping& mapping,
+                   const InputNormalisation& normalisation);
 
   const NoiseParameters<double>& NoiseFor(size_t, const CartesianSample&) const {
     return noise_;
@@ -183,11 +189,18 @@ class RnnNoiseProvider {
 };
 
 // The RNN-enhanced IMM-KF over one track (filter --method=rnn); `run` and `progress` as
-// RunImm's (core/track_filter.h).
+// RunImm's (core/track_filter.h). A model whose training.sigma_base is "track" is centred on
+// the track's own noise estimate (core/rnn/track_scaling.h).
 void RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
                   const ImmSettings& settings, const RunOptions& options, FilterRun* run,
                   RowProgress* progress = nullptr);
 FilterRun RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
                        const ImmSettings& settings, const RunOptions& options);
+
+struct TrackScaling;  // core/rnn/track_scaling.h
+// The same centred on `scaling` (ScalingFor) instead of the track's own estimate.
+void RunRnnFilter(const CartesianTrack& track, const RnnModel& model, FeatureSet features,
+                  const TrackScaling& scaling, const ImmSettings& settings,
+                  const RunOptions& options, FilterRun* run, RowProgress* progress = nullptr);
 
 }  // namespace adsbtrack::rnn

@@ -14,6 +14,8 @@
 #include "core/filter_stream.h"
 #include "core/io/flight_csv.h"
 #include "core/io/load_tracks.h"
+#include "core/rnn/model_file.h"
+#include "core/rnn/network.h"
 #include "tests/support/filter_outputs.h"
 
 namespace adsbtrack {
@@ -87,6 +89,34 @@ TEST(FilterStream, GivesTheLoadedPathsBytesOnTheGoldenCartesianInput) {
       EXPECT_EQ(streamed.csv, loaded.csv);
       EXPECT_EQ(streamed.metrics, loaded.metrics);
     }
+  }
+}
+
+// Both kinds of RNN model: centred on its own base, and centred on the track's estimate,
+// which the streamed path takes from the head as the loaded path does from the track.
+TEST(FilterStream, GivesTheLoadedPathsBytesForBothKindsOfRnnModel) {
+  const std::string text =
+      ReadText(std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10-harsh/flight07.csv");
+  for (const char* sigma_base : {"model", "track"}) {
+    SCOPED_TRACE(sigma_base);
+    rnn::RnnModel model;
+    rnn::NetworkShape shape;
+    shape.hidden = 8;
+    shape.fc = 4;
+    model.weights = rnn::InitialiseWeights(shape, 11);
+    model.normalisation.mean = Eigen::VectorXd::Zero(shape.input_dim);
+    model.normalisation.std = Eigen::VectorXd::Constant(shape.input_dim, 3.0);
+    model.sigma_mapping = rnn::SigmaMapping::WithFactor(NoiseParameters<double>().Flat(), 10.0);
+    model.training.Set("sigma_base", Json(sigma_base));
+    FilterRequest request = Request("rnn", false);
+    request.model = &model;
+    request.model_source = "m.json";
+    const Output loaded = Loaded(text, "flight", request);
+    const Output streamed = Streamed(text, CsvTrackStream::Kind::kFlight, request, SmallBlocks());
+    EXPECT_EQ(streamed.csv, loaded.csv);
+    EXPECT_EQ(streamed.metrics, loaded.metrics);
+    EXPECT_EQ(loaded.metrics.find("estimated_noise") != std::string::npos,
+              std::string(sigma_base) == "track");
   }
 }
 

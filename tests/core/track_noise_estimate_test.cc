@@ -6,39 +6,17 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/noisy_turn.h"
+
 namespace adsbtrack {
 namespace {
 
-// A turning, accelerating 1 Hz track with white position noise `sigma_m` and velocity noise
-// `sigma_v_mps`, plus a constant velocity bias `bias_mps` on vx.
-CartesianTrack NoisyTrack(double sigma_m, double sigma_v_mps, double bias_mps, int steps,
-                          unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  CartesianTrack track;
-  for (int k = 0; k < steps; ++k) {
-    const double t = k;
-    const double w = 0.02;  // rad/s: a 150 m/s turn of 7.5 km radius
-    Vector6d truth;
-    truth << 7500.0 * std::sin(w * t), 7500.0 * (1.0 - std::cos(w * t)), 1000.0 + 0.01 * t * t,
-        150.0 * std::cos(w * t), 150.0 * std::sin(w * t), 0.02 * t;
-    CartesianSample sample;
-    sample.t_s = t;
-    sample.truth = truth;
-    sample.has_truth = true;
-    sample.obs = truth;
-    for (int j = 0; j < 3; ++j) sample.obs(j) += sigma_m * unit(rng);
-    for (int j = 3; j < 6; ++j) sample.obs(j) += sigma_v_mps * unit(rng);
-    sample.obs(3) += bias_mps;
-    track.samples.push_back(sample);
-  }
-  return track;
-}
+using testing::NoisyTurn;
 
 TEST(TrackNoiseEstimate, RecoversWhitePositionNoiseOnAManoeuvringTrack) {
   for (const double sigma_m : {5.0, 40.0, 150.0}) {
     const TrackNoiseEstimate estimate =
-        EstimateTrackNoise(NoisyTrack(sigma_m, 1.0, 0.0, 3000, 7));
+        EstimateTrackNoise(NoisyTurn(sigma_m, 1.0, 0.0, 3000, 7));
     for (int j = 0; j < 3; ++j) {
       EXPECT_NEAR(estimate.noise.r_sigma(j), sigma_m, 0.08 * sigma_m) << sigma_m << " " << j;
     }
@@ -47,8 +25,8 @@ TEST(TrackNoiseEstimate, RecoversWhitePositionNoiseOnAManoeuvringTrack) {
 }
 
 TEST(TrackNoiseEstimate, AVelocityBiasRaisesThatVelocitySigmaOnly) {
-  const TrackNoiseEstimate unbiased = EstimateTrackNoise(NoisyTrack(20.0, 0.5, 0.0, 3000, 3));
-  const TrackNoiseEstimate biased = EstimateTrackNoise(NoisyTrack(20.0, 0.5, 8.0, 3000, 3));
+  const TrackNoiseEstimate unbiased = EstimateTrackNoise(NoisyTurn(20.0, 0.5, 0.0, 3000, 3));
+  const TrackNoiseEstimate biased = EstimateTrackNoise(NoisyTurn(20.0, 0.5, 8.0, 3000, 3));
   EXPECT_LT(unbiased.noise.r_sigma(3), 1.5);
   // The bias is invisible to the velocity's own differences but not to the positions.
   EXPECT_GT(biased.noise.r_sigma(3), 6.0);
@@ -63,15 +41,15 @@ TEST(TrackNoiseEstimate, AVelocityBiasRaisesThatVelocitySigmaOnly) {
 
 TEST(TrackNoiseEstimate, ScalesTheProcessNoiseAndKeepsDefaultsOnShortTracks) {
   const NoiseParameters<double> defaults;
-  const TrackNoiseEstimate estimate = EstimateTrackNoise(NoisyTrack(10.0, 1.0, 0.0, 500, 1));
+  const TrackNoiseEstimate estimate = EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, 500, 1));
   EXPECT_EQ(estimate.noise.sigma_vw, kProcessNoiseScale * defaults.sigma_vw);
   EXPECT_EQ(estimate.noise.sigma_jw, kProcessNoiseScale * defaults.sigma_jw);
-  const TrackNoiseEstimate short_track = EstimateTrackNoise(NoisyTrack(10.0, 1.0, 0.0, 7, 1));
+  const TrackNoiseEstimate short_track = EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, 7, 1));
   EXPECT_EQ(short_track.noise.Flat(), defaults.Flat());
 }
 
 TEST(TrackNoiseEstimate, ANoiselessTrackGivesTheSmallestSigmaNotZero) {
-  const TrackNoiseEstimate estimate = EstimateTrackNoise(NoisyTrack(0.0, 0.0, 0.0, 100, 1));
+  const TrackNoiseEstimate estimate = EstimateTrackNoise(NoisyTurn(0.0, 0.0, 0.0, 100, 1));
   for (int j = 0; j < 6; ++j) {
     EXPECT_GE(estimate.noise.r_sigma(j), kMinSigma);
     EXPECT_TRUE(std::isfinite(estimate.noise.r_sigma(j)));
@@ -83,7 +61,7 @@ TEST(TrackNoiseEstimate, ANoiselessTrackGivesTheSmallestSigmaNotZero) {
 // smallest sigma (which made the filter reject every later altitude change as an outlier).
 TEST(TrackNoiseEstimate, AQuantisedConstantAltitudeGetsTheQuantisationSpread) {
   const double quantum_m = 25.0 * 0.3048;
-  CartesianTrack track = NoisyTrack(20.0, 0.5, 0.0, 2000, 5);
+  CartesianTrack track = NoisyTurn(20.0, 0.5, 0.0, 2000, 5);
   for (size_t k = 0; k < track.samples.size(); ++k) {
     const double level_m = 10000.0 + (k >= 1500 ? quantum_m : 0.0);  // one step at k = 1500
     track.samples[k].obs(2) = level_m;

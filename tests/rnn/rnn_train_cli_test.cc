@@ -212,6 +212,55 @@ TEST_F(CliTrain, EveryFeatureSetAndMiniBatchesTrainAndFilter) {
   EXPECT_FALSE(fs::exists(Path("m.json")));
 }
 
+// --sigma_base=track: no joint fit, the model records its base, `filter` starts every track
+// on the track's own noise estimate (the first window's sigmas are the default filter's), and
+// the live tracker, which has no whole track, refuses the model and writes nothing.
+TEST_F(CliTrain, ATrackCentredModelStartsOnTheTracksEstimateAndLiveRefusesIt) {
+  WriteDataset(120);
+  ASSERT_EQ(Run("train --dataset=" + Path("dataset.json") + " --output=" + Path("track.json") +
+                " --sigma_base=track --epochs=1 --hidden=16 --seed=5"),
+            0)
+      << Stderr();
+  EXPECT_EQ(Stderr().find("joint fit"), std::string::npos) << Stderr();
+  const rnn::RnnModel model = rnn::LoadModel(Path("track.json"));
+  EXPECT_EQ(model.training.Find("sigma_base")->string(), "track");
+  ASSERT_EQ(Run("filter --method=rnn --model=" + Path("track.json") + " --input=" +
+                Path("f5.csv") + " --output=" + Path("est.csv") + " --metrics=" +
+                Path("rnn.json")),
+            0)
+      << Stderr();
+  ASSERT_EQ(Run("filter --input=" + Path("f5.csv") + " --output=" + Path("default.csv") +
+                " --metrics=" + Path("default.json")),
+            0)
+      << Stderr();
+  const Json rnn_metrics = Json::ParseFile(Path("rnn.json"));
+  const Json default_metrics = Json::ParseFile(Path("default.json"));
+  ASSERT_NE(rnn_metrics.Find("estimated_noise"), nullptr);
+  EXPECT_EQ(rnn_metrics.Find("estimated_noise")->Dump(),
+            default_metrics.Find("estimated_noise")->Dump());
+  const Json& r_sigma = *rnn_metrics.Find("estimated_noise")->items().at(0).Find("r_sigma");
+  std::unique_ptr<CsvTable> table = CsvTable::Open(Path("est.csv"));
+  const int r_x = table->Column("r_sigma_x_m");
+  ASSERT_GE(r_x, 0);
+  CsvRecord record;
+  std::vector<double> r_x_m;
+  while (table->Next(&record)) r_x_m.push_back(std::stod(std::string(record.fields[r_x])));
+  ASSERT_EQ(r_x_m.size(), 120u);
+  const double estimate_x_m = r_sigma.items().at(0).number();
+  for (size_t k = 0; k < 3; ++k) EXPECT_NEAR(r_x_m[k], estimate_x_m, 1e-5 * estimate_x_m) << k;
+  EXPECT_NE(r_x_m[3], r_x_m[0]);  // then the network's factors on it
+
+  EXPECT_EQ(Run("track --method=rnn --model=" + Path("track.json") + " --output=" +
+                Path("live.csv") + " <" + Path("f5.csv")),
+            2);
+  EXPECT_NE(Stderr().find("training.sigma_base"), std::string::npos) << Stderr();
+  EXPECT_FALSE(fs::exists(Path("live.csv")));
+  EXPECT_EQ(Run("train --dataset=" + Path("dataset.json") + " --output=" + Path("m.json") +
+                " --sigma_base=both"),
+            2);
+  EXPECT_NE(Stderr().find("--sigma_base"), std::string::npos) << Stderr();
+}
+
 TEST_F(CliTrain, FilterRnnNeedsAValidModel) {
   WriteDataset(30);
   const std::string filter =
