@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
