@@ -25,6 +25,7 @@
 #include "core/isa/isa.h"
 #include "core/rnn/model_file.h"
 #include "core/rnn/rnn_noise_provider.h"
+#include "core/rnn/track_scaling.h"
 #include "data/dataset.h"
 #include "tuning/tune_job.h"
 #include "tuning/tune_result.h"
@@ -207,6 +208,11 @@ PYBIND11_MODULE(_adsbtrack, m) {
                              [](const PyModel& model) {
                                return std::string(rnn::FeatureSetName(
                                    rnn::ModelFeatureSet(model.model, model.path)));
+                             })
+      .def_property_readonly("sigma_base",
+                             [](const PyModel& model) {
+                               return std::string(rnn::SigmaBaseName(
+                                   rnn::ModelSigmaBase(model.model, model.path)));
                              })
       .def_property_readonly("training_json",
                              [](const PyModel& model) { return model.model.training.Dump(); })

@@ -155,6 +155,22 @@ def test_rnn_with_a_loaded_model(flight, tmp_path):
     assert estimates[expected.columns].equals(expected)
     with pytest.raises(ValueError):
         adsbtrack.load_model(os.path.join(SOURCE, "README.md"))
+    assert model.sigma_base == "model"
+
+
+def test_a_track_centred_model_filters_as_the_command_line(flight, tmp_path):
+    with open(TINY_MODEL, "r", encoding="utf-8") as handle:
+        document = json.load(handle)
+    document["training"]["sigma_base"] = "track"
+    path = str(tmp_path / "track.json")
+    with open(path, "w", encoding="utf-8") as handle:
+        json.dump(document, handle)
+    model = adsbtrack.load_model(path)
+    assert model.sigma_base == "track"
+    estimates = adsbtrack.filter(flight, method="rnn", model=model)
+    expected, _ = cli_filter(tmp_path, flight, "--method=rnn", "--model=" + path)
+    assert estimates[expected.columns].equals(expected)
+    assert len(estimates.attrs["metrics"]["estimated_noise"]) == 1
 
 
 def test_the_gil_is_released_while_tuning(flight):
