@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
+#include "core/kf6d.h"
+#include "core/metrics.h"
+#include "core/track_filter.h"
 #include "tests/support/noisy_turn.h"
 
 namespace adsbtrack {
@@ -72,6 +77,44 @@ TEST(TrackNoiseEstimate, AQuantisedConstantAltitudeGetsTheQuantisationSpread) {
   EXPECT_EQ(estimate.noise.r_sigma(5), NoiseParameters<double>().r_sigma(5));
   // The continuous components are unchanged by the floor (their smallest step is tiny).
   EXPECT_NEAR(estimate.noise.r_sigma(0), 20.0, 0.08 * 20.0);
+}
+
+// A helicopter's hover: 600 s still, a slow 5 m/s arc, still again with a 1 m/s descent, still
+// to the end (8 m, 8 m, 12 m position and 0.4 m/s velocity noise). The estimate must not be
+// fooled by a track that hardly moves: the default beats raw and kf6d on it.
+TEST(TrackNoiseEstimate, TheDefaultBeatsRawAndKf6dOnAHover) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  CartesianTrack track;
+  Eigen::Vector3d position(0.0, 0.0, 150.0);
+  for (int k = 0; k < 1500; ++k) {
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    if (k >= 600 && k < 900) velocity << 5.0 * std::cos(k / 60.0), 5.0 * std::sin(k / 60.0), 0.2;
+    if (k >= 1100 && k < 1200) velocity << 0.0, 0.0, -1.0;
+    if (k > 0) position += velocity;  // 1 s steps
+    CartesianSample sample;
+    sample.t_s = k;
+    sample.truth << position, velocity;
+    sample.has_truth = true;
+    sample.obs = sample.truth;
+    sample.obs(0) += 8.0 * unit(rng);
+    sample.obs(1) += 8.0 * unit(rng);
+    sample.obs(2) += 12.0 * unit(rng);
+    for (int j = 3; j < 6; ++j) sample.obs(j) += 0.4 * unit(rng);
+    track.samples.push_back(sample);
+  }
+  const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
+  EXPECT_NEAR(estimate.noise.r_sigma(0), 8.0, 0.1 * 8.0);
+  EXPECT_NEAR(estimate.noise.r_sigma(2), 12.0, 0.1 * 12.0);
+  ConstantNoise provider(estimate.noise);
+  const double default_m =
+      ComputeErrorMetrics(track, RunImm(track, ImmSettings(), RunOptions(), &provider))
+          .rmse_total_m;
+  const double raw_m = ComputeErrorMetrics(track, RunRaw(track)).rmse_total_m;
+  const double kf6d_m = ComputeErrorMetrics(track, RunKf6d(track)).rmse_total_m;
+  std::printf("hover: default %.2f m, raw %.2f m, kf6d %.2f m\n", default_m, raw_m, kf6d_m);
+  EXPECT_LT(default_m, 0.5 * raw_m);
+  EXPECT_LT(default_m, kf6d_m);
 }
 
 }  // namespace
