@@ -174,6 +174,8 @@ Json EstimateEntry(const TrackNoiseEstimate& estimate) {
   entry.Set("sigma_vw", SigmasJson(estimate.noise.sigma_vw.data(), 3));
   entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
   entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
+  entry.Set("median_interval_s", Json(estimate.median_interval_s));
+  entry.Set("process_noise_scale", Json(estimate.process_noise_scale));
   return entry;
 }
 

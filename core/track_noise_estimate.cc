@@ -93,13 +93,34 @@ double VelocityDisagreement(const CartesianTrack& track, int j, int window, int*
 
 double Clamp(double sigma) { return std::clamp(sigma, kMinSigma, kMaxSigma); }
 
+// The median of the positive intervals t_k - t_{k-1} (s), rounded to 0.1 s and at least 0.1 s;
+// 1 when there is none.
+double MedianIntervalS(const CartesianTrack& track) {
+  std::vector<double> intervals_s;
+  intervals_s.reserve(track.samples.size());
+  for (size_t k = 1; k < track.samples.size(); ++k) {
+    const double dt_s = track.samples[k].t_s - track.samples[k - 1].t_s;
+    if (dt_s > 0.0) intervals_s.push_back(dt_s);
+  }
+  if (intervals_s.empty()) return 1.0;
+  const size_t middle = intervals_s.size() / 2;
+  std::nth_element(intervals_s.begin(), intervals_s.begin() + middle, intervals_s.end());
+  return std::max(0.1, std::round(intervals_s[middle] * 10.0) / 10.0);
+}
+
 }  // namespace
+
+double ProcessNoiseScale(double median_interval_s) {
+  return kProcessNoiseScale * std::min(1.0, 1.0 / median_interval_s);
+}
 
 TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track) {
   TrackNoiseEstimate estimate;
   if (track.samples.size() < 8) return estimate;
-  estimate.noise.sigma_vw *= kProcessNoiseScale;
-  estimate.noise.sigma_jw *= kProcessNoiseScale;
+  estimate.median_interval_s = MedianIntervalS(track);
+  estimate.process_noise_scale = ProcessNoiseScale(estimate.median_interval_s);
+  estimate.noise.sigma_vw *= estimate.process_noise_scale;
+  estimate.noise.sigma_jw *= estimate.process_noise_scale;
   for (int j = 0; j < 6; ++j) {
     int count = 0;
     const double sigma = ThirdDifferenceSigma(track, j, &count);

@@ -32,6 +32,12 @@
 //
 // Process noise: the defaults times kProcessNoiseScale (16), chosen on the development
 // flights of ../shared/real-dev (mean total RMSE 25.94, 25.63 and 25.64 m for 8, 16 and 32).
+// The factor stands for errors that come with each message (biased velocities, manoeuvre
+// onsets) more than for an acceleration that grows with time, so on a track sparser than 1 Hz
+// it is spread over the interval: 16 x (1 s / median interval) (ProcessNoiseScale). Chosen on
+// real-dev keeping every 10th message (mean 66.85, 65.40, 64.20 and 63.92 m for 16, 4, 1.6 and
+// 0.5; 1.6 is the first that beats raw on all eight) and checked on every 5th (50.00 m with 16,
+// 46.68 m with 3.2). At 1 Hz and faster it is 16.
 // With both, `filter`'s default on data/uav10 is 2.15-5.79 m per flight, against 2.33-6.86 m
 // with the fixed defaults.
 #pragma once
@@ -45,6 +51,11 @@ namespace adsbtrack {
 
 struct TrackNoiseEstimate {
   NoiseParameters<double> noise;
+  // The median of the positive message intervals, rounded to 0.1 s (at least 0.1 s), so that
+  // a jittered 1 Hz track is 1 Hz; 1 when there is none.
+  double median_interval_s = 1.0;
+  // ProcessNoiseScale(median_interval_s); 1 when the defaults are kept (< 8 messages).
+  double process_noise_scale = 1.0;
   int position_samples = 0;   // third differences behind each position sigma
   int velocity_samples = 0;   // disagreement terms behind each velocity sigma (0: none)
 };
@@ -52,6 +63,9 @@ struct TrackNoiseEstimate {
 inline constexpr double kProcessNoiseScale = 16.0;
 inline constexpr int kVelocityConsistencyWindow = 30;
 inline constexpr double kVelocityBiasMemory = 9.0;
+
+// kProcessNoiseScale x min(1, 1 s / median_interval_s); median_interval_s > 0.
+double ProcessNoiseScale(double median_interval_s);
 
 // The estimate for `track`; sigmas outside [kMinSigma, kMaxSigma] are clamped, and a track
 // of fewer than 8 messages keeps the defaults (noise = NoiseParameters<double>()).

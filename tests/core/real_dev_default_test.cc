@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,40 @@ TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
     sum_kf6d_m += kf6d_m;
   }
   EXPECT_LT(sum_online_m, 0.97 * sum_kf6d_m);  // 27.96 against 29.76 m on the mean
+}
+
+// Sparser than 1 Hz: each flight keeping one data row in ten (10 s between messages). The
+// process noise is spread over the interval (core/track_noise_estimate.h); with the 1 Hz
+// factor the default lost to raw on dev07 (92.30 against 90.55 m).
+TEST_F(RealDevDefault, BeatsRawOnEveryFlightWithOneMessageInTen) {
+  const std::vector<fs::path> flights = DevelopmentFlights();
+  if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
+  double sum_default_m = 0.0, sum_raw_m = 0.0;
+  for (const fs::path& flight : flights) {
+    std::ifstream in(flight);
+    std::ofstream out(dir_ / flight.filename());
+    std::string line;
+    bool header = false;
+    long row = 0;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#' || !header) {
+        header = header || (!line.empty() && line[0] != '#');
+        out << line << '\n';
+      } else if (row++ % 10 == 0) {
+        out << line << '\n';
+      }
+    }
+    out.close();
+    const fs::path sparse = dir_ / flight.filename();
+    const double default_m = FilterRmse(sparse, "imm");
+    const double raw_m = FilterRmse(sparse, "raw");
+    std::printf("%s at 10 s: default %.2f m, raw %.2f m\n", flight.filename().c_str(),
+                default_m, raw_m);
+    EXPECT_LT(default_m, raw_m) << flight.filename();
+    sum_default_m += default_m;
+    sum_raw_m += raw_m;
+  }
+  EXPECT_LT(sum_default_m, 0.85 * sum_raw_m);  // 64.20 against 80.85 m on the mean
 }
 
 }  // namespace

@@ -117,5 +117,29 @@ TEST(TrackNoiseEstimate, TheDefaultBeatsRawAndKf6dOnAHover) {
   EXPECT_LT(default_m, kf6d_m);
 }
 
+// The process noise's factor follows the median interval, rounded to 0.1 s: 16 at 1 Hz (with
+// or without a 50 ms jitter) and faster, 16 / 10 at 10 s; the estimate says what it used.
+TEST(TrackNoiseEstimate, SpreadsTheProcessNoiseOverSparseIntervals) {
+  EXPECT_EQ(ProcessNoiseScale(1.0), kProcessNoiseScale);
+  EXPECT_EQ(ProcessNoiseScale(0.5), kProcessNoiseScale);
+  EXPECT_DOUBLE_EQ(ProcessNoiseScale(10.0), 1.6);
+  const NoiseParameters<double> defaults;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  CartesianTrack jittered = NoisyTurn(20.0, 0.5, 0.0, 600, 9);
+  for (size_t k = 0; k < jittered.samples.size(); ++k) jittered.samples[k].t_s += jitter(rng);
+  const TrackNoiseEstimate at_1_hz = EstimateTrackNoise(jittered);
+  EXPECT_EQ(at_1_hz.median_interval_s, 1.0);
+  EXPECT_EQ(at_1_hz.process_noise_scale, kProcessNoiseScale);
+  CartesianTrack sparse = NoisyTurn(20.0, 0.5, 0.0, 600, 9);
+  for (CartesianSample& sample : sparse.samples) sample.t_s *= 10.0;
+  const TrackNoiseEstimate at_10_s = EstimateTrackNoise(sparse);
+  EXPECT_EQ(at_10_s.median_interval_s, 10.0);
+  EXPECT_DOUBLE_EQ(at_10_s.process_noise_scale, 1.6);
+  EXPECT_EQ(at_10_s.noise.sigma_vw, at_10_s.process_noise_scale * defaults.sigma_vw);
+  EXPECT_EQ(at_10_s.noise.sigma_jw, at_10_s.process_noise_scale * defaults.sigma_jw);
+  EXPECT_EQ(EstimateTrackNoise(NoisyTurn(20.0, 0.5, 0.0, 7, 9)).process_noise_scale, 1.0);
+}
+
 }  // namespace
 }  // namespace adsbtrack
