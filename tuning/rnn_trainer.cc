@@ -264,11 +264,10 @@ void ValidateOptions(const RnnTrainerOptions& options) {
 // the previous window's forward pass is first recomputed with `weights`. Accumulates the
 // window losses into p->loss_sum / loss_count and, when `gradient` is set, the gradients.
 void AdvanceFlight(const CartesianTrack& track, const rnn::NetworkWeights& weights,
-                   const rnn::SigmaMapping& mapping, const ImmSettings& settings,
-                   const NoiseParameters<double>& base,
-                   const rnn::InputNormalisation& normalisation, rnn::FeatureSet features,
-                   int window, const RunOptions& options, size_t count, FlightProgress* p,
-                   Eigen::VectorXd* gradient, const GradientOptions& gradient_options) {
+                   const rnn::TrackScaling& scaling, const ImmSettings& settings,
+                   rnn::FeatureSet features, int window, const RunOptions& options,
+                   size_t count, FlightProgress* p, Eigen::VectorXd* gradient,
+                   const GradientOptions& gradient_options) {
   const size_t n = track.samples.size();
   if (p->cursor.next >= n) return;
   if (p->in_segment) {
@@ -277,8 +276,8 @@ void AdvanceFlight(const CartesianTrack& track, const rnn::NetworkWeights& weigh
   for (size_t w = 0; w < count && p->cursor.next < n; ++w) {
     if (!p->in_segment ||
         RestartsAt(track, p->cursor.next, p->cursor.consecutive_gated, options)) {
-      WindowResult first = RunFirstWindow(track, window, settings, base, normalisation,
-                                          features, options, &p->cursor);
+      WindowResult first = RunFirstWindow(track, window, settings, scaling.base,
+                                          scaling.normalisation, features, options, &p->cursor);
       p->filter_state = first.end_state;
       if (p->estimates != nullptr) {
         p->estimates->insert(p->estimates->end(), first.estimates.begin(), first.estimates.end());
@@ -288,8 +287,8 @@ void AdvanceFlight(const CartesianTrack& track, const rnn::NetworkWeights& weigh
       p->in_segment = true;
       continue;
     }
-    WindowResult step = RunTrainingWindow(weights, mapping, settings, p->previous,
-                                          p->filter_state, track, window, normalisation,
+    WindowResult step = RunTrainingWindow(weights, scaling.mapping, settings, p->previous,
+                                          p->filter_state, track, window, scaling.normalisation,
                                           features, options, &p->cursor, gradient,
                                           gradient_options);
     if (step.truth_rows > 0) {
@@ -324,16 +323,14 @@ rnn::InputNormalisation ComputeNormalisation(const std::vector<CartesianTrack>& 
   Eigen::VectorXd sum_sq = Eigen::VectorXd::Zero(dim);
   double n = 0.0;
   for (const CartesianTrack& track : tracks) {
-    if (sigma_base == rnn::SigmaBase::kModel) {
-      FeatureRecorder recorder(empirical.noise, features, Eigen::VectorXd::Ones(dim), &sum,
-                               &sum_sq, &n);
-      RunImm(track, empirical.settings, options, &recorder);
-    } else {
-      const NoiseParameters<double> base = EstimateTrackNoise(track).noise;
-      FeatureRecorder recorder(base, features, rnn::FeatureScale(features, base.r_sigma), &sum,
-                               &sum_sq, &n);
-      RunImm(track, empirical.settings, options, &recorder);
-    }
+    const bool own_base = sigma_base == rnn::SigmaBase::kTrack;
+    const NoiseParameters<double> base = own_base ? EstimateTrackNoise(track).noise
+                                                  : empirical.noise;
+    FeatureRecorder recorder(base, features,
+                             own_base ? rnn::FeatureScale(features, base.r_sigma)
+                                      : Eigen::VectorXd::Ones(dim),
+                             &sum, &sum_sq, &n);
+    RunImm(track, empirical.settings, options, &recorder);
   }
   rnn::InputNormalisation normalisation;
   normalisation.mean = Eigen::VectorXd::Zero(dim);
@@ -621,10 +618,9 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
               p.loss_sum = 0.0;
               p.loss_count = 0;
               const size_t f = static_cast<size_t>(members[static_cast<size_t>(m)]);
-              const rnn::TrackScaling& scaling = scalings[f];
-              AdvanceFlight(train[f], weights, scaling.mapping, settings, scaling.base,
-                            scaling.normalisation, options.features, options.window,
-                            options.run, chunk, &p, flight_gradient, gradient_options);
+              AdvanceFlight(train[f], weights, scalings[f], settings, options.features,
+                            options.window, options.run, chunk, &p, flight_gradient,
+                            gradient_options);
             },
             [&](int m, const Eigen::VectorXd& flight_gradient) {
               const FlightProgress& p = progress[static_cast<size_t>(m)];
@@ -684,7 +680,6 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
   training.Set("l1", Json(options.l1_lambda));
   training.Set("seed", Json(static_cast<unsigned long>(options.seed)));
   training.Set("sigma_factor", Json(options.sigma_factor));
-  training.Set("sigma_base", Json(rnn::SigmaBaseName(options.sigma_base)));
   training.Set("chunk_windows", Json(options.chunk_windows));
   training.Set("batch_flights", Json(options.batch_flights));
   training.Set("training_steps", Json(static_cast<double>(total_steps)));
@@ -731,9 +726,8 @@ std::vector<Vector6d> TrainingForwardEstimates(const CartesianTrack& track,
   p.estimates = &estimates;
   const rnn::TrackScaling scaling =
       rnn::ScalingForTrack(model, features, rnn::ModelSigmaBase(model, "model"), track);
-  AdvanceFlight(track, model.weights, scaling.mapping, empirical.settings, scaling.base,
-                scaling.normalisation, features, model.window, options, track.samples.size(),
-                &p, nullptr, GradientOptions());
+  AdvanceFlight(track, model.weights, scaling, empirical.settings, features, model.window,
+                options, track.samples.size(), &p, nullptr, GradientOptions());
   return estimates;
 }
 
@@ -746,9 +740,8 @@ double MeanWindowLoss(const std::vector<CartesianTrack>& tracks, const rnn::RnnM
   for (const CartesianTrack& track : tracks) {
     FlightProgress p;
     const rnn::TrackScaling scaling = rnn::ScalingForTrack(model, features, sigma_base, track);
-    AdvanceFlight(track, model.weights, scaling.mapping, empirical.settings, scaling.base,
-                  scaling.normalisation, features, model.window, options, track.samples.size(),
-                  &p, nullptr, GradientOptions());
+    AdvanceFlight(track, model.weights, scaling, empirical.settings, features, model.window,
+                  options, track.samples.size(), &p, nullptr, GradientOptions());
     sum += p.loss_sum;
     count += p.loss_count;
   }
