@@ -26,6 +26,10 @@ DEFINE_string(model, "", "RNN model file (for --method=rnn)");
 DEFINE_bool(noise_estimate, true,
             "without --params (imm, adaptive): estimate the observation noise from each track "
             "(core/track_noise_estimate.h); false: the documented default parameters");
+DEFINE_bool(velocity_bias, true,
+            "with the noise estimate (imm, adaptive): first remove each track's slowly varying "
+            "velocity bias, estimated causally from the disagreement of its velocities with "
+            "its positions, on the axes where it is significant (core/velocity_bias.h)");
 
 DEFINE_bool(smooth, false,
             "imm, adaptive: smooth each segment (between restarts) with the fixed-interval "
@@ -57,6 +61,7 @@ int RunFilterCommand() {
   }
   request.run.gap_s = FLAGS_gap_s;
   request.noise_estimate = FLAGS_noise_estimate;
+  request.velocity_bias = FLAGS_velocity_bias;
   request.smooth = FLAGS_smooth;
   ValidateFilterRequest(request);
   request.isa = isa::IsaFromEnvironment();

@@ -26,7 +26,8 @@ const std::vector<Command>& AllCommands() {
        "runs one filter over one flight (or every aircraft of a feed) and writes the "
        "estimates; with truth columns, --metrics writes the error figures",
        {"input", "output", "method", "params", "model", "metrics", "format",
-        "central_meridian_deg", "gap_s", "strict", "noise_estimate", "smooth", "origin"},
+        "central_meridian_deg", "gap_s", "strict", "noise_estimate", "velocity_bias", "smooth",
+        "origin"},
        &RunFilterCommand},
       {"track",
        "track --output=FILE|- [--connect=HOST:PORT] [--format=csv|jsonl] [--method=imm] "

@@ -14,6 +14,7 @@ add_library(adsbtrack_core STATIC
   online_track_noise.cc
   track_smoother.cc
   track_noise_estimate.cc
+  velocity_bias.cc
   io/atomic_file.cc
   io/file_guard.cc
   io/input_file.cc

@@ -68,6 +68,10 @@ bool EstimatesTrackNoise(const FilterRequest& request) {
          (request.method == "imm" || request.method == "adaptive");
 }
 
+bool CorrectsVelocityBias(const FilterRequest& request) {
+  return request.velocity_bias && request.method != "rnn" && EstimatesTrackNoise(request);
+}
+
 void ValidateFilterMethod(const std::string& m) {
   if (m != "raw" && m != "imm" && m != "adaptive" && m != "rnn" && m != "kf6d" &&
       m != "kf6d-smoother") {
@@ -93,16 +97,22 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
   FilterResult result;
   result.runs.resize(n_tracks);
   std::vector<RowProgress> progress(n_tracks);
+  // The tracks filtered: the inputs, or copies with their velocity bias removed.
+  const bool estimate_noise = EstimatesTrackNoise(request);
+  std::vector<CartesianTrack> corrected;
+  if (CorrectsVelocityBias(request)) corrected = inputs.tracks;
+  const std::vector<CartesianTrack>& tracks = corrected.empty() ? inputs.tracks : corrected;
+  if (estimate_noise) {
+    for (size_t i = 0; i < n_tracks; ++i) {
+      result.estimates.push_back(corrected.empty()
+                                     ? EstimateTrackNoise(inputs.tracks[i])
+                                     : CorrectVelocityBiasAndEstimateNoise(&corrected[i], true));
+    }
+  }
   std::vector<EstimateTrack> estimate_tracks;
   for (size_t i = 0; i < n_tracks; ++i) {
-    estimate_tracks.push_back({&inputs.tracks[i], &result.runs[i],
+    estimate_tracks.push_back({&tracks[i], &result.runs[i],
                                inputs.grids[i] ? &*inputs.grids[i] : nullptr, &progress[i]});
-  }
-  const bool estimate_noise = EstimatesTrackNoise(request);
-  if (estimate_noise) {
-    for (const CartesianTrack& track : inputs.tracks) {
-      result.estimates.push_back(EstimateTrackNoise(track));
-    }
   }
   const ImmParameters params = request.params ? *request.params : ImmParameters();
   std::exception_ptr filter_error;
@@ -113,7 +123,7 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
         ImmParameters track_params = params;
         if (estimate_noise) track_params.noise = result.estimates[i].noise;
         result.isa_used =
-            FilterOneTrack(request, inputs.tracks[i], track_params, &result.runs[i], &progress[i]);
+            FilterOneTrack(request, tracks[i], track_params, &result.runs[i], &progress[i]);
       }
     } catch (...) {
       filter_error = std::current_exception();
@@ -176,6 +186,15 @@ Json EstimateEntry(const TrackNoiseEstimate& estimate) {
   entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
   entry.Set("median_interval_s", Json(estimate.median_interval_s));
   entry.Set("process_noise_scale", Json(estimate.process_noise_scale));
+  // What core/velocity_bias.h removed: per grid axis x, y, z whether it was corrected, the
+  // median z = slope^2 / se^2 it was decided on, and the median correction (m/s).
+  const VelocityBiasDecision& bias = estimate.velocity_bias;
+  Json velocity_bias = Json::Object();
+  velocity_bias.Set("corrected", Json::ArrayOf(bias.corrected));
+  velocity_bias.Set("median_snr", SigmasJson(bias.median_snr.data(), 3));
+  velocity_bias.Set("median_correction_mps", SigmasJson(bias.median_correction_mps.data(), 3));
+  velocity_bias.Set("window_s", Json(kVelocityBiasWindowS));
+  entry.Set("velocity_bias", velocity_bias);
   return entry;
 }
 

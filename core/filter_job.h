@@ -3,7 +3,9 @@
 //   - methods raw | imm | adaptive | rnn | kf6d | kf6d-smoother on every track, in order;
 //   - with smooth, imm and adaptive write the IMM smoother's estimates (core/track_smoother.h);
 //   - without parameters, imm and adaptive take each track's own noise estimate
-//     (core/track_noise_estimate.h) unless noise_estimate is false (then the defaults);
+//     (core/track_noise_estimate.h) unless noise_estimate is false (then the defaults),
+//     after the track's velocity bias is removed (core/velocity_bias.h) unless velocity_bias
+//     is false;
 //   - the estimate CSV (core/io/estimate_csv.h) written while the tracks are filtered: a
 //     thread filters, the caller's thread formats each row as soon as it is published
 //     (core/row_progress.h); the bytes are a sequential run's.
@@ -33,6 +35,8 @@ struct FilterRequest {
   std::string model_source;                 // named in model errors
   RunOptions run;
   bool noise_estimate = true;
+  // With the track's noise estimate (imm, adaptive): the velocity bias removed first.
+  bool velocity_bias = true;
   isa::Isa isa = isa::Isa::kAuto;           // the constant-noise IMM's instruction set
   // imm, adaptive: each segment smoothed after it is filtered (core/track_smoother.h);
   // the estimates written are the smoothed ones.
@@ -71,6 +75,11 @@ void ValidateFilterRequest(const FilterRequest& request);
 // noise_estimate; or rnn with a model centred on the track (training.sigma_base "track",
 // core/rnn/track_scaling.h), whose base is that estimate.
 bool EstimatesTrackNoise(const FilterRequest& request);
+
+// Whether the request removes each track's velocity bias before its noise estimate
+// (core/velocity_bias.h): EstimatesTrackNoise, method imm or adaptive, and velocity_bias.
+// A track-centred RNN sees the velocities it was trained on, uncorrected.
+bool CorrectsVelocityBias(const FilterRequest& request);
 
 // One track with the request's method into *run (RowProgress as RunImm's); returns the
 // instruction set the IMM ran on.

@@ -118,18 +118,28 @@ class FilterStage {
     // A track that fills the window exactly is whole: look one block ahead to know.
     BlockPtr next;
     if (!ended && !in_->Pop(&next)) ended = true;
+    // The velocity bias is decided on the head and then removed from every block in order,
+    // so the velocities filtered are those CorrectVelocityBias gives on the head's copy.
+    std::optional<VelocityBiasCorrector> corrector;
     if (estimate) {
-      CartesianTrack track;  // a copy of the head, for EstimateTrackNoise only
+      CartesianTrack track;  // a copy of the head, for the estimate only
       track.samples.reserve(head_samples);
       for (const BlockPtr& block : head) {
         track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
       }
-      head_info_->estimate = EstimateTrackNoise(track);
+      head_info_->estimate =
+          CorrectVelocityBiasAndEstimateNoise(&track, CorrectsVelocityBias(request_));
       head_info_->estimate_from_window = !ended;
       params.noise = head_info_->estimate->noise;
+      if (head_info_->estimate->velocity_bias.any()) {
+        corrector.emplace(head_info_->estimate->velocity_bias.corrected);
+      }
       track = CartesianTrack();
       filter = MakeBlockFilter(request_, params);
-      for (const BlockPtr& block : head) Filter(filter.get(), block.get());
+      for (const BlockPtr& block : head) {
+        CorrectVelocities(corrector, block.get());
+        Filter(filter.get(), block.get());
+      }
     }
     // The reader threw "no usable row" before an empty head could get here.
     head_info_->columns.has_sigmas = !head.empty() && head.front()->run.has_sigmas;
@@ -138,6 +148,7 @@ class FilterStage {
     }
     BlockPtr block = std::move(next);
     while (block != nullptr || in_->Pop(&block)) {
+      CorrectVelocities(corrector, block.get());
       Filter(filter.get(), block.get());
       if (!out_->Push(std::move(block))) return;
       block = nullptr;
@@ -161,7 +172,8 @@ class FilterStage {
     NoteColumns(track.samples);
     ImmParameters params = request_.params ? *request_.params : ImmParameters();
     if (EstimatesTrackNoise(request_)) {
-      head_info_->estimate = EstimateTrackNoise(track);
+      head_info_->estimate =
+          CorrectVelocityBiasAndEstimateNoise(&track, CorrectsVelocityBias(request_));
       params.noise = head_info_->estimate->noise;
     }
     isa_ = FilterOneTrack(request_, track, params, &whole->run, nullptr);
@@ -177,6 +189,12 @@ class FilterStage {
       columns.has_truth = columns.has_truth || s.has_truth;
       columns.has_noise = columns.has_noise || s.has_noise_sigma;
     }
+  }
+
+  static void CorrectVelocities(std::optional<VelocityBiasCorrector>& corrector,
+                                StreamBlock* block) {
+    if (!corrector) return;
+    for (CartesianSample& sample : block->samples) corrector->Correct(&sample);
   }
 
   void Filter(BlockFilter* filter, StreamBlock* block) {

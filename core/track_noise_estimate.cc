@@ -127,6 +127,7 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track) {
     if (std::isfinite(sigma)) estimate.noise.r_sigma(j) = Clamp(sigma);
     if (j < 3) estimate.position_samples = count;
   }
+  estimate.white_sigma = estimate.noise.r_sigma;
   for (int j = 3; j < 6; ++j) {
     int count = 0;
     const double disagreement =
@@ -145,6 +146,18 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track) {
     estimate.noise.r_sigma(j) = Clamp(
         std::sqrt(white_velocity * white_velocity + kVelocityBiasMemory * bias_squared));
   }
+  return estimate;
+}
+
+TrackNoiseEstimate CorrectVelocityBiasAndEstimateNoise(CartesianTrack* track,
+                                                       bool correct_velocity_bias) {
+  VelocityBiasDecision decision;
+  // The decision needs the white noise levels, which the bias does not change.
+  if (correct_velocity_bias) {
+    decision = CorrectVelocityBias(track, EstimateTrackNoise(*track).white_sigma);
+  }
+  TrackNoiseEstimate estimate = EstimateTrackNoise(*track);
+  estimate.velocity_bias = decision;
   return estimate;
 }
 

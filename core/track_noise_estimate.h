@@ -46,6 +46,7 @@
 
 #include "core/flight.h"
 #include "core/noise_parameters.h"
+#include "core/velocity_bias.h"
 
 namespace adsbtrack {
 
@@ -56,8 +57,14 @@ struct TrackNoiseEstimate {
   double median_interval_s = 1.0;
   // ProcessNoiseScale(median_interval_s); 1 when the defaults are kept (< 8 messages).
   double process_noise_scale = 1.0;
+  // The third-difference spreads alone (x, y, z in m; vx, vy, vz in m/s, before the velocity
+  // bias term), clamped; the defaults' sigmas where there is none.
+  Vector6d white_sigma = NoiseParameters<double>().r_sigma;
   int position_samples = 0;   // third differences behind each position sigma
   int velocity_samples = 0;   // disagreement terms behind each velocity sigma (0: none)
+  // What CorrectVelocityBiasAndEstimateNoise removed before the estimate (nothing corrected
+  // when it was not asked for, or by EstimateTrackNoise alone).
+  VelocityBiasDecision velocity_bias;
 };
 
 inline constexpr double kProcessNoiseScale = 16.0;
@@ -70,5 +77,11 @@ double ProcessNoiseScale(double median_interval_s);
 // The estimate for `track`; sigmas outside [kMinSigma, kMaxSigma] are clamped, and a track
 // of fewer than 8 messages keeps the defaults (noise = NoiseParameters<double>()).
 TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track);
+
+// The default's preparation of a track: with correct_velocity_bias, the velocity bias
+// removed from *track (CorrectVelocityBias, core/velocity_bias.h), then EstimateTrackNoise on
+// the corrected track; the decision is kept in the estimate's velocity_bias.
+TrackNoiseEstimate CorrectVelocityBiasAndEstimateNoise(CartesianTrack* track,
+                                                       bool correct_velocity_bias);
 
 }  // namespace adsbtrack

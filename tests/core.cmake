@@ -19,6 +19,7 @@ adsbtrack_add_test(core_online_track_noise_test SOURCES core/online_track_noise_
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_track_noise_estimate_test SOURCES core/track_noise_estimate_test.cc
   LIBS adsbtrack_core)
+adsbtrack_add_test(core_velocity_bias_test SOURCES core/velocity_bias_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_csv_readers_test SOURCES core/csv_readers_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_two_halves_test SOURCES core/two_halves_test.cc LIBS adsbtrack_core)
 adsbtrack_add_test(core_row_progress_test SOURCES core/row_progress_test.cc LIBS adsbtrack_core)

@@ -183,7 +183,8 @@ def _estimates_frame(output, timestamps):
 
 
 def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30.0,
-           strict=False, noise_estimate=True, central_meridian_deg=None, origin="file"):
+           strict=False, noise_estimate=True, velocity_bias=True, central_meridian_deg=None,
+           origin="file"):
     """Filters every track of ``data``; returns the estimates as a DataFrame.
 
     The columns are the estimate CSV's (t_s, x_m, ..., lon_deg, lat_deg, alt_m, mu_cv, mu_cj,
@@ -196,7 +197,9 @@ def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30
     figures when there is truth).
 
     method: imm | adaptive | rnn | kf6d | raw. params: a dict with the parameters JSON's keys
-    (what ``tune`` returns) or a path; None: each track's own noise estimate (imm, adaptive).
+    (what ``tune`` returns) or a path; None: each track's own noise estimate (imm, adaptive),
+    after its velocity bias is removed unless velocity_bias is False (``filter
+    --velocity_bias=false``).
     model: an ``adsbtrack.Model`` (load_model) for method rnn. origin: "file" (one grid for
     every track, the command line's default) or "track" (each track's own grid at its first
     fix, ``filter --origin=track``).
@@ -212,7 +215,7 @@ def filter(data, params=None, method="imm", model=None, *, format=None, gap_s=30
     output = _adsbtrack._filter(text, "<DataFrame>" if isinstance(data, pd.DataFrame) else str(data),
                                 format or detected, method, _params_text(params, "params"),
                                 model, float(gap_s), bool(strict), bool(noise_estimate),
-                                central_meridian_deg, str(origin))
+                                bool(velocity_bias), central_meridian_deg, str(origin))
     return _estimates_frame(output, timestamps)
 
 

@@ -1,6 +1,7 @@
 // `filter` with no parameters on the real recorded tracks of ../shared/real-dev (real
 // trajectories as truth, synthetic noise): better than raw ADS-B and than kf6d (the traffic
-// library's KalmanFilter6D) on every flight; the live tracker's causal default
+// library's KalmanFilter6D) on every flight, and a tenth better on the mean with the velocity
+// bias removed (core/velocity_bias.h) than without; the live tracker's causal default
 // (core/online_track_noise.h) better than kf6d on the mean. Skipped where that development
 // set is absent. The figures are printed (docs/design.md quotes them).
 #include <gtest/gtest.h>
@@ -28,11 +29,13 @@ namespace fs = std::filesystem;
 class RealDevDefault : public adsbtrack::testing::TempDirTest {
  protected:
   // Total RMSE of `filter --method=METHOD` (no parameters) on `flight`.
-  double FilterRmse(const fs::path& flight, const std::string& method) {
+  double FilterRmse(const fs::path& flight, const std::string& method,
+                    const std::string& extra = "") {
     const std::string metrics = (dir_ / (method + ".json")).string();
     const std::string command = std::string(ADSBTRACK_BINARY) + " filter --input=" +
                                 flight.string() + " --output=" + (dir_ / "est.csv").string() +
-                                " --metrics=" + metrics + " --method=" + method + " 2>/dev/null";
+                                " --metrics=" + metrics + " --method=" + method + " " + extra +
+                                " 2>/dev/null";
     const int status = std::system(command.c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
     return adsbtrack::Json::ParseFile(metrics).Find("rmse_total_m")->number();
@@ -66,7 +69,41 @@ TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
     sum_default_m += default_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_default_m, 0.9 * sum_kf6d_m);  // 25.63 against 29.76 m on the mean
+  EXPECT_LT(sum_default_m, 0.8 * sum_kf6d_m);  // 21.93 against 29.76 m on the mean
+}
+
+// The velocity bias removed (core/velocity_bias.h) against --velocity_bias=false: every axis
+// the metrics say was corrected, and what it gains on the mean.
+TEST_F(RealDevDefault, RemovingTheVelocityBiasGainsATenthOnTheMean) {
+  const std::vector<fs::path> flights = DevelopmentFlights();
+  if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
+  double sum_corrected_m = 0.0, sum_uncorrected_m = 0.0;
+  int corrected_axes = 0;
+  for (const fs::path& flight : flights) {
+    const double uncorrected_m = FilterRmse(flight, "imm", "--velocity_bias=false");
+    const adsbtrack::Json off = adsbtrack::Json::ParseFile((dir_ / "imm.json").string());
+    const adsbtrack::Json* off_entry = &off.Find("estimated_noise")->items().at(0);
+    for (const adsbtrack::Json& axis :
+         off_entry->Find("velocity_bias")->Find("corrected")->items()) {
+      EXPECT_FALSE(axis.boolean()) << flight.filename();
+    }
+    const double corrected_m = FilterRmse(flight, "imm");
+    const adsbtrack::Json on = adsbtrack::Json::ParseFile((dir_ / "imm.json").string());
+    const adsbtrack::Json& bias = *on.Find("estimated_noise")->items().at(0).Find("velocity_bias");
+    ASSERT_EQ(bias.Find("corrected")->items().size(), 3u);
+    for (size_t j = 0; j < 3; ++j) {
+      const bool corrected = bias.Find("corrected")->items()[j].boolean();
+      corrected_axes += corrected;
+      EXPECT_EQ(corrected, bias.Find("median_snr")->items()[j].number() > 3.0);
+      EXPECT_EQ(corrected, bias.Find("median_correction_mps")->items()[j].number() > 0.0);
+    }
+    std::printf("%s: default %.2f m, without the velocity bias correction %.2f m\n",
+                flight.filename().c_str(), corrected_m, uncorrected_m);
+    sum_corrected_m += corrected_m;
+    sum_uncorrected_m += uncorrected_m;
+  }
+  EXPECT_GE(corrected_axes, 12);  // 14 of the 24 axes
+  EXPECT_LT(sum_corrected_m, 0.9 * sum_uncorrected_m);  // 21.93 against 25.63 m on the mean
 }
 
 TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
