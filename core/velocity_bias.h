@@ -62,33 +62,43 @@ inline constexpr double kVelocityBiasMaxIntervalS = 10.0;
 inline constexpr double kVelocityBiasMinSnr = 3.0;
 inline constexpr int kVelocityBiasMinWindows = 5;
 
-// The trailing least-squares fit of r (above), one message at a time.
+// The trailing least-squares fit of r (above), one message at a time. The slope comes from
+// running sums over the window, O(1) per message: sum (t - t_ref), sum (t - t_ref)^2,
+// sum (r - r_ref), sum (t - t_ref)(r - r_ref), with the reference moved to the window's first
+// point every kRecentreEvery messages (the sums recomputed), so that they hold offsets of a
+// couple of minutes and not of the whole track. z (Snr) is O(window), asked only where the
+// decision counts a window.
 class TrailingVelocityBias {
  public:
   struct Fit {
     int messages = 0;  // in the window; the fit is valid from kVelocityBiasMinMessages
     std::array<double, 3> bias_mps{};  // b = -slope of r, grid x, y, z
-    std::array<double, 3> snr{};       // s^2 / var(s); 0 without white sigmas
     bool valid() const { return messages >= kVelocityBiasMinMessages; }
   };
-
-  TrailingVelocityBias() = default;
-  // With the track's white noise levels (white_sigma, above), Add also gives each fit's z.
-  explicit TrailingVelocityBias(const Vector6d& white_sigma)
-      : white_sigma_(white_sigma), with_snr_(true) {}
 
   // Adds a message with its observed (uncorrected) state, obs = [x, y, z, vx, vy, vz], and
   // returns the fit over the window that ends with it.
   Fit Add(double t_s, const Vector6d& obs);
 
+  // z = s^2 / var(s) per axis for the window as it stands (valid() fits only), with the
+  // track's white noise levels `white_sigma` (above).
+  std::array<double, 3> Snr(const Vector6d& white_sigma) const;
+
  private:
+  static constexpr int kRecentreEvery = 64;
   struct Point {
     double t_s;
     std::array<double, 3> r_m;
   };
+  void Accumulate(const Point& point, double sign);
+  void Recentre();
+
   std::deque<Point> window_;
-  Vector6d white_sigma_ = Vector6d::Zero();
-  bool with_snr_ = false;
+  double t_ref_s_ = 0.0;
+  std::array<double, 3> r_ref_m_{};
+  double sum_t_ = 0.0, sum_tt_ = 0.0;         // of t - t_ref
+  std::array<double, 3> sum_r_{}, sum_tr_{};  // of r - r_ref, (t - t_ref)(r - r_ref)
+  int adds_since_recentre_ = 0;
   bool started_ = false;
   double last_t_s_ = 0.0;
   Vector6d last_obs_ = Vector6d::Zero();
