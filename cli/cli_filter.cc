@@ -27,9 +27,10 @@ DEFINE_bool(noise_estimate, true,
             "without --params (imm, adaptive): estimate the observation noise from each track "
             "(core/track_noise_estimate.h); false: the documented default parameters");
 DEFINE_bool(velocity_bias, true,
-            "with the noise estimate (imm, adaptive): first remove each track's slowly varying "
-            "velocity bias, estimated causally from the disagreement of its velocities with "
-            "its positions, on the axes where it is significant (core/velocity_bias.h)");
+            "with the noise estimate (filter: imm, adaptive; track: imm): first remove each "
+            "track's slowly varying velocity bias, estimated causally from the disagreement of "
+            "its velocities with its positions, on the axes where it is significant "
+            "(core/velocity_bias.h)");
 
 DEFINE_bool(smooth, false,
             "imm, adaptive: smooth each segment (between restarts) with the fixed-interval "

@@ -21,6 +21,7 @@
 
 DECLARE_string(method);
 DECLARE_string(model);
+DECLARE_bool(velocity_bias);
 DEFINE_string(connect, "",
               "track: read the SBS-1 feed from this TCP address HOST:PORT (dump1090/readsb "
               "serve it on port 30003); empty: standard input");
@@ -73,6 +74,7 @@ int RunTrackCommand() {
   }
   options.run.gap_s = FLAGS_gap_s;
   options.drop_after_s = FLAGS_drop_after_s;
+  options.velocity_bias = FLAGS_velocity_bias;
   options.sbs.feed.max_gap_s = FLAGS_gap_s;
   ValidateLiveTrackOptions(options);
 

@@ -31,11 +31,12 @@ const std::vector<Command>& AllCommands() {
        &RunFilterCommand},
       {"track",
        "track --output=FILE|- [--connect=HOST:PORT] [--format=csv|jsonl] [--method=imm] "
-       "[--params=JSON] [--model=FILE] [--drop_after_s=300] [--max_reconnects=-1]",
+       "[--params=JSON] [--model=FILE] [--velocity_bias=true] [--drop_after_s=300] "
+       "[--max_reconnects=-1]",
        "live tracking: SBS-1 lines from standard input or a TCP feed (dump1090/readsb port "
        "30003), one estimate per position written as soon as it is processed",
-       {"output", "connect", "format", "method", "params", "model", "drop_after_s",
-        "max_reconnects", "status_every_s", "gap_s"},
+       {"output", "connect", "format", "method", "params", "model", "velocity_bias",
+        "drop_after_s", "max_reconnects", "status_every_s", "gap_s"},
        &RunTrackCommand,
        {{"output", "estimates file, or - for standard output (written as they come)"},
         {"format", "output format: csv | jsonl (auto: csv)"},

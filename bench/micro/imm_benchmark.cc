@@ -5,7 +5,9 @@
 #include "bench/micro/benchmark_track.h"
 #include "core/imm_filter.h"
 #include "core/isa/imm_dispatch.h"
+#include "core/online_track_noise.h"
 #include "core/track_filter.h"
+#include "core/track_noise_estimate.h"
 
 namespace adsbtrack {
 namespace {
@@ -38,6 +40,38 @@ void BM_FilterFlight100k(benchmark::State& state) {
                           static_cast<int64_t>(track.samples.size()));
 }
 BENCHMARK(BM_FilterFlight100k)->Unit(benchmark::kMillisecond);
+
+// The live default's provider over a 10^4-step flight, with (1) and without (0) its online
+// velocity bias correction (core/online_track_noise.h): per step, the filter, the trailing
+// 60 s fit, and every 30 steps the decision and noise estimate over the last 600 messages.
+void BM_OnlineDefault10k(benchmark::State& state) {
+  const CartesianTrack track = SyntheticTrack(10000);
+  const ImmParameters params;
+  const bool correct = state.range(0) != 0;
+  for (auto _ : state) {
+    OnlineTrackNoise provider(params.noise, correct);
+    const FilterRun run = RunImm(track, params.settings, RunOptions(), &provider);
+    benchmark::DoNotOptimize(run.rows.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(track.samples.size()));
+}
+BENCHMARK(BM_OnlineDefault10k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// `filter`'s default preparation of a 1500-message track: the velocity bias decision and
+// correction, then the noise estimate (1), against the estimate alone (0).
+void BM_DefaultPreparation1500(benchmark::State& state) {
+  const CartesianTrack input = SyntheticTrack(1500);
+  const bool correct = state.range(0) != 0;
+  for (auto _ : state) {
+    CartesianTrack track = input;
+    const TrackNoiseEstimate estimate = CorrectVelocityBiasAndEstimateNoise(&track, correct);
+    benchmark::DoNotOptimize(estimate.noise.r_sigma.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(input.samples.size()));
+}
+BENCHMARK(BM_DefaultPreparation1500)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The same run as `adsbtrack filter --method=imm` does it: on the best instruction set this
 // CPU runs (core/isa/imm_dispatch.h; ADSBTRACK_ISA chooses). The label says which ran.

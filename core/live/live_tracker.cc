@@ -220,7 +220,9 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
                                       [p] { return ConstantNoise(p.noise); });
   } else {
     table_ = MakeTable<OnlineTrackNoise>(p.settings, options_.run, &writer_,
-                                         [p] { return OnlineTrackNoise(p.noise); });
+                                         [p, correct = options_.velocity_bias] {
+                                           return OnlineTrackNoise(p.noise, correct);
+                                         });
   }
 }
 

@@ -3,8 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
+#include <string>
 
+#include "core/io/load_tracks.h"
+#include "core/metrics.h"
 #include "core/track_filter.h"
 #include "core/track_noise_estimate.h"
 
@@ -94,6 +98,69 @@ TEST(OnlineTrackNoise, FiltersBetterThanTheFixedDefaultsWithoutLookingAhead) {
     online_sq += (online_run.rows[k].state.head<3>() - track.samples[k].truth.head<3>()).squaredNorm();
   }
   EXPECT_LT(online_sq, 0.8 * fixed_sq);
+}
+
+// A heading-for-track bias of 8 m/s on vx: the provider corrects vx, and only vx, from the
+// first estimate whose window holds five disjoint 60 s windows (the one at message 270);
+// before it the rows are those of the run without the correction, after it the error falls.
+TEST(OnlineTrackNoise, RemovesAVelocityBiasOnceItsWindowShowsOne) {
+  CartesianTrack track = NoisyTrack(20.0, 1500, 3);
+  for (CartesianSample& sample : track.samples) sample.obs(3) += 8.0;
+  const ImmSettings settings;
+  OnlineTrackNoise corrected;
+  OnlineTrackNoise uncorrected(NoiseParameters<double>(), false);
+  const FilterRun corrected_run = RunImm(track, settings, RunOptions(), &corrected);
+  const FilterRun uncorrected_run = RunImm(track, settings, RunOptions(), &uncorrected);
+  EXPECT_EQ(corrected.velocity_bias_axes(), (std::array<bool, 3>{true, false, false}));
+  EXPECT_EQ(uncorrected.velocity_bias_axes(), (std::array<bool, 3>{false, false, false}));
+  for (size_t k = 0; k < 270; ++k) {
+    ASSERT_EQ(corrected_run.rows[k].state, uncorrected_run.rows[k].state) << k;
+  }
+  EXPECT_NE(corrected_run.rows[271].state, uncorrected_run.rows[271].state);
+  OnlineTrackNoise prefix_provider;
+  const FilterRun prefix = RunImm(Slice(track, 0, 700), settings, RunOptions(), &prefix_provider);
+  for (size_t k = 0; k < 700; ++k) {
+    ASSERT_EQ(prefix.rows[k].state, corrected_run.rows[k].state) << k;
+  }
+  double corrected_sq = 0.0, uncorrected_sq = 0.0;
+  for (size_t k = 300; k < track.samples.size(); ++k) {
+    const auto truth = track.samples[k].truth.head<3>();
+    corrected_sq += (corrected_run.rows[k].state.head<3>() - truth).squaredNorm();
+    uncorrected_sq += (uncorrected_run.rows[k].state.head<3>() - truth).squaredNorm();
+  }
+  EXPECT_LT(corrected_sq, 0.6 * uncorrected_sq);
+  // Unbiased velocities are left alone.
+  OnlineTrackNoise unbiased;
+  RunImm(NoisyTrack(20.0, 1500, 3), settings, RunOptions(), &unbiased);
+  EXPECT_EQ(unbiased.velocity_bias_axes(), (std::array<bool, 3>{false, false, false}));
+}
+
+// The simulated flights carry no velocity bias. Over the 600-message window the decision is
+// made on 10 windows, not on a whole track's, and once on the ten data/uav10 flights it names
+// an axis by chance (flight02: 181 rows, 4.190 against 4.191 m); every other row is the one
+// without the correction, and no flight's error moves by more than 1 %.
+TEST(OnlineTrackNoise, LeavesTheSimulatedFlightsAlmostAsTheyWere) {
+  int flights_changed = 0;
+  for (int i = 1; i <= 10; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof(name), "/data/uav10/flight%02d.csv", i);
+    const LoadedTracks loaded =
+        LoadTracks(std::string(ADSBTRACK_SOURCE_DIR) + name, "auto", LoadOptions());
+    ASSERT_EQ(loaded.tracks.size(), 1u);
+    OnlineTrackNoise corrected;
+    OnlineTrackNoise uncorrected(NoiseParameters<double>(), false);
+    const FilterRun a = RunImm(loaded.tracks[0], ImmSettings(), RunOptions(), &corrected);
+    const FilterRun b = RunImm(loaded.tracks[0], ImmSettings(), RunOptions(), &uncorrected);
+    size_t differ = 0;
+    for (size_t k = 0; k < a.rows.size(); ++k) differ += a.rows[k].state != b.rows[k].state;
+    const double a_m = ComputeErrorMetrics(loaded.tracks[0], a).rmse_total_m;
+    const double b_m = ComputeErrorMetrics(loaded.tracks[0], b).rmse_total_m;
+    std::printf("%s: %zu rows differ, %.3f against %.3f m\n", name, differ, a_m, b_m);
+    flights_changed += differ > 0;
+    EXPECT_LT(differ, a.rows.size() / 5) << name;
+    EXPECT_NEAR(a_m, b_m, 0.01 * b_m) << name;
+  }
+  EXPECT_LE(flights_changed, 1);
 }
 
 }  // namespace

@@ -106,25 +106,34 @@ TEST_F(RealDevDefault, RemovingTheVelocityBiasGainsATenthOnTheMean) {
   EXPECT_LT(sum_corrected_m, 0.9 * sum_uncorrected_m);  // 21.93 against 25.63 m on the mean
 }
 
+// The live default, with and without its online velocity bias correction.
 TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
   const std::vector<fs::path> flights = DevelopmentFlights();
   if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
-  double sum_online_m = 0.0, sum_kf6d_m = 0.0;
+  double sum_online_m = 0.0, sum_uncorrected_m = 0.0, sum_kf6d_m = 0.0;
   for (const fs::path& flight : flights) {
     const adsbtrack::LoadedTracks loaded =
         adsbtrack::LoadTracks(flight.string(), "auto", adsbtrack::LoadOptions());
     ASSERT_EQ(loaded.tracks.size(), 1u) << flight;
-    adsbtrack::OnlineTrackNoise provider;
-    const adsbtrack::FilterRun run = adsbtrack::RunImm(
-        loaded.tracks[0], adsbtrack::ImmSettings(), adsbtrack::RunOptions(), &provider);
-    const double online_m = adsbtrack::ComputeErrorMetrics(loaded.tracks[0], run).rmse_total_m;
+    const auto live_rmse = [&](bool correct_velocity_bias) {
+      adsbtrack::OnlineTrackNoise provider(adsbtrack::NoiseParameters<double>(),
+                                           correct_velocity_bias);
+      const adsbtrack::FilterRun run = adsbtrack::RunImm(
+          loaded.tracks[0], adsbtrack::ImmSettings(), adsbtrack::RunOptions(), &provider);
+      return adsbtrack::ComputeErrorMetrics(loaded.tracks[0], run).rmse_total_m;
+    };
+    const double online_m = live_rmse(true);
+    const double uncorrected_m = live_rmse(false);
     const double kf6d_m = FilterRmse(flight, "kf6d");
-    std::printf("%s: live default %.2f m, kf6d %.2f m\n", flight.filename().c_str(), online_m,
-                kf6d_m);
+    std::printf("%s: live default %.2f m (%.2f m without the velocity bias correction), "
+                "kf6d %.2f m\n",
+                flight.filename().c_str(), online_m, uncorrected_m, kf6d_m);
     sum_online_m += online_m;
+    sum_uncorrected_m += uncorrected_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_online_m, 0.97 * sum_kf6d_m);  // 27.96 against 29.76 m on the mean
+  EXPECT_LT(sum_online_m, 0.9 * sum_kf6d_m);  // 25.37 against 29.76 m on the mean
+  EXPECT_LT(sum_online_m, 0.95 * sum_uncorrected_m);  // and 27.96 m uncorrected
 }
 
 // Sparser than 1 Hz: each flight keeping one data row in ten (10 s between messages). The
