@@ -27,7 +27,8 @@ DEFINE_bool(noise_estimate, true,
             "without --params (imm, adaptive): estimate the observation noise from each track "
             "(core/track_noise_estimate.h); false: the documented default parameters");
 DEFINE_bool(velocity_bias, true,
-            "with the noise estimate (filter: imm, adaptive; track: imm): first remove each "
+            "with the noise estimate (filter: imm, adaptive, rnn centred on the track; track: "
+            "imm; train --sigma_base=track: its flights): first remove each "
             "track's slowly varying velocity bias, estimated causally from the disagreement of "
             "its velocities with its positions, on the axes where it is significant "
             "(core/velocity_bias.h)");

@@ -59,10 +59,11 @@ const std::vector<Command>& AllCommands() {
       {"train",
        "train --dataset=DIR/dataset.json --output=MODEL [--epochs=15] [--params=EMPIRICAL.json] "
        "[--seed=N] [--lr=3e-4] [--l1=1e-6] [--threads=2] [--features=paper] [--horizon_windows=2] "
-       "[--batch_flights=0] [--sigma_base=model]",
+       "[--batch_flights=0] [--sigma_base=model] [--velocity_bias=true]",
        "trains the RNN-enhanced IMM-KF end to end on the dataset's train split, selects on val",
        {"dataset", "output", "epochs", "params", "seed", "lr", "l1", "threads", "features",
-        "hidden", "window", "sigma_factor", "sigma_base", "chunk_windows", "batch_flights",
+        "hidden", "window", "sigma_factor", "sigma_base", "velocity_bias", "chunk_windows",
+        "batch_flights",
         "horizon_windows", "max_gradient_norm", "window_loss", "max_iterations", "polish_iterations",
         "perturbation_rounds", "perturbation_samples", "kicks", "kick_factor",
         "final_cloud_samples", "gap_s", "strict"},

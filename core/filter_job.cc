@@ -69,7 +69,7 @@ bool EstimatesTrackNoise(const FilterRequest& request) {
 }
 
 bool CorrectsVelocityBias(const FilterRequest& request) {
-  return request.velocity_bias && request.method != "rnn" && EstimatesTrackNoise(request);
+  return request.velocity_bias && EstimatesTrackNoise(request);
 }
 
 void ValidateFilterMethod(const std::string& m) {

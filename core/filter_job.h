@@ -77,8 +77,8 @@ void ValidateFilterRequest(const FilterRequest& request);
 bool EstimatesTrackNoise(const FilterRequest& request);
 
 // Whether the request removes each track's velocity bias before its noise estimate
-// (core/velocity_bias.h): EstimatesTrackNoise, method imm or adaptive, and velocity_bias.
-// A track-centred RNN sees the velocities it was trained on, uncorrected.
+// (core/velocity_bias.h): EstimatesTrackNoise and velocity_bias. A track-centred RNN is
+// trained on tracks corrected the same way (`train --sigma_base=track`).
 bool CorrectsVelocityBias(const FilterRequest& request);
 
 // One track with the request's method into *run (RowProgress as RunImm's); returns the

@@ -1,5 +1,7 @@
 // A slowly varying velocity bias estimated from the track itself and removed, causally,
-// before the default filter runs (`filter` without parameters, methods imm and adaptive).
+// before the default filter runs (`filter` without parameters: methods imm and adaptive, and
+// rnn centred on the track; `train --sigma_base=track`'s flights; `track`'s online default,
+// core/online_track_noise.h).
 //
 // Real ADS-B velocities disagree with the positions by more than their noise: heading
 // reported where the ground track is meant (a crab angle of a few degrees, metres per
