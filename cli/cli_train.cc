@@ -145,9 +145,7 @@ int RunTrainCommand() {
   // bias before its estimate: it is trained on the velocities that default filters.
   if (sigma_base == rnn::SigmaBase::kTrack && FLAGS_velocity_bias) {
     for (std::vector<CartesianTrack>* tracks : {&train, &val}) {
-      for (CartesianTrack& track : *tracks) {
-        CorrectVelocityBias(&track, EstimateTrackNoise(track).white_sigma);
-      }
+      for (CartesianTrack& track : *tracks) CorrectVelocityBiasAndEstimateNoise(&track, true);
     }
   }
   ImmParameters empirical;

@@ -187,7 +187,7 @@ Json EstimateEntry(const TrackNoiseEstimate& estimate) {
   entry.Set("median_interval_s", Json(estimate.median_interval_s));
   entry.Set("process_noise_scale", Json(estimate.process_noise_scale));
   // What core/velocity_bias.h removed: per grid axis x, y, z whether it was corrected, the
-  // median z = slope^2 / se^2 it was decided on, and the median correction (m/s).
+  // median z = slope^2 / var(slope) it was decided on, and the median correction (m/s).
   const VelocityBiasDecision& bias = estimate.velocity_bias;
   Json velocity_bias = Json::Object();
   velocity_bias.Set("corrected", Json::ArrayOf(bias.corrected));

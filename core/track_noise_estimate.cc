@@ -4,16 +4,10 @@
 #include <cmath>
 #include <vector>
 
+#include "core/median.h"
+
 namespace adsbtrack {
 namespace {
-
-// Median of `values` (reordered); NaN when empty.
-double Median(std::vector<double>* values) {
-  if (values->empty()) return kNaN;
-  const auto middle = values->begin() + static_cast<std::ptrdiff_t>(values->size() / 2);
-  std::nth_element(values->begin(), middle, values->end());
-  return *middle;
-}
 
 // The steps o_k - o_{k-1} of component j, against a lattice: a quantised series (a
 // barometric altitude in 25 ft, a vertical rate in 64 ft/min) only ever steps by multiples
@@ -103,9 +97,7 @@ double MedianIntervalS(const CartesianTrack& track) {
     if (dt_s > 0.0) intervals_s.push_back(dt_s);
   }
   if (intervals_s.empty()) return 1.0;
-  const size_t middle = intervals_s.size() / 2;
-  std::nth_element(intervals_s.begin(), intervals_s.begin() + middle, intervals_s.end());
-  return std::max(0.1, std::round(intervals_s[middle] * 10.0) / 10.0);
+  return std::max(0.1, std::round(Median(&intervals_s) * 10.0) / 10.0);
 }
 
 }  // namespace
@@ -151,12 +143,12 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track) {
 
 TrackNoiseEstimate CorrectVelocityBiasAndEstimateNoise(CartesianTrack* track,
                                                        bool correct_velocity_bias) {
-  VelocityBiasDecision decision;
-  // The decision needs the white noise levels, which the bias does not change.
-  if (correct_velocity_bias) {
-    decision = CorrectVelocityBias(track, EstimateTrackNoise(*track).white_sigma);
-  }
   TrackNoiseEstimate estimate = EstimateTrackNoise(*track);
+  if (!correct_velocity_bias) return estimate;
+  // The decision needs the white noise levels, which the bias does not change; a track left
+  // as it was keeps its estimate.
+  const VelocityBiasDecision decision = CorrectVelocityBias(track, estimate.white_sigma);
+  if (decision.any()) estimate = EstimateTrackNoise(*track);
   estimate.velocity_bias = decision;
   return estimate;
 }

@@ -1,20 +1,11 @@
 #include "core/velocity_bias.h"
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "core/median.h"
+
 namespace adsbtrack {
-
-namespace {
-
-double Median(std::vector<double>* values) {
-  const size_t middle = values->size() / 2;
-  std::nth_element(values->begin(), values->begin() + middle, values->end());
-  return (*values)[middle];
-}
-
-}  // namespace
 
 void TrailingVelocityBias::Accumulate(const Point& point, double sign) {
   const double dt = point.t_s - t_ref_s_;

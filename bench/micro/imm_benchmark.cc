@@ -2,6 +2,8 @@
 // same runner `adsbtrack filter` uses. Target: >= 1,000,000 steps/s on one core.
 #include <benchmark/benchmark.h>
 
+#include <array>
+
 #include "bench/micro/benchmark_track.h"
 #include "core/imm_filter.h"
 #include "core/isa/imm_dispatch.h"
@@ -63,11 +65,15 @@ BENCHMARK(BM_OnlineDefault10k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 void BM_DefaultPreparation1500(benchmark::State& state) {
   const CartesianTrack input = SyntheticTrack(1500);
   const bool correct = state.range(0) != 0;
+  int axes_corrected = 0;
   for (auto _ : state) {
     CartesianTrack track = input;
     const TrackNoiseEstimate estimate = CorrectVelocityBiasAndEstimateNoise(&track, correct);
     benchmark::DoNotOptimize(estimate.noise.r_sigma.data());
+    const std::array<bool, 3>& corrected = estimate.velocity_bias.corrected;
+    axes_corrected = corrected[0] + corrected[1] + corrected[2];
   }
+  state.counters["axes_corrected"] = axes_corrected;
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
                           static_cast<int64_t>(input.samples.size()));
 }
