@@ -44,6 +44,7 @@ add_library(adsbtrack_core STATIC
   live/live_counts.cc
   live/live_tracker.cc
   noise/online_track_noise.cc
+  noise/cv_axis_likelihood.cc
   noise/track_noise_estimate.cc
   pipeline/block_filter.cc
   pipeline/feed_stream.cc

@@ -46,6 +46,9 @@ struct ImmStepInfo {
   T nis[kNumModels] = {T(0.0), T(0.0)};
   bool model_ok[kNumModels] = {false, false};
   bool gated[kNumModels] = {false, false};  // innovation beyond ImmSettings::gate_nis
+  // Bit j set: component j of the observation failed the outlier test (step 2b) and was not
+  // fused.
+  unsigned rejected_components = 0;
   // log cbar_j, the predicted mode probabilities of step 1 (what the mixture predictive
   // density log sum_j cbar_j L_j needs); -inf for a model no model can switch into.
   T log_cbar[kNumModels] = {T(0.0), T(0.0)};
@@ -192,12 +195,19 @@ class ImmFilter {
     KalmanPredict<ConstantVelocity>(dt_s, noise.sigma_vw, &x_cv_, &p_cv_);
     KalmanPredict<ConstantJerk>(dt_s, noise.sigma_jw, &x_cj_, &p_cj_);
     if (predicted != nullptr) PredictObservation(log_cbar, noise.r_sigma, predicted);
+    // 2b. The per-component outlier test (ImmSettings::outlier_probability): component j is
+    // rejected when log(1 - eps) + log N(o_j; z_j, S_jj) < log(eps / W_j) under every model,
+    // the mixture's outlier part being the likelier; its R is raised so that the others are
+    // fused alone.
+    ObsVector<T> r_sigma = noise.r_sigma;
+    unsigned rejected = 0;
+    if (settings_.outlier_probability > 0.0) rejected = OutlierComponents(obs, &r_sigma);
     const double max_nis = settings_.gate_nis > 0.0 ? settings_.gate_nis
                                                     : std::numeric_limits<double>::infinity();
     const UpdateResult<T> cv =
-        KalmanUpdate<ConstantVelocity>(obs, noise.r_sigma, &x_cv_, &p_cv_, max_nis);
+        KalmanUpdate<ConstantVelocity>(obs, r_sigma, &x_cv_, &p_cv_, max_nis);
     const UpdateResult<T> cj =
-        KalmanUpdate<ConstantJerk>(obs, noise.r_sigma, &x_cj_, &p_cj_, max_nis);
+        KalmanUpdate<ConstantJerk>(obs, r_sigma, &x_cj_, &p_cj_, max_nis);
 
     // 3. Mode probabilities; a model whose update failed gets likelihood zero.
     ImmStepInfo<T> info;
@@ -209,6 +219,7 @@ class ImmFilter {
     info.nis[kCjModel] = cj.nis;
     info.gated[kCvModel] = cv.gated;
     info.gated[kCjModel] = cj.gated;
+    info.rejected_components = rejected;
     info.ok = cv.ok || cj.ok;
     info.log_cbar[kCvModel] = log_cbar(kCvModel);
     info.log_cbar[kCjModel] = log_cbar(kCjModel);
@@ -343,6 +354,49 @@ class ImmFilter {
     out->s = w_cv * (p_cv_ + d_cv * d_cv.transpose()) +
              w_cj * (p_cj_.template topLeftCorner<kObsDim, kObsDim>() + d_cj * d_cj.transpose());
     out->s.diagonal() += r_sigma.cwiseProduct(r_sigma);
+  }
+
+  // Step 2b: the bits of the rejected components, their sigmas in `r_sigma` raised to
+  // kRejectedComponentSigma. A component is rejected only when it is an outlier under every
+  // model's own prediction (z_j = H x-_j, S = (H P-_j H^T)_jj + r_j^2): the onset of a
+  // manoeuvre, which the CV model does not expect but the CJ model does, is fused. The test is
+  // on values (a Jet's derivative does not decide it).
+  unsigned OutlierComponents(const ObsVector<T>& obs, ObsVector<T>* r_sigma) const {
+    constexpr double kLogTwoPi = 1.8378770664093453;
+    const double eps = settings_.outlier_probability;
+    const double log_inlier_prior = std::log1p(-eps);
+    unsigned rejected = 0;
+    for (int j = 0; j < kObsDim; ++j) {
+      const double width = j < 3 ? settings_.outlier_width_m : settings_.outlier_width_mps;
+      const double log_outlier = std::log(eps / width);
+      const double r2 = ValueOf((*r_sigma)(j)) * ValueOf((*r_sigma)(j));
+      const double predictions[kNumModels][2] = {
+          {ValueOf(x_cv_(j)), ValueOf(p_cv_(j, j)) + r2},
+          {ValueOf(x_cj_(j)), ValueOf(p_cj_(j, j)) + r2}};
+      bool inlier = false;
+      for (const auto& [z, variance] : predictions) {
+        const double e = ValueOf(obs(j)) - z;
+        inlier = inlier || log_inlier_prior - 0.5 * (e * e / variance + std::log(variance) +
+                                                     kLogTwoPi) >= log_outlier;
+      }
+      // A component rejected at the previous step is fused now: a run of outliers says the
+      // filter, not the data, has gone astray (persistent disagreement is the noise fit's to
+      // weigh, core/noise/track_noise_estimate.h).
+      const bool rejected_before = (last_step_.rejected_components >> j & 1u) != 0;
+      if (!inlier && !rejected_before) {
+        rejected |= 1u << j;
+        (*r_sigma)(j) = T(kRejectedComponentSigma);
+      }
+    }
+    return rejected;
+  }
+
+  static double ValueOf(const T& v) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      return v;
+    } else {
+      return v.a;
+    }
   }
 
   // mu from log mu, then the combination.

@@ -77,7 +77,20 @@ struct ImmSettings {
   // left out: a 2 km jump has NIS ~ 4e4 against 10 m noise and ~ 2e3 against 43 m (40 km
   // from the station). <= 0 disables.
   double gate_nis = 1000.0;
+  // Per-component outlier test of the update (core/estimation/imm_filter.h, step 2b): each
+  // component j of the observation is an inlier N(z_j, S_jj) with probability 1 - eps or, with
+  // probability eps = outlier_probability, a value from anywhere in a width W_j
+  // (outlier_width_m for x, y, z; outlier_width_mps for vx, vy, vz). A component whose outlier
+  // part is the likelier is not fused at that message (its R is raised to
+  // kRejectedComponentSigma), the others are. 0 disables the test (every component fused).
+  double outlier_probability = 0.0;
+  double outlier_width_m = 20000.0;
+  double outlier_width_mps = 400.0;
 };
+
+// The observation sigma of a component the outlier test rejects (m or m/s): its weight in
+// the update is then below (sigma_prior / 1e5)^2 of an inlier's.
+inline constexpr double kRejectedComponentSigma = 1e5;
 
 // Everything a constant-parameter IMM-KF run needs (the parameters JSON).
 struct ImmParameters {

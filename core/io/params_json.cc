@@ -86,12 +86,24 @@ ImmParameters ParseImmParameters(const Json& json, const std::string& source) {
         throw InputError(source, value.line(), key, "expected a number (<= 0 disables)");
       }
       p.settings.gate_nis = value.number();
+    } else if (key == "outlier_probability") {
+      if (!value.is_number() || !(value.number() >= 0.0 && value.number() < 1.0)) {
+        throw InputError(source, value.line(), key, "expected a probability in [0, 1) (0 disables)");
+      }
+      p.settings.outlier_probability = value.number();
+    } else if (key == "outlier_width_m" || key == "outlier_width_mps") {
+      if (!value.is_number() || !(value.number() >= 1e-3 && value.number() <= 1e7)) {
+        throw InputError(source, value.line(), key, "expected a width in [1e-3, 1e7]");
+      }
+      (key == "outlier_width_m" ? p.settings.outlier_width_m : p.settings.outlier_width_mps) =
+          value.number();
     } else if (key == "comment") {
       continue;
     } else {
       throw InputError(source, value.line(), key,
                        "unknown key (expected sigma_vw, sigma_jw, r_sigma, trans, mu0, "
-                       "p0_acc, p0_jerk, gate_nis)");
+                       "p0_acc, p0_jerk, gate_nis, outlier_probability, outlier_width_m, "
+                       "outlier_width_mps)");
     }
   }
   return p;
@@ -122,6 +134,9 @@ Json ImmParametersToJson(const ImmParameters& p) {
   json.Set("p0_acc", vector_json(p.settings.p0_acc_mps2));
   json.Set("p0_jerk", vector_json(p.settings.p0_jerk_mps3));
   json.Set("gate_nis", Json(p.settings.gate_nis));
+  json.Set("outlier_probability", Json(p.settings.outlier_probability));
+  json.Set("outlier_width_m", Json(p.settings.outlier_width_m));
+  json.Set("outlier_width_mps", Json(p.settings.outlier_width_mps));
   return json;
 }
 

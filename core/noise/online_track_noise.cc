@@ -31,7 +31,9 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
     recent.samples[i].t_s = m.t_s;
     recent.samples[i].obs = m.obs;
   }
-  noise_ = EstimateTrackNoise(recent).noise;
+  // The first estimate is a full fit; later ones refine the last (a tenth of the passes).
+  estimate_ = RefineTrackNoise(recent, estimate_);
+  noise_ = estimate_.noise;
   since_estimate_ = 0;
   ++estimates_;
 }

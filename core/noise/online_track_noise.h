@@ -5,14 +5,16 @@
 //
 //   - messages 1 .. kOnlineFirstEstimate-1 of an aircraft: the documented defaults
 //     (NoiseParameters<double>(), the peer reference's 10 m / 1 m/s);
-//   - then every kOnlineReestimateEvery messages: EstimateTrackNoise over the last
-//     kOnlineNoiseWindow messages (a ring buffer), so R and Q follow the receiver and the
-//     aircraft with no look-ahead: the sigmas in force at message k come from messages < k;
-//   - a restart (gap, divergence, non-finite) empties the window, as third differences must
-//     not span a gap, and keeps the estimate in force (the aircraft is the same).
+//   - then every kOnlineReestimateEvery messages: the noise over the last kOnlineNoiseWindow
+//     messages (a ring buffer), the first time a full likelihood fit (EstimateTrackNoise),
+//     afterwards a local refinement of the last estimate (RefineTrackNoise), so R and Q follow
+//     the receiver and the aircraft with no look-ahead: the sigmas in force at message k come
+//     from messages < k;
+//   - a restart (gap, divergence, non-finite) empties the window, as the fit must not span a
+//     gap, and keeps the estimate in force (the aircraft is the same).
 //
 // Memory: kOnlineNoiseWindow x (t_s + 6 observations) = 33.6 KB per aircraft in view.
-// Cost: one estimate over the window every 30 messages (docs/performance.md).
+// Cost: one refinement over the window every 30 messages (docs/performance.md).
 #pragma once
 
 #include <cstddef>
@@ -21,6 +23,7 @@
 #include "core/track/flight.h"
 #include "core/estimation/imm_filter.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/noise/track_noise_estimate.h"
 
 namespace adsbtrack {
 
@@ -51,6 +54,7 @@ class OnlineTrackNoise {
   };
 
   NoiseParameters<double> noise_;
+  TrackNoiseEstimate estimate_;  // the last estimate (unfitted before the first)
   std::vector<Message> window_;  // ring buffer of the last kOnlineNoiseWindow messages
   size_t next_ = 0;              // where the next message goes once the window is full
   int since_estimate_ = 0;       // messages since the last estimate (or the restart)

@@ -102,7 +102,7 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
     flight.messages = FeedMessages();
     ImmParameters track_params = params;
     if (estimate_noise) {
-      job->estimate = EstimateTrackNoise(job->track);
+      job->estimate = EstimateTrackNoise(job->track, request.run.gap_s);
       track_params.noise = job->estimate->noise;
     }
     *isa_used = FilterOneTrack(request, job->track, track_params, &job->run, nullptr);

@@ -1,10 +1,12 @@
 #include "core/pipeline/filter_job.h"
 
+#include <algorithm>
 #include <exception>
 #include <thread>
 
 #include "core/noise/adaptive_noise.h"
 #include "core/util/errors.h"
+#include "core/util/two_halves.h"
 #include "core/io/estimate_csv.h"
 #include "core/isa/imm_dispatch.h"
 #include "core/track/kf6d.h"
@@ -101,7 +103,14 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
   const std::vector<CartesianTrack>& tracks = inputs.tracks;
   const bool estimate_noise = EstimatesTrackNoise(request);
   if (estimate_noise) {
-    for (size_t i = 0; i < n_tracks; ++i) result.estimates.push_back(EstimateTrackNoise(tracks[i]));
+    // Each estimate is a likelihood fit of a few hundred passes over its track (~30 us per
+    // message): the two halves of the tracks on the two cores.
+    result.estimates.resize(n_tracks);
+    ForTwoHalves(n_tracks, 2, [&](size_t begin, size_t end, int) {
+      for (size_t i = begin; i < end; ++i) {
+        result.estimates[i] = EstimateTrackNoise(tracks[i], request.run.gap_s);
+      }
+    });
   }
   std::vector<EstimateTrack> estimate_tracks;
   for (size_t i = 0; i < n_tracks; ++i) {
@@ -150,6 +159,8 @@ void AddTrackToSummary(const CartesianTrack& track, const FilterRun& run,
   events.failed_updates += run.events.failed_updates;
   events.gated_messages += run.events.gated_messages;
   events.gated_model_updates += run.events.gated_model_updates;
+  events.rejected_position_components += run.events.rejected_position_components;
+  events.rejected_velocity_components += run.events.rejected_velocity_components;
   events.non_finite_resets += run.events.non_finite_resets;
 }
 
@@ -174,13 +185,37 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
 
 namespace {
 
+// What the likelihood fit of one axis group chose and why (core/noise/cv_axis_likelihood.h).
+Json AxisFitEntry(const CvAxisFit& fit) {
+  Json entry = Json::Object();
+  entry.Set("position_sigma_m", Json(fit.noise.position_sigma_m));
+  entry.Set("velocity_sigma_mps", Json(fit.noise.velocity_sigma_mps));
+  entry.Set("acceleration_sigma", Json(fit.noise.acceleration_sigma));
+  const double updates = std::max(1, fit.pass.scored_updates);
+  entry.Set("log_likelihood_per_update", Json(fit.pass.log_likelihood / updates));
+  entry.Set("scored_updates", Json(static_cast<double>(fit.pass.scored_updates)));
+  entry.Set("position_outliers", Json(static_cast<double>(fit.pass.position_outliers)));
+  entry.Set("velocity_outliers", Json(static_cast<double>(fit.pass.velocity_outliers)));
+  Json bounds = Json::Array();
+  const char* names[3] = {"position_sigma_m", "velocity_sigma_mps", "acceleration_sigma"};
+  for (int c = 0; c < 3; ++c) {
+    if (fit.at_bound[c]) bounds.Append(Json(names[c]));
+  }
+  entry.Set("at_search_bound", bounds);
+  return entry;
+}
+
 Json EstimateEntry(const TrackNoiseEstimate& estimate) {
   Json entry = Json::Object();
   entry.Set("sigma_vw", SigmasJson(estimate.noise.sigma_vw.data(), 3));
   entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
   entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
   entry.Set("median_interval_s", Json(estimate.median_interval_s));
-  entry.Set("process_noise_scale", Json(estimate.process_noise_scale));
+  entry.Set("source", Json(estimate.fitted ? "likelihood fit" : "defaults (too few messages)"));
+  if (estimate.fitted) {
+    entry.Set("horizontal", AxisFitEntry(estimate.horizontal));
+    entry.Set("vertical", AxisFitEntry(estimate.vertical));
+  }
   return entry;
 }
 
@@ -232,6 +267,8 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   json.Set("divergence_resets", Json(events.divergence_resets));
   json.Set("gated_messages", Json(events.gated_messages));
   json.Set("gated_model_updates", Json(events.gated_model_updates));
+  json.Set("rejected_position_components", Json(events.rejected_position_components));
+  json.Set("rejected_velocity_components", Json(events.rejected_velocity_components));
   json.Set("non_finite_resets", Json(events.non_finite_resets));
   json.Set("failed_updates", Json(events.failed_updates));
   return json;

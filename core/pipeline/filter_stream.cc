@@ -124,7 +124,7 @@ class FilterStage {
         track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
       }
       if (estimate) {
-        head_info_->estimate = EstimateTrackNoise(track);
+        head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
         head_info_->estimate_from_window = !ended;
         params.noise = head_info_->estimate->noise;
       }
@@ -164,7 +164,7 @@ class FilterStage {
     NoteColumns(track.samples);
     ImmParameters params = request_.params ? *request_.params : ImmParameters();
     if (EstimatesTrackNoise(request_)) {
-      head_info_->estimate = EstimateTrackNoise(track);
+      head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
       params.noise = head_info_->estimate->noise;
     }
     isa_ = FilterOneTrack(request_, track, params, &whole->run, nullptr);

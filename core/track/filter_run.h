@@ -78,6 +78,10 @@ struct RunEvents {
   int failed_updates = 0;      // steps where neither model could update (non-PD S)
   int gated_messages = 0;      // messages every model rejected (outliers)
   int gated_model_updates = 0; // single-model rejections
+  // Components the per-component outlier test left out of an update (ImmSettings::
+  // outlier_probability): positions (x, y, z) and velocities (vx, vy, vz), one count each.
+  int rejected_position_components = 0;
+  int rejected_velocity_components = 0;
   int non_finite_resets = 0;   // steps whose estimate was not finite: track restarted there
 };
 

@@ -70,6 +70,10 @@ class ImmTrackStepper {
         ++events->gated_messages;
       } else {
         events->gated_model_updates += info.gated[kCvModel] + info.gated[kCjModel];
+        for (int j = 0; j < kObsDim; ++j) {
+          if ((info.rejected_components >> j & 1u) == 0) continue;
+          ++(j < 3 ? events->rejected_position_components : events->rejected_velocity_components);
+        }
       }
       row->nis_cv = info.nis[kCvModel];
       row->nis_cj = info.nis[kCjModel];

@@ -192,6 +192,45 @@ TEST(ImmFilter, GatedOutlierLeavesThePredictionAndPredictedModes) {
   EXPECT_NEAR(filter.mode_probabilities()(0), cbar(0), 1e-12);
 }
 
+// The per-component outlier test (ImmSettings::outlier_probability): a velocity 10 m/s off
+// is left out while the position of the same message is fused; the same component is fused
+// at the next message (a run of outliers is the filter's error, not the data's); with the
+// test off the bad velocity is fused and drags the estimate.
+TEST(ImmFilter, AnOutlierComponentIsLeftOutAndTheOthersFused) {
+  const NoiseParameters<double> noise = TestNoise();
+  auto run = [&](double outlier_probability, ImmStepInfo<double>* bad_step,
+                 ImmStepInfo<double>* next_step) {
+    ImmSettings settings;
+    settings.outlier_probability = outlier_probability;
+    ImmFilter<double> filter(settings);
+    ObsVector<double> o = ObsVector<double>::Zero();
+    o(3) = 20.0;
+    filter.Initialize(o, noise);
+    for (int k = 1; k <= 20; ++k) {
+      o(0) = 20.0 * k;
+      filter.Step(1.0, o, noise);
+    }
+    ObsVector<double> bad = o;
+    bad(0) += 20.0;
+    bad(4) = 10.0;  // vy: 10 m/s where the aircraft flies along x (below the NIS gate)
+    *bad_step = filter.Step(1.0, bad, noise);
+    const double vy_after = filter.state()(4);
+    const double x_after = filter.state()(0);
+    EXPECT_NEAR(x_after, bad(0), 3.0);  // the position was fused either way
+    *next_step = filter.Step(1.0, bad, noise);
+    return vy_after;
+  };
+  ImmStepInfo<double> bad_step, next_step;
+  const double vy_tested = run(0.01, &bad_step, &next_step);
+  EXPECT_EQ(bad_step.rejected_components, 1u << 4);
+  EXPECT_FALSE(bad_step.all_gated());
+  EXPECT_EQ(next_step.rejected_components & (1u << 4), 0u);
+  EXPECT_NEAR(vy_tested, 0.0, 0.5);
+  const double vy_fused = run(0.0, &bad_step, &next_step);
+  EXPECT_EQ(bad_step.rejected_components, 0u);
+  EXPECT_GT(vy_fused, 2.0);
+}
+
 TEST(ImmFilter, ZeroIntervalStepIsAPureUpdate) {
   ImmFilter<double> filter;
   const NoiseParameters<double> noise = TestNoise();

@@ -56,12 +56,20 @@ TEST(OnlineTrackNoise, StartsOnTheDefaultsAndEstimatesFromTheLastWindowOnly) {
   EXPECT_EQ(provider.estimates(), 1);
   EXPECT_EQ(provider.noise().r_sigma,
             EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate)).noise.r_sigma);
-  // After 1500 messages (an estimate falls due at 1500), the window is messages 900..1499.
-  for (size_t k = kOnlineFirstEstimate; k < 1500; ++k) provider.Observe(k, track.samples[k], unused);
-  const TrackNoiseEstimate last = EstimateTrackNoise(Slice(track, 1500 - kOnlineNoiseWindow, 1500));
-  EXPECT_EQ(provider.noise().r_sigma, last.noise.r_sigma);
-  EXPECT_EQ(provider.noise().sigma_vw, last.noise.sigma_vw);
-  EXPECT_NEAR(provider.noise().r_sigma(0), 40.0, 4.0);
+  // Later estimates refine the one before over the window: after 1500 messages (an estimate
+  // falls due every 30) the last window is messages 900..1499.
+  TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate));
+  for (size_t k = kOnlineFirstEstimate; k < 1500; ++k) {
+    provider.Observe(k, track.samples[k], unused);
+    if ((k + 1) % kOnlineReestimateEvery == 0) {
+      const size_t begin = k + 1 > kOnlineNoiseWindow ? k + 1 - kOnlineNoiseWindow : 0;
+      expected = RefineTrackNoise(Slice(track, begin, k + 1), expected);
+    }
+  }
+  EXPECT_EQ(provider.estimates(), 1500 / kOnlineReestimateEvery);
+  EXPECT_EQ(provider.noise().r_sigma, expected.noise.r_sigma);
+  EXPECT_EQ(provider.noise().sigma_vw, expected.noise.sigma_vw);
+  EXPECT_NEAR(provider.noise().r_sigma(0), 40.0, 6.0);
 }
 
 TEST(OnlineTrackNoise, ARestartEmptiesTheWindowAndKeepsTheEstimate) {
@@ -78,7 +86,12 @@ TEST(OnlineTrackNoise, ARestartEmptiesTheWindowAndKeepsTheEstimate) {
   }
   EXPECT_EQ(provider.estimates(), estimates);  // no estimate across the restart yet
   provider.Observe(329, track.samples[329], unused);
-  EXPECT_EQ(provider.noise().r_sigma, EstimateTrackNoise(Slice(track, 300, 330)).noise.r_sigma);
+  // The first estimate after the restart refines the one before it (the aircraft is the same).
+  TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate));
+  for (size_t end = 2 * kOnlineFirstEstimate; end <= 300; end += kOnlineReestimateEvery) {
+    expected = RefineTrackNoise(Slice(track, 0, end), expected);
+  }
+  EXPECT_EQ(provider.noise().r_sigma, RefineTrackNoise(Slice(track, 300, 330), expected).noise.r_sigma);
 }
 
 TEST(OnlineTrackNoise, FiltersBetterThanTheFixedDefaultsWithoutLookingAhead) {

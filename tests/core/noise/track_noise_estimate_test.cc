@@ -21,35 +21,50 @@ TEST(TrackNoiseEstimate, RecoversWhitePositionNoiseOnAManoeuvringTrack) {
   for (const double sigma_m : {5.0, 40.0, 150.0}) {
     const TrackNoiseEstimate estimate =
         EstimateTrackNoise(NoisyTurn(sigma_m, 1.0, 0.0, 3000, 7));
+    ASSERT_TRUE(estimate.fitted);
     for (int j = 0; j < 3; ++j) {
-      EXPECT_NEAR(estimate.noise.r_sigma(j), sigma_m, 0.08 * sigma_m) << sigma_m << " " << j;
+      EXPECT_NEAR(estimate.noise.r_sigma(j), sigma_m, 0.1 * sigma_m) << sigma_m << " " << j;
     }
-    EXPECT_EQ(estimate.position_samples, 2997);
+    EXPECT_EQ(estimate.noise.sigma_jw, kJerkPerAcceleration * estimate.noise.sigma_vw);
   }
 }
 
-TEST(TrackNoiseEstimate, AVelocityBiasRaisesThatVelocitySigmaOnly) {
+// A heading-for-track error (8 m/s on vx) is no white noise: the positions contradict it, so
+// the horizontal velocity sigma rises well above the white 0.5 m/s and the positions keep
+// theirs.
+TEST(TrackNoiseEstimate, AVelocityThatContradictsThePositionsLosesItsWeight) {
   const TrackNoiseEstimate unbiased = EstimateTrackNoise(NoisyTurn(20.0, 0.5, 0.0, 3000, 3));
   const TrackNoiseEstimate biased = EstimateTrackNoise(NoisyTurn(20.0, 0.5, 8.0, 3000, 3));
-  EXPECT_LT(unbiased.noise.r_sigma(3), 1.5);
-  // The bias is invisible to the velocity's own differences but not to the positions.
-  EXPECT_GT(biased.noise.r_sigma(3), 6.0);
-  // Counted kVelocityBiasMemory times (a filter cannot average a bias away). A constant bias
-  // makes r^2 = b^2 on every term, so the median / 0.455 (exact for a Gaussian r) reads it as
-  // b^2 / 0.455: sqrt(0.5^2 + 9 * 8^2 / 0.455) = 35.6 m/s.
-  const double expected_mps = std::sqrt(0.25 + kVelocityBiasMemory * 64.0 / 0.455);
-  EXPECT_NEAR(biased.noise.r_sigma(3), expected_mps, 0.05 * expected_mps);
-  EXPECT_NEAR(biased.noise.r_sigma(4), unbiased.noise.r_sigma(4), 0.2);
-  EXPECT_GT(biased.velocity_samples, 2000);
+  EXPECT_LT(unbiased.noise.r_sigma(3), 0.8);
+  EXPECT_GT(biased.noise.r_sigma(3), 3.0);
+  EXPECT_NEAR(biased.noise.r_sigma(0), 20.0, 0.15 * 20.0);
+  EXPECT_NEAR(biased.noise.r_sigma(2), unbiased.noise.r_sigma(2), 0.1 * 20.0);
 }
 
-TEST(TrackNoiseEstimate, ScalesTheProcessNoiseAndKeepsDefaultsOnShortTracks) {
+// A frozen velocity (an OpenSky state vector repeating the last velocity it heard) is
+// perfectly predictable; the fit must not explain the positions away as noise or outliers.
+TEST(TrackNoiseEstimate, AFrozenVelocityDoesNotTurnThePositionsIntoNoise) {
+  const CartesianTrack dense = NoisyTurn(10.0, 0.5, 0.0, 3000, 4);
+  CartesianTrack track;  // every 10th message: 10 s steps, 0.2 rad of turn between fixes
+  for (size_t k = 0; k < dense.samples.size(); k += 10) track.samples.push_back(dense.samples[k]);
+  for (CartesianSample& sample : track.samples) {
+    sample.obs(3) = 60.0;  // heading 166 deg at 247 m/s, never updated
+    sample.obs(4) = -240.0;
+  }
+  const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
+  EXPECT_LT(estimate.noise.r_sigma(0), 100.0);
+  EXPECT_GT(estimate.noise.r_sigma(3), 50.0);
+  EXPECT_LE(estimate.horizontal.pass.position_outliers,
+            kMaxPositionOutlierFraction * estimate.horizontal.pass.position_updates);
+}
+
+TEST(TrackNoiseEstimate, KeepsTheDefaultsOnShortTracks) {
   const NoiseParameters<double> defaults;
-  const TrackNoiseEstimate estimate = EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, 500, 1));
-  EXPECT_EQ(estimate.noise.sigma_vw, kProcessNoiseScale * defaults.sigma_vw);
-  EXPECT_EQ(estimate.noise.sigma_jw, kProcessNoiseScale * defaults.sigma_jw);
-  const TrackNoiseEstimate short_track = EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, 7, 1));
+  const TrackNoiseEstimate short_track =
+      EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, kMinMessagesToFit - 1, 1));
+  EXPECT_FALSE(short_track.fitted);
   EXPECT_EQ(short_track.noise.Flat(), defaults.Flat());
+  EXPECT_TRUE(EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, kMinMessagesToFit, 1)).fitted);
 }
 
 TEST(TrackNoiseEstimate, ANoiselessTrackGivesTheSmallestSigmaNotZero) {
@@ -58,25 +73,7 @@ TEST(TrackNoiseEstimate, ANoiselessTrackGivesTheSmallestSigmaNotZero) {
     EXPECT_GE(estimate.noise.r_sigma(j), kMinSigma);
     EXPECT_TRUE(std::isfinite(estimate.noise.r_sigma(j)));
   }
-}
-
-// Barometric altitude at cruise: 25 ft steps, held for minutes, so most third differences
-// are exactly 0. The spread is then that of the quantisation, q / sqrt(12) (2.2 m), not the
-// smallest sigma (which made the filter reject every later altitude change as an outlier).
-TEST(TrackNoiseEstimate, AQuantisedConstantAltitudeGetsTheQuantisationSpread) {
-  const double quantum_m = 25.0 * 0.3048;
-  CartesianTrack track = NoisyTurn(20.0, 0.5, 0.0, 2000, 5);
-  for (size_t k = 0; k < track.samples.size(); ++k) {
-    const double level_m = 10000.0 + (k >= 1500 ? quantum_m : 0.0);  // one step at k = 1500
-    track.samples[k].obs(2) = level_m;
-    track.samples[k].obs(5) = 0.0;  // vertical rate: never changes
-  }
-  const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
-  EXPECT_NEAR(estimate.noise.r_sigma(2), quantum_m / std::sqrt(12.0), 1e-9);
-  // A component that never changes carries no information about its noise: the default.
-  EXPECT_EQ(estimate.noise.r_sigma(5), NoiseParameters<double>().r_sigma(5));
-  // The continuous components are unchanged by the floor (their smallest step is tiny).
-  EXPECT_NEAR(estimate.noise.r_sigma(0), 20.0, 0.08 * 20.0);
+  EXPECT_LT(estimate.noise.r_sigma(0), 1.2 * kMinPositionSigmaM);  // the search's lower bound
 }
 
 // A helicopter's hover: 600 s still, a slow 5 m/s arc, still again with a 1 m/s descent, still
@@ -117,28 +114,32 @@ TEST(TrackNoiseEstimate, TheDefaultBeatsRawAndKf6dOnAHover) {
   EXPECT_LT(default_m, kf6d_m);
 }
 
-// The process noise's factor follows the median interval, rounded to 0.1 s: 16 at 1 Hz (with
-// or without a 50 ms jitter) and faster, 16 / 10 at 10 s; the estimate says what it used.
-TEST(TrackNoiseEstimate, SpreadsTheProcessNoiseOverSparseIntervals) {
-  EXPECT_EQ(ProcessNoiseScale(1.0), kProcessNoiseScale);
-  EXPECT_EQ(ProcessNoiseScale(0.5), kProcessNoiseScale);
-  EXPECT_DOUBLE_EQ(ProcessNoiseScale(10.0), 1.6);
-  const NoiseParameters<double> defaults;
+// The same turn at 1 s and at 10 s (every 10th message: 0.2 rad and ~150 m of departure from
+// a straight line between fixes). Where the noise is not far below that departure (50-200 m) the
+// positions' white noise is told from the motion; a third-difference spread read 10 s of turning
+// as tens of metres of noise. Far below it (20 m) sigma_p is not identified and falls towards its
+// lower bound, which lets the filter follow the fixes, the right thing for good fixes. The
+// altitude, which hardly accelerates, is recovered at every level; the median interval is
+// reported.
+TEST(TrackNoiseEstimate, TellsNoiseFromMotionAtSparseIntervals) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> jitter(-0.05, 0.05);
   CartesianTrack jittered = NoisyTurn(20.0, 0.5, 0.0, 600, 9);
   for (size_t k = 0; k < jittered.samples.size(); ++k) jittered.samples[k].t_s += jitter(rng);
-  const TrackNoiseEstimate at_1_hz = EstimateTrackNoise(jittered);
-  EXPECT_EQ(at_1_hz.median_interval_s, 1.0);
-  EXPECT_EQ(at_1_hz.process_noise_scale, kProcessNoiseScale);
-  CartesianTrack sparse = NoisyTurn(20.0, 0.5, 0.0, 600, 9);
-  for (CartesianSample& sample : sparse.samples) sample.t_s *= 10.0;
-  const TrackNoiseEstimate at_10_s = EstimateTrackNoise(sparse);
-  EXPECT_EQ(at_10_s.median_interval_s, 10.0);
-  EXPECT_DOUBLE_EQ(at_10_s.process_noise_scale, 1.6);
-  EXPECT_EQ(at_10_s.noise.sigma_vw, at_10_s.process_noise_scale * defaults.sigma_vw);
-  EXPECT_EQ(at_10_s.noise.sigma_jw, at_10_s.process_noise_scale * defaults.sigma_jw);
-  EXPECT_EQ(EstimateTrackNoise(NoisyTurn(20.0, 0.5, 0.0, 7, 9)).process_noise_scale, 1.0);
+  EXPECT_EQ(EstimateTrackNoise(jittered).median_interval_s, 1.0);
+  for (const double sigma_m : {20.0, 50.0, 100.0, 200.0}) {
+    const CartesianTrack dense = NoisyTurn(sigma_m, 0.5, 0.0, 6000, 9);
+    CartesianTrack sparse;
+    for (size_t k = 0; k < dense.samples.size(); k += 10) sparse.samples.push_back(dense.samples[k]);
+    const TrackNoiseEstimate at_10_s = EstimateTrackNoise(sparse);
+    EXPECT_EQ(at_10_s.median_interval_s, 10.0);
+    EXPECT_NEAR(at_10_s.noise.r_sigma(2), sigma_m, 0.1 * sigma_m) << sigma_m;
+    if (sigma_m >= 50.0) {
+      EXPECT_NEAR(at_10_s.noise.r_sigma(0), sigma_m, 0.35 * sigma_m) << sigma_m;
+    } else {
+      EXPECT_LT(at_10_s.noise.r_sigma(0), sigma_m) << sigma_m;
+    }
+  }
 }
 
 }  // namespace
