@@ -34,6 +34,11 @@ DEFINE_bool(smooth, false,
             "imm, adaptive: smooth each segment (between restarts) with the fixed-interval "
             "IMM smoother (core/estimation/imm_smoother.h) and write the smoothed estimates");
 
+DEFINE_string(kf6d_dt, "real",
+              "kf6d, kf6d-smoother: the step between messages: real (the interval between "
+              "them: F and Q built from it) | unit (1 s per message whatever the interval, as "
+              "the traffic library's KalmanFilter6D; for comparing with traffic)");
+
 DEFINE_string(export, "csv",
               "filter: what --output holds: csv (the estimate CSV) | geojson (a FeatureCollection, "
               "one LineString per track) | kml (a Placemark per track with its time span)");
@@ -69,6 +74,7 @@ int RunFilterCommand() {
   request.run.gap_s = FLAGS_gap_s;
   request.noise_estimate = FLAGS_noise_estimate;
   request.smooth = FLAGS_smooth;
+  request.kf6d_dt = ParseKf6dDt(FLAGS_kf6d_dt);
   ValidateFilterRequest(request);
   request.isa = isa::IsaFromEnvironment();
 

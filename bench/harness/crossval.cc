@@ -289,7 +289,8 @@ std::vector<CrossvalMethod> CrossvalMethods(const CrossvalOptions& options) {
   add("filter-smooth", offline, "imm", true, false,
       "`filter --smooth`: the IMM smoother over the default filter");
   add("kf6d-smoother", offline, "kf6d-smoother", false, false,
-      "traffic's KalmanSmoother6D, backward index aligned (dt = 1 s per step)");
+      "traffic's KalmanSmoother6D, backward index aligned, stepped by the real interval "
+      "(`filter --method=kf6d-smoother`; traffic steps 1 s)");
   if (params) {
     add("params-smooth", offline, "imm", true, true,
         "`filter --params=" + options.params_source + " --smooth`");
@@ -300,7 +301,8 @@ std::vector<CrossvalMethod> CrossvalMethods(const CrossvalOptions& options) {
       "`filter` as it runs by default: the IMM with each track's noise estimated from the "
       "track");
   add("kf6d", online, "kf6d", false, false,
-      "traffic's KalmanFilter6D (core/track/kf6d.h; dt = 1 s per step whatever the interval)");
+      "traffic's KalmanFilter6D stepped by the real interval (core/track/kf6d.h, "
+      "`filter --method=kf6d`; traffic steps 1 s whatever the interval)");
   if (params) {
     add("params", online, "imm", false, true, "`filter --params=" + options.params_source + "`");
   }

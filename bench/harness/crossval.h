@@ -34,9 +34,9 @@
 //      raw method of the same kind, D = (1/N) sum_h (e_h^2 - e_h,raw^2) [m^2], with a
 //      paired percentile-bootstrap interval resampling aircraft (CrossvalDifference).
 //
-// WARNING 1: kf6d and kf6d-smoother step with dt = 1 s whatever the interval
-//   (core/track/kf6d.h: traffic's algorithm as users run it); their velocity state is still
-//   in m/s, so the extrapolation uses the real t_h - t_a.
+// WARNING 1: kf6d and kf6d-smoother step by the real interval (core/track/kf6d.h,
+//   Kf6dDt::kReal), not traffic's 1 s per message: on the protocol's sparser data traffic's
+//   step would leave them behind.
 // WARNING 2: holding out every 5th fix doubles one interval in five: the protocol measures
 //   the methods on a recording sparser than the original (the restart gap, 4 x the median
 //   interval at least, core/track/track_gap.h, keeps such tracks together).

@@ -47,7 +47,7 @@ FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
     run = RunRaw(track);
   } else if (method == "kf6d") {
     Kf6dNoise noise;
-    run = RunKf6d(track, &noise);
+    run = RunKf6d(track, Kf6dDt::kReal, &noise);
     ran_with = Json::Object();
     std::vector<double> r_sigma;
     for (int i = 0; i < 6; ++i) r_sigma.push_back(std::sqrt(noise.r(i, i)));
@@ -55,7 +55,7 @@ FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
     ran_with.Set("q_over_r", Json(0.1));
   } else if (method == "kf6d-smoother") {
     const Kf6dNoise noise = Kf6dNoiseFromTrack(track);
-    RunKf6dSmoother(track, &run);
+    RunKf6dSmoother(track, Kf6dDt::kReal, &run);
     ran_with = Json::Object();
     std::vector<double> r_sigma;
     for (int i = 0; i < 6; ++i) r_sigma.push_back(std::sqrt(noise.r(i, i)));
@@ -103,8 +103,9 @@ FilterRun RunMethod(const std::string& method, const CartesianTrack& track,
 std::string MethodDefinition(const std::string& method) {
   static const std::vector<std::pair<std::string, std::string>> kDefinitions = {
       {"raw", "the ADS-B positions as received, no filter"},
-      {"kf6d", "the traffic library's KalmanFilter6D as ADS-B users run it: constant velocity "
-               "with a fixed 1 s step, R from the flight's own rolling residuals, Q from R"},
+      {"kf6d", "the traffic library's KalmanFilter6D: constant velocity stepped by the real "
+               "interval between messages (F and Q built from it; traffic steps 1 s), R from "
+               "the flight's own rolling residuals, Q from R"},
       {"cv", "a single constant-velocity Kalman filter with its own joint fit over the training "
              "flights (what the IMM itself adds)"},
       {"empirical", "IMM-KF (CV + CJ), constant parameters from the joint fit over the "

@@ -35,9 +35,9 @@ isa::Isa FilterOneTrack(const FilterRequest& request, const CartesianTrack& trac
   if (method == "raw") {
     RunRaw(track, run, progress, options);
   } else if (method == "kf6d") {  // its R and Q come from the track itself (core/track/kf6d.h)
-    RunKf6d(track, run, progress);
+    RunKf6d(track, request.kf6d_dt, run, progress);
   } else if (method == "kf6d-smoother") {
-    RunKf6dSmoother(track, run, progress);
+    RunKf6dSmoother(track, request.kf6d_dt, run, progress);
   } else if (method == "rnn") {  // the model carries its base sigmas and IMM settings
     // A track-centred model's base is params.noise, the track's estimate (EstimatesTrackNoise).
     const rnn::RnnModel& model = *request.model;
@@ -214,6 +214,9 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
     }
   } else if (request.method == "imm" || request.method == "adaptive") {
     json.Set("parameters", Json("defaults"));
+  }
+  if (request.method == "kf6d" || request.method == "kf6d-smoother") {
+    json.Set("kf6d_dt", Json(Kf6dDtName(request.kf6d_dt)));
   }
   if (request.smooth) {
     json.Set("smoothed", Json(true));

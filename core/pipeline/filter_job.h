@@ -17,6 +17,7 @@
 #include "core/io/json.h"
 #include "core/io/load_tracks.h"
 #include "core/isa/isa.h"
+#include "core/track/kf6d.h"
 #include "core/track/metrics.h"
 #include "core/estimation/noise_parameters.h"
 #include "core/rnn/model_file.h"
@@ -37,6 +38,8 @@ struct FilterRequest {
   // imm, adaptive: each segment smoothed after it is filtered (core/track/run_imm_smoother.h);
   // the estimates written are the smoothed ones.
   bool smooth = false;
+  // kf6d, kf6d-smoother: the real interval (default) or traffic's 1 s per message.
+  Kf6dDt kf6d_dt = Kf6dDt::kReal;
 };
 
 struct FilterResult {

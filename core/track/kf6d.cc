@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/util/errors.h"
+
 namespace adsbtrack {
 namespace {
 
@@ -38,16 +40,17 @@ double RollingResidualStd(const std::vector<double>& v, int window) {
   return std::sqrt(squares / static_cast<double>(residuals.size() - 1));
 }
 
-// One step of traffic's filter with transition `a`: predict, the chi-square fault test and
-// per-component replacement, Joseph-form update. Returns true when every component of the
-// message was replaced (nothing of it used).
-bool Kf6dStep(const Matrix6d& a, const Kf6dNoise& noise, const Vector6d& obs, Vector6d* x_io,
+// One step of traffic's filter over dt_s (negative: backward): predict with F(dt) and
+// Q(dt), the chi-square fault test and per-component replacement, Joseph-form update.
+// Returns true when every component of the message was replaced (nothing of it used).
+bool Kf6dStep(double dt_s, const Kf6dNoise& noise, const Vector6d& obs, Vector6d* x_io,
               Matrix6d* p_io) {
   Vector6d& x = *x_io;
   Matrix6d& p = *p_io;
   bool gated = false;
+  const Matrix6d a = Kf6dTransition(dt_s);
   const Vector6d x_pre = a * x;
-  const Matrix6d p_pre = a * p * a.transpose() + noise.q;
+  const Matrix6d p_pre = a * p * a.transpose() + Kf6dProcessNoise(noise.q, dt_s);
   Vector6d z = obs;
   Matrix6d h = Matrix6d::Identity();
   Vector6d nu = z - x_pre;
@@ -78,14 +81,33 @@ bool Kf6dStep(const Matrix6d& a, const Kf6dNoise& noise, const Vector6d& obs, Ve
   return gated;
 }
 
-// A = I + sign I(k=3): one second forward (+1) or backward (-1).
-Matrix6d Kf6dTransition(double sign) {
-  Matrix6d a = Matrix6d::Identity();
-  for (int i = 0; i < 3; ++i) a(i, i + 3) = sign;
-  return a;
+// The step from sample k - 1 to k (k >= 1), s.
+double StepS(const CartesianTrack& track, size_t k, Kf6dDt dt) {
+  return dt == Kf6dDt::kUnit ? 1.0 : track.samples[k].t_s - track.samples[k - 1].t_s;
 }
 
 }  // namespace
+
+Kf6dDt ParseKf6dDt(const std::string& text) {
+  if (text == "real") return Kf6dDt::kReal;
+  if (text == "unit") return Kf6dDt::kUnit;
+  throw UsageError("--kf6d_dt must be real or unit (got '" + text + "')");
+}
+
+const char* Kf6dDtName(Kf6dDt dt) { return dt == Kf6dDt::kUnit ? "unit" : "real"; }
+
+Matrix6d Kf6dTransition(double dt_s) {
+  Matrix6d a = Matrix6d::Identity();
+  for (int i = 0; i < 3; ++i) a(i, i + 3) = dt_s;
+  return a;
+}
+
+Matrix6d Kf6dProcessNoise(const Matrix6d& q1, double dt_s) {
+  const double dt = std::fabs(dt_s);
+  Vector6d d;
+  d << dt * dt, dt * dt, dt * dt, dt, dt, dt;
+  return d.asDiagonal() * q1 * d.asDiagonal();
+}
 
 Kf6dNoise Kf6dNoiseFromTrack(const CartesianTrack& track) {
   Kf6dNoise noise;
@@ -103,14 +125,13 @@ Kf6dNoise Kf6dNoiseFromTrack(const CartesianTrack& track) {
   return noise;
 }
 
-void RunKf6d(const CartesianTrack& track, FilterRun* run, RowProgress* progress,
+void RunKf6d(const CartesianTrack& track, Kf6dDt dt, FilterRun* run, RowProgress* progress,
              Kf6dNoise* noise_out) {
   const size_t n = track.samples.size();
   *run = FilterRun();
   run->rows.resize(n);
   const Kf6dNoise noise = Kf6dNoiseFromTrack(track);
   if (noise_out != nullptr) *noise_out = noise;
-  const Matrix6d a = Kf6dTransition(1.0);
   Vector6d x = Vector6d::Zero();
   Matrix6d p = kInitialVariance * Matrix6d::Identity();
   for (size_t k = 0; k < n; ++k) {
@@ -122,7 +143,7 @@ void RunKf6d(const CartesianTrack& track, FilterRun* run, RowProgress* progress,
       x = sample.obs;
       row.reinitialised = true;
     } else {
-      row.gated = Kf6dStep(a, noise, sample.obs, &x, &p);
+      row.gated = Kf6dStep(StepS(track, k, dt), noise, sample.obs, &x, &p);
       if (row.gated) ++run->events.gated_messages;
     }
     row.state = x;
@@ -133,14 +154,14 @@ void RunKf6d(const CartesianTrack& track, FilterRun* run, RowProgress* progress,
   if (progress != nullptr) progress->Publish(n);
 }
 
-FilterRun RunKf6d(const CartesianTrack& track, Kf6dNoise* noise) {
+FilterRun RunKf6d(const CartesianTrack& track, Kf6dDt dt, Kf6dNoise* noise) {
   FilterRun run;
-  RunKf6d(track, &run, nullptr, noise);
+  RunKf6d(track, dt, &run, nullptr, noise);
   return run;
 }
 
-
-void RunKf6dSmoother(const CartesianTrack& track, FilterRun* run, RowProgress* progress) {
+void RunKf6dSmoother(const CartesianTrack& track, Kf6dDt dt, FilterRun* run,
+                     RowProgress* progress) {
   const size_t n = track.samples.size();
   *run = FilterRun();
   run->rows.resize(n);
@@ -152,11 +173,10 @@ void RunKf6dSmoother(const CartesianTrack& track, FilterRun* run, RowProgress* p
   std::vector<Vector6d> x_forward(n);
   std::vector<Matrix6d> p_forward(n);
   {
-    const Matrix6d a = Kf6dTransition(1.0);
     Vector6d x = track.samples[0].obs;
     Matrix6d p = kInitialVariance * Matrix6d::Identity();
     for (size_t k = 0; k < n; ++k) {
-      if (k > 0 && Kf6dStep(a, noise, track.samples[k].obs, &x, &p)) {
+      if (k > 0 && Kf6dStep(StepS(track, k, dt), noise, track.samples[k].obs, &x, &p)) {
         ++run->events.gated_messages;
         run->rows[k].gated = true;
       }
@@ -166,11 +186,10 @@ void RunKf6dSmoother(const CartesianTrack& track, FilterRun* run, RowProgress* p
   }
   // Backward pass over rows n-1 .. 0 (aligned: the estimate kept at k has used row k),
   // from the forward pass's last state with 100 times its covariance; fused at every row.
-  const Matrix6d a_back = Kf6dTransition(-1.0);
   Vector6d x = x_forward[n - 1];
   Matrix6d p = 100.0 * p_forward[n - 1];
   for (size_t k = n; k-- > 0;) {
-    if (k + 1 < n) Kf6dStep(a_back, noise, track.samples[k].obs, &x, &p);
+    if (k + 1 < n) Kf6dStep(-StepS(track, k + 1, dt), noise, track.samples[k].obs, &x, &p);
     // (P1^-1 + P2^-1)^-1 (P1^-1 x1 + P2^-1 x2) = x1 + P1 (P1 + P2)^-1 (x2 - x1),
     // covariance P1 - P1 (P1 + P2)^-1 P1.
     const Eigen::LLT<Matrix6d> llt(p_forward[k] + p);

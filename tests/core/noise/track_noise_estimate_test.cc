@@ -111,7 +111,7 @@ TEST(TrackNoiseEstimate, TheDefaultBeatsRawAndKf6dOnAHover) {
       ComputeErrorMetrics(track, RunImm(track, ImmSettings(), RunOptions(), &provider))
           .rmse_total_m;
   const double raw_m = ComputeErrorMetrics(track, RunRaw(track)).rmse_total_m;
-  const double kf6d_m = ComputeErrorMetrics(track, RunKf6d(track)).rmse_total_m;
+  const double kf6d_m = ComputeErrorMetrics(track, RunKf6d(track, Kf6dDt::kReal)).rmse_total_m;
   std::printf("hover: default %.2f m, raw %.2f m, kf6d %.2f m\n", default_m, raw_m, kf6d_m);
   EXPECT_LT(default_m, 0.5 * raw_m);
   EXPECT_LT(default_m, kf6d_m);

@@ -11,6 +11,7 @@
 
 #include "core/io/dataset_manifest.h"
 #include "core/track/metrics.h"
+#include "core/util/errors.h"
 
 namespace adsbtrack {
 namespace {
@@ -56,7 +57,7 @@ TEST(Kf6d, ReproducesTheTrafficPeerOnTheCommittedTestFlight) {
   const std::vector<DatasetFlight> test = manifest.Split("test");
   ASSERT_EQ(test.size(), 1u);
   const CartesianTrack track = LoadDatasetTrack(manifest, test.front());
-  const ErrorMetrics metrics = ComputeErrorMetrics(track, RunKf6d(track));
+  const ErrorMetrics metrics = ComputeErrorMetrics(track, RunKf6d(track, Kf6dDt::kUnit));
   EXPECT_NEAR(metrics.rmse_total_m, 5.750, 0.005 * 5.750);
 }
 
@@ -67,13 +68,13 @@ TEST(Kf6dSmoother, ReproducesTheAlignedTrafficPeerOnTheCommittedTestFlight) {
       ReadDatasetManifest(ADSBTRACK_SOURCE_DIR "/data/uav10/dataset.json");
   const CartesianTrack track = LoadDatasetTrack(manifest, manifest.Split("test").front());
   FilterRun run;
-  RunKf6dSmoother(track, &run);
+  RunKf6dSmoother(track, Kf6dDt::kUnit, &run);
   ASSERT_EQ(run.rows.size(), track.samples.size());
   const ErrorMetrics metrics = ComputeErrorMetrics(track, run);
   EXPECT_NEAR(metrics.rmse_total_m, 4.42, 0.01 * 4.42);
   // At the last row the backward pass has only its initial state, the forward one (with
   // 100 times the covariance): the fused estimate is the forward one.
-  const FilterRun forward = RunKf6d(track);
+  const FilterRun forward = RunKf6d(track, Kf6dDt::kUnit);
   EXPECT_EQ(run.rows.back().state, forward.rows.back().state);
   EXPECT_LT(metrics.rmse_total_m, ComputeErrorMetrics(track, forward).rmse_total_m);
   for (const EstimateRow& row : run.rows) {
@@ -102,9 +103,9 @@ TEST(Kf6d, NoiseIsTheRollingResidualSpreadAndQAFixedFractionOfIt) {
 
 TEST(Kf6d, AFaultyComponentIsReplacedByThePredictionAndTheOthersStillUpdate) {
   CartesianTrack track = StraightTrack(120);
-  const FilterRun clean = RunKf6d(track);
+  const FilterRun clean = RunKf6d(track, Kf6dDt::kReal);
   track.samples[80].obs(0) += 5000.0;  // one x far off: a fault, not a manoeuvre
-  const FilterRun faulty = RunKf6d(track);
+  const FilterRun faulty = RunKf6d(track, Kf6dDt::kReal);
   // x at the faulty row is the prediction, kilometres from the bad observation.
   EXPECT_LT(std::abs(faulty.rows[80].state(0) - track.samples[80].truth(0)), 50.0);
   EXPECT_FALSE(faulty.rows[80].gated);  // the other five components were used
@@ -116,13 +117,92 @@ TEST(Kf6d, AFaultyComponentIsReplacedByThePredictionAndTheOthersStillUpdate) {
   }
 }
 
-TEST(Kf6d, StepsOneSecondWhateverTheRealIntervalAsTrafficDoes) {
+TEST(Kf6d, UnitStepsOneSecondWhateverTheRealIntervalAsTrafficDoes) {
   CartesianTrack track = StraightTrack(60);
   CartesianTrack stretched = track;
   for (CartesianSample& s : stretched.samples) s.t_s *= 7.0;
-  const FilterRun a = RunKf6d(track);
-  const FilterRun b = RunKf6d(stretched);
+  const FilterRun a = RunKf6d(track, Kf6dDt::kUnit);
+  const FilterRun b = RunKf6d(stretched, Kf6dDt::kUnit);
   for (size_t k = 0; k < a.rows.size(); ++k) EXPECT_EQ(a.rows[k].state, b.rows[k].state);
+}
+
+TEST(Kf6d, RealDtEqualsTheUnitStepOnOneSecondData) {
+  const CartesianTrack track = StraightTrack(60);  // t_s = 0, 1, 2, ..
+  const FilterRun real = RunKf6d(track, Kf6dDt::kReal);
+  const FilterRun unit = RunKf6d(track, Kf6dDt::kUnit);
+  for (size_t k = 0; k < real.rows.size(); ++k) EXPECT_EQ(real.rows[k].state, unit.rows[k].state);
+}
+
+// A straight track at 10 s between messages: 200 m east and 50 m north per message at
+// 20 and 5 m/s. With the real dt the prediction covers the 200 m; with traffic's 1 s step
+// it covers 20 m and the estimate lags.
+CartesianTrack StraightTrackEvery10s(int steps) {
+  CartesianTrack track;
+  for (int k = 0; k < steps; ++k) {
+    CartesianSample sample;
+    sample.t_s = 10.0 * k;
+    const double w = std::sin(0.7 * k) + 0.5 * std::cos(1.9 * k);
+    sample.obs << 200.0 * k + 3.0 * w, 50.0 * k - 2.0 * w, 500.0 + w, 20.0 + 0.3 * w,
+        5.0 - 0.2 * w, 0.1 * w;
+    sample.truth << 200.0 * k, 50.0 * k, 500.0, 20.0, 5.0, 0.0;
+    sample.has_truth = true;
+    track.samples.push_back(sample);
+  }
+  return track;
+}
+
+TEST(Kf6d, RealDtMovesTheEstimateTheDistanceOfTheRealInterval) {
+  const CartesianTrack track = StraightTrackEvery10s(60);
+  const FilterRun real = RunKf6d(track, Kf6dDt::kReal);
+  const FilterRun unit = RunKf6d(track, Kf6dDt::kUnit);
+  // One step late in the track: the estimate's move between two messages.
+  const size_t k = 50;
+  const double real_step_m = (real.rows[k].state.head<2>() - real.rows[k - 1].state.head<2>()).norm();
+  const double truth_step_m = std::hypot(200.0, 50.0);
+  EXPECT_NEAR(real_step_m, truth_step_m, 0.05 * truth_step_m);
+  // The prediction alone (no measurement weight): x_pre = x + dt v moves 10x the 1 s distance.
+  const Eigen::Matrix<double, 6, 6> f10 = Kf6dTransition(10.0);
+  const Vector6d predicted = f10 * real.rows[k - 1].state;
+  const double predicted_step_m = (predicted.head<2>() - real.rows[k - 1].state.head<2>()).norm();
+  const double one_second_m = real.rows[k - 1].state.segment<2>(3).norm();
+  EXPECT_NEAR(predicted_step_m, 10.0 * one_second_m, 1e-9 * predicted_step_m);
+  EXPECT_NEAR(predicted_step_m, truth_step_m, 0.05 * truth_step_m);
+  // Against the truth: the real dt tracks, the unit step lags by far more.
+  const double real_rmse_m = ComputeErrorMetrics(track, real).rmse_total_m;
+  const double unit_rmse_m = ComputeErrorMetrics(track, unit).rmse_total_m;
+  EXPECT_LT(real_rmse_m, 5.0);
+  EXPECT_GT(unit_rmse_m, 3.0 * real_rmse_m);
+}
+
+TEST(Kf6dSmoother, RealDtTracksTenSecondData) {
+  const CartesianTrack track = StraightTrackEvery10s(60);
+  FilterRun real, unit;
+  RunKf6dSmoother(track, Kf6dDt::kReal, &real);
+  RunKf6dSmoother(track, Kf6dDt::kUnit, &unit);
+  const double real_rmse_m = ComputeErrorMetrics(track, real).rmse_total_m;
+  EXPECT_LT(real_rmse_m, 5.0);
+  EXPECT_GT(ComputeErrorMetrics(track, unit).rmse_total_m, 3.0 * real_rmse_m);
+}
+
+TEST(Kf6d, ProcessNoiseAtOneSecondIsTrafficsAndGrowsAsDiscreteWhiteAcceleration) {
+  const Kf6dNoise noise = Kf6dNoiseFromTrack(StraightTrack(200));
+  EXPECT_EQ(Kf6dProcessNoise(noise.q, 1.0), noise.q);
+  const double dt = 4.0;
+  const Eigen::Matrix<double, 6, 6> q = Kf6dProcessNoise(noise.q, dt);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(q(i, i), std::pow(dt, 4) * noise.q(i, i));
+    EXPECT_DOUBLE_EQ(q(i, i + 3), std::pow(dt, 3) * noise.q(i, i + 3));
+    EXPECT_DOUBLE_EQ(q(i + 3, i + 3), std::pow(dt, 2) * noise.q(i + 3, i + 3));
+  }
+  EXPECT_EQ(Kf6dProcessNoise(noise.q, -dt), q);  // the backward pass's step has the same Q
+  EXPECT_EQ(q, q.transpose());
+}
+
+TEST(Kf6d, DtSpellings) {
+  EXPECT_EQ(ParseKf6dDt("real"), Kf6dDt::kReal);
+  EXPECT_EQ(ParseKf6dDt("unit"), Kf6dDt::kUnit);
+  EXPECT_STREQ(Kf6dDtName(Kf6dDt::kUnit), "unit");
+  EXPECT_THROW(ParseKf6dDt("1"), UsageError);
 }
 
 }  // namespace
