@@ -11,6 +11,7 @@
 #include "bench/harness/crossval.h"
 #include "bench/harness/crossval_report.h"
 #include "cli/cli_flags.h"
+#include "core/io/altitude_source.h"
 #include "core/io/feed_format.h"
 #include "core/io/file_guard.h"
 #include "core/io/params_json.h"
@@ -58,6 +59,7 @@ int RunCrossvalCommand() {
   options.format = FLAGS_format;
   options.gap_s = FLAGS_gap_s;
   options.strict = FLAGS_strict;
+  options.altitude = ParseAltitudeSource(FLAGS_altitude);
   options.seed = FLAGS_seed;
   options.bootstrap_resamples = FLAGS_bootstrap_resamples;
   options.single_aircraft_block_s = FLAGS_single_aircraft_block_s;

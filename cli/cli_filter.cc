@@ -13,6 +13,7 @@
 #include "core/util/errors.h"
 #include "core/pipeline/filter_job.h"
 #include "core/pipeline/filter_stream.h"
+#include "core/io/altitude_source.h"
 #include "core/io/atomic_file.h"
 #include "core/io/estimate_export.h"
 #include "core/io/file_guard.h"
@@ -85,6 +86,7 @@ int RunFilterCommand() {
   }
   load_options.gap_s = FLAGS_gap_s;
   load_options.grid_per_track = grid_per_track;
+  load_options.altitude = ParseAltitudeSource(FLAGS_altitude);
   // Every input is read as a stream (core/pipeline/filter_stream.h, core/pipeline/feed_stream.h).
   std::unique_ptr<AtomicFile> output;
   if (!to_stdout) output = std::make_unique<AtomicFile>(FLAGS_output);

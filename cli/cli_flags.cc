@@ -22,6 +22,12 @@ DEFINE_string(origin, "file",
               "grid of x_m, y_m: file (one grid at the file's first fix, shared by every "
               "track) | track (each track's own grid, central meridian and origin at its "
               "first fix)");
+DEFINE_string(altitude, "auto",
+              "feeds: which altitude the messages get: auto (geometric where the message has "
+              "it, else barometric, counted as a fallback) | geo (geometric only) | baro "
+              "(barometric only); with geo or baro a message without it is dropped and counted "
+              "(altitude_unavailable in --metrics), never given the other (SBS-1 is barometric "
+              "only)");
 DEFINE_string(dataset, "", "dataset manifest (dataset.json, docs/interfaces.md)");
 DEFINE_int32(epochs, 15, "RNN training epochs");
 

@@ -13,6 +13,7 @@ DECLARE_double(central_meridian_deg);
 DECLARE_double(gap_s);
 DECLARE_bool(strict);
 DECLARE_string(origin);
+DECLARE_string(altitude);
 DECLARE_string(dataset);
 DECLARE_int32(epochs);
 

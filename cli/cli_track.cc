@@ -15,6 +15,7 @@
 #include <string>
 
 #include "cli/cli_flags.h"
+#include "core/io/altitude_source.h"
 #include "core/util/errors.h"
 #include "core/io/file_guard.h"
 #include "core/io/params_json.h"
@@ -94,6 +95,11 @@ int RunTrackCommand() {
   options.run.gap_s = FLAGS_gap_s;
   options.drop_after_s = FLAGS_drop_after_s;
   options.sbs.feed.max_gap_s = FLAGS_gap_s;
+  options.sbs.altitude = ParseAltitudeSource(FLAGS_altitude);
+  if (options.sbs.altitude == AltitudeSource::kGeometric) {
+    throw UsageError("--altitude=geo: SBS-1 positions (MSG,3) carry the barometric altitude "
+                     "only, so every one would be dropped; use auto or baro");
+  }
   ValidateLiveTrackOptions(options);
 
   FeedLoopOptions loop;

@@ -24,12 +24,12 @@ const std::vector<Command>& AllCommands() {
       {"filter",
        "filter --input=FILE|- --output=FILE|- [--method=imm] [--smooth] [--params=JSON] "
        "[--model=FILE] [--metrics=JSON] [--format=auto] [--export=csv|geojson|kml] "
-       "[--origin=file|track]",
+       "[--origin=file|track] [--altitude=auto|geo|baro] [--kf6d_dt=real|unit]",
        "runs one filter over one flight (or every aircraft of a feed) and writes the "
        "estimates; with truth columns, --metrics writes the error figures",
        {"input", "output", "method", "params", "model", "metrics", "format",
         "central_meridian_deg", "gap_s", "strict", "noise_estimate", "smooth",
-        "origin", "export"},
+        "origin", "export", "altitude", "kf6d_dt"},
        &RunFilterCommand},
       {"track",
        "track --output=FILE|- [--connect=HOST:PORT] [--format=csv|jsonl] [--method=imm] "
@@ -38,7 +38,7 @@ const std::vector<Command>& AllCommands() {
        "live tracking: SBS-1 lines from standard input or a TCP feed (dump1090/readsb port "
        "30003), one estimate per position written as soon as it is processed",
        {"output", "connect", "format", "method", "params", "model", "drop_after_s",
-        "max_reconnects", "status_every_s", "gap_s"},
+        "max_reconnects", "status_every_s", "gap_s", "altitude"},
        &RunTrackCommand,
        {{"output", "estimates file, or - for standard output (written as they come)"},
         {"format", "output format: csv | jsonl (auto: csv)"},
@@ -92,12 +92,12 @@ const std::vector<Command>& AllCommands() {
       {"crossval",
        "crossval --inputs=FILE[,FILE...] --out=DIR [--params=JSON] [--seed=N] "
        "[--bootstrap_resamples=10000] [--single_aircraft_block_s=120] [--hold_out_phase=4] "
-       "[--format=auto] [--gap_s=30] [--strict]",
+       "[--format=auto] [--gap_s=30] [--strict] [--altitude=auto|geo|baro]",
        "the truth-free benchmark on real recordings: every 5th fix of each aircraft held out, "
        "raw interpolation and extrapolation, filter, filter --smooth, kf6d and kf6d-smoother "
        "scored at them; crossval.json, crossval.md (docs/crossval.md)",
        {"inputs", "out", "params", "seed", "bootstrap_resamples", "single_aircraft_block_s",
-        "hold_out_phase", "format", "gap_s", "strict"},
+        "hold_out_phase", "format", "gap_s", "strict", "altitude"},
        &RunCrossvalCommand,
        {{"seed", "the bootstrap's resampling of aircraft derives from it"},
         {"bootstrap_resamples", "bootstrap resamples of each interval"},

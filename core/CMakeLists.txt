@@ -1,11 +1,13 @@
 # adsbtrack_core: the numerical core (models, KF, IMM, templated on the scalar), geodesy,
 # readers and writers. Heavy Eigen instantiations for double live in few translation units.
 add_library(adsbtrack_core STATIC
+  io/altitude_source.cc
   io/atomic_file.cc
   io/csv_table.cc
   io/dataset_manifest.cc
   io/estimate_csv.cc
   io/estimate_export.cc
+  io/utc_time.cc
   io/feed_format.cc
   io/feed_report.cc
   io/feed_segmenter.cc

@@ -259,8 +259,9 @@ ImmParameters ParametersFromJson(const ParamsText& params) {
 }
 
 LoadOptions MakeLoadOptions(double gap_s, bool strict, std::optional<double> central_meridian_deg,
-                            bool grid_per_track) {
+                            bool grid_per_track, const std::string& altitude) {
   LoadOptions options;
+  options.altitude = AltitudeFromArgument(altitude);
   options.csv.strict = strict;
   options.gap_s = gap_s;
   if (central_meridian_deg && std::isfinite(*central_meridian_deg)) {
@@ -278,6 +279,7 @@ struct PyTable {
   std::vector<py::array_t<double, py::array::c_style | py::array::forcecast>> arrays;
   py::array_t<int32_t, py::array::c_style | py::array::forcecast> aircraft;
   py::array_t<int8_t, py::array::c_style | py::array::forcecast> on_ground;
+  py::array_t<int32_t, py::array::c_style | py::array::forcecast> callsign;
 };
 
 IngestLayout LayoutFromName(const std::string& layout) {
@@ -329,6 +331,13 @@ std::unique_ptr<PyTable> TableFromSpec(const py::dict& spec, const LoadOptions& 
     require_rows(out->on_ground, "onground");
     table.on_ground = out->on_ground.data();
     table.on_ground_column = spec["on_ground_column"].cast<std::string>();
+  }
+  if (spec.contains("callsign") && !spec["callsign"].is_none()) {
+    out->callsign =
+        py::array_t<int32_t, py::array::c_style | py::array::forcecast>::ensure(spec["callsign"]);
+    require_rows(out->callsign, "callsign");
+    table.callsign = out->callsign.data();
+    table.callsign_names = spec["callsign_names"].cast<std::vector<std::string>>();
   }
   out->options.load = load;
   out->options.altitude = AltitudeFromArgument(altitude);
@@ -449,6 +458,8 @@ py::dict FilterOutputToPython(FilterOutput&& out) {
       columns.append(py::make_tuple(name, ToArray(std::move(data.icao24))));
     } else if (name == "segment") {
       columns.append(py::make_tuple(name, ToArray(std::move(data.segment))));
+    } else if (!data.texts[j].empty() || IsEstimateTextColumn(name)) {
+      columns.append(py::make_tuple(name, py::cast(std::move(data.texts[j]))));
     } else {
       columns.append(py::make_tuple(name, ToArray(std::move(data.numbers[j]))));
     }
@@ -596,7 +607,7 @@ PYBIND11_MODULE(_adsbtrack, m) {
             CheckFilterArguments(method, model != nullptr, smooth, central_meridian_deg, gap_s,
                                  origin, altitude, max_velocity_age_s, format);
             const LoadOptions options =
-                MakeLoadOptions(gap_s, strict, central_meridian_deg, GridPerTrack(origin));
+                MakeLoadOptions(gap_s, strict, central_meridian_deg, GridPerTrack(origin), altitude);
             if (py::isinstance<py::dict>(data)) {
               table = TableFromSpec(data.cast<py::dict>(), options, altitude, max_velocity_age_s);
             } else {
@@ -633,7 +644,7 @@ PYBIND11_MODULE(_adsbtrack, m) {
                                perturbation_rounds, perturbation_samples, kicks,
                                final_cloud_samples, kick_factor, central_meridian_deg, gap_s,
                                format);
-            const LoadOptions options = MakeLoadOptions(gap_s, strict, central_meridian_deg, false);
+            const LoadOptions options = MakeLoadOptions(gap_s, strict, central_meridian_deg, false, altitude);
             for (size_t i = 0; i < inputs.size(); ++i) {
               if (py::isinstance<py::dict>(inputs[i])) {
                 tables[i] = TableFromSpec(inputs[i].cast<py::dict>(), options, altitude,

@@ -19,6 +19,7 @@ adsbtrack_add_test(core_track_test
     core/track/geodesy_test.cc
     core/track/imm_track_stepper_test.cc
     core/track/kf6d_test.cc
+    core/track/callsign_test.cc
     core/track/run_imm_test.cc
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_pipeline_test
@@ -31,6 +32,7 @@ adsbtrack_add_test(core_io_test
   SOURCES
     core/io/dataset_manifest_test.cc
     core/io/estimate_csv_test.cc
+    core/io/utc_time_test.cc
     core/io/feed_format_test.cc
     core/io/feed_segmenter_test.cc
     core/io/file_names_test.cc

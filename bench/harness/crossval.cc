@@ -48,20 +48,24 @@ ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options)
   LoadOptions load;
   load.csv.strict = options.strict;
   load.gap_s = options.gap_s;
+  load.altitude = options.altitude;
   PeekableInput input(path);
   ReadInput read;
   read.format = ResolveInputFormat(&input, options.format);
+  CheckAltitudeForFormat(read.format, options.altitude);
   read.feed = FeedReadOptionsFor(load);
   switch (read.format) {
     case FeedFormat::kOpenSky: {
       OpenSkyReadOptions opensky;
       opensky.feed = read.feed;
+      opensky.altitude = options.altitude;
       read.flights = ReadOpenSky(input.stream(), input.name(), opensky);
       break;
     }
     case FeedFormat::kSbs: {
       SbsReadOptions sbs;
       sbs.feed = read.feed;
+      sbs.altitude = options.altitude;
       read.flights = ReadSbs(input.stream(), input.name(), sbs);
       break;
     }
@@ -80,6 +84,7 @@ ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options)
     case FeedFormat::kModesCsv: {
       SbsReadOptions modes;
       modes.feed = read.feed;
+      modes.altitude = options.altitude;
       read.flights = ReadModes(input.stream(), input.name(), read.format, modes);
       break;
     }

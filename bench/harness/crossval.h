@@ -70,6 +70,8 @@ struct CrossvalOptions {
   std::string format = "auto";  // as filter --format, for every input
   double gap_s = 30.0;          // the readers' segments and the filters' restarts
   bool strict = false;
+  // Feeds: the altitude the readers give (core/io/altitude_source.h), as filter --altitude.
+  AltitudeSource altitude = AltitudeSource::kGeometricElseBarometric;
   std::optional<ImmParameters> params;  // adds the methods params and params-smooth
   std::string params_source;
   // Which fixes of five are held out: i mod kCrossvalHoldOutEvery == this, in

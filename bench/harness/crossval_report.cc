@@ -172,6 +172,7 @@ Json CrossvalDocument(const std::vector<CrossvalScores>& files,
                     "Cartesian input: in its x-y frame"));
   document.Set("gap_s", Json(options.gap_s));
   document.Set("format", Json(options.format));
+  document.Set("altitude", Json(AltitudeSourceName(options.altitude)));
   document.Set("strict", Json(options.strict));
   document.Set("params", options.params ? Json(options.params_source) : Json());
   Json bootstrap = Json::Object();

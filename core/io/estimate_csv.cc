@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/estimation/noise_parameters.h"
+#include "core/io/utc_time.h"
 
 namespace adsbtrack {
 
@@ -68,6 +69,28 @@ void AppendAnalysisFields(std::string* line, const EstimateRow& row, int segment
   for (int i = 0; i < 6; ++i) Field(line, row.innovation(i), kMetreDecimals);
 }
 
+const std::vector<std::string>& RecordColumnNames() {
+  static const std::vector<std::string> kNames = {"callsign", "time_utc", "grid_origin_lat_deg",
+                                                  "grid_origin_lon_deg",
+                                                  "grid_central_meridian_deg"};
+  return kNames;
+}
+
+void AppendRecordFields(std::string* line, const Callsign& callsign, double t_s,
+                        bool unix_time, const GaussKrugerGrid* grid) {
+  line->push_back(',');
+  line->append(callsign.view());
+  line->push_back(',');
+  if (unix_time) AppendUtcTime(line, t_s);
+  if (grid != nullptr) {
+    Field(line, grid->origin().lat_deg, -1);
+    Field(line, grid->origin().lon_deg, -1);
+    Field(line, grid->central_meridian_deg(), -1);
+  } else {
+    *line += ",,,";
+  }
+}
+
 std::string EstimateCsvHeader(bool with_icao24, bool has_sigmas, bool has_truth,
                               bool has_noise) {
   std::string header = with_icao24 ? "icao24,t_s" : "t_s";
@@ -78,6 +101,7 @@ std::string EstimateCsvHeader(bool with_icao24, bool has_sigmas, bool has_truth,
   if (has_truth) header += ",true_x_m,true_y_m,true_z_m";
   if (has_noise) header += ",noise_sigma_h_m,noise_sigma_v_m,noise_sigma_vel_mps";
   for (const std::string& name : AnalysisColumnNames()) header += "," + name;
+  for (const std::string& name : RecordColumnNames()) header += "," + name;
   return header;
 }
 
@@ -122,6 +146,7 @@ void AppendEstimateLine(std::string* line, const EstimateColumns& columns,
     Field(line, s.noise_sigma_vel_mps, kMetreDecimals);
   }
   AppendAnalysisFields(line, row, segment);
+  AppendRecordFields(line, s.callsign, row.t_s, columns.unix_time, grid);
   line->push_back('\n');
 }
 
@@ -143,7 +168,9 @@ void WriteEstimateCsv(std::ostream& out, const std::vector<EstimateTrack>& track
       has_noise = has_noise || s.has_noise_sigma;
     }
   }
-  const EstimateColumns columns{with_icao24, has_sigmas, has_truth, has_noise};
+  // Every track of one input shares its clock.
+  const bool unix_time = !tracks.empty() && tracks.front().track->unix_time;
+  const EstimateColumns columns{with_icao24, has_sigmas, has_truth, has_noise, unix_time};
   const std::string header = EstimateCsvHeader(with_icao24, has_sigmas, has_truth, has_noise);
   out << header << "\n";
   // Rows are appended to one buffer that goes to the stream in blocks of ~1 MB: one

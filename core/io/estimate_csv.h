@@ -5,8 +5,11 @@
 //   [, noise_sigma_h_m, noise_sigma_v_m, noise_sigma_vel_mps] when the input has them
 //   , segment, sigma_x_m, sigma_y_m, sigma_z_m, nis,
 //     innov_x_m, innov_y_m, innov_z_m, innov_vx_mps, innov_vy_mps, innov_vz_mps   (always)
-// The analysis group (AnalysisColumnNames) closes every row, after the optional groups, so
-// a reader by position of today's leading columns or of the optional groups keeps working:
+//   , callsign, time_utc, grid_origin_lat_deg, grid_origin_lon_deg,
+//     grid_central_meridian_deg                                                  (always)
+// The analysis group (AnalysisColumnNames) follows the optional groups and the record group
+// (RecordColumnNames) closes every row, so a reader by position of the leading columns or
+// of the optional groups keeps working:
 //   segment      0, 1, 2 .. per aircraft (per file without icao24): the tracker's restarts,
 //                a new one at each track of a feed (gap) and at each row the filter
 //                re-initialises (gap, divergence, non-finite; core/track/filter_run.h);
@@ -14,7 +17,17 @@
 //                covariance's diagonal), grid frame; empty for raw;
 //   nis, innov_* the IMM's one-step prediction error before the update and its NIS
 //                (EstimateRow::nis: 6 degrees of freedom); empty on a segment's first row
-//                and for raw, kf6d and kf6d-smoother; with --smooth, the forward filter's.
+//                and for raw, kf6d and kf6d-smoother; with --smooth, the forward filter's;
+//   callsign     the aircraft's latest known callsign at the row's message (empty: none
+//                heard, or the input has none; core/track/callsign.h);
+//   time_utc     t_s as ISO 8601 UTC, 2018-05-30T16:59:58.707Z (core/io/utc_time.h), when
+//                t_s is UNIX time (CartesianTrack::unix_time: OpenSky, SBS-1, Mode S CSV,
+//                feed tables); empty for a clock of its own (flight CSV, AVR, Beast,
+//                Cartesian) and outside 1970 .. 9999;
+//   grid_*       the Gauss-Krueger grid of the row's track (GaussKrugerGrid's origin and
+//                central meridian, shortest round-trip text): x_m, y_m of any subset of
+//                rows map back to WGS84 through GaussKrugerGrid(grid_central_meridian_deg,
+//                {grid_origin_lat_deg, grid_origin_lon_deg, 0}); empty for Cartesian input.
 // Grid frame as in core/track/geodesy.h; geodetic columns empty for Cartesian input. NaN (e.g.
 // mu for the raw method) is written as an empty field.
 // Numbers (the constants below), one rule for filter, bench, study and track:
@@ -78,17 +91,29 @@ const std::vector<std::string>& AnalysisColumnNames();
 // Appends ",segment,sigma_x_m,...,innov_vz_mps" of one row.
 void AppendAnalysisFields(std::string* line, const EstimateRow& row, int segment);
 
-// Which optional column groups a file has (the header's arguments).
+// callsign, time_utc, grid_origin_lat_deg, ..: the always-present record group that closes
+// every row.
+const std::vector<std::string>& RecordColumnNames();
+// Appends ",callsign,time_utc,grid_origin_lat_deg,grid_origin_lon_deg,
+// grid_central_meridian_deg" of one row: time_utc only when `unix_time`, the grid's
+// columns empty when `grid` is null.
+void AppendRecordFields(std::string* line, const Callsign& callsign, double t_s,
+                        bool unix_time, const GaussKrugerGrid* grid);
+
+// Which optional column groups a file has (the header's arguments), and whether its t_s is
+// UNIX time (time_utc).
 struct EstimateColumns {
   bool with_icao24 = false;
   bool has_sigmas = false;
   bool has_truth = false;
   bool has_noise = false;
+  bool unix_time = false;
 };
 
 // Appends one whole row with its line end, in the columns of `columns`: `icao24` (with
 // with_icao24), the estimate fields, the 12 sigmas from `sigmas` (empty fields when null),
-// the sample's truth and noise columns, and the closing group with `segment`.
+// the sample's truth and noise columns, the analysis group with `segment`, and the record
+// group (the sample's callsign, the row's time, `grid`).
 void AppendEstimateLine(std::string* line, const EstimateColumns& columns,
                         const std::string& icao24, const EstimateRow& row,
                         const CartesianSample& sample, const GaussKrugerGrid* grid,

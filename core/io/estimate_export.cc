@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <ctime>
 #include <exception>
 #include <streambuf>
 #include <string_view>
@@ -13,23 +12,6 @@
 
 namespace adsbtrack {
 namespace {
-
-// ISO 8601 UTC with milliseconds: 2018-05-30T09:20:33.120Z.
-std::string IsoUtc(double t_s) {
-  const double whole = std::floor(t_s);
-  int ms = static_cast<int>(std::lround((t_s - whole) * 1000.0));
-  std::time_t seconds = static_cast<std::time_t>(whole);
-  if (ms == 1000) {
-    ms = 0;
-    ++seconds;
-  }
-  std::tm tm{};
-  gmtime_r(&seconds, &tm);
-  char buffer[96];
-  std::snprintf(buffer, sizeof(buffer), "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
-                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
-  return buffer;
-}
 
 // JSON string (icao24 codes are hex; escaped anyway).
 std::string Quoted(std::string_view text) {
@@ -113,6 +95,7 @@ class EstimateExportBuffer : public std::streambuf {
 
   struct Vertex {
     double t_s, lon_deg, lat_deg, alt_m;
+    std::string time_utc;  // the row's time_utc, "" when it has none
   };
 
   static int Index(const std::vector<std::string_view>& header, std::string_view column) {
@@ -146,6 +129,8 @@ class EstimateExportBuffer : public std::streambuf {
       lat_ = Index(fields, "lat_deg");
       alt_ = Index(fields, "alt_m");
       segment_ = Index(fields, "segment");
+      callsign_ = Index(fields, "callsign");
+      time_utc_ = Index(fields, "time_utc");
       if (t_ < 0 || lon_ < 0 || lat_ < 0 || alt_ < 0 || segment_ < 0) {
         throw std::logic_error("estimate export: the estimate CSV header lacks a column");
       }
@@ -161,7 +146,10 @@ class EstimateExportBuffer : public std::streambuf {
     track_icao24_ = icao24;
     track_segment_ = segment;
     vertices_.push_back({Number(fields.at(t_), "t_s"), Number(fields.at(lon_), "lon_deg"),
-                         Number(fields.at(lat_), "lat_deg"), Number(fields.at(alt_), "alt_m")});
+                         Number(fields.at(lat_), "lat_deg"), Number(fields.at(alt_), "alt_m"),
+                         time_utc_ >= 0 ? std::string(fields.at(time_utc_)) : std::string()});
+    // The track's callsign: the latest known at its last row.
+    if (callsign_ >= 0 && !fields.at(callsign_).empty()) track_callsign_ = fields.at(callsign_);
   }
 
   void EndTrack() {
@@ -172,6 +160,7 @@ class EstimateExportBuffer : public std::streambuf {
       WriteKml();
     }
     vertices_.clear();
+    track_callsign_.clear();
     ++features_;
   }
 
@@ -179,6 +168,11 @@ class EstimateExportBuffer : public std::streambuf {
     char buffer[48];
     std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
     *out += buffer;
+  }
+
+  // A vertex's UTC time as a JSON value: its text, or null.
+  static std::string UtcJson(const Vertex& vertex) {
+    return vertex.time_utc.empty() ? std::string("null") : Quoted(vertex.time_utc);
   }
 
   void WriteGeoJson() {
@@ -197,17 +191,23 @@ class EstimateExportBuffer : public std::streambuf {
       f += "]";
     }
     f += point ? "}" : "]}";
-    f += ", \"properties\": {\"icao24\": " + Quoted(track_icao24_) +
+    f += ", \"properties\": {\"icao24\": " + Quoted(track_icao24_) + ", \"callsign\": " +
+         (track_callsign_.empty() ? std::string("null") : Quoted(track_callsign_)) +
          ", \"segment\": " + (track_segment_.empty() ? "0" : track_segment_) +
          ", \"points\": " + std::to_string(vertices_.size()) + ", \"start_t_s\": ";
     Coordinate(&f, vertices_.front().t_s, 3);
     f += ", \"end_t_s\": ";
     Coordinate(&f, vertices_.back().t_s, 3);
-    f += ", \"start_utc\": \"" + IsoUtc(vertices_.front().t_s) + "\", \"end_utc\": \"" +
-         IsoUtc(vertices_.back().t_s) + "\", \"times_s\": [";
+    f += ", \"start_utc\": " + UtcJson(vertices_.front()) +
+         ", \"end_utc\": " + UtcJson(vertices_.back()) + ", \"times_s\": [";
     for (size_t i = 0; i < vertices_.size(); ++i) {
       if (i > 0) f += ", ";
       Coordinate(&f, vertices_[i].t_s, 3);
+    }
+    f += "], \"times_utc\": [";
+    for (size_t i = 0; i < vertices_.size(); ++i) {
+      if (i > 0) f += ", ";
+      f += UtcJson(vertices_[i]);
     }
     f += "]}}";
     *out_ << f;
@@ -216,8 +216,15 @@ class EstimateExportBuffer : public std::streambuf {
   void WriteKml() {
     std::string k = "<Placemark><name>" + Xml(track_icao24_.empty() ? "track" : track_icao24_) +
                     " segment " + Xml(track_segment_) + "</name>";
-    k += "<TimeSpan><begin>" + IsoUtc(vertices_.front().t_s) + "</begin><end>" +
-         IsoUtc(vertices_.back().t_s) + "</end></TimeSpan>";
+    if (!track_callsign_.empty()) {
+      k += "<ExtendedData><Data name=\"callsign\"><value>" + Xml(track_callsign_) +
+           "</value></Data></ExtendedData>";
+    }
+    // A time span only where the estimates say when in UTC (time_utc).
+    if (!vertices_.front().time_utc.empty() && !vertices_.back().time_utc.empty()) {
+      k += "<TimeSpan><begin>" + Xml(vertices_.front().time_utc) + "</begin><end>" +
+           Xml(vertices_.back().time_utc) + "</end></TimeSpan>";
+    }
     const bool point = vertices_.size() == 1;
     k += point ? "<Point>" : "<LineString>";
     k += "<altitudeMode>absolute</altitudeMode><coordinates>";
@@ -244,7 +251,8 @@ class EstimateExportBuffer : public std::streambuf {
   int line_ = 0;
   bool header_seen_ = false;
   int icao24_ = -1, t_ = -1, lon_ = -1, lat_ = -1, alt_ = -1, segment_ = -1;
-  std::string track_icao24_, track_segment_;
+  int callsign_ = -1, time_utc_ = -1;  // -1: absent
+  std::string track_icao24_, track_segment_, track_callsign_;
   std::vector<Vertex> vertices_;
   size_t features_ = 0;
   std::exception_ptr error_;

@@ -4,12 +4,15 @@
 // writes it (header, then the rows track after track) and writes, as each track ends:
 //   - GeoJSON (RFC 7946): a FeatureCollection; per track (icao24, segment) a Feature whose
 //     geometry is a LineString of [lon_deg, lat_deg, alt_m] (WGS84; a Point for a track of one
-//     row) and whose properties are icao24 (empty for a single flight), segment, points,
-//     start_t_s, end_t_s, start_utc, end_utc (ISO 8601, UTC, millisecond) and times_s (the
-//     UNIX time of each vertex, in order);
-//   - KML 2.2: a Document with a Placemark per track named "icao24 segment N", a TimeSpan
-//     from its first to its last row (UTC), and a LineString (a Point for one row) with
-//     altitudeMode absolute (alt_m above the ellipsoid as the estimate CSV gives it).
+//     row) and whose properties are icao24 (empty for a single flight), callsign (the
+//     track's last row's, null when unknown), segment, points, start_t_s, end_t_s,
+//     start_utc, end_utc (the first and last row's time_utc, ISO 8601 UTC with
+//     milliseconds; null where the estimates have none: a clock that is not UNIX time),
+//     times_s (t_s of each vertex, in order) and times_utc (each vertex's time_utc or null);
+//   - KML 2.2: a Document with a Placemark per track named "icao24 segment N", its callsign
+//     as ExtendedData (when known), a TimeSpan from its first to its last row's time_utc
+//     (only when both have one), and a LineString (a Point for one row) with altitudeMode
+//     absolute (alt_m above the ellipsoid as the estimate CSV gives it).
 // Memory: one track's vertices at a time. Rows without lon/lat (Cartesian input without a
 // grid) are refused: InputError from Close().
 //

@@ -123,4 +123,9 @@ FeedFormat ResolveFeedFormat(FeedFormat requested, const std::string& path) {
   return requested == FeedFormat::kAuto ? DetectFeedFormat(path) : requested;
 }
 
+bool FormatHasUnixTime(FeedFormat format) {
+  return format == FeedFormat::kOpenSky || format == FeedFormat::kSbs ||
+         format == FeedFormat::kModesCsv;
+}
+
 }  // namespace adsbtrack

@@ -28,6 +28,11 @@ enum class FeedFormat { kAuto, kFlight, kCartesian, kOpenSky, kSbs, kAvr, kBeast
 FeedFormat ParseFeedFormat(std::string_view text);
 const char* FeedFormatName(FeedFormat format);
 
+// Whether the format's times are UNIX time (Flight::unix_time): OpenSky, SBS-1 and the Mode S
+// `t_s,message` CSV; not the flight and Cartesian CSVs (a clock of their own) nor AVR and
+// Beast (seconds of the receiver's counter from the first timed frame).
+bool FormatHasUnixTime(FeedFormat format);
+
 // The format of the file at `path`, never kAuto. Throws InputError when the file cannot
 // be opened, has no line to judge by, or matches none of the formats (the message says
 // which were tried).

@@ -50,6 +50,9 @@ std::string FeedReport::Counts() const {
     out << ", positions without velocity " << positions_without_velocity;
   }
   if (altitude_fallbacks > 0) out << ", barometric altitude fallbacks " << altitude_fallbacks;
+  if (altitude_unavailable > 0) {
+    out << ", without the chosen altitude " << altitude_unavailable;
+  }
   return out.str();
 }
 

@@ -63,7 +63,11 @@ struct FeedReport {
                                // ... (core/io/modes/outcome.h; the log lists them by reason)
   int velocity_records = 0;  // SBS: usable MSG,4 rows (merged into positions, not messages)
   int positions_without_velocity = 0;  // SBS: MSG,3 with no MSG,4 within the age limit
-  int altitude_fallbacks = 0;  // OpenSky: rows that used baroaltitude for lack of geoaltitude
+  int altitude_fallbacks = 0;  // --altitude=auto: positions given the barometric altitude
+                               // for lack of a geometric one (OpenSky, SBS-1, Mode S, tables)
+  // --altitude=geo|baro: positions without that altitude (core/io/altitude_source.h), also
+  // counted in the tally they were dropped under (not an extra term of the invariant).
+  int altitude_unavailable = 0;
   int duplicates = 0;          // same time as the aircraft's previous kept message
   int out_of_order = 0;        // earlier than the aircraft's previous kept message
   int aircraft = 0;            // distinct icao24 among the returned flights

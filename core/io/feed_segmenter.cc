@@ -18,7 +18,7 @@ FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
                              SegmentSpill* spill)
     : options_(options), report_(report), spill_(spill) {}
 
-void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& message) {
+void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
   if (last_ == nullptr || last_->icao24 != icao24) {
     key_.assign(icao24.data(), icao24.size());
     auto [it, inserted] = aircraft_.try_emplace(key_);
@@ -26,6 +26,12 @@ void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& message) {
     last_ = &it->second;  // node-based map: the address survives rehashing
   }
   Aircraft& aircraft = *last_;
+  AdsbMessage message = offered;
+  if (message.callsign.empty()) {
+    message.callsign = aircraft.callsign;
+  } else {
+    aircraft.callsign = message.callsign;
+  }
   if (!std::isnan(aircraft.last_t_s)) {
     if (message.t_s == aircraft.last_t_s) {
       ++report_->duplicates;

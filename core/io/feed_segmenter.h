@@ -2,6 +2,8 @@
 // (icao24) and per continuous segment.
 //
 // Rules, applied per aircraft in the order messages are added (file order):
+//   0. a message without a callsign takes the aircraft's latest one; a message with one
+//      makes it the aircraft's latest (AdsbMessage::callsign: the latest known at t_s);
 //   1. t_s equal to the aircraft's previous kept message: dropped, counted in duplicates;
 //      t_s earlier: dropped, counted in out_of_order. Kept messages are therefore
 //      strictly increasing in time, across segments too.
@@ -91,6 +93,7 @@ class FeedSegmenter {
   struct Aircraft {
     std::string icao24;
     double last_t_s = kNaN;
+    Callsign callsign;         // the latest heard
     bool has_segment = false;  // an open segment, possibly with an empty buffer
     size_t segment = 0;        // its index in segments_
     bool in_view = false;      // listed in in_view_

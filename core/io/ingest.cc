@@ -167,6 +167,7 @@ struct FeedPart {
   double t_s = kNaN;
   double lat_deg = kNaN, lon_deg = kNaN, alt_m = kNaN;
   double speed_mps = kNaN, track_deg = kNaN, vrate_mps = kNaN;
+  Callsign callsign;
 };
 
 struct FeedColumns {
@@ -217,6 +218,12 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
   RowSkips skips(table.source, feed_options.strict, false, &feed, nullptr);
   const Aircraft aircraft = table.aircraft != nullptr ? NormaliseAircraft(table.aircraft_names)
                                                       : Aircraft{{}, {std::string()}};
+  // Each callsign name parsed once; false: not a callsign.
+  std::vector<Callsign> callsigns(table.callsign_names.size());
+  std::vector<bool> callsign_ok(table.callsign_names.size());
+  for (size_t i = 0; i < callsigns.size(); ++i) {
+    callsign_ok[i] = ParseCallsign(table.callsign_names[i], &callsigns[i]);
+  }
   std::vector<FeedPart> parts;
   parts.reserve(table.rows);
   for (size_t row = 0; row < table.rows; ++row) {
@@ -248,6 +255,14 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
       }
     }
     if (!skips.Number(line, *c.time, row, &part.t_s)) continue;
+    if (table.callsign != nullptr && table.callsign[row] >= 0) {
+      const auto name = static_cast<size_t>(table.callsign[row]);
+      if (name >= callsigns.size() || !callsign_ok[name]) {
+        skips.Skip(line, SkipReason::kNotANumber, table.callsign_column, kNotACallsign);
+        continue;
+      }
+      part.callsign = callsigns[name];
+    }
     part.has_position = true;
     part.has_velocity = true;
     if (merge) {
@@ -257,6 +272,8 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
                           !std::isnan(c.vertrate->values[row]);
       if (!part.has_position && !part.has_velocity) {
         ++feed.ignored_records;
+        // An identification row: its callsign still becomes the aircraft's.
+        if (!part.callsign.empty()) parts.push_back(part);
         continue;
       }
     }
@@ -281,8 +298,13 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
       const bool use_geo = c.geo != nullptr &&
                            (options.altitude == AltitudeSource::kGeometric || c.baro == nullptr ||
                             !std::isnan(c.geo->values[row]));
-      if (!skips.NumberInRange(line, use_geo ? *c.geo : *c.baro, row, kMinAltitudeM,
-                               kMaxAltitudeM, "m", &part.alt_m)) {
+      const IngestColumn& altitude = use_geo ? *c.geo : *c.baro;
+      if (options.altitude != AltitudeSource::kGeometricElseBarometric &&
+          std::isnan(altitude.values[row])) {
+        ++feed.altitude_unavailable;  // and skipped as a missing value
+      }
+      if (!skips.NumberInRange(line, altitude, row, kMinAltitudeM, kMaxAltitudeM, "m",
+                               &part.alt_m)) {
         continue;
       }
       if (!use_geo && options.altitude == AltitudeSource::kGeometricElseBarometric) {
@@ -312,6 +334,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
   for (size_t k = 0; k < order.size(); ++k) {
     const FeedPart& part = parts[order[k]];
     const std::string& icao24 = aircraft.icao24[static_cast<size_t>(part.aircraft)];
+    if (!part.callsign.empty()) merger.Identification(icao24, part.t_s, part.callsign);
     if (part.has_velocity) {
       merger.Velocity(icao24, {part.t_s, part.speed_mps, part.track_deg, part.vrate_mps});
     }
@@ -326,14 +349,15 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
     }
   }
   merger.Finish();
-  const std::vector<Flight> flights = segmenter.Finish();
+  std::vector<Flight> flights = segmenter.Finish();
+  for (Flight& flight : flights) flight.unix_time = true;  // a feed table's time: UNIX s
   if (flights.empty()) {
     throw InputError(table.source, 0, "", "no usable rows (" + feed.Counts() + ")");
   }
 
   IngestedTable out;
   AddFlights(flights, options.load, &out.loaded);
-  out.loaded.report = FeedReadReport(feed);
+  out.loaded.report = FeedReadReport(feed, options.altitude);
   out.loaded.multi_aircraft = table.aircraft != nullptr;
   IngestCounts& counts = out.counts;
   counts.rows = feed.rows_read;
@@ -623,6 +647,10 @@ void SplitFields(std::string_view line, std::vector<std::string_view>* fields) {
 
 }  // namespace
 
+bool IsEstimateTextColumn(std::string_view name) {
+  return name == "callsign" || name == "time_utc";
+}
+
 EstimateColumnsData ReadEstimateColumns(const std::string& csv) {
   EstimateColumnsData out;
   const std::string_view text(csv);
@@ -647,8 +675,11 @@ EstimateColumnsData ReadEstimateColumns(const std::string& csv) {
   const size_t rows = starts.size();
   out.rows = rows;
   out.numbers.resize(n);
+  out.texts.resize(n);
   for (size_t j = 0; j < n; ++j) {
-    if (static_cast<int>(j) != icao24 && static_cast<int>(j) != segment) {
+    if (IsEstimateTextColumn(out.header[j])) {
+      out.texts[j].resize(rows);
+    } else if (static_cast<int>(j) != icao24 && static_cast<int>(j) != segment) {
       out.numbers[j].resize(rows);
     }
   }
@@ -677,6 +708,8 @@ EstimateColumnsData ReadEstimateColumns(const std::string& csv) {
             BadEstimateCsv(line, "segment '" + std::string(field) + "' is not an integer");
           }
           out.segment[r] = value;
+        } else if (!out.texts[j].empty()) {
+          out.texts[j][r] = std::string(field);
         } else {
           double value = kNaN;
           if (!field.empty()) {

@@ -76,6 +76,13 @@ struct IngestTable {
   // kFeed: 1 on the ground, 0 airborne or unknown, -1 not a flag; null: every row airborne.
   const int8_t* on_ground = nullptr;
   std::string on_ground_column = "onground";
+  // kFeed: the callsign of each row as an index into callsign_names, -1 for a missing
+  // value; null: the table has none. A name that is not a callsign (core/track/callsign.h)
+  // makes its rows bad values. A row without a position or a velocity but with a callsign
+  // (traffic's identification rows) still makes it the aircraft's (with merge_velocity_rows).
+  const int32_t* callsign = nullptr;
+  std::vector<std::string> callsign_names;
+  std::string callsign_column = "callsign";
 };
 
 struct IngestOptions {
@@ -110,15 +117,19 @@ struct IngestedTable {
 IngestedTable IngestColumns(const IngestTable& table, const IngestOptions& options);
 
 // An estimate CSV's text (estimate_csv.h) as columns: every numeric column as doubles
-// (an empty field is NaN), icao24 as an index per row into `names`, segment as integers.
+// (an empty field is NaN), icao24 as an index per row into `names`, segment as integers,
+// the text columns (callsign, time_utc) as strings.
 struct EstimateColumnsData {
   std::vector<std::string> header;
-  std::vector<std::vector<double>> numbers;  // parallel to header; empty for icao24, segment
+  std::vector<std::vector<double>> numbers;  // parallel to header; empty for the others
+  std::vector<std::vector<std::string>> texts;  // parallel to header; callsign, time_utc
   std::vector<int32_t> icao24;               // when the header has icao24
   std::vector<std::string> names;
   std::vector<int64_t> segment;
   size_t rows = 0;
 };
+// Whether the estimate CSV column `name` is text (callsign, time_utc).
+bool IsEstimateTextColumn(std::string_view name);
 // Throws std::runtime_error on text that is not an estimate CSV (a field count that
 // differs from the header's, a number that does not parse).
 EstimateColumnsData ReadEstimateColumns(const std::string& csv);

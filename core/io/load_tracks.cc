@@ -30,6 +30,7 @@ void AddFlights(const std::vector<Flight>& flights, const LoadOptions& options,
 
 LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedFormat resolved,
                            const LoadOptions& options) {
+  CheckAltitudeForFormat(resolved, options.altitude);
   LoadedTracks loaded;
   const FeedReadOptions feed_options = FeedReadOptionsFor(options);
   switch (resolved) {
@@ -46,18 +47,20 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
     case FeedFormat::kOpenSky: {
       OpenSkyReadOptions opensky;
       opensky.feed = feed_options;
+      opensky.altitude = options.altitude;
       FeedReport feed;
       AddFlights(ReadOpenSky(in, path, opensky, &feed), options, &loaded);
-      loaded.report = FeedReadReport(feed);
+      loaded.report = FeedReadReport(feed, options.altitude);
       loaded.multi_aircraft = true;
       break;
     }
     case FeedFormat::kSbs: {
       SbsReadOptions sbs;
       sbs.feed = feed_options;
+      sbs.altitude = options.altitude;
       FeedReport feed;
       AddFlights(ReadSbs(in, path, sbs, &feed), options, &loaded);
-      loaded.report = FeedReadReport(feed);
+      loaded.report = FeedReadReport(feed, options.altitude);
       loaded.multi_aircraft = true;
       break;
     }
@@ -66,9 +69,10 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
     case FeedFormat::kModesCsv: {
       SbsReadOptions modes;
       modes.feed = feed_options;
+      modes.altitude = options.altitude;
       FeedReport feed;
       AddFlights(ReadModes(in, path, resolved, modes, &feed), options, &loaded);
-      loaded.report = FeedReadReport(feed);
+      loaded.report = FeedReadReport(feed, options.altitude);
       loaded.multi_aircraft = true;
       break;
     }
@@ -112,8 +116,20 @@ FeedReadOptions FeedReadOptionsFor(const LoadOptions& options) {
   return feed;
 }
 
-ReadReport FeedReadReport(const FeedReport& feed) {
+void CheckAltitudeForFormat(FeedFormat format, AltitudeSource altitude) {
+  if (altitude == AltitudeSource::kGeometricElseBarometric) return;
+  if (format == FeedFormat::kFlight || format == FeedFormat::kCartesian) {
+    throw UsageError(std::string("--altitude=") + AltitudeSourceName(altitude) + ": a " +
+                     FeedFormatName(format) +
+                     " CSV has one altitude (alt_m, z) and no choice of source");
+  }
+}
+
+ReadReport FeedReadReport(const FeedReport& feed, AltitudeSource altitude) {
   ReadReport report;
+  report.altitude = altitude;
+  report.altitude_fallbacks = feed.altitude_fallbacks;
+  report.altitude_unavailable = feed.altitude_unavailable;
   report.rows_read = feed.rows_read;
   report.rows_used = feed.messages_used;
   report.rows_skipped = feed.skipped_total();

@@ -30,6 +30,9 @@ struct LoadOptions {
   GridChoice grid;
   double gap_s = 30.0;  // feeds: a longer gap starts a new segment
   bool grid_per_track = false;  // `filter --origin=track`
+  // Feeds (OpenSky, SBS-1, Mode S): `--altitude` (core/io/altitude_source.h). A flight or
+  // Cartesian CSV has one altitude column: anything but auto is a UsageError for them.
+  AltitudeSource altitude = AltitudeSource::kGeometricElseBarometric;
 };
 
 struct LoadedTracks {
@@ -60,8 +63,11 @@ void LogOwnGrids(int tracks);
 std::vector<GaussKrugerGrid> FlightGrids(const std::vector<Flight>& flights,
                                          const LoadOptions& options);
 // A feed reader's counts as LoadTracks reports them (rows, messages used, skipped,
-// duplicates, out of order).
-ReadReport FeedReadReport(const FeedReport& feed);
+// duplicates, out of order, the altitude asked for and its counts).
+ReadReport FeedReadReport(const FeedReport& feed, AltitudeSource altitude);
+// Throws UsageError when `altitude` is not auto for a format without a choice of altitude
+// (flight, Cartesian).
+void CheckAltitudeForFormat(FeedFormat format, AltitudeSource altitude);
 
 // The same from a file's contents held in memory (the Python module); `name` stands for
 // the file in messages.

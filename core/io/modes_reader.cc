@@ -33,7 +33,8 @@ std::string Icao24Hex(std::uint32_t address) {
 class RecordRouter {
  public:
   RecordRouter(const SbsReadOptions& options, FeedReport* report, FeedSegmenter* segmenter)
-      : report_(report), sink_(segmenter), merger_(options.max_velocity_age_s, report, &sink_) {}
+      : altitude_(options.altitude), report_(report), sink_(segmenter),
+        merger_(options.max_velocity_age_s, report, &sink_) {}
 
   void Route(const modes::Record& record, int line) {
     const std::string icao24 = Icao24Hex(record.icao24);
@@ -43,7 +44,19 @@ class RecordRouter {
       m.t_s = record.t_s;
       m.lat_deg = p->lat_deg;
       m.lon_deg = p->lon_deg;
-      m.alt_m = std::isfinite(p->alt_geo_m) ? p->alt_geo_m : p->alt_baro_m;
+      // core/io/altitude_source.h: geometric (TC 20-22) or barometric (TC 9-18).
+      const bool has_geo = std::isfinite(p->alt_geo_m);
+      switch (altitude_) {
+        case AltitudeSource::kGeometricElseBarometric:
+          m.alt_m = has_geo ? p->alt_geo_m : p->alt_baro_m;
+          if (!has_geo && std::isfinite(p->alt_baro_m)) ++report_->altitude_fallbacks;
+          break;
+        case AltitudeSource::kGeometric: m.alt_m = p->alt_geo_m; break;
+        case AltitudeSource::kBarometric: m.alt_m = p->alt_baro_m; break;
+      }
+      if (altitude_ != AltitudeSource::kGeometricElseBarometric && !std::isfinite(m.alt_m)) {
+        ++report_->altitude_unavailable;
+      }
       if (!(m.alt_m >= kMinAltitudeM && m.alt_m <= kMaxAltitudeM)) {
         ++report_->ignored_records;
         return;
@@ -60,12 +73,18 @@ class RecordRouter {
         return;
       }
     }
+    if (const auto* id = std::get_if<modes::IdentificationRecord>(&record.body)) {
+      // Its callsign is the aircraft's from now on (A-Z, 0-9: always one); no message.
+      Callsign callsign;
+      if (ParseCallsign(id->callsign, &callsign)) merger_.Identification(icao24, record.t_s, callsign);
+    }
     ++report_->ignored_records;  // identification, status, airspeed, no vertical rate
   }
 
   void Finish() { merger_.Finish(); }
 
  private:
+  AltitudeSource altitude_;
   FeedReport* report_;
   SegmenterSink sink_;
   PositionVelocityMerger merger_;
@@ -202,6 +221,7 @@ std::vector<Flight> ReadModes(std::istream& in, const std::string& name, FeedFor
   FeedSegmenter segmenter(options.feed, &r);
   Read(in, name, format, options, r, segmenter);
   std::vector<Flight> flights = segmenter.Finish();
+  for (Flight& flight : flights) flight.unix_time = FormatHasUnixTime(format);
   LogAndCheck(name, r, flights.empty());
   return flights;
 }

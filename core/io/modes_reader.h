@@ -9,11 +9,14 @@
 // local from the aircraft's last position within 30 s; nothing guessed). The airborne
 // positions and the ground velocities are merged per aircraft by the rule of
 // core/io/position_velocity_merger.h (SbsReadOptions::max_velocity_age_s); the altitude is
-// the GNSS height where the message carries it (TC 20-22), else the barometric altitude.
+// SbsReadOptions::altitude's (core/io/altitude_source.h): by default the GNSS height where
+// the message carries it (TC 20-22), else the barometric altitude; a position without the
+// chosen one is an ignored record.
 // Counting (FeedReport): rows_read = frames decoded; undecoded_messages: bad CRC, unsupported
-// formats, no CPR pair yet, ...; ignored_records: identifications, status messages, airspeed
-// velocities and velocities without a vertical rate; the log line lists the decoder's
-// outcomes by reason.
+// formats, no CPR pair yet, ...; ignored_records: identifications (whose callsign becomes
+// the aircraft's, AdsbMessage::callsign, position_velocity_merger.h), status messages,
+// airspeed velocities and velocities without a vertical rate; the log line lists the
+// decoder's outcomes by reason.
 //
 // WARNING 1: a recording holds no wall-clock time for a receiver counter: avr and beast times
 //   are seconds from the first timed frame (t_s starts at 0, not at a UTC date). AVR lines

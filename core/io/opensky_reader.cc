@@ -18,6 +18,7 @@ namespace {
 struct OpenSkyColumns {
   int time = -1, icao24 = -1, lat = -1, lon = -1, velocity = -1, heading = -1;
   int vertrate = -1, onground = -1, baroaltitude = -1, geoaltitude = -1, lastposupdate = -1;
+  int callsign = -1;
   int max_index = -1;  // a record needs max_index + 1 fields
 };
 
@@ -36,6 +37,7 @@ OpenSkyColumns FindColumns(const CsvTable& table, AltitudeSource altitude) {
   c.heading = RequireColumn(table, "heading");
   c.vertrate = RequireColumn(table, "vertrate");
   c.onground = table.Column("onground");
+  c.callsign = table.Column("callsign");
   c.lastposupdate = table.Column("lastposupdate");
   if (c.lastposupdate < 0) c.time = RequireColumn(table, "time");
   switch (altitude) {
@@ -55,7 +57,8 @@ OpenSkyColumns FindColumns(const CsvTable& table, AltitudeSource altitude) {
       break;
   }
   c.max_index = std::max({c.time, c.icao24, c.lat, c.lon, c.velocity, c.heading, c.vertrate,
-                          c.onground, c.baroaltitude, c.geoaltitude, c.lastposupdate});
+                          c.onground, c.baroaltitude, c.geoaltitude, c.lastposupdate,
+                          c.callsign});
   return c;
 }
 
@@ -72,22 +75,6 @@ Flag ParseOnGround(std::string_view text) {
 }
 
 }  // namespace
-
-AltitudeSource ParseAltitudeSource(const std::string& text) {
-  if (text == "geo-else-baro") return AltitudeSource::kGeometricElseBarometric;
-  if (text == "geo") return AltitudeSource::kGeometric;
-  if (text == "baro") return AltitudeSource::kBarometric;
-  throw UsageError("altitude source '" + text + "': expected geo-else-baro, geo or baro");
-}
-
-const char* AltitudeSourceName(AltitudeSource source) {
-  switch (source) {
-    case AltitudeSource::kGeometricElseBarometric: return "geo-else-baro";
-    case AltitudeSource::kGeometric: return "geo";
-    case AltitudeSource::kBarometric: return "baro";
-  }
-  return "unknown";
-}
 
 namespace {
 
@@ -162,8 +149,17 @@ void ReadRows(std::istream& in, const std::string& name, const OpenSkyReadOption
                           c.baroaltitude < 0 || !IsMissingField(f[c.geoaltitude]));
     const char* const altitude_name = use_geo ? "geoaltitude" : "baroaltitude";
     const int altitude_column = use_geo ? c.geoaltitude : c.baroaltitude;
+    if (options.altitude != AltitudeSource::kGeometricElseBarometric &&
+        IsMissingField(f[altitude_column])) {
+      ++r.altitude_unavailable;  // and skipped as a missing value below
+    }
     if (!skips.Number(line, altitude_name, f[altitude_column], &m.alt_m) ||
         !skips.InRange(line, altitude_name, m.alt_m, kMinAltitudeM, kMaxAltitudeM, "m")) {
+      continue;
+    }
+    if (c.callsign >= 0 && !IsMissingField(f[c.callsign]) &&
+        !ParseCallsign(f[c.callsign], &m.callsign)) {
+      skips.Skip(line, SkipReason::kNotANumber, "callsign", kNotACallsign);
       continue;
     }
     if (!use_geo && options.altitude == AltitudeSource::kGeometricElseBarometric) {
@@ -194,6 +190,7 @@ std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
   FeedSegmenter segmenter(options.feed, &r);
   ReadRows(in, name, options, r, segmenter);
   std::vector<Flight> flights = segmenter.Finish();
+  for (Flight& flight : flights) flight.unix_time = true;
   LogAndCheckSegments(name, r, flights.empty());
   return flights;
 }

@@ -6,7 +6,8 @@
 //   squawk, baroaltitude, geoaltitude, lastposupdate, lastcontact[, hour]
 // Units: degrees (WGS84), m/s, m, UNIX seconds (UTC). Needed: icao24, lat, lon, velocity,
 // heading, vertrate, lastposupdate or time, and the altitude column(s) the option asks
-// for; onground is optional (absent: every row is taken as airborne).
+// for; onground is optional (absent: every row is taken as airborne), and so is callsign
+// (AdsbMessage::callsign; a row without one takes its aircraft's latest, feed_segmenter.h).
 //
 // Each row becomes an AdsbMessage in the ADS-B form (kGroundSpeedTrackVrate):
 //   t_s = lastposupdate (time of the last real position report) when the column exists,
@@ -18,17 +19,19 @@
 //   - on the ground (onground true/True/TRUE/1; false/False/FALSE/0/empty are airborne,
 //     anything else is a bad value): dropped, counted in on_ground;
 //   - missing a needed value (empty, NA, null): skipped, counted, not warned;
-//   - a bad value (text in a number, NaN/Inf, an icao24 that is not 6 hex digits,
-//     impossible values: limits in feed_report.h): skipped, counted, warned as
+//   - a bad value (text in a number, NaN/Inf, an icao24 that is not 6 hex digits, a callsign
+//     that is not one (core/track/callsign.h), impossible values: limits in
+//     feed_report.h): skipped, counted, warned as
 //     `file:line: field: reason` (capped, FeedReadOptions::max_line_warnings);
 //   - a repeat of the aircraft's previous lastposupdate (the state vector's 1 s grid
 //     repeating the last known position): dropped as a duplicate by the segmenter.
 //
 // WARNING 1: geoaltitude (GNSS height) and baroaltitude (pressure altitude, 1013.25 hPa)
 //   differ by tens of metres (about 60 m in the Lelystad sample). The default per-row
-//   fallback keeps rows that lack geoaltitude but can mix the two references within one
-//   track; each such row is counted in FeedReport::altitude_fallbacks. Use kGeometric
-//   for a track on one reference.
+//   fallback (core/io/altitude_source.h) keeps rows that lack geoaltitude but can mix the
+//   two references within one track; each such row is counted in
+//   FeedReport::altitude_fallbacks. kGeometric (a row without geoaltitude is a missing
+//   value, counted in altitude_unavailable) keeps a track on one reference.
 // WARNING 2: `velocity`, `heading` and `vertrate` are the last values received, which
 //   may be up to lastcontact - lastposupdate older or newer than the position.
 #pragma once
@@ -38,16 +41,11 @@
 #include <vector>
 
 #include "core/track/flight.h"
+#include "core/io/altitude_source.h"
 #include "core/io/feed_report.h"
 #include "core/io/feed_segmenter.h"
 
 namespace adsbtrack {
-
-enum class AltitudeSource {
-  kGeometricElseBarometric,  // geoaltitude when the row has it, else baroaltitude
-  kGeometric,                // geoaltitude only: rows without it are skipped (missing)
-  kBarometric,               // baroaltitude only
-};
 
 struct OpenSkyReadOptions {
   FeedReadOptions feed;
@@ -72,9 +70,5 @@ std::vector<FeedSegment> ReadOpenSkySegments(std::istream& in, const std::string
                                              const OpenSkyReadOptions& options,
                                              SegmentSpill* spill, FeedReport* report = nullptr,
                                              SegmenterStats* stats = nullptr);
-
-// "geo-else-baro" | "geo" | "baro"; anything else is a UsageError.
-AltitudeSource ParseAltitudeSource(const std::string& text);
-const char* AltitudeSourceName(AltitudeSource source);
 
 }  // namespace adsbtrack

@@ -15,8 +15,16 @@ PositionVelocityMerger::AircraftMerge& PositionVelocityMerger::State(const std::
   return aircraft;
 }
 
-void PositionVelocityMerger::Position(const std::string& icao24, const AdsbMessage& m) {
-  AircraftMerge& aircraft = State(icao24, m.t_s);
+void PositionVelocityMerger::Identification(const std::string& icao24, double t_s,
+                                            const Callsign& callsign) {
+  AircraftMerge& aircraft = State(icao24, t_s);
+  if (!callsign.empty()) aircraft.callsign = callsign;
+}
+
+void PositionVelocityMerger::Position(const std::string& icao24, const AdsbMessage& position) {
+  AircraftMerge& aircraft = State(icao24, position.t_s);
+  AdsbMessage m = position;
+  if (m.callsign.empty()) m.callsign = aircraft.callsign;
   if (aircraft.has_velocity && std::fabs(m.t_s - aircraft.velocity.t_s) <= max_velocity_age_s_) {
     Emit(icao24, m, aircraft.velocity);
     return;

@@ -13,6 +13,8 @@
 //     is too old for the next velocity, or is still waiting at Finish or when its aircraft
 //     is dropped (DropSilent) is counted in FeedReport::positions_without_velocity.
 //   Each position is used at most once; a velocity may serve several positions.
+//   - an identification at t_i makes its callsign the aircraft's; a position without a
+//     callsign of its own takes the aircraft's when it arrives (the latest known at t_p).
 // Memory: one small entry per aircraft heard and not yet dropped.
 #pragma once
 
@@ -47,6 +49,8 @@ class PositionVelocityMerger {
   // `position`: time, lat, lon, alt (and source_line); its velocity fields are set here.
   void Position(const std::string& icao24, const AdsbMessage& position);
   void Velocity(const std::string& icao24, const VelocityMessage& velocity);
+  // `callsign` non-empty: the aircraft's from now on.
+  void Identification(const std::string& icao24, double t_s, const Callsign& callsign);
 
   // Forgets every aircraft whose latest position or velocity is before `before_t_s` (a
   // waiting position is counted); returns how many.
@@ -63,7 +67,8 @@ class PositionVelocityMerger {
     VelocityMessage velocity;
     bool has_pending = false;
     AdsbMessage pending;       // a position waiting for a fresh velocity
-    double latest_t_s = kNaN;  // the latest position or velocity time heard
+    double latest_t_s = kNaN;  // the latest position, velocity or identification time
+    Callsign callsign;         // the latest identification's
   };
   AircraftMerge& State(const std::string& icao24, double t_s);
   void Emit(const std::string& icao24, AdsbMessage message, const VelocityMessage& velocity);

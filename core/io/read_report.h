@@ -2,8 +2,11 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/io/altitude_source.h"
 
 namespace adsbtrack {
 
@@ -15,6 +18,12 @@ struct ReadReport {
   int out_of_order = 0;     // earlier than the previous message: dropped
   std::vector<int> skipped_lines;  // the first kMaxListedLines bad rows' line numbers
   std::map<std::string, int> skipped_by_reason;
+  // Feeds only (core/io/altitude_source.h): the altitude asked for, the positions given the
+  // barometric one for lack of a geometric one (auto), and those dropped for lack of the
+  // one asked for (geo, baro; also in rows_skipped or the reader's ignored records).
+  std::optional<AltitudeSource> altitude;
+  int altitude_fallbacks = 0;
+  int altitude_unavailable = 0;
 
   static constexpr int kMaxListedLines = 50;
 

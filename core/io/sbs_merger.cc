@@ -18,7 +18,8 @@ constexpr double kMpsPerFootPerMinute = 0.3048 / 60.0;
 
 // 0-based field indices (the header comment numbers them from 1).
 constexpr std::size_t kRecordType = 0, kMessageType = 1, kHexIdent = 4, kDateGenerated = 6,
-                      kTimeGenerated = 7, kDateLogged = 8, kTimeLogged = 9, kAltitude = 11,
+                      kTimeGenerated = 7, kDateLogged = 8, kTimeLogged = 9, kCallsign = 10,
+                      kAltitude = 11,
                       kGroundSpeed = 12, kTrack = 13, kLatitude = 14, kLongitude = 15,
                       kVerticalRate = 16, kOnGround = 21;
 constexpr std::size_t kPositionFieldsNeeded = kLongitude + 1;
@@ -145,6 +146,8 @@ void SbsLineMerger::Line(int line, std::string_view text) {
     Position(line);
   } else if (type == 4) {
     VelocityRecord(line);
+  } else if (type == 1) {
+    IdentificationRecord(line);
   } else {
     ++report_->ignored_records;
   }
@@ -183,6 +186,26 @@ bool SbsLineMerger::Time(int line, double* t_s) {
   return true;
 }
 
+bool SbsLineMerger::CallsignField(int line, Callsign* callsign) {
+  if (f_.size() <= kCallsign || IsMissingField(f_[kCallsign])) return true;
+  if (ParseCallsign(f_[kCallsign], callsign)) return true;
+  skips_.Skip(line, SkipReason::kNotANumber, "callsign", kNotACallsign);
+  return false;
+}
+
+void SbsLineMerger::IdentificationRecord(int line) {
+  Callsign callsign;
+  if (f_.size() <= kCallsign || IsMissingField(f_[kCallsign])) {
+    ++report_->ignored_records;  // nothing to learn from it
+    return;
+  }
+  if (!HexIdent(line) || !CallsignField(line, &callsign)) return;
+  double t_s = kNaN;
+  if (!Time(line, &t_s)) return;
+  ++report_->ignored_records;  // used for its callsign, but no position or velocity
+  merger_.Identification(icao24_, t_s, callsign);
+}
+
 void SbsLineMerger::Position(int line) {
   if (f_.size() < kPositionFieldsNeeded) {
     skips_.Skip(line, SkipReason::kTooFewFields, "",
@@ -202,6 +225,12 @@ void SbsLineMerger::Position(int line) {
     }
   }
   if (!HexIdent(line)) return;
+  if (options_.altitude == AltitudeSource::kGeometric) {
+    ++report_->altitude_unavailable;
+    skips_.Skip(line, SkipReason::kMissingValue, "altitude",
+                "barometric: SBS-1 has no geometric altitude (--altitude=geo)");
+    return;
+  }
   AdsbMessage m;
   m.source_line = line;
   double altitude_ft = kNaN;
@@ -218,6 +247,8 @@ void SbsLineMerger::Position(int line) {
                       "deg")) {
     return;
   }
+  if (!CallsignField(line, &m.callsign)) return;
+  if (options_.altitude == AltitudeSource::kGeometricElseBarometric) ++report_->altitude_fallbacks;
   merger_.Position(icao24_, m);
 }
 

@@ -12,10 +12,14 @@
 // or empty. Dates are 2016/01/27, times 17:20:33.123. LF or CRLF; blank lines and lines
 // starting with '#' are skipped.
 //
-// Used records (anything else - MSG,1/2/5/6/7/8 and SEL, ID, AIR, STA, CLK - is ignored
+// Used records (anything else - MSG,2/5/6/7/8 and SEL, ID, AIR, STA, CLK - is ignored
 // and counted in FeedReport::ignored_records):
-//   MSG,3 airborne position: altitude, lat, lon (needs fields 1-16). is-on-ground true:
-//         dropped, counted in on_ground.
+//   MSG,1 identification: the callsign (field 11, core/track/callsign.h) becomes the
+//         aircraft's latest, carried by its later positions; counted in ignored_records
+//         (it gives no message). Without a callsign it is only counted; a bad hex ident,
+//         callsign or time skips it as a bad value.
+//   MSG,3 airborne position: altitude, lat, lon (needs fields 1-16), and field 11 when a
+//         feeder fills it there. is-on-ground true: dropped, counted in on_ground.
 //   MSG,4 airborne velocity: ground speed, track, vertical rate (needs fields 1-17).
 // Time t_s = date + time generated (fields 7, 8; fields 9, 10 when 7 or 8 is empty) read
 // as UTC, in UNIX seconds (timegm). Units: 1 ft = 0.3048 m, 1 kt = 1852/3600 m/s,
@@ -47,6 +51,7 @@
 #include <vector>
 
 #include "core/track/flight.h"
+#include "core/io/altitude_source.h"
 #include "core/io/feed_report.h"
 #include "core/io/position_velocity_merger.h"
 
@@ -56,6 +61,10 @@ struct SbsReadOptions {
   FeedReadOptions feed;
   // Longest time between an MSG,3 position and the MSG,4 velocity merged with it. s, > 0.
   double max_velocity_age_s = 10.0;
+  // core/io/altitude_source.h. MSG,3 carries the barometric altitude only: kGeometric drops
+  // every position (a missing value), auto counts each as a fallback. Mode S
+  // (modes_reader.h): TC 20-22 geometric, TC 9-18 barometric.
+  AltitudeSource altitude = AltitudeSource::kGeometricElseBarometric;
 };
 
 // Throws UsageError naming the bad option.
@@ -90,6 +99,9 @@ class SbsLineMerger {
   bool Time(int line, double* t_s);
   void Position(int line);
   void VelocityRecord(int line);
+  void IdentificationRecord(int line);
+  // Field 11 into *callsign when present; false (the line skipped) when it is not one.
+  bool CallsignField(int line, Callsign* callsign);
   bool HexIdent(int line);
 
   const SbsReadOptions& options_;

@@ -52,6 +52,7 @@ std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
   FeedSegmenter segmenter(options.feed, &r);
   ReadLines(in, options, r, segmenter);
   std::vector<Flight> flights = segmenter.Finish();
+  for (Flight& flight : flights) flight.unix_time = true;
   LogAndCheckSegments(name, r, flights.empty());
   return flights;
 }

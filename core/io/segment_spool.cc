@@ -20,8 +20,9 @@ namespace {
 struct SpoolRecord {
   double t_s, lon_deg, lat_deg, alt_m, speed_mps, heading_deg, vrate_mps;
   int64_t source_line;
+  Callsign callsign;
 };
-static_assert(sizeof(SpoolRecord) == 64 && std::is_trivially_copyable_v<SpoolRecord>);
+static_assert(sizeof(SpoolRecord) == 72 && std::is_trivially_copyable_v<SpoolRecord>);
 
 std::string SpoolPath() {
   static std::atomic<int> counter{0};
@@ -64,7 +65,7 @@ void SegmentSpool::Append(size_t segment, const AdsbMessage* messages, size_t co
     }
     const SpoolRecord record{m.t_s,         m.lon_deg,   m.lat_deg,
                              m.alt_m,       m.speed_mps, m.heading_deg,
-                             m.vrate_mps,   m.source_line};
+                             m.vrate_mps,   m.source_line, m.callsign};
     if (buffer_.size() + sizeof(record) > kWriteBufferBytes) FlushBuffer();
     const char* bytes = reinterpret_cast<const char*>(&record);
     buffer_.insert(buffer_.end(), bytes, bytes + sizeof(record));
@@ -114,6 +115,7 @@ void SegmentSpool::Read(size_t segment, FeedMessages* messages) {
       m.heading_deg = r.heading_deg;
       m.vrate_mps = r.vrate_mps;
       m.source_line = static_cast<int>(r.source_line);
+      m.callsign = r.callsign;
       messages->push_back(m);
     }
   }

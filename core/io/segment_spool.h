@@ -4,8 +4,9 @@
 // segment is read back whole, in time order.
 //
 // Record: t_s, lon_deg, lat_deg, alt_m, speed_mps, heading_deg, vrate_mps (doubles, as
-// read) and source_line, 64 bytes: the fields a feed message (OpenSky, SBS-1: ADS-B form,
-// no truth, no noise columns) carries, so a message reads back bit for bit.
+// read), source_line and the callsign (8 bytes), 72 bytes: the fields a feed message
+// (OpenSky, SBS-1: ADS-B form, no truth, no noise columns) carries, so a message reads back
+// bit for bit.
 //
 // The file lives in $TMPDIR (else /tmp) and is registered as a temporary
 // (core/io/temporary_files.h) only between its creation and its unlink, right after the

@@ -7,6 +7,7 @@
 #include "core/util/errors.h"
 #include "core/io/estimate_csv.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/io/utc_time.h"
 
 namespace adsbtrack {
 namespace {
@@ -47,7 +48,8 @@ std::string EstimateLineWriter::Preamble() const {
 
 void EstimateLineWriter::Append(std::string* out, std::string_view icao24,
                                 const EstimateRow& row, const GaussKrugerGrid& grid,
-                                const double* sigmas, int segment) const {
+                                const double* sigmas, int segment,
+                                const Callsign& callsign) const {
   if (format_ == EstimateFormat::kCsv) {
     out->append(icao24);
     out->push_back(',');
@@ -59,6 +61,7 @@ void EstimateLineWriter::Append(std::string* out, std::string_view icao24,
       }
     }
     AppendAnalysisFields(out, row, segment);
+    AppendRecordFields(out, callsign, row.t_s, true, &grid);
     out->push_back('\n');
     return;
   }
@@ -90,6 +93,29 @@ void EstimateLineWriter::Append(std::string* out, std::string_view icao24,
   for (int i = 0; i < 6; ++i) {
     JsonField(out, names[5 + i].c_str(), row.innovation(i), kMetreDecimals);
   }
+  // The record group, as AppendRecordFields writes it (a callsign and a time need no
+  // escaping: core/track/callsign.h, core/io/utc_time.h).
+  const std::vector<std::string>& record = RecordColumnNames();
+  out->append(",\"callsign\":");
+  if (callsign.empty()) {
+    out->append("null");
+  } else {
+    out->push_back('"');
+    out->append(callsign.view());
+    out->push_back('"');
+  }
+  out->append(",\"time_utc\":");
+  std::string time;
+  if (AppendUtcTime(&time, row.t_s)) {
+    out->push_back('"');
+    out->append(time);
+    out->push_back('"');
+  } else {
+    out->append("null");
+  }
+  JsonField(out, record[2].c_str(), grid.origin().lat_deg, -1);
+  JsonField(out, record[3].c_str(), grid.origin().lon_deg, -1);
+  JsonField(out, record[4].c_str(), grid.central_meridian_deg(), -1);
   out->append("}\n");
 }
 

@@ -102,7 +102,8 @@ class AircraftTableOf : public AircraftTable {
     }
     aircraft.last_t_s = message.t_s;
     if (row.reinitialised) ++aircraft.segment;
-    writer_->Append(out, icao24, row, aircraft.grid, sigmas.data(), aircraft.segment);
+    writer_->Append(out, icao24, row, aircraft.grid, sigmas.data(), aircraft.segment,
+                    message.callsign);
     ++counts->estimates_out;
   }
 

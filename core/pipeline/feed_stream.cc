@@ -58,11 +58,13 @@ std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, Fee
     case FeedFormat::kOpenSky: {
       OpenSkyReadOptions opensky;
       opensky.feed = FeedReadOptionsFor(load);
+      opensky.altitude = load.altitude;
       return ReadOpenSkySegments(in, name, opensky, spool, report, stats);
     }
     case FeedFormat::kSbs: {
       SbsReadOptions sbs;
       sbs.feed = FeedReadOptionsFor(load);
+      sbs.altitude = load.altitude;
       return ReadSbsSegments(in, name, sbs, spool, report, stats);
     }
     case FeedFormat::kAvr:
@@ -70,6 +72,7 @@ std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, Fee
     case FeedFormat::kModesCsv: {
       SbsReadOptions modes;
       modes.feed = FeedReadOptionsFor(load);
+      modes.altitude = load.altitude;
       return ReadModesSegments(in, name, format, modes, spool, report, stats);
     }
     default:
@@ -79,7 +82,7 @@ std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, Fee
 
 // Pass 2's filter thread: every segment in order, as LoadTracks + FilterTracks treat it.
 void FilterSegments(const std::vector<FeedSegment>& segments, const std::string& name,
-                    const LoadOptions& load, const FilterRequest& request, SegmentSpool* spool,
+                    FeedFormat format, const LoadOptions& load, const FilterRequest& request, SegmentSpool* spool,
                     LiveSegments* live, BoundedQueue<JobPtr>* out, isa::Isa* isa_used) {
   const bool estimate_noise = EstimatesTrackNoise(request);
   const ImmParameters params = request.params ? *request.params : ImmParameters();
@@ -87,6 +90,7 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
   Flight flight;
   flight.source = name;
   flight.velocity_form = VelocityForm::kGroundSpeedTrackVrate;
+  flight.unix_time = FormatHasUnixTime(format);
   int own_grids = 0;
   for (const FeedSegment& segment : segments) {
     JobPtr job = std::make_unique<SegmentJob>();
@@ -125,14 +129,14 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
       ReadFeed(in, name, format, load, &spool, &feed, &segmenter_stats);
 
   FilterSummary summary;
-  summary.report = FeedReadReport(feed);
+  summary.report = FeedReadReport(feed, load.altitude);
   summary.tracks = static_cast<int>(segments.size());
   LiveSegments live;
   isa::Isa isa_used = isa::Isa::kPortable;
   BoundedQueue<JobPtr> filtered(kQueueSegments);
   std::thread filter_thread([&] {
     try {
-      FilterSegments(segments, name, load, request, &spool, &live, &filtered, &isa_used);
+      FilterSegments(segments, name, format, load, request, &spool, &live, &filtered, &isa_used);
       filtered.Close();
     } catch (...) {
       filtered.Close(std::current_exception());
@@ -153,7 +157,7 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
       const CartesianTrack& track = job->track;
       if (!columns) {
         // Feeds carry neither truth nor noise columns; has_sigmas is the method's.
-        columns = EstimateColumns{true, run.has_sigmas, false, false};
+        columns = EstimateColumns{true, run.has_sigmas, false, false, track.unix_time};
         out << EstimateCsvHeader(true, run.has_sigmas, false, false) << "\n";
       } else if (run.has_sigmas != columns->has_sigmas) {
         throw std::logic_error("FilterFeedStream: tracks disagree on the sigma columns");

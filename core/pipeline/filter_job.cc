@@ -229,6 +229,11 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   json.Set("rows_read", Json(summary.report.rows_read));
   json.Set("rows_skipped", Json(summary.report.rows_skipped));
   json.Set("skipped_lines", Json::ArrayOf(summary.report.skipped_lines));
+  if (summary.report.altitude) {  // feeds: which altitude, and how often it was not there
+    json.Set("altitude_source", Json(AltitudeSourceName(*summary.report.altitude)));
+    json.Set("altitude_fallbacks", Json(summary.report.altitude_fallbacks));
+    json.Set("altitude_unavailable", Json(summary.report.altitude_unavailable));
+  }
   json.Set("duplicates_dropped", Json(summary.report.duplicates));
   json.Set("out_of_order_dropped", Json(summary.report.out_of_order));
   json.Set("gap_reinitialisations", Json(events.reinitialisations));

@@ -319,6 +319,7 @@ FilterSummary FilterInput(const std::string& path, const std::string& format,
                           std::ostream& out, const StreamOptions& options) {
   PeekableInput input(path);
   const FeedFormat resolved = ResolveInputFormat(&input, format);
+  CheckAltitudeForFormat(resolved, load.altitude);
   if (resolved == FeedFormat::kFlight || resolved == FeedFormat::kCartesian) {
     CsvTrackStream reader(input.stream(), path,
                           resolved == FeedFormat::kFlight ? CsvTrackStream::Kind::kFlight

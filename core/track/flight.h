@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/track/callsign.h"
 #include "core/util/huge_page_allocator.h"
 
 namespace adsbtrack {
@@ -43,12 +44,18 @@ struct AdsbMessage {
   double noise_sigma_h_m = kNaN, noise_sigma_v_m = kNaN, noise_sigma_vel_mps = kNaN;
 
   int source_line = 0;  // 1-based line in the file it came from (0: not from a file)
+  // The aircraft's latest known callsign at t_s (empty: none heard yet, or not in the feed).
+  Callsign callsign;
 };
 
 struct Flight {
   std::string source;  // file name, for messages
   std::string icao24;  // empty when the feed does not say
   VelocityForm velocity_form = VelocityForm::kSpeedHeadingPitch;
+  // t_s is UNIX time (seconds since 1970-01-01T00:00:00Z, UTC): OpenSky, SBS-1, a Mode S
+  // `t_s,message` CSV, a feed table. False: a clock of its own (flight CSV, AVR and Beast
+  // receiver counters).
+  bool unix_time = false;
   std::vector<AdsbMessage, HugePageAllocator<AdsbMessage>> messages;  // strictly increasing t_s
 };
 
@@ -62,6 +69,7 @@ struct CartesianSample {
   bool has_noise_sigma = false;
   double noise_sigma_h_m = kNaN, noise_sigma_v_m = kNaN, noise_sigma_vel_mps = kNaN;
   int source_line = 0;
+  Callsign callsign;  // AdsbMessage::callsign; empty for Cartesian input
 };
 
 // The simulator's standard deviations of a row in r_sigma order (x, y: horizontal; z:
@@ -77,6 +85,7 @@ struct CartesianTrack {
   std::string source;
   std::string icao24;
   bool geodetic = false;  // true when built from a Flight through a GaussKrugerGrid
+  bool unix_time = false;  // Flight::unix_time; false for Cartesian input
   std::vector<CartesianSample, HugePageAllocator<CartesianSample>> samples;
 };
 

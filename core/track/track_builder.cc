@@ -38,6 +38,7 @@ CartesianSample ToCartesianSample(const AdsbMessage& m, const GaussKrugerGrid& g
   CartesianSample s;
   s.t_s = m.t_s;
   s.source_line = m.source_line;
+  s.callsign = m.callsign;
   const GridFix fix = grid.ToGridFix({m.lat_deg, m.lon_deg, m.alt_m});
   s.obs.head<3>() = fix.position_m;
   s.obs.tail<3>() =
@@ -80,6 +81,7 @@ CartesianTrack ToCartesianTrack(const Flight& flight, const GaussKrugerGrid& gri
   track.source = flight.source;
   track.icao24 = flight.icao24;
   track.geodetic = true;
+  track.unix_time = flight.unix_time;
   const size_t n = flight.messages.size();
   track.samples.resize(n);
   // Messages are independent: a long flight is converted in two halves on two threads.

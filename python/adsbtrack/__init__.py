@@ -334,6 +334,14 @@ class _Spec:
         self.on_ground = None
         if "onground" in frame.columns and layout in ("traffic", "opensky"):
             self.on_ground = _on_ground(frame["onground"])
+        # The callsign of each row, for the estimates' callsign column (the latest known).
+        self.callsign: Optional[np.ndarray] = None
+        self.callsign_names: List[str] = []
+        if "callsign" in frame.columns and layout in ("traffic", "opensky"):
+            codes, uniques = pd.factorize(frame["callsign"], use_na_sentinel=True)
+            self.callsign = np.ascontiguousarray(codes, dtype=np.int32)
+            self.callsign_names = [str(name) for name in uniques]
+            self.read_columns.add("callsign")
         self.spec = {
             "layout": "feed" if layout in ("traffic", "opensky") else layout,
             "rows": len(frame),
@@ -344,6 +352,8 @@ class _Spec:
             "aircraft_column": "icao24",
             "on_ground": self.on_ground,
             "on_ground_column": "onground",
+            "callsign": self.callsign,
+            "callsign_names": self.callsign_names,
             "merge_velocity_rows": layout == "traffic",
         }
 
@@ -404,11 +414,23 @@ def _timestamps(t_s: np.ndarray, times: Tuple[str, Any]) -> Any:
     return stamps.tz_convert(tz)
 
 
+# The estimate CSV's text columns (core/io/ingest.h IsEstimateTextColumn).
+_TEXT_COLUMNS = ("callsign", "time_utc")
+
+
 def _estimates_frame(output: Mapping[str, Any], spec: Optional[_Spec]) -> pd.DataFrame:
     names = np.asarray(output["icao24_names"], dtype=object)
     columns: Dict[Any, Any] = {}
     for name, values in output["columns"]:
-        columns[name] = names[values] if name == "icao24" else values
+        if name == "icao24":
+            columns[name] = names[values]
+        elif name in _TEXT_COLUMNS:
+            # Text as pandas reads the CSV: an empty field is missing (NaN).
+            text = np.asarray(values, dtype=object)
+            text[text == ""] = np.nan
+            columns[name] = text
+        else:
+            columns[name] = values
     n = len(output["columns"][0][1]) if output["columns"] else 0
     if n and len(output["ground_speed_mps"]) == n:
         # The same estimates in traffic's units.
@@ -464,6 +486,9 @@ def input_text(data: Data) -> Tuple[str, str]:
         if spec.on_ground is not None:
             table["onground"] = np.where(spec.on_ground[order] == 1, "True",
                                          np.where(spec.on_ground[order] == 0, "False", "?"))
+        if spec.callsign is not None:
+            table["callsign"] = np.append(np.asarray(spec.callsign_names, dtype=object),
+                                          "")[spec.callsign][order]
         return table.to_csv(index=False), "opensky"
     table = data.iloc[order].copy()
     for role, (_, values) in spec.columns.items():
@@ -480,10 +505,13 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     """Filters every track of ``data``; returns the estimates as a DataFrame.
 
     One row per estimate, per aircraft and segment in time order, indexed by the label of
-    the input row it came from (for a DataFrame), with the input's other columns (callsign,
-    flight_id, ...) of that row. The columns are the estimate CSV's (t_s, x_m, ..., lon_deg,
-    lat_deg, alt_m, mu_cv, mu_cj, the sigmas for rnn/adaptive, the truth when the input has
-    it, then segment, sigma_x_m .. sigma_z_m, nis and innov_x_m .. innov_vz_mps), plus, for
+    the input row it came from (for a DataFrame), with the input's other columns (flight_id,
+    ...) of that row. The columns are the estimate CSV's (t_s, x_m, ..., lon_deg, lat_deg,
+    alt_m, mu_cv, mu_cj, the sigmas for rnn/adaptive, the truth when the input has it, then
+    segment, sigma_x_m .. sigma_z_m, nis, innov_x_m .. innov_vz_mps, callsign (the
+    aircraft's latest known, NaN when none), time_utc (ISO 8601 text, NaN unless t_s is UNIX
+    time) and the grid's grid_origin_lat_deg, grid_origin_lon_deg,
+    grid_central_meridian_deg), plus, for
     geodetic input, latitude, longitude, altitude [ft], groundspeed [kt], track [deg],
     vertical_rate [ft/min] and, for traffic and OpenSky tables, timestamp (as the input
     gave it: datetimes in its time zone, or UNIX seconds; UTC datetimes for OpenSky).

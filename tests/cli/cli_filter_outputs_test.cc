@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/io/json.h"
 #include "tests/support/sbs_feed.h"
@@ -63,6 +64,8 @@ class FilterOutputs : public adsbtrack::testing::TempDirTest {
     return {tracks, rows};
   }
   static constexpr const char* kSbs = ADSBTRACK_SOURCE_DIR "/tests/core/io/data/sbs_sample.txt";
+  static constexpr const char* kOpenSky =
+      ADSBTRACK_SOURCE_DIR "/data/samples/opensky-belevingsvlucht-head.csv";
 };
 
 TEST_F(FilterOutputs, DashIsStandardOutputWithTheFilesBytes) {
@@ -139,6 +142,143 @@ TEST_F(FilterOutputs, KmlHasAPlacemarkWithATimeSpanPerTrack) {
   EXPECT_EQ(count("</Placemark>"), static_cast<int>(tracks));
   EXPECT_EQ(count("<TimeSpan><begin>"), static_cast<int>(tracks));
   EXPECT_NE(kml.find("</kml>"), std::string::npos);
+}
+
+TEST_F(FilterOutputs, GeoJsonAndKmlCarryTheCallsignAndTheRowsUtcTimes) {
+  std::string err;
+  ASSERT_EQ(Run(std::string("filter --input=") + kOpenSky + " --export=geojson --output=" +
+                    Path("e.geojson"),
+                &err),
+            0)
+      << err;
+  const Json doc = Json::ParseFile(Path("e.geojson"));
+  const auto& features = doc.Find("features")->items();
+  ASSERT_EQ(features.size(), 1u);
+  const Json& properties = *features[0].Find("properties");
+  EXPECT_EQ(properties.Find("callsign")->string(), "TRA051");
+  EXPECT_EQ(properties.Find("start_utc")->string(), "2018-05-30T16:59:58.707Z");
+  const auto& times_utc = properties.Find("times_utc")->items();
+  ASSERT_EQ(times_utc.size(), properties.Find("times_s")->items().size());
+  EXPECT_EQ(times_utc.at(1).string(), "2018-05-30T17:00:01.798Z");
+  ASSERT_EQ(Run(std::string("filter --input=") + kOpenSky + " --export=kml --output=" +
+                    Path("e.kml"),
+                &err),
+            0)
+      << err;
+  const std::string kml = ReadAll(Path("e.kml"));
+  EXPECT_NE(kml.find("<Data name=\"callsign\"><value>TRA051</value></Data>"), std::string::npos);
+  EXPECT_NE(kml.find("<TimeSpan><begin>2018-05-30T16:59:58.707Z</begin>"), std::string::npos);
+}
+
+TEST_F(FilterOutputs, AFlightCsvsOwnClockHasNoUtcTimeInTheMaps) {
+  const std::string flight = ADSBTRACK_SOURCE_DIR "/data/uav10/flight01.csv";
+  std::string err;
+  ASSERT_EQ(Run("filter --input=" + flight + " --export=geojson --output=" + Path("f.geojson"),
+                &err),
+            0)
+      << err;
+  const Json doc = Json::ParseFile(Path("f.geojson"));
+  const Json& properties = *doc.Find("features")->items().at(0).Find("properties");
+  EXPECT_TRUE(properties.Find("start_utc")->is_null());
+  EXPECT_TRUE(properties.Find("callsign")->is_null());
+  ASSERT_EQ(Run("filter --input=" + flight + " --export=kml --output=" + Path("f.kml"), &err), 0);
+  EXPECT_EQ(ReadAll(Path("f.kml")).find("<TimeSpan>"), std::string::npos);
+}
+
+// The first data row's value of `column` in an estimate CSV.
+std::string FirstValue(const std::string& csv, const std::string& column) {
+  std::istringstream in(csv);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::vector<std::string> names, fields;
+  std::stringstream h(header), r(row);
+  for (std::string f; std::getline(h, f, ',');) names.push_back(f);
+  for (std::string f; std::getline(r, f, ',');) fields.push_back(f);
+  for (size_t i = 0; i < names.size() && i < fields.size(); ++i) {
+    if (names[i] == column) return fields[i];
+  }
+  return "?";
+}
+
+TEST_F(FilterOutputs, AltitudeBaroGivesTheBarometricAltitudeAndTheMetricsSaySo) {
+  // The sample's first row: baroaltitude 1828.8 m, geoaltitude 1889.76 m.
+  std::string err;
+  for (const auto& [altitude, z] : {std::pair<std::string, std::string>{"auto", "1889.760"},
+                                    {"geo", "1889.760"},
+                                    {"baro", "1828.800"}}) {
+    ASSERT_EQ(Run(std::string("filter --method=raw --input=") + kOpenSky + " --altitude=" +
+                      altitude + " --output=" + Path(altitude + ".csv") + " --metrics=" +
+                      Path(altitude + ".json"),
+                  &err),
+              0)
+        << err;
+    EXPECT_EQ(FirstValue(ReadAll(Path(altitude + ".csv")), "z_m"), z) << altitude;
+    const Json metrics = Json::ParseFile(Path(altitude + ".json"));
+    EXPECT_EQ(metrics.Find("altitude_source")->string(), altitude);
+    EXPECT_EQ(metrics.Find("altitude_fallbacks")->number(), 0.0);
+  }
+}
+
+TEST_F(FilterOutputs, AltitudeGeoDropsAndCountsRowsWithoutAGeometricAltitude) {
+  const std::string csv = Write(
+      "o.csv",
+      "time,icao24,lat,lon,velocity,heading,vertrate,baroaltitude,geoaltitude,lastposupdate\n"
+      "0,abcdef,48.0,2.0,200,90,0,10000,10050,0\n"
+      "1,abcdef,48.0,2.003,200,90,0,10000,,1\n"
+      "2,abcdef,48.0,2.006,200,90,0,10000,10050,2\n");
+  std::string err;
+  ASSERT_EQ(Run("filter --method=raw --input=" + csv + " --output=" + Path("auto.csv") +
+                    " --metrics=" + Path("auto.json"),
+                &err),
+            0)
+      << err;
+  Json metrics = Json::ParseFile(Path("auto.json"));
+  EXPECT_EQ(metrics.Find("messages")->number(), 3.0);
+  EXPECT_EQ(metrics.Find("altitude_fallbacks")->number(), 1.0);  // the middle row, barometric
+  ASSERT_EQ(Run("filter --method=raw --input=" + csv + " --altitude=geo --output=" +
+                    Path("geo.csv") + " --metrics=" + Path("geo.json"),
+                &err),
+            0)
+      << err;
+  metrics = Json::ParseFile(Path("geo.json"));
+  EXPECT_EQ(metrics.Find("messages")->number(), 2.0);
+  EXPECT_EQ(metrics.Find("altitude_unavailable")->number(), 1.0);
+  EXPECT_EQ(metrics.Find("altitude_fallbacks")->number(), 0.0);
+}
+
+TEST_F(FilterOutputs, AltitudeIsRefusedWhereThereIsNoChoice) {
+  std::string err;
+  EXPECT_EQ(Run(std::string("filter --input=") + ADSBTRACK_SOURCE_DIR +
+                    "/data/uav10/flight01.csv --altitude=baro --output=" + Path("x.csv"),
+                &err),
+            2);
+  EXPECT_NE(err.find("--altitude=baro"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(Path("x.csv")));
+  EXPECT_EQ(Run("track --altitude=geo --output=" + Path("t.csv"), &err, "< /dev/null"), 2);
+  EXPECT_NE(err.find("barometric altitude only"), std::string::npos) << err;
+  EXPECT_EQ(Run(std::string("filter --input=") + kSbs + " --altitude=gnss --output=" +
+                    Path("x.csv"),
+                &err),
+            2);
+  EXPECT_NE(err.find("--altitude must be auto, geo or baro"), std::string::npos) << err;
+}
+
+TEST_F(FilterOutputs, Kf6dDtIsNamedInTheMetricsAndRefusedWhenMisspelt) {
+  std::string err;
+  for (const char* dt : {"real", "unit"}) {
+    ASSERT_EQ(Run(std::string("filter --method=kf6d --input=") + kOpenSky + " --kf6d_dt=" + dt +
+                      " --output=" + Path("k.csv") + " --metrics=" + Path("k.json"),
+                  &err),
+              0)
+        << err;
+    EXPECT_EQ(Json::ParseFile(Path("k.json")).Find("kf6d_dt")->string(), dt);
+  }
+  EXPECT_EQ(Run(std::string("filter --method=kf6d --input=") + kOpenSky +
+                    " --kf6d_dt=1 --output=" + Path("k2.csv"),
+                &err),
+            2);
+  EXPECT_NE(err.find("--kf6d_dt"), std::string::npos) << err;
 }
 
 TEST_F(FilterOutputs, ExportIsRefusedWhereThereIsNoMapPosition) {

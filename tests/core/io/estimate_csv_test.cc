@@ -12,6 +12,7 @@
 #include "core/track/imm_track_stepper.h"
 #include "core/io/estimate_csv.h"
 #include "core/io/load_tracks.h"
+#include "core/track/geodesy.h"
 #include "core/track/run_imm.h"
 
 namespace adsbtrack {
@@ -96,7 +97,7 @@ TEST(EstimateCsvNumbers, RoundToTheResolutionTheDataCarry) {
   EXPECT_EQ(sigma, "1.23457e-07");
 }
 
-TEST(EstimateCsvHeader, AddsTheAnalysisGroupAfterEveryOptionalGroup) {
+TEST(EstimateCsvHeader, AddsTheAnalysisThenTheRecordGroupAfterEveryOptionalGroup) {
   const std::string header = EstimateCsvHeader(true, true, true, true);
   EXPECT_EQ(header.rfind("icao24,t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,lon_deg,lat_deg,alt_m,"
                          "mu_cv,mu_cj,sigma_vw_x",
@@ -104,13 +105,87 @@ TEST(EstimateCsvHeader, AddsTheAnalysisGroupAfterEveryOptionalGroup) {
             0u);
   const std::string tail =
       ",noise_sigma_vel_mps,segment,sigma_x_m,sigma_y_m,sigma_z_m,nis,innov_x_m,innov_y_m,"
-      "innov_z_m,innov_vx_mps,innov_vy_mps,innov_vz_mps";
+      "innov_z_m,innov_vx_mps,innov_vy_mps,innov_vz_mps,callsign,time_utc,grid_origin_lat_deg,"
+      "grid_origin_lon_deg,grid_central_meridian_deg";
   ASSERT_GE(header.size(), tail.size());
   EXPECT_EQ(header.substr(header.size() - tail.size()), tail);
   EXPECT_EQ(EstimateCsvHeader(false, false, false, false),
             "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,lon_deg,lat_deg,alt_m,mu_cv,mu_cj,segment,"
             "sigma_x_m,sigma_y_m,sigma_z_m,nis,innov_x_m,innov_y_m,innov_z_m,innov_vx_mps,"
-            "innov_vy_mps,innov_vz_mps");
+            "innov_vy_mps,innov_vz_mps,callsign,time_utc,grid_origin_lat_deg,"
+            "grid_origin_lon_deg,grid_central_meridian_deg");
+}
+
+TEST(EstimateCsvRecord, CallsignAndUtcTimeOfTheOpenSkySample) {
+  // opensky-belevingsvlucht-head.csv, first row: TRA051, lastposupdate 1527699598.707.
+  const LoadedTracks loaded =
+      LoadTracks(ADSBTRACK_SOURCE_DIR "/data/samples/opensky-belevingsvlucht-head.csv", "auto",
+                 LoadOptions());
+  ASSERT_EQ(loaded.tracks.size(), 1u);
+  const FilterRun run = RunConstant(loaded.tracks[0]);
+  std::ostringstream out;
+  WriteEstimateCsv(out, {{&loaded.tracks[0], &run, &*loaded.grids[0]}}, true);
+  const auto rows = Rows(out.str());
+  ASSERT_EQ(rows.size(), loaded.tracks[0].samples.size());
+  EXPECT_EQ(rows[0].at("t_s"), "1527699598.707");
+  EXPECT_EQ(rows[0].at("time_utc"), "2018-05-30T16:59:58.707Z");
+  EXPECT_EQ(rows[1].at("time_utc"), "2018-05-30T17:00:01.798Z");  // lastposupdate .798
+  for (const auto& row : rows) EXPECT_EQ(row.at("callsign"), "TRA051");
+  // The grid is the file's first fix, written to read back exactly.
+  EXPECT_EQ(rows[0].at("grid_origin_lat_deg"), "52.41746520996094");
+  EXPECT_EQ(rows[0].at("grid_origin_lon_deg"), "6.055450439453125");
+  EXPECT_EQ(rows[0].at("grid_central_meridian_deg"), "6.055450439453125");
+}
+
+TEST(EstimateCsvRecord, AnyRowMapsBackToItsLonLatThroughItsRecordedGrid) {
+  // Two aircraft 30 deg of longitude apart: the second gets a grid of its own
+  // (GridForTrack), and each row's recorded grid takes its x_m, y_m to its lon_deg, lat_deg.
+  const std::string csv =
+      "time,icao24,lat,lon,velocity,heading,vertrate,callsign,baroaltitude,lastposupdate\n"
+      "1000,aaaaaa,48.0,2.0,200,90,0,AFR12,10000,1000\n"
+      "1001,aaaaaa,48.0,2.003,200,90,0,,10000,1001\n"
+      "1002,aaaaaa,48.0,2.006,200,90,0,AFR12B,10000,1002\n"
+      "1000,bbbbbb,40.0,32.0,200,0,0,,9000,1000\n"
+      "1001,bbbbbb,40.002,32.0,200,0,0,,9000,1001\n";
+  const LoadedTracks loaded = LoadTracksFromText(csv, "two.csv", "auto", LoadOptions());
+  ASSERT_EQ(loaded.tracks.size(), 2u);
+  const FilterRun run_a = RunConstant(loaded.tracks[0]), run_b = RunConstant(loaded.tracks[1]);
+  std::ostringstream out;
+  WriteEstimateCsv(out,
+                   {{&loaded.tracks[0], &run_a, &*loaded.grids[0]},
+                    {&loaded.tracks[1], &run_b, &*loaded.grids[1]}},
+                   true);
+  const auto rows = Rows(out.str());
+  ASSERT_EQ(rows.size(), 5u);
+  // The latest known callsign: carried over an empty field, replaced by a new one; none heard.
+  EXPECT_EQ(rows[0].at("callsign"), "AFR12");
+  EXPECT_EQ(rows[1].at("callsign"), "AFR12");
+  EXPECT_EQ(rows[2].at("callsign"), "AFR12B");
+  EXPECT_EQ(rows[3].at("callsign"), "");
+  EXPECT_EQ(rows[0].at("time_utc"), "1970-01-01T00:16:40.000Z");
+  EXPECT_NE(rows[0].at("grid_central_meridian_deg"), rows[3].at("grid_central_meridian_deg"));
+  for (const auto& row : rows) {
+    const GaussKrugerGrid grid(std::stod(row.at("grid_central_meridian_deg")),
+                               {std::stod(row.at("grid_origin_lat_deg")),
+                                std::stod(row.at("grid_origin_lon_deg")), 0.0});
+    const GeodeticPoint p = grid.ToGeodetic(Eigen::Vector3d(
+        std::stod(row.at("x_m")), std::stod(row.at("y_m")), std::stod(row.at("z_m"))));
+    EXPECT_NEAR(p.lon_deg, std::stod(row.at("lon_deg")), 2e-8);  // x_m to 1 mm
+    EXPECT_NEAR(p.lat_deg, std::stod(row.at("lat_deg")), 2e-8);
+  }
+}
+
+TEST(EstimateCsvRecord, CartesianInputHasNoCallsignTimeOrGrid) {
+  const CartesianTrack track = MakeTrack(5, 7);
+  const FilterRun run = RunConstant(track);
+  std::ostringstream out;
+  WriteEstimateCsv(out, {{&track, &run, nullptr}}, false);
+  for (const auto& row : Rows(out.str())) {
+    for (const char* name : {"callsign", "time_utc", "grid_origin_lat_deg",
+                             "grid_origin_lon_deg", "grid_central_meridian_deg"}) {
+      EXPECT_EQ(row.at(name), "") << name;
+    }
+  }
 }
 
 TEST(EstimateCsvSegment, CountsRestartsPerAircraftAcrossItsTracks) {

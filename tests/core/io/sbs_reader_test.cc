@@ -307,6 +307,39 @@ TEST(SbsReader, AcceptsCrlfLikeDump1090Writes) {
 
 // The synthetic dump1090-style sample (make_sbs_sample.py): three aircraft, 3C6DD4 out of
 // coverage from 40 s to 80 s. Expectations counted from the file's own lines here.
+std::string Msg1(const std::string& hex, double t, const std::string& callsign) {
+  return "MSG,1,1,1," + hex + ",1,2016/01/27," + Clock(t) + ",2016/01/27," + Clock(t) + "," +
+         callsign + ",,,,,,,,,,,\n";
+}
+
+TEST(SbsReader, Msg1GivesItsCallsignToTheAircraftsLaterPositions) {
+  FeedReport report;
+  const std::vector<Flight> flights =
+      Read(Msg4("4CA2D6", 0.0, "400", "90", "0") + Msg3("4CA2D6", 0.5, "35000", "51.5", "-0.1") +
+               Msg1("4CA2D6", 1.0, "RYR4TG  ") + Msg4("4CA2D6", 1.5, "400", "90", "0") +
+               Msg3("4CA2D6", 2.0, "35000", "51.5", "-0.09") + Msg1("4CA2D6", 2.5, "") +
+               Msg3("4CA2D6", 3.0, "35000", "51.5", "-0.08"),
+           &report);
+  ASSERT_EQ(flights.size(), 1u);
+  ASSERT_EQ(flights[0].messages.size(), 3u);
+  EXPECT_TRUE(flights[0].unix_time);
+  EXPECT_EQ(flights[0].messages[0].callsign.view(), "");  // before the MSG,1
+  EXPECT_EQ(flights[0].messages[1].callsign.view(), "RYR4TG");
+  EXPECT_EQ(flights[0].messages[2].callsign.view(), "RYR4TG");  // an empty MSG,1 keeps it
+  EXPECT_EQ(report.ignored_records, 2);  // MSG,1 gives no message
+}
+
+TEST(SbsReader, AMsg1WithABadCallsignIsSkippedAsABadValue) {
+  FeedReport bad;
+  Read(Msg1("4CA2D6", 0.0, "RYR\"4") + Msg4("4CA2D6", 0.0, "400", "90", "0") +
+           Msg3("4CA2D6", 0.5, "35000", "51.5", "-0.1"),
+       &bad);
+  EXPECT_EQ(bad.Skipped(SkipReason::kNotANumber).count, 1);
+  SbsReadOptions strict;
+  strict.feed.strict = true;
+  EXPECT_THROW(Read(Msg1("4CA2D6", 0.0, "TOOLONG123"), &bad, strict), InputError);
+}
+
 TEST(SbsReader, SyntheticDump1090SampleGivesFourSegmentsOfThreeAircraft) {
   const std::string path = kDataDir + "sbs_sample.txt";
   std::ifstream in(path);
