@@ -30,7 +30,8 @@ const char* const kNumericColumns[] = {
     "t_s",       "x_m",       "y_m",       "z_m",          "lon_deg",      "lat_deg",
     "alt_m",     "mu_cv",     "mu_cj",     "sigma_z_m",    "nis",          "innov_x_m",
     "innov_y_m", "innov_z_m", "innov_vx_mps", "innov_vy_mps", "innov_vz_mps", "true_x_m",
-    "true_y_m",  "true_z_m"};
+    "true_y_m",  "true_z_m", "grid_origin_lat_deg", "grid_origin_lon_deg",
+    "grid_central_meridian_deg"};
 const char* const kRequired[] = {"t_s", "x_m", "y_m", "z_m"};
 const char* const kInnovationColumns[] = {"innov_x_m",    "innov_y_m",    "innov_z_m",
                                           "innov_vx_mps", "innov_vy_mps", "innov_vz_mps"};
@@ -194,9 +195,44 @@ struct RawPoints {
 
 long long MicrosecondKey(double t_s) { return std::llround(t_s * 1e6); }
 
+// The grid the track's rows record (estimate_csv.h's grid_* columns), or none when the file
+// has no such columns (written before them) or the track has no grid (Cartesian input).
+// Every row of a track lies in one grid: rows that disagree are refused.
+std::optional<GaussKrugerGrid> RecordedGrid(const EstimateTrackRows& track,
+                                            const std::string& estimates_path) {
+  const char* const names[3] = {"grid_origin_lat_deg", "grid_origin_lon_deg",
+                                "grid_central_meridian_deg"};
+  for (const char* name : names) {
+    if (!track.Has(name)) return std::nullopt;
+  }
+  const std::vector<double>& lat = track.Column(names[0]);
+  const std::vector<double>& lon = track.Column(names[1]);
+  const std::vector<double>& meridian = track.Column(names[2]);
+  for (size_t i = 0; i < track.rows(); ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double value = track.Column(names[j])[i], first = track.Column(names[j])[0];
+      if (!(value == first) && !(std::isnan(value) && std::isnan(first))) {
+        throw InputError(estimates_path, track.lines[i], names[j],
+                         "differs from the track's first row (one grid per track)");
+      }
+    }
+  }
+  if (!std::isfinite(lat[0]) || !std::isfinite(lon[0]) || !std::isfinite(meridian[0])) {
+    return std::nullopt;
+  }
+  if (!(std::fabs(lat[0]) <= 90.0 && std::fabs(lon[0]) <= 180.0 &&
+        std::fabs(meridian[0]) <= 180.0)) {
+    throw InputError(estimates_path, track.lines[0], names[0], "not a grid origin and meridian");
+  }
+  return GaussKrugerGrid(meridian[0], GeodeticPoint{lat[0], lon[0], 0.0});
+}
+
 RawPoints MatchRaw(const LoadedTracks& raw, const EstimateTrackRows& track,
                    const std::string& estimates_path) {
   RawPoints points;
+  // With the recorded grid every raw fix is mapped into it through WGS84, whatever grid
+  // --input was read in (a subset of the input has another first fix, hence another grid).
+  const std::optional<GaussKrugerGrid> recorded = RecordedGrid(track, estimates_path);
   const std::vector<double>& t = track.Column("t_s");
   const double t_first = t.front(), t_last = t.back();
   std::map<long long, size_t> row_at;
@@ -207,10 +243,13 @@ RawPoints MatchRaw(const LoadedTracks& raw, const EstimateTrackRows& track,
     if (!track.icao24.empty() && source.icao24 != track.icao24) continue;
     for (const CartesianSample& s : source.samples) {
       if (!(s.t_s >= t_first && s.t_s <= t_last)) continue;
+      Eigen::Vector3d p_m = s.obs.head<3>();
+      if (recorded && raw.grids[r]) p_m = recorded->ToGrid(raw.grids[r]->ToGeodetic(p_m));
       points.t_s.push_back(s.t_s);
-      points.x_m.push_back(s.obs(0));
-      points.y_m.push_back(s.obs(1));
-      points.z_m.push_back(s.obs(2));
+      points.x_m.push_back(p_m(0));
+      points.y_m.push_back(p_m(1));
+      points.z_m.push_back(p_m(2));
+      if (recorded) continue;  // in the estimates' grid by construction
       const auto row = row_at.find(MicrosecondKey(s.t_s));
       if (checked || row == row_at.end() || !raw.grids[r] || !track.Has("lon_deg")) continue;
       const size_t i = row->second;

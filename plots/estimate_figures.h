@@ -24,8 +24,12 @@
 // Columns are found by name: t_s, x_m, y_m, z_m required; icao24, segment, mu_*, nis,
 // innov_*, sigma_z_m, true_* optional (a missing column leaves its curve or figure empty).
 // Raw (--input, any format `filter` reads, through LoadTracks) is matched by icao24 (any,
-// without icao24) and by time within the track's first and last t_s; its positions are in
-// the grid LoadOptions gives, which must be the estimates' (the same --origin and
+// without icao24) and by time within the track's first and last t_s. When the estimates
+// record their grid (grid_origin_lat_deg, grid_origin_lon_deg, grid_central_meridian_deg,
+// core/io/estimate_csv.h), each raw fix is mapped into the track's recorded grid through
+// WGS84, so any subset of the estimates or of the input plots; the rows of one track must
+// record one grid. Without those columns (older files) the raw positions are in the grid
+// LoadOptions gives, which must be the estimates' (the same --origin and
 // --central_meridian_deg as `filter` had): the first raw fix at an estimate's t_s is
 // projected through the estimate's lon_deg/lat_deg and must agree with its x_m/y_m to 1 m,
 // otherwise the input is refused.

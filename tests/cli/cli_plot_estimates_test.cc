@@ -211,15 +211,74 @@ TEST_F(PlotEstimates, BadFieldExitsTwoNamingFileLineAndFieldAndWritesNothing) {
   EXPECT_TRUE(Files(Path("figs")).empty());
 }
 
-TEST_F(PlotEstimates, RefusesRawInputInAnotherGrid) {
+// The header and the rows of aircraft `icao24` of an estimate CSV, each line cut to its
+// first `drop_last` fewer fields: a subset as a user cuts it (grep, head, cut).
+std::string Subset(const std::string& csv, const std::string& out, const std::string& icao24,
+                   size_t drop_last) {
+  std::ifstream in(csv);
+  std::ofstream subset(out);
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (!header && line.compare(0, icao24.size() + 1, icao24 + ",") != 0) continue;
+    header = false;
+    for (size_t i = 0; i < drop_last; ++i) line.erase(line.rfind(','));
+    subset << line << "\n";
+  }
+  return out;
+}
+
+constexpr size_t kRecordColumns = 5;  // callsign .. grid_central_meridian_deg
+
+TEST_F(PlotEstimates, OneAircraftsRowsPlotWithTheInputThroughTheRecordedGrid) {
+  // --origin=track: every aircraft in a grid of its own, none of which is the grid plot
+  // reads --input in (the file's, at its first fix).
   const std::string est = Filter(SbsSample(), "est.csv", "--origin=track");
+  const std::string one = Subset(est, Path("one.csv"), "4ca2d6", 0);
+  ASSERT_EQ(Run("plot --estimates=" + one + " --out=" + Path("plain")), 0);
   std::string err;
-  EXPECT_EQ(Run("plot --estimates=" + est + " --input=" + SbsSample() + " --out=" +
+  ASSERT_EQ(Run("plot --estimates=" + one + " --input=" + SbsSample() + " --out=" +
+                Path("raw"), &err), 0) << err;
+  const std::set<std::string> names = ExpectedFiles(Tracks(one));
+  ASSERT_EQ(Files(Path("raw")), names);
+  for (const std::string& name : names) {
+    if (name.find("_top.png") == std::string::npos) continue;
+    EXPECT_GT(DifferentPixels(Path("plain/" + name), Path("raw/" + name)), 2000)
+        << name << ": the raw dots are drawn";
+  }
+}
+
+TEST_F(PlotEstimates, FilesWithoutGridColumnsStillRefuseRawInputInAnotherGrid) {
+  const std::string est = Filter(SbsSample(), "est.csv", "--origin=track");
+  const std::string old = Subset(est, Path("old.csv"), "4ca2d6", kRecordColumns);
+  std::string err;
+  EXPECT_EQ(Run("plot --estimates=" + old + " --input=" + SbsSample() + " --out=" +
                 Path("figs"), &err), 2);
   EXPECT_NE(err.find("not in the grid of --input"), std::string::npos) << err;
   EXPECT_TRUE(Files(Path("figs")).empty());
-  EXPECT_EQ(Run("plot --estimates=" + est + " --input=" + SbsSample() +
+  EXPECT_EQ(Run("plot --estimates=" + old + " --input=" + SbsSample() +
                 " --origin=track --out=" + Path("figs")), 0);
+}
+
+TEST_F(PlotEstimates, RefusesATrackWhoseRowsRecordTwoGrids) {
+  const std::string est = Filter(SbsSample(), "est.csv", "--origin=track");
+  const std::string one = Subset(est, Path("one.csv"), "4ca2d6", 0);
+  std::ifstream in(one);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_GE(lines.size(), 4u);
+  lines[3].erase(lines[3].rfind(','));
+  lines[3] += ",13.5";  // another central meridian on the third row
+  std::ofstream(one) << [&] {
+    std::string text;
+    for (const std::string& line : lines) text += line + "\n";
+    return text;
+  }();
+  std::string err;
+  EXPECT_EQ(Run("plot --estimates=" + one + " --input=" + SbsSample() + " --out=" +
+                Path("figs"), &err), 2);
+  EXPECT_NE(err.find(":4: grid_central_meridian_deg: differs"), std::string::npos) << err;
+  EXPECT_TRUE(Files(Path("figs")).empty());
 }
 
 TEST_F(PlotEstimates, RefusesUnknownTrackMissingColumnsAndBadFlags) {
