@@ -267,3 +267,21 @@ def test_the_c_plus_plus_log_goes_to_python_logging_not_to_stderr(tmp_path, capl
     captured = capfd.readouterr()
     assert "bad.csv:6" not in captured.err
     assert "InitGoogleLogging" not in captured.err
+
+
+def test_the_estimates_carry_the_latest_callsign_and_the_utc_time():
+    data = traffic_frame().iloc[:50].copy()
+    data["callsign"] = data["callsign"].astype(object)
+    data.loc[data.index[10:20], "callsign"] = np.nan      # unknown here: the latest carries
+    data.loc[data.index[30:], "callsign"] = "TRA051B"     # a new one replaces it
+    estimates, _ = quiet_filter(data)
+    source = data.loc[estimates.index]
+    expected = source["callsign"].ffill()
+    assert (estimates["callsign"].to_numpy() == expected.to_numpy()).all()
+    assert estimates["callsign"].iloc[-1] == "TRA051B"
+    # time_utc is the estimate's UNIX t_s as ISO 8601 UTC, to the millisecond.
+    stamps = pd.to_datetime(estimates["t_s"], unit="s", utc=True).dt.round("ms")
+    assert (estimates["time_utc"] == stamps.dt.strftime("%Y-%m-%dT%H:%M:%S.%f").str[:-3] + "Z").all()
+    assert estimates["time_utc"].iloc[0] == "2018-05-30T16:59:58.707Z"
+    grid = estimates[["grid_origin_lat_deg", "grid_origin_lon_deg", "grid_central_meridian_deg"]]
+    assert (grid.nunique() == 1).all()

@@ -94,6 +94,35 @@ TEST(LiveTracker, WritesTheBytesFilterWritesForOneAircraft) {
   }
 }
 
+// An MSG,1 halfway: the rows before it have no callsign, those after carry it, live as in
+// `filter`; every row has its UTC time and the aircraft's grid.
+TEST(LiveTracker, WritesTheCallsignTimeAndGridFilterWrites) {
+  std::string text;
+  const std::string hex = testing::SbsHex(3);
+  for (int step = 0; step < 40; ++step) {
+    if (step == 20) {
+      const std::string when = testing::SbsDateTime(kFeedStartS + step);
+      text += "MSG,1,1,1," + hex + ",1," + when + "," + when + ",EZY85MH ,,,,,,,,,,,\n";
+    }
+    text += SbsAircraftSecond(3, step);
+  }
+  const std::string live = LiveCsv(text, "imm");
+  EXPECT_EQ(live, BatchCsv(text, "imm"));
+  std::istringstream in(live);
+  std::string line;
+  std::getline(in, line);
+  ASSERT_NE(line.find(",callsign,time_utc,grid_origin_lat_deg,grid_origin_lon_deg,"
+                      "grid_central_meridian_deg"),
+            std::string::npos);
+  int with = 0, without = 0;
+  while (std::getline(in, line)) {
+    (line.find(",EZY85MH,") != std::string::npos ? with : without) += 1;
+    EXPECT_NE(line.find("Z,"), std::string::npos) << line;  // time_utc, then the grid
+  }
+  EXPECT_EQ(without, 20);
+  EXPECT_EQ(with, 20);
+}
+
 // Several aircraft: `filter --origin=track` gives each aircraft the grid the live tracker
 // gives it (its first fix), so the rows are the same bytes; `filter` groups them per track
 // where the live tracker interleaves them in time.
