@@ -372,9 +372,11 @@ struct FilterOutput {
 
 FilterOutput Filter(const LoadedTracks& inputs, const IngestCounts& counts, bool from_table,
                     const std::string& method, const std::optional<ParamsText>& params_json,
-                    const PyModel* model, double gap_s, bool noise_estimate, bool smooth) {
+                    const PyModel* model, double gap_s, bool noise_estimate, bool smooth,
+                    Kf6dDt kf6d_dt) {
   FilterRequest request;
   request.method = method;
+  request.kf6d_dt = kf6d_dt;
   if (params_json) {
     request.params = ParametersFromJson(*params_json);
     request.params_source = std::get<2>(*params_json);
@@ -600,12 +602,17 @@ PYBIND11_MODULE(_adsbtrack, m) {
            const std::optional<ParamsText>& params_json, const std::shared_ptr<PyModel>& model,
            double gap_s, bool strict, bool noise_estimate, bool smooth,
            std::optional<double> central_meridian_deg, const std::string& origin,
-           const std::string& altitude, double max_velocity_age_s) {
+           const std::string& altitude, double max_velocity_age_s, const std::string& kf6d_dt) {
           std::unique_ptr<PyTable> table;
           std::string path;
+          Kf6dDt dt = Kf6dDt::kReal;
           const LoadOptions load = MapErrors([&] {
             CheckFilterArguments(method, model != nullptr, smooth, central_meridian_deg, gap_s,
                                  origin, altitude, max_velocity_age_s, format);
+            if (kf6d_dt != "real" && kf6d_dt != "unit") {
+              throw UsageError("kf6d_dt must be real or unit (got '" + kf6d_dt + "')");
+            }
+            dt = ParseKf6dDt(kf6d_dt);
             const LoadOptions options =
                 MakeLoadOptions(gap_s, strict, central_meridian_deg, GridPerTrack(origin), altitude);
             if (py::isinstance<py::dict>(data)) {
@@ -619,11 +626,11 @@ PYBIND11_MODULE(_adsbtrack, m) {
             if (table) {
               const IngestedTable ingested = IngestColumns(table->table, table->options);
               return Filter(ingested.loaded, ingested.counts, true, method, params_json,
-                            model.get(), gap_s, noise_estimate, smooth);
+                            model.get(), gap_s, noise_estimate, smooth, dt);
             }
             const LoadedTracks loaded = LoadTracks(path, format, load);
             return Filter(loaded, CountsFromReport(loaded.report), false, method, params_json,
-                          model.get(), gap_s, noise_estimate, smooth);
+                          model.get(), gap_s, noise_estimate, smooth, dt);
           });
           return FilterOutputToPython(std::move(out));
         });

@@ -501,7 +501,7 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
            altitude: str = "auto", max_velocity_age_s: float = MAX_VELOCITY_AGE_S,
            strict: bool = False, noise_estimate: bool = True,
            central_meridian_deg: Optional[float] = None, origin: str = "file",
-           format: Optional[str] = None) -> pd.DataFrame:
+           format: Optional[str] = None, kf6d_dt: str = "real") -> pd.DataFrame:
     """Filters every track of ``data``; returns the estimates as a DataFrame.
 
     One row per estimate, per aircraft and segment in time order, indexed by the label of
@@ -530,7 +530,8 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     strict: a bad value raises instead of dropping its row. central_meridian_deg: the grid's
     meridian ([-180, 180]; None: the first fix's). origin: "file" (one grid for every track)
     or "track" (each track's own grid at its first fix). format: a file's format (auto, flight,
-    cartesian, opensky, sbs).
+    cartesian, opensky, sbs). kf6d_dt: kf6d and kf6d-smoother step by the "real" interval
+    between messages or by traffic's "unit" 1 s (``--kf6d_dt``).
     """
     method = _text("method", method)
     smooth = _flag("smooth", smooth)
@@ -541,6 +542,7 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     noise_estimate = _flag("noise_estimate", noise_estimate)
     central_meridian_deg = _optional_real("central_meridian_deg", central_meridian_deg)
     origin = _text("origin", origin)
+    kf6d_dt = _text("kf6d_dt", kf6d_dt)
     fmt = _format(format, data)
     if model is not None and not isinstance(model, Model):
         raise ValueError("model must be an adsbtrack.Model (adsbtrack.load_model)")
@@ -558,7 +560,7 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     try:
         output = _call(_adsbtrack._filter, source, fmt, method, params_json, model, gap_s,
                        strict, noise_estimate, smooth, central_meridian_deg,
-                       origin, altitude, max_velocity_age_s)
+                       origin, altitude, max_velocity_age_s, kf6d_dt)
     except ValueError as error:
         raise _row_error(error, [data] if spec is not None else []) from None
     estimates = _estimates_frame(output, spec)

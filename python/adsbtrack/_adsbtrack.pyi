@@ -28,7 +28,8 @@ def _load_model(path: str) -> Model: ...
 def _filter(data: Any, format: str, method: str, params_json: Optional[Tuple[str, str, str]],
             model: Optional[Model], gap_s: float, strict: bool, noise_estimate: bool,
             smooth: bool, central_meridian_deg: Optional[float],
-            origin: str, altitude: str, max_velocity_age_s: float) -> Dict[str, Any]: ...
+            origin: str, altitude: str, max_velocity_age_s: float,
+            kf6d_dt: str) -> Dict[str, Any]: ...
 def _tune(inputs: List[Any], names: List[str], format: str, objective: str,
           params_json: Optional[Tuple[str, str, str]],
           init_json: Optional[Tuple[str, str, str]], starts: int, threads: int,

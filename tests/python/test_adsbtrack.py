@@ -43,6 +43,21 @@ def test_filter_gives_the_cli_estimates_to_the_last_bit(flight, tmp_path, method
     assert estimates.attrs["metrics"]["rmse_total_m"] < (40.0 if method == "raw" else 10.0)
 
 
+def test_kf6d_dt_is_the_cli_flag_and_matters_on_sparse_data(flight, tmp_path):
+    sparse = flight.iloc[::10].reset_index(drop=True)  # one message every 10 s
+    for dt in ("real", "unit"):
+        estimates = adsbtrack.filter(sparse, method="kf6d", kf6d_dt=dt)
+        expected, metrics = cli_filter(tmp_path, sparse, "--method=kf6d", "--kf6d_dt=" + dt)
+        assert_same_estimates(estimates, expected)
+        assert estimates.attrs["metrics"] == metrics
+        assert metrics["kf6d_dt"] == dt
+    real = adsbtrack.filter(sparse, method="kf6d").attrs["metrics"]["rmse_total_m"]
+    unit = adsbtrack.filter(sparse, method="kf6d", kf6d_dt="unit").attrs["metrics"]["rmse_total_m"]
+    assert real < unit / 3
+    with pytest.raises(ValueError, match="kf6d_dt must be real or unit"):
+        adsbtrack.filter(sparse, method="kf6d", kf6d_dt="1s")
+
+
 REAL_DEV = os.path.join(SOURCE, "..", "shared", "real-dev", "dev07_pymodes_df17_406b90.csv")
 
 
