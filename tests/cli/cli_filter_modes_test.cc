@@ -140,6 +140,48 @@ TEST_F(FilterModes, TheRealDf17SampleIsDetectedAndFiltered) {
   EXPECT_NE(err.find("Mode S messages by outcome"), std::string::npos) << err;
 }
 
+// The estimate CSV's value of `column` on every data row.
+std::vector<std::string> ColumnValues(const std::string& csv, const std::string& column) {
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    size_t start = 0;
+    for (size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1) {
+      fields.push_back(line.substr(start, comma - start));
+    }
+    fields.push_back(line.substr(start));
+    return fields;
+  };
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  size_t index = 0;
+  while (index < header.size() && header[index] != column) ++index;
+  std::vector<std::string> values;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> fields = split(line);
+    values.push_back(index < fields.size() ? fields[index] : "?");
+  }
+  return values;
+}
+
+TEST_F(FilterModes, TheRealDf17SampleGivesItsIdentificationsCallsignAndUtcTimes) {
+  // 98 identifications of EZY85MH, the first before the first position; integer UNIX seconds
+  // from 2016-03-14T23:00:00Z (1457996400).
+  const std::string sample =
+      std::string(ADSBTRACK_SHARED_DIR) + "/samples/modes/pymodes-df17-406b90.csv";
+  if (!fs::exists(sample)) GTEST_SKIP() << "no ../shared/samples/modes here";
+  std::string err;
+  ASSERT_EQ(Run("filter --input=" + sample + " --output=" + Path("e.csv"), &err), 0) << err;
+  const std::string csv = ReadAll(Path("e.csv"));
+  const std::vector<std::string> callsigns = ColumnValues(csv, "callsign");
+  const std::vector<std::string> times = ColumnValues(csv, "time_utc");
+  ASSERT_GT(callsigns.size(), 500u);
+  for (const std::string& callsign : callsigns) EXPECT_EQ(callsign, "EZY85MH");
+  EXPECT_EQ(times.front(), "2016-03-14T23:00:03.000Z");
+  for (const std::string& time : times) EXPECT_EQ(time.rfind("2016-03-14T23:", 0), 0u) << time;
+}
+
 TEST_F(FilterModes, AvrWithoutTimestampsIsRefusedWithTheReason) {
   std::string avr;
   for (const modes::Frame& frame : Flight(20)) {
