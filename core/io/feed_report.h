@@ -22,7 +22,7 @@ namespace adsbtrack {
 enum class SkipReason {
   kTooFewFields,  // the row ends before a field the reader needs
   kMissingValue,  // a needed field is empty (or "NA"/"null"): normal in OpenSky, not warned
-  kNotANumber,    // text where a number, flag, hex address, date or time belongs
+  kNotANumber,    // text where a number, flag, hex address, date, time or callsign belongs
   kNotFinite,     // NaN, Inf, or a number that overflows a double
   kOutOfRange,    // a finite value that cannot be real (limits in feed_report.h below)
 };
