@@ -13,6 +13,7 @@
 #include "core/util/errors.h"
 #include "core/pipeline/filter_job.h"
 #include "core/pipeline/filter_stream.h"
+#include "core/io/altitude_source.h"
 #include "core/io/atomic_file.h"
 #include "core/io/estimate_export.h"
 #include "core/io/file_guard.h"
@@ -33,6 +34,11 @@ DEFINE_bool(noise_estimate, true,
 DEFINE_bool(smooth, false,
             "imm, adaptive: smooth each segment (between restarts) with the fixed-interval "
             "IMM smoother (core/estimation/imm_smoother.h) and write the smoothed estimates");
+
+DEFINE_string(kf6d_dt, "real",
+              "kf6d, kf6d-smoother: the step between messages: real (the interval between "
+              "them: F and Q built from it) | unit (1 s per message whatever the interval, as "
+              "the traffic library's KalmanFilter6D; for comparing with traffic)");
 
 DEFINE_string(export, "csv",
               "filter: what --output holds: csv (the estimate CSV) | geojson (a FeatureCollection, "
@@ -69,6 +75,7 @@ int RunFilterCommand() {
   request.run.gap_s = FLAGS_gap_s;
   request.noise_estimate = FLAGS_noise_estimate;
   request.smooth = FLAGS_smooth;
+  request.kf6d_dt = ParseKf6dDt(FLAGS_kf6d_dt);
   ValidateFilterRequest(request);
   request.isa = isa::IsaFromEnvironment();
 
@@ -79,6 +86,7 @@ int RunFilterCommand() {
   }
   load_options.gap_s = FLAGS_gap_s;
   load_options.grid_per_track = grid_per_track;
+  load_options.altitude = ParseAltitudeSource(FLAGS_altitude);
   // Every input is read as a stream (core/pipeline/filter_stream.h, core/pipeline/feed_stream.h).
   std::unique_ptr<AtomicFile> output;
   if (!to_stdout) output = std::make_unique<AtomicFile>(FLAGS_output);

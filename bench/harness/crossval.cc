@@ -48,20 +48,24 @@ ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options)
   LoadOptions load;
   load.csv.strict = options.strict;
   load.gap_s = options.gap_s;
+  load.altitude = options.altitude;
   PeekableInput input(path);
   ReadInput read;
   read.format = ResolveInputFormat(&input, options.format);
+  CheckAltitudeForFormat(read.format, options.altitude);
   read.feed = FeedReadOptionsFor(load);
   switch (read.format) {
     case FeedFormat::kOpenSky: {
       OpenSkyReadOptions opensky;
       opensky.feed = read.feed;
+      opensky.altitude = options.altitude;
       read.flights = ReadOpenSky(input.stream(), input.name(), opensky);
       break;
     }
     case FeedFormat::kSbs: {
       SbsReadOptions sbs;
       sbs.feed = read.feed;
+      sbs.altitude = options.altitude;
       read.flights = ReadSbs(input.stream(), input.name(), sbs);
       break;
     }
@@ -80,6 +84,7 @@ ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options)
     case FeedFormat::kModesCsv: {
       SbsReadOptions modes;
       modes.feed = read.feed;
+      modes.altitude = options.altitude;
       read.flights = ReadModes(input.stream(), input.name(), read.format, modes);
       break;
     }
@@ -289,7 +294,8 @@ std::vector<CrossvalMethod> CrossvalMethods(const CrossvalOptions& options) {
   add("filter-smooth", offline, "imm", true, false,
       "`filter --smooth`: the IMM smoother over the default filter");
   add("kf6d-smoother", offline, "kf6d-smoother", false, false,
-      "traffic's KalmanSmoother6D, backward index aligned (dt = 1 s per step)");
+      "traffic's KalmanSmoother6D, backward index aligned, stepped by the real interval "
+      "(`filter --method=kf6d-smoother`; traffic steps 1 s)");
   if (params) {
     add("params-smooth", offline, "imm", true, true,
         "`filter --params=" + options.params_source + " --smooth`");
@@ -300,7 +306,8 @@ std::vector<CrossvalMethod> CrossvalMethods(const CrossvalOptions& options) {
       "`filter` as it runs by default: the IMM with each track's noise estimated from the "
       "track");
   add("kf6d", online, "kf6d", false, false,
-      "traffic's KalmanFilter6D (core/track/kf6d.h; dt = 1 s per step whatever the interval)");
+      "traffic's KalmanFilter6D stepped by the real interval (core/track/kf6d.h, "
+      "`filter --method=kf6d`; traffic steps 1 s whatever the interval)");
   if (params) {
     add("params", online, "imm", false, true, "`filter --params=" + options.params_source + "`");
   }

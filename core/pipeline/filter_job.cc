@@ -37,9 +37,9 @@ isa::Isa FilterOneTrack(const FilterRequest& request, const CartesianTrack& trac
   if (method == "raw") {
     RunRaw(track, run, progress, options);
   } else if (method == "kf6d") {  // its R and Q come from the track itself (core/track/kf6d.h)
-    RunKf6d(track, run, progress);
+    RunKf6d(track, request.kf6d_dt, run, progress);
   } else if (method == "kf6d-smoother") {
-    RunKf6dSmoother(track, run, progress);
+    RunKf6dSmoother(track, request.kf6d_dt, run, progress);
   } else if (method == "rnn") {  // the model carries its base sigmas and IMM settings
     // A track-centred model's base is params.noise, the track's estimate (EstimatesTrackNoise).
     const rnn::RnnModel& model = *request.model;
@@ -250,6 +250,9 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   } else if (request.method == "imm" || request.method == "adaptive") {
     json.Set("parameters", Json("defaults"));
   }
+  if (request.method == "kf6d" || request.method == "kf6d-smoother") {
+    json.Set("kf6d_dt", Json(Kf6dDtName(request.kf6d_dt)));
+  }
   if (request.smooth) {
     json.Set("smoothed", Json(true));
     json.Set("smoother", Json("IMM fixed-interval RTS smoother (Kim 1994), core/estimation/imm_smoother.h"));
@@ -261,6 +264,11 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   json.Set("rows_read", Json(summary.report.rows_read));
   json.Set("rows_skipped", Json(summary.report.rows_skipped));
   json.Set("skipped_lines", Json::ArrayOf(summary.report.skipped_lines));
+  if (summary.report.altitude) {  // feeds: which altitude, and how often it was not there
+    json.Set("altitude_source", Json(AltitudeSourceName(*summary.report.altitude)));
+    json.Set("altitude_fallbacks", Json(summary.report.altitude_fallbacks));
+    json.Set("altitude_unavailable", Json(summary.report.altitude_unavailable));
+  }
   json.Set("duplicates_dropped", Json(summary.report.duplicates));
   json.Set("out_of_order_dropped", Json(summary.report.out_of_order));
   json.Set("gap_reinitialisations", Json(events.reinitialisations));

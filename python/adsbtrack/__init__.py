@@ -334,6 +334,14 @@ class _Spec:
         self.on_ground = None
         if "onground" in frame.columns and layout in ("traffic", "opensky"):
             self.on_ground = _on_ground(frame["onground"])
+        # The callsign of each row, for the estimates' callsign column (the latest known).
+        self.callsign: Optional[np.ndarray] = None
+        self.callsign_names: List[str] = []
+        if "callsign" in frame.columns and layout in ("traffic", "opensky"):
+            codes, uniques = pd.factorize(frame["callsign"], use_na_sentinel=True)
+            self.callsign = np.ascontiguousarray(codes, dtype=np.int32)
+            self.callsign_names = [str(name) for name in uniques]
+            self.read_columns.add("callsign")
         self.spec = {
             "layout": "feed" if layout in ("traffic", "opensky") else layout,
             "rows": len(frame),
@@ -344,6 +352,8 @@ class _Spec:
             "aircraft_column": "icao24",
             "on_ground": self.on_ground,
             "on_ground_column": "onground",
+            "callsign": self.callsign,
+            "callsign_names": self.callsign_names,
             "merge_velocity_rows": layout == "traffic",
         }
 
@@ -404,11 +414,23 @@ def _timestamps(t_s: np.ndarray, times: Tuple[str, Any]) -> Any:
     return stamps.tz_convert(tz)
 
 
+# The estimate CSV's text columns (core/io/ingest.h IsEstimateTextColumn).
+_TEXT_COLUMNS = ("callsign", "time_utc")
+
+
 def _estimates_frame(output: Mapping[str, Any], spec: Optional[_Spec]) -> pd.DataFrame:
     names = np.asarray(output["icao24_names"], dtype=object)
     columns: Dict[Any, Any] = {}
     for name, values in output["columns"]:
-        columns[name] = names[values] if name == "icao24" else values
+        if name == "icao24":
+            columns[name] = names[values]
+        elif name in _TEXT_COLUMNS:
+            # Text as pandas reads the CSV: an empty field is missing (NaN).
+            text = np.asarray(values, dtype=object)
+            text[text == ""] = np.nan
+            columns[name] = text
+        else:
+            columns[name] = values
     n = len(output["columns"][0][1]) if output["columns"] else 0
     if n and len(output["ground_speed_mps"]) == n:
         # The same estimates in traffic's units.
@@ -464,6 +486,9 @@ def input_text(data: Data) -> Tuple[str, str]:
         if spec.on_ground is not None:
             table["onground"] = np.where(spec.on_ground[order] == 1, "True",
                                          np.where(spec.on_ground[order] == 0, "False", "?"))
+        if spec.callsign is not None:
+            table["callsign"] = np.append(np.asarray(spec.callsign_names, dtype=object),
+                                          "")[spec.callsign][order]
         return table.to_csv(index=False), "opensky"
     table = data.iloc[order].copy()
     for role, (_, values) in spec.columns.items():
@@ -476,14 +501,17 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
            altitude: str = "auto", max_velocity_age_s: float = MAX_VELOCITY_AGE_S,
            strict: bool = False, noise_estimate: bool = True,
            central_meridian_deg: Optional[float] = None, origin: str = "file",
-           format: Optional[str] = None) -> pd.DataFrame:
+           format: Optional[str] = None, kf6d_dt: str = "real") -> pd.DataFrame:
     """Filters every track of ``data``; returns the estimates as a DataFrame.
 
     One row per estimate, per aircraft and segment in time order, indexed by the label of
-    the input row it came from (for a DataFrame), with the input's other columns (callsign,
-    flight_id, ...) of that row. The columns are the estimate CSV's (t_s, x_m, ..., lon_deg,
-    lat_deg, alt_m, mu_cv, mu_cj, the sigmas for rnn/adaptive, the truth when the input has
-    it, then segment, sigma_x_m .. sigma_z_m, nis and innov_x_m .. innov_vz_mps), plus, for
+    the input row it came from (for a DataFrame), with the input's other columns (flight_id,
+    ...) of that row. The columns are the estimate CSV's (t_s, x_m, ..., lon_deg, lat_deg,
+    alt_m, mu_cv, mu_cj, the sigmas for rnn/adaptive, the truth when the input has it, then
+    segment, sigma_x_m .. sigma_z_m, nis, innov_x_m .. innov_vz_mps, callsign (the
+    aircraft's latest known, NaN when none), time_utc (ISO 8601 text, NaN unless t_s is UNIX
+    time) and the grid's grid_origin_lat_deg, grid_origin_lon_deg,
+    grid_central_meridian_deg), plus, for
     geodetic input, latitude, longitude, altitude [ft], groundspeed [kt], track [deg],
     vertical_rate [ft/min] and, for traffic and OpenSky tables, timestamp (as the input
     gave it: datetimes in its time zone, or UNIX seconds; UTC datetimes for OpenSky).
@@ -502,7 +530,8 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     strict: a bad value raises instead of dropping its row. central_meridian_deg: the grid's
     meridian ([-180, 180]; None: the first fix's). origin: "file" (one grid for every track)
     or "track" (each track's own grid at its first fix). format: a file's format (auto, flight,
-    cartesian, opensky, sbs).
+    cartesian, opensky, sbs). kf6d_dt: kf6d and kf6d-smoother step by the "real" interval
+    between messages or by traffic's "unit" 1 s (``--kf6d_dt``).
     """
     method = _text("method", method)
     smooth = _flag("smooth", smooth)
@@ -513,6 +542,7 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     noise_estimate = _flag("noise_estimate", noise_estimate)
     central_meridian_deg = _optional_real("central_meridian_deg", central_meridian_deg)
     origin = _text("origin", origin)
+    kf6d_dt = _text("kf6d_dt", kf6d_dt)
     fmt = _format(format, data)
     if model is not None and not isinstance(model, Model):
         raise ValueError("model must be an adsbtrack.Model (adsbtrack.load_model)")
@@ -530,7 +560,7 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     try:
         output = _call(_adsbtrack._filter, source, fmt, method, params_json, model, gap_s,
                        strict, noise_estimate, smooth, central_meridian_deg,
-                       origin, altitude, max_velocity_age_s)
+                       origin, altitude, max_velocity_age_s, kf6d_dt)
     except ValueError as error:
         raise _row_error(error, [data] if spec is not None else []) from None
     estimates = _estimates_frame(output, spec)
