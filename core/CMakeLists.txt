@@ -2,6 +2,7 @@
 # readers and writers. Heavy Eigen instantiations for double live in few translation units.
 add_library(adsbtrack_core STATIC
   io/atomic_file.cc
+  io/broadcast_log.cc
   io/csv_table.cc
   io/dataset_manifest.cc
   io/estimate_csv.cc
@@ -18,6 +19,7 @@ add_library(adsbtrack_core STATIC
   io/load_tracks.cc
   io/metrics_json.cc
   io/modes_reader.cc
+  io/modes_record_router.cc
   io/modes/accuracy.cc
   io/modes/altitude.cc
   io/modes/avr.cc
@@ -43,6 +45,7 @@ add_library(adsbtrack_core STATIC
   live/feed_loop.cc
   live/live_counts.cc
   live/live_tracker.cc
+  noise/broadcast_noise.cc
   noise/online_track_noise.cc
   noise/track_noise_estimate.cc
   pipeline/block_filter.cc

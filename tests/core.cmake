@@ -11,6 +11,7 @@ adsbtrack_add_test(core_estimation_test
   LIBS adsbtrack_core Ceres::ceres)
 adsbtrack_add_test(core_noise_test
   SOURCES
+    core/noise/broadcast_noise_test.cc
     core/noise/online_track_noise_test.cc
     core/noise/track_noise_estimate_test.cc
   LIBS adsbtrack_core)
@@ -29,6 +30,7 @@ adsbtrack_add_test(core_pipeline_test
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_io_test
   SOURCES
+    core/io/broadcast_log_test.cc
     core/io/dataset_manifest_test.cc
     core/io/estimate_csv_test.cc
     core/io/feed_format_test.cc
@@ -37,6 +39,7 @@ adsbtrack_add_test(core_io_test
     core/io/flight_csv_test.cc
     core/io/ingest_test.cc
     core/io/json_test.cc
+    core/io/modes_record_router_test.cc
     core/io/opensky_reader_test.cc
     core/io/sbs_reader_test.cc
     core/io/segment_spool_test.cc

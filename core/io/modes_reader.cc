@@ -17,58 +17,25 @@
 #include "core/io/modes/frame.h"
 #include "core/io/modes/modes_decoder.h"
 #include "core/io/modes/outcome.h"
-#include "core/io/position_velocity_merger.h"
+#include "core/io/modes_record_router.h"
 #include "core/util/errors.h"
 
 namespace adsbtrack {
 namespace {
 
-std::string Icao24Hex(std::uint32_t address) {
-  char buffer[8];
-  std::snprintf(buffer, sizeof(buffer), "%06x", address & 0xffffffu);
-  return buffer;
-}
-
-// Decoded records into the merger, counted in the report.
+// Decoded records into the merger, whose messages go to the segmenter.
 class RecordRouter {
  public:
-  RecordRouter(const SbsReadOptions& options, FeedReport* report, FeedSegmenter* segmenter)
-      : report_(report), sink_(segmenter), merger_(options.max_velocity_age_s, report, &sink_) {}
+  RecordRouter(const SbsReadOptions& options, FeedReport* report, FeedSegmenter* segmenter,
+               BroadcastLog* log)
+      : sink_(segmenter), router_(options.max_velocity_age_s, report, &sink_, log) {}
 
-  void Route(const modes::Record& record, int line) {
-    const std::string icao24 = Icao24Hex(record.icao24);
-    if (const auto* p = std::get_if<modes::PositionRecord>(&record.body)) {
-      AdsbMessage m;
-      m.source_line = line;
-      m.t_s = record.t_s;
-      m.lat_deg = p->lat_deg;
-      m.lon_deg = p->lon_deg;
-      m.alt_m = std::isfinite(p->alt_geo_m) ? p->alt_geo_m : p->alt_baro_m;
-      if (!(m.alt_m >= kMinAltitudeM && m.alt_m <= kMaxAltitudeM)) {
-        ++report_->ignored_records;
-        return;
-      }
-      merger_.Position(icao24, m);
-      return;
-    }
-    if (const auto* v = std::get_if<modes::VelocityRecord>(&record.body)) {
-      if (v->kind == modes::VelocityKind::kGroundVelocity && std::isfinite(v->ground_speed_mps) &&
-          std::isfinite(v->track_deg) && std::isfinite(v->vertical_rate_mps)) {
-        ++report_->velocity_records;
-        merger_.Velocity(icao24, {record.t_s, v->ground_speed_mps, v->track_deg,
-                                  v->vertical_rate_mps});
-        return;
-      }
-    }
-    ++report_->ignored_records;  // identification, status, airspeed, no vertical rate
-  }
-
-  void Finish() { merger_.Finish(); }
+  void Route(const modes::Record& record, int line) { router_.Route(record, line); }
+  void Finish() { router_.merger().Finish(); }
 
  private:
-  FeedReport* report_;
   SegmenterSink sink_;
-  PositionVelocityMerger merger_;
+  ModesRecordRouter router_;
 };
 
 // Every outcome that gave no record is an undecoded message.
@@ -174,8 +141,9 @@ void ReadModesStream(std::istream& in, const std::string& name, modes::Framing f
 }
 
 void Read(std::istream& in, const std::string& name, FeedFormat format,
-          const SbsReadOptions& options, FeedReport& r, FeedSegmenter& segmenter) {
-  RecordRouter router(options, &r, &segmenter);
+          const SbsReadOptions& options, FeedReport& r, FeedSegmenter& segmenter,
+          BroadcastLog* log) {
+  RecordRouter router(options, &r, &segmenter, log);
   switch (format) {
     case FeedFormat::kModesCsv: ReadModesCsv(in, name, options.feed, &router, &r); break;
     case FeedFormat::kAvr: ReadModesStream(in, name, modes::Framing::kAvr, &router, &r); break;
@@ -200,7 +168,7 @@ std::vector<Flight> ReadModes(std::istream& in, const std::string& name, FeedFor
   FeedReport local;
   FeedReport& r = StartFeedReport(name, report, &local);
   FeedSegmenter segmenter(options.feed, &r);
-  Read(in, name, format, options, r, segmenter);
+  Read(in, name, format, options, r, segmenter, nullptr);
   std::vector<Flight> flights = segmenter.Finish();
   LogAndCheck(name, r, flights.empty());
   return flights;
@@ -209,12 +177,12 @@ std::vector<Flight> ReadModes(std::istream& in, const std::string& name, FeedFor
 std::vector<FeedSegment> ReadModesSegments(std::istream& in, const std::string& name,
                                            FeedFormat format, const SbsReadOptions& options,
                                            SegmentSpill* spill, FeedReport* report,
-                                           SegmenterStats* stats) {
+                                           SegmenterStats* stats, BroadcastLog* log) {
   ValidateSbsReadOptions(options);
   FeedReport local;
   FeedReport& r = StartFeedReport(name, report, &local);
   FeedSegmenter segmenter(options.feed, &r, spill);
-  Read(in, name, format, options, r, segmenter);
+  Read(in, name, format, options, r, segmenter, log);
   std::vector<FeedSegment> segments = segmenter.FinishSegments();
   if (stats != nullptr) *stats = segmenter.stats();
   LogAndCheck(name, r, segments.empty());

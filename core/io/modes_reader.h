@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/broadcast_log.h"
 #include "core/io/feed_format.h"
 #include "core/io/feed_report.h"
 #include "core/io/feed_segmenter.h"
@@ -39,10 +40,12 @@ namespace adsbtrack {
 std::vector<Flight> ReadModes(std::istream& in, const std::string& name, FeedFormat format,
                               const SbsReadOptions& options, FeedReport* report = nullptr);
 
-// The same for the streaming `filter` (as ReadSbsSegments).
+// The same for the streaming `filter` (as ReadSbsSegments). With `log`, every aircraft's
+// broadcast accuracy categories over time (core/io/broadcast_log.h).
 std::vector<FeedSegment> ReadModesSegments(std::istream& in, const std::string& name,
                                            FeedFormat format, const SbsReadOptions& options,
                                            SegmentSpill* spill, FeedReport* report = nullptr,
-                                           SegmenterStats* stats = nullptr);
+                                           SegmenterStats* stats = nullptr,
+                                           BroadcastLog* log = nullptr);
 
 }  // namespace adsbtrack

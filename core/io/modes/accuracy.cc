@@ -91,4 +91,22 @@ std::optional<double> HorizontalVelocitySigmaMps(const Accuracy& accuracy) {
   return SigmaFromNacvMps(*accuracy.nac_v);
 }
 
+BroadcastSigmas BroadcastSigmasOf(const Accuracy& accuracy) {
+  BroadcastSigmas sigmas;
+  if (const std::optional<double> sigma_m = HorizontalPositionSigmaM(accuracy)) {
+    // HorizontalPositionSigmaM took NUCp exactly when version 0, or no version and no NACp.
+    const bool nuc = accuracy.version == 0 || (!accuracy.version && !accuracy.nac_p);
+    sigmas.position.category = nuc ? BroadcastCategory::kNucp : BroadcastCategory::kNacp;
+    sigmas.position.value = nuc ? *accuracy.nuc_p : *accuracy.nac_p;
+    sigmas.position.sigma = *sigma_m;
+  }
+  if (const std::optional<double> sigma_mps = HorizontalVelocitySigmaMps(accuracy)) {
+    sigmas.velocity.category =
+        accuracy.version == 0 ? BroadcastCategory::kNucr : BroadcastCategory::kNacv;
+    sigmas.velocity.value = *accuracy.nac_v;
+    sigmas.velocity.sigma = *sigma_mps;
+  }
+  return sigmas;
+}
+
 }  // namespace adsbtrack::modes

@@ -45,6 +45,8 @@
 
 #include <optional>
 
+#include "core/track/broadcast_sigmas.h"
+
 namespace adsbtrack::modes {
 
 // sqrt(-2 ln 0.05): the 95 % radius of a circular 2-D Gaussian, in standard deviations.
@@ -85,5 +87,9 @@ struct Accuracy {
 std::optional<double> HorizontalPositionSigmaM(const Accuracy& accuracy);
 // Per-axis horizontal velocity sigma, m/s, from NACv / NUCr; nullopt when unknown.
 std::optional<double> HorizontalVelocitySigmaMps(const Accuracy& accuracy);
+
+// The two sigmas above with the category each came from (core/track/broadcast_sigmas.h):
+// position NUCp or NACp by the rule above, velocity NUCr for version 0, else NACv.
+BroadcastSigmas BroadcastSigmasOf(const Accuracy& accuracy);
 
 }  // namespace adsbtrack::modes

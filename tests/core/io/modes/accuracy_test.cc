@@ -109,5 +109,28 @@ TEST(Accuracy, VelocitySigmaComesFromNacv) {
   EXPECT_FALSE(HorizontalVelocitySigmaMps(accuracy));
 }
 
+TEST(Accuracy, BroadcastSigmasNameTheCategoryTheyCameFrom) {
+  Accuracy accuracy;
+  EXPECT_FALSE(BroadcastSigmasOf(accuracy).position.known());
+  accuracy.nuc_p = 7;  // no version heard: NUCp
+  accuracy.nac_v = 2;
+  BroadcastSigmas sigmas = BroadcastSigmasOf(accuracy);
+  EXPECT_EQ(sigmas.position.category, BroadcastCategory::kNucp);
+  EXPECT_EQ(sigmas.position.value, 7);
+  EXPECT_DOUBLE_EQ(sigmas.position.sigma, 92.6 / kHorizontal95ToSigma);
+  EXPECT_EQ(sigmas.velocity.category, BroadcastCategory::kNacv);
+  EXPECT_DOUBLE_EQ(sigmas.velocity.sigma, 3.0 / kHorizontal95ToSigma);
+  accuracy.version = 0;  // version 0: NUCp and NUCr
+  EXPECT_EQ(BroadcastSigmasOf(accuracy).velocity.category, BroadcastCategory::kNucr);
+  accuracy.version = 2;
+  accuracy.nac_p = 9;
+  sigmas = BroadcastSigmasOf(accuracy);
+  EXPECT_EQ(BroadcastSigmaLabel(sigmas.position), "NACp 9");
+  EXPECT_DOUBLE_EQ(sigmas.position.sigma, 30.0 / kHorizontal95ToSigma);
+  EXPECT_EQ(BroadcastSigmaLabel(sigmas.velocity), "NACv 2");
+  accuracy.nac_v = 0;  // unknown
+  EXPECT_EQ(BroadcastSigmaLabel(BroadcastSigmasOf(accuracy).velocity), "estimate");
+}
+
 }  // namespace
 }  // namespace adsbtrack::modes

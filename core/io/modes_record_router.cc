@@ -1,0 +1,54 @@
+#include "core/io/modes_record_router.h"
+
+#include <cmath>
+#include <cstdio>
+#include <variant>
+
+#include "core/io/modes/accuracy.h"
+
+namespace adsbtrack {
+
+std::string Icao24Hex(std::uint32_t address) {
+  char buffer[8];
+  std::snprintf(buffer, sizeof(buffer), "%06x", address & 0xffffffu);
+  return buffer;
+}
+
+ModesRecordRouter::ModesRecordRouter(double max_velocity_age_s, FeedReport* report,
+                                     SbsMessageSink* sink, BroadcastLog* log)
+    : report_(report), log_(log), merger_(max_velocity_age_s, report, sink) {}
+
+void ModesRecordRouter::Route(const modes::Record& record, int line) {
+  const auto* p = std::get_if<modes::PositionRecord>(&record.body);
+  const auto* v = std::get_if<modes::VelocityRecord>(&record.body);
+  if (p == nullptr && v == nullptr) {
+    ++report_->ignored_records;  // identification, status
+    return;
+  }
+  const std::string icao24 = Icao24Hex(record.icao24);
+  if (log_ != nullptr) log_->Add(icao24, record.t_s, modes::BroadcastSigmasOf(record.accuracy));
+  if (p != nullptr) {
+    AdsbMessage m;
+    m.source_line = line;
+    m.t_s = record.t_s;
+    m.lat_deg = p->lat_deg;
+    m.lon_deg = p->lon_deg;
+    m.alt_m = std::isfinite(p->alt_geo_m) ? p->alt_geo_m : p->alt_baro_m;
+    if (!(m.alt_m >= kMinAltitudeM && m.alt_m <= kMaxAltitudeM)) {
+      ++report_->ignored_records;
+      return;
+    }
+    merger_.Position(icao24, m);
+    return;
+  }
+  if (v->kind == modes::VelocityKind::kGroundVelocity && std::isfinite(v->ground_speed_mps) &&
+      std::isfinite(v->track_deg) && std::isfinite(v->vertical_rate_mps)) {
+    ++report_->velocity_records;
+    merger_.Velocity(icao24, {record.t_s, v->ground_speed_mps, v->track_deg,
+                              v->vertical_rate_mps});
+    return;
+  }
+  ++report_->ignored_records;  // airspeed and heading, or no vertical rate
+}
+
+}  // namespace adsbtrack
