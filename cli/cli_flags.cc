@@ -16,6 +16,10 @@ DEFINE_string(params, "", "parameters JSON (docs/interfaces.md); default: the do
 DEFINE_string(format, "auto", "input format: auto | flight | cartesian | opensky | sbs");
 DEFINE_double(central_meridian_deg, std::numeric_limits<double>::quiet_NaN(),
               "Gauss-Krueger central meridian; default: the first fix's longitude");
+DEFINE_string(noise, "estimate",
+              "filter, track: measurement noise R from each track's noise estimate (estimate), or "
+              "from the aircraft's broadcast NACp/NUCp and NACv over it (broadcast; Mode S "
+              "input only, docs/interfaces.md)");
 DEFINE_double(gap_s, 30.0, "a gap between messages longer than this (s) re-initialises the track");
 DEFINE_bool(strict, false, "treat the first bad input row as an error instead of skipping it");
 DEFINE_string(origin, "file",

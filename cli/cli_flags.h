@@ -11,6 +11,7 @@ DECLARE_string(params);
 DECLARE_string(format);
 DECLARE_double(central_meridian_deg);
 DECLARE_double(gap_s);
+DECLARE_string(noise);
 DECLARE_bool(strict);
 DECLARE_string(origin);
 DECLARE_string(dataset);

@@ -1,5 +1,5 @@
-// adsbtrack track: live tracking of an SBS-1 feed (standard input or --connect=HOST:PORT),
-// one estimate per position as soon as it is processed (core/live/).
+// adsbtrack track: live tracking of an SBS-1, AVR or Beast feed (standard input or
+// --connect=HOST:PORT), one estimate per position as soon as it is processed (core/live/).
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 #include <fcntl.h>
@@ -18,6 +18,7 @@
 #include "core/util/errors.h"
 #include "core/io/file_guard.h"
 #include "core/io/params_json.h"
+#include "core/live/feed_input.h"
 #include "core/live/feed_loop.h"
 #include "core/live/live_tracker.h"
 #include "core/rnn/model_file.h"
@@ -27,6 +28,9 @@ DECLARE_string(model);
 DEFINE_string(connect, "",
               "track: read the SBS-1 feed from this TCP address HOST:PORT (dump1090/readsb "
               "serve it on port 30003); empty: standard input");
+DEFINE_string(input_format, "auto",
+              "track: the feed's format: auto (detected from its first bytes) | sbs (SBS-1, "
+              "port 30003) | avr (AVR text, port 30002) | beast (Beast binary, port 30005)");
 DEFINE_double(drop_after_s, 300.0,
               "track: an aircraft silent for longer than this (feed seconds) is dropped");
 DEFINE_int32(max_reconnects, -1,
@@ -94,13 +98,16 @@ int RunTrackCommand() {
   options.run.gap_s = FLAGS_gap_s;
   options.drop_after_s = FLAGS_drop_after_s;
   options.sbs.feed.max_gap_s = FLAGS_gap_s;
+  options.noise_source = ParseNoiseSource(FLAGS_noise);
   ValidateLiveTrackOptions(options);
+  const LiveFormat input_format = ParseLiveFormat(FLAGS_input_format);
 
   FeedLoopOptions loop;
   loop.connect = FLAGS_connect;
   loop.input_fd = FLAGS_connect.empty() ? STDIN_FILENO : -1;
   loop.max_reconnects = FLAGS_max_reconnects;
   loop.status_interval_s = FLAGS_status_every_s;
+  loop.input_format = input_format;
   // Built before the output is opened: a model or method it refuses leaves no file behind.
   std::string out;
   LiveTracker tracker(options, FLAGS_connect.empty() ? "stdin" : FLAGS_connect, &out);
@@ -150,7 +157,19 @@ int RunTrackCommand() {
   }
   if (result.gave_up) ended = "connection lost and not regained (" + result.why + ")";
   LOG(INFO) << "track: " << ended << "; " << result.connections << " connection(s), peak "
-            << result.peak_aircraft << " aircraft in view";
+            << result.peak_aircraft << " aircraft in view; input "
+            << LiveFormatName(result.input_format);
+  if (options.noise_source == NoiseSource::kBroadcast &&
+      (result.input_format == LiveFormat::kSbs ||
+       result.counts.broadcast_position_sigmas + result.counts.broadcast_velocity_sigmas == 0)) {
+    LOG(INFO) << "track: --noise=broadcast: no aircraft broadcast an accuracy category (SBS-1 "
+                 "carries none): every sigma was the online estimate's";
+  }
+  const std::string hint = LiveFeedHint(result.input_format, result.counts);
+  if (!hint.empty()) {
+    LOG(WARNING) << "track: " << hint;
+    std::cerr << "track: " << hint << "\n";
+  }
   if (result.gave_up) {
     std::cerr << "track: " << FLAGS_connect << ": " << result.why << "; "
               << FLAGS_max_reconnects << " consecutive reconnect(s) failed\n";

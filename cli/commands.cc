@@ -24,21 +24,22 @@ const std::vector<Command>& AllCommands() {
       {"filter",
        "filter --input=FILE|- --output=FILE|- [--method=imm] [--smooth] [--params=JSON] "
        "[--model=FILE] [--metrics=JSON] [--format=auto] [--export=csv|geojson|kml] "
-       "[--origin=file|track]",
+       "[--origin=file|track] [--noise=estimate|broadcast]",
        "runs one filter over one flight (or every aircraft of a feed) and writes the "
        "estimates; with truth columns, --metrics writes the error figures",
        {"input", "output", "method", "params", "model", "metrics", "format",
         "central_meridian_deg", "gap_s", "strict", "noise_estimate", "smooth",
-        "origin", "export"},
+        "origin", "export", "noise"},
        &RunFilterCommand},
       {"track",
-       "track --output=FILE|- [--connect=HOST:PORT] [--format=csv|jsonl] [--method=imm] "
-       "[--params=JSON] [--model=FILE] [--drop_after_s=300] "
-       "[--max_reconnects=-1]",
-       "live tracking: SBS-1 lines from standard input or a TCP feed (dump1090/readsb port "
-       "30003), one estimate per position written as soon as it is processed",
+       "track --output=FILE|- [--connect=HOST:PORT] [--input_format=auto|sbs|avr|beast] "
+       "[--format=csv|jsonl] [--method=imm] [--params=JSON] [--model=FILE] "
+       "[--drop_after_s=300] [--max_reconnects=-1] [--noise=estimate|broadcast]",
+       "live tracking: SBS-1 lines, AVR text or Beast binary from standard input or a TCP feed "
+       "(dump1090/readsb ports 30003, 30002, 30005), one estimate per position written as "
+       "soon as it is processed",
        {"output", "connect", "format", "method", "params", "model", "drop_after_s",
-        "max_reconnects", "status_every_s", "gap_s"},
+        "max_reconnects", "status_every_s", "gap_s", "input_format", "noise"},
        &RunTrackCommand,
        {{"output", "estimates file, or - for standard output (written as they come)"},
         {"format", "output format: csv | jsonl (auto: csv)"},

@@ -42,6 +42,7 @@ add_library(adsbtrack_core STATIC
   io/segment_spool.cc
   io/temporary_files.cc
   live/estimate_line.cc
+  live/feed_input.cc
   live/feed_loop.cc
   live/live_counts.cc
   live/live_tracker.cc

@@ -65,6 +65,7 @@ adsbtrack_add_test(core_io_modes_test
 # in the test, on 127.0.0.1).
 adsbtrack_add_test(core_live_test
   SOURCES
+    core/live/feed_input_test.cc
     core/live/feed_loop_test.cc
     core/live/live_tracker_test.cc
   LIBS adsbtrack_core)

@@ -20,7 +20,6 @@
 #include <utility>
 
 #include "core/util/errors.h"
-#include "core/live/line_splitter.h"
 
 namespace adsbtrack {
 namespace {
@@ -158,7 +157,9 @@ int Connect(const std::string& host, const std::string& port, int stop_fd, std::
 class Loop {
  public:
   Loop(const FeedLoopOptions& options, LiveTracker* tracker, std::string* out)
-      : options_(options), tracker_(tracker), out_(out), splitter_(tracker, kMaxLineBytes),
+      : options_(options), tracker_(tracker), out_(out),
+        input_(options.input_format, tracker,
+               options.input_fd >= 0 ? std::string("stdin") : options.connect),
         buffer_(kReadBytes) {
     last_flush_ = last_status_ = Clock::now();
     struct stat info {};
@@ -174,7 +175,6 @@ class Loop {
   Loop& operator=(const Loop&) = delete;
 
   FeedLoopResult Run() {
-    WriteAll(options_.output_fd, tracker_->Preamble(), options_.stop_fd);
     if (options_.input_fd >= 0) {
       ++result_.connections;
       Read(options_.input_fd);
@@ -183,7 +183,9 @@ class Loop {
     }
     tracker_->Finish();
     Flush();
+    WritePreamble();  // an input without estimates still gets its header
     result_.counts = tracker_->counts();
+    result_.input_format = input_.format();
     LOG(INFO) << "track: final: " << Status();
     return result_;
   }
@@ -251,7 +253,7 @@ class Loop {
       if (ready < 0 && errno != EINTR) return std::strerror(errno);
       if (count == 2 && (p[1].revents & POLLIN)) {
         result_.stopped = true;
-        splitter_.Cut();
+        input_.Cut(WallClockS());
         return "stopped";
       }
       if (ready > 0 && (p[0].revents & (POLLIN | POLLHUP | POLLERR))) {
@@ -259,12 +261,12 @@ class Loop {
         if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
         if (n <= 0) {
           const std::string why = n == 0 ? "end of input" : std::strerror(errno);
-          splitter_.Cut();
+          input_.Cut(WallClockS());
           return why;
         }
         const Clock::time_point read_at = Clock::now();
         const int64_t before = tracker_->counts().estimates_out;
-        splitter_.Bytes(buffer_.data(), static_cast<std::size_t>(n));
+        input_.Bytes(buffer_.data(), static_cast<std::size_t>(n), WallClockS());
         const int64_t made = tracker_->counts().estimates_out - before;
         if (made > 0) unwritten_.emplace_back(read_at, made);
         result_.peak_aircraft = std::max(result_.peak_aircraft, tracker_->aircraft_in_view());
@@ -287,8 +289,17 @@ class Loop {
     }
   }
 
+  // The header, once, before the first estimate: not before, so that a feed refused at its
+  // first bytes (feed_input.h) leaves the output empty.
+  void WritePreamble() {
+    if (preamble_written_) return;
+    preamble_written_ = true;
+    WriteAll(options_.output_fd, tracker_->Preamble(), options_.stop_fd);
+  }
+
   void Flush() {
     if (!out_->empty()) {
+      WritePreamble();
       WriteAll(options_.output_fd, *out_, options_.stop_fd);
       out_->clear();
     }
@@ -307,6 +318,11 @@ class Loop {
     std::ostringstream s;
     s << c.Summary() << "; aircraft " << tracker_->aircraft_in_view() << " (dropped "
       << c.aircraft_dropped << ")";
+    if (c.garbage_bytes > 0) s << "; garbage " << c.garbage_bytes << " bytes";
+    if (c.broadcast_position_sigmas + c.broadcast_velocity_sigmas > 0) {
+      s << "; broadcast sigmas: position " << c.broadcast_position_sigmas << ", velocity "
+        << c.broadcast_velocity_sigmas;
+    }
     const double interval_s = SecondsBetween(last_status_, now);
     if (interval_s > 0.0) {
       s << "; " << static_cast<int64_t>((c.lines_in - interval_lines_) / interval_s)
@@ -326,9 +342,10 @@ class Loop {
   const FeedLoopOptions& options_;
   LiveTracker* tracker_;
   std::string* out_;
-  LineSplitter<LiveTracker> splitter_;
+  LiveFeedInput input_;
   std::vector<char> buffer_;
   FeedLoopResult result_;
+  bool preamble_written_ = false;
   int output_flags_ = -1;  // the output descriptor's flags before O_NONBLOCK, or -1
   Clock::time_point last_flush_, last_status_;
   std::vector<std::pair<Clock::time_point, int64_t>> unwritten_;  // reads not yet written

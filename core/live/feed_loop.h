@@ -1,14 +1,18 @@
-// The live tracker's I/O: bytes from standard input or a TCP feed, lines to the tracker,
+// The live tracker's I/O: bytes from standard input or a TCP feed, in its format
+// (feed_input.h: SBS-1 lines, AVR text, Beast binary, or detected), to the tracker,
 // estimates to an output descriptor, with a flush deadline, reconnects and a stop signal.
 //
 // One thread, one poll(2) over {input, stop}:
-//   - a read takes what the socket holds (up to kReadBytes); complete lines go to
-//     LiveTracker::Line, the unterminated tail waits for the next read (a tail longer than
-//     kMaxLineBytes is rejected and discarded up to its line end);
-//   - the estimates are written (write(2), all of them) when the read left the input empty
+//   - a read takes what the socket holds (up to kReadBytes) and hands it, with the wall
+//     clock at its return as the bytes' arrival time, to LiveFeedInput: complete SBS lines go
+//     to LiveTracker::Line, the unterminated tail waits for the next read (a tail longer than
+//     kMaxLineBytes is rejected and discarded up to its line end); raw Mode S bytes go to
+//     LiveTracker::ModesBytes, a frame split across reads completed by the next;
+//   - the estimate CSV's header goes out with the first estimates (or at the end when there
+//     are none); the estimates are written (write(2), all of them) when the read left the input empty
 //     (a short read: the tracker is idle), and otherwise at least every flush_interval_s;
 //   - end of input or an error on a TCP feed: the cut-off tail is rejected as a partial
-//     line, and the address is tried again after 0.5 s, 1 s, 2 s ... (at most
+//     line (a cut Beast frame as a malformed frame), and the address is tried again after 0.5 s, 1 s, 2 s ... (at most
 //     max_backoff_s), until max_reconnects consecutive attempts have delivered no line
 //     (< 0: until stopped; a connection that delivers data resets the count and the backoff);
 //     then the result says gave_up. Each loss and retry is logged. Standard input ends at its
@@ -28,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "core/live/feed_input.h"
 #include "core/live/live_counts.h"
 #include "core/live/live_tracker.h"
 
@@ -58,6 +63,7 @@ struct FeedLoopOptions {
   int input_fd = -1;          // >= 0: read this descriptor (standard input), no reconnects
   std::string connect;        // otherwise HOST:PORT
   int max_reconnects = -1;    // consecutive failed attempts allowed; < 0: until stopped
+  LiveFormat input_format = LiveFormat::kSbs;
   double initial_backoff_s = 0.5;
   double max_backoff_s = 30.0;
   double flush_interval_s = 0.1;
@@ -78,6 +84,7 @@ struct FeedLoopResult {
   int connections = 0;        // successful connects (1 for standard input)
   int reconnect_attempts = 0;
   size_t peak_aircraft = 0;
+  LiveFormat input_format = LiveFormat::kAuto;  // as read (kAuto: nothing to detect from)
 };
 
 // Splits "HOST:PORT" (HOST may be "[v6]", PORT a number in [1, 65535]); throws UsageError
@@ -86,7 +93,7 @@ void SplitHostPort(const std::string& address, std::string* host, std::string* p
 
 // Runs until the input ends (standard input; TCP with reconnects exhausted) or stop.
 // Throws std::runtime_error when the output cannot be written (a closed pipe: EPIPE; the
-// caller ignores SIGPIPE).
+// caller ignores SIGPIPE), InputError when the format cannot be detected (feed_input.h).
 FeedLoopResult RunFeedLoop(const FeedLoopOptions& options, LiveTracker* tracker);
 
 }  // namespace adsbtrack

@@ -4,9 +4,40 @@
 
 namespace adsbtrack {
 
+bool IsUnusedModesOutcome(modes::Outcome outcome) {
+  switch (outcome) {
+    case modes::Outcome::kUnsupportedDf:
+    case modes::Outcome::kUnsupportedTypeCode:
+    case modes::Outcome::kUnsupportedSubtype:
+    case modes::Outcome::kUnsupportedVersion:
+    case modes::Outcome::kVelocityUnavailable:
+      return true;
+    default:
+      return false;
+  }
+}
+
+namespace {
+
+// The Mode S outcomes counted as ignored (unused) or as rejected.
+int64_t ModesOutcomes(const std::array<int64_t, modes::kOutcomeCount>& counts, bool unused) {
+  int64_t total = 0;
+  for (std::size_t i = 0; i < modes::kOutcomeCount; ++i) {
+    if (IsUnusedModesOutcome(static_cast<modes::Outcome>(i)) == unused) total += counts[i];
+  }
+  return total;
+}
+
+}  // namespace
+
+int64_t LiveCounts::ignored() const {
+  return ignored_records + on_ground + mode_ac + ModesOutcomes(modes_outcomes, true);
+}
+
 int64_t LiveCounts::rejected() const {
   int64_t total = positions_without_velocity + duplicates + out_of_order + unprojectable +
-                  filter_failures + partial_lines + long_lines;
+                  filter_failures + partial_lines + long_lines + malformed_frames +
+                  ModesOutcomes(modes_outcomes, false);
   for (const int64_t count : skipped) total += count;
   return total;
 }
@@ -31,6 +62,11 @@ std::string LiveCounts::Summary() const {
   reason("filter failure", filter_failures);
   reason("partial line", partial_lines);
   reason("line too long", long_lines);
+  reason("malformed frame", malformed_frames);
+  for (std::size_t i = 0; i < modes::kOutcomeCount; ++i) {
+    const auto outcome = static_cast<modes::Outcome>(i);
+    if (!IsUnusedModesOutcome(outcome)) reason(modes::OutcomeName(outcome), modes_outcomes[i]);
+  }
   if (!first) out << ")";
   out << " pending " << pending_positions;
   return out.str();

@@ -8,6 +8,12 @@
 // the usable MSG,4 lines: their values ride on the estimates of the positions they merge
 // with. pending_positions are MSG,3 lines waiting for a velocity (at most one per
 // aircraft); Finish() turns each into a positions_without_velocity reject.
+// Raw Mode S (AVR, Beast): lines_in counts every AVR line that is not blank and every Beast
+// frame (Mode A/C and malformed ones included); a decoded message that gives no record is
+// ignored (a format the tracker does not read: modes_outcomes of IsUnusedModesOutcome) or
+// rejected (bad CRC, no CPR pair, ...), by its outcome (core/io/modes/outcome.h); the
+// records go the SBS lines' way (core/io/modes_record_router.h): velocity_records,
+// ignored_records (identifications, status, airspeed velocities) or positions.
 #pragma once
 
 #include <array>
@@ -15,8 +21,14 @@
 #include <string>
 
 #include "core/io/feed_report.h"
+#include "core/io/modes/outcome.h"
 
 namespace adsbtrack {
+
+// A Mode S outcome that is a valid message the tracker does not read (DF 0/4/5/11/...,
+// surface and other type codes, subtypes, ADS-B versions 3-7, a velocity without its
+// horizontal components): ignored, not rejected.
+bool IsUnusedModesOutcome(modes::Outcome outcome);
 
 struct LiveCounts {
   int64_t lines_in = 0;
@@ -35,14 +47,22 @@ struct LiveCounts {
   int64_t partial_lines = 0;     // no line end before a disconnect or the end of input
   int64_t long_lines = 0;        // longer than kMaxLineBytes: discarded up to its line end
   int64_t pending_positions = 0;
+  // Mode S: frames or lines without a record, by outcome (the record outcomes stay 0);
+  // Mode A/C replies (ignored); malformed AVR lines and Beast frames (rejected).
+  std::array<int64_t, modes::kOutcomeCount> modes_outcomes{};
+  int64_t mode_ac = 0;
+  int64_t malformed_frames = 0;
   // health, not part of the invariant
   int64_t blank_lines = 0;       // blank or '#' lines, not data
   int64_t aircraft_started = 0;
   int64_t aircraft_dropped = 0;  // silent for longer than drop_after_s
   int64_t reinitialisations = 0, divergence_resets = 0, non_finite_resets = 0;
   int64_t gated_messages = 0;
+  int64_t garbage_bytes = 0;       // Beast: bytes outside any frame (core/io/modes/beast.h)
+  // --noise=broadcast: estimates whose horizontal position / velocity sigma was broadcast
+  int64_t broadcast_position_sigmas = 0, broadcast_velocity_sigmas = 0;
 
-  int64_t ignored() const { return ignored_records + on_ground; }
+  int64_t ignored() const;
   int64_t rejected() const;
   // True when the invariant above holds.
   bool Balanced() const {

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "core/io/modes/accuracy.h"
 #include "core/noise/adaptive_noise.h"
 #include "core/util/errors.h"
 #include "core/track/imm_track_stepper.h"
@@ -26,7 +27,9 @@ class AircraftTable {
  public:
   virtual ~AircraftTable() = default;
   // One merged position of `icao24`: appends its estimate to `out` or counts the reject.
-  virtual void Track(std::string_view icao24, const AdsbMessage& message, LiveCounts* counts,
+  // `broadcast`: the aircraft's categories in force (read by a BroadcastNoise provider).
+  virtual void Track(std::string_view icao24, const AdsbMessage& message,
+                     const BroadcastSigmas& broadcast, LiveCounts* counts,
                      std::string* out) = 0;
   // Drops every aircraft whose last estimate is before `before_t_s`; returns how many.
   virtual size_t DropSilent(double before_t_s) = 0;
@@ -38,6 +41,11 @@ namespace {
 // The raw method's stand-in provider: the stepper is not run, the observation is the row.
 struct RawObservation {};
 
+template <class Provider>
+struct IsBroadcastNoise : std::false_type {};
+template <class Base>
+struct IsBroadcastNoise<BroadcastNoise<Base>> : std::true_type {};
+
 template <class Provider, class MakeProvider>
 class AircraftTableOf : public AircraftTable {
  public:
@@ -46,8 +54,8 @@ class AircraftTableOf : public AircraftTable {
       : settings_(settings), run_(run), writer_(writer),
         make_provider_(std::move(make_provider)) {}
 
-  void Track(std::string_view icao24, const AdsbMessage& message, LiveCounts* counts,
-             std::string* out) override {
+  void Track(std::string_view icao24, const AdsbMessage& message,
+             const BroadcastSigmas& broadcast, LiveCounts* counts, std::string* out) override {
     key_.assign(icao24.data(), icao24.size());
     auto it = aircraft_.find(key_);
     if (it == aircraft_.end()) {
@@ -87,6 +95,11 @@ class AircraftTableOf : public AircraftTable {
                                          aircraft.last_t_s, sample.t_s, 0,
                                          run_) != Restart::kNone;
     } else {
+      if constexpr (IsBroadcastNoise<Provider>::value) {
+        aircraft.provider.SetBroadcast(broadcast);
+        counts->broadcast_position_sigmas += broadcast.position.known();
+        counts->broadcast_velocity_sigmas += broadcast.velocity.known();
+      }
       RunEvents events;
       try {
         aircraft.stepper.Step(sample, &aircraft.provider, &row, &events, &sigmas);
@@ -178,6 +191,10 @@ void ValidateLiveTrackOptions(const LiveTrackOptions& options) {
     throw UsageError("--drop_after_s must be a positive number of seconds");
   }
   if (!(options.run.gap_s > 0.0)) throw UsageError("--gap_s must be positive");
+  if (options.noise_source == NoiseSource::kBroadcast && (m != "imm" || options.params_given)) {
+    throw UsageError("--noise=broadcast puts the broadcast categories over the online noise "
+                     "estimate: it needs --method=imm without --params");
+  }
   ValidateSbsReadOptions(options.sbs);
 }
 
@@ -189,6 +206,8 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
   report_.source = name;
   SbsMessageSink* sink = this;  // private base: converted here, in member scope
   merger_ = std::make_unique<SbsLineMerger>(options_.sbs, &report_, sink);
+  modes_router_ =
+      std::make_unique<ModesRecordRouter>(options_.sbs.max_velocity_age_s, &report_, sink);
   const std::string& m = options_.method;
   const ImmParameters& p = options_.params;
   if (m == "raw") {
@@ -215,6 +234,10 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
     table_ = MakeTable<rnn::RnnNoiseProvider>(
         rnn::TrainedImmSettings(model, options_.model_source), options_.run, &writer_,
         [&model, features, weights] { return rnn::RnnNoiseProvider(model, features, weights); });
+  } else if (options_.noise_source == NoiseSource::kBroadcast) {
+    table_ = MakeTable<BroadcastNoise<OnlineTrackNoise>>(
+        p.settings, options_.run, &writer_,
+        [p] { return BroadcastNoise<OnlineTrackNoise>(OnlineTrackNoise(p.noise)); });
   } else if (options_.params_given) {
     table_ = MakeTable<ConstantNoise>(p.settings, options_.run, &writer_,
                                       [p] { return ConstantNoise(p.noise); });
@@ -263,10 +286,48 @@ void LiveTracker::RejectLongLine() {
   ++own_.long_lines;
 }
 
-void LiveTracker::Finish() { merger_->Finish(); }
+void LiveTracker::ModesBytes(modes::Framing framing, const std::uint8_t* data, std::size_t size,
+                             double arrival_t_s) {
+  if (modes_feed_ == nullptr) {
+    modes::FeedDecoderOptions feed_options;
+    feed_options.framing = framing;
+    modes_feed_ = std::make_unique<modes::FeedDecoder>(feed_options);
+    modes_framing_ = framing;
+  } else if (framing != modes_framing_) {
+    throw std::logic_error("LiveTracker::ModesBytes: the framing changed");
+  }
+  records_.clear();
+  modes_feed_->Feed(data, size, arrival_t_s, &records_);
+  RouteRecords();
+}
+
+void LiveTracker::ModesCut(double arrival_t_s) {
+  if (modes_feed_ == nullptr) return;
+  records_.clear();
+  modes_feed_->Cut(arrival_t_s, kModesResumeReanchorS, &records_);
+  RouteRecords();
+}
+
+void LiveTracker::RouteRecords() {
+  for (const modes::Record& record : records_) {
+    if (modes_record_index_ < INT_MAX) ++modes_record_index_;
+    current_broadcast_ = modes::BroadcastSigmasOf(record.accuracy);
+    modes_router_->Route(record, modes_record_index_);
+  }
+  current_broadcast_ = BroadcastSigmas();
+  if (report_.velocity_records + report_.ignored_records + report_.positions_without_velocity >=
+      (1 << 30)) {
+    FoldReport();
+  }
+}
+
+void LiveTracker::Finish() {
+  merger_->Finish();
+  modes_router_->merger().Finish();
+}
 
 void LiveTracker::Message(std::string_view icao24, const AdsbMessage& message) {
-  table_->Track(icao24, message, &own_, out_);
+  table_->Track(icao24, message, current_broadcast_, &own_, out_);
   AdvanceClock(message.t_s);
 }
 
@@ -282,6 +343,8 @@ void LiveTracker::AdvanceClock(double t_s) {
   const double before_t_s = clock_s_ - options_.drop_after_s;
   own_.aircraft_dropped += static_cast<int64_t>(table_->DropSilent(before_t_s));
   merger_->DropSilent(before_t_s);
+  modes_router_->merger().DropSilent(before_t_s);
+  if (modes_feed_ != nullptr) modes_feed_->decoder().DropSilent(before_t_s);
 }
 
 LiveCounts LiveTracker::counts() const {
@@ -295,8 +358,32 @@ LiveCounts LiveTracker::counts() const {
   }
   c.positions_without_velocity =
       base_.positions_without_velocity + report_.positions_without_velocity;
-  c.pending_positions = static_cast<int64_t>(merger_->pending_positions());
+  c.pending_positions = static_cast<int64_t>(merger_->pending_positions() +
+                                             modes_router_->merger().pending_positions());
+  AddModesCounts(&c);
   return c;
+}
+
+void LiveTracker::AddModesCounts(LiveCounts* c) const {
+  if (modes_feed_ == nullptr) return;
+  const modes::OutcomeCounts& outcomes = modes_feed_->decoder().counts();
+  for (std::size_t i = 0; i < modes::kOutcomeCount; ++i) {
+    if (!modes::IsRecordOutcome(static_cast<modes::Outcome>(i))) {
+      c->modes_outcomes[i] += outcomes.count[i];
+    }
+  }
+  if (modes_framing_ == modes::Framing::kAvr) {
+    const modes::AvrCounts& avr = modes_feed_->avr_counts();
+    c->lines_in += avr.lines;
+    c->mode_ac += avr.mode_ac;
+    c->malformed_frames += avr.malformed;
+  } else {
+    const modes::BeastCounts& beast = modes_feed_->beast_counts();
+    c->lines_in += beast.frames() + beast.mode_ac + beast.malformed;
+    c->mode_ac += beast.mode_ac;
+    c->malformed_frames += beast.malformed;
+    c->garbage_bytes += beast.garbage_bytes;
+  }
 }
 
 size_t LiveTracker::aircraft_in_view() const { return table_->size(); }

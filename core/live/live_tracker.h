@@ -1,7 +1,12 @@
-// The live tracker: SBS-1 lines in, one estimate out per position message, at once.
+// The live tracker: SBS-1 lines or raw Mode S bytes in, one estimate out per position
+// message, at once.
 //
-// Per line (Line): the SBS parser and merge of core/io/sbs_merger.h (the file reader's
-// rules, the same range checks); each merged position goes to its aircraft's track:
+// Per SBS-1 line (Line): the SBS parser and merge of core/io/sbs_merger.h (the file reader's
+// rules, the same range checks). Raw Mode S (ModesBytes: AVR text or Beast binary, cut
+// anywhere): core/io/modes/feed_decoder.h (framing, 12 MHz clock anchored at the first timed
+// frame's arrival, CRC, CPR), then core/io/modes_record_router.h into the same
+// position/velocity merge; a frame without a counter takes its bytes' arrival time. Each
+// merged position goes to its aircraft's track:
 //   - a new aircraft gets a Gauss-Krueger grid with its central meridian and origin at its
 //     first fix (track_builder.h's MakeGrid without a dataset; the file reader instead
 //     shares one grid per file), a provider and an ImmTrackStepper (core/track/imm_track_stepper.h);
@@ -16,6 +21,11 @@
 // its base), rnn (the model's base sigmas and IMM settings), raw (the observation). kf6d
 // derives R and Q from the whole track and is not available live.
 //
+// Noise: with NoiseSource::kBroadcast (imm without --params only), the online estimate's R
+// has its horizontal components replaced, message by message, by the aircraft's latest
+// broadcast NACp/NUCp and NACv (core/noise/broadcast_noise.h): the categories in force when
+// the message is merged, as a causal tracker knows them. SBS-1 carries no categories: there
+// broadcast is the estimate.
 // Memory, O(aircraft in view): the feed clock c is the newest accepted position time,
 // advanced by at most gap_s per message (so one bad far-future time cannot age out every
 // aircraft at once). Whenever c passes a whole second, every aircraft and merge entry last
@@ -30,11 +40,17 @@
 #include <string>
 #include <string_view>
 
+#include <cstdint>
+#include <vector>
+
 #include "core/io/feed_report.h"
+#include "core/io/modes/feed_decoder.h"
+#include "core/io/modes_record_router.h"
 #include "core/io/sbs_merger.h"
 #include "core/live/estimate_line.h"
 #include "core/live/live_counts.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/noise/broadcast_noise.h"
 #include "core/rnn/model_file.h"
 #include "core/track/filter_run.h"
 
@@ -42,6 +58,10 @@ namespace adsbtrack {
 
 // Lines longer than this (SBS lines are about 100-150 bytes) are rejected unread.
 inline constexpr std::size_t kMaxLineBytes = 4096;
+// A Mode S stream taken up again after a cut: its first timed frame re-anchors the receiver
+// clock when its counter step from the last frame differs from its arrival step by more than
+// this (a restarted receiver, or another one; core/io/modes/tick_clock.h, Resume), s.
+inline constexpr double kModesResumeReanchorS = 5.0;
 
 struct LiveTrackOptions {
   std::string method = "imm";       // raw | imm | adaptive | rnn
@@ -53,10 +73,12 @@ struct LiveTrackOptions {
   double drop_after_s = 300.0;      // silence before an aircraft is dropped, feed seconds
   SbsReadOptions sbs;               // velocity age, warning caps
   EstimateFormat format = EstimateFormat::kCsv;
+  NoiseSource noise_source = NoiseSource::kEstimate;
 };
 
-// Throws UsageError for an unknown or unavailable method, rnn without a model, or a
-// non-positive drop_after_s / gap_s.
+// Throws UsageError for an unknown or unavailable method, rnn without a model, a
+// non-positive drop_after_s / gap_s, or broadcast noise other than over imm's online
+// estimate.
 void ValidateLiveTrackOptions(const LiveTrackOptions& options);
 
 class AircraftTable;  // live_tracker.cc
@@ -77,6 +99,14 @@ class LiveTracker : private SbsMessageSink {
   // kMaxLineBytes: counted as rejected.
   void RejectPartialLine();
   void RejectLongLine();
+  // The next bytes of a raw Mode S stream, received at arrival_t_s (UNIX seconds); one
+  // framing for the tracker's life (std::logic_error otherwise). Never throws for bad input.
+  void ModesBytes(modes::Framing framing, const std::uint8_t* data, std::size_t size,
+                  double arrival_t_s);
+  // The Mode S stream was cut (a lost connection, the end of input): a frame cut short is
+  // rejected (malformed), a last AVR line without line end is read, and the next connection's
+  // first timed frame may re-anchor the clock (kModesResumeReanchorS).
+  void ModesCut(double arrival_t_s);
   // End of the input: every waiting position is rejected (positions_without_velocity).
   void Finish();
 
@@ -90,6 +120,8 @@ class LiveTracker : private SbsMessageSink {
   void Message(std::string_view icao24, const AdsbMessage& message) override;
   void AdvanceClock(double t_s);
   void FoldReport();
+  void RouteRecords();
+  void AddModesCounts(LiveCounts* c) const;
 
   LiveTrackOptions options_;
   std::string* out_;
@@ -97,6 +129,12 @@ class LiveTracker : private SbsMessageSink {
   LiveCounts base_;    // the merger's counts folded from report_ (64-bit)
   LiveCounts own_;     // the tracker's own counts
   std::unique_ptr<SbsLineMerger> merger_;
+  std::unique_ptr<ModesRecordRouter> modes_router_;  // the Mode S records' merge
+  std::unique_ptr<modes::FeedDecoder> modes_feed_;   // made by the first ModesBytes
+  modes::Framing modes_framing_ = modes::Framing::kBeast;
+  std::vector<modes::Record> records_;               // reused between reads
+  int modes_record_index_ = 0;                       // AdsbMessage::source_line; saturates
+  BroadcastSigmas current_broadcast_;                // of the record being routed
   std::unique_ptr<AircraftTable> table_;
   EstimateLineWriter writer_;
   double clock_s_ = kNaN;

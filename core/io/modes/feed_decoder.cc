@@ -29,6 +29,12 @@ void FeedDecoder::Finish(double arrival_t_s, std::vector<Record>* records) {
   DecodeFrames(arrival_t_s, records);
 }
 
+void FeedDecoder::Cut(double arrival_t_s, double reanchor_after_s,
+                      std::vector<Record>* records) {
+  Finish(arrival_t_s, records);
+  clock_.Resume(reanchor_after_s);
+}
+
 void FeedDecoder::DecodeFrames(double arrival_t_s, std::vector<Record>* records) {
   Record record;
   for (const Frame& frame : frames_) {

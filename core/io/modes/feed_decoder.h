@@ -47,6 +47,10 @@ class FeedDecoder {
   // The end of the stream: a last AVR line without line end is read; a Beast frame cut
   // short is counted as malformed.
   void Finish(double arrival_t_s, std::vector<Record>* records);
+  // The stream was cut and will be taken up again (a lost TCP connection): Finish, and the
+  // next timed frame re-anchors the clock when its counter time strays further than
+  // `reanchor_after_s` from its arrival (TickClock::Resume). The decoder keeps its aircraft.
+  void Cut(double arrival_t_s, double reanchor_after_s, std::vector<Record>* records);
 
   Decoder& decoder() { return decoder_; }
   const Decoder& decoder() const { return decoder_; }

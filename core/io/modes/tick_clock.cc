@@ -18,8 +18,14 @@ void TickClock::Anchor(std::uint64_t ticks, double arrival_t_s) {
   ticks_since_anchor_ = 0;
 }
 
+void TickClock::Resume(double threshold_s) { resume_threshold_s_ = threshold_s; }
+
 double TickClock::Time(std::uint64_t ticks_12mhz, double arrival_t_s) {
   const std::uint64_t ticks = ticks_12mhz & kTickMask;
+  const double resume_threshold_s = resume_threshold_s_;
+  resume_threshold_s_ = std::numeric_limits<double>::infinity();
+  const double arrival_step_s = arrival_t_s - last_arrival_t_s_;
+  last_arrival_t_s_ = arrival_t_s;
   if (!anchored_) {
     Anchor(ticks, arrival_t_s);
     return arrival_t_s;
@@ -34,7 +40,9 @@ double TickClock::Time(std::uint64_t ticks_12mhz, double arrival_t_s) {
   ticks_since_anchor_ += signed_step;
   last_ticks_ = ticks;
   const double t_s = anchor_t_s_ + static_cast<double>(ticks_since_anchor_) / kTicksPerSecond;
-  if (std::fabs(t_s - arrival_t_s) > reanchor_after_s_) {
+  const double counter_step_s = static_cast<double>(signed_step) / kTicksPerSecond;
+  if (std::fabs(t_s - arrival_t_s) > reanchor_after_s_ ||
+      std::fabs(counter_step_s - arrival_step_s) > resume_threshold_s) {
     ++reanchors_;
     Anchor(ticks, arrival_t_s);
     return arrival_t_s;

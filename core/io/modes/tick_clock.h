@@ -14,6 +14,12 @@
 //   a frame whose counter time strays further than that from its arrival time re-anchors
 //   the clock at that frame (counted in reanchors()); by default the clock never re-anchors,
 //   which suits replayed files whose arrival times are not real.
+// Resume: a stream cut and taken up again (a new TCP connection) may come from a receiver
+//   that restarted (its counter from 0), or from another one. After Resume(threshold_s) the
+//   next frame re-anchors the clock (counted in reanchors()) when its counter step from the
+//   last frame, in seconds, differs from its arrival step by more than threshold_s; otherwise
+//   the clock runs on, so a receiver that merely dropped the connection, or a replay resumed
+//   where it was cut, keeps its precise, monotonic times.
 // WARNING 2: a counter of 0 and the mlat-server's synthetic 0xFF004D4C4154 ("MLAT") are not
 //   times: the framing readers report them as no counter (avr.h, beast.h).
 #pragma once
@@ -34,6 +40,10 @@ class TickClock {
   // `arrival_t_s` (UNIX seconds).
   double Time(std::uint64_t ticks_12mhz, double arrival_t_s);
 
+  // The next frame re-anchors when its counter step and arrival step differ by more than
+  // threshold_s (see Resume above).
+  void Resume(double threshold_s);
+
   bool anchored() const { return anchored_; }
   int wraps() const { return wraps_; }
   int reanchors() const { return reanchors_; }
@@ -42,9 +52,11 @@ class TickClock {
   void Anchor(std::uint64_t ticks, double arrival_t_s);
 
   double reanchor_after_s_;
+  double resume_threshold_s_ = std::numeric_limits<double>::infinity();  // next frame only
   bool anchored_ = false;
   double anchor_t_s_ = 0.0;
   std::uint64_t last_ticks_ = 0;
+  double last_arrival_t_s_ = 0.0;
   std::int64_t ticks_since_anchor_ = 0;  // unwrapped
   int wraps_ = 0;
   int reanchors_ = 0;

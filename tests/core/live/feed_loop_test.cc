@@ -1,7 +1,9 @@
 // The live tracker over a loopback socket: a replay server in the test streams a synthetic
 // SBS-1 feed of 2000 aircraft with known good and bad lines, cuts the connection in the
 // middle of a line and serves the rest on the reconnect; every line must be accounted for.
-// Then a stop request mid-feed, and the binary itself under SIGTERM.
+// The same for simulated flights as Beast and AVR (cut inside a frame, format detected), and
+// the binary on standard input (the real Beast capture). Then a stop request mid-feed, and
+// the binary itself under SIGTERM.
 #include "core/live/feed_loop.h"
 
 #include <fcntl.h>
@@ -17,12 +19,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
 
 extern char** environ;
@@ -205,6 +209,94 @@ TEST(FeedLoop, LoopbackReplayOf2000AircraftAccountsForEveryLine) {
   const double lines_per_s = static_cast<double>(c.lines_in) / elapsed_s;
   EXPECT_GT(lines_per_s, 20000.0) << elapsed_s << " s";
   std::remove(output.c_str());
+}
+
+// Three simulated flights as Beast, then as AVR, over TCP: the first connection is cut
+// inside a velocity frame (line), the reconnect serves the rest from the next frame. The
+// format is detected; the cut velocity is the one frame lost, and its position still merges
+// with the velocity one second before it.
+TEST(FeedLoop, LoopbackModesFeedsAreDetectedAndCountedAcrossACutFrame) {
+  const testing::ModesFeed feed = testing::EncodeFlights(
+      {testing::UavFlight(3), testing::UavFlight(4), testing::UavFlight(5)}, 8, 1, 400);
+  for (const bool beast : {true, false}) {
+    SCOPED_TRACE(beast ? "beast" : "avr");
+    const auto bytes_of = [&](size_t from, size_t to) {
+      const std::vector<modes::Frame> part(feed.frames.begin() + static_cast<long>(from),
+                                           feed.frames.begin() + static_cast<long>(to));
+      return beast ? testing::BeastBytes(part) : testing::AvrText(part);
+    };
+    size_t cut = feed.frames.size() / 2;
+    // A velocity frame, not any aircraft's first: its position keeps an older velocity.
+    while ((feed.frames[cut].bytes[4] >> 3) != 19) ++cut;
+    const std::string cut_frame = bytes_of(cut, cut + 1);
+    const std::string first = bytes_of(0, cut) + cut_frame.substr(0, cut_frame.size() / 2);
+    const std::string second = bytes_of(cut + 1, feed.frames.size());
+    ReplayServer server({first, second});
+    FeedLoopOptions options;
+    options.connect = server.address();
+    options.input_format = LiveFormat::kAuto;
+    options.max_reconnects = 1;
+    options.initial_backoff_s = 0.05;
+    options.status_interval_s = 0.0;
+    const std::string output = TempPath(beast ? "modes.beast.csv" : "modes.avr.csv");
+    options.output_fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ASSERT_GE(options.output_fd, 0);
+    LiveTrackOptions track;
+    std::string out;
+    LiveTracker tracker(track, server.address(), &out);
+    const FeedLoopResult result = RunFeedLoop(options, &tracker);
+    close(options.output_fd);
+    const LiveCounts& c = result.counts;
+    EXPECT_EQ(result.connections, 2);
+    EXPECT_EQ(result.input_format, beast ? LiveFormat::kBeast : LiveFormat::kAvr);
+    EXPECT_EQ(c.lines_in, static_cast<int64_t>(feed.frames.size()));
+    EXPECT_EQ(c.malformed_frames, 1);
+    EXPECT_EQ(c.velocity_records, feed.velocities - 1);
+    EXPECT_EQ(c.estimates_out, feed.positions - feed.aircraft);
+    EXPECT_EQ(c.ignored(), feed.statuses);
+    EXPECT_EQ(c.out_of_order + c.duplicates, 0);  // the clock ran on across the reconnect
+    EXPECT_EQ(c.pending_positions, 0);
+    EXPECT_TRUE(c.Balanced()) << c.Summary();
+    EXPECT_EQ(CountLines(output), feed.positions - feed.aircraft + 1);
+    std::remove(output.c_str());
+  }
+}
+
+// The binary on standard input: the real Beast capture (../shared/samples/modes) is tracked,
+// not rejected line by line; and a simulated AVR file the same.
+TEST(TrackCommand, BeastAndAvrOnStandardInputAreTracked) {
+  const std::string sample =
+      std::string(ADSBTRACK_SHARED_DIR) + "/samples/modes/traffic-dump1090-sample.beast";
+  const std::string output = TempPath("stdin.csv");
+  const std::string log = TempPath("stdin.log");
+  const auto run = [&](const std::string& input) {
+    const std::string command = std::string(ADSBTRACK_BINARY) + " track --output=" + output +
+                                " --status_every_s=0 < " + input + " 2>" + log;
+    const int status = std::system(command.c_str());
+    return WEXITSTATUS(status);
+  };
+  if (std::ifstream(sample).good()) {
+    ASSERT_EQ(run(sample), 0);
+    std::ifstream in(log);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    // 239 frames; its 4 airborne positions give 3 estimates (the first has no CPR pair).
+    EXPECT_NE(text.find("in 239 out 3 velocity 8"), std::string::npos) << text;
+    EXPECT_NE(text.find("input beast"), std::string::npos) << text;
+    EXPECT_EQ(CountLines(output), 4);
+  }
+  const testing::ModesFeed feed = testing::EncodeFlights({testing::UavFlight(6)}, 9, 2, 200);
+  const std::string avr = TempPath("flight.avr");
+  std::ofstream(avr) << testing::AvrText(feed.frames);
+  ASSERT_EQ(run(avr), 0);
+  EXPECT_EQ(CountLines(output), feed.positions - feed.aircraft + 1);
+  // A stream of no known format: exit 2 with the reason, and no estimate written.
+  const std::string junk = TempPath("junk.txt");
+  std::ofstream(junk) << "hello\n";
+  EXPECT_EQ(run(junk), 2);
+  EXPECT_EQ(CountLines(output), 0);
+  for (const std::string& path : {output, log, avr, junk}) std::remove(path.c_str());
 }
 
 TEST(FeedLoop, StopFlushesEverythingReceivedAndEnds) {

@@ -57,5 +57,34 @@ TEST(TickClock, NeverReanchorsByDefault) {
   EXPECT_EQ(clock.reanchors(), 0);
 }
 
+TEST(TickClock, ResumeKeepsAContinuingCounterAndReanchorsARestartedOne) {
+  TickClock clock;
+  clock.Time(120'000'000, kT0);
+  clock.Time(120'000'000 + 12'000'000, kT0 + 1.0);  // kT0 + 1
+  // Cut, 3 s outage: the same receiver's counter has run on 3 s too: the clock runs on.
+  clock.Resume(5.0);
+  EXPECT_NEAR(clock.Time(120'000'000 + 48'000'000, kT0 + 4.0), kT0 + 4.0, 1e-6);
+  EXPECT_EQ(clock.reanchors(), 0);
+  // A restarted receiver: its counter starts again near 0, far behind: re-anchored at arrival.
+  clock.Resume(5.0);
+  EXPECT_DOUBLE_EQ(clock.Time(1'200'000, kT0 + 6.0), kT0 + 6.0);
+  EXPECT_EQ(clock.reanchors(), 1);
+  EXPECT_NEAR(clock.Time(1'200'000 + 12'000'000, kT0 + 99.0), kT0 + 7.0, 1e-6);
+  // Only the first frame after Resume is checked: without it, any step is the counter's.
+  EXPECT_NEAR(clock.Time(1'200'000 + 2 * 12'000'000, kT0 + 500.0), kT0 + 8.0, 1e-6);
+  EXPECT_EQ(clock.reanchors(), 1);
+}
+
+TEST(TickClock, ResumeAfterAReplayCutKeepsTheCountersTimes) {
+  TickClock clock;
+  clock.Time(0x1000, kT0);
+  clock.Time(0x1000 + 600 * 12'000'000ULL, kT0 + 0.01);  // a replay: 600 s in 10 ms
+  clock.Resume(5.0);
+  // Reconnected 0.5 s later, the replay goes on at the next frame, 0.5 s of counter on.
+  EXPECT_NEAR(clock.Time(0x1000 + 600 * 12'000'000ULL + 6'000'000, kT0 + 0.51),
+              kT0 + 600.5, 1e-6);
+  EXPECT_EQ(clock.reanchors(), 0);
+}
+
 }  // namespace
 }  // namespace adsbtrack::modes
