@@ -68,6 +68,7 @@ int RunFilterCommand() {
   }
   request.run.gap_s = FLAGS_gap_s;
   request.noise_estimate = FLAGS_noise_estimate;
+  request.noise_source = ParseNoiseSource(FLAGS_noise);
   request.smooth = FLAGS_smooth;
   ValidateFilterRequest(request);
   request.isa = isa::IsaFromEnvironment();

@@ -19,6 +19,7 @@
 #include "core/io/modes_reader.h"
 #include "core/track/metrics.h"
 #include "core/track/track_builder.h"
+#include "core/noise/broadcast_noise.h"
 #include "core/noise/track_noise_estimate.h"
 
 namespace adsbtrack {
@@ -30,6 +31,7 @@ struct SegmentJob {
   FilterRun run;
   std::optional<GaussKrugerGrid> grid;
   std::optional<TrackNoiseEstimate> estimate;
+  std::optional<NoiseOrigins> origins;  // --noise=broadcast
 };
 using JobPtr = std::unique_ptr<SegmentJob>;
 
@@ -53,7 +55,8 @@ class LiveSegments {
 // Pass 1: the feed through its reader into the spool; the kept segments in loaded order.
 std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, FeedFormat format,
                                   const LoadOptions& load, SegmentSpool* spool,
-                                  FeedReport* report, SegmenterStats* stats) {
+                                  FeedReport* report, SegmenterStats* stats,
+                                  BroadcastLog* log) {
   switch (format) {
     case FeedFormat::kOpenSky: {
       OpenSkyReadOptions opensky;
@@ -70,7 +73,7 @@ std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, Fee
     case FeedFormat::kModesCsv: {
       SbsReadOptions modes;
       modes.feed = FeedReadOptionsFor(load);
-      return ReadModesSegments(in, name, format, modes, spool, report, stats);
+      return ReadModesSegments(in, name, format, modes, spool, report, stats, log);
     }
     default:
       throw std::logic_error("FilterFeedStream: not a feed format");
@@ -80,7 +83,8 @@ std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, Fee
 // Pass 2's filter thread: every segment in order, as LoadTracks + FilterTracks treat it.
 void FilterSegments(const std::vector<FeedSegment>& segments, const std::string& name,
                     const LoadOptions& load, const FilterRequest& request, SegmentSpool* spool,
-                    LiveSegments* live, BoundedQueue<JobPtr>* out, isa::Isa* isa_used) {
+                    const BroadcastLog& log, LiveSegments* live, BoundedQueue<JobPtr>* out,
+                    isa::Isa* isa_used) {
   const bool estimate_noise = EstimatesTrackNoise(request);
   const ImmParameters params = request.params ? *request.params : ImmParameters();
   std::optional<GaussKrugerGrid> file_grid;
@@ -88,6 +92,7 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
   flight.source = name;
   flight.velocity_form = VelocityForm::kGroundSpeedTrackVrate;
   int own_grids = 0;
+  std::vector<double> times_s;
   for (const FeedSegment& segment : segments) {
     JobPtr job = std::make_unique<SegmentJob>();
     flight.icao24 = segment.icao24;
@@ -99,10 +104,19 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
                                     : GridForTrack(*file_grid, flight, &own);
     own_grids += own;
     job->track = ToCartesianTrack(flight, *job->grid);
+    BroadcastSigmas broadcast;
+    if (request.noise_source == NoiseSource::kBroadcast) {
+      times_s.clear();
+      for (const AdsbMessage& m : flight.messages) times_s.push_back(m.t_s);
+      broadcast = log.ForTrack(segment.icao24, times_s);
+    }
     flight.messages = FeedMessages();
     ImmParameters track_params = params;
     if (estimate_noise) {
       job->estimate = EstimateTrackNoise(job->track);
+      if (request.noise_source == NoiseSource::kBroadcast) {
+        job->origins = ApplyBroadcastSigmas(broadcast, &*job->estimate);
+      }
       track_params.noise = job->estimate->noise;
     }
     *isa_used = FilterOneTrack(request, job->track, track_params, &job->run, nullptr);
@@ -121,8 +135,9 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
   SegmentSpool spool;
   FeedReport feed;
   SegmenterStats segmenter_stats;
+  BroadcastLog broadcast_log;  // filled by the Mode S formats only
   const std::vector<FeedSegment> segments =
-      ReadFeed(in, name, format, load, &spool, &feed, &segmenter_stats);
+      ReadFeed(in, name, format, load, &spool, &feed, &segmenter_stats, &broadcast_log);
 
   FilterSummary summary;
   summary.report = FeedReadReport(feed);
@@ -132,7 +147,8 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
   BoundedQueue<JobPtr> filtered(kQueueSegments);
   std::thread filter_thread([&] {
     try {
-      FilterSegments(segments, name, load, request, &spool, &live, &filtered, &isa_used);
+      FilterSegments(segments, name, load, request, &spool, broadcast_log, &live, &filtered,
+                     &isa_used);
       filtered.Close();
     } catch (...) {
       filtered.Close(std::current_exception());
@@ -173,6 +189,7 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
       }
       AddTrackToSummary(track, run, &errors, &summary);
       if (job->estimate) summary.estimates.push_back(*job->estimate);
+      if (job->origins) summary.noise_origins.push_back(*job->origins);
       if (stats != nullptr) {
         stats->peak_segment_messages =
             std::max(stats->peak_segment_messages, track.samples.size());

@@ -17,6 +17,10 @@
 //      caller's thread formats its rows (core/io/estimate_csv.h) and adds them to the
 //      metrics' running sums in the same order as SummariseFilter, then frees it. At most
 //      kQueueSegments + 2 segments are alive.
+// With --noise=broadcast the Mode S readers log every aircraft's accuracy categories over time
+// (core/io/broadcast_log.h) in pass 1, and in pass 2 each segment's noise estimate takes the
+// categories in force at the most of its messages (core/noise/broadcast_noise.h); other
+// formats log nothing, so their estimates stay as they are.
 // The file's grid is only known once every segment is cut (it is the fix of the smallest
 // icao24's first segment), and each segment's noise estimate is a MAD over the whole
 // segment: hence a segment is filtered whole, after the input, and the estimate CSV and

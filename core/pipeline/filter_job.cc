@@ -89,6 +89,12 @@ void ValidateFilterRequest(const FilterRequest& request) {
     throw UsageError("--smooth applies to --method=imm or adaptive (got '" + m +
                      "'; kf6d's smoother is --method=kf6d-smoother)");
   }
+  if (request.noise_source == NoiseSource::kBroadcast &&
+      (m == "rnn" || !EstimatesTrackNoise(request))) {
+    throw UsageError("--noise=broadcast puts the broadcast categories over each track's noise "
+                     "estimate: it needs --method=imm or adaptive without --params and with "
+                     "--noise_estimate");
+  }
 }
 
 FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& request,
@@ -174,14 +180,38 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
 
 namespace {
 
-Json EstimateEntry(const TrackNoiseEstimate& estimate) {
+// `origins`: with --noise=broadcast (null: every component the estimate's).
+Json EstimateEntry(const TrackNoiseEstimate& estimate, const FilterRequest& request,
+                   const NoiseOrigins* origins) {
   Json entry = Json::Object();
   entry.Set("sigma_vw", SigmasJson(estimate.noise.sigma_vw.data(), 3));
   entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
   entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
   entry.Set("median_interval_s", Json(estimate.median_interval_s));
   entry.Set("process_noise_scale", Json(estimate.process_noise_scale));
+  if (request.noise_source == NoiseSource::kBroadcast) {
+    Json sources = Json::Array();
+    for (size_t i = 0; i < 6; ++i) {
+      sources.Append(Json(origins != nullptr ? BroadcastSigmaLabel((*origins)[i])
+                                             : std::string("estimate")));
+    }
+    entry.Set("r_sigma_source", sources);
+  }
   return entry;
+}
+
+const NoiseOrigins* OriginsOf(const FilterSummary& summary, size_t i) {
+  return i < summary.noise_origins.size() ? &summary.noise_origins[i] : nullptr;
+}
+
+// Whether some track took a component from its aircraft's broadcast.
+bool AnyBroadcast(const FilterSummary& summary) {
+  for (const NoiseOrigins& origins : summary.noise_origins) {
+    for (const BroadcastSigma& origin : origins) {
+      if (origin.known()) return true;
+    }
+  }
+  return false;
 }
 
 // The metrics document; without `with_estimates`, estimated_noise is an empty array.
@@ -199,10 +229,19 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
              Json(request.method == "rnn"
                       ? "the network's factors on each track's estimate (core/rnn/track_scaling.h)"
                       : "estimated from each track (core/noise/track_noise_estimate.h)"));
+    if (request.noise_source == NoiseSource::kBroadcast) {
+      json.Set("noise_source", Json("broadcast"));
+      if (!AnyBroadcast(summary)) {
+        json.Set("noise_source_note",
+                 Json("no track's aircraft broadcast an accuracy category (SBS-1, OpenSky and "
+                      "CSV inputs carry none): every sigma is the track's estimate, as with "
+                      "--noise=estimate"));
+      }
+    }
     Json per_track = Json::Array();
     if (with_estimates) {
-      for (const TrackNoiseEstimate& estimate : summary.estimates) {
-        per_track.Append(EstimateEntry(estimate));
+      for (size_t i = 0; i < summary.estimates.size(); ++i) {
+        per_track.Append(EstimateEntry(summary.estimates[i], request, OriginsOf(summary, i)));
       }
     }
     json.Set("estimated_noise", per_track);
@@ -260,7 +299,7 @@ void WriteFilterMetricsJson(std::ostream& out, const FilterSummary& summary,
   std::string entry;
   for (size_t i = 0; i < summary.estimates.size(); ++i) {
     entry.assign(4, ' ');  // the array's items are at depth 2
-    EstimateEntry(summary.estimates[i]).DumpTo(&entry, 2, 2);
+    EstimateEntry(summary.estimates[i], request, OriginsOf(summary, i)).DumpTo(&entry, 2, 2);
     entry += i + 1 < summary.estimates.size() ? ",\n" : "\n";
     out << entry;
   }

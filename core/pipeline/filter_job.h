@@ -4,6 +4,9 @@
 //   - with smooth, imm and adaptive write the IMM smoother's estimates (core/track/run_imm_smoother.h);
 //   - without parameters, imm and adaptive take each track's own noise estimate
 //     (core/noise/track_noise_estimate.h) unless noise_estimate is false (then the defaults);
+//     with NoiseSource::kBroadcast the feed stream lays each aircraft's broadcast categories
+//     over it (core/pipeline/feed_stream.h); loaded tracks carry none, so here it is the
+//     estimate (the metrics say so);
 //   - the estimate CSV (core/io/estimate_csv.h) written while the tracks are filtered: a
 //     thread filters, the caller's thread formats each row as soon as it is published
 //     (core/util/row_progress.h); the bytes are a sequential run's.
@@ -21,6 +24,7 @@
 #include "core/estimation/noise_parameters.h"
 #include "core/rnn/model_file.h"
 #include "core/track/run_imm.h"
+#include "core/noise/broadcast_noise.h"
 #include "core/noise/track_noise_estimate.h"
 
 namespace adsbtrack {
@@ -33,6 +37,9 @@ struct FilterRequest {
   std::string model_source;                 // named in model errors
   RunOptions run;
   bool noise_estimate = true;
+  // kBroadcast: each track's estimate with the aircraft's broadcast categories over its
+  // r_sigma (core/noise/broadcast_noise.h); imm and adaptive with the estimate only.
+  NoiseSource noise_source = NoiseSource::kEstimate;
   isa::Isa isa = isa::Isa::kAuto;           // the constant-noise IMM's instruction set
   // imm, adaptive: each segment smoothed after it is filtered (core/track/run_imm_smoother.h);
   // the estimates written are the smoothed ones.
@@ -57,6 +64,9 @@ struct FilterSummary {
   int single_message_tracks = 0;
   ReadReport report;
   std::vector<TrackNoiseEstimate> estimates;  // one per track when the noise was estimated
+  // With NoiseSource::kBroadcast: one per estimate, where each r_sigma came from (empty:
+  // every component is the estimate's).
+  std::vector<NoiseOrigins> noise_origins;
   // Nonzero: the noise estimate of a track longer than this came from its first this many
   // messages (the streaming reader's window, core/pipeline/filter_stream.h).
   size_t noise_estimate_window = 0;
@@ -65,8 +75,8 @@ struct FilterSummary {
 
 // Throws UsageError unless `method` is one of the five.
 void ValidateFilterMethod(const std::string& method);
-// Throws UsageError for an unknown method, rnn without a model, or smooth with a method
-// other than imm and adaptive.
+// Throws UsageError for an unknown method, rnn without a model, smooth with a method
+// other than imm and adaptive, or broadcast noise without the track's estimate under it.
 void ValidateFilterRequest(const FilterRequest& request);
 
 // Whether the request estimates each track's noise: no parameters, imm or adaptive, and

@@ -1,7 +1,8 @@
 // `adsbtrack filter` on raw Mode S (core/io/modes_reader.h): a simulated flight encoded by the
 // project's own encoder as AVR and Beast comes back as one track along the flown path; the
 // real DF17 sample (../shared/samples/modes) in its t_s,message CSV is detected and filtered;
-// AVR without timestamps is refused with a reason.
+// AVR without timestamps is refused with a reason; --noise=broadcast takes R's horizontal
+// components from the broadcast NACp and NACv and says so in the metrics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "core/io/json.h"
 #include "core/io/modes/encoder.h"
+#include "tests/support/sbs_feed.h"
 #include "tests/support/temp_dir_test.h"
 
 namespace {
@@ -70,9 +72,24 @@ class FilterModes : public adsbtrack::testing::TempDirTest {
   }
   // A flight due east at 200 m/s from 47 N 8 E, at 10,000 m: every 0.5 s a position (even
   // and odd in turn) or a ground velocity, each stamped with the receiver's 12 MHz counter.
-  static std::vector<modes::Frame> Flight(int seconds) {
+  static std::vector<modes::Frame> Flight(int seconds, int nac_p = 0, int nac_v = 0) {
     std::vector<modes::Frame> frames;
     const std::uint32_t icao24 = 0x4b1a2c;
+    if (nac_p > 0) {  // a version 2 operational status first
+      modes::OperationalStatusFields status;
+      status.version = 2;
+      status.nac_p = nac_p;
+      status.nic_supplement_a = false;
+      status.gva = 2;
+      status.sil = 3;
+      status.nic_baro = true;
+      status.heading_magnetic = false;
+      status.sil_per_sample = false;
+      frames.push_back(modes::EncodeOperationalStatus(icao24, status));
+      frames.back().ticks_12mhz = 1'000'000'000ULL - 12'000ULL;
+    }
+    modes::VelocityEncoding velocity;
+    velocity.nac_v = nac_v;
     for (int half = 0; half < 2 * seconds; ++half) {
       const double t_s = 0.5 * half;
       modes::Frame frame;
@@ -81,7 +98,7 @@ class FilterModes : public adsbtrack::testing::TempDirTest {
                                          180.0 / M_PI;
         frame = modes::EncodeAirbornePosition(icao24, 47.0, lon_deg, 10000.0, (half / 2) % 2 == 1);
       } else {
-        frame = modes::EncodeGroundVelocity(icao24, 200.0, 0.0, 0.0);
+        frame = modes::EncodeGroundVelocity(icao24, 200.0, 0.0, 0.0, velocity);
       }
       frame.ticks_12mhz = 1'000'000'000ULL + static_cast<std::uint64_t>(t_s * 12e6);
       frames.push_back(frame);
@@ -138,6 +155,76 @@ TEST_F(FilterModes, TheRealDf17SampleIsDetectedAndFiltered) {
     EXPECT_NEAR(row.lon_deg, 6.5, 2.5);
   }
   EXPECT_NE(err.find("Mode S messages by outcome"), std::string::npos) << err;
+}
+
+TEST_F(FilterModes, BroadcastNoiseTakesTheHorizontalSigmasFromNacpAndNacv) {
+  std::string beast;
+  for (const modes::Frame& frame : Flight(120, /*nac_p=*/9, /*nac_v=*/2)) {
+    const std::vector<std::uint8_t> bytes = modes::BeastBytesOf(frame);
+    beast.append(bytes.begin(), bytes.end());
+  }
+  Write("flight.beast", beast);
+  std::string err;
+  ASSERT_EQ(Run("filter --input=" + Path("flight.beast") + " --output=" + Path("e.csv") +
+                    " --metrics=" + Path("m.json") + " --noise=broadcast",
+                &err),
+            0)
+      << err;
+  const Json metrics = Json::ParseFile(Path("m.json"));
+  EXPECT_EQ(metrics.Find("noise_source")->string(), "broadcast");
+  EXPECT_EQ(metrics.Find("noise_source_note"), nullptr);
+  const Json& entry = metrics.Find("estimated_noise")->items().at(0);
+  const auto& r_sigma = entry.Find("r_sigma")->items();
+  EXPECT_NEAR(r_sigma.at(0).number(), 30.0 / 2.4477468306808164, 1e-9);  // NACp 9: EPU 30 m
+  EXPECT_NEAR(r_sigma.at(1).number(), 30.0 / 2.4477468306808164, 1e-9);
+  EXPECT_NEAR(r_sigma.at(3).number(), 3.0 / 2.4477468306808164, 1e-9);   // NACv 2: 3 m/s
+  const auto& source = entry.Find("r_sigma_source")->items();
+  const std::vector<std::string> expected = {"NACp 9", "NACp 9", "estimate",
+                                             "NACv 2", "NACv 2", "estimate"};
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(source.at(i).string(), expected[i]);
+  // The estimate's metrics have neither key; their R is the track's own.
+  ASSERT_EQ(Run("filter --input=" + Path("flight.beast") + " --output=" + Path("e.csv") +
+                    " --metrics=" + Path("m.json"),
+                &err),
+            0)
+      << err;
+  const Json estimate = Json::ParseFile(Path("m.json"));
+  EXPECT_EQ(estimate.Find("noise_source"), nullptr);
+  EXPECT_EQ(estimate.Find("estimated_noise")->items().at(0).Find("r_sigma_source"), nullptr);
+}
+
+TEST_F(FilterModes, BroadcastNoiseWithoutCategoriesSaysItIsTheEstimate) {
+  const std::string sbs = adsbtrack::testing::SbsFeed(1, 30);
+  Write("feed.sbs", sbs);
+  std::string err;
+  ASSERT_EQ(Run("filter --input=" + Path("feed.sbs") + " --output=" + Path("e.csv") +
+                    " --metrics=" + Path("m.json") + " --noise=broadcast",
+                &err),
+            0)
+      << err;
+  const Json metrics = Json::ParseFile(Path("m.json"));
+  EXPECT_NE(metrics.Find("noise_source_note")->string().find("as with --noise=estimate"),
+            std::string::npos);
+  EXPECT_EQ(metrics.Find("estimated_noise")->items().at(0).Find("r_sigma_source")->items().at(0)
+                .string(),
+            "estimate");
+}
+
+TEST_F(FilterModes, BroadcastNoiseNeedsTheEstimateUnderIt) {
+  Write("p.json", "{}");
+  std::string err;
+  for (const std::string& flags :
+       {std::string("--noise=broadcast --params=") + Path("p.json"),
+        std::string("--noise=broadcast --method=raw"),
+        std::string("--noise=broadcast --noise_estimate=false"), std::string("--noise=nacp")}) {
+    SCOPED_TRACE(flags);
+    EXPECT_EQ(Run("filter --input=" + Path("p.json") + " --output=" + Path("e.csv") + " " + flags,
+                  &err),
+              2);
+    EXPECT_NE(err.find("--noise"), std::string::npos) << err;
+  }
+  EXPECT_EQ(Run("track --output=- --method=raw --noise=broadcast < /dev/null", &err), 2);
+  EXPECT_NE(err.find("--noise=broadcast"), std::string::npos) << err;
 }
 
 TEST_F(FilterModes, AvrWithoutTimestampsIsRefusedWithTheReason) {
