@@ -24,6 +24,7 @@
 #include "core/io/opensky_reader.h"
 #include "core/io/params_json.h"
 #include "core/io/sbs_reader.h"
+#include "core/live/feed_input.h"
 #include "core/live/line_splitter.h"
 #include "core/live/live_tracker.h"
 #include "core/estimation/noise_parameters.h"
@@ -500,6 +501,82 @@ void FuzzLineSplitter(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+namespace {
+
+struct LiveRun {
+  bool refused = false;  // InputError: the format could not be detected
+  std::string out;
+  std::string counts;
+};
+
+// `bytes` through LiveFeedInput into a tracker (every read arriving at one time, so that
+// frames without a counter time alike), in chunks drawn from `seed` (0: one chunk).
+LiveRun RunLiveFeed(LiveFormat format, const char* bytes, std::size_t n, std::uint32_t seed) {
+  LiveRun run;
+  LiveTracker tracker(LiveTrackOptions(), "fuzz", &run.out);
+  LiveFeedInput input(format, &tracker, "fuzz");
+  constexpr double kArrivalS = 1.7e9;
+  try {
+    std::uint32_t state = seed;
+    for (std::size_t at = 0; at < n;) {
+      std::size_t length = n - at;
+      if (seed != 0) {
+        state = state * 1103515245u + 12345u;
+        length = std::min<std::size_t>((state >> 16) % 97, n - at);
+      }
+      input.Bytes(bytes + at, length, kArrivalS);
+      at += length;
+    }
+    input.Cut(kArrivalS);
+  } catch (const InputError&) {
+    run.refused = true;
+    return run;
+  }
+  tracker.Finish();
+  const LiveCounts counts = tracker.counts();
+  if (!counts.Balanced()) Violation("live feed: the counts do not add up: " + counts.Summary());
+  run.counts = counts.Summary();
+  if (format != LiveFormat::kAuto && input.format() != format) {
+    Violation("live feed: the set format changed");
+  }
+  std::int64_t lines = 0;
+  for (const char c : run.out) lines += c == '\n';
+  if (lines != counts.estimates_out) Violation("live feed: estimates out != lines written");
+  if (run.out.find("nan") != std::string::npos || run.out.find("inf") != std::string::npos) {
+    Violation("live feed: a non-finite number written as text");
+  }
+  return run;
+}
+
+// Byte 0: the chunk seed; the rest: the stream. One chunk is the reference; any other cut
+// must give the same estimates, counts and refusal.
+void FuzzLiveFeed(LiveFormat format, const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return;
+  const std::uint32_t seed = 1u + data[0];
+  const char* bytes = reinterpret_cast<const char*>(data + 1);
+  const LiveRun whole = RunLiveFeed(format, bytes, size - 1, 0);
+  const LiveRun chunked = RunLiveFeed(format, bytes, size - 1, seed);
+  if (whole.refused != chunked.refused) Violation("live feed: refusal depends on the cut");
+  if (whole.out != chunked.out) Violation("live feed: estimates depend on the cut");
+  if (whole.counts != chunked.counts) {
+    Violation("live feed: counts depend on the cut: " + whole.counts + " against " +
+              chunked.counts);
+  }
+  if (whole.refused && format != LiveFormat::kAuto) Violation("live feed: a set format refused");
+}
+
+}  // namespace
+
+void FuzzLiveAvr(const std::uint8_t* data, std::size_t size) {
+  FuzzLiveFeed(LiveFormat::kAvr, data, size);
+}
+void FuzzLiveBeast(const std::uint8_t* data, std::size_t size) {
+  FuzzLiveFeed(LiveFormat::kBeast, data, size);
+}
+void FuzzLiveAuto(const std::uint8_t* data, std::size_t size) {
+  FuzzLiveFeed(LiveFormat::kAuto, data, size);
+}
+
 const std::vector<FuzzTarget>& FuzzTargets() {
   static const std::vector<FuzzTarget> kTargets = {
       {"flight_csv", &FuzzFlightCsv},   {"cartesian_csv", &FuzzCartesianCsv},
@@ -509,7 +586,8 @@ const std::vector<FuzzTarget>& FuzzTargets() {
       {"results_json", &FuzzResultsJson}, {"axis_ticks", &FuzzAxisTicks},
       {"line_splitter", &FuzzLineSplitter}, {"feed_stream", &FuzzFeedStream},
       {"estimate_figures", &FuzzEstimateFigures}, {"avr", &FuzzAvr},
-      {"beast", &FuzzBeast},
+      {"beast", &FuzzBeast},             {"live_avr", &FuzzLiveAvr},
+      {"live_beast", &FuzzLiveBeast},     {"live_auto", &FuzzLiveAuto},
   };
   return kTargets;
 }

@@ -54,6 +54,14 @@ void FuzzFeedStream(const std::uint8_t* data, std::size_t size);
 // plots/estimate_figures.h (`plot --estimates`): any estimate CSV is drawn or refused.
 void FuzzEstimateFigures(const std::uint8_t* data, std::size_t size);
 
+// core/live/feed_input.h (adsbtrack track's AVR, Beast and detected feeds, through the
+// tracker): any cut of the reads gives the same estimates, counts and refusal as one read;
+// the counts balance; one line per estimate, no non-finite number as text; only detection
+// may refuse (InputError).
+void FuzzLiveAvr(const std::uint8_t* data, std::size_t size);
+void FuzzLiveBeast(const std::uint8_t* data, std::size_t size);
+void FuzzLiveAuto(const std::uint8_t* data, std::size_t size);
+
 // Every target, in a fixed order.
 const std::vector<FuzzTarget>& FuzzTargets();
 // The target called `name`; throws std::invalid_argument when there is none.
