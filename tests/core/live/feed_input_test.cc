@@ -204,6 +204,33 @@ TEST(LiveFeedInput, HintsNameTheFormatFlagWhenNothingWasUsable) {
   EXPECT_EQ(LiveFeedHint(LiveFormat::kBeast, good.counts), "");
 }
 
+// --noise=broadcast: every estimate of aircraft that sent NACp 9 and NACv 2 is made with the
+// broadcast horizontal sigmas (12.3 m, 1.23 m/s) over the online estimate, which moves the
+// estimates; an SBS feed has none, and its estimates are the estimate's.
+TEST(LiveFeedInput, BroadcastNoiseUsesTheAircraftsCategoriesMessageByMessage) {
+  const testing::ModesFeed& feed = TwoUavs();
+  const std::string beast = testing::BeastBytes(feed.frames);
+  LiveTrackOptions broadcast;
+  broadcast.noise_source = NoiseSource::kBroadcast;
+  const TrackRun with = Track(LiveFormat::kBeast, beast, 0, broadcast);
+  const TrackRun without = Track(LiveFormat::kBeast, beast, 0);
+  EXPECT_EQ(with.counts.estimates_out, without.counts.estimates_out);
+  EXPECT_EQ(with.counts.broadcast_position_sigmas, with.counts.estimates_out);
+  EXPECT_EQ(with.counts.broadcast_velocity_sigmas, with.counts.estimates_out);
+  EXPECT_EQ(without.counts.broadcast_position_sigmas, 0);
+  EXPECT_NE(with.out, without.out);
+  const std::string sbs = testing::SbsFeed(3, 40);
+  const TrackRun sbs_with = Track(LiveFormat::kSbs, sbs, 0, broadcast);
+  EXPECT_EQ(sbs_with.out, Track(LiveFormat::kSbs, sbs, 0).out);
+  EXPECT_EQ(sbs_with.counts.broadcast_position_sigmas, 0);
+  // Only over imm's online estimate.
+  broadcast.params_given = true;
+  EXPECT_THROW(ValidateLiveTrackOptions(broadcast), UsageError);
+  broadcast.params_given = false;
+  broadcast.method = "adaptive";
+  EXPECT_THROW(ValidateLiveTrackOptions(broadcast), UsageError);
+}
+
 TEST(LiveFeedInput, FormatSpellings) {
   EXPECT_EQ(ParseLiveFormat("beast"), LiveFormat::kBeast);
   EXPECT_EQ(ParseLiveFormat("avr"), LiveFormat::kAvr);
