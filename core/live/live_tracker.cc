@@ -95,11 +95,7 @@ class AircraftTableOf : public AircraftTable {
                                          aircraft.last_t_s, sample.t_s, 0,
                                          run_) != Restart::kNone;
     } else {
-      if constexpr (IsBroadcastNoise<Provider>::value) {
-        aircraft.provider.SetBroadcast(broadcast);
-        counts->broadcast_position_sigmas += broadcast.position.known();
-        counts->broadcast_velocity_sigmas += broadcast.velocity.known();
-      }
+      if constexpr (IsBroadcastNoise<Provider>::value) aircraft.provider.SetBroadcast(broadcast);
       RunEvents events;
       try {
         aircraft.stepper.Step(sample, &aircraft.provider, &row, &events, &sigmas);
@@ -117,6 +113,10 @@ class AircraftTableOf : public AircraftTable {
     if (row.reinitialised) ++aircraft.segment;
     writer_->Append(out, icao24, row, aircraft.grid, sigmas.data(), aircraft.segment);
     ++counts->estimates_out;
+    if constexpr (IsBroadcastNoise<Provider>::value) {
+      counts->broadcast_position_sigmas += broadcast.position.known();
+      counts->broadcast_velocity_sigmas += broadcast.velocity.known();
+    }
   }
 
   size_t DropSilent(double before_t_s) override {

@@ -28,8 +28,9 @@
 // broadcast is the estimate.
 // Memory, O(aircraft in view): the feed clock c is the newest accepted position time,
 // advanced by at most gap_s per message (so one bad far-future time cannot age out every
-// aircraft at once). Whenever c passes a whole second, every aircraft and merge entry last
-// heard before c - drop_after_s is dropped; its last estimate was written when it was made.
+// aircraft at once). Whenever c passes a whole second, every aircraft, merge entry and Mode S
+// decoder entry (CPR pair and reference) last heard before c - drop_after_s is dropped; its
+// last estimate was written when it was made.
 //
 // WARNING 1: estimate x, y, z are in each aircraft's own grid; compare aircraft by lon/lat.
 // WARNING 2: the feed clock is the messages' time, not the wall clock: an accelerated
