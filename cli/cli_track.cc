@@ -26,8 +26,8 @@
 DECLARE_string(method);
 DECLARE_string(model);
 DEFINE_string(connect, "",
-              "track: read the SBS-1 feed from this TCP address HOST:PORT (dump1090/readsb "
-              "serve it on port 30003); empty: standard input");
+              "track: read the feed from this TCP address HOST:PORT (dump1090/readsb serve SBS-1 "
+              "on port 30003, AVR on 30002, Beast on 30005); empty: standard input");
 DEFINE_string(input_format, "auto",
               "track: the feed's format: auto (detected from its first bytes) | sbs (SBS-1, "
               "port 30003) | avr (AVR text, port 30002) | beast (Beast binary, port 30005)");
