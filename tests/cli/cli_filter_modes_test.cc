@@ -155,6 +155,19 @@ TEST_F(FilterModes, TheRealDf17SampleIsDetectedAndFiltered) {
     EXPECT_NEAR(row.lon_deg, 6.5, 2.5);
   }
   EXPECT_NE(err.find("Mode S messages by outcome"), std::string::npos) << err;
+  // No NACp reaches the decoder (no TC 31 / TC 29 with one), so by the rule of
+  // core/io/modes/accuracy.h its positions' type code gives NUCp 7 (RCu 0.05 NM); its
+  // velocities' category is 0 (unknown): the velocity sigmas stay the estimate's.
+  ASSERT_EQ(Run("filter --input=" + sample + " --output=" + Path("e.csv") + " --metrics=" +
+                    Path("m.json") + " --noise=broadcast",
+                &err),
+            0)
+      << err;
+  const Json metrics = Json::ParseFile(Path("m.json"));
+  const Json& entry = metrics.Find("estimated_noise")->items().at(0);
+  EXPECT_EQ(entry.Find("r_sigma_source")->items().at(0).string(), "NUCp 7");
+  EXPECT_EQ(entry.Find("r_sigma_source")->items().at(3).string(), "estimate");
+  EXPECT_NEAR(entry.Find("r_sigma")->items().at(0).number(), 92.6 / 2.4477468306808164, 1e-9);
 }
 
 TEST_F(FilterModes, BroadcastNoiseTakesTheHorizontalSigmasFromNacpAndNacv) {
