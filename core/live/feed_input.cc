@@ -121,6 +121,12 @@ bool LiveFeedInput::Detect(bool at_end) {
     }
     return true;
   }
+  if (held_.size() > kMaxDetectBytes) {
+    throw InputError(name_, line_number, "",
+                     "no data line in the feed's first " + std::to_string(kMaxDetectBytes) +
+                         " bytes (only blank and # lines) to tell its format from; set "
+                         "--input_format=sbs|avr|beast");
+  }
   return false;
 }
 

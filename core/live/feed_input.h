@@ -9,9 +9,10 @@
 //          0x1a first: beast; else the first line that is neither blank nor a `#` comment:
 //          `*` or `@` ... `;` is avr, an SBS record type and a comma (MSG, SEL, ID, AIR, STA,
 //          CLK) is sbs; anything else is an InputError naming the stream, quoting its first
-//          bytes and the formats tried. The bytes read until the decision are held (at most
-//          kMaxLineBytes, beyond which the stream is refused the same way) and then given to
-//          the format's reader, so every byte is counted as if the format had been set.
+//          bytes and the formats tried. A first data line longer than kMaxLineBytes is judged
+//          by its first bytes; more than kMaxDetectBytes of blank and `#` lines before it is
+//          refused too. The bytes read until the decision are held and then given to the
+//          format's reader, so every byte is counted as if the format had been set.
 //          Detection is made once; reconnects keep the format.
 // Cut (a lost connection, the end of input): the SBS splitter's cut-off line is a partial
 // line; a Beast frame cut short is a malformed frame, a cut AVR line is read as it is.
@@ -26,6 +27,9 @@
 namespace adsbtrack {
 
 enum class LiveFormat { kAuto, kSbs, kAvr, kBeast };
+
+// The most bytes detection holds before the first data line.
+inline constexpr std::size_t kMaxDetectBytes = 16 * kMaxLineBytes;
 
 // "auto" | "sbs" | "avr" | "beast"; anything else is a UsageError naming the spellings.
 LiveFormat ParseLiveFormat(const std::string& text);

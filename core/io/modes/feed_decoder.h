@@ -48,8 +48,9 @@ class FeedDecoder {
   // short is counted as malformed.
   void Finish(double arrival_t_s, std::vector<Record>* records);
   // The stream was cut and will be taken up again (a lost TCP connection): Finish, and the
-  // next timed frame re-anchors the clock when its counter time strays further than
-  // `reanchor_after_s` from its arrival (TickClock::Resume). The decoder keeps its aircraft.
+  // next timed frame re-anchors the clock when its counter step from the last frame differs
+  // from its arrival step by more than `reanchor_after_s` (TickClock::Resume). The decoder
+  // keeps its aircraft.
   void Cut(double arrival_t_s, double reanchor_after_s, std::vector<Record>* records);
 
   Decoder& decoder() { return decoder_; }

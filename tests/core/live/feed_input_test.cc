@@ -176,6 +176,31 @@ TEST(LiveFeedInput, AStreamOfNoFormatIsRefusedNamingItAndItsFirstBytes) {
   EXPECT_EQ(tracker.counts().lines_in, 0);
 }
 
+TEST(LiveFeedInput, DetectionHoldsABoundedNumberOfBytes) {
+  std::string out;
+  LiveTracker tracker(LiveTrackOptions(), "stdin", &out);
+  LiveFeedInput input(LiveFormat::kAuto, &tracker, "stdin");
+  const std::string comments = "# a receiver's banner\n";
+  std::size_t held = 0;
+  try {
+    while (held <= kMaxDetectBytes + comments.size()) {
+      input.Bytes(comments.data(), comments.size(), kFeedStartS);
+      held += comments.size();
+    }
+    FAIL() << "still waiting after " << held << " bytes";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no data line"), std::string::npos) << e.what();
+  }
+  // A first line over kMaxLineBytes is judged on what there is: here, an SBS record.
+  LiveTracker sbs_tracker(LiveTrackOptions(), "stdin", &out);
+  LiveFeedInput sbs(LiveFormat::kAuto, &sbs_tracker, "stdin");
+  const std::string long_line = "MSG," + std::string(kMaxLineBytes, '1');
+  sbs.Bytes(long_line.data(), long_line.size(), kFeedStartS);
+  EXPECT_EQ(sbs.format(), LiveFormat::kSbs);
+  sbs.Cut(kFeedStartS);
+  EXPECT_EQ(sbs_tracker.counts().long_lines, 1);
+}
+
 TEST(LiveFeedInput, AnUnterminatedFirstLineWaitsThenIsJudgedAtTheCut) {
   std::string out;
   LiveTracker tracker(LiveTrackOptions(), "stdin", &out);
