@@ -74,6 +74,7 @@ int RunFilterCommand() {
   }
   request.run.gap_s = FLAGS_gap_s;
   request.noise_estimate = FLAGS_noise_estimate;
+  request.noise_source = ParseNoiseSource(FLAGS_noise);
   request.smooth = FLAGS_smooth;
   request.kf6d_dt = ParseKf6dDt(FLAGS_kf6d_dt);
   ValidateFilterRequest(request);

@@ -3,6 +3,7 @@
 add_library(adsbtrack_core STATIC
   io/altitude_source.cc
   io/atomic_file.cc
+  io/broadcast_log.cc
   io/csv_table.cc
   io/dataset_manifest.cc
   io/estimate_csv.cc
@@ -20,6 +21,7 @@ add_library(adsbtrack_core STATIC
   io/load_tracks.cc
   io/metrics_json.cc
   io/modes_reader.cc
+  io/modes_record_router.cc
   io/modes/accuracy.cc
   io/modes/altitude.cc
   io/modes/avr.cc
@@ -42,9 +44,11 @@ add_library(adsbtrack_core STATIC
   io/segment_spool.cc
   io/temporary_files.cc
   live/estimate_line.cc
+  live/feed_input.cc
   live/feed_loop.cc
   live/live_counts.cc
   live/live_tracker.cc
+  noise/broadcast_noise.cc
   noise/online_track_noise.cc
   noise/cv_axis_likelihood.cc
   noise/track_noise_estimate.cc

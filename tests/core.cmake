@@ -11,6 +11,7 @@ adsbtrack_add_test(core_estimation_test
   LIBS adsbtrack_core Ceres::ceres)
 adsbtrack_add_test(core_noise_test
   SOURCES
+    core/noise/broadcast_noise_test.cc
     core/noise/online_track_noise_test.cc
     core/noise/track_noise_estimate_test.cc
   LIBS adsbtrack_core)
@@ -30,6 +31,7 @@ adsbtrack_add_test(core_pipeline_test
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_io_test
   SOURCES
+    core/io/broadcast_log_test.cc
     core/io/dataset_manifest_test.cc
     core/io/estimate_csv_test.cc
     core/io/utc_time_test.cc
@@ -39,6 +41,7 @@ adsbtrack_add_test(core_io_test
     core/io/flight_csv_test.cc
     core/io/ingest_test.cc
     core/io/json_test.cc
+    core/io/modes_record_router_test.cc
     core/io/opensky_reader_test.cc
     core/io/sbs_reader_test.cc
     core/io/segment_spool_test.cc
@@ -64,6 +67,7 @@ adsbtrack_add_test(core_io_modes_test
 # in the test, on 127.0.0.1).
 adsbtrack_add_test(core_live_test
   SOURCES
+    core/live/feed_input_test.cc
     core/live/feed_loop_test.cc
     core/live/live_tracker_test.cc
   LIBS adsbtrack_core)
