@@ -8,6 +8,7 @@ add_library(adsbtrack_plots STATIC
   results_figures.cc
   study_figures.cc
   ticks.cc
+  tick_formats.cc
   trajectory_3d.cc
 )
 target_include_directories(adsbtrack_plots SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

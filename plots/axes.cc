@@ -168,6 +168,32 @@ void Axes::Plot(const std::vector<double>& x, const std::vector<double>& y,
   lines_.push_back(std::move(line));
 }
 
+void Axes::AddXSpan(double x_lo, double x_hi, const cv::Scalar& color) {
+  x_spans_.push_back({x_lo, x_hi, color});
+}
+
+void Axes::AddText(double x, double y, std::string text, const cv::Scalar& color) {
+  texts_.push_back({x, y, std::move(text), color});
+}
+
+std::vector<std::string> Axes::XTickLabels() const {
+  std::vector<std::string> labels;
+  for (size_t i = 0; i < x_ticks_.major.size(); ++i) {
+    labels.push_back(x_category_positions_.empty()
+                         ? FormatTick(x_format_, x_ticks_.major[i], x_ticks_.step)
+                         : x_category_labels_[i]);
+  }
+  return labels;
+}
+
+std::vector<std::string> Axes::YTickLabels() const {
+  std::vector<std::string> labels;
+  for (double value : y_ticks_.major) {
+    labels.push_back(log_y_ ? FormatLogTick(value) : FormatTick(y_format_, value, y_ticks_.step));
+  }
+  return labels;
+}
+
 void Axes::Bar(double x_center, double width, double height, const cv::Scalar& color,
                const std::string& value_label) {
   bars_.push_back({x_center, width, height, color, value_label});
@@ -197,6 +223,7 @@ void Axes::ComputeLimits() {
     add(bar.x_center - bar.width / 2.0, bar.height);
     add(bar.x_center + bar.width / 2.0, bar.height);
   }
+  for (const TextItem& text : texts_) add(text.x, text.y);
   for (double position : x_category_positions_) {
     if (std::isfinite(position)) {
       x_min = std::min(x_min, position);
@@ -249,13 +276,16 @@ void Axes::ComputeTicks() {
   const int x_target = std::max(2, plot_.width / 150);
   const int y_target = std::max(2, plot_.height / (log_y_ ? 45 : 95));
   if (x_category_positions_.empty()) {
-    x_ticks_ = LinearTicks(x_lo_, x_hi_, x_target);
+    x_ticks_ = x_format_ == TickFormat::kUtcClock ? UtcClockTicks(x_lo_, x_hi_, x_target)
+                                                  : LinearTicks(x_lo_, x_hi_, x_target);
   } else {
     x_ticks_ = Ticks();
     for (double position : x_category_positions_) x_ticks_.major.push_back(position);
   }
   y_ticks_ = log_y_ ? LogTicks(y_lo_, y_hi_, y_target) : LinearTicks(y_lo_, y_hi_, y_target);
-  if (equal_aspect_ && x_category_positions_.empty() && !log_y_) {
+  // Equal aspect on plain numbers: one step on both axes, so the grid is square.
+  if (data_aspect_ == 1.0 && x_category_positions_.empty() && !log_y_ &&
+      x_format_ == TickFormat::kNumber && y_format_ == TickFormat::kNumber) {
     const double step = std::max(x_ticks_.step, y_ticks_.step);
     x_ticks_ = TicksWithStep(x_lo_, x_hi_, step, x_ticks_);
     y_ticks_ = TicksWithStep(y_lo_, y_hi_, step, y_ticks_);
@@ -301,8 +331,7 @@ int Axes::RequiredLeftMargin(const cv::Rect& cell, const FontSet& fonts) {
   plot_ = PlotRectFor(cell, fonts, Px(140, s), RequiredRightMargin(fonts));
   ComputeTicks();
   int widest = 0;
-  for (double value : y_ticks_.major) {
-    const std::string label = log_y_ ? FormatLogTick(value) : FormatLinearTick(value, y_ticks_.step);
+  for (const std::string& label : YTickLabels()) {
     widest = std::max(widest, TextSize(label, fonts.tick).width);
   }
   int left = Px(14, s) + widest + Px(10, s) + Px(10, s);
@@ -316,17 +345,18 @@ void Axes::Layout(const cv::Rect& cell, const FontSet& fonts, int min_left_px,
   const int right = std::max(min_right_px, RequiredRightMargin(fonts));
   ComputeLimits();
   plot_ = PlotRectFor(cell, fonts, left, right);
-  if (equal_aspect_ && !log_y_) {
+  if (data_aspect_ > 0.0 && std::isfinite(data_aspect_) && !log_y_) {
+    // One y unit a times as long as one x unit: y units per pixel = x units per pixel / a.
     const double x_per_px = (x_hi_ - x_lo_) / plot_.width;
     const double y_per_px = (y_hi_ - y_lo_) / plot_.height;
-    if (x_per_px > y_per_px) {
+    if (x_per_px / data_aspect_ > y_per_px) {
       const double mid = 0.5 * (y_lo_ + y_hi_);
-      y_lo_ = mid - 0.5 * x_per_px * plot_.height;
-      y_hi_ = mid + 0.5 * x_per_px * plot_.height;
+      y_lo_ = mid - 0.5 * x_per_px / data_aspect_ * plot_.height;
+      y_hi_ = mid + 0.5 * x_per_px / data_aspect_ * plot_.height;
     } else {
       const double mid = 0.5 * (x_lo_ + x_hi_);
-      x_lo_ = mid - 0.5 * y_per_px * plot_.width;
-      x_hi_ = mid + 0.5 * y_per_px * plot_.width;
+      x_lo_ = mid - 0.5 * y_per_px * data_aspect_ * plot_.width;
+      x_hi_ = mid + 0.5 * y_per_px * data_aspect_ * plot_.width;
     }
   }
   ComputeTicks();
@@ -350,7 +380,16 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
   const cv::Point2d origin(plot_.x, plot_.y);
   cv::Mat roi = (*image)(plot_);
 
-  // Grid.
+  // Spans, then the grid.
+  for (const XSpan& span : x_spans_) {
+    const double a = std::clamp(DataToPixel(span.lo, y_hi_).x - plot_.x, -1.0, plot_.width + 1.0);
+    const double b = std::clamp(DataToPixel(span.hi, y_hi_).x - plot_.x, -1.0, plot_.width + 1.0);
+    if (!std::isfinite(a) || !std::isfinite(b) || b - a < 0.5) continue;
+    const cv::Rect band = cv::Rect(cv::Point(static_cast<int>(std::lround(a)), 0),
+                                   cv::Point(static_cast<int>(std::lround(b)), roi.rows)) &
+                          cv::Rect(0, 0, roi.cols, roi.rows);
+    if (!band.empty()) cv::rectangle(roi, band, span.color, cv::FILLED);
+  }
   for (double value : y_ticks_.minor) {
     const double py = DataToPixel(x_lo_, value).y - plot_.y;
     DrawSegment(&roi, {0, py}, {static_cast<double>(plot_.width), py}, kMinorGrid, grid_w);
@@ -412,6 +451,22 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
     }
   }
 
+  for (const TextItem& text : texts_) {
+    const cv::Point2d at = DataToPixel(text.x, text.y);
+    if (!plot_.contains(cv::Point(static_cast<int>(at.x), static_cast<int>(at.y)))) continue;
+    // On a white box, so that the lines under it do not cross the letters.
+    const cv::Size size = TextSize(text.text, fonts.annotation);
+    const int pad = Px(3, s);
+    cv::rectangle(*image,
+                  cv::Rect(static_cast<int>(at.x) + Px(8, s) - pad,
+                           static_cast<int>(at.y) - size.height / 2 - pad, size.width + 2 * pad,
+                           size.height + 2 * pad) & plot_,
+                  kWhite, cv::FILLED);
+    const cv::Rect box = DrawText(image, text.text, {at.x + Px(8, s), at.y}, fonts.annotation,
+                                  text.color, HAlign::kLeft, VAlign::kCenter);
+    occupied.push_back({box.x + box.width / 2.0, box.y + box.height / 2.0});
+  }
+
   // Bar value labels (may rise above the bars into the plot's headroom).
   for (const BarItem& bar : bars_) {
     if (bar.value_label.empty()) continue;
@@ -430,16 +485,14 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
   const int spine = std::max(1, static_cast<int>(std::lround(1.6 * s)));
   cv::rectangle(*image, plot_, kSpineGrey, spine, cv::LINE_AA);
   const double bottom = plot_.y + plot_.height;
+  const std::vector<std::string> x_labels = XTickLabels();
   for (size_t i = 0; i < x_ticks_.major.size(); ++i) {
     const double value = x_ticks_.major[i];
     const double px = DataToPixel(value, y_hi_).x;
     if (px < plot_.x - 1 || px > plot_.x + plot_.width + 1) continue;
     DrawSegment(image, {px, bottom}, {px, bottom + tick_len}, kSpineGrey, spine);
     if (!x_tick_labels_visible_) continue;
-    const std::string label = x_category_positions_.empty()
-                                  ? FormatLinearTick(value, x_ticks_.step)
-                                  : x_category_labels_[i];
-    DrawText(image, label, {px, bottom + tick_len + gap}, fonts.tick, kTextColor, HAlign::kCenter,
+    DrawText(image, x_labels[i], {px, bottom + tick_len + gap}, fonts.tick, kTextColor, HAlign::kCenter,
              VAlign::kTop);
   }
   for (double value : y_ticks_.minor) {
@@ -448,12 +501,12 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
                 kSpineGrey, std::max(1.0, 0.6 * spine));
   }
   int widest = 0;
-  for (double value : y_ticks_.major) {
-    const double py = DataToPixel(x_lo_, value).y;
+  const std::vector<std::string> y_labels = YTickLabels();
+  for (size_t i = 0; i < y_ticks_.major.size(); ++i) {
+    const double py = DataToPixel(x_lo_, y_ticks_.major[i]).y;
     DrawSegment(image, {static_cast<double>(plot_.x - tick_len), py},
                 {static_cast<double>(plot_.x), py}, kSpineGrey, spine);
-    const std::string label = log_y_ ? FormatLogTick(value) : FormatLinearTick(value, y_ticks_.step);
-    const cv::Rect box = DrawText(image, label, {plot_.x - tick_len - gap * 0.8, py}, fonts.tick,
+    const cv::Rect box = DrawText(image, y_labels[i], {plot_.x - tick_len - gap * 0.8, py}, fonts.tick,
                                   kTextColor, HAlign::kRight, VAlign::kCenter);
     widest = std::max(widest, box.width);
   }

@@ -8,8 +8,12 @@
 //                    log10   p = p0 + (log10 v - log10 lo) / (log10 hi - log10 lo) * length
 // with y growing upwards on screen. Values that are NaN, infinite, or <= 0 on a log axis
 // are skipped (lines break there). Empty or degenerate data still give valid limits
-// (ticks.h SafeRange). With equal aspect, the range of the axis with fewer pixels per
-// unit is kept and the other widened, so one metre is as long in x as in y.
+// (ticks.h SafeRange). With a data aspect a (equal aspect: a = 1), the range of the axis
+// with fewer pixels per unit is kept and the other widened until one y unit is a times as
+// long on screen as one x unit: a = 1 / cos(latitude) on a longitude / latitude map draws
+// a degree of longitude cos(latitude) as long as one of latitude (equirectangular, shapes
+// true near that latitude). Tick labels are numbers or, per axis, UTC clock times and
+// degrees (tick_formats.h).
 //
 // Use: add data, then Figure::Render() lays out every Axes (Layout) and draws it (Draw);
 // after Render, Axes::DataToPixel gives the pixel of a data point (used by the tests).
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "plots/canvas.h"
+#include "plots/tick_formats.h"
 #include "plots/ticks.h"
 
 namespace adsbtrack {
@@ -61,7 +66,12 @@ class Axes {
   void SetXLimits(double lo, double hi);
   void SetYLimits(double lo, double hi);
   void SetLogY(bool log_y) { log_y_ = log_y; }
-  void SetEqualAspect(bool equal) { equal_aspect_ = equal; }
+  void SetEqualAspect(bool equal) { data_aspect_ = equal ? 1.0 : 0.0; }
+  // Pixels of one y unit per pixel of one x unit (> 0; 0 lets both ranges follow the data).
+  void SetDataAspect(double y_px_per_x_px) { data_aspect_ = y_px_per_x_px; }
+  // How the tick labels read (tick_formats.h); a clock x axis also gets clock ticks.
+  void SetXTickFormat(TickFormat format) { x_format_ = format; }
+  void SetYTickFormat(TickFormat format) { y_format_ = format; }
   // Fraction of the data range added on each side when limits are automatic.
   void SetMargins(double x_fraction, double y_fraction);
   // Makes automatic y limits include zero (bar charts).
@@ -81,6 +91,11 @@ class Axes {
   void Bar(double x_center, double width, double height, const cv::Scalar& color,
            const std::string& value_label);
   void AddLegendEntry(LegendEntry entry) { extra_legend_.push_back(std::move(entry)); }
+  // A band over x in [x_lo, x_hi] and the whole height, under the grid and the data.
+  void AddXSpan(double x_lo, double x_hi, const cv::Scalar& color);
+  // `text` with its left end at data point (x, y), in the annotation font; the point
+  // counts for the automatic limits.
+  void AddText(double x, double y, std::string text, const cv::Scalar& color);
 
   // Lays out inside `cell` (pixels): computes limits, ticks and the plot rectangle. The
   // left margin is at least `min_left_px` so that stacked panels align.
@@ -101,6 +116,9 @@ class Axes {
   double y_hi() const { return y_hi_; }
   const Ticks& x_ticks() const { return x_ticks_; }
   const Ticks& y_ticks() const { return y_ticks_; }
+  // The labels drawn at x_ticks().major and y_ticks().major.
+  std::vector<std::string> XTickLabels() const;
+  std::vector<std::string> YTickLabels() const;
 
  private:
   struct Line {
@@ -113,6 +131,15 @@ class Axes {
     cv::Scalar color;
     std::string value_label;
   };
+  struct XSpan {
+    double lo, hi;
+    cv::Scalar color;
+  };
+  struct TextItem {
+    double x, y;
+    std::string text;
+    cv::Scalar color;
+  };
 
   void ComputeLimits();
   void ComputeTicks();
@@ -124,7 +151,8 @@ class Axes {
   bool x_fixed_ = false, y_fixed_ = false;
   double x_fixed_lo_ = 0, x_fixed_hi_ = 1, y_fixed_lo_ = 0, y_fixed_hi_ = 1;
   bool log_y_ = false;
-  bool equal_aspect_ = false;
+  double data_aspect_ = 0.0;
+  TickFormat x_format_ = TickFormat::kNumber, y_format_ = TickFormat::kNumber;
   bool y_includes_zero_ = false;
   bool x_tick_labels_visible_ = true;
   double x_margin_ = 0.03, y_margin_ = 0.05;
@@ -133,6 +161,8 @@ class Axes {
   std::vector<std::string> x_category_labels_;
   std::vector<Line> lines_;
   std::vector<BarItem> bars_;
+  std::vector<XSpan> x_spans_;
+  std::vector<TextItem> texts_;
   std::vector<LegendEntry> extra_legend_;
 
   // Layout results.
