@@ -5,11 +5,13 @@ add_library(adsbtrack_plots STATIC
   canvas.cc
   estimate_figures.cc
   figures.cc
+  map_frame.cc
   results_figures.cc
   study_figures.cc
   ticks.cc
   tick_formats.cc
   trajectory_3d.cc
+  units.cc
 )
 target_include_directories(adsbtrack_plots SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(adsbtrack_plots

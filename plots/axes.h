@@ -116,6 +116,8 @@ class Axes {
   double y_hi() const { return y_hi_; }
   const Ticks& x_ticks() const { return x_ticks_; }
   const Ticks& y_ticks() const { return y_ticks_; }
+  const std::string& x_label() const { return x_label_; }
+  const std::string& y_label() const { return y_label_; }
   // The labels drawn at x_ticks().major and y_ticks().major.
   std::vector<std::string> XTickLabels() const;
   std::vector<std::string> YTickLabels() const;
