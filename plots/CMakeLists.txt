@@ -4,6 +4,7 @@ add_library(adsbtrack_plots STATIC
   axes.cc
   canvas.cc
   estimate_figures.cc
+  estimate_rows.cc
   figures.cc
   map_frame.cc
   results_figures.cc

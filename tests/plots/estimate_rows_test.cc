@@ -1,0 +1,94 @@
+#include "plots/estimate_rows.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/util/errors.h"
+#include "tests/support/temp_dir_test.h"
+
+namespace adsbtrack {
+namespace plots {
+namespace {
+
+class EstimateRows : public testing::TempDirTest {
+ protected:
+  // Three aircraft in five segments, their rows interleaved, columns in an order no writer
+  // uses: bbbbbb has 2 + 3 rows in segments 0 and 1 (written 1 first), aaaaaa 2 rows in
+  // one segment, cccccc 1 + 1 + 2 rows in three.
+  std::string ThreeAircraftInFiveSegments() const {
+    return Write("est.csv",
+                 "segment,z_m,callsign,y_m,x_m,t_s,icao24\n"
+                 "0,100,AAA1,0,0,10,aaaaaa\n"
+                 "1,100,BBB2,0,0,50,bbbbbb\n"
+                 "0,100,,0,0,1,cccccc\n"
+                 "1,100,BBB2,0,0,51,bbbbbb\n"
+                 "1,100,BBB2,0,0,52,bbbbbb\n"
+                 "0,100,BBB1,0,0,20,bbbbbb\n"
+                 "0,100,BBB1,0,0,21,bbbbbb\n"
+                 "1,100,CCC,0,0,5,cccccc\n"
+                 "0,100,AAA1,0,0,11,aaaaaa\n"
+                 "2,100,CCC,0,0,9,cccccc\n"
+                 "2,100,CCC,0,0,10,cccccc\n");
+  }
+};
+
+TEST_F(EstimateRows, GroupsEverySegmentOfAnAircraftLongestFirst) {
+  const std::string path = ThreeAircraftInFiveSegments();
+  AircraftChoice choice = ChooseAircraft(path, "", 20);
+  ASSERT_EQ(choice.drawn.size(), 3u);
+  EXPECT_TRUE(choice.left_out.empty());
+  EXPECT_EQ(choice.drawn[0].icao24, "bbbbbb");
+  EXPECT_EQ(choice.drawn[1].icao24, "cccccc");  // 4 rows
+  EXPECT_EQ(choice.drawn[2].icao24, "aaaaaa");  // 2 rows
+  ReadAircraftRows(path, "", &choice.drawn);
+  const AircraftRows& b = choice.drawn[0];
+  ASSERT_EQ(b.rows(), 5u);
+  // Ordered by segment, file order inside one: segment 0 (t 20, 21), then 1 (50, 51, 52).
+  EXPECT_EQ(b.Column("t_s"), (std::vector<double>{20, 21, 50, 51, 52}));
+  EXPECT_EQ(b.lines, (std::vector<int>{7, 8, 3, 5, 6}));
+  EXPECT_EQ(b.SegmentRanges(), (std::vector<std::pair<size_t, size_t>>{{0, 2}, {2, 5}}));
+  EXPECT_EQ(b.callsigns, (std::vector<std::string>{"BBB2", "BBB1"}));
+  EXPECT_EQ(choice.drawn[1].SegmentRanges().size(), 3u);
+  EXPECT_EQ(choice.drawn[1].callsigns, (std::vector<std::string>{"CCC"}));
+  EXPECT_EQ(choice.drawn[2].SegmentRanges().size(), 1u);
+}
+
+TEST_F(EstimateRows, TheCapKeepsTheAircraftWithTheMostRowsAndReportsTheOthers) {
+  const std::string path = ThreeAircraftInFiveSegments();
+  const AircraftChoice choice = ChooseAircraft(path, "", 1);
+  ASSERT_EQ(choice.drawn.size(), 1u);
+  EXPECT_EQ(choice.drawn[0].icao24, "bbbbbb");  // not aaaaaa, the lowest code and first row
+  ASSERT_EQ(choice.left_out.size(), 2u);
+  EXPECT_EQ(choice.left_out[0].icao24, "cccccc");
+  EXPECT_EQ(choice.left_out[0].rows, 4u);
+  EXPECT_EQ(choice.left_out[1].icao24, "aaaaaa");
+  EXPECT_EQ(choice.left_out[1].rows, 2u);
+}
+
+TEST_F(EstimateRows, ASelectionOfOneSegmentReadsOnlyItsRows) {
+  const std::string path = ThreeAircraftInFiveSegments();
+  AircraftChoice choice = ChooseAircraft(path, "cccccc:2", 20);
+  ASSERT_EQ(choice.drawn.size(), 1u);
+  ReadAircraftRows(path, "cccccc:2", &choice.drawn);
+  EXPECT_EQ(choice.drawn[0].Column("t_s"), (std::vector<double>{9, 10}));
+  EXPECT_EQ(AircraftFilePrefix("cccccc", "cccccc:2"), "cccccc-2");
+  EXPECT_EQ(AircraftFilePrefix("cccccc", "cccccc"), "cccccc");
+  EXPECT_EQ(AircraftFilePrefix("", ""), "track");
+  EXPECT_EQ(AircraftFilePrefix("a.b", ""), "a~2Eb");
+  EXPECT_THROW(ChooseAircraft(path, "dddddd", 20), InputError);
+}
+
+TEST_F(EstimateRows, AFileWithoutIcao24OrSegmentIsOneAircraftInOneSegment) {
+  const std::string path = Write("plain.csv", "t_s,x_m,y_m,z_m\n0,0,0,0\n1,1,1,1\n");
+  AircraftChoice choice = ChooseAircraft(path, "", 20);
+  ASSERT_EQ(choice.drawn.size(), 1u);
+  ReadAircraftRows(path, "", &choice.drawn);
+  EXPECT_EQ(choice.drawn[0].icao24, "");
+  EXPECT_EQ(choice.drawn[0].SegmentRanges().size(), 1u);
+  EXPECT_TRUE(choice.drawn[0].callsigns.empty());
+}
+
+}  // namespace
+}  // namespace plots
+}  // namespace adsbtrack
