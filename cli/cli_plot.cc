@@ -1,8 +1,9 @@
 // adsbtrack plot --results=DIR/results.json --out=DIR
 // adsbtrack plot --estimates=EST.csv [--input=RAW] [--track=ICAO24[:SEGMENT]]
-//                [--max_tracks=20] --out=DIR
+//                [--max_tracks=20] [--units=si|aviation] [--map=lonlat|enu] --out=DIR
 // Redraws the benchmark figures from saved results (plots/results_figures.h), or draws the
-// figures of any filtered recording per track (plots/estimate_figures.h); off-screen, PNG.
+// figures of any filtered recording per aircraft, an overview map and index.html
+// (plots/estimate_figures.h); off-screen, PNG.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -24,15 +25,31 @@ DEFINE_string(track, "",
               "with --estimates: only this track, ICAO24 or ICAO24:SEGMENT (a file without "
               "icao24: track:SEGMENT)");
 DEFINE_int32(max_tracks, 20,
-             "with --estimates: at most this many tracks, the first in file order (1-50)");
+             "with --estimates: at most this many aircraft, those with the most rows "
+             "(messages) (1-50)");
+DEFINE_string(units, "si",
+              "with --estimates: si (m, m/s) or aviation (altitude ft, speed kt, vertical "
+              "rate ft/min, map distances NM)");
+DEFINE_string(map, "lonlat",
+              "with --estimates: the map axes, lonlat (degrees, equirectangular) or enu (km "
+              "east and north of a named origin); input without lon_deg/lat_deg: the grid");
 // --out is defined in cli_simulate.cc (one definition per program).
 DECLARE_string(out);
 
 namespace adsbtrack {
 namespace {
 
+// The left-out aircraft the warning names (index.html lists them all).
+constexpr size_t kNamedLeftOut = 10;
+
 int PlotEstimates() {
   RequireFlagInRange("max_tracks", FLAGS_max_tracks, 1, 50);
+  if (FLAGS_units != "si" && FLAGS_units != "aviation") {
+    throw UsageError("--units must be si or aviation, not '" + FLAGS_units + "'");
+  }
+  if (FLAGS_map != "lonlat" && FLAGS_map != "enu") {
+    throw UsageError("--map must be lonlat or enu, not '" + FLAGS_map + "'");
+  }
   ValidateGridAndGapFlags();
   GridPerTrackFromFlag();  // validates --origin
   for (const std::string& path : {FLAGS_estimates, FLAGS_input}) {
@@ -51,13 +68,21 @@ int PlotEstimates() {
   request.Set("gap_s", Json(FLAGS_gap_s));
   request.Set("track", Json(FLAGS_track));
   request.Set("max_tracks", Json(FLAGS_max_tracks));
+  request.Set("units", Json(FLAGS_units));
+  request.Set("map", Json(FLAGS_map));
   request.Set("out", Json(FLAGS_out));
-  size_t skipped = 0;
-  const std::vector<std::string> written = WriteEstimateFiguresWithPlugin(request, &skipped);
+  std::vector<std::string> left_out;
+  const std::vector<std::string> written = WriteEstimateFiguresWithPlugin(request, &left_out);
   for (const std::string& path : written) LOG(INFO) << "plot: wrote " << path;
-  if (skipped > 0) {
-    LOG(WARNING) << "plot: " << skipped << " more track(s) not drawn (--max_tracks="
-                 << FLAGS_max_tracks << "; choose one with --track=ICAO24[:SEGMENT])";
+  if (!left_out.empty()) {
+    std::string names;
+    for (size_t i = 0; i < left_out.size() && i < kNamedLeftOut; ++i) {
+      names += (i == 0 ? "" : ", ") + left_out[i];
+    }
+    if (left_out.size() > kNamedLeftOut) names += ", ...";
+    LOG(WARNING) << "plot: " << left_out.size() << " more aircraft not drawn (--max_tracks="
+                 << FLAGS_max_tracks << " keeps those with the most rows; index.html lists "
+                 << "them; choose one with --track=ICAO24[:SEGMENT]): " << names;
   }
   return 0;
 }

@@ -137,11 +137,13 @@ const std::vector<Command>& AllCommands() {
        &RunGateCommand},
       {"plot",
        "plot --results=DIR/results.json --out=DIR | plot --estimates=EST.csv [--input=RAW] "
-       "[--track=ICAO24[:SEGMENT]] [--max_tracks=20] --out=DIR",
-       "the figures again from saved results, or per track of an estimate CSV (top view, "
-       "altitude, NIS, mode probabilities, innovations); off-screen, PNG",
+       "[--track=ICAO24[:SEGMENT]] [--max_tracks=20] [--units=si|aviation] "
+       "[--map=lonlat|enu] --out=DIR",
+       "the figures again from saved results, or per aircraft of an estimate CSV (map, "
+       "altitude, speed, NIS, mode probabilities, innovations), an overview map and "
+       "index.html; off-screen, PNG",
        {"results", "out", "estimates", "input", "format", "origin", "central_meridian_deg",
-        "gap_s", "track", "max_tracks"},
+        "gap_s", "track", "max_tracks", "units", "map"},
        &RunPlotCommand,
        {{"input", "with --estimates: the raw messages they were made from (any format filter "
                   "reads), drawn as dots"},

@@ -4,7 +4,10 @@ add_library(adsbtrack_plots STATIC
   axes.cc
   canvas.cc
   estimate_figures.cc
+  estimate_index.cc
+  estimate_maps.cc
   estimate_rows.cc
+  estimate_time_figures.cc
   figures.cc
   map_frame.cc
   results_figures.cc

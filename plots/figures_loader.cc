@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 #include "core/util/errors.h"
 #include "core/isa/isa.h"
@@ -80,15 +81,19 @@ std::vector<std::string> WriteAllFiguresFromTextWithPlugin(const std::string& te
   return written;
 }
 
-std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request, size_t* skipped) {
-  const auto write = reinterpret_cast<AdsbtrackWriteEstimateFiguresV1>(
+std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request,
+                                                        std::vector<std::string>* left_out) {
+  const auto write = reinterpret_cast<AdsbtrackWriteEstimateFiguresV2>(
       LoadPluginSymbol(kAdsbtrackEstimateFiguresSymbol));
   std::vector<std::string> written;
   char error[4096] = {0};
   const std::string text = request.Dump(0);
-  const int status = write(text.c_str(), &CollectPath, &written, skipped, error, sizeof(error));
+  std::vector<std::string> not_drawn;
+  const int status = write(text.c_str(), &CollectPath, &written, &CollectPath, &not_drawn, error,
+                           sizeof(error));
   if (status == 2) throw InputError(InputError::Formatted{}, error);
   if (status != 0) throw std::runtime_error(error);
+  if (left_out != nullptr) *left_out = std::move(not_drawn);
   return written;
 }
 

@@ -27,7 +27,9 @@ std::vector<std::string> WriteAllFiguresWithPlugin(const Json& results,
                                                    const std::string& results_name);
 
 // plots/estimate_figures.h through the plugin; `request` as figures_plugin.h's
-// adsbtrack_write_estimate_figures_v1 reads it. Errors as above.
-std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request, size_t* skipped);
+// adsbtrack_write_estimate_figures_v2 reads it; *left_out receives "ICAO24 (N rows)" per
+// aircraft max_tracks left out. Errors as above.
+std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request,
+                                                        std::vector<std::string>* left_out);
 
 }  // namespace adsbtrack

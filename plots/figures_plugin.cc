@@ -61,25 +61,64 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_write_all_figure
       written, context, error, error_size);
 }
 
+namespace {
+
+// The request of adsbtrack_write_estimate_figures_v1 and _v2 (figures_plugin.h).
+adsbtrack::plots::EstimateFigureRequest ParseEstimateRequest(const char* request_json) {
+  const adsbtrack::Json json = adsbtrack::Json::Parse(request_json, "plot request");
+  adsbtrack::plots::EstimateFigureRequest request;
+  request.estimates_path = json.Find("estimates")->string();
+  request.input_path = json.Find("input")->string();
+  request.input_format = json.Find("format")->string();
+  request.load.grid_per_track = json.Find("origin")->string() == "track";
+  if (const adsbtrack::Json* meridian = json.Find("central_meridian_deg")) {
+    request.load.grid.central_meridian_deg = meridian->number();
+  }
+  request.load.gap_s = json.Find("gap_s")->number();
+  request.track = json.Find("track")->string();
+  request.max_tracks = static_cast<int>(json.Find("max_tracks")->number());
+  if (const adsbtrack::Json* units = json.Find("units")) {
+    request.units = adsbtrack::plots::ParseUnitSystem(units->string());
+  }
+  if (const adsbtrack::Json* map = json.Find("map")) {
+    request.map = adsbtrack::plots::ParseMapKind(map->string());
+  }
+  request.out_dir = json.Find("out")->string();
+  return request;
+}
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) int adsbtrack_write_estimate_figures_v2(
+    const char* request_json, AdsbtrackFigureWritten written, void* context,
+    AdsbtrackFigureWritten left_out, void* left_out_context, char* error, size_t error_size) {
+  return Guarded(
+      [&] {
+        std::vector<adsbtrack::plots::LeftOutAircraft> not_drawn;
+        std::vector<std::string> paths =
+            adsbtrack::plots::WriteEstimateFigures(ParseEstimateRequest(request_json), &not_drawn);
+        if (left_out != nullptr) {
+          for (const adsbtrack::plots::LeftOutAircraft& aircraft : not_drawn) {
+            const std::string line = (aircraft.icao24.empty() ? "track" : aircraft.icao24) + " (" +
+                                     std::to_string(aircraft.rows) + " rows)";
+            left_out(line.c_str(), left_out_context);
+          }
+        }
+        return paths;
+      },
+      written, context, error, error_size);
+}
+
 extern "C" __attribute__((visibility("default"))) int adsbtrack_write_estimate_figures_v1(
     const char* request_json, AdsbtrackFigureWritten written, void* context, size_t* skipped,
     char* error, size_t error_size) {
   return Guarded(
       [&] {
-        const adsbtrack::Json json = adsbtrack::Json::Parse(request_json, "plot request");
-        adsbtrack::plots::EstimateFigureRequest request;
-        request.estimates_path = json.Find("estimates")->string();
-        request.input_path = json.Find("input")->string();
-        request.input_format = json.Find("format")->string();
-        request.load.grid_per_track = json.Find("origin")->string() == "track";
-        if (const adsbtrack::Json* meridian = json.Find("central_meridian_deg")) {
-          request.load.grid.central_meridian_deg = meridian->number();
-        }
-        request.load.gap_s = json.Find("gap_s")->number();
-        request.track = json.Find("track")->string();
-        request.max_tracks = static_cast<int>(json.Find("max_tracks")->number());
-        request.out_dir = json.Find("out")->string();
-        return adsbtrack::plots::WriteEstimateFigures(request, skipped);
+        std::vector<adsbtrack::plots::LeftOutAircraft> not_drawn;
+        std::vector<std::string> paths =
+            adsbtrack::plots::WriteEstimateFigures(ParseEstimateRequest(request_json), &not_drawn);
+        if (skipped != nullptr) *skipped = not_drawn.size();
+        return paths;
       },
       written, context, error, error_size);
 }

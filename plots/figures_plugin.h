@@ -29,11 +29,25 @@ typedef int (*AdsbtrackWriteAllFiguresV1)(const char* results_json, const char* 
 // The figures of a filtered recording (plots/estimate_figures.h). `request_json` is an
 // object: "estimates" (path), "input" (path or ""), "format", "origin" ("file" | "track"),
 // "central_meridian_deg" (number, absent for the default), "gap_s", "track" (selection),
-// "max_tracks", "out" (directory). `skipped` receives the tracks max_tracks left out.
+// "max_tracks", "out" (directory). `skipped` receives the number of aircraft max_tracks
+// left out.
 // Returns and reports as AdsbtrackWriteAllFiguresV1; either every figure is written or none.
 typedef int (*AdsbtrackWriteEstimateFiguresV1)(const char* request_json,
                                                AdsbtrackFigureWritten written, void* context,
                                                size_t* skipped, char* error, size_t error_size);
+
+// As AdsbtrackWriteEstimateFiguresV1, and the request may also hold "units" ("si" |
+// "aviation") and "map" ("lonlat" | "enu"); `left_out` (when not null) is called once per
+// aircraft max_tracks left out, longest first, with "ICAO24 (N rows)".
+typedef int (*AdsbtrackWriteEstimateFiguresV2)(const char* request_json,
+                                               AdsbtrackFigureWritten written, void* context,
+                                               AdsbtrackFigureWritten left_out,
+                                               void* left_out_context, char* error,
+                                               size_t error_size);
+
+int adsbtrack_write_estimate_figures_v2(const char* request_json, AdsbtrackFigureWritten written,
+                                        void* context, AdsbtrackFigureWritten left_out,
+                                        void* left_out_context, char* error, size_t error_size);
 
 int adsbtrack_write_estimate_figures_v1(const char* request_json, AdsbtrackFigureWritten written,
                                         void* context, size_t* skipped, char* error,
@@ -47,5 +61,5 @@ int adsbtrack_write_all_figures_v1(const char* results_json, const char* results
 
 inline constexpr const char* kAdsbtrackFiguresSymbol = "adsbtrack_write_all_figures_v1";
 inline constexpr const char* kAdsbtrackEstimateFiguresSymbol =
-    "adsbtrack_write_estimate_figures_v1";
+    "adsbtrack_write_estimate_figures_v2";
 inline constexpr const char* kAdsbtrackFiguresLibrary = "libadsbtrack_figures.so";

@@ -2,6 +2,8 @@
 adsbtrack_add_test(plots_test
   SOURCES
     plots/axes_test.cc
+    plots/estimate_figures_test.cc
+    plots/estimate_index_test.cc
     plots/estimate_rows_test.cc
     plots/figures_test.cc
     plots/map_frame_test.cc

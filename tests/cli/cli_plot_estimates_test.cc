@@ -1,6 +1,7 @@
 // `adsbtrack plot --estimates=EST.csv [--input=RAW] --out=DIR` end to end: `filter` on the
 // committed samples (a three-aircraft SBS-1 feed, one OpenSky aircraft), then the figures
-// of every track, with and without the raw input, and the refusals of bad input.
+// of every aircraft, the overview and index.html, with and without the raw input, and the
+// refusals of bad input.
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -24,8 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The figures of an aircraft; _speed.png when the CSV has the velocity columns.
 const char* const kFigureSuffixes[] = {"_top.png", "_altitude.png", "_nis.png",
                                        "_mode_probabilities.png", "_innovations.png"};
+const char* const kSpeedSuffix = "_speed.png";
 
 std::string SbsSample() {
   return std::string(ADSBTRACK_SOURCE_DIR) + "/tests/core/io/data/sbs_sample.txt";
@@ -67,8 +71,8 @@ class PlotEstimates : public testing::TempDirTest {
     return names;
   }
 
-  // The icao24-segment pairs of an estimate CSV, read by column name.
-  std::set<std::string> Tracks(const std::string& csv) const {
+  // The rows per icao24 of an estimate CSV, read by column name.
+  std::map<std::string, size_t> RowsPerAircraft(const std::string& csv) const {
     std::ifstream in(csv);
     std::string line;
     std::getline(in, line);
@@ -78,23 +82,39 @@ class PlotEstimates : public testing::TempDirTest {
     const auto at = [&](const std::string& name) {
       return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
     };
-    const size_t icao = at("icao24"), segment = at("segment");
-    std::set<std::string> tracks;
+    const size_t icao = at("icao24");
+    std::map<std::string, size_t> rows;
     while (std::getline(in, line)) {
       std::vector<std::string> fields;
       std::stringstream row(line);
       for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-      tracks.insert(fields[icao] + "-" + fields[segment]);
+      ++rows[fields[icao]];
     }
-    return tracks;
+    return rows;
   }
 
-  std::set<std::string> ExpectedFiles(const std::set<std::string>& tracks) const {
+  std::set<std::string> Aircraft(const std::string& csv) const {
     std::set<std::string> names;
-    for (const std::string& track : tracks) {
-      for (const char* suffix : kFigureSuffixes) names.insert(track + suffix);
+    for (const auto& [icao24, rows] : RowsPerAircraft(csv)) names.insert(icao24);
+    return names;
+  }
+
+  // Every aircraft's figures, the overview and index.html.
+  std::set<std::string> ExpectedFiles(const std::set<std::string>& prefixes,
+                                      bool speed = true) const {
+    std::set<std::string> names = {"overview.png", "index.html"};
+    for (const std::string& prefix : prefixes) {
+      for (const char* suffix : kFigureSuffixes) names.insert(prefix + suffix);
+      if (speed) names.insert(prefix + kSpeedSuffix);
     }
     return names;
+  }
+
+  std::string Read(const std::string& path) const {
+    std::ifstream in(path);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
   }
 };
 
@@ -113,12 +133,35 @@ int DifferentPixels(const std::string& a_png, const std::string& b_png) {
   return cv::countNonZero(a != b);
 }
 
-TEST_F(PlotEstimates, WritesFiveFiguresPerTrackOfAMultiAircraftFeed) {
+TEST_F(PlotEstimates, WritesOneFigureSetPerAircraftOfAMultiAircraftFeed) {
   const std::string est = Filter(SbsSample(), "est.csv");
-  const std::set<std::string> tracks = Tracks(est);
-  ASSERT_GE(tracks.size(), 3u);
+  const std::set<std::string> aircraft = Aircraft(est);
+  ASSERT_EQ(aircraft.size(), 3u);
   ASSERT_EQ(Run("plot --estimates=" + est + " --out=" + Path("figs")), 0);
-  EXPECT_EQ(Files(Path("figs")), ExpectedFiles(tracks));
+  EXPECT_EQ(Files(Path("figs")), ExpectedFiles(aircraft));
+  const std::string index = Read(Path("figs/index.html"));
+  for (const std::string& icao24 : aircraft) {
+    EXPECT_NE(index.find("<td>" + icao24 + "</td>"), std::string::npos) << icao24;
+    EXPECT_NE(index.find("src=\"" + icao24 + "_top.png\""), std::string::npos) << icao24;
+  }
+  EXPECT_GT(InkPixels(Path("figs/overview.png")), 20000);
+}
+
+TEST_F(PlotEstimates, AviationUnitsAndEnuMapAreAcceptedAndOthersRefused) {
+  const std::string est = Filter(OpenSkySample(), "est.csv");
+  ASSERT_EQ(Run("plot --estimates=" + est + " --units=aviation --map=enu --out=" +
+                Path("aviation")), 0);
+  ASSERT_EQ(Run("plot --estimates=" + est + " --out=" + Path("si")), 0);
+  EXPECT_GT(DifferentPixels(Path("si/484506_altitude.png"), Path("aviation/484506_altitude.png")),
+            5000);
+  EXPECT_GT(DifferentPixels(Path("si/484506_top.png"), Path("aviation/484506_top.png")), 5000);
+  std::string err;
+  EXPECT_EQ(Run("plot --estimates=" + est + " --units=imperial --out=" + Path("a"), &err), 2);
+  EXPECT_NE(err.find("--units"), std::string::npos) << err;
+  EXPECT_EQ(Run("plot --estimates=" + est + " --map=utm --out=" + Path("b"), &err), 2);
+  EXPECT_NE(err.find("--map"), std::string::npos) << err;
+  EXPECT_TRUE(Files(Path("a")).empty());
+  EXPECT_TRUE(Files(Path("b")).empty());
 }
 
 TEST_F(PlotEstimates, RawInputAddsTheObservationsToTheFigures) {
@@ -126,9 +169,10 @@ TEST_F(PlotEstimates, RawInputAddsTheObservationsToTheFigures) {
   ASSERT_EQ(Run("plot --estimates=" + est + " --out=" + Path("plain")), 0);
   ASSERT_EQ(Run("plot --estimates=" + est + " --input=" + OpenSkySample() + " --out=" +
                 Path("raw")), 0);
-  const std::set<std::string> names = ExpectedFiles(Tracks(est));
+  const std::set<std::string> names = ExpectedFiles(Aircraft(est));
   ASSERT_EQ(Files(Path("raw")), names);
   for (const std::string& name : names) {
+    if (name == "index.html") continue;
     const int plain = InkPixels(Path("plain/" + name));
     const int raw = InkPixels(Path("raw/" + name));
     // Axes, ticks and a title alone are a few percent of a 1800 x 1100 canvas.
@@ -148,22 +192,35 @@ TEST_F(PlotEstimates, NisFigureCountsTheStepsInsideTheChiSquareBand) {
   const std::string est = Filter(OpenSkySample(), "est.csv");
   ASSERT_EQ(Run("plot --estimates=" + est + " --track=484506:0 --out=" + Path("figs")), 0);
   EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"484506-0"}));
+  EXPECT_GT(InkPixels(Path("figs/484506-0_nis.png")), 20000);
 }
 
 TEST_F(PlotEstimates, SmoothedAndTruthEstimatesAreDrawn) {
   const std::string flight = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10/flight10.csv";
   const std::string est = Filter(flight, "est.csv", "--smooth");
   ASSERT_EQ(Run("plot --estimates=" + est + " --input=" + flight + " --out=" + Path("figs")), 0);
-  EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"track-0"}));
-  EXPECT_GT(InkPixels(Path("figs/track-0_top.png")), 20000);
+  EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"track"}));
+  EXPECT_GT(InkPixels(Path("figs/track_top.png")), 20000);
 }
 
-TEST_F(PlotEstimates, MaxTracksCapsTheFiguresAndSaysSo) {
+TEST_F(PlotEstimates, MaxTracksKeepsTheAircraftWithTheMostRowsAndNamesTheOthers) {
   const std::string est = Filter(SbsSample(), "est.csv");
+  const std::map<std::string, size_t> rows = RowsPerAircraft(est);
+  ASSERT_EQ(rows.size(), 3u);
+  std::vector<std::pair<size_t, std::string>> by_rows;
+  for (const auto& [icao24, count] : rows) by_rows.emplace_back(count, icao24);
+  std::sort(by_rows.rbegin(), by_rows.rend());
+  ASSERT_GT(by_rows[0].first, by_rows[1].first) << "the sample needs one longest aircraft";
   std::string err;
   ASSERT_EQ(Run("plot --estimates=" + est + " --max_tracks=1 --out=" + Path("figs"), &err), 0);
-  EXPECT_EQ(Files(Path("figs")).size(), 5u);
-  EXPECT_NE(err.find("not drawn"), std::string::npos) << err;
+  EXPECT_EQ(Files(Path("figs")), ExpectedFiles({by_rows[0].second}));
+  EXPECT_NE(err.find("2 more aircraft not drawn"), std::string::npos) << err;
+  const std::string index = Read(Path("figs/index.html"));
+  for (size_t i = 1; i < 3; ++i) {
+    const std::string named = by_rows[i].second + " (" + std::to_string(by_rows[i].first) + " rows)";
+    EXPECT_NE(err.find(named), std::string::npos) << err;
+    EXPECT_NE(index.find("<td>" + by_rows[i].second + "</td>"), std::string::npos);
+  }
 }
 
 // Only the drawn tracks are read: the rows of the others are counted by their icao24 and
@@ -180,8 +237,8 @@ TEST_F(PlotEstimates, ReadsOnlyTheTracksItDraws) {
   std::string err;
   ASSERT_EQ(Run("plot --estimates=" + est + " --max_tracks=1 --out=" + Path("figs"), &err), 0)
       << err;
-  EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"aaaaaa-0"}));
-  EXPECT_NE(err.find("10001 more track(s) not drawn"), std::string::npos) << err;
+  EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"aaaaaa"}, false));
+  EXPECT_NE(err.find("10001 more aircraft not drawn"), std::string::npos) << err;
   // Drawn, the bad field is an error naming it.
   EXPECT_EQ(Run("plot --estimates=" + est + " --track=bbbbbb --out=" + Path("b"), &err), 2);
   EXPECT_NE(err.find("est.csv:5: x_m"), std::string::npos) << err;
@@ -245,7 +302,7 @@ TEST_F(PlotEstimates, HugeAndNonFiniteValuesDoNotHangTheFigures) {
                                 "1,0,0,0,,,,-1e300\n"
                                 "2,1,1,1,0,1,0,0\n");
   ASSERT_EQ(Run("plot --estimates=" + est + " --out=" + Path("figs")), 0);
-  EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"track-0"}));
+  EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"track"}, false));
 }
 
 }  // namespace

@@ -348,7 +348,7 @@ TEST_F(Robustness, ValidationGapsOutOfRangeFlagsAndDocumentsAreRefused) {
 // legal name stays legal with its temporary.
 TEST_F(Robustness, NamesOfOutputsAreUniquePerInputAndLegalWithTheirTemporaries) {
   std::string err;
-  // Tracks whose icao24 differ in punctuation only: the figures of each.
+  // Aircraft whose icao24 differ in punctuation only: the figures of each, and the overview.
   Write("names.csv",
         "icao24,t_s,x_m,y_m,z_m,segment\na.b,0,0,0,0,0\na.b,1,1,1,1,0\na-b,0,0,0,0,0\n"
         "a-b,1,1,1,1,0\n");
@@ -358,9 +358,9 @@ TEST_F(Robustness, NamesOfOutputsAreUniquePerInputAndLegalWithTheirTemporaries) 
   for (const auto& entry : fs::directory_iterator(dir_ / "figures")) {
     pngs += entry.path().extension() == ".png";
   }
-  EXPECT_EQ(pngs, 10u);
-  EXPECT_TRUE(fs::exists(dir_ / "figures" / "a~2Eb-0_top.png"));
-  EXPECT_TRUE(fs::exists(dir_ / "figures" / "a~2Db-0_top.png"));
+  EXPECT_EQ(pngs, 11u);
+  EXPECT_TRUE(fs::exists(dir_ / "figures" / "a~2Eb_top.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "figures" / "a~2Db_top.png"));
 
   // One fit per recording when recordings are tuned one by one: folders tell stems apart,
   // and the driver's own summary.json is never a fit.

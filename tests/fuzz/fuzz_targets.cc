@@ -398,14 +398,17 @@ void FuzzFeedStream(const std::uint8_t* data, std::size_t size) {
 
 void FuzzEstimateFigures(const std::uint8_t* data, std::size_t size) {
   // `plot --estimates` on any bytes as the estimate CSV: it draws every figure of at most
-  // two tracks (rendered in memory, never written) or refuses the file as bad input.
+  // two aircraft (rendered in memory, never written) or refuses the file as bad input.
   const std::string path = ScratchFile("estimates.csv", data, size);
   ExpectingInputErrors([&] {
     plots::EstimateFigureRequest request;
     request.estimates_path = path;
     request.max_tracks = 2;
-    for (const auto& [name, png] : plots::RenderEstimateFigures(request)) {
-      if (png.size() < 8 || png.compare(1, 3, "PNG") != 0) Violation(name + " is not a PNG");
+    for (const auto& [name, bytes] : plots::RenderEstimateFigures(request).files) {
+      const bool png = name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0;
+      if (png && (bytes.size() < 8 || bytes.compare(1, 3, "PNG") != 0)) {
+        Violation(name + " is not a PNG");
+      }
     }
   });
 }
