@@ -25,6 +25,12 @@ std::string Degrees(double value_deg, char positive, char negative) {
   return buffer;
 }
 
+// A longitude and latitude a map can place: |lat| <= 90, lon in [-180, 360] (a CSV value
+// beyond them is no position on the Earth and is left out like a NaN).
+bool OnTheEarth(double lon_deg, double lat_deg) {
+  return std::fabs(lat_deg) <= 90.0 && lon_deg >= -180.0 && lon_deg <= 360.0;
+}
+
 }  // namespace
 
 MapKind ParseMapKind(const std::string& name) {
@@ -34,7 +40,7 @@ MapKind ParseMapKind(const std::string& name) {
 }
 
 void MapBounds::AddGeodetic(double lon_deg, double lat_deg) {
-  if (!std::isfinite(lon_deg) || !std::isfinite(lat_deg)) return;
+  if (!OnTheEarth(lon_deg, lat_deg)) return;
   if (geodetic_fixes == 0) {
     lon_lo_deg = lon_hi_deg = lon_deg;
     lat_lo_deg = lat_hi_deg = lat_deg;
@@ -101,7 +107,7 @@ MapFrame::MapFrame(MapKind kind, const MapBounds& bounds, UnitSystem units)
 
 cv::Point2d MapFrame::Point(double lon_deg, double lat_deg, double x_m, double y_m) const {
   if (kind_ == MapKind::kGrid) return {x_m * factor_, y_m * factor_};
-  if (!std::isfinite(lon_deg) || !std::isfinite(lat_deg)) return {kNaN, kNaN};
+  if (!OnTheEarth(lon_deg, lat_deg)) return {kNaN, kNaN};
   if (kind_ == MapKind::kLonLat) return {lon_deg, lat_deg};
   const Eigen::Vector3d p_m = enu_->ToGrid({lat_deg, lon_deg, 0.0});
   return {p_m(0) * factor_, p_m(1) * factor_};

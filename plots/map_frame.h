@@ -13,7 +13,8 @@
 //           0.01 degree, and the axis labels name it.
 //   grid    the estimate CSV's own x_m, y_m (input without geodetic columns), in m, or km
 //           beyond 3 km of extent (NM with aviation units).
-// Points that are not finite stay NaN (a gap in the line).
+// Points that are not finite, or not on the Earth (|lat| > 90, lon outside [-180, 360]),
+// stay NaN (a gap in the line) and do not count for the frame.
 #pragma once
 
 #include <optional>

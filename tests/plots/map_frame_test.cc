@@ -73,6 +73,18 @@ TEST(MapFrame, WithoutGeodeticFixesIsTheGrid) {
   EXPECT_EQ(large.Point(std::nan(""), std::nan(""), 20000.0, 0.0), cv::Point2d(20.0, 0.0));
 }
 
+TEST(MapFrame, PositionsOffTheEarthAreGapsAndDoNotMoveTheOrigin) {
+  MapBounds bounds = Box(7.0, 8.0, 45.5, 46.5);
+  bounds.AddGeodetic(7.5, 1e300);
+  bounds.AddGeodetic(-1e300, 46.0);
+  EXPECT_EQ(bounds.geodetic_fixes, 2u);
+  const MapFrame frame(MapKind::kEnu, bounds, UnitSystem::kSi);
+  EXPECT_NEAR(frame.Point(7.5, 46.0, 0.0, 0.0).x, 0.0, 1e-9);
+  EXPECT_TRUE(std::isnan(frame.Point(7.5, 91.0, 0.0, 0.0).x));
+  const MapFrame lonlat(MapKind::kLonLat, bounds, UnitSystem::kSi);
+  EXPECT_TRUE(std::isnan(lonlat.Point(400.0, 46.0, 0.0, 0.0).y));
+}
+
 TEST(MapFrame, ParsesOnlyLonLatAndEnu) {
   EXPECT_EQ(ParseMapKind("lonlat"), MapKind::kLonLat);
   EXPECT_EQ(ParseMapKind("enu"), MapKind::kEnu);
