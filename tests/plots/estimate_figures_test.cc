@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 
+#include "plots/estimate_maps.h"
 #include "tests/support/temp_dir_test.h"
 
 namespace adsbtrack {
@@ -95,6 +97,59 @@ TEST_F(EstimateFigures, TheCapDrawsTheLongestAircraftAndListsTheRest) {
   EXPECT_EQ(left_out_[0].rows, 15u);
   EXPECT_NE(files.at("index.html").find("<tr class=\"left_out\"><td>cccccc</td>"),
             std::string::npos);
+}
+
+// The figures of aaaaaa (two segments, 05:00:00 .. 05:04:50 and 05:10:00 .. 05:14:50 UTC)
+// read the way a practitioner reads them: clock times with the date, units in the labels,
+// degrees on the map, and the gap between the segments shaded.
+TEST_F(EstimateFigures, AxesAreClockTimesDegreesAndTheChosenUnitsWithTheGapShaded) {
+  const std::string path = Csv();
+  AircraftChoice choice = ChooseAircraft(path, "aaaaaa", 20);
+  ReadAircraftRows(path, "aaaaaa", &choice.drawn);
+  const AircraftRows& aircraft = choice.drawn.at(0);
+  ASSERT_EQ(aircraft.SegmentRanges().size(), 2u);
+  const std::regex clock("0[45]:[0-5][0-9]:[0-5][0-9]");
+
+  Figure altitude = AltitudeFigure(aircraft, nullptr, UnitSystem::kAviation, "A");
+  const cv::Mat image = altitude.Render();
+  const Axes& axes = altitude.axes();
+  EXPECT_EQ(axes.x_label(), "time UTC on 2018-08-01 [HH:MM:SS]");
+  EXPECT_EQ(axes.y_label(), "z (altitude) [ft]");
+  ASSERT_GE(axes.XTickLabels().size(), 3u);
+  for (const std::string& label : axes.XTickLabels()) {
+    EXPECT_TRUE(std::regex_match(label, clock)) << label;
+  }
+  // 3000 m is 9843 ft: the y axis is in feet.
+  EXPECT_GT(axes.y_lo(), 9000.0);
+  // Mid-gap (05:07:25) the plot is the gap's grey; inside a segment (05:02:00) it is not.
+  const auto pixel = [&](double t_s) {
+    const cv::Point2d p = axes.DataToPixel(t_s, axes.y_lo() + 0.93 * (axes.y_hi() - axes.y_lo()));
+    return image.at<cv::Vec3b>(static_cast<int>(p.y), static_cast<int>(p.x));
+  };
+  EXPECT_EQ(pixel(1533099600.0 + 445.0), cv::Vec3b(0xED, 0xED, 0xED));
+  EXPECT_NE(pixel(1533099600.0 + 120.0), cv::Vec3b(0xED, 0xED, 0xED));
+
+  Figure speed = SpeedFigure(aircraft, UnitSystem::kAviation, "A");
+  speed.Render();
+  EXPECT_EQ(speed.axes(0, 0).y_label(), "ground speed [kt]");
+  EXPECT_EQ(speed.axes(1, 0).y_label(), "vertical rate [ft/min]");
+  EXPECT_GT(speed.axes(0, 0).y_hi(), 200.0 * 1.9);  // 200 m/s is 389 kt
+
+  const MapBounds bounds = [&] {
+    MapBounds b;
+    AddToBounds(aircraft, nullptr, &b);
+    return b;
+  }();
+  Figure map = AircraftMapFigure(aircraft, nullptr, MapFrame(MapKind::kLonLat, bounds,
+                                                             UnitSystem::kSi), "A");
+  map.Render();
+  ASSERT_GE(map.axes(0, 0).XTickLabels().size(), 2u);
+  for (const std::string& label : map.axes(0, 0).XTickLabels()) {
+    EXPECT_TRUE(std::regex_match(label, std::regex("[0-9.]+ E"))) << label;
+  }
+  for (const std::string& label : map.axes(0, 0).YTickLabels()) {
+    EXPECT_TRUE(std::regex_match(label, std::regex("[0-9.]+ N"))) << label;
+  }
 }
 
 }  // namespace
