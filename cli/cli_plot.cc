@@ -72,17 +72,19 @@ int PlotEstimates() {
   request.Set("map", Json(FLAGS_map));
   request.Set("out", Json(FLAGS_out));
   std::vector<std::string> left_out;
-  const std::vector<std::string> written = WriteEstimateFiguresWithPlugin(request, &left_out);
+  size_t left_out_count = 0;
+  const std::vector<std::string> written =
+      WriteEstimateFiguresWithPlugin(request, &left_out, &left_out_count);
   for (const std::string& path : written) LOG(INFO) << "plot: wrote " << path;
-  if (!left_out.empty()) {
+  if (left_out_count > 0) {
     std::string names;
     for (size_t i = 0; i < left_out.size() && i < kNamedLeftOut; ++i) {
       names += (i == 0 ? "" : ", ") + left_out[i];
     }
-    if (left_out.size() > kNamedLeftOut) names += ", ...";
-    LOG(WARNING) << "plot: " << left_out.size() << " more aircraft not drawn (--max_tracks="
-                 << FLAGS_max_tracks << " keeps those with the most rows; index.html lists "
-                 << "them; choose one with --track=ICAO24[:SEGMENT]): " << names;
+    if (left_out_count > kNamedLeftOut) names += ", ...";
+    LOG(WARNING) << "plot: " << left_out_count << " more aircraft not drawn (--max_tracks="
+                 << FLAGS_max_tracks << " keeps those with the most rows; index.html names "
+                 << "the longest 1000; choose one with --track=ICAO24[:SEGMENT]): " << names;
   }
   return 0;
 }

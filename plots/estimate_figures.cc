@@ -121,7 +121,7 @@ EstimateFigureFiles RenderEstimateFigures(const EstimateFigureRequest& request) 
   IndexPage page;
   page.estimates_name = std::filesystem::path(request.estimates_path).filename().string();
   page.overview = kOverviewFile;
-  page.selection_note = SelectionNote(request, choice.drawn.size(), choice.left_out.size());
+  page.selection_note = SelectionNote(request, choice.drawn.size(), choice.left_out.count);
   std::vector<const AircraftRows*> drawn;
   std::vector<std::string> labels;
   for (size_t a = 0; a < choice.drawn.size(); ++a) {
@@ -155,8 +155,8 @@ EstimateFigureFiles RenderEstimateFigures(const EstimateFigureRequest& request) 
   }
   std::string overview_title = page.estimates_name + ": " + std::to_string(drawn.size()) +
                                " aircraft";
-  if (!choice.left_out.empty()) {
-    overview_title += " (" + std::to_string(choice.left_out.size()) +
+  if (choice.left_out.count > 0) {
+    overview_title += " (" + std::to_string(choice.left_out.count) +
                       " more with fewer rows not drawn)";
   }
   out.files.emplace_back(kOverviewFile,
@@ -168,7 +168,7 @@ EstimateFigureFiles RenderEstimateFigures(const EstimateFigureRequest& request) 
 }
 
 std::vector<std::string> WriteEstimateFigures(const EstimateFigureRequest& request,
-                                              std::vector<LeftOutAircraft>* left_out) {
+                                              LeftOutReport* left_out) {
   EstimateFigureFiles rendered = RenderEstimateFigures(request);
   std::filesystem::create_directories(request.out_dir);
   std::vector<std::unique_ptr<AtomicFile>> files;

@@ -58,7 +58,7 @@ inline constexpr const char* kIndexFile = "index.html";
 
 struct EstimateFigureFiles {
   std::vector<std::pair<std::string, std::string>> files;  // (file name, bytes)
-  std::vector<LeftOutAircraft> left_out;                   // by max_tracks, longest first
+  LeftOutReport left_out;                                  // by max_tracks
 };
 
 // "<icao24>-<segment>" or "track-<segment>" (AircraftFilePrefix of "ICAO24:SEGMENT").
@@ -71,7 +71,7 @@ EstimateFigureFiles RenderEstimateFigures(const EstimateFigureRequest& request);
 // together. Returns the paths written; `left_out`, when not null, receives the aircraft
 // max_tracks left out.
 std::vector<std::string> WriteEstimateFigures(const EstimateFigureRequest& request,
-                                              std::vector<LeftOutAircraft>* left_out = nullptr);
+                                              LeftOutReport* left_out = nullptr);
 
 }  // namespace plots
 }  // namespace adsbtrack

@@ -65,7 +65,7 @@ std::string IndexHtml(const IndexPage& page) {
        << "td.n{text-align:right}img.thumb{width:360px}img.overview{max-width:100%}\n"
        << "</style>\n</head>\n<body>\n<h1>" << title << "</h1>\n<p>"
        << page.aircraft.size() << " aircraft drawn";
-  if (!page.left_out.empty()) html << ", " << page.left_out.size() << " left out";
+  if (page.left_out.count > 0) html << ", " << page.left_out.count << " left out";
   html << ". " << HtmlEscape(page.selection_note) << "</p>\n";
   if (!page.overview.empty()) {
     html << "<p><a href=\"" << HtmlEscape(page.overview) << "\"><img class=\"overview\" src=\""
@@ -94,18 +94,18 @@ std::string IndexHtml(const IndexPage& page) {
     html << "</td></tr>\n";
   }
   html << "</table>\n";
-  if (!page.left_out.empty()) {
+  if (page.left_out.count > 0) {
     html << "<h2>Left out</h2>\n<table id=\"left_out\">\n<tr><th>icao24</th>"
          << "<th>rows (messages)</th></tr>\n";
-    for (size_t i = 0; i < page.left_out.size() && i < kMaxListedLeftOut; ++i) {
-      const LeftOutAircraft& aircraft = page.left_out[i];
+    for (const LeftOutAircraft& aircraft : page.left_out.named) {
       html << "<tr class=\"left_out\"><td>"
            << HtmlEscape(aircraft.icao24.empty() ? "track" : aircraft.icao24)
            << "</td><td class=\"n\">" << aircraft.rows << "</td></tr>\n";
     }
     html << "</table>\n";
-    if (page.left_out.size() > kMaxListedLeftOut) {
-      html << "<p>and " << page.left_out.size() - kMaxListedLeftOut << " more.</p>\n";
+    if (page.left_out.count > page.left_out.named.size()) {
+      html << "<p>and " << page.left_out.count - page.left_out.named.size()
+           << " more with fewer rows.</p>\n";
     }
   }
   html << "</body>\n</html>\n";

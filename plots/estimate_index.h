@@ -3,7 +3,7 @@
 // icao24, callsign(s) when the CSV has a callsign column, its UTC time span and duration,
 // its rows (one per message filtered) and segments, its map embedded as a thumbnail
 // linking to the PNG, and a link to each of its figures; then the aircraft --max_tracks
-// left out, with their rows (at most kMaxListedLeftOut named, then a count).
+// left out, with their rows (the longest kMaxNamedLeftOut by name, then how many more).
 // Every text from the data is HTML-escaped; the page references only files next to it.
 #pragma once
 
@@ -29,10 +29,8 @@ struct IndexPage {
   std::string overview;                // file name of the overview map ("" for none)
   std::string selection_note;          // how the aircraft were chosen
   std::vector<IndexAircraft> aircraft;
-  std::vector<LeftOutAircraft> left_out;
+  LeftOutReport left_out;
 };
-
-inline constexpr size_t kMaxListedLeftOut = 1000;
 
 // & < > " ' as character references.
 std::string HtmlEscape(std::string_view text);

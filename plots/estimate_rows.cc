@@ -102,12 +102,12 @@ AircraftChoice ChooseAircraft(const std::string& path, const std::string& select
   KeyColumns keys;
   std::unique_ptr<CsvTable> csv = OpenEstimates(path, &keys);
   struct Count {
-    std::string icao24;
     size_t rows = 0;
+    size_t order = 0;  // of its first row among the aircraft
     int first_line = 0;
   };
-  std::vector<Count> counts;  // in the order of the first row
-  std::unordered_map<std::string, size_t> index;
+  // One key per aircraft: a file of 10^6 one-row aircraft costs its keys, never its rows.
+  std::unordered_map<std::string, Count> counts;
   bool any_row = false;
   CsvRecord record;
   long segment = 0;
@@ -117,34 +117,40 @@ AircraftChoice ChooseAircraft(const std::string& path, const std::string& select
     const std::string_view key = RowKey(record, keys, path, &segment);
     icao24.assign(key.data(), key.size());
     if (!SelectedRow(icao24, segment, selection)) continue;
-    const auto [it, inserted] = index.emplace(icao24, counts.size());
-    if (inserted) counts.push_back({icao24, 0, record.line});
-    ++counts[it->second].rows;
+    const auto [it, inserted] = counts.try_emplace(icao24);
+    if (inserted) it->second = {0, counts.size() - 1, record.line};
+    ++it->second.rows;
   }
   if (!any_row) throw InputError(path, 0, "", "no data rows");
   if (counts.empty()) throw InputError(path, 0, "icao24", "no track matches --track=" + selection);
-  std::vector<size_t> order(counts.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return counts[a].rows > counts[b].rows; });
+  using Entry = const std::pair<const std::string, Count>*;
+  std::vector<Entry> ranked;
+  ranked.reserve(counts.size());
+  for (const auto& entry : counts) ranked.push_back(&entry);
+  const size_t drawn = std::min(ranked.size(), static_cast<size_t>(std::max(0, max_aircraft)));
+  const size_t named = std::min(ranked.size(), drawn + kMaxNamedLeftOut);
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(named),
+                    ranked.end(), [](Entry a, Entry b) {
+                      return a->second.rows != b->second.rows ? a->second.rows > b->second.rows
+                                                              : a->second.order < b->second.order;
+                    });
   AircraftChoice choice;
-  for (size_t rank = 0; rank < order.size(); ++rank) {
-    const Count& count = counts[order[rank]];
-    if (rank >= static_cast<size_t>(std::max(0, max_aircraft))) {
-      choice.left_out.push_back({count.icao24, count.rows});
-      continue;
-    }
-    if (AircraftFilePrefix(count.icao24, selection).size() > kMaxNameBytes) {
+  for (size_t rank = 0; rank < drawn; ++rank) {
+    const auto& [name, count] = *ranked[rank];
+    if (AircraftFilePrefix(name, selection).size() > kMaxNameBytes) {
       throw InputError(path, count.first_line, "icao24",
-                       "too long to name a file (" + std::to_string(count.icao24.size()) +
-                           " bytes)");
+                       "too long to name a file (" + std::to_string(name.size()) + " bytes)");
     }
     AircraftRows aircraft;
-    aircraft.icao24 = count.icao24;
+    aircraft.icao24 = name;
     aircraft.counted_rows = count.rows;
     aircraft.first_line = count.first_line;
     choice.drawn.push_back(std::move(aircraft));
   }
+  for (size_t rank = drawn; rank < named; ++rank) {
+    choice.left_out.named.push_back({ranked[rank]->first, ranked[rank]->second.rows});
+  }
+  choice.left_out.count = ranked.size() - drawn;
   return choice;
 }
 

@@ -8,7 +8,8 @@
 // Selection: `selection` is "" (every row), an icao24 (its every segment) or
 // "ICAO24:SEGMENT" ("track", "track:1" without icao24). Of the aircraft with selected rows,
 // the `max_aircraft` with the most selected rows are drawn (ties: the one whose first row
-// comes first), longest first; the others are reported with their row counts. Only the
+// comes first), longest first; the others are counted, and the first kMaxNamedLeftOut of
+// them (longest first) reported with their row counts. Only the
 // drawn aircraft are parsed: a first pass reads each row's icao24 and segment (checked on
 // every row) to count the rows, a second parses the drawn aircraft's rows (a bad number of
 // an aircraft not drawn is not looked at; the file must be a regular file, read twice).
@@ -47,9 +48,17 @@ struct LeftOutAircraft {
   size_t rows = 0;
 };
 
+inline constexpr size_t kMaxNamedLeftOut = 1000;
+
+// The aircraft the cap left out: how many, and the longest of them by name.
+struct LeftOutReport {
+  std::vector<LeftOutAircraft> named;  // longest first, at most kMaxNamedLeftOut
+  size_t count = 0;
+};
+
 struct AircraftChoice {
-  std::vector<AircraftRows> drawn;     // longest first, rows not yet read
-  std::vector<LeftOutAircraft> left_out;  // longest first
+  std::vector<AircraftRows> drawn;  // longest first, rows not yet read
+  LeftOutReport left_out;
 };
 
 // The first pass. Throws InputError for a missing required column, no data rows, a bad

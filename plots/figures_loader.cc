@@ -82,15 +82,16 @@ std::vector<std::string> WriteAllFiguresFromTextWithPlugin(const std::string& te
 }
 
 std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request,
-                                                        std::vector<std::string>* left_out) {
+                                                        std::vector<std::string>* left_out,
+                                                        size_t* left_out_count) {
   const auto write = reinterpret_cast<AdsbtrackWriteEstimateFiguresV2>(
       LoadPluginSymbol(kAdsbtrackEstimateFiguresSymbol));
   std::vector<std::string> written;
   char error[4096] = {0};
   const std::string text = request.Dump(0);
   std::vector<std::string> not_drawn;
-  const int status = write(text.c_str(), &CollectPath, &written, &CollectPath, &not_drawn, error,
-                           sizeof(error));
+  const int status = write(text.c_str(), &CollectPath, &written, &CollectPath, &not_drawn,
+                           left_out_count, error, sizeof(error));
   if (status == 2) throw InputError(InputError::Formatted{}, error);
   if (status != 0) throw std::runtime_error(error);
   if (left_out != nullptr) *left_out = std::move(not_drawn);

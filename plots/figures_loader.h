@@ -27,9 +27,11 @@ std::vector<std::string> WriteAllFiguresWithPlugin(const Json& results,
                                                    const std::string& results_name);
 
 // plots/estimate_figures.h through the plugin; `request` as figures_plugin.h's
-// adsbtrack_write_estimate_figures_v2 reads it; *left_out receives "ICAO24 (N rows)" per
-// aircraft max_tracks left out. Errors as above.
+// adsbtrack_write_estimate_figures_v2 reads it; *left_out_count receives the number of
+// aircraft max_tracks left out and *left_out "ICAO24 (N rows)" for the longest of them.
+// Errors as above.
 std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request,
-                                                        std::vector<std::string>* left_out);
+                                                        std::vector<std::string>* left_out,
+                                                        size_t* left_out_count);
 
 }  // namespace adsbtrack

@@ -91,14 +91,16 @@ adsbtrack::plots::EstimateFigureRequest ParseEstimateRequest(const char* request
 
 extern "C" __attribute__((visibility("default"))) int adsbtrack_write_estimate_figures_v2(
     const char* request_json, AdsbtrackFigureWritten written, void* context,
-    AdsbtrackFigureWritten left_out, void* left_out_context, char* error, size_t error_size) {
+    AdsbtrackFigureWritten left_out, void* left_out_context, size_t* left_out_count, char* error,
+    size_t error_size) {
   return Guarded(
       [&] {
-        std::vector<adsbtrack::plots::LeftOutAircraft> not_drawn;
+        adsbtrack::plots::LeftOutReport not_drawn;
         std::vector<std::string> paths =
             adsbtrack::plots::WriteEstimateFigures(ParseEstimateRequest(request_json), &not_drawn);
+        if (left_out_count != nullptr) *left_out_count = not_drawn.count;
         if (left_out != nullptr) {
-          for (const adsbtrack::plots::LeftOutAircraft& aircraft : not_drawn) {
+          for (const adsbtrack::plots::LeftOutAircraft& aircraft : not_drawn.named) {
             const std::string line = (aircraft.icao24.empty() ? "track" : aircraft.icao24) + " (" +
                                      std::to_string(aircraft.rows) + " rows)";
             left_out(line.c_str(), left_out_context);
@@ -114,10 +116,10 @@ extern "C" __attribute__((visibility("default"))) int adsbtrack_write_estimate_f
     char* error, size_t error_size) {
   return Guarded(
       [&] {
-        std::vector<adsbtrack::plots::LeftOutAircraft> not_drawn;
+        adsbtrack::plots::LeftOutReport not_drawn;
         std::vector<std::string> paths =
             adsbtrack::plots::WriteEstimateFigures(ParseEstimateRequest(request_json), &not_drawn);
-        if (skipped != nullptr) *skipped = not_drawn.size();
+        if (skipped != nullptr) *skipped = not_drawn.count;
         return paths;
       },
       written, context, error, error_size);

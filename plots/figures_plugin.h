@@ -37,17 +37,19 @@ typedef int (*AdsbtrackWriteEstimateFiguresV1)(const char* request_json,
                                                size_t* skipped, char* error, size_t error_size);
 
 // As AdsbtrackWriteEstimateFiguresV1, and the request may also hold "units" ("si" |
-// "aviation") and "map" ("lonlat" | "enu"); `left_out` (when not null) is called once per
-// aircraft max_tracks left out, longest first, with "ICAO24 (N rows)".
+// "aviation") and "map" ("lonlat" | "enu"); `left_out_count` (when not null) receives the
+// number of aircraft max_tracks left out, and `left_out` (when not null) is called with
+// "ICAO24 (N rows)" for the longest of them (at most 1000, longest first).
 typedef int (*AdsbtrackWriteEstimateFiguresV2)(const char* request_json,
                                                AdsbtrackFigureWritten written, void* context,
                                                AdsbtrackFigureWritten left_out,
-                                               void* left_out_context, char* error,
-                                               size_t error_size);
+                                               void* left_out_context, size_t* left_out_count,
+                                               char* error, size_t error_size);
 
 int adsbtrack_write_estimate_figures_v2(const char* request_json, AdsbtrackFigureWritten written,
                                         void* context, AdsbtrackFigureWritten left_out,
-                                        void* left_out_context, char* error, size_t error_size);
+                                        void* left_out_context, size_t* left_out_count,
+                                        char* error, size_t error_size);
 
 int adsbtrack_write_estimate_figures_v1(const char* request_json, AdsbtrackFigureWritten written,
                                         void* context, size_t* skipped, char* error,

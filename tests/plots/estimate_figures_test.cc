@@ -49,7 +49,7 @@ class EstimateFigures : public testing::TempDirTest {
     return {rendered.files.begin(), rendered.files.end()};
   }
 
-  mutable std::vector<LeftOutAircraft> left_out_;
+  mutable LeftOutReport left_out_;
 };
 
 std::set<std::string> Names(const std::map<std::string, std::string>& files) {
@@ -82,7 +82,7 @@ TEST_F(EstimateFigures, ThreeAircraftInFiveSegmentsGiveThreeFigureSetsAnOverview
   EXPECT_NE(index.find("2018-08-01 05:00:00 to 05:14:50 UTC"), std::string::npos);
   EXPECT_NE(index.find("<td class=\"n\">60</td><td class=\"n\">2</td>"), std::string::npos);
   EXPECT_NE(index.find("<td class=\"n\">15</td><td class=\"n\">3</td>"), std::string::npos);
-  EXPECT_TRUE(left_out_.empty());
+  EXPECT_EQ(left_out_.count, 0u);
 }
 
 TEST_F(EstimateFigures, TheCapDrawsTheLongestAircraftAndListsTheRest) {
@@ -92,9 +92,10 @@ TEST_F(EstimateFigures, TheCapDrawsTheLongestAircraftAndListsTheRest) {
     for (const std::string& name : FigureSet(prefix)) expected.insert(name);
   }
   EXPECT_EQ(Names(files), expected);
-  ASSERT_EQ(left_out_.size(), 1u);
-  EXPECT_EQ(left_out_[0].icao24, "cccccc");
-  EXPECT_EQ(left_out_[0].rows, 15u);
+  ASSERT_EQ(left_out_.count, 1u);
+  ASSERT_EQ(left_out_.named.size(), 1u);
+  EXPECT_EQ(left_out_.named[0].icao24, "cccccc");
+  EXPECT_EQ(left_out_.named[0].rows, 15u);
   EXPECT_NE(files.at("index.html").find("<tr class=\"left_out\"><td>cccccc</td>"),
             std::string::npos);
 }

@@ -21,7 +21,7 @@ TEST(EstimateIndex, ListsEveryAircraftWithCallsignSpanRowsAndFigures) {
   page.aircraft.push_back({"4ca97b", {"RYR12"}, 1533099600.0, 1533103325.0, 650, 2,
                            {"4ca97b_top.png", "4ca97b_altitude.png"}});
   page.aircraft.push_back({"440005", {}, 1533099600.0, 1533099660.0, 12, 1, {"440005_top.png"}});
-  page.left_out = {{"3c66a9", 7}};
+  page.left_out = {{{"3c66a9", 7}}, 1500};
   const std::string html = IndexHtml(page);
   EXPECT_EQ(Count(html, "<tr class=\"aircraft\">"), 2u);
   EXPECT_NE(html.find("<td>4ca97b</td><td>RYR12</td>"), std::string::npos);
@@ -32,6 +32,8 @@ TEST(EstimateIndex, ListsEveryAircraftWithCallsignSpanRowsAndFigures) {
   EXPECT_NE(html.find("src=\"overview.png\""), std::string::npos);
   EXPECT_NE(html.find("<tr class=\"left_out\"><td>3c66a9</td><td class=\"n\">7</td>"),
             std::string::npos);
+  EXPECT_NE(html.find("and 1499 more with fewer rows"), std::string::npos);
+  EXPECT_NE(html.find("1500 left out"), std::string::npos);
 }
 
 TEST(EstimateIndex, EscapesEveryTextFromTheData) {

@@ -37,7 +37,7 @@ TEST_F(EstimateRows, GroupsEverySegmentOfAnAircraftLongestFirst) {
   const std::string path = ThreeAircraftInFiveSegments();
   AircraftChoice choice = ChooseAircraft(path, "", 20);
   ASSERT_EQ(choice.drawn.size(), 3u);
-  EXPECT_TRUE(choice.left_out.empty());
+  EXPECT_EQ(choice.left_out.count, 0u);
   EXPECT_EQ(choice.drawn[0].icao24, "bbbbbb");
   EXPECT_EQ(choice.drawn[1].icao24, "cccccc");  // 4 rows
   EXPECT_EQ(choice.drawn[2].icao24, "aaaaaa");  // 2 rows
@@ -59,11 +59,26 @@ TEST_F(EstimateRows, TheCapKeepsTheAircraftWithTheMostRowsAndReportsTheOthers) {
   const AircraftChoice choice = ChooseAircraft(path, "", 1);
   ASSERT_EQ(choice.drawn.size(), 1u);
   EXPECT_EQ(choice.drawn[0].icao24, "bbbbbb");  // not aaaaaa, the lowest code and first row
-  ASSERT_EQ(choice.left_out.size(), 2u);
-  EXPECT_EQ(choice.left_out[0].icao24, "cccccc");
-  EXPECT_EQ(choice.left_out[0].rows, 4u);
-  EXPECT_EQ(choice.left_out[1].icao24, "aaaaaa");
-  EXPECT_EQ(choice.left_out[1].rows, 2u);
+  EXPECT_EQ(choice.left_out.count, 2u);
+  ASSERT_EQ(choice.left_out.named.size(), 2u);
+  EXPECT_EQ(choice.left_out.named[0].icao24, "cccccc");
+  EXPECT_EQ(choice.left_out.named[0].rows, 4u);
+  EXPECT_EQ(choice.left_out.named[1].icao24, "aaaaaa");
+  EXPECT_EQ(choice.left_out.named[1].rows, 2u);
+}
+
+// Equal row counts: the aircraft whose first row comes first. Beyond kMaxNamedLeftOut the
+// left-out aircraft are counted, not named.
+TEST_F(EstimateRows, TiesGoToTheFirstInTheFileAndTheLeftOutAreCountedBeyondTheNamed) {
+  std::string csv = "icao24,t_s,x_m,y_m,z_m\nzzzzzz,0,0,0,0\nyyyyyy,0,0,0,0\n";
+  for (size_t i = 0; i < kMaxNamedLeftOut + 5; ++i) csv += "x" + std::to_string(i) + ",0,0,0,0\n";
+  const AircraftChoice choice = ChooseAircraft(Write("ties.csv", csv), "", 1);
+  ASSERT_EQ(choice.drawn.size(), 1u);
+  EXPECT_EQ(choice.drawn[0].icao24, "zzzzzz");
+  EXPECT_EQ(choice.left_out.count, kMaxNamedLeftOut + 6);
+  ASSERT_EQ(choice.left_out.named.size(), kMaxNamedLeftOut);
+  EXPECT_EQ(choice.left_out.named[0].icao24, "yyyyyy");
+  EXPECT_EQ(choice.left_out.named[1].icao24, "x0");
 }
 
 TEST_F(EstimateRows, ASelectionOfOneSegmentReadsOnlyItsRows) {
