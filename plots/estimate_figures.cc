@@ -97,10 +97,6 @@ std::string SelectionNote(const EstimateFigureRequest& request, size_t drawn, si
 
 }  // namespace
 
-std::string TrackFilePrefix(const std::string& icao24, long segment) {
-  return AircraftFilePrefix(icao24, ":" + std::to_string(segment));
-}
-
 EstimateFigureFiles RenderEstimateFigures(const EstimateFigureRequest& request) {
   AircraftChoice choice = ChooseAircraft(request.estimates_path, request.track, request.max_tracks);
   ReadAircraftRows(request.estimates_path, request.track, &choice.drawn);

@@ -61,9 +61,6 @@ struct EstimateFigureFiles {
   LeftOutReport left_out;                                  // by max_tracks
 };
 
-// "<icao24>-<segment>" or "track-<segment>" (AircraftFilePrefix of "ICAO24:SEGMENT").
-std::string TrackFilePrefix(const std::string& icao24, long segment);
-
 // Every figure of the drawn aircraft, the overview and index.html.
 EstimateFigureFiles RenderEstimateFigures(const EstimateFigureRequest& request);
 
