@@ -1,6 +1,7 @@
 // The maps of `plot --estimates` (MapFrame, map_frame.h, decides the axes):
 //   AircraftMapFigure  one aircraft, every segment: whole flight and a zoom on the sharpest
-//                      turn of its estimate (outlined on the first panel). The estimate is
+//                      turn (within a segment) of the truth or, without truth, of the
+//                      estimate, outlined on the first panel. The estimate is
 //                      one line broken between segments, a thin dotted grey line bridges
 //                      each gap between segments, a square marks each segment's start; raw
 //                      fixes as dots and the truth underneath when present.

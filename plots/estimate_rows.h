@@ -8,11 +8,12 @@
 // Selection: `selection` is "" (every row), an icao24 (its every segment) or
 // "ICAO24:SEGMENT" ("track", "track:1" without icao24). Of the aircraft with selected rows,
 // the `max_aircraft` with the most selected rows are drawn (ties: the one whose first row
-// comes first), longest first; the others are counted, and the first kMaxNamedLeftOut of
-// them (longest first) reported with their row counts. Only the
-// drawn aircraft are parsed: a first pass reads each row's icao24 and segment (checked on
-// every row) to count the rows, a second parses the drawn aircraft's rows (a bad number of
-// an aircraft not drawn is not looked at; the file must be a regular file, read twice).
+// comes first), longest first; the others are counted, and the longest kMaxNamedLeftOut of
+// them reported with their row counts. Only the drawn aircraft are parsed: a first pass
+// reads each row's icao24 and segment (checked on every row) to count the rows, a second
+// parses the drawn aircraft's rows (a bad number of an aircraft not drawn is not looked at;
+// the file must be a regular file, read twice). Memory beyond the drawn rows is one key per
+// aircraft.
 #pragma once
 
 #include <map>
