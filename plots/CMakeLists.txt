@@ -4,11 +4,18 @@ add_library(adsbtrack_plots STATIC
   axes.cc
   canvas.cc
   estimate_figures.cc
+  estimate_index.cc
+  estimate_maps.cc
+  estimate_rows.cc
+  estimate_time_figures.cc
   figures.cc
+  map_frame.cc
   results_figures.cc
   study_figures.cc
   ticks.cc
+  tick_formats.cc
   trajectory_3d.cc
+  units.cc
 )
 target_include_directories(adsbtrack_plots SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(adsbtrack_plots
