@@ -68,7 +68,7 @@ TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
     sum_default_m += default_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_default_m, 0.8 * sum_kf6d_m);  // 15.82 against 25.67 m on the mean
+  EXPECT_LT(sum_default_m, 0.8 * sum_kf6d_m);  // 15.54 against 25.67 m on the mean
 }
 
 // The live tracker's causal default (core/noise/online_track_noise.h) against kf6d.
@@ -94,9 +94,9 @@ TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
 }
 
 // Sparser than 1 Hz: each flight keeping one data row in ten (10 s between messages). The
-// process noise is spread over the interval (core/noise/track_noise_estimate.h). The default is
-// not yet better than raw on every flight: on dev07 it is 91.90 against 90.55 m.
-TEST_F(RealDevDefault, IsWithinTwoPercentOfRawOnEveryFlightWithOneMessageInTen) {
+// likelihood fit finds the noise at the track's own interval (core/noise/track_noise_estimate.h):
+// better than raw on every flight (dev07, the closest: 87.07 against 90.55 m).
+TEST_F(RealDevDefault, BeatsRawOnEveryFlightWithOneMessageInTen) {
   const std::vector<fs::path> flights = DevelopmentFlights();
   if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
   double sum_default_m = 0.0, sum_raw_m = 0.0;
@@ -120,11 +120,51 @@ TEST_F(RealDevDefault, IsWithinTwoPercentOfRawOnEveryFlightWithOneMessageInTen) 
     const double raw_m = FilterRmse(sparse, "raw");
     std::printf("%s at 10 s: default %.2f m, raw %.2f m\n", flight.filename().c_str(),
                 default_m, raw_m);
-    EXPECT_LT(default_m, 1.02 * raw_m) << flight.filename();
+    EXPECT_LT(default_m, raw_m) << flight.filename();
     sum_default_m += default_m;
     sum_raw_m += raw_m;
   }
-  EXPECT_LT(sum_default_m, 0.8 * sum_raw_m);  // 61.13 against 80.85 m on the mean
+  EXPECT_LT(sum_default_m, 0.8 * sum_raw_m);  // 61.94 against 80.85 m on the mean
+}
+
+// `filter --smooth` below the filter on every flight (8.41-19.00 against 9.01-26.54 m).
+TEST_F(RealDevDefault, TheSmootherIsBelowTheFilterOnEveryFlight) {
+  const std::vector<fs::path> flights = DevelopmentFlights();
+  if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
+  for (const fs::path& flight : flights) {
+    const double filter_m = FilterRmse(flight, "imm");
+    const double smooth_m = FilterRmse(flight, "imm", "--smooth");
+    std::printf("%s: filter %.2f m, smoother %.2f m\n", flight.filename().c_str(), filter_m,
+                smooth_m);
+    EXPECT_LT(smooth_m, filter_m) << flight.filename();
+  }
+}
+
+// The nine real flights at 5-19 s of ../shared/real-dev/sparse: the default below raw on the
+// mean (33.79 against 47.63 m) and on five of the nine (three calibration flights at 5 s and a
+// glider at 7-8 s are not).
+TEST_F(RealDevDefault, BeatsRawOnTheMeanOfTheSparseFlights) {
+  const fs::path dev = fs::path(ADSBTRACK_SHARED_DIR) / "real-dev" / "sparse";
+  std::vector<fs::path> flights;
+  if (fs::is_directory(dev)) {
+    for (const auto& entry : fs::directory_iterator(dev)) {
+      if (entry.path().extension() == ".csv") flights.push_back(entry.path());
+    }
+  }
+  if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev/sparse flights here";
+  std::sort(flights.begin(), flights.end());
+  double sum_default_m = 0.0, sum_raw_m = 0.0;
+  int better = 0;
+  for (const fs::path& flight : flights) {
+    const double default_m = FilterRmse(flight, "imm");
+    const double raw_m = FilterRmse(flight, "raw");
+    std::printf("%s: default %.2f m, raw %.2f m\n", flight.filename().c_str(), default_m, raw_m);
+    sum_default_m += default_m;
+    sum_raw_m += raw_m;
+    better += default_m < raw_m;
+  }
+  EXPECT_LT(sum_default_m, 0.8 * sum_raw_m);
+  EXPECT_GE(better, 5);
 }
 
 }  // namespace
