@@ -16,12 +16,10 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
     next_ = (next_ + 1) % window_.size();
   }
   ++since_estimate_;
-  // The window and since_estimate_ grow together from a restart, so this is "first after
-  // kOnlineFirstEstimate messages, then every kOnlineReestimateEvery".
-  if (window_.size() < static_cast<size_t>(kOnlineFirstEstimate) ||
-      since_estimate_ < kOnlineReestimateEvery) {
-    return;
-  }
+  // The window and since_estimate_ grow together from a restart: the first estimate after
+  // kOnlineFirstEstimate messages, then every kOnlineReestimateEvery.
+  const int due = estimated_since_restart_ ? kOnlineReestimateEvery : kOnlineFirstEstimate;
+  if (since_estimate_ < due) return;
   // The window in time order (oldest at next_ once it is full), in one scratch track per
   // thread: no allocation per estimate, and no copy of the track per aircraft.
   thread_local CartesianTrack recent;
@@ -35,6 +33,7 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
   estimate_ = RefineTrackNoise(recent, estimate_);
   noise_ = estimate_.noise;
   since_estimate_ = 0;
+  estimated_since_restart_ = true;
   ++estimates_;
 }
 
@@ -42,6 +41,7 @@ void OnlineTrackNoise::Reset() {
   window_.clear();
   next_ = 0;
   since_estimate_ = 0;
+  estimated_since_restart_ = false;
 }
 
 }  // namespace adsbtrack

@@ -5,16 +5,18 @@
 //
 //   - messages 1 .. kOnlineFirstEstimate-1 of an aircraft: the documented defaults
 //     (NoiseParameters<double>(), the peer reference's 10 m / 1 m/s);
-//   - then every kOnlineReestimateEvery messages: the noise over the last kOnlineNoiseWindow
-//     messages (a ring buffer), the first time a full likelihood fit (EstimateTrackNoise),
-//     afterwards a local refinement of the last estimate (RefineTrackNoise), so R and Q follow
+//   - at kOnlineFirstEstimate messages after a start, then every kOnlineReestimateEvery
+//     messages: the noise over the last kOnlineNoiseWindow messages (a ring buffer), the
+//     aircraft's first estimate a full likelihood fit (EstimateTrackNoise), later ones a local
+//     refinement of the last estimate (RefineTrackNoise), so R and Q follow
 //     the receiver and the aircraft with no look-ahead: the sigmas in force at message k come
 //     from messages < k;
 //   - a restart (gap, divergence, non-finite) empties the window, as the fit must not span a
 //     gap, and keeps the estimate in force (the aircraft is the same).
 //
 // Memory: kOnlineNoiseWindow x (t_s + 6 observations) = 33.6 KB per aircraft in view.
-// Cost: one refinement over the window every 30 messages (docs/performance.md).
+// Cost: one refinement over the window every 120 messages, about 25 passes of a two-state
+// filter over at most 600 messages per axis (docs/performance.md).
 #pragma once
 
 #include <cstddef>
@@ -29,9 +31,7 @@ namespace adsbtrack {
 
 inline constexpr int kOnlineNoiseWindow = 600;     // messages (10 min at 1 Hz)
 inline constexpr int kOnlineFirstEstimate = 30;    // messages before the first estimate
-inline constexpr int kOnlineReestimateEvery = 30;  // messages between estimates
-static_assert(kOnlineReestimateEvery <= kOnlineFirstEstimate,
-              "the first estimate falls due kOnlineFirstEstimate messages after a start");
+inline constexpr int kOnlineReestimateEvery = 120;  // messages between later estimates
 
 class OnlineTrackNoise {
  public:
@@ -58,6 +58,7 @@ class OnlineTrackNoise {
   std::vector<Message> window_;  // ring buffer of the last kOnlineNoiseWindow messages
   size_t next_ = 0;              // where the next message goes once the window is full
   int since_estimate_ = 0;       // messages since the last estimate (or the restart)
+  bool estimated_since_restart_ = false;
   int estimates_ = 0;
 };
 

@@ -56,17 +56,17 @@ TEST(OnlineTrackNoise, StartsOnTheDefaultsAndEstimatesFromTheLastWindowOnly) {
   EXPECT_EQ(provider.estimates(), 1);
   EXPECT_EQ(provider.noise().r_sigma,
             EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate)).noise.r_sigma);
-  // Later estimates refine the one before over the window: after 1500 messages (an estimate
-  // falls due every 30) the last window is messages 900..1499.
+  // Later estimates refine the one before over the window, every kOnlineReestimateEvery
+  // messages after the first: the last falls due at 30 + 12 x 120 = 1470 (messages 870..1469).
   TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate));
   for (size_t k = kOnlineFirstEstimate; k < 1500; ++k) {
     provider.Observe(k, track.samples[k], unused);
-    if ((k + 1) % kOnlineReestimateEvery == 0) {
+    if ((k + 1 - kOnlineFirstEstimate) % kOnlineReestimateEvery == 0) {
       const size_t begin = k + 1 > kOnlineNoiseWindow ? k + 1 - kOnlineNoiseWindow : 0;
       expected = RefineTrackNoise(Slice(track, begin, k + 1), expected);
     }
   }
-  EXPECT_EQ(provider.estimates(), 1500 / kOnlineReestimateEvery);
+  EXPECT_EQ(provider.estimates(), 1 + (1500 - kOnlineFirstEstimate) / kOnlineReestimateEvery);
   EXPECT_EQ(provider.noise().r_sigma, expected.noise.r_sigma);
   EXPECT_EQ(provider.noise().sigma_vw, expected.noise.sigma_vw);
   EXPECT_NEAR(provider.noise().r_sigma(0), 40.0, 6.0);
@@ -88,7 +88,8 @@ TEST(OnlineTrackNoise, ARestartEmptiesTheWindowAndKeepsTheEstimate) {
   provider.Observe(329, track.samples[329], unused);
   // The first estimate after the restart refines the one before it (the aircraft is the same).
   TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate));
-  for (size_t end = 2 * kOnlineFirstEstimate; end <= 300; end += kOnlineReestimateEvery) {
+  for (size_t end = kOnlineFirstEstimate + kOnlineReestimateEvery; end <= 300;
+       end += kOnlineReestimateEvery) {
     expected = RefineTrackNoise(Slice(track, 0, end), expected);
   }
   EXPECT_EQ(provider.noise().r_sigma, RefineTrackNoise(Slice(track, 300, 330), expected).noise.r_sigma);
