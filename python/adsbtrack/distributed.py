@@ -261,7 +261,8 @@ def _dataset_flights(dataset):
 
 def _recordings(inputs):
     """(name, path) of every recording in `inputs` (files, or directories read for *.csv,
-    *.sbs and *.txt), sorted by name; ValueError when two share a name or none is found."""
+    *.sbs and *.txt), sorted by path; ValueError when none is found. Two with one file name
+    are both kept: tune --list_outputs names their fits apart."""
     paths = []
     for item in inputs:
         if os.path.isdir(item):
@@ -273,14 +274,25 @@ def _recordings(inputs):
             raise ValueError(item + ": no such file or directory")
     if not paths:
         raise ValueError("no recordings in " + ", ".join(inputs))
-    named = {}
+    unique = sorted({os.path.abspath(path) for path in paths})
+    return [(os.path.splitext(os.path.basename(path))[0], path) for path in unique]
+
+
+def _tune_outputs(executable, paths, out_dir):
+    """[(name, input, output)] of `adsbtrack tune --list_outputs` for `paths` into `out_dir`:
+    the one naming rule of per-flight fits (cli/cli_tune.cc); ValueError where the command
+    refuses."""
     for path in paths:
-        name = os.path.splitext(os.path.basename(path))[0]
-        if name in named:
-            raise ValueError(path + " and " + named[name] + " would both write " + name +
-                             ".json; rename one")
-        named[name] = os.path.abspath(path)
-    return sorted(named.items())
+        if "," in path:
+            raise ValueError(path + ": a comma in a path cannot be passed to tune --input")
+    done = subprocess.run([binary(executable), "tune", "--input=" + ",".join(paths),
+                           "--out=" + os.path.abspath(out_dir), "--list_outputs"],
+                          capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        raise ValueError(done.stderr.strip().splitlines()[-1] if done.stderr.strip()
+                         else "adsbtrack tune --list_outputs failed")
+    listing = json.loads(done.stdout)
+    return [(o["name"], o["input"], o["output"]) for o in listing["outputs"]]
 
 
 def _summary_row(name, path):
@@ -346,8 +358,11 @@ def tune_flights(out_dir, *, dataset=None, inputs=None, objective="rmse", tune_a
     arguments = ["--objective=" + objective, "--threads=1", *tune_args]
     if meridian is not None and not any(a.startswith("--central_meridian_deg") for a in tune_args):
         arguments.append("--central_meridian_deg=" + repr(float(meridian)))
-    outputs = {name: os.path.join(os.path.abspath(out_dir), name + ".json")
-               for name, _ in flights}
+    # The fits' names are the command line's (`tune --list_outputs`): two inputs with one file
+    # name get their parent folders in their names, never one fit for both.
+    named = _tune_outputs(executable, [path for _, path in flights], out_dir)
+    flights = [(name, path) for name, path, _ in named]
+    outputs = {name: output for name, _, output in named}
     missing = [(name, path) for name, path in flights if not os.path.exists(outputs[name])]
     log("%d of %d flights to tune into %s" % (len(missing), len(flights), out_dir))
     if missing:

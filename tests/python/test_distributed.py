@@ -162,6 +162,26 @@ def test_likelihood_tuning_of_recordings_without_truth(tmp_path):
                             objective="likelihood", log=lambda line: None)
 
 
+def test_two_recordings_with_one_file_name_get_a_fit_each(tmp_path):
+    sample = os.path.join(SOURCE, "data", "samples", "opensky-belevingsvlucht-head.csv")
+    with open(sample, encoding="utf-8") as f:
+        lines = f.readlines()
+    for folder, rows in (("a", lines[:400]), ("b", lines[:1] + lines[400:800])):
+        os.makedirs(tmp_path / folder)
+        with open(tmp_path / folder / "flight01.csv", "w", encoding="utf-8") as f:
+            f.writelines(rows)
+    rows = driver.tune_flights(tmp_path / "out", inputs=[str(tmp_path / "a"), str(tmp_path / "b")],
+                               objective="likelihood",
+                               tune_args=["--starts=1", "--max_iterations=2"], jobs=1,
+                               log=lambda line: None)
+    names = [row["flight"] for row in rows]
+    assert len(names) == 2 and len(set(names)) == 2, names
+    fits = [row["parameters"] for row in rows]
+    assert len(set(fits)) == 2, fits
+    for fit in fits:
+        assert (tmp_path / "out" / fit).is_file()
+
+
 def test_a_failing_task_is_retried_then_reported(tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text("t_s,lon_deg,lat_deg,alt_m\n0,abc,52,100\n")
