@@ -14,6 +14,9 @@
 namespace adsbtrack::rnn {
 namespace {
 
+constexpr double kMaxModelMagnitude = 1e9;
+
+
 constexpr double kMinNormalisationStd = 1e-9;
 constexpr double kMaxNormalisationStd = 1e9;
 constexpr double kMaxLogRange = 14.0;  // ln: each sigma moves by a factor of at most e^14 = 1.2e6
@@ -79,9 +82,16 @@ class Reader {
     return path.empty() ? key : path + "." + key;
   }
 
+  // Every number of a model lies in [-kMaxModelMagnitude, kMaxModelMagnitude]: the network
+  // runs in float (FLT_MAX ~ 3.4e38), and a weight, bias or normalisation mean of 1e39 (or
+  // 1e308, finite in double) would be infinite there or overflow one product later.
   double Number(const Json& value, const std::string& field) const {
     if (!value.is_number() || !std::isfinite(value.number())) {
       Fail(value, field, "expected a finite number, got " + TypeName(value));
+    }
+    if (!(std::fabs(value.number()) <= kMaxModelMagnitude)) {
+      Fail(value, field, "must be in [-1e9, 1e9] (the network runs in float), got " +
+                             JsonNumber(value.number()));
     }
     return value.number();
   }
@@ -179,6 +189,10 @@ Json ModelToJson(const RnnModel& model) {
       !model.normalisation.std.allFinite() || !model.sigma_mapping.base_sigma.allFinite() ||
       !model.sigma_mapping.log_range.allFinite()) {
     throw std::invalid_argument("RnnModel: non-finite weight, normalisation or sigma mapping");
+  }
+  if (!(PackParameters(w).array().abs() <= kMaxModelMagnitude).all() ||
+      !(model.normalisation.mean.array().abs() <= kMaxModelMagnitude).all()) {
+    throw std::invalid_argument("RnnModel: a weight or normalisation mean beyond 1e9 in magnitude");
   }
   if (!model.training.is_object()) throw std::invalid_argument("RnnModel: training must be an object");
 

@@ -22,13 +22,13 @@ RnnModel MakeModel(int hidden, int fc, std::uint64_t seed) {
   shape.fc = fc;
   RnnModel model;
   model.weights = InitialiseWeights(shape, seed);
-  // Values with all 17 digits, also tiny and huge exponents.
+  // Values with all 17 digits, also a tiny exponent and the largest magnitude a model takes.
   Eigen::VectorXd theta = PackParameters(model.weights);
   std::mt19937_64 rng(seed + 1);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (Eigen::Index i = 0; i < theta.size(); ++i) theta(i) = normal(rng) * std::pow(10.0, static_cast<double>(i % 7) - 3.0);
   theta(0) = 5e-324;
-  theta(1) = -1.7976931348623157e308;
+  theta(1) = -999999999.99999988;
   UnpackParameters(theta, &model.weights);
   model.window = 3;
   model.normalisation.mean = Eigen::VectorXd::LinSpaced(6, -1.0 / 3.0, 2.0 / 7.0);
@@ -213,6 +213,24 @@ TEST_F(RnnModelFileErrors, NonFiniteNumbersAreRejected) {
             std::string::npos)
       << message;
   EXPECT_EQ(message.rfind(TempPath("bad.json"), 0), 0u);
+}
+
+// Numbers beyond float: a bias of 1e39 is infinite in float, a normalisation mean of 1e308
+// finite in double but not in the network's arithmetic; both are refused, named.
+TEST_F(RnnModelFileErrors, NumbersBeyondTheNetworksFloatRangeAreRejected) {
+  std::vector<double> bias(6, 0.0);
+  bias[2] = 1e39;
+  doc_["weights"].Set("head_r_b", Json::ArrayOf(bias));
+  const std::string message = LoadError(doc_.Dump());
+  EXPECT_NE(message.find("weights.head_r_b[2]: must be in [-1e9, 1e9]"), std::string::npos)
+      << message;
+  doc_ = ModelToJson(MakeModel(5, 4, 24));
+  std::vector<double> mean(static_cast<size_t>(doc_.Find("normalisation")->Find("mean")->size()),
+                           0.0);
+  mean[0] = -1e308;
+  doc_["normalisation"].Set("mean", Json::ArrayOf(mean));
+  EXPECT_NE(LoadError(doc_.Dump()).find("normalisation.mean[0]: must be in [-1e9, 1e9]"),
+            std::string::npos);
 }
 
 TEST_F(RnnModelFileErrors, NonPositiveStdAndBaseSigmaAreRejected) {
