@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace adsbtrack {
@@ -31,7 +32,7 @@ TEST(UtcTime, RoundsToTheNearestMillisecondCarryingIntoTheSecond) {
 }
 
 TEST(UtcTime, HasNoTextOutsideItsRange) {
-  for (const double t_s : {-0.5, kMaxUtcTimeS, 1e300, std::nan(""), double{INFINITY}}) {
+  for (const double t_s : {-0.5, kMaxUtcTimeS, 1e300, std::nan(""), std::numeric_limits<double>::infinity()}) {
     std::string out = "x";
     EXPECT_FALSE(AppendUtcTime(&out, t_s)) << t_s;
     EXPECT_EQ(out, "x");

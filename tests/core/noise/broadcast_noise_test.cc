@@ -46,7 +46,7 @@ TEST(BroadcastNoise, AComponentNotBroadcastKeepsTheEstimate) {
 
 // A provider stand-in whose noise is fixed.
 struct FixedNoise {
-  static constexpr bool kReportsSigmas = false;
+  [[maybe_unused]] static constexpr bool kReportsSigmas = false;
   NoiseParameters<double> noise;
   int observed = 0, resets = 0;
   const NoiseParameters<double>& NoiseFor(size_t, const CartesianSample&) const { return noise; }
