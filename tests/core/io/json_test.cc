@@ -170,7 +170,8 @@ TEST(Json, CopiesAreDeepAndMovesLeaveNull) {
   Json c = std::move(b);
   EXPECT_TRUE(b.is_null());  // NOLINT(bugprone-use-after-move): moved-from is null
   EXPECT_EQ(c.Find("z")->string(), "zed");
-  c = c;  // self-assignment keeps the value
+  const Json& same = c;
+  c = same;  // self-assignment keeps the value
   EXPECT_EQ(c.Find("z")->string(), "zed");
   c = Json(2.5);
   EXPECT_EQ(c.number(), 2.5);
