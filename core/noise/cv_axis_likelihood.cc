@@ -35,16 +35,36 @@ MixtureTerm Mixture(double innovation, double variance, double log_inlier_prior,
   return {high + std::log1p(std::exp(-std::fabs(difference))), difference >= 0.0};
 }
 
+// The sequential update of `s` with one scalar observation z of state component j (0: p,
+// 1: v) and noise variance r2: with c = P e_j, S = c_j + r2, K = c / S,
+//   x += K e,  P -= K c^T,
+// unless the mixture's outlier part is the likelier, when nothing is fused. Scores it in
+// *pass and returns whether it was fused.
+bool FuseScalar(int j, double z, double r2, double log_inlier_prior, double log_outlier,
+                AxisState* s, CvAxisPass* pass) {
+  const double c0 = j == 0 ? s->p00 : s->p01;
+  const double c1 = j == 0 ? s->p01 : s->p11;
+  const double variance = (j == 0 ? c0 : c1) + r2;
+  const double e = z - (j == 0 ? s->p : s->v);
+  const MixtureTerm term = Mixture(e, variance, log_inlier_prior, log_outlier);
+  pass->log_likelihood += term.log_density;
+  ++pass->scored_updates;
+  if (!term.inlier) return false;
+  const double k0 = c0 / variance, k1 = c1 / variance;
+  s->p += k0 * e;
+  s->v += k1 * e;
+  s->p00 -= k0 * c0;
+  s->p01 -= k0 * c1;
+  s->p11 -= k1 * c1;
+  return true;
+}
+
 }  // namespace
 
 CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& axes,
-                           const CvAxisNoise& noise, double gap_s, CvAxisVerdicts* verdicts) {
+                           const CvAxisNoise& noise, double gap_s) {
   const auto& samples = track.samples;
   const size_t n = samples.size();
-  if (verdicts != nullptr) {
-    verdicts->position_outlier.assign(n, 0);
-    verdicts->velocity_outlier.assign(n, 0);
-  }
   const double rp2 = noise.position_sigma_m * noise.position_sigma_m;
   // An infinite velocity sigma: the velocities are not used (only the start reads one, with
   // the variance of the widest search bound).
@@ -74,44 +94,13 @@ CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& 
       s.p00 += dt * (2.0 * s.p01 + dt * s.p11) + q * dt * dt * dt / 3.0;
       s.p01 += dt * s.p11 + q * dt * dt / 2.0;
       s.p11 += q * dt;
-      // Position: S = P00 + R_p, K = [P00, P01] / S, P -= K K^T S.
-      {
-        const double variance = s.p00 + rp2;
-        const double e = zp - s.p;
-        const MixtureTerm term = Mixture(e, variance, log_inlier_prior, log_outlier_p);
-        pass.log_likelihood += term.log_density;
-        ++pass.scored_updates;
-        ++pass.position_updates;
-        if (term.inlier) {
-          const double k0 = s.p00 / variance, k1 = s.p01 / variance;
-          s.p += k0 * e;
-          s.v += k1 * e;
-          s.p11 -= k1 * s.p01;
-          s.p01 -= k1 * s.p00;
-          s.p00 -= k0 * s.p00;
-        } else {
-          ++pass.position_outliers;
-          if (verdicts != nullptr) verdicts->position_outlier[k] |= 1u << i;
-        }
+      // Position, then velocity (R diagonal: the sequential updates are the joint one).
+      ++pass.position_updates;
+      if (!FuseScalar(0, zp, rp2, log_inlier_prior, log_outlier_p, &s, &pass)) {
+        ++pass.position_outliers;
       }
-      // Velocity: S = P11 + R_v, K = [P01, P11] / S.
-      if (use_velocity) {
-        const double variance = s.p11 + rv2;
-        const double e = zv - s.v;
-        const MixtureTerm term = Mixture(e, variance, log_inlier_prior, log_outlier_v);
-        pass.log_likelihood += term.log_density;
-        ++pass.scored_updates;
-        if (term.inlier) {
-          const double k0 = s.p01 / variance, k1 = s.p11 / variance;
-          s.p += k0 * e;
-          s.v += k1 * e;
-          s.p00 -= k0 * s.p01;
-          s.p01 -= k0 * s.p11;
-          s.p11 -= k1 * s.p11;
-        } else {
-          ++pass.velocity_outliers;
-          if (verdicts != nullptr) verdicts->velocity_outlier[k] |= 1u << i;
-        }
+      if (use_velocity && !FuseScalar(1, zv, rv2, log_inlier_prior, log_outlier_v, &s, &pass)) {
+        ++pass.velocity_outliers;
       }
     }
   }

@@ -27,10 +27,11 @@
 // disagrees with the positions (a heading for a track, a stale or wrapped value) raises
 // sigma_v or falls to the outlier part, component by component, instead of being fused.
 //
-// The fit: coordinate-wise golden-section search in log sigma over [kMin*, kMax*] for
-// sigma_p, sigma_v, sigma_a in turn, kFitSweeps sweeps, kGoldenSteps steps per coordinate,
-// from (10 m, 1 m/s, 1 m s^-3/2) (the peer reference's R). Cost: kFitSweeps x 3 x
-// (kGoldenSteps + 2) passes of a two-state filter per axis, O(n) each.
+// The fit: coordinate-wise golden-section search in log sigma over [kMin*, kMax*],
+// kFitSweeps sweeps, kGoldenSteps steps per coordinate, in two stages: sigma_p and sigma_a
+// from (10 m, 1 m s^-3/2) with the velocities unused, then sigma_v, sigma_p, sigma_a from
+// there (FitCvAxisNoise says why). Cost: kFitSweeps x 5 x (kGoldenSteps + 3) passes of a
+// two-state filter per axis, O(n) each.
 //
 // References: the innovations form of the likelihood, Schweppe (1965); Bar-Shalom, Li &
 // Kirubarajan (2001), 5.2.5 (likelihood of a Kalman filter), 2.5 (white-noise acceleration
@@ -79,19 +80,10 @@ struct CvAxisPass {
   int velocity_outliers = 0;    // scalar velocity updates not fused
 };
 
-// The per-message verdict of a pass: bit a (axis index within the group) of position_outlier
-// set when that axis's position was not fused at that message; likewise velocity_outlier.
-struct CvAxisVerdicts {
-  std::vector<unsigned char> position_outlier;
-  std::vector<unsigned char> velocity_outlier;
-};
-
 // One pass over the axes `axes` (indices 0, 1, 2 into obs: x, y, z; the velocity of axis a is
-// obs(a + 3)), restarting at intervals above `gap_s` or not positive. With `verdicts`, it is
-// resized to the track and filled.
+// obs(a + 3)), restarting at intervals above `gap_s` or not positive.
 CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& axes,
-                           const CvAxisNoise& noise, double gap_s,
-                           CvAxisVerdicts* verdicts = nullptr);
+                           const CvAxisNoise& noise, double gap_s);
 
 struct CvAxisFit {
   CvAxisNoise noise;
