@@ -60,6 +60,7 @@ int RunCrossvalCommand() {
   options.gap_s = FLAGS_gap_s;
   options.strict = FLAGS_strict;
   options.altitude = ParseAltitudeSource(FLAGS_altitude);
+  options.noise_source = ParseNoiseSource(FLAGS_noise);
   options.seed = FLAGS_seed;
   options.bootstrap_resamples = FLAGS_bootstrap_resamples;
   options.single_aircraft_block_s = FLAGS_single_aircraft_block_s;

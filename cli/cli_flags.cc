@@ -10,14 +10,18 @@
 
 #include "core/util/errors.h"
 
-DEFINE_string(input, "", "input file: flight CSV, Cartesian CSV, OpenSky or SBS (tune: CSV[,CSV...])");
+DEFINE_string(input, "",
+              "input file ('-': standard input): flight CSV, Cartesian CSV, OpenSky, SBS-1 or raw "
+              "Mode S (AVR, Beast, t_s,message CSV) (tune: FILE[,FILE...])");
 DEFINE_string(output, "", "output file (written to a temporary name, then renamed)");
 DEFINE_string(params, "", "parameters JSON (docs/interfaces.md); default: the documented defaults");
-DEFINE_string(format, "auto", "input format: auto | flight | cartesian | opensky | sbs");
+DEFINE_string(format, "auto",
+              "input format: auto | flight | cartesian | opensky | sbs | avr | beast | modes-csv");
 DEFINE_double(central_meridian_deg, std::numeric_limits<double>::quiet_NaN(),
               "Gauss-Krueger central meridian; default: the first fix's longitude");
 DEFINE_string(noise, "estimate",
-              "filter, track: measurement noise R from each track's noise estimate (estimate), or "
+              "filter, track, crossval: measurement noise R from each track's noise estimate "
+              "(estimate), or "
               "from the aircraft's broadcast NACp/NUCp and NACv over it (broadcast; Mode S "
               "input only, docs/interfaces.md)");
 DEFINE_double(gap_s, 30.0, "a gap between messages longer than this (s) re-initialises the track");

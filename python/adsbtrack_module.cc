@@ -204,13 +204,28 @@ void CheckFilterRequest(const std::string& method, bool has_model, bool smooth) 
 void CheckFilterArguments(const std::string& method, bool has_model, bool smooth,
                           std::optional<double> central_meridian_deg, double gap_s,
                           const std::string& origin, const std::string& altitude,
-                          double max_velocity_age_s, const std::string& format) {
+                          double max_velocity_age_s, const std::string& format,
+                          const std::string& kf6d_dt, const std::string& noise, bool has_params,
+                          bool noise_estimate) {
   CheckFilterRequest(method, has_model, smooth);
   CheckGridAndGap(central_meridian_deg, gap_s);
   GridPerTrack(origin);
   AltitudeFromArgument(altitude);
   CheckVelocityAge(max_velocity_age_s);
   ParseFeedFormat(format);
+  if (kf6d_dt != "real" && kf6d_dt != "unit") {
+    throw UsageError("kf6d_dt must be real or unit (got '" + kf6d_dt + "')");
+  }
+  if (noise != "estimate" && noise != "broadcast") {
+    throw UsageError("noise must be estimate or broadcast (got '" + noise + "')");
+  }
+  // filter_job.cc's ValidateFilterRequest, in the module's argument names.
+  if (noise == "broadcast" &&
+      ((method != "imm" && method != "adaptive") || has_params || !noise_estimate)) {
+    throw UsageError("noise='broadcast' puts the broadcast categories over each track's noise "
+                     "estimate: it needs method imm or adaptive without params and with "
+                     "noise_estimate");
+  }
 }
 
 // cli_tune.cc's RunTuneCommand and ValidateIterationFlags, in their order.
@@ -373,10 +388,11 @@ struct FilterOutput {
 FilterOutput Filter(const LoadedTracks& inputs, const IngestCounts& counts, bool from_table,
                     const std::string& method, const std::optional<ParamsText>& params_json,
                     const PyModel* model, double gap_s, bool noise_estimate, bool smooth,
-                    Kf6dDt kf6d_dt) {
+                    Kf6dDt kf6d_dt, NoiseSource noise_source) {
   FilterRequest request;
   request.method = method;
   request.kf6d_dt = kf6d_dt;
+  request.noise_source = noise_source;
   if (params_json) {
     request.params = ParametersFromJson(*params_json);
     request.params_source = std::get<2>(*params_json);
@@ -546,10 +562,13 @@ PYBIND11_MODULE(_adsbtrack, m) {
   m.def("_check_filter_arguments", [](const std::string& method, bool has_model, bool smooth,
                                       std::optional<double> central_meridian_deg, double gap_s,
                                       const std::string& origin, const std::string& altitude,
-                                      double max_velocity_age_s, const std::string& format) {
+                                      double max_velocity_age_s, const std::string& format,
+                                      const std::string& kf6d_dt, const std::string& noise,
+                                      bool has_params, bool noise_estimate) {
     WithoutGil([&] {
       CheckFilterArguments(method, has_model, smooth, central_meridian_deg, gap_s, origin,
-                           altitude, max_velocity_age_s, format);
+                           altitude, max_velocity_age_s, format, kf6d_dt, noise, has_params,
+                           noise_estimate);
       return 0;
     });
   });
@@ -602,17 +621,18 @@ PYBIND11_MODULE(_adsbtrack, m) {
            const std::optional<ParamsText>& params_json, const std::shared_ptr<PyModel>& model,
            double gap_s, bool strict, bool noise_estimate, bool smooth,
            std::optional<double> central_meridian_deg, const std::string& origin,
-           const std::string& altitude, double max_velocity_age_s, const std::string& kf6d_dt) {
+           const std::string& altitude, double max_velocity_age_s, const std::string& kf6d_dt,
+           const std::string& noise) {
           std::unique_ptr<PyTable> table;
           std::string path;
           Kf6dDt dt = Kf6dDt::kReal;
+          NoiseSource noise_source = NoiseSource::kEstimate;
           const LoadOptions load = MapErrors([&] {
             CheckFilterArguments(method, model != nullptr, smooth, central_meridian_deg, gap_s,
-                                 origin, altitude, max_velocity_age_s, format);
-            if (kf6d_dt != "real" && kf6d_dt != "unit") {
-              throw UsageError("kf6d_dt must be real or unit (got '" + kf6d_dt + "')");
-            }
+                                 origin, altitude, max_velocity_age_s, format, kf6d_dt, noise,
+                                 params_json.has_value(), noise_estimate);
             dt = ParseKf6dDt(kf6d_dt);
+            noise_source = ParseNoiseSource(noise);
             const LoadOptions options =
                 MakeLoadOptions(gap_s, strict, central_meridian_deg, GridPerTrack(origin), altitude);
             if (py::isinstance<py::dict>(data)) {
@@ -626,11 +646,11 @@ PYBIND11_MODULE(_adsbtrack, m) {
             if (table) {
               const IngestedTable ingested = IngestColumns(table->table, table->options);
               return Filter(ingested.loaded, ingested.counts, true, method, params_json,
-                            model.get(), gap_s, noise_estimate, smooth, dt);
+                            model.get(), gap_s, noise_estimate, smooth, dt, noise_source);
             }
             const LoadedTracks loaded = LoadTracks(path, format, load);
             return Filter(loaded, CountsFromReport(loaded.report), false, method, params_json,
-                          model.get(), gap_s, noise_estimate, smooth, dt);
+                          model.get(), gap_s, noise_estimate, smooth, dt, noise_source);
           });
           return FilterOutputToPython(std::move(out));
         });

@@ -42,6 +42,7 @@ struct ReadInput {
   std::vector<Flight> flights;
   std::optional<CartesianTrack> cartesian;
   FeedReadOptions feed;  // what the feed readers segmented with
+  BroadcastLog broadcast;  // raw Mode S: the aircraft's accuracy categories over time
 };
 
 ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options) {
@@ -85,7 +86,8 @@ ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options)
       SbsReadOptions modes;
       modes.feed = read.feed;
       modes.altitude = options.altitude;
-      read.flights = ReadModes(input.stream(), input.name(), read.format, modes);
+      read.flights =
+          ReadModes(input.stream(), input.name(), read.format, modes, nullptr, &read.broadcast);
       break;
     }
     case FeedFormat::kAuto:
@@ -113,7 +115,8 @@ CrossvalHeldOut HeldOutFrom(const CartesianSample& sample, const AdsbMessage* me
 // Feeds and flight CSVs: per aircraft (a run of flights with one icao24), its grid, its
 // fixes split, and the kept messages segmented again as the feed reader would.
 void SplitFlights(const ReadInput& read, int phase, CrossvalSplit* split) {
-  const bool feed = read.format == FeedFormat::kOpenSky || read.format == FeedFormat::kSbs;
+  // Every format but the flight CSV holds several aircraft (OpenSky, SBS-1, raw Mode S).
+  const bool feed = read.format != FeedFormat::kFlight;
   FeedReport kept_report;
   kept_report.source = split->source;
   FeedSegmenter segmenter(read.feed, &kept_report);
@@ -167,6 +170,7 @@ void SplitFlights(const ReadInput& read, int phase, CrossvalSplit* split) {
     split->kept_track_aircraft.push_back(a);
   }
   split->kept.multi_aircraft = feed;
+  split->kept.broadcast = read.broadcast;
 }
 
 void SplitCartesian(const CartesianTrack& track, int phase, CrossvalSplit* split) {
@@ -280,6 +284,8 @@ std::vector<CrossvalMethod> CrossvalMethods(const CrossvalOptions& options) {
     method.request.method = filter_method.empty() ? "raw" : filter_method;
     method.request.smooth = smooth;
     method.request.run.gap_s = options.gap_s;
+    // --noise=broadcast: over the methods that estimate each track's noise (imm, no params).
+    if (!with_params && filter_method == "imm") method.request.noise_source = options.noise_source;
     if (with_params) {
       method.request.params = options.params;
       method.request.params_source = options.params_source;
@@ -310,6 +316,12 @@ std::vector<CrossvalMethod> CrossvalMethods(const CrossvalOptions& options) {
       "`filter --method=kf6d`; traffic steps 1 s whatever the interval)");
   if (params) {
     add("params", online, "imm", false, true, "`filter --params=" + options.params_source + "`");
+  }
+  for (CrossvalMethod& method : methods) {
+    if (method.request.noise_source == NoiseSource::kBroadcast) {
+      method.definition += "; with `--noise=broadcast` (the aircraft's broadcast NACp/NUCp and "
+                           "NACv over the estimate)";
+    }
   }
   return methods;
 }

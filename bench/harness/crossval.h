@@ -72,6 +72,9 @@ struct CrossvalOptions {
   bool strict = false;
   // Feeds: the altitude the readers give (core/io/altitude_source.h), as filter --altitude.
   AltitudeSource altitude = AltitudeSource::kGeometricElseBarometric;
+  // filter and filter-smooth: kBroadcast lays the aircraft's broadcast categories over each
+  // track's estimate, as `filter --noise=broadcast` (raw Mode S inputs carry them).
+  NoiseSource noise_source = NoiseSource::kEstimate;
   std::optional<ImmParameters> params;  // adds the methods params and params-smooth
   std::string params_source;
   // Which fixes of five are held out: i mod kCrossvalHoldOutEvery == this, in

@@ -173,6 +173,7 @@ Json CrossvalDocument(const std::vector<CrossvalScores>& files,
   document.Set("gap_s", Json(options.gap_s));
   document.Set("format", Json(options.format));
   document.Set("altitude", Json(AltitudeSourceName(options.altitude)));
+  document.Set("noise", Json(NoiseSourceName(options.noise_source)));
   document.Set("strict", Json(options.strict));
   document.Set("params", options.params ? Json(options.params_source) : Json());
   Json bootstrap = Json::Object();

@@ -71,7 +71,8 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
       modes.feed = feed_options;
       modes.altitude = options.altitude;
       FeedReport feed;
-      AddFlights(ReadModes(in, path, resolved, modes, &feed), options, &loaded);
+      AddFlights(ReadModes(in, path, resolved, modes, &feed, &loaded.broadcast), options,
+                 &loaded);
       loaded.report = FeedReadReport(feed, options.altitude);
       loaded.multi_aircraft = true;
       break;

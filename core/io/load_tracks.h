@@ -16,6 +16,7 @@
 
 #include "core/track/flight.h"
 #include "core/track/geodesy.h"
+#include "core/io/broadcast_log.h"
 #include "core/io/feed_format.h"
 #include "core/io/feed_report.h"
 #include "core/io/flight_csv.h"
@@ -40,6 +41,10 @@ struct LoadedTracks {
   std::vector<std::optional<GaussKrugerGrid>> grids;  // parallel to tracks
   bool multi_aircraft = false;
   ReadReport report;
+  // Raw Mode S formats: every aircraft's broadcast accuracy categories over time, for
+  // `--noise=broadcast` (core/noise/broadcast_noise.h); empty for the other formats, which
+  // carry none.
+  BroadcastLog broadcast;
 };
 
 LoadedTracks LoadTracks(const std::string& path, const std::string& format,

@@ -163,12 +163,13 @@ void LogAndCheck(const std::string& name, const FeedReport& r, bool empty) {
 }  // namespace
 
 std::vector<Flight> ReadModes(std::istream& in, const std::string& name, FeedFormat format,
-                              const SbsReadOptions& options, FeedReport* report) {
+                              const SbsReadOptions& options, FeedReport* report,
+                              BroadcastLog* log) {
   ValidateSbsReadOptions(options);
   FeedReport local;
   FeedReport& r = StartFeedReport(name, report, &local);
   FeedSegmenter segmenter(options.feed, &r);
-  Read(in, name, format, options, r, segmenter, nullptr);
+  Read(in, name, format, options, r, segmenter, log);
   std::vector<Flight> flights = segmenter.Finish();
   for (Flight& flight : flights) flight.unix_time = FormatHasUnixTime(format);
   LogAndCheck(name, r, flights.empty());

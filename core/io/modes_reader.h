@@ -40,8 +40,10 @@
 namespace adsbtrack {
 
 // `format` is kAvr, kBeast or kModesCsv. Throws InputError when nothing usable is decoded.
+// With `log`, every aircraft's broadcast accuracy categories over time (core/io/broadcast_log.h).
 std::vector<Flight> ReadModes(std::istream& in, const std::string& name, FeedFormat format,
-                              const SbsReadOptions& options, FeedReport* report = nullptr);
+                              const SbsReadOptions& options, FeedReport* report = nullptr,
+                              BroadcastLog* log = nullptr);
 
 // The same for the streaming `filter` (as ReadSbsSegments). With `log`, every aircraft's
 // broadcast accuracy categories over time (core/io/broadcast_log.h).

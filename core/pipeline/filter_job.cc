@@ -109,14 +109,24 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
   const std::vector<CartesianTrack>& tracks = inputs.tracks;
   const bool estimate_noise = EstimatesTrackNoise(request);
   if (estimate_noise) {
-    // Each estimate is a likelihood fit of a few hundred passes over its track (~30 us per
-    // message): the two halves of the tracks on the two cores.
+    // Each estimate is a likelihood fit of a few hundred passes over its track: the two
+    // halves of the tracks on the two cores.
     result.estimates.resize(n_tracks);
     ForTwoHalves(n_tracks, 2, [&](size_t begin, size_t end, int) {
       for (size_t i = begin; i < end; ++i) {
         result.estimates[i] = EstimateTrackNoise(tracks[i], request.run.gap_s);
       }
     });
+    if (request.noise_source == NoiseSource::kBroadcast) {
+      result.noise_origins.resize(n_tracks);
+      std::vector<double> times_s;
+      for (size_t i = 0; i < n_tracks; ++i) {
+        times_s.clear();
+        for (const CartesianSample& sample : tracks[i].samples) times_s.push_back(sample.t_s);
+        result.noise_origins[i] = ApplyBroadcastSigmas(
+            inputs.broadcast.ForTrack(tracks[i].icao24, times_s), &result.estimates[i]);
+      }
+    }
   }
   std::vector<EstimateTrack> estimate_tracks;
   for (size_t i = 0; i < n_tracks; ++i) {
@@ -180,6 +190,7 @@ FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& re
   summary.tracks = static_cast<int>(inputs.tracks.size());
   summary.report = inputs.report;
   summary.estimates = result.estimates;
+  summary.noise_origins = result.noise_origins;
   summary.isa_used = result.isa_used;
   return summary;
 }

@@ -4,9 +4,11 @@
 //   - with smooth, imm and adaptive write the IMM smoother's estimates (core/track/run_imm_smoother.h);
 //   - without parameters, imm and adaptive take each track's own noise estimate
 //     (core/noise/track_noise_estimate.h) unless noise_estimate is false (then the defaults);
-//     with NoiseSource::kBroadcast the feed stream lays each aircraft's broadcast categories
-//     over it (core/pipeline/feed_stream.h); loaded tracks carry none, so here it is the
-//     estimate (the metrics say so);
+//     with NoiseSource::kBroadcast each aircraft's broadcast categories are laid over it
+//     (core/noise/broadcast_noise.h): the categories in force over most of the track's
+//     messages (BroadcastLog::ForTrack), from LoadedTracks::broadcast here and from the feed
+//     stream's log in core/pipeline/feed_stream.h, so both give the same estimates; inputs
+//     without categories (every format but raw Mode S) keep the estimate (the metrics say so);
 //   - the estimate CSV (core/io/estimate_csv.h) written while the tracks are filtered: a
 //     thread filters, the caller's thread formats each row as soon as it is published
 //     (core/util/row_progress.h); the bytes are a sequential run's.
@@ -52,6 +54,8 @@ struct FilterRequest {
 struct FilterResult {
   std::vector<FilterRun> runs;                // one per track
   std::vector<TrackNoiseEstimate> estimates;  // one per track when the noise was estimated
+  // With NoiseSource::kBroadcast: one per estimate, where each r_sigma came from.
+  std::vector<NoiseOrigins> noise_origins;
   isa::Isa isa_used = isa::Isa::kPortable;
 };
 

@@ -501,7 +501,8 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
            altitude: str = "auto", max_velocity_age_s: float = MAX_VELOCITY_AGE_S,
            strict: bool = False, noise_estimate: bool = True,
            central_meridian_deg: Optional[float] = None, origin: str = "file",
-           format: Optional[str] = None, kf6d_dt: str = "real") -> pd.DataFrame:
+           format: Optional[str] = None, kf6d_dt: str = "real",
+           noise: str = "estimate") -> pd.DataFrame:
     """Filters every track of ``data``; returns the estimates as a DataFrame.
 
     One row per estimate, per aircraft and segment in time order, indexed by the label of
@@ -531,7 +532,11 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     meridian ([-180, 180]; None: the first fix's). origin: "file" (one grid for every track)
     or "track" (each track's own grid at its first fix). format: a file's format (auto, flight,
     cartesian, opensky, sbs). kf6d_dt: kf6d and kf6d-smoother step by the "real" interval
-    between messages or by traffic's "unit" 1 s (``--kf6d_dt``).
+    between messages or by traffic's "unit" 1 s (``--kf6d_dt``). noise: "estimate" (each
+    track's own noise estimate) or "broadcast" (``--noise=broadcast``: the position and
+    velocity sigmas of the accuracy categories the aircraft broadcast, NACp/NUCp and NACv, over
+    the estimate; only raw Mode S files carry them, so a DataFrame keeps the estimate, which
+    ``attrs["metrics"]`` says).
     """
     method = _text("method", method)
     smooth = _flag("smooth", smooth)
@@ -543,11 +548,13 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     central_meridian_deg = _optional_real("central_meridian_deg", central_meridian_deg)
     origin = _text("origin", origin)
     kf6d_dt = _text("kf6d_dt", kf6d_dt)
+    noise = _text("noise", noise)
     fmt = _format(format, data)
     if model is not None and not isinstance(model, Model):
         raise ValueError("model must be an adsbtrack.Model (adsbtrack.load_model)")
     _call(_adsbtrack._check_filter_arguments, method, model is not None, smooth,
-          central_meridian_deg, gap_s, origin, altitude, max_velocity_age_s, fmt)
+          central_meridian_deg, gap_s, origin, altitude, max_velocity_age_s, fmt, kf6d_dt, noise,
+          params is not None, noise_estimate)
     params_json = _params_text(params, "params")
     spec: Optional[_Spec] = None
     if isinstance(data, pd.DataFrame):
@@ -560,7 +567,7 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
     try:
         output = _call(_adsbtrack._filter, source, fmt, method, params_json, model, gap_s,
                        strict, noise_estimate, smooth, central_meridian_deg,
-                       origin, altitude, max_velocity_age_s, kf6d_dt)
+                       origin, altitude, max_velocity_age_s, kf6d_dt, noise)
     except ValueError as error:
         raise _row_error(error, [data] if spec is not None else []) from None
     estimates = _estimates_frame(output, spec)
@@ -619,7 +626,7 @@ def tune(data: Union[Data, Sequence[Data]], objective: Optional[str] = None,
         "perturbation_samples", "kicks", "final_cloud_samples")), kick_factor,
         central_meridian_deg, gap_s, fmt)
     _call(_adsbtrack._check_filter_arguments, "imm", False, False, central_meridian_deg, gap_s,
-          "file", altitude, max_velocity_age_s, fmt)
+          "file", altitude, max_velocity_age_s, fmt, "real", "estimate", False, True)
     if not tables:
         raise ValueError("tune: no flight to tune on")
     sources: List[Any] = []

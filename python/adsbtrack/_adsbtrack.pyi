@@ -17,7 +17,9 @@ def _drain_log() -> List[Tuple[int, str, int, str]]: ...
 def _set_library_dir(directory: str) -> None: ...
 def _check_filter_arguments(method: str, has_model: bool, smooth: bool,
                             central_meridian_deg: Optional[float], gap_s: float, origin: str,
-                            altitude: str, max_velocity_age_s: float, format: str) -> None: ...
+                            altitude: str, max_velocity_age_s: float, format: str,
+                            kf6d_dt: str, noise: str, has_params: bool,
+                            noise_estimate: bool) -> None: ...
 def _check_tune_arguments(objective: str, starts: float, threads: float, max_iterations: float,
                           polish_iterations: float, perturbation_rounds: float,
                           perturbation_samples: float, kicks: float, final_cloud_samples: float,
@@ -29,7 +31,7 @@ def _filter(data: Any, format: str, method: str, params_json: Optional[Tuple[str
             model: Optional[Model], gap_s: float, strict: bool, noise_estimate: bool,
             smooth: bool, central_meridian_deg: Optional[float],
             origin: str, altitude: str, max_velocity_age_s: float,
-            kf6d_dt: str) -> Dict[str, Any]: ...
+            kf6d_dt: str, noise: str) -> Dict[str, Any]: ...
 def _tune(inputs: List[Any], names: List[str], format: str, objective: str,
           params_json: Optional[Tuple[str, str, str]],
           init_json: Optional[Tuple[str, str, str]], starts: int, threads: int,

@@ -297,3 +297,34 @@ TEST_F(FilterModes, AvrWithoutTimestampsIsRefusedWithTheReason) {
 }
 
 }  // namespace
+
+// crossval --noise=broadcast scores `filter --noise=broadcast`: the filter and its smoother
+// take the aircraft's NACp 9 / NACv 2, which the document records and the scores show.
+TEST_F(FilterModes, CrossvalScoresTheBroadcastNoiseAsFilterTakesIt) {
+  std::string beast;
+  for (const modes::Frame& frame : Flight(200, /*nac_p=*/9, /*nac_v=*/2)) {
+    const std::vector<std::uint8_t> bytes = modes::BeastBytesOf(frame);
+    beast.append(bytes.begin(), bytes.end());
+  }
+  Write("flight.beast", beast);
+  std::string err;
+  std::vector<Json> documents;
+  for (const std::string noise : {"estimate", "broadcast"}) {
+    const std::string out = Path("out-" + noise);
+    ASSERT_EQ(Run("crossval --inputs=" + Path("flight.beast") + " --out=" + out +
+                      " --bootstrap_resamples=100 --noise=" + noise,
+                  &err),
+              0)
+        << err;
+    documents.push_back(Json::ParseFile(out + "/crossval.json"));
+    EXPECT_EQ(documents.back().Find("noise")->string(), noise);
+  }
+  const auto rms = [](const Json& document, const char* method) {
+    return document.Find("files")->items().at(0).Find("methods")->Find(method)->Find("rms_m")
+        ->number();
+  };
+  EXPECT_NE(rms(documents[0], "filter"), rms(documents[1], "filter"));
+  EXPECT_NE(rms(documents[0], "filter-smooth"), rms(documents[1], "filter-smooth"));
+  EXPECT_EQ(rms(documents[0], "kf6d"), rms(documents[1], "kf6d"));
+  EXPECT_EQ(rms(documents[0], "raw-interp"), rms(documents[1], "raw-interp"));
+}

@@ -268,3 +268,40 @@ def test_malformed_frames_raise_value_error():
         adsbtrack.filter(data.iloc[:0])
     with pytest.raises(ValueError, match="DataFrame or a file path"):
         adsbtrack.filter([1, 2, 3])
+
+
+MODES_TWO_AIRCRAFT = os.path.join(SOURCE, "tests", "core", "io", "data", "modes_two_aircraft.avr")
+
+
+def test_broadcast_noise_on_a_mode_s_file_is_the_cli_flag(tmp_path):
+    """noise="broadcast" on a raw Mode S file: the categories each aircraft broadcast (NACp 9
+    and NACv 2; NACp 10 without NACv) over its estimate, to the CLI's last bit."""
+    estimates = adsbtrack.filter(MODES_TWO_AIRCRAFT, noise="broadcast")
+    out, metrics_path = tmp_path / "e.csv", tmp_path / "m.json"
+    done = cli("filter", "--input=" + MODES_TWO_AIRCRAFT, "--output=%s" % out,
+               "--metrics=%s" % metrics_path, "--noise=broadcast")
+    assert done.returncode == 0, done.stderr
+    expected = pd.read_csv(out, float_precision="round_trip", dtype={"icao24": str})
+    assert_same_estimates(estimates, expected)
+    metrics = json.loads(metrics_path.read_text())
+    assert estimates.attrs["metrics"] == metrics
+    sources = sorted(entry["r_sigma_source"][0] + "/" + entry["r_sigma_source"][3]
+                     for entry in metrics["estimated_noise"])
+    assert sources == ["NACp 10/estimate", "NACp 9/NACv 2"]
+    plain = adsbtrack.filter(MODES_TWO_AIRCRAFT)
+    assert "noise_source" not in plain.attrs["metrics"]
+    assert not np.array_equal(plain["x_m"].to_numpy(), estimates["x_m"].to_numpy())
+
+
+def test_broadcast_noise_on_a_frame_says_it_is_the_estimate(flight):
+    estimates = adsbtrack.filter(flight, noise="broadcast")
+    assert estimates.attrs["metrics"]["noise_source"] == "broadcast"
+    assert "as with --noise=estimate" in estimates.attrs["metrics"]["noise_source_note"]
+    plain = adsbtrack.filter(flight)
+    assert np.array_equal(plain["x_m"].to_numpy(), estimates["x_m"].to_numpy())
+    with pytest.raises(ValueError, match="noise must be estimate or broadcast"):
+        adsbtrack.filter(flight, noise="nacp")
+    with pytest.raises(ValueError, match="needs method imm or adaptive"):
+        adsbtrack.filter(flight, noise="broadcast", method="kf6d")
+    with pytest.raises(ValueError, match="needs method imm or adaptive"):
+        adsbtrack.filter(flight, noise="broadcast", noise_estimate=False)

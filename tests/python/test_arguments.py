@@ -60,7 +60,22 @@ FILTER_CASES = [
     ("method", "ekf"), ("method", "raw"), ("method", "kf6d"), ("method", "kf6d-smoother"),
     ("method", "adaptive"),
     ("format", "csv"), ("format", "flight"), ("format", "auto"),
+    ("kf6d_dt", "real"), ("kf6d_dt", "unit"), ("kf6d_dt", "1s"),
+    ("noise", "estimate"), ("noise", "broadcast"), ("noise", "nacp"),
 ]
+
+
+@pytest.mark.parametrize("flags,refused", [
+    ({"method": "kf6d"}, True), ({"method": "raw"}, True), ({"noise_estimate": False}, True),
+    ({"method": "adaptive"}, False), ({}, False),
+])
+def test_broadcast_noise_is_refused_where_the_cli_refuses_it(small_flight, tmp_path, flags,
+                                                              refused):
+    done = cli("filter", "--input=" + small_flight, "--output=%s" % (tmp_path / "o.csv"),
+               "--noise=broadcast", *["--%s=%s" % (k, str(v).lower()) for k, v in flags.items()])
+    assert (done.returncode == 2) == refused, done.stderr
+    assert python_refuses(lambda: adsbtrack.filter(NOT_A_TABLE, noise="broadcast", **flags),
+                          "noise") == refused
 
 
 @pytest.mark.parametrize("name,value", FILTER_CASES)

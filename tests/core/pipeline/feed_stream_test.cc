@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <streambuf>
@@ -14,7 +17,9 @@
 
 #include "core/util/errors.h"
 #include "core/pipeline/filter_job.h"
+#include "core/io/json.h"
 #include "core/io/load_tracks.h"
+#include "core/io/modes/encoder.h"
 #include "tests/support/filter_outputs.h"
 #include "tests/support/sbs_feed.h"
 
@@ -109,6 +114,90 @@ TEST(FeedStream, GivesTheLoadedPathsBytesOnTheCommittedFeedsForEveryMethod) {
       }
     }
   }
+}
+
+// Two aircraft in AVR with 12 MHz timestamps: 0x4b1a2c flies east and says NACp 9 and NACv 2
+// from its first second; 0x3c6444 flies north, says NACp 10 after 60 s (its category for the
+// most of its messages) and never a NACv.
+std::string TwoAircraftBroadcastingCategories() {
+  std::string text;
+  const auto add = [&](modes::Frame frame, double t_s) {
+    frame.ticks_12mhz = 1'000'000'000ULL + static_cast<std::uint64_t>(t_s * 12e6);
+    text += modes::AvrLineOf(frame) + "\n";
+  };
+  const auto status = [](int nac_p) {
+    modes::OperationalStatusFields fields;
+    fields.version = 2;
+    fields.nac_p = nac_p;
+    fields.nic_supplement_a = false;
+    fields.gva = 2;
+    fields.sil = 3;
+    fields.nic_baro = true;
+    fields.heading_magnetic = false;
+    fields.sil_per_sample = false;
+    return fields;
+  };
+  add(modes::EncodeOperationalStatus(0x4b1a2c, status(9)), 0.0);
+  modes::VelocityEncoding east_velocity;
+  east_velocity.nac_v = 2;
+  const double m_per_deg = 6378137.0 * M_PI / 180.0;
+  for (int half = 0; half < 400; ++half) {
+    const double t_s = 0.5 * half + 0.1;
+    const int second = half / 2;
+    if (half == 120) add(modes::EncodeOperationalStatus(0x3c6444, status(10)), t_s);
+    if (half % 2 == 0) {
+      const double lon_deg = 8.0 + 200.0 * t_s / (m_per_deg * std::cos(47.0 * M_PI / 180.0));
+      add(modes::EncodeAirbornePosition(0x4b1a2c, 47.0, lon_deg, 10000.0, second % 2 == 1), t_s);
+      const double lat_deg = 46.5 + 150.0 * t_s / m_per_deg;
+      add(modes::EncodeAirbornePosition(0x3c6444, lat_deg, 7.5, 9000.0, second % 2 == 0),
+          t_s + 0.2);
+    } else {
+      add(modes::EncodeGroundVelocity(0x4b1a2c, 200.0, 0.0, 0.0, east_velocity), t_s);
+      add(modes::EncodeGroundVelocity(0x3c6444, 0.0, 150.0, 0.0, modes::VelocityEncoding()),
+          t_s + 0.2);
+    }
+  }
+  return text;
+}
+
+// --noise=broadcast on loaded tracks (the Python module, crossval) is the feed stream's
+// (the command line's): the same categories per track, the same bytes.
+TEST(FeedStream, BroadcastNoiseGivesTheLoadedPathsBytes) {
+  const std::string text = TwoAircraftBroadcastingCategories();
+  for (const bool smooth : {false, true}) {
+    SCOPED_TRACE(smooth ? "smooth" : "filter");
+    FilterRequest request = Request("imm", false, smooth);
+    request.noise_source = NoiseSource::kBroadcast;
+    const Output loaded = Loaded(text, "avr", request, LoadOptions());
+    const Output streamed = Streamed(text, FeedFormat::kAvr, request, LoadOptions());
+    EXPECT_EQ(streamed.csv, loaded.csv);
+    EXPECT_EQ(streamed.metrics, loaded.metrics);
+    const Json metrics = Json::Parse(loaded.metrics, "metrics");
+    const auto& tracks = metrics.Find("estimated_noise")->items();
+    ASSERT_EQ(tracks.size(), 2u);
+    std::vector<std::string> sources;
+    for (const Json& track : tracks) {
+      const auto& source = track.Find("r_sigma_source")->items();
+      sources.push_back(source.at(0).string() + "/" + source.at(3).string());
+    }
+    std::sort(sources.begin(), sources.end());
+    EXPECT_EQ(sources, (std::vector<std::string>{"NACp 10/estimate", "NACp 9/NACv 2"}));
+    // The estimate alone gives other estimates.
+    request.noise_source = NoiseSource::kEstimate;
+    EXPECT_NE(Loaded(text, "avr", request, LoadOptions()).csv, loaded.csv);
+  }
+}
+
+// tests/core/io/data/modes_two_aircraft.avr, the Python tests' raw Mode S file, is that feed
+// (ADSBTRACK_WRITE_TEST_DATA=1 writes it again).
+TEST(FeedStream, TheCommittedModesFileIsTheTwoAircraftFeed) {
+  const std::string path =
+      std::string(ADSBTRACK_SOURCE_DIR) + "/tests/core/io/data/modes_two_aircraft.avr";
+  const char* write = std::getenv("ADSBTRACK_WRITE_TEST_DATA");
+  if (write != nullptr && std::string(write) == "1") {
+    std::ofstream(path, std::ios::binary) << TwoAircraftBroadcastingCategories();
+  }
+  EXPECT_EQ(ReadText(path), TwoAircraftBroadcastingCategories());
 }
 
 // The segmenter's rules where a stream could differ from the whole file: a feed out of
