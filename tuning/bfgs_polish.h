@@ -7,14 +7,9 @@
 // Why not Levenberg-Marquardt here: the residuals are the position errors themselves
 // (RMSE ~4 m at the optimum), so the Gauss-Newton Hessian J^T J misses the term
 // sum_i r_i Hess(r_i), and LM converges linearly with a poor rate near the optimum. BFGS
-// learns the whole Hessian from gradient differences (superlinear). On the 1000-step
-// synthetic flight of bench/micro/oracle_benchmark.cc, from the same best start: LM polish 168
-// iterations, 11.7 s, |g|_inf 1.2e-2 at its end (RMSE 4.21982 m); BFGS 20 iterations,
-// 23 gradients, 0.52 s, |g|_inf 3.6e-6 (RMSE 4.21980 m).
-// Why not BFGS from the starts too: far from a minimum it is the slower and the worse. From
-// the 8 starts of uav10 flight01 and flight02 (60 iterations) it took 68-514 gradients per
-// start where LM takes at most 31 Jacobians, and its best ended at 3.692 and 3.861 m where
-// LM's ended at 3.632 and 3.561 m.
+// learns the whole Hessian from gradient differences (superlinear).
+// Why not BFGS from the starts too: far from a minimum it is the slower and the worse
+// (both: docs/design.md, "Evidence: tuning and speed").
 //
 // Bounds (tuning/log_sigma.h), which a line search minimizer does not take: a component on
 // its bound at the start stays there (a SubsetManifold holds it, as do `held` components),

@@ -40,9 +40,7 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   solver.line_search_type = ceres::WOLFE;
   solver.max_num_iterations = 4 * options.max_iterations;
   // The NLL is 10^4-10^5 nats on 10^3-10^4 messages: 1e-7 relative is about 0.01 nats,
-  // far below what separates two parameter sets. On the real-dev development set it stops after 23-66
-  // iterations instead of 39-105, and the filtered RMSE moves by at most 0.1 m (one flight
-  // 2 m lower).
+  // far below what separates two parameter sets (docs/design.md, "Evidence: tuning and speed").
   solver.function_tolerance = 1e-7;
   solver.parameter_tolerance = 1e-10;
   solver.gradient_tolerance = 1e-8;

@@ -95,14 +95,10 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   solver.gradient_tolerance = 1e-14;
   // With bounds, Ceres follows every trust-region step with a projected Armijo line search.
   // Its default cubic interpolation asks for the gradient at each trial point, a whole Jet
-  // pass: 87 Jacobians for 31 iterations on the benchmark flight. Bisection needs costs
-  // only (double passes); the same start took 0.80 instead of 1.36 s and ended lower.
-  // The line search is still ~38 % of a start (uav10 flight01, "params": 130 trial costs in
-  // 31 iterations). Without it (max_num_line_search_step_size_iterations = 0) a start costs
-  // half as much, but the best of the 8 starts ended higher on 11 of the 20 flights of
-  // uav10 and uav10-harsh (up to +14.8 %: uav10 flight06 3.986 against 3.471 m), and on 10
-  // with 60 iterations instead of 30 (the same time as with the line search): its shorter steps find better
-  // basins.
+  // pass. Bisection needs costs only (double passes). Without the line search
+  // (max_num_line_search_step_size_iterations = 0) a start costs less, but the best of the starts
+  // ends higher: its shorter steps find better basins (docs/design.md, "Evidence: tuning and
+  // speed").
   solver.line_search_interpolation_type = ceres::BISECTION;
   SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
     std::ostringstream text;

@@ -19,10 +19,10 @@
 // perturbation_rounds each): a seeded cloud of perturbation_samples points, every sigma
 // times a log-uniform factor up to perturbation_factor (1.5) either way, is evaluated in
 // double, and while its best is lower than the current point LM restarts there. Where the
-// surface is smooth the first cloud finds nothing lower and costs 64 double passes; where
-// it is rough the local solvers stop on ridges that the cloud steps over (uav10-harsh
-// flight07: 4.278 m with the rounds, 4.494 m without). Opt-in kicks (TuneOptions::kicks, basin hopping: Wales &
-// Doye, J. Phys. Chem. A 101, 1997) then jump further: a cloud at kick_factor (10x) around
+// surface is smooth the first cloud finds nothing lower and costs 64 double passes; where it is
+// rough the local solvers stop on ridges that the cloud steps over (docs/design.md, "Evidence:
+// tuning and speed"). Opt-in kicks (TuneOptions::kicks, basin hopping: Wales & Doye, J. Phys. Chem.
+// A 101, 1997) then jump further: a cloud at kick_factor (10x) around
 // the best point, the candidate design around the cloud's best, LM from the best screened
 // one and the same descent, kept only when it ends lower. Opt-in final clouds
 // (TuneOptions::final_cloud_samples, 256 in `tune`) then check the result against a denser

@@ -7,12 +7,9 @@
 // the current RMSE the oracle restarts its local solver there (tuning/oracle.h).
 //
 // Why: on some flights the RMSE surface is rough at the scale of a few per cent in the
-// sigmas (gated messages and mode switches make it nearly non-smooth), gradient methods stop
-// on a ridge, and a point a factor ~1.4 away is lower (uav10-harsh flight07: the polished
-// multi-start ended at 4.494 m; 2 of 40 random perturbations by up to 1.5x were lower, the
-// best 4.420 m, and a local solve from it reached 4.291 m). The cloud costs `samples`
-// double passes (~1.5 ms per 1500-step track), against ~40 ms for one Jet Jacobian.
-//
+// sigmas (gated messages and mode switches make it nearly non-smooth), gradient methods stop on a
+// ridge, and a point a factor ~1.4 away is lower (docs/design.md, "Evidence: tuning and speed").
+// The cloud costs `samples` double passes, each far cheaper than one Jet Jacobian.
 // Determinism: u_s comes from std::mt19937_64 (fully specified by the standard) seeded with
 // `seed`, 53 bits per variate; the points are evaluated on `threads` std::threads but each
 // value depends on its point only, and the lowest wins (ties: the first drawn).

@@ -85,11 +85,9 @@
 //
 // Defaults (not tuned on any test flight): lr 3e-4, lambda 1e-6, 15 epochs, sigma factor
 // 10 (each sigma within base/10 .. base*10), window 3, hidden 128, FC 64, chunk 8 windows,
-// horizon 2, gradient norm clipped to 1, MAE loss. Horizon, lr and clipping were chosen on
-// uav10's validation flights only (08, 09): the paper's settings (lr 1e-3, H = 1, no clip)
-// gave erratic validation RMSE (3.35 m untrained, 3.26..21.9 m over epochs); lr 3e-4 + clip
-// 1 with H = 1 did not improve on epoch 0; with H = 2 validation RMSE fell to 3.18 m
-// (seed 1) / 3.30 m (seed 2). The paper's behaviour: horizon_windows 1, lr 1e-3, no clip.
+// horizon 2, gradient norm clipped to 1, MAE loss. Horizon, lr and clipping were chosen on uav10's
+// validation flights only (08, 09) (docs/design.md, "Evidence: tuning and speed"). The paper's
+// behaviour: horizon_windows 1, lr 1e-3, no clip.
 #pragma once
 
 #include <cstdint>

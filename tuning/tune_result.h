@@ -19,9 +19,8 @@ namespace adsbtrack {
 enum class TuneObjective { kRmse, kLikelihood };
 
 struct TuneOptions {
-  // Local solves, the best-screened of the candidate starts (tuning/multi_start.h). 8: on
-  // the 20 flights of uav10 and uav10-harsh the per-flight oracles averaged 3.674 m with 3
-  // starts, 3.599 m with 6 and 3.576 m with 8 (the RMSE surface has many poor minima).
+  // Local solves, the best-screened of the candidate starts (tuning/multi_start.h); the
+  // RMSE surface has many poor minima (docs/design.md, "Evidence: tuning and speed").
   int starts = 8;
   int threads = 2;  // std::threads running those solves
   std::optional<NoiseParameters<double>> init;  // an extra start (the empirical parameters)
@@ -39,15 +38,13 @@ struct TuneOptions {
   double perturbation_factor = 1.5;
   // oracle, opt-in: kicks (basin hopping) after that descent, each a cloud at kick_factor
   // around the best point, one LM start from the best screened candidate around the cloud's
-  // best, and the same descent; kept when lower. On the 20 flights of uav10 and uav10-harsh
-  // 3 kicks lowered 9 per-flight oracles (by up to 6 %), the mean by 0.75 %, at 2.5x the time.
+  // best, and the same descent; kept when lower (docs/design.md, "Evidence: tuning and speed").
   int kicks = 0;
   double kick_factor = 10.0;
   // oracle, opt-in: final clouds after the kicks, each of final_cloud_samples points at
   // perturbation_factor around the result; while the best is lower, LM and the descent
   // restart there (at most perturbation_rounds). The 64-point rounds miss lower regions that
-  // fill ~1 % of the 1.5x box: uav10-harsh flight01's oracle (3.7633 m) lost to 1 of 40
-  // random perturbations (3.7548 m). 0: none.
+  // fill a small part of the 1.5x box (docs/design.md, "Evidence: tuning and speed"). 0: none.
   int final_cloud_samples = 0;
   bool progress = true;             // LOG(INFO) per start (ETA), round, kick; VLOG(1) per iteration
   // oracle: kTrueColumns fits Q given each row's true R (the `oracle-tv` bound); the six

@@ -169,8 +169,9 @@ Json RunBenchmark(const BenchOptions& options) {
     Clock::time_point stage = Clock::now();
     // The joint fit is `tune` on the training split with tune's own defaults (8 starts,
     // BFGS polish up to 200 iterations), as a user reproduces the empirical baseline; a
-    // cut-down fit (2 starts, 40-iteration polish) landed in different local optima of the
-    // pooled objective after last-bit changes to the filter (test RMSE 3.88-3.98 m).
+    // cut-down fit (2 starts, 40-iteration polish) lands in different local optima of the
+    // pooled objective after last-bit changes to the filter
+    // (docs/design.md, "Evidence: tuning and speed").
     const TuneResult empirical = TuneOracle(train, ImmParameters(), tune);
     const double empirical_s = Seconds(stage);
     LOG(INFO) << "bench: empirical RMSE on train " << empirical.rmse_after_m << " m in "
@@ -216,8 +217,8 @@ Json RunBenchmark(const BenchOptions& options) {
       LOG(INFO) << "bench: " << data.flight.name << ": oracle fit";
       Clock::time_point oracle_start = Clock::now();
       // The same multi-start as `tune --init=EMPIRICAL` (starts around the defaults plus the
-      // empirical parameters): starting only around the empirical parameters found a worse
-      // local minimum on uav10's test flight (3.77 m against 3.59 m).
+      // empirical parameters): starting only around the empirical parameters finds a worse
+      // local minimum (docs/design.md, "Evidence: tuning and speed").
       const TuneResult oracle = TuneOracle({data.track}, ImmParameters(), oracle_tune);
       const double oracle_s = Seconds(oracle_start);
       std::vector<MethodResult>& out = results[t];

@@ -3,11 +3,11 @@
 //
 // Why modules. The project is built for portable x86-64 (SSE2), so the committed dataset,
 // tables and tuned parameters are the same bits on every x86-64 machine. The IMM step is
-// 6 x 6 and 12 x 6 block algebra that 4- and 8-wide vectors with FMA do ~25 % faster
-// (`BM_ImmStep` 0.74 against 0.95 us on this project's AVX-512 VM), which `adsbtrack filter`
-// wants. Compiling that one translation unit with -march into the executable would break
-// the one-definition rule: Eigen's and our inline templates would exist twice, compiled
-// for two instruction sets, and the linker keeps either copy (an AVX-512 copy executed on
+// 6 x 6 and 12 x 6 block algebra that 4- and 8-wide vectors with FMA do faster (`BM_ImmStep`;
+// docs/performance.md), which `adsbtrack filter` wants. Compiling that one translation unit with
+// -march into the executable would break the one-definition rule: Eigen's and our inline templates
+// would exist twice, compiled for two instruction sets, and the linker keeps either copy (an
+// AVX-512 copy executed on
 // an SSE2-only CPU faults). A module loaded with RTLD_LOCAL and linked -Bsymbolic with
 // hidden visibility keeps its copies to itself; core/isa/imm_dispatch.h picks the module
 // the CPU runs, or the portable code (core/isa/isa.h).

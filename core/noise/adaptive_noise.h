@@ -10,19 +10,19 @@
 //
 // The residuals come from a reference IMM-KF that this provider runs alongside with the
 // base parameters, not from the filter whose R it sets. Matching on the adapted filter's own
-// residuals is a feedback loop: a manoeuvre's lag shows as residual, R grows, the filter
-// trusts the observations less and lags more, until R sits at its clamp (on the harsh preset
-// it lagged 100 m behind turns, 22.9 m total RMSE against 4.2 m for the empirical filter).
+// residuals is a feedback loop: a manoeuvre's lag shows as residual, R grows, the filter trusts the
+// observations less and lags more, until R sits at its clamp (docs/design.md, "Evidence: tuning and
+// speed").
 // Each residual component also enters winsorised at c = 3 base sigmas (|eps_i| <= 3 r_i;
 // Huber's clipping, Huber & Ronchetti, "Robust Statistics", 2009, 4.5), so that one outlier
 // the chi-square gate lets through raises the windowed variance by at most
 // (c^2 - 1) / W = 40 % of r_i^2. The price: a noise far above the base is under-estimated
-// (at 2 base sigmas by 12 %, and no estimate much exceeds c base sigmas). Clipping at c of
-// the sigma in force instead compounds from window to window (uav10: 4.42 m against 4.00 m
-// on the test flight; harsh 5.12 m against 4.52 m). Until W residuals exist the base r_sigma is used; estimates
-// are clamped to [base / 10, base * 10]. Window W = 20 messages (20 s at 1 Hz: long enough
-// for a 6-component variance to settle, short against the range-dependent change of the
-// noise over a flight). Provider concept: core/track/run_imm.h.
+// (at 2 base sigmas by 12 %, and no estimate much exceeds c base sigmas). Clipping at c of the
+// sigma in force instead compounds from window to window (docs/design.md, "Evidence: tuning and
+// speed"). Until W residuals exist the base r_sigma is used; estimates are clamped to [base / 10,
+// base * 10]. Window W = 20 messages (20 s at 1 Hz: long enough for a 6-component variance to
+// settle, short against the range-dependent change of the noise over a flight). Provider concept:
+// core/track/run_imm.h.
 #pragma once
 
 #include <Eigen/Core>

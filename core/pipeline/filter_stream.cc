@@ -32,7 +32,7 @@ using BlockPtr = std::unique_ptr<StreamBlock>;
 // The reader's blocks, reused once written: the pipeline allocates a fixed set of blocks
 // whose vectors keep their capacity, instead of allocating and freeing a block's arrays on
 // three threads per megabyte of input (which glibc's per-thread arenas turn into a heap
-// that grows with the input: 230 MB resident after 10^6 rows, measured).
+// that grows with the input; docs/performance.md).
 class BlockPool {
  public:
   explicit BlockPool(size_t max_samples_per_block) : max_samples_(max_samples_per_block) {}

@@ -2,13 +2,13 @@
 // estimate rows, a CSV file's text and line index), asking the kernel for transparent huge
 // pages on large blocks.
 //
-// A 10^5-message flight holds ~50 MB in these arrays; with 4 KB pages filling them costs
-// ~13,000 page faults, which on this project's VM were a quarter of `adsbtrack filter`'s
-// run time. Blocks of at least kHugeThresholdBytes are aligned to 2 MB and advised with
-// madvise(MADV_HUGEPAGE) (THP in "madvise" mode, Debian's default); where THP is off the
-// advice fails harmlessly and the block is an ordinary one. Smaller blocks use operator new.
+// A 10^5-message flight holds ~50 MB in these arrays: with 4 KB pages, filling them costs one page
+// fault per 4 KB, a large share of `adsbtrack filter`'s run time (docs/design.md, "Evidence: tuning
+// and speed"). Blocks of at least kHugeThresholdBytes are aligned to 2 MB and advised with
+// madvise(MADV_HUGEPAGE) (THP in "madvise" mode, Debian's default); where THP is off the advice
+// fails harmlessly and the block is an ordinary one. Smaller blocks use operator new.
 // The threshold is 1 MB: a block rounds up to whole 2 MB pages (a 1 MB block occupies 2 MB
-// of memory), against 256 page faults (~3 ms on this VM) saved per MB.
+// of memory), against 256 page faults saved per MB.
 // Stateless: all instances compare equal.
 #pragma once
 

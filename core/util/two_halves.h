@@ -1,4 +1,4 @@
-// Data parallelism over independent items on this project's two cores.
+// Data parallelism over independent items on two cores (the machine the project targets).
 //
 // ForTwoHalves(n, parallel_from, range) calls range(begin, end, half) for the contiguous
 // halves [0, n/2) (half 0, this thread) and [n/2, n) (half 1, a second thread) when
