@@ -5,7 +5,9 @@ add_executable(adsbtrack
   main.cc
   commands.cc
   cli_flags.cc
+  stop_signals.cc
   cli_filter.cc
+  filter_connect.cc
   cli_track.cc
   cli_simulate.cc
   cli_plot.cc

@@ -1,4 +1,5 @@
-// adsbtrack filter: one filter over one flight, or over every aircraft segment of a feed.
+// adsbtrack filter: one filter over one flight, or over every aircraft segment of a feed (a
+// file, standard input, or a TCP feed recorded first: cli/filter_connect.h).
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "cli/cli_flags.h"
+#include "cli/filter_connect.h"
 #include "core/util/errors.h"
 #include "core/pipeline/filter_job.h"
 #include "core/pipeline/filter_stream.h"
@@ -20,6 +22,7 @@
 #include "core/io/load_tracks.h"
 #include "core/io/params_json.h"
 #include "core/isa/isa.h"
+#include "core/live/tcp_connect.h"
 #include "core/rnn/model_file.h"
 
 DEFINE_string(method, "imm",
@@ -47,7 +50,22 @@ DEFINE_string(export, "csv",
 namespace adsbtrack {
 
 int RunFilterCommand() {
-  if (FLAGS_input.empty()) throw UsageError("--input is required");
+  const bool connect = !FLAGS_connect.empty();
+  if (connect && !FLAGS_input.empty()) {
+    throw UsageError("--input and --connect: give one (a file, or a TCP feed to record)");
+  }
+  if (!connect && FLAGS_input.empty()) throw UsageError("--input (or --connect) is required");
+  ConnectOptions connect_options;
+  if (connect) {
+    std::string host, port;
+    SplitHostPort(FLAGS_connect, &host, &port);
+    RequireFlagInRange("max_reconnects", static_cast<double>(FLAGS_max_reconnects), -1.0, 1e6);
+    RequireFlagInRange("status_every_s", FLAGS_status_every_s, 0.0, 86400.0);
+    connect_options.address = FLAGS_connect;
+    connect_options.format = ConnectFormatFromFlag(FLAGS_format);
+    connect_options.max_reconnects = FLAGS_max_reconnects;
+    connect_options.status_interval_s = FLAGS_status_every_s;
+  }
   if (FLAGS_output.empty()) throw UsageError("--output is required");
   FilterRequest request;
   request.method = FLAGS_method;
@@ -96,8 +114,10 @@ int RunFilterCommand() {
   if (export_format != ExportFormat::kCsv) {
     exported.emplace(export_format, &destination, FLAGS_output);
   }
-  const FilterSummary summary = FilterInput(FLAGS_input, FLAGS_format, load_options, request,
-                                            exported ? *exported : destination);
+  std::ostream& estimates = exported ? *exported : destination;
+  const FilterSummary summary =
+      connect ? FilterConnectedFeed(connect_options, load_options, request, estimates)
+              : FilterInput(FLAGS_input, FLAGS_format, load_options, request, estimates);
   if (exported) exported->Close();
   std::unique_ptr<AtomicFile> metrics_file;
   if (!FLAGS_metrics.empty()) {

@@ -32,6 +32,17 @@ DEFINE_string(altitude, "auto",
               "(barometric only); with geo or baro a message without it is dropped and counted "
               "(altitude_unavailable in --metrics), never given the other (SBS-1 is barometric "
               "only)");
+DEFINE_string(connect, "",
+              "track, filter: read the feed from this TCP address HOST:PORT (dump1090/readsb "
+              "serve SBS-1 on port 30003, AVR on 30002, Beast on 30005); track: empty is "
+              "standard input; filter: records until the peer closes the connection or "
+              "SIGINT/SIGTERM, then filters the recording");
+DEFINE_int32(max_reconnects, -1,
+             "track, filter --connect: consecutive reconnect attempts that deliver nothing "
+             "before giving up with exit status 1 (a connection that delivers data resets the "
+             "count; < 0: until a stop signal)");
+DEFINE_double(status_every_s, 10.0,
+              "track, filter --connect: seconds between status lines in the log (0: none)");
 DEFINE_string(dataset, "", "dataset manifest (dataset.json, docs/interfaces.md)");
 DEFINE_int32(epochs, 15, "RNN training epochs");
 

@@ -15,6 +15,9 @@ DECLARE_string(noise);
 DECLARE_bool(strict);
 DECLARE_string(origin);
 DECLARE_string(altitude);
+DECLARE_string(connect);
+DECLARE_int32(max_reconnects);
+DECLARE_double(status_every_s);
 DECLARE_string(dataset);
 DECLARE_int32(epochs);
 

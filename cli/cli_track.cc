@@ -4,17 +4,18 @@
 #include <glog/logging.h>
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/signalfd.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <initializer_list>
 #include <iostream>
 #include <optional>
 #include <string>
 
 #include "cli/cli_flags.h"
+#include "cli/stop_signals.h"
 #include "core/io/altitude_source.h"
 #include "core/util/errors.h"
 #include "core/io/file_guard.h"
@@ -26,51 +27,20 @@
 
 DECLARE_string(method);
 DECLARE_string(model);
-DEFINE_string(connect, "",
-              "track: read the feed from this TCP address HOST:PORT (dump1090/readsb serve SBS-1 "
-              "on port 30003, AVR on 30002, Beast on 30005); empty: standard input");
 DEFINE_string(input_format, "auto",
               "track: the feed's format: auto (detected from its first bytes) | sbs (SBS-1, "
               "port 30003) | avr (AVR text, port 30002) | beast (Beast binary, port 30005)");
 DEFINE_double(drop_after_s, 300.0,
               "track: an aircraft silent for longer than this (feed seconds) is dropped");
-DEFINE_int32(max_reconnects, -1,
-             "track: consecutive reconnect attempts that deliver nothing before giving up with "
-             "exit status 1 (a connection that delivers data resets the count; < 0: until a "
-             "stop signal)");
-DEFINE_double(status_every_s, 10.0, "track: seconds between status lines in the log (0: none)");
 
 namespace adsbtrack {
 namespace {
 
-// The signals that stop `track`: each becomes a readable event on a descriptor the read loop
-// polls, so every one ends the same way (the tracker finishes, everything received is
-// written, the final status is logged). INT, TERM and HUP are requests to stop (exit status
-// 0); QUIT, ALRM, USR1, USR2 and XCPU stop it too, with exit status 128 + the signal's number.
-// SIGXFSZ is blocked, so a write past `ulimit -f` fails with EFBIG (an error, exit status 1)
-// instead of killing the process with its buffer unwritten.
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2, SIGXCPU};
-
-int BlockStopSignals() {
-  sigset_t signals;
-  sigemptyset(&signals);
-  for (const int signal_number : kStopSignals) sigaddset(&signals, signal_number);
-  sigset_t blocked = signals;
-  sigaddset(&blocked, SIGXFSZ);
-  if (pthread_sigmask(SIG_BLOCK, &blocked, nullptr) != 0) {
-    throw std::runtime_error("cannot block the stop signals");
-  }
-  const int fd = signalfd(-1, &signals, SFD_CLOEXEC | SFD_NONBLOCK);
-  if (fd < 0) throw std::runtime_error(std::string("signalfd: ") + std::strerror(errno));
-  return fd;
-}
-
-// The signal that stopped the loop (read from the signalfd), or 0.
-int StopSignal(int stop_fd) {
-  signalfd_siginfo info{};
-  if (read(stop_fd, &info, sizeof(info)) != static_cast<ssize_t>(sizeof(info))) return 0;
-  return static_cast<int>(info.ssi_signo);
-}
+// The signals that stop `track` (cli/stop_signals.h): INT, TERM and HUP are requests to stop
+// (exit status 0); QUIT, ALRM, USR1, USR2 and XCPU stop it too, with exit status 128 + the
+// signal's number. SIGXFSZ is blocked, so a write past `ulimit -f` fails with EFBIG.
+constexpr std::initializer_list<int> kStopSignals = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,
+                                                     SIGALRM, SIGUSR1, SIGUSR2, SIGXCPU};
 
 }  // namespace
 
@@ -144,7 +114,7 @@ int RunTrackCommand() {
   }
   loop.output_fd = output_fd;
   signal(SIGPIPE, SIG_IGN);  // a closed reader is EPIPE from write(2): an error, not a kill
-  loop.stop_fd = BlockStopSignals();
+  loop.stop_fd = BlockStopSignals(kStopSignals, true);
 
   const FeedLoopResult result = RunFeedLoop(loop, &tracker);
   if (output_fd != STDOUT_FILENO && close(output_fd) != 0) {

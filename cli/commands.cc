@@ -22,16 +22,22 @@ const std::vector<Command>& AllCommands() {
        {"out", "seed", "count", "preset", "noise_scale"},
        &RunSimulateCommand},
       {"filter",
-       "filter --input=FILE|- --output=FILE|- [--method=imm] [--smooth] [--params=JSON] "
-       "[--model=FILE] [--metrics=JSON] [--format=auto] [--export=csv|geojson|kml] "
+       "filter (--input=FILE|- | --connect=HOST:PORT) --output=FILE|- [--method=imm] [--smooth] "
+       "[--params=JSON] [--model=FILE] [--metrics=JSON] [--format=auto] [--export=csv|geojson|kml] "
        "[--origin=file|track] [--altitude=auto|geo|baro] [--kf6d_dt=real|unit]\n"
        "[--noise=estimate|broadcast]",
        "runs one filter over one flight (or every aircraft of a feed) and writes the "
        "estimates; with truth columns, --metrics writes the error figures",
        {"input", "output", "method", "params", "model", "metrics", "format",
         "central_meridian_deg", "gap_s", "strict", "noise_estimate", "smooth",
-        "origin", "export", "altitude", "kf6d_dt", "noise"},
-       &RunFilterCommand},
+        "origin", "export", "altitude", "kf6d_dt", "noise", "connect", "max_reconnects",
+        "status_every_s"},
+       &RunFilterCommand,
+       {{"format", "input format: auto | flight | cartesian | opensky | sbs | avr | beast | "
+                   "modes-csv; with --connect: auto | sbs | avr | beast"},
+        {"connect", "record the feed at this TCP address HOST:PORT (dump1090/readsb: SBS-1 on "
+                    "30003, AVR on 30002, Beast on 30005) until the peer closes the connection "
+                    "or SIGINT/SIGTERM, then filter the recording (instead of --input)"}}},
       {"track",
        "track --output=FILE|- [--connect=HOST:PORT] [--input_format=auto|sbs|avr|beast] "
        "[--format=csv|jsonl] [--method=imm] [--params=JSON] [--model=FILE] "

@@ -46,8 +46,11 @@ add_library(adsbtrack_core STATIC
   live/estimate_line.cc
   live/feed_input.cc
   live/feed_loop.cc
+  live/feed_recorder.cc
+  live/tcp_connect.cc
   live/live_counts.cc
   live/live_tracker.cc
+  live/record_loop.cc
   noise/broadcast_noise.cc
   noise/online_track_noise.cc
   noise/cv_axis_likelihood.cc

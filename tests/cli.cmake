@@ -3,6 +3,7 @@
 adsbtrack_add_test(cli_test
   SOURCES
     cli/cli_crossval_test.cc
+    cli/cli_filter_connect_test.cc
     cli/cli_filter_modes_test.cc
     cli/cli_filter_outputs_test.cc
     cli/cli_filter_test.cc

@@ -88,46 +88,51 @@ void LiveFeedInput::Cut(double arrival_t_s) {
   }
 }
 
-bool LiveFeedInput::Detect(bool at_end) {
-  if (held_.empty()) return false;
-  if (static_cast<std::uint8_t>(held_.front()) == modes::kBeastEscape) {
-    format_ = LiveFormat::kBeast;
+bool DetectLiveFormat(std::string_view held, bool at_end, const std::string& name,
+                      LiveFormat* format, const std::string& format_flag) {
+  if (held.empty()) return false;
+  if (static_cast<std::uint8_t>(held.front()) == modes::kBeastEscape) {
+    *format = LiveFormat::kBeast;
     return true;
   }
   std::size_t start = 0;
   int line_number = 0;
-  while (start < held_.size()) {
+  while (start < held.size()) {
     ++line_number;
-    std::size_t end = held_.find_first_of("\r\n", start);
+    std::size_t end = held.find_first_of("\r\n", start);
     if (end == std::string::npos) {
-      if (held_.size() - start > kMaxLineBytes) end = held_.size();  // refused below
-      else if (at_end) end = held_.size();
+      if (held.size() - start > kMaxLineBytes) end = held.size();  // refused below
+      else if (at_end) end = held.size();
       else return false;
     }
-    const std::string_view line = TrimSpaces(std::string_view(held_).substr(start, end - start));
+    const std::string_view line = TrimSpaces(held.substr(start, end - start));
     start = end + 1;
     if (line.empty() || line.front() == '#') continue;
     if (IsSbsRecord(line)) {
-      format_ = LiveFormat::kSbs;
+      *format = LiveFormat::kSbs;
     } else if ((line.front() == '*' || line.front() == '@') && line.back() == ';') {
-      format_ = LiveFormat::kAvr;
+      *format = LiveFormat::kAvr;
     } else {
-      throw InputError(name_, line_number, "",
-                       "cannot tell the feed's format from its first bytes " + Quote(held_) +
+      throw InputError(name, line_number, "",
+                       "cannot tell the feed's format from its first bytes " + Quote(held) +
                            ": it is not SBS-1 (MSG,... lines, port 30003), AVR (*HEX; or "
                            "@COUNTERHEX; lines, port 30002) or Beast (binary frames starting "
-                           "0x1a, port 30005); set --input_format=sbs|avr|beast if it is one "
-                           "of these");
+                           "0x1a, port 30005); set " +
+                           format_flag + "=sbs|avr|beast if it is one of these");
     }
     return true;
   }
-  if (held_.size() > kMaxDetectBytes) {
-    throw InputError(name_, line_number, "",
+  if (held.size() > kMaxDetectBytes) {
+    throw InputError(name, line_number, "",
                      "no data line in the feed's first " + std::to_string(kMaxDetectBytes) +
-                         " bytes (only blank and # lines) to tell its format from; set "
-                         "--input_format=sbs|avr|beast");
+                         " bytes (only blank and # lines) to tell its format from; set " +
+                         format_flag + "=sbs|avr|beast");
   }
   return false;
+}
+
+bool LiveFeedInput::Detect(bool at_end) {
+  return DetectLiveFormat(held_, at_end, name_, &format_);
 }
 
 void LiveFeedInput::Deliver(const char* data, std::size_t size, double arrival_t_s) {

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 #include "core/live/line_splitter.h"
 #include "core/live/live_tracker.h"
@@ -34,6 +35,12 @@ inline constexpr std::size_t kMaxDetectBytes = 16 * kMaxLineBytes;
 // "auto" | "sbs" | "avr" | "beast"; anything else is a UsageError naming the spellings.
 LiveFormat ParseLiveFormat(const std::string& text);
 const char* LiveFormatName(LiveFormat format);
+
+// Detection as above on the bytes `held` of a stream's start (at_end: the stream ended, they
+// are all there is); `name` labels errors. True with *format set once decided; false while
+// more bytes are needed. Throws InputError as above, naming `format_flag` as the way out.
+bool DetectLiveFormat(std::string_view held, bool at_end, const std::string& name,
+                      LiveFormat* format, const std::string& format_flag = "--input_format");
 
 class LiveFeedInput {
  public:

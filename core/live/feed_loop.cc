@@ -1,9 +1,7 @@
 #include "core/live/feed_loop.h"
 
 #include <fcntl.h>
-#include <netdb.h>
 #include <poll.h>
-#include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -19,6 +17,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/live/tcp_connect.h"
 #include "core/util/errors.h"
 
 namespace adsbtrack {
@@ -99,61 +98,6 @@ void WriteAll(int fd, const std::string& data, int stop_fd) {
   }
 }
 
-// The port of HOST:PORT as a number in [1, 65535], or -1.
-int ParsePort(const std::string& port) {
-  if (port.empty() || port.size() > 5) return -1;
-  int value = 0;
-  for (const char c : port) {
-    if (c < '0' || c > '9') return -1;
-    value = value * 10 + (c - '0');
-  }
-  return value >= 1 && value <= 65535 ? value : -1;
-}
-
-// A connected TCP socket, or -1 (reason in *why). `stop_fd` readable also gives -1.
-int Connect(const std::string& host, const std::string& port, int stop_fd, std::string* why,
-            bool* stopped) {
-  addrinfo hints{};
-  hints.ai_family = AF_UNSPEC;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  const int status = getaddrinfo(host.c_str(), port.c_str(), &hints, &found);
-  if (status != 0) {
-    *why = gai_strerror(status);
-    return -1;
-  }
-  int fd = -1;
-  for (addrinfo* a = found; a != nullptr && fd < 0; a = a->ai_next) {
-    fd = socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, a->ai_protocol);
-    if (fd < 0) {
-      *why = std::strerror(errno);
-      continue;
-    }
-    if (connect(fd, a->ai_addr, a->ai_addrlen) == 0) break;
-    if (errno == EINPROGRESS) {
-      pollfd p[2] = {{fd, POLLOUT, 0}, {stop_fd, POLLIN, 0}};
-      const int ready = poll(p, stop_fd >= 0 ? 2 : 1, 10000);
-      if (ready > 0 && (p[1].revents & POLLIN)) {
-        *stopped = true;
-        close(fd);
-        fd = -1;
-        break;
-      }
-      int error = ETIMEDOUT;
-      socklen_t length = sizeof(error);
-      if (ready > 0) getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length);
-      if (error == 0) break;
-      *why = std::strerror(error);
-    } else {
-      *why = std::strerror(errno);
-    }
-    close(fd);
-    fd = -1;
-  }
-  freeaddrinfo(found);
-  return fd;
-}
-
 class Loop {
  public:
   Loop(const FeedLoopOptions& options, LiveTracker* tracker, std::string* out)
@@ -201,7 +145,7 @@ class Loop {
     for (int failures = 0;; ++failures) {
       std::string why;
       bool stopped = false;
-      const int fd = Connect(host, port, options_.stop_fd, &why, &stopped);
+      const int fd = ConnectTcp(host, port, options_.stop_fd, &why, &stopped);
       if (stopped) {
         result_.stopped = true;
         return;
@@ -378,22 +322,6 @@ void LatencyHistogram::Clear() {
   std::fill(bins_.begin(), bins_.end(), 0);
   count_ = 0;
   max_s_ = 0.0;
-}
-
-void SplitHostPort(const std::string& address, std::string* host, std::string* port) {
-  const std::size_t colon = address.rfind(':');
-  if (colon == std::string::npos || colon == 0 || colon + 1 == address.size()) {
-    throw UsageError("--connect must be HOST:PORT (got '" + address + "')");
-  }
-  *host = address.substr(0, colon);
-  *port = address.substr(colon + 1);
-  if (host->size() >= 2 && host->front() == '[' && host->back() == ']') {
-    *host = host->substr(1, host->size() - 2);
-  }
-  if (ParsePort(*port) < 0) {
-    throw UsageError("--connect: the port must be a number from 1 to 65535 (got '" + *port +
-                     "')");
-  }
 }
 
 FeedLoopResult RunFeedLoop(const FeedLoopOptions& options, LiveTracker* tracker) {

@@ -35,6 +35,7 @@
 #include "core/live/feed_input.h"
 #include "core/live/live_counts.h"
 #include "core/live/live_tracker.h"
+#include "core/live/tcp_connect.h"
 
 namespace adsbtrack {
 
@@ -86,10 +87,6 @@ struct FeedLoopResult {
   size_t peak_aircraft = 0;
   LiveFormat input_format = LiveFormat::kAuto;  // as read (kAuto: nothing to detect from)
 };
-
-// Splits "HOST:PORT" (HOST may be "[v6]", PORT a number in [1, 65535]); throws UsageError
-// when malformed.
-void SplitHostPort(const std::string& address, std::string* host, std::string* port);
 
 // Runs until the input ends (standard input; TCP with reconnects exhausted) or stop.
 // Throws std::runtime_error when the output cannot be written (a closed pipe: EPIPE; the
