@@ -31,7 +31,8 @@ DEFINE_string(altitude, "auto",
               "it, else barometric, counted as a fallback) | geo (geometric only) | baro "
               "(barometric only); with geo or baro a message without it is dropped and counted "
               "(altitude_unavailable in --metrics), never given the other (SBS-1 is barometric "
-              "only)");
+              "only; Mode S geo: TC 20-22, or barometric + the velocity messages' GNSS-baro "
+              "difference)");
 DEFINE_string(connect, "",
               "track, filter: read the feed from this TCP address HOST:PORT (dump1090/readsb "
               "serve SBS-1 on port 30003, AVR on 30002, Beast on 30005); track: empty is "

@@ -70,13 +70,11 @@ int RunTrackCommand() {
   options.drop_after_s = FLAGS_drop_after_s;
   options.sbs.feed.max_gap_s = FLAGS_gap_s;
   options.sbs.altitude = ParseAltitudeSource(FLAGS_altitude);
-  if (options.sbs.altitude == AltitudeSource::kGeometric) {
-    throw UsageError("--altitude=geo: SBS-1 positions (MSG,3) carry the barometric altitude "
-                     "only, so every one would be dropped; use auto or baro");
-  }
   options.noise_source = ParseNoiseSource(FLAGS_noise);
   ValidateLiveTrackOptions(options);
   const LiveFormat input_format = ParseLiveFormat(FLAGS_input_format);
+  // --input_format=auto: checked once the feed's format is detected (feed_input.h).
+  RequireAltitudeForLiveFormat(input_format, options.sbs.altitude);
 
   FeedLoopOptions loop;
   loop.connect = FLAGS_connect;

@@ -57,7 +57,7 @@ LiveFormat ConnectFormatFromFlag(const std::string& text) {
 FilterSummary FilterConnectedFeed(const ConnectOptions& connect, const LoadOptions& load,
                                   const FilterRequest& request, std::ostream& out) {
   RecordingFile file;
-  FeedRecorder recorder(connect.format, connect.address, &file);
+  FeedRecorder recorder(connect.format, connect.address, &file, load.altitude);
   RecordOptions options;
   options.connect = connect.address;
   options.max_reconnects = connect.max_reconnects;

@@ -12,6 +12,7 @@ adsbtrack_add_test(cli_test
     cli/cli_plot_test.cc
     cli/cli_study_test.cc
     cli/cli_train_test.cc
+    cli/cli_track_test.cc
     cli/cli_tune_test.cc
     cli/robustness_io_test.cc
     cli/robustness_test.cc

@@ -8,7 +8,9 @@
 // (ReadReport::altitude_unavailable; within the readers' own tallies, as a missing value
 // for OpenSky, SBS-1 and feed tables, as an ignored record for Mode S), never given the
 // other one. Where each format has which: OpenSky geoaltitude / baroaltitude; SBS-1 MSG,3
-// barometric only; Mode S TC 20-22 geometric, TC 9-18 barometric.
+// barometric only; Mode S TC 20-22 geometric, TC 9-18 barometric, and with geo also a
+// TC 9-18 barometric altitude plus the aircraft's GNSS-minus-barometric difference from its
+// velocity messages (core/io/modes_record_router.h).
 //
 // WARNING 1: the two differ by tens of metres (about 60 m in the Lelystad sample): auto
 //   can mix them within one track.

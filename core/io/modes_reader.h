@@ -10,8 +10,9 @@
 // positions and the ground velocities are merged per aircraft by the rule of
 // core/io/position_velocity_merger.h (SbsReadOptions::max_velocity_age_s); the altitude is
 // SbsReadOptions::altitude's (core/io/altitude_source.h): by default the GNSS height where
-// the message carries it (TC 20-22), else the barometric altitude; a position without the
-// chosen one is an ignored record.
+// the message carries it (TC 20-22), else the barometric altitude; geo also takes the
+// barometric altitude plus the GNSS-baro difference of the velocity messages
+// (core/io/modes_record_router.h); a position without the chosen one is an ignored record.
 // Counting (FeedReport): rows_read = frames decoded; undecoded_messages: bad CRC, unsupported
 // formats, no CPR pair yet, ...; ignored_records: identifications (whose callsign becomes
 // the aircraft's, AdsbMessage::callsign, position_velocity_merger.h), status messages,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <variant>
 
 #include "core/io/modes/accuracy.h"
@@ -18,7 +19,15 @@ std::string Icao24Hex(std::uint32_t address) {
 ModesRecordRouter::ModesRecordRouter(double max_velocity_age_s, FeedReport* report,
                                      SbsMessageSink* sink, BroadcastLog* log,
                                      AltitudeSource altitude)
-    : report_(report), log_(log), altitude_(altitude), merger_(max_velocity_age_s, report, sink) {}
+    : report_(report), log_(log), altitude_(altitude), max_difference_age_s_(max_velocity_age_s),
+      merger_(max_velocity_age_s, report, sink) {}
+
+size_t ModesRecordRouter::DropSilent(double before_t_s) {
+  for (auto it = differences_.begin(); it != differences_.end();) {
+    it = it->second.t_s < before_t_s ? differences_.erase(it) : std::next(it);
+  }
+  return merger_.DropSilent(before_t_s);
+}
 
 void ModesRecordRouter::Route(const modes::Record& record, int line) {
   const auto* p = std::get_if<modes::PositionRecord>(&record.body);
@@ -48,7 +57,16 @@ void ModesRecordRouter::Route(const modes::Record& record, int line) {
         m.alt_m = has_geo ? p->alt_geo_m : p->alt_baro_m;
         if (!has_geo && std::isfinite(p->alt_baro_m)) ++report_->altitude_fallbacks;
         break;
-      case AltitudeSource::kGeometric: m.alt_m = p->alt_geo_m; break;
+      case AltitudeSource::kGeometric:
+        m.alt_m = p->alt_geo_m;
+        if (!has_geo && std::isfinite(p->alt_baro_m)) {
+          const auto it = differences_.find(record.icao24);
+          if (it != differences_.end() &&
+              std::fabs(record.t_s - it->second.t_s) <= max_difference_age_s_) {
+            m.alt_m = p->alt_baro_m + it->second.gnss_minus_baro_m;
+          }
+        }
+        break;
       case AltitudeSource::kBarometric: m.alt_m = p->alt_baro_m; break;
     }
     if (altitude_ != AltitudeSource::kGeometricElseBarometric && !std::isfinite(m.alt_m)) {
@@ -60,6 +78,9 @@ void ModesRecordRouter::Route(const modes::Record& record, int line) {
     }
     merger_.Position(icao24, m);
     return;
+  }
+  if (altitude_ == AltitudeSource::kGeometric && std::isfinite(v->gnss_minus_baro_m)) {
+    differences_[record.icao24] = {record.t_s, v->gnss_minus_baro_m};
   }
   if (v->kind == modes::VelocityKind::kGroundVelocity && std::isfinite(v->ground_speed_mps) &&
       std::isfinite(v->track_deg) && std::isfinite(v->vertical_rate_mps)) {

@@ -37,6 +37,14 @@ std::string Quote(std::string_view bytes) {
 
 }  // namespace
 
+void RequireAltitudeForLiveFormat(LiveFormat format, AltitudeSource altitude) {
+  if (format == LiveFormat::kSbs && altitude == AltitudeSource::kGeometric) {
+    throw UsageError("--altitude=geo: the feed is SBS-1, whose positions (MSG,3) carry the "
+                     "barometric altitude only, so every one would be dropped; use auto or "
+                     "baro (raw Mode S, AVR or Beast, has the geometric altitude)");
+  }
+}
+
 LiveFormat ParseLiveFormat(const std::string& text) {
   if (text == "auto") return LiveFormat::kAuto;
   if (text == "sbs") return LiveFormat::kSbs;
@@ -66,6 +74,7 @@ void LiveFeedInput::Bytes(const char* data, std::size_t size, double arrival_t_s
   }
   held_.append(data, size);
   if (!Detect(false)) return;
+  RequireAltitudeForLiveFormat(format_, tracker_->options().sbs.altitude);
   const std::string held = std::move(held_);
   held_.clear();
   Deliver(held.data(), held.size(), arrival_t_s);
@@ -77,6 +86,7 @@ void LiveFeedInput::Cut(double arrival_t_s) {
       held_.clear();  // blank: nothing to count
       return;
     }
+    RequireAltitudeForLiveFormat(format_, tracker_->options().sbs.altitude);
     const std::string held = std::move(held_);
     held_.clear();
     Deliver(held.data(), held.size(), arrival_t_s);

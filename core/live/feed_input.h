@@ -22,6 +22,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/altitude_source.h"
 #include "core/live/line_splitter.h"
 #include "core/live/live_tracker.h"
 
@@ -66,6 +67,10 @@ class LiveFeedInput {
   LineSplitter<LiveTracker> splitter_;
   std::string held_;  // kAuto: the bytes before the decision
 };
+
+// --altitude=geo on an SBS-1 feed (barometric only) is a UsageError saying why; kAuto
+// checks it once detected. Every other pair is accepted.
+void RequireAltitudeForLiveFormat(LiveFormat format, AltitudeSource altitude);
 
 // A hint for the end of a run that used nothing of its input (every line or frame rejected,
 // or rejected and ignored): which format the counts suggest and the flag to set; empty when

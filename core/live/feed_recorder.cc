@@ -83,8 +83,11 @@ std::istream& RecordingFile::Read() {
   return *stream_;
 }
 
-FeedRecorder::FeedRecorder(LiveFormat format, std::string name, RecordingFile* file)
-    : format_(format), name_(std::move(name)), file_(file) {}
+FeedRecorder::FeedRecorder(LiveFormat format, std::string name, RecordingFile* file,
+                           AltitudeSource altitude)
+    : format_(format), name_(std::move(name)), file_(file), altitude_(altitude) {
+  RequireAltitudeForLiveFormat(format_, altitude_);
+}
 
 FeedFormat FeedRecorder::file_format() const {
   switch (format_) {
@@ -118,6 +121,7 @@ void FeedRecorder::Bytes(const char* data, std::size_t size, double arrival_t_s)
   }
   held_.append(data, size);
   if (!DetectLiveFormat(held_, false, name_, &format_, "--format")) return;
+  RequireAltitudeForLiveFormat(format_, altitude_);
   const std::string held = std::move(held_);
   held_.clear();
   Deliver(held.data(), held.size(), arrival_t_s);
@@ -129,6 +133,7 @@ void FeedRecorder::EndCut(double arrival_t_s) {
       held_.clear();  // blank and # lines only: nothing to record
       return;
     }
+    RequireAltitudeForLiveFormat(format_, altitude_);
     const std::string held = std::move(held_);
     held_.clear();
     Deliver(held.data(), held.size(), arrival_t_s);

@@ -31,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/altitude_source.h"
 #include "core/io/feed_format.h"
 #include "core/io/input_file.h"
 #include "core/io/modes/avr.h"
@@ -81,8 +82,11 @@ struct RecordingCounts {
 
 class FeedRecorder {
  public:
-  // `file` must outlive the recorder; `name` labels errors (HOST:PORT).
-  FeedRecorder(LiveFormat format, std::string name, RecordingFile* file);
+  // `file` must outlive the recorder; `name` labels errors (HOST:PORT). `altitude`: the
+  // filter's --altitude, checked against the format once known (RequireAltitudeForLiveFormat,
+  // feed_input.h: geo on SBS-1 is refused at its first bytes, not after the recording).
+  FeedRecorder(LiveFormat format, std::string name, RecordingFile* file,
+               AltitudeSource altitude = AltitudeSource::kGeometricElseBarometric);
 
   // The next bytes of the feed, received at arrival_t_s (UNIX seconds). Throws InputError
   // when kAuto cannot tell the format (feed_input.h).
@@ -107,6 +111,7 @@ class FeedRecorder {
   LiveFormat format_;
   std::string name_;
   RecordingFile* file_;
+  AltitudeSource altitude_;
   std::string held_;  // kAuto: the bytes before the decision
   bool sbs_line_open_ = false;  // sbs: the last byte written was not a line end
   bool header_written_ = false;

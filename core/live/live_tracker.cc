@@ -345,7 +345,7 @@ void LiveTracker::AdvanceClock(double t_s) {
   const double before_t_s = clock_s_ - options_.drop_after_s;
   own_.aircraft_dropped += static_cast<int64_t>(table_->DropSilent(before_t_s));
   merger_->DropSilent(before_t_s);
-  modes_router_->merger().DropSilent(before_t_s);
+  modes_router_->DropSilent(before_t_s);
   if (modes_feed_ != nullptr) modes_feed_->decoder().DropSilent(before_t_s);
 }
 

@@ -89,6 +89,7 @@ class LiveTracker : private SbsMessageSink {
   // Estimates are appended to `*out`; the caller writes and clears it. `name` labels the
   // line warnings ("-" or HOST:PORT).
   LiveTracker(const LiveTrackOptions& options, const std::string& name, std::string* out);
+  const LiveTrackOptions& options() const { return options_; }
   ~LiveTracker() override;
 
   // The CSV header line (empty for jsonl): write it once before the first estimate.

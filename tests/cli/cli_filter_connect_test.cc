@@ -257,6 +257,8 @@ TEST_F(FilterConnect, FlagsAreCheckedAndAFeedThatCannotBeHadLeavesNoOutput) {
   EXPECT_EQ(Run("filter --connect=127.0.0.1:1 --format=flight" + out, &err), 2);
   EXPECT_NE(err.find("auto, sbs, avr or beast"), std::string::npos) << err;
   EXPECT_EQ(Run("filter --connect=127.0.0.1:1 --max_reconnects=-2" + out, &err), 2);
+  EXPECT_EQ(Run("filter --connect=127.0.0.1:1 --format=sbs --altitude=geo" + out, &err), 2);
+  EXPECT_NE(err.find("barometric altitude only"), std::string::npos) << err;
   // Port 1 on the loopback: nothing listens there, every attempt is refused.
   EXPECT_EQ(Run("filter --connect=127.0.0.1:1 --max_reconnects=1" + out, &err), 1);
   EXPECT_NE(err.find("consecutive reconnect"), std::string::npos) << err;

@@ -255,7 +255,9 @@ TEST_F(FilterOutputs, AltitudeIsRefusedWhereThereIsNoChoice) {
             2);
   EXPECT_NE(err.find("--altitude=baro"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(Path("x.csv")));
-  EXPECT_EQ(Run("track --altitude=geo --output=" + Path("t.csv"), &err, "< /dev/null"), 2);
+  EXPECT_EQ(Run("track --altitude=geo --input_format=sbs --output=" + Path("t.csv"), &err,
+                "< /dev/null"),
+            2);
   EXPECT_NE(err.find("barometric altitude only"), std::string::npos) << err;
   EXPECT_EQ(Run(std::string("filter --input=") + kSbs + " --altitude=gnss --output=" +
                     Path("x.csv"),

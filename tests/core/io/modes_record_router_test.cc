@@ -69,6 +69,54 @@ TEST(ModesRecordRouter, EveryRecordEndsInExactlyOneCount) {
   EXPECT_FALSE(log.ForTrack("4b1a2c", {0.0}).position.known());
 }
 
+// --altitude=geo: a TC 9-18 position gets its barometric altitude plus the aircraft's latest
+// GNSS-minus-barometric difference when that is at most max_velocity_age_s away; TC 20-22 its
+// own GNSS height; anything else has none. auto keeps each message's own altitude.
+TEST(ModesRecordRouter, GeoAddsTheVelocityMessagesGnssBaroDifferenceToTheBarometricAltitude) {
+  const auto velocity_with_difference = [](double t_s, double difference_m) {
+    modes::Record record = VelocityAt(t_s, 1.0);
+    std::get<modes::VelocityRecord>(record.body).gnss_minus_baro_m = difference_m;
+    return record;
+  };
+  for (const AltitudeSource source :
+       {AltitudeSource::kGeometric, AltitudeSource::kGeometricElseBarometric}) {
+    SCOPED_TRACE(AltitudeSourceName(source));
+    FeedReport report;
+    Collect sink;
+    ModesRecordRouter router(10.0, &report, &sink, nullptr, source);
+    router.Route(PositionAt(0.0, 10000.0), 1);                    // no difference yet
+    router.Route(velocity_with_difference(0.2, 152.4), 2);
+    router.Route(PositionAt(0.5, 10000.0), 3);                    // 0.3 s after it
+    router.Route(PositionAt(10.2, 10010.0), 4);                   // 10.0 s: still valid
+    router.Route(VelocityAt(10.4, 1.0), 5);                       // no difference: keeps 2's
+    router.Route(PositionAt(10.5, 10020.0), 6);                   // 10.3 s: too old
+    modes::Record gnss = PositionAt(11.0, modes::kNaN);
+    std::get<modes::PositionRecord>(gnss.body).alt_geo_m = 10200.0;  // TC 20-22
+    router.Route(gnss, 7);
+    router.merger().Finish();
+    std::vector<std::pair<int, double>> altitudes;
+    for (const auto& [icao24, m] : sink.messages) altitudes.emplace_back(m.source_line, m.alt_m);
+    if (source == AltitudeSource::kGeometric) {
+      // The positions without a geometric altitude (1, 6) are dropped and counted.
+      const std::vector<std::pair<int, double>> expected = {
+          {3, 10152.4}, {4, 10162.4}, {7, 10200.0}};
+      ASSERT_EQ(altitudes.size(), expected.size());
+      for (size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(altitudes[i].first, expected[i].first);
+        EXPECT_NEAR(altitudes[i].second, expected[i].second, 1e-9);
+      }
+      EXPECT_EQ(report.altitude_unavailable, 2);
+    } else {
+      ASSERT_EQ(altitudes.size(), 5u);
+      for (size_t i = 0; i + 1 < altitudes.size(); ++i) {
+        EXPECT_LT(altitudes[i].second, 10021.0) << altitudes[i].first;  // barometric
+      }
+      EXPECT_NEAR(altitudes.back().second, 10200.0, 1e-9);
+      EXPECT_EQ(report.altitude_unavailable, 0);
+    }
+  }
+}
+
 TEST(ModesRecordRouter, AddressesAreSixLowerCaseHexDigits) {
   EXPECT_EQ(Icao24Hex(0x4B1A2C), "4b1a2c");
   EXPECT_EQ(Icao24Hex(0xAB), "0000ab");

@@ -1,0 +1,127 @@
+// `adsbtrack track --altitude`: raw Mode S gives the geometric altitude (TC 20-22, or the
+// barometric altitude plus the velocity messages' GNSS-baro difference), so geo is accepted
+// for it and differs from baro by that difference; SBS-1 carries the barometric altitude only,
+// so geo is refused, up front with --input_format=sbs and at detection with auto, with
+// nothing written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/io/modes/encoder.h"
+#include "tests/support/sbs_feed.h"
+#include "tests/support/temp_dir_test.h"
+
+namespace {
+
+namespace modes = adsbtrack::modes;
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// The alt_m column of a live estimate CSV.
+std::vector<double> Altitudes(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) header.push_back(f);
+  }
+  size_t alt = header.size();
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == "alt_m") alt = i;
+  }
+  EXPECT_LT(alt, header.size()) << "no alt_m column";
+  std::vector<double> altitudes;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    if (alt < f.size()) altitudes.push_back(std::stod(f[alt]));
+  }
+  return altitudes;
+}
+
+// A level flight due east at 200 m/s, 10,000 m barometric (TC 11), each second a ground
+// velocity that says the GNSS height is `difference_m` above it, then a position.
+std::string BeastFlight(int seconds, double difference_m) {
+  const std::uint32_t icao24 = 0x4b1a2c;
+  modes::VelocityEncoding velocity;
+  velocity.gnss_minus_baro_m = difference_m;
+  std::string bytes;
+  for (int k = 0; k < seconds; ++k) {
+    const double lon_deg =
+        8.0 + 200.0 * k / (6378137.0 * std::cos(47.0 * M_PI / 180.0)) * 180.0 / M_PI;
+    modes::Frame v = modes::EncodeGroundVelocity(icao24, 200.0, 0.0, 0.0, velocity);
+    modes::Frame p = modes::EncodeAirbornePosition(icao24, 47.0, lon_deg, 10000.0, k % 2 == 1);
+    v.ticks_12mhz = 1'000'000'000ULL + static_cast<std::uint64_t>(k * 12e6);
+    p.ticks_12mhz = *v.ticks_12mhz + 1200;
+    for (const modes::Frame& frame : {v, p}) {
+      const std::vector<std::uint8_t> b = modes::BeastBytesOf(frame);
+      bytes.append(b.begin(), b.end());
+    }
+  }
+  return bytes;
+}
+
+class TrackCli : public adsbtrack::testing::TempDirTest {
+ protected:
+  int Run(const std::string& args, const std::string& input, std::string* err) {
+    const std::string err_path = Path("stderr.txt");
+    const int status = std::system((std::string(ADSBTRACK_BINARY) + " track " + args +
+                                    " --status_every_s=0 < " + input + " 2>" + err_path)
+                                       .c_str());
+    *err = ReadAll(err_path);
+    return WEXITSTATUS(status);
+  }
+};
+
+TEST_F(TrackCli, AltitudeGeoOnModeSIsTheBarometricAltitudePlusTheGnssBaroDifference) {
+  const double difference_m = 500 * 0.3048;  // 500 ft, a multiple of the 25 ft step
+  const std::string feed = Write("flight.beast", BeastFlight(60, difference_m));
+  std::string err;
+  std::vector<double> by_source[3];
+  const char* sources[] = {"baro", "geo", "auto"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string out = Path(std::string(sources[i]) + ".csv");
+    ASSERT_EQ(Run(std::string("--altitude=") + sources[i] + " --output=" + out, feed, &err), 0)
+        << sources[i] << ": " << err;
+    by_source[i] = Altitudes(ReadAll(out));
+    // The first position has no CPR pair; every other one is estimated.
+    EXPECT_EQ(by_source[i].size(), 59u) << sources[i];
+  }
+  for (size_t k = 0; k < by_source[0].size() && k < by_source[1].size(); ++k) {
+    EXPECT_NEAR(by_source[0][k], 10000.0, 5.0) << k;
+    EXPECT_NEAR(by_source[1][k] - by_source[0][k], difference_m, 1.0) << k;
+    EXPECT_EQ(by_source[2][k], by_source[0][k]) << k;  // auto: the messages' own, barometric
+  }
+}
+
+TEST_F(TrackCli, AltitudeGeoOnSbsIsRefusedSayingWhyWithNothingWritten) {
+  const std::string feed = Write("feed.sbs", adsbtrack::testing::SbsFeed(2, 20));
+  std::string err;
+  // Told up front.
+  EXPECT_EQ(Run("--altitude=geo --input_format=sbs --output=" + Path("a.csv"), feed, &err), 2);
+  EXPECT_NE(err.find("barometric altitude only"), std::string::npos) << err;
+  // Detected.
+  EXPECT_EQ(Run("--altitude=geo --output=" + Path("b.csv"), feed, &err), 2);
+  EXPECT_NE(err.find("the feed is SBS-1"), std::string::npos) << err;
+  EXPECT_EQ(ReadAll(Path("b.csv")), "");
+  // baro and auto are the same barometric altitudes.
+  ASSERT_EQ(Run("--altitude=baro --output=" + Path("c.csv"), feed, &err), 0) << err;
+  ASSERT_EQ(Run("--altitude=auto --output=" + Path("d.csv"), feed, &err), 0) << err;
+  EXPECT_EQ(ReadAll(Path("c.csv")), ReadAll(Path("d.csv")));
+  EXPECT_EQ(Altitudes(ReadAll(Path("c.csv"))).size(), 40u);
+}
+
+}  // namespace
