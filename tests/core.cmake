@@ -34,6 +34,7 @@ adsbtrack_add_test(core_io_test
     core/io/broadcast_log_test.cc
     core/io/dataset_manifest_test.cc
     core/io/estimate_csv_test.cc
+    core/io/estimate_export_test.cc
     core/io/utc_time_test.cc
     core/io/feed_format_test.cc
     core/io/feed_segmenter_test.cc

@@ -214,8 +214,10 @@ class EstimateExportBuffer : public std::streambuf {
   }
 
   void WriteKml() {
-    std::string k = "<Placemark><name>" + Xml(track_icao24_.empty() ? "track" : track_icao24_) +
-                    " segment " + Xml(track_segment_) + "</name>";
+    // "AFR123 3c6444 #0": callsign (when known), icao24 ("track" for a single flight), segment.
+    std::string name = track_callsign_.empty() ? std::string() : track_callsign_ + " ";
+    name += (track_icao24_.empty() ? std::string("track") : track_icao24_) + " #" + track_segment_;
+    std::string k = "<Placemark><name>" + Xml(name) + "</name>";
     if (!track_callsign_.empty()) {
       k += "<ExtendedData><Data name=\"callsign\"><value>" + Xml(track_callsign_) +
            "</value></Data></ExtendedData>";

@@ -9,8 +9,9 @@
 //     start_utc, end_utc (the first and last row's time_utc, ISO 8601 UTC with
 //     milliseconds; null where the estimates have none: a clock that is not UNIX time),
 //     times_s (t_s of each vertex, in order) and times_utc (each vertex's time_utc or null);
-//   - KML 2.2: a Document with a Placemark per track named "icao24 segment N", its callsign
-//     as ExtendedData (when known), a TimeSpan from its first to its last row's time_utc
+//   - KML 2.2: a Document with a Placemark per track named "CALLSIGN ICAO24 #SEGMENT"
+//     ("AFR123 3c6444 #0"; without a known callsign "3c6444 #0"; a single flight without
+//     icao24 "track #0"), its callsign also as ExtendedData (when known), a TimeSpan from its first to its last row's time_utc
 //     (only when both have one), and a LineString (a Point for one row) with altitudeMode
 //     absolute (alt_m above the ellipsoid as the estimate CSV gives it).
 // Memory: one track's vertices at a time. Rows without lon/lat (Cartesian input without a

@@ -167,6 +167,7 @@ TEST_F(FilterOutputs, GeoJsonAndKmlCarryTheCallsignAndTheRowsUtcTimes) {
       << err;
   const std::string kml = ReadAll(Path("e.kml"));
   EXPECT_NE(kml.find("<Data name=\"callsign\"><value>TRA051</value></Data>"), std::string::npos);
+  EXPECT_NE(kml.find("<name>TRA051 "), std::string::npos) << kml.substr(0, 400);
   EXPECT_NE(kml.find("<TimeSpan><begin>2018-05-30T16:59:58.707Z</begin>"), std::string::npos);
 }
 
