@@ -1,6 +1,6 @@
 // adsbtrack plot --results=DIR/results.json --out=DIR
 // adsbtrack plot --estimates=EST.csv [--input=RAW] [--track=ICAO24[:SEGMENT]]
-//                [--max_tracks=20] [--units=si|aviation] [--map=lonlat|enu] --out=DIR
+//                [--max_tracks=20] [--units=si|aviation|fl] [--map=lonlat|enu] --out=DIR
 // Redraws the benchmark figures from saved results (plots/results_figures.h), or draws the
 // figures of any filtered recording per aircraft, an overview map and index.html
 // (plots/estimate_figures.h); off-screen, PNG.
@@ -28,8 +28,10 @@ DEFINE_int32(max_tracks, 20,
              "with --estimates: at most this many aircraft, those with the most rows "
              "(messages) (1-50)");
 DEFINE_string(units, "si",
-              "with --estimates: si (m, m/s) or aviation (altitude ft, speed kt, vertical "
-              "rate ft/min, map distances NM)");
+              "with --estimates: si (m, m/s), aviation (altitude ft, speed kt, vertical "
+              "rate ft/min, map distances NM) or fl (aviation with the altitude in flight "
+              "levels, alt_m / 30.48 m: a true FL for a barometric altitude, filter "
+              "--altitude=baro)");
 DEFINE_string(map, "lonlat",
               "with --estimates: the map axes, lonlat (degrees, equirectangular) or enu (km "
               "east and north of a named origin); input without lon_deg/lat_deg: the grid");
@@ -44,8 +46,8 @@ constexpr size_t kNamedLeftOut = 10;
 
 int PlotEstimates() {
   RequireFlagInRange("max_tracks", FLAGS_max_tracks, 1, 50);
-  if (FLAGS_units != "si" && FLAGS_units != "aviation") {
-    throw UsageError("--units must be si or aviation, not '" + FLAGS_units + "'");
+  if (FLAGS_units != "si" && FLAGS_units != "aviation" && FLAGS_units != "fl") {
+    throw UsageError("--units must be si, aviation or fl, not '" + FLAGS_units + "'");
   }
   if (FLAGS_map != "lonlat" && FLAGS_map != "enu") {
     throw UsageError("--map must be lonlat or enu, not '" + FLAGS_map + "'");

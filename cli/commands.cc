@@ -145,7 +145,7 @@ const std::vector<Command>& AllCommands() {
        &RunGateCommand},
       {"plot",
        "plot --results=DIR/results.json --out=DIR | plot --estimates=EST.csv [--input=RAW] "
-       "[--track=ICAO24[:SEGMENT]] [--max_tracks=20] [--units=si|aviation] "
+       "[--track=ICAO24[:SEGMENT]] [--max_tracks=20] [--units=si|aviation|fl] "
        "[--map=lonlat|enu] --out=DIR",
        "the figures again from saved results, or per aircraft of an estimate CSV (map, "
        "altitude, speed, NIS, mode probabilities, innovations), an overview map and "

@@ -97,7 +97,7 @@ MapFrame::MapFrame(MapKind kind, const MapBounds& bounds, UnitSystem units)
     y_label_ = "north of " + at + " [" + map_scale.unit + "]";
   } else {
     const bool large = std::max(bounds.x_span_m, bounds.y_span_m) > kGridKmThreshold_m;
-    const Scale scale = large || units == UnitSystem::kAviation ? map_scale : Scale{1.0, "m"};
+    const Scale scale = large || IsAviation(units) ? map_scale : Scale{1.0, "m"};
     factor_ = scale.factor;
     x_label_ = "x east, grid [" + scale.unit + "]";
     y_label_ = "y north, grid [" + scale.unit + "]";

@@ -8,28 +8,33 @@ namespace plots {
 UnitSystem ParseUnitSystem(const std::string& name) {
   if (name == "si") return UnitSystem::kSi;
   if (name == "aviation") return UnitSystem::kAviation;
-  throw UsageError("--units must be si or aviation, not '" + name + "'");
+  if (name == "fl") return UnitSystem::kAviationFlightLevel;
+  throw UsageError("--units must be si, aviation or fl, not '" + name + "'");
 }
+
+bool IsAviation(UnitSystem units) { return units != UnitSystem::kSi; }
 
 Scale AltitudeScale(UnitSystem units) {
-  return units == UnitSystem::kAviation ? Scale{1.0 / kMetresPerFoot, "ft"} : Scale{1.0, "m"};
+  if (units == UnitSystem::kAviationFlightLevel) {
+    return Scale{1.0 / kMetresPerFlightLevel, "FL, 100 ft"};
+  }
+  return DistanceScale(units);
 }
 
-Scale DistanceScale(UnitSystem units) { return AltitudeScale(units); }
+Scale DistanceScale(UnitSystem units) {
+  return IsAviation(units) ? Scale{1.0 / kMetresPerFoot, "ft"} : Scale{1.0, "m"};
+}
 
 Scale HorizontalSpeedScale(UnitSystem units) {
-  return units == UnitSystem::kAviation ? Scale{3600.0 / kMetresPerNauticalMile, "kt"}
-                                        : Scale{1.0, "m/s"};
+  return IsAviation(units) ? Scale{3600.0 / kMetresPerNauticalMile, "kt"} : Scale{1.0, "m/s"};
 }
 
 Scale VerticalRateScale(UnitSystem units) {
-  return units == UnitSystem::kAviation ? Scale{60.0 / kMetresPerFoot, "ft/min"}
-                                        : Scale{1.0, "m/s"};
+  return IsAviation(units) ? Scale{60.0 / kMetresPerFoot, "ft/min"} : Scale{1.0, "m/s"};
 }
 
 Scale MapDistanceScale(UnitSystem units) {
-  return units == UnitSystem::kAviation ? Scale{1.0 / kMetresPerNauticalMile, "NM"}
-                                        : Scale{1e-3, "km"};
+  return IsAviation(units) ? Scale{1.0 / kMetresPerNauticalMile, "NM"} : Scale{1e-3, "km"};
 }
 
 }  // namespace plots

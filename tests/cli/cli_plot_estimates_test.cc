@@ -147,7 +147,7 @@ TEST_F(PlotEstimates, WritesOneFigureSetPerAircraftOfAMultiAircraftFeed) {
   EXPECT_GT(InkPixels(Path("figs/overview.png")), 20000);
 }
 
-TEST_F(PlotEstimates, AviationUnitsAndEnuMapAreAcceptedAndOthersRefused) {
+TEST_F(PlotEstimates, AviationAndFlightLevelUnitsAndEnuMapAreAcceptedAndOthersRefused) {
   const std::string est = Filter(OpenSkySample(), "est.csv");
   ASSERT_EQ(Run("plot --estimates=" + est + " --units=aviation --map=enu --out=" +
                 Path("aviation")), 0);
@@ -155,6 +155,10 @@ TEST_F(PlotEstimates, AviationUnitsAndEnuMapAreAcceptedAndOthersRefused) {
   EXPECT_GT(DifferentPixels(Path("si/484506_altitude.png"), Path("aviation/484506_altitude.png")),
             5000);
   EXPECT_GT(DifferentPixels(Path("si/484506_top.png"), Path("aviation/484506_top.png")), 5000);
+  // Flight levels: another altitude axis than feet.
+  ASSERT_EQ(Run("plot --estimates=" + est + " --units=fl --map=enu --out=" + Path("fl")), 0);
+  EXPECT_GT(DifferentPixels(Path("aviation/484506_altitude.png"), Path("fl/484506_altitude.png")),
+            500);
   std::string err;
   EXPECT_EQ(Run("plot --estimates=" + est + " --units=imperial --out=" + Path("a"), &err), 2);
   EXPECT_NE(err.find("--units"), std::string::npos) << err;

@@ -130,6 +130,13 @@ TEST_F(EstimateFigures, AxesAreClockTimesDegreesAndTheChosenUnitsWithTheGapShade
   EXPECT_EQ(pixel(1533099600.0 + 445.0), cv::Vec3b(0xED, 0xED, 0xED));
   EXPECT_NE(pixel(1533099600.0 + 120.0), cv::Vec3b(0xED, 0xED, 0xED));
 
+  // Flight levels: 3000 m is FL98.4; the axis says FL.
+  Figure flight_levels = AltitudeFigure(aircraft, nullptr, UnitSystem::kAviationFlightLevel, "A");
+  flight_levels.Render();
+  EXPECT_EQ(flight_levels.axes().y_label(), "z (altitude) [FL, 100 ft]");
+  EXPECT_GT(flight_levels.axes().y_lo(), 90.0);
+  EXPECT_LT(flight_levels.axes().y_hi(), 110.0);
+
   Figure speed = SpeedFigure(aircraft, UnitSystem::kAviation, "A");
   speed.Render();
   EXPECT_EQ(speed.axes(0, 0).y_label(), "ground speed [kt]");

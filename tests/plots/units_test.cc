@@ -31,8 +31,27 @@ TEST(UnitSystem, AviationShowsFeetKnotsFeetPerMinuteAndNauticalMiles) {
   EXPECT_EQ(MapDistanceScale(aviation).unit, "NM");
 }
 
-TEST(UnitSystem, ParsesOnlySiAndAviation) {
+// fl: FL350 is 10668 m, FL100 3048 m; the axis is labelled as flight levels, while the
+// innovations stay in feet and the speeds and map distances are aviation's.
+TEST(UnitSystem, FlShowsTheAltitudeInFlightLevelsAndTheRestAsAviation) {
+  const UnitSystem fl = ParseUnitSystem("fl");
+  EXPECT_NEAR(10668.0 * AltitudeScale(fl).factor, 350.0, 1e-9);
+  EXPECT_NEAR(3048.0 * AltitudeScale(fl).factor, 100.0, 1e-9);
+  EXPECT_EQ(AltitudeScale(fl).unit, "FL, 100 ft");
+  EXPECT_EQ(DistanceScale(fl).unit, "ft");
+  EXPECT_NEAR(0.3048 * DistanceScale(fl).factor, 1.0, 1e-12);
+  EXPECT_EQ(HorizontalSpeedScale(fl).unit, "kt");
+  EXPECT_EQ(VerticalRateScale(fl).unit, "ft/min");
+  EXPECT_EQ(MapDistanceScale(fl).unit, "NM");
+  EXPECT_TRUE(IsAviation(fl));
+  EXPECT_FALSE(IsAviation(UnitSystem::kSi));
+}
+
+TEST(UnitSystem, ParsesOnlySiAviationAndFl) {
   EXPECT_EQ(ParseUnitSystem("si"), UnitSystem::kSi);
+  EXPECT_EQ(ParseUnitSystem("aviation"), UnitSystem::kAviation);
+  EXPECT_EQ(ParseUnitSystem("fl"), UnitSystem::kAviationFlightLevel);
+  EXPECT_THROW(ParseUnitSystem("FL"), UsageError);
   EXPECT_THROW(ParseUnitSystem("imperial"), UsageError);
   EXPECT_THROW(ParseUnitSystem(""), UsageError);
 }
