@@ -34,6 +34,7 @@ adsbtrack_add_test(core_io_test
     core/io/broadcast_log_test.cc
     core/io/dataset_manifest_test.cc
     core/io/estimate_csv_test.cc
+    core/io/estimate_export_test.cc
     core/io/utc_time_test.cc
     core/io/feed_format_test.cc
     core/io/feed_segmenter_test.cc
@@ -69,6 +70,7 @@ adsbtrack_add_test(core_live_test
   SOURCES
     core/live/feed_input_test.cc
     core/live/feed_loop_test.cc
+    core/live/feed_recorder_test.cc
     core/live/live_tracker_test.cc
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_rnn_test

@@ -20,7 +20,9 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
+#include "core/io/altitude_source.h"
 #include "core/live/line_splitter.h"
 #include "core/live/live_tracker.h"
 
@@ -34,6 +36,12 @@ inline constexpr std::size_t kMaxDetectBytes = 16 * kMaxLineBytes;
 // "auto" | "sbs" | "avr" | "beast"; anything else is a UsageError naming the spellings.
 LiveFormat ParseLiveFormat(const std::string& text);
 const char* LiveFormatName(LiveFormat format);
+
+// Detection as above on the bytes `held` of a stream's start (at_end: the stream ended, they
+// are all there is); `name` labels errors. True with *format set once decided; false while
+// more bytes are needed. Throws InputError as above, naming `format_flag` as the way out.
+bool DetectLiveFormat(std::string_view held, bool at_end, const std::string& name,
+                      LiveFormat* format, const std::string& format_flag = "--input_format");
 
 class LiveFeedInput {
  public:
@@ -59,6 +67,10 @@ class LiveFeedInput {
   LineSplitter<LiveTracker> splitter_;
   std::string held_;  // kAuto: the bytes before the decision
 };
+
+// --altitude=geo on an SBS-1 feed (barometric only) is a UsageError saying why; kAuto
+// checks it once detected. Every other pair is accepted.
+void RequireAltitudeForLiveFormat(LiveFormat format, AltitudeSource altitude);
 
 // A hint for the end of a run that used nothing of its input (every line or frame rejected,
 // or rejected and ignored): which format the counts suggest and the flag to set; empty when

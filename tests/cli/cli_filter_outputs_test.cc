@@ -167,6 +167,7 @@ TEST_F(FilterOutputs, GeoJsonAndKmlCarryTheCallsignAndTheRowsUtcTimes) {
       << err;
   const std::string kml = ReadAll(Path("e.kml"));
   EXPECT_NE(kml.find("<Data name=\"callsign\"><value>TRA051</value></Data>"), std::string::npos);
+  EXPECT_NE(kml.find("<name>TRA051 "), std::string::npos) << kml.substr(0, 400);
   EXPECT_NE(kml.find("<TimeSpan><begin>2018-05-30T16:59:58.707Z</begin>"), std::string::npos);
 }
 
@@ -255,7 +256,9 @@ TEST_F(FilterOutputs, AltitudeIsRefusedWhereThereIsNoChoice) {
             2);
   EXPECT_NE(err.find("--altitude=baro"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(Path("x.csv")));
-  EXPECT_EQ(Run("track --altitude=geo --output=" + Path("t.csv"), &err, "< /dev/null"), 2);
+  EXPECT_EQ(Run("track --altitude=geo --input_format=sbs --output=" + Path("t.csv"), &err,
+                "< /dev/null"),
+            2);
   EXPECT_NE(err.find("barometric altitude only"), std::string::npos) << err;
   EXPECT_EQ(Run(std::string("filter --input=") + kSbs + " --altitude=gnss --output=" +
                     Path("x.csv"),
