@@ -18,6 +18,7 @@
 #include "cli/cli_flags.h"
 #include "core/util/git_revision.h"
 #include "core/util/errors.h"
+#include "core/io/atomic_file.h"
 #include "core/io/file_guard.h"
 #include "core/io/dataset_manifest.h"
 #include "core/io/json.h"
@@ -110,7 +111,7 @@ int RunTrainCommand() {
   {
     std::vector<std::string> inputs = {FLAGS_params};
     for (const DatasetFlight& flight : manifest.flights) inputs.push_back(flight.path);
-    CheckCommandFiles(inputs, {FLAGS_output});
+    CheckCommandFiles(inputs, {OutputFileOf(FLAGS_output)});
   }
   const std::vector<DatasetFlight> train_flights = manifest.Split("train");
   const std::vector<DatasetFlight> val_flights = manifest.Split("val");

@@ -16,6 +16,7 @@
 
 #include "cli/cli_flags.h"
 #include "core/util/errors.h"
+#include "core/io/atomic_file.h"
 #include "core/io/file_guard.h"
 #include "core/io/json.h"
 #include "core/isa/isa.h"
@@ -132,7 +133,7 @@ int RunTuneCommand() {
     std::vector<std::string> inputs = files;
     inputs.push_back(FLAGS_params);
     inputs.push_back(FLAGS_init);
-    CheckCommandFiles(inputs, {FLAGS_output});
+    CheckCommandFiles(inputs, {OutputFileOf(FLAGS_output)});
   }
   std::optional<ImmParameters> params;
   if (!FLAGS_params.empty()) params = ReadImmParameters(FLAGS_params);

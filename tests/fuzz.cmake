@@ -4,7 +4,7 @@
 set(ADSBTRACK_FUZZ_TARGETS
   flight_csv cartesian_csv opensky sbs params_json dataset_manifest model_file load_tracks
   results_json axis_ticks line_splitter feed_stream
-  estimate_figures avr beast live_avr live_beast live_auto)
+  estimate_figures avr beast live_avr live_beast live_auto feed_recorder)
 
 add_library(adsbtrack_fuzz_targets STATIC ${CMAKE_CURRENT_LIST_DIR}/fuzz/fuzz_targets.cc)
 target_link_libraries(adsbtrack_fuzz_targets PUBLIC adsbtrack_core adsbtrack_gate adsbtrack_plots

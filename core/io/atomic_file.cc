@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <iostream>
 #include <stdexcept>
 
 #include "core/io/temporary_files.h"
@@ -89,6 +90,16 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   AtomicFile file(path);
   file.stream() << contents;
   file.Commit();
+}
+
+void WriteCommandOutput(const std::string& path, const std::string& contents) {
+  if (path != "-") {
+    WriteFileAtomically(path, contents);
+    return;
+  }
+  std::cout << contents;
+  std::cout.flush();
+  if (!std::cout) throw std::runtime_error("cannot write to standard output");
 }
 
 }  // namespace adsbtrack

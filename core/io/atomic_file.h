@@ -56,4 +56,10 @@ void CommitAll(const std::vector<AtomicFile*>& files);
 // Writes `contents` to `path` atomically.
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
+// The one file a command writes, named by the user: "-" is standard output (written whole,
+// flushed, a write error thrown as std::runtime_error), anything else WriteFileAtomically.
+void WriteCommandOutput(const std::string& path, const std::string& contents);
+// `path` as CheckCommandFiles (core/io/file_guard.h) takes an output: "" for "-".
+inline std::string OutputFileOf(const std::string& path) { return path == "-" ? "" : path; }
+
 }  // namespace adsbtrack

@@ -144,7 +144,7 @@ void WriteImmParameters(const std::string& path, const ImmParameters& parameters
                         const Json& info) {
   Json json = ImmParametersToJson(parameters);
   if (!info.is_null()) json.Set("comment", info);
-  WriteFileAtomically(path, json.Dump());
+  WriteCommandOutput(path, json.Dump());
 }
 
 }  // namespace adsbtrack

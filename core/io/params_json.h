@@ -24,7 +24,8 @@ namespace adsbtrack {
 ImmParameters ParseImmParameters(const Json& json, const std::string& source);
 ImmParameters ReadImmParameters(const std::string& path);
 Json ImmParametersToJson(const ImmParameters& parameters);
-// `info` (may be null) is stored under "comment": provenance, RMSE, solver summary.
+// `info` (may be null) is stored under "comment": provenance, RMSE, solver summary. `path`
+// "-" is standard output (WriteCommandOutput, core/io/atomic_file.h).
 void WriteImmParameters(const std::string& path, const ImmParameters& parameters,
                         const Json& info = Json());
 

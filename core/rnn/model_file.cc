@@ -367,7 +367,7 @@ RnnModel ModelFromJson(const Json& json, const std::string& source) {
 }
 
 void SaveModel(const std::string& path, const RnnModel& model) {
-  WriteFileAtomically(path, ModelToJson(model).Dump());
+  WriteCommandOutput(path, ModelToJson(model).Dump());
 }
 
 RnnModel LoadModel(const std::string& path) {

@@ -50,7 +50,8 @@ Json ModelToJson(const RnnModel& model);
 // Validates and converts; `source` names the file in errors.
 RnnModel ModelFromJson(const Json& json, const std::string& source);
 
-// Writes atomically (temporary then rename); throws std::runtime_error on I/O failure.
+// Writes atomically (temporary then rename), or to standard output for `path` "-"
+// (WriteCommandOutput, core/io/atomic_file.h); throws std::runtime_error on I/O failure.
 void SaveModel(const std::string& path, const RnnModel& model);
 // Throws InputError for an unreadable, malformed or invalid file.
 RnnModel LoadModel(const std::string& path);

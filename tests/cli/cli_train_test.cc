@@ -153,6 +153,18 @@ TEST_F(CliTrain, DeterministicForASeedAndIndependentOfThreads) {
   EXPECT_NE(Comparable(Path("a.json")), Comparable(Path("d.json")));
 }
 
+// --output=- writes the model file to standard output; it loads as the file would.
+TEST_F(CliTrain, OutputDashWritesTheModelToStandardOutput) {
+  WriteDataset(60);
+  ASSERT_EQ(Run("train --dataset=" + Path("dataset.json") + " --output=- --params=" +
+                Path("params.json") + " --epochs=1 --hidden=8 --seed=5"),
+            0)
+      << Stderr();
+  const rnn::RnnModel model = rnn::LoadModel(Path("stdout.txt"));
+  EXPECT_EQ(model.weights.shape.hidden, 8);
+  EXPECT_FALSE(fs::exists("-"));
+}
+
 TEST_F(CliTrain, WithoutParamsFitsTheEmpiricalParametersOnTheTrainSplit) {
   WriteDataset(90);
   ASSERT_EQ(Run("train --dataset=" + Path("dataset.json") + " --output=" + Path("m.json") +

@@ -92,6 +92,20 @@ TEST_F(CliTune, TunedRmseIsWhatFilterWithTheWrittenParametersGives) {
   EXPECT_LT(tuned, params.Find("comment")->Find("rmse_total_m_before")->number());
 }
 
+// --output=- is standard output, as for filter: the parameters JSON alone on stdout, no file
+// named "-".
+TEST_F(CliTune, OutputDashWritesTheParametersToStandardOutput) {
+  const std::string input = WriteTrack("flight.csv", Flight(200, 4), true);
+  ASSERT_EQ(Run("tune --input=" + input + " --output=- --starts=1 --max_iterations=3 "
+                "--polish_iterations=3 --perturbation_rounds=0"),
+            0)
+      << Stderr();
+  const Json params = Json::ParseFile(Path("stdout.txt"));
+  EXPECT_EQ(params.Find("r_sigma")->size(), 6u);
+  EXPECT_EQ(params.Find("comment")->Find("kind")->string(), "oracle");
+  EXPECT_FALSE(fs::exists("-"));
+}
+
 TEST_F(CliTune, JointFitOverSeveralFilesAndInitStart) {
   const std::string a = WriteTrack("a.csv", Flight(200, 5), true);
   const std::string b = WriteTrack("b.csv", Flight(200, 9), true);

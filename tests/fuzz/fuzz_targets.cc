@@ -25,6 +25,7 @@
 #include "core/io/params_json.h"
 #include "core/io/sbs_reader.h"
 #include "core/live/feed_input.h"
+#include "core/live/feed_recorder.h"
 #include "core/live/line_splitter.h"
 #include "core/live/live_tracker.h"
 #include "core/estimation/noise_parameters.h"
@@ -568,7 +569,66 @@ void FuzzLiveFeed(LiveFormat format, const std::uint8_t* data, std::size_t size)
   if (whole.refused && format != LiveFormat::kAuto) Violation("live feed: a set format refused");
 }
 
+struct RecordRun {
+  bool refused = false;  // InputError: the format could not be detected
+  std::string recording;
+  FeedFormat format = FeedFormat::kAuto;
+};
+
+// `bytes` through a FeedRecorder of a detected feed (every read arriving at one time), in
+// chunks drawn from `seed` (0: one chunk).
+RecordRun RunRecorder(const char* bytes, std::size_t n, std::uint32_t seed) {
+  constexpr double kArrivalS = 1.7e9;
+  RecordRun run;
+  RecordingFile file;
+  FeedRecorder recorder(LiveFormat::kAuto, "fuzz", &file);
+  try {
+    std::uint32_t state = seed;
+    for (std::size_t at = 0; at < n;) {
+      std::size_t length = n - at;
+      if (seed != 0) {
+        state = state * 1103515245u + 12345u;
+        length = std::min<std::size_t>((state >> 16) % 97, n - at);
+      }
+      recorder.Bytes(bytes + at, length, kArrivalS);
+      at += length;
+    }
+    recorder.Finish(kArrivalS);
+  } catch (const InputError&) {
+    run.refused = true;
+    return run;
+  }
+  run.format = recorder.file_format();
+  std::stringstream text;
+  text << file.Read().rdbuf();
+  run.recording = text.str();
+  return run;
+}
+
 }  // namespace
+
+void FuzzFeedRecorder(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return;
+  const std::uint32_t seed = 1u + data[0];
+  const char* bytes = reinterpret_cast<const char*>(data + 1);
+  const RecordRun whole = RunRecorder(bytes, size - 1, 0);
+  const RecordRun chunked = RunRecorder(bytes, size - 1, seed);
+  if (whole.refused != chunked.refused) Violation("recorder: refusal depends on the cut");
+  if (whole.format != chunked.format) Violation("recorder: the format depends on the cut");
+  if (whole.recording != chunked.recording) Violation("recorder: the recording depends on the cut");
+  if (whole.refused || whole.format == FeedFormat::kAuto) return;
+  if (whole.format == FeedFormat::kModesCsv &&
+      (whole.recording.find("nan") != std::string::npos ||
+       whole.recording.find("inf") != std::string::npos)) {
+    Violation("recorder: a non-finite time written as text");
+  }
+  try {
+    LoadTracksFromText(whole.recording, "recording", FeedFormatName(whole.format),
+                       LoadOptions());
+  } catch (const InputError&) {
+    // Nothing usable in the recording: `filter` says so, as for a file.
+  }
+}
 
 void FuzzLiveAvr(const std::uint8_t* data, std::size_t size) {
   FuzzLiveFeed(LiveFormat::kAvr, data, size);
@@ -591,6 +651,7 @@ const std::vector<FuzzTarget>& FuzzTargets() {
       {"estimate_figures", &FuzzEstimateFigures}, {"avr", &FuzzAvr},
       {"beast", &FuzzBeast},             {"live_avr", &FuzzLiveAvr},
       {"live_beast", &FuzzLiveBeast},     {"live_auto", &FuzzLiveAuto},
+      {"feed_recorder", &FuzzFeedRecorder},
   };
   return kTargets;
 }

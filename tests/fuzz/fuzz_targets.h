@@ -61,6 +61,10 @@ void FuzzEstimateFigures(const std::uint8_t* data, std::size_t size);
 void FuzzLiveAvr(const std::uint8_t* data, std::size_t size);
 void FuzzLiveBeast(const std::uint8_t* data, std::size_t size);
 void FuzzLiveAuto(const std::uint8_t* data, std::size_t size);
+// core/live/feed_recorder.h (`filter --connect`'s recording of a detected feed): any cut of
+// the reads gives the same recording, format and refusal as one read; the recording holds no
+// non-finite number, and `filter`'s reader of its format reads it or refuses it (InputError).
+void FuzzFeedRecorder(const std::uint8_t* data, std::size_t size);
 
 // Every target, in a fixed order.
 const std::vector<FuzzTarget>& FuzzTargets();
