@@ -14,18 +14,23 @@ namespace {
 
 constexpr int kSteps = 10000;
 
+// The backward pass over the recorded store, writing the rows (SmoothSegments); counter
+// `store_bytes_per_step`: what the store keeps per message (ImmSmootherStore::BytesUsed).
 void BM_ImmSmootherBackwardPass(benchmark::State& state) {
   const CartesianTrack track = SyntheticTrack(kSteps);
   const ImmParameters params;
   ConstantNoise inner(params.noise);
   SmootherRecorder<ConstantNoise> recorder(&inner, track);
-  RunImm(track, params.settings, RunOptions(), &recorder);
-  std::vector<ImmSmoothedState<double>> smoothed;
+  FilterRun run;
+  RunImm(track, params.settings, RunOptions(), &recorder, &run);
+  recorder.mutable_store()->ShrinkToFit();
   for (auto _ : state) {
-    ImmSmooth(params.settings, recorder.steps(), &smoothed);
-    benchmark::DoNotOptimize(smoothed.data());
+    SmoothSegments(track, params.settings, recorder.store(), &run);
+    benchmark::DoNotOptimize(run.rows.data());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kSteps);
+  state.counters["store_bytes_per_step"] =
+      static_cast<double>(recorder.store().BytesUsed()) / kSteps;
 }
 BENCHMARK(BM_ImmSmootherBackwardPass)->Unit(benchmark::kMillisecond);
 

@@ -198,91 +198,102 @@ void Fuse(ImmSmoothedState<T>* s) {
 
 }  // namespace imm_smoother_detail
 
-// Smooths one segment: `steps` k = 0 .. N of one filter run without restarts; `out` gets
-// N + 1 smoothed states (resized here). lambda = settings.trans.
+// Step k = N of a segment: the filtered state itself, fused.
 template <typename T>
-void ImmSmooth(const ImmSettings& settings, const std::vector<ImmSmootherInput<T>>& steps,
-               std::vector<ImmSmoothedState<T>>* out) {
+void ImmSmoothLast(const ImmFilterState<T>& filtered, ImmSmoothedState<T>* out) {
+  using std::exp;
+  out->x_cv = filtered.x_cv;
+  out->p_cv = filtered.p_cv;
+  out->x_cj = filtered.x_cj;
+  out->p_cj = filtered.p_cj;
+  for (int j = 0; j < kNumModels; ++j) out->mu(j) = exp(filtered.log_mu(j));
+  imm_smoother_detail::Fuse(out);
+}
+
+// One backward step k < N: from the filtered state after step k, the interval dt_s and
+// noise of the step into k + 1, and the smoothed state at k + 1 (`next`), the smoothed
+// state at k (`out`, not `next`). lambda = settings.trans.
+template <typename T>
+void ImmSmoothBack(const ImmSettings& settings, const ImmFilterState<T>& f, const T& dt_s,
+                   const NoiseParameters<T>& noise, const ImmSmoothedState<T>& next,
+                   ImmSmoothedState<T>* out) {
   using std::exp;
   using std::log;
   namespace d = imm_smoother_detail;
+  ImmSmoothedState<T>& s = *out;
+  T mu[kNumModels];
+  for (int i = 0; i < kNumModels; ++i) mu[i] = exp(f.log_mu(i));
+  // Step 2, every pair that the prior allows (lambda_ij mu_i > 0).
+  T prior[kNumModels][kNumModels];
+  d::PairResult<ConstantVelocity, T> from_cv[kNumModels];
+  d::PairResult<ConstantJerk, T> from_cj[kNumModels];
+  for (int i = 0; i < kNumModels; ++i) {
+    for (int j = 0; j < kNumModels; ++j) prior[i][j] = T(settings.trans(i, j)) * mu[i];
+  }
+  if (prior[kCvModel][kCvModel] > T(0.0)) {
+    from_cv[kCvModel] = d::PairRts<ConstantVelocity, ConstantVelocity>(
+        f.x_cv, f.p_cv, next.x_cv, next.p_cv, dt_s, noise);
+  }
+  if (prior[kCvModel][kCjModel] > T(0.0)) {
+    from_cv[kCjModel] = d::PairRts<ConstantVelocity, ConstantJerk>(
+        f.x_cv, f.p_cv, next.x_cj, next.p_cj, dt_s, noise);
+  }
+  if (prior[kCjModel][kCvModel] > T(0.0)) {
+    from_cj[kCvModel] = d::PairRts<ConstantJerk, ConstantVelocity>(
+        f.x_cj, f.p_cj, next.x_cv, next.p_cv, dt_s, noise);
+  }
+  if (prior[kCjModel][kCjModel] > T(0.0)) {
+    from_cj[kCjModel] = d::PairRts<ConstantJerk, ConstantJerk>(f.x_cj, f.p_cj, next.x_cj,
+                                                               next.p_cj, dt_s, noise);
+  }
+  // Step 1 with the correction: per j, P(m_k = i | m_k+1 = j, Z_1:N) proportional to
+  // lambda_ij mu_i N(x^s_j; x-_ij, P-_ij), normalised over i in log space.
+  T weight[kNumModels][kNumModels];
+  for (int j = 0; j < kNumModels; ++j) {
+    const bool allowed[kNumModels] = {prior[kCvModel][j] > T(0.0), prior[kCjModel][j] > T(0.0)};
+    const bool ok[kNumModels] = {from_cv[j].ok, from_cj[j].ok};
+    const T log_density[kNumModels] = {from_cv[j].log_density, from_cj[j].log_density};
+    const bool corrected = (!allowed[0] || ok[0]) && (!allowed[1] || ok[1]);
+    T log_term[kNumModels] = {T(0.0), T(0.0)};
+    T log_max = T(-std::numeric_limits<double>::infinity());
+    for (int i = 0; i < kNumModels; ++i) {
+      if (!allowed[i]) continue;
+      log_term[i] = log(prior[i][j]) + (corrected ? log_density[i] : T(0.0));
+      if (log_term[i] > log_max) log_max = log_term[i];
+    }
+    T sum = T(0.0);
+    T term[kNumModels];
+    for (int i = 0; i < kNumModels; ++i) {
+      term[i] = allowed[i] ? T(exp(log_term[i] - log_max)) : T(0.0);
+      sum += term[i];
+    }
+    for (int i = 0; i < kNumModels; ++i) {
+      weight[i][j] = sum > T(0.0) ? T(term[i] / sum * next.mu(j)) : T(0.0);
+    }
+  }
+  for (int i = 0; i < kNumModels; ++i) s.mu(i) = weight[i][kCvModel] + weight[i][kCjModel];
+  // The weights sum to sum_j mu^s_j = 1 up to rounding; renormalised.
+  const T total = s.mu.sum();
+  if (total > T(0.0)) s.mu /= total;
+  d::MomentMatch<ConstantVelocity>(f.x_cv, f.p_cv, from_cv, weight[kCvModel], &s.x_cv, &s.p_cv);
+  d::MomentMatch<ConstantJerk>(f.x_cj, f.p_cj, from_cj, weight[kCjModel], &s.x_cj, &s.p_cj);
+  d::Fuse(&s);
+}
+
+// Smooths one segment: `steps` k = 0 .. N of one filter run without restarts; `out` gets
+// N + 1 smoothed states (resized here). lambda = settings.trans. (The whole-track driver,
+// core/track/run_imm_smoother.h, runs the same two steps over an ImmSmootherStore and keeps
+// only the state at k + 1.)
+template <typename T>
+void ImmSmooth(const ImmSettings& settings, const std::vector<ImmSmootherInput<T>>& steps,
+               std::vector<ImmSmoothedState<T>>* out) {
   const size_t n = steps.size();
   out->assign(n, ImmSmoothedState<T>());
   if (n == 0) return;
-  {
-    ImmSmoothedState<T>& last = (*out)[n - 1];
-    const ImmFilterState<T>& f = steps[n - 1].filtered;
-    last.x_cv = f.x_cv;
-    last.p_cv = f.p_cv;
-    last.x_cj = f.x_cj;
-    last.p_cj = f.p_cj;
-    for (int j = 0; j < kNumModels; ++j) last.mu(j) = exp(f.log_mu(j));
-    d::Fuse(&last);
-  }
+  ImmSmoothLast(steps[n - 1].filtered, &(*out)[n - 1]);
   for (size_t k = n - 1; k-- > 0;) {
-    const ImmFilterState<T>& f = steps[k].filtered;
-    const ImmSmoothedState<T>& next = (*out)[k + 1];
-    ImmSmoothedState<T>& s = (*out)[k];
-    T mu[kNumModels];
-    for (int i = 0; i < kNumModels; ++i) mu[i] = exp(f.log_mu(i));
-    const T& dt_s = steps[k + 1].dt_s;
-    const NoiseParameters<T>& noise = steps[k + 1].noise;
-    // Step 2, every pair that the prior allows (lambda_ij mu_i > 0).
-    T prior[kNumModels][kNumModels];
-    d::PairResult<ConstantVelocity, T> from_cv[kNumModels];
-    d::PairResult<ConstantJerk, T> from_cj[kNumModels];
-    for (int i = 0; i < kNumModels; ++i) {
-      for (int j = 0; j < kNumModels; ++j) prior[i][j] = T(settings.trans(i, j)) * mu[i];
-    }
-    if (prior[kCvModel][kCvModel] > T(0.0)) {
-      from_cv[kCvModel] = d::PairRts<ConstantVelocity, ConstantVelocity>(
-          f.x_cv, f.p_cv, next.x_cv, next.p_cv, dt_s, noise);
-    }
-    if (prior[kCvModel][kCjModel] > T(0.0)) {
-      from_cv[kCjModel] = d::PairRts<ConstantVelocity, ConstantJerk>(
-          f.x_cv, f.p_cv, next.x_cj, next.p_cj, dt_s, noise);
-    }
-    if (prior[kCjModel][kCvModel] > T(0.0)) {
-      from_cj[kCvModel] = d::PairRts<ConstantJerk, ConstantVelocity>(
-          f.x_cj, f.p_cj, next.x_cv, next.p_cv, dt_s, noise);
-    }
-    if (prior[kCjModel][kCjModel] > T(0.0)) {
-      from_cj[kCjModel] = d::PairRts<ConstantJerk, ConstantJerk>(f.x_cj, f.p_cj, next.x_cj,
-                                                                 next.p_cj, dt_s, noise);
-    }
-    // Step 1 with the correction: per j, P(m_k = i | m_k+1 = j, Z_1:N) proportional to
-    // lambda_ij mu_i N(x^s_j; x-_ij, P-_ij), normalised over i in log space.
-    T weight[kNumModels][kNumModels];
-    for (int j = 0; j < kNumModels; ++j) {
-      const bool allowed[kNumModels] = {prior[kCvModel][j] > T(0.0), prior[kCjModel][j] > T(0.0)};
-      const bool ok[kNumModels] = {from_cv[j].ok, from_cj[j].ok};
-      const T log_density[kNumModels] = {from_cv[j].log_density, from_cj[j].log_density};
-      const bool corrected = (!allowed[0] || ok[0]) && (!allowed[1] || ok[1]);
-      T log_term[kNumModels] = {T(0.0), T(0.0)};
-      T log_max = T(-std::numeric_limits<double>::infinity());
-      for (int i = 0; i < kNumModels; ++i) {
-        if (!allowed[i]) continue;
-        log_term[i] = log(prior[i][j]) + (corrected ? log_density[i] : T(0.0));
-        if (log_term[i] > log_max) log_max = log_term[i];
-      }
-      T sum = T(0.0);
-      T term[kNumModels];
-      for (int i = 0; i < kNumModels; ++i) {
-        term[i] = allowed[i] ? T(exp(log_term[i] - log_max)) : T(0.0);
-        sum += term[i];
-      }
-      for (int i = 0; i < kNumModels; ++i) {
-        weight[i][j] = sum > T(0.0) ? T(term[i] / sum * next.mu(j)) : T(0.0);
-      }
-    }
-    for (int i = 0; i < kNumModels; ++i) s.mu(i) = weight[i][kCvModel] + weight[i][kCjModel];
-    // The weights sum to sum_j mu^s_j = 1 up to rounding; renormalised.
-    const T total = s.mu.sum();
-    if (total > T(0.0)) s.mu /= total;
-    d::MomentMatch<ConstantVelocity>(f.x_cv, f.p_cv, from_cv, weight[kCvModel], &s.x_cv,
-                                     &s.p_cv);
-    d::MomentMatch<ConstantJerk>(f.x_cj, f.p_cj, from_cj, weight[kCjModel], &s.x_cj, &s.p_cj);
-    d::Fuse(&s);
+    ImmSmoothBack(settings, steps[k].filtered, steps[k + 1].dt_s, steps[k + 1].noise,
+                  (*out)[k + 1], &(*out)[k]);
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include <utility>
+
 namespace adsbtrack {
 namespace {
 
@@ -12,28 +14,40 @@ double SmoothedPositionNees(const ImmSmoothedState<double>& s, const Eigen::Vect
   return llt.matrixL().solve(Eigen::Vector3d(s.x.head<3>() - truth_m)).squaredNorm();
 }
 
+void WriteSmoothedRow(const ImmSmoothedState<double>& s, const CartesianSample& sample,
+                      EstimateRow* row) {
+  row->state = s.x.head<6>();
+  row->variance = s.p.diagonal().head<6>();
+  row->mu = s.mu;
+  row->nees = sample.has_truth ? SmoothedPositionNees(s, sample.truth.head<3>()) : kNaN;
+}
+
 }  // namespace
 
 void SmoothSegments(const CartesianTrack& track, const ImmSettings& settings,
-                    const std::vector<ImmSmootherInput<double>>& steps, FilterRun* run) {
+                    const ImmSmootherStore& steps, FilterRun* run) {
   const size_t n = run->rows.size();
-  std::vector<ImmSmootherInput<double>> segment;
-  std::vector<ImmSmoothedState<double>> smoothed;
+  ImmFilterState<double> filtered;
+  NoiseParameters<double> noise, noise_next;
+  double dt_s = 0.0, dt_next_s = 0.0;
+  ImmSmoothedState<double> states[2];
   size_t begin = 0;
   while (begin < n) {
     size_t end = begin + 1;
     while (end < n && !run->rows[end].reinitialised) ++end;
-    segment.assign(steps.begin() + static_cast<std::ptrdiff_t>(begin),
-                   steps.begin() + static_cast<std::ptrdiff_t>(end));
-    ImmSmooth(settings, segment, &smoothed);
-    for (size_t k = begin; k < end; ++k) {
-      const ImmSmoothedState<double>& s = smoothed[k - begin];
-      EstimateRow& row = run->rows[k];
-      row.state = s.x.head<6>();
-      row.variance = s.p.diagonal().head<6>();
-      row.mu = s.mu;
-      const CartesianSample& sample = track.samples[k];
-      row.nees = sample.has_truth ? SmoothedPositionNees(s, sample.truth.head<3>()) : kNaN;
+    // k = end - 1, then back to begin; `next` is the smoothed state at k + 1.
+    ImmSmoothedState<double>* next = &states[0];
+    ImmSmoothedState<double>* current = &states[1];
+    steps.Get(end - 1, &filtered, &dt_next_s, &noise_next);
+    ImmSmoothLast(filtered, next);
+    WriteSmoothedRow(*next, track.samples[end - 1], &run->rows[end - 1]);
+    for (size_t k = end - 1; k-- > begin;) {
+      steps.Get(k, &filtered, &dt_s, &noise);
+      ImmSmoothBack(settings, filtered, dt_next_s, noise_next, *next, current);
+      WriteSmoothedRow(*current, track.samples[k], &run->rows[k]);
+      std::swap(next, current);
+      dt_next_s = dt_s;
+      std::swap(noise, noise_next);
     }
     begin = end;
   }
