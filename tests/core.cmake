@@ -22,6 +22,8 @@ adsbtrack_add_test(core_track_test
     core/track/kf6d_test.cc
     core/track/callsign_test.cc
     core/track/run_imm_test.cc
+    core/track/imm_smoother_store_test.cc
+    core/track/run_imm_smoother_test.cc
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_pipeline_test
   SOURCES

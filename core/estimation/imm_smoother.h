@@ -68,7 +68,21 @@
 //
 // Inputs per step k = 0 .. N: the filter's state after step k (ImmFilter::filter_state())
 // and the dt_s, noise of the step into k (unused for k = 0). One segment: the caller splits
-// a run at its restarts.
+// a run at its restarts. ImmSmoothLast (k = N) and ImmSmoothBack (k < N, from the smoothed
+// state at k + 1) are the recursion; ImmSmooth runs it over a vector of inputs.
+//
+// Arithmetic per backward step: F_j L_ji x, C_ij and F_j L_ji C_ij use F = A (x) I3 with A
+// unit upper triangular (column-block updates, not dense products), F_j and Q_j are formed
+// once per model and step, and G_ij = C_ij (P-_ij)^-1 is two triangular sweeps over C's
+// columns with P-_ij's Cholesky factor.
+// Memory invariant of the whole-track driver (core/track/run_imm_smoother.h): per message
+// it keeps the packed forward step of core/track/imm_smoother_store.h, at most
+// ImmSmootherStore::kMaxBytesPerStep = 1,728 bytes (960 with symmetric covariances and
+// constant noise, which is what the filter and ConstantNoise give), and per track two
+// smoothed states; the smoothed rows are written as the recursion reaches them.
+// WARNING 2: the results depend on the order of the floating-point operations. The driver
+// and ImmSmooth run this same code, so they agree bit for bit; a rearranged product does
+// not (a Jet and a double run agree to rounding).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -117,8 +131,8 @@ Eigen::Matrix<T, 3, 1> ProcessSigma(const NoiseParameters<T>& noise) {
   }
 }
 
-// Step 2 for the pair (ModelI at k, ModelJ at k+1): x^s_ij, P^s_ij in ModelI's space and
-// log N(x^s_j,k+1; x-_ij, P-_ij) (false: P-_ij not positive definite).
+// What step 1 gives for the pair (ModelI at k, ModelJ at k+1): x^s_ij, P^s_ij in ModelI's
+// space and log N(x^s_j,k+1; x-_ij, P-_ij) (false: P-_ij not positive definite).
 template <class ModelI, typename T>
 struct PairResult {
   State<ModelI, T> x;
@@ -127,20 +141,65 @@ struct PairResult {
   bool ok = false;
 };
 
+// F_j = A_j (x) I3 and Q_j of model j over the step into k + 1, shared by both pairs into j.
+template <class Model, typename T>
+struct StepModel {
+  StepModel(const T& dt_s, const NoiseParameters<T>& noise)
+      : a(Model::TransitionBlock(dt_s)), q(Model::ProcessNoise(dt_s, ProcessSigma<Model>(noise))) {}
+  typename Model::template Block<T> a;
+  Cov<Model, T> q;
+};
+
+// X <- X F^T for any number of rows, F = A (x) I3 with A upper triangular (unit diagonal):
+// column block i (width 3) becomes sum_{j >= i} a_ij X_{:,j}, in increasing i so that every
+// source block is still unmodified (the models' PredictCovariance does the same on P).
+template <class Model, typename T, int kRows>
+void MultiplyByTransitionTranspose(const typename Model::template Block<T>& a,
+                                   Eigen::Matrix<T, kRows, Model::kDim>* x) {
+  for (int i = 0; i < Model::kNumQuantities; ++i) {
+    for (int j = i + 1; j < Model::kNumQuantities; ++j) {
+      x->template middleCols<kNumAxes>(kNumAxes * i) +=
+          a(i, j) * x->template middleCols<kNumAxes>(kNumAxes * j);
+    }
+  }
+}
+
+// G = C P^-1 for P = L L^T (n x n) and C (m x n), in place on `c`, by columns:
+// Z L^T = C forwards, then G L = Z backwards (contiguous column updates).
+template <typename T, int m, int n>
+void RightSolveLlt(const Eigen::Matrix<T, n, n>& l, Eigen::Matrix<T, m, n>* c) {
+  for (int col = 0; col < n; ++col) {
+    for (int prev = 0; prev < col; ++prev) c->col(col) -= l(col, prev) * c->col(prev);
+    c->col(col) /= l(col, col);
+  }
+  for (int col = n; col-- > 0;) {
+    for (int later = col + 1; later < n; ++later) c->col(col) -= l(later, col) * c->col(later);
+    c->col(col) /= l(col, col);
+  }
+}
+
+// Step 1 for the pair (ModelI at k, ModelJ at k+1), with L_ji x = the first min(ni, nj)
+// entries of x zero-padded to nj: F_j L_ji and C_ij = P_i L_ji^T F_j^T by F's structure,
+// P-_ij = F_j L_ji C_ij + Q_j (symmetrised).
 template <class ModelI, class ModelJ, typename T>
 PairResult<ModelI, T> PairRts(const State<ModelI, T>& x_i, const Cov<ModelI, T>& p_i,
                               const State<ModelJ, T>& xs_j, const Cov<ModelJ, T>& ps_j,
-                              const T& dt_s, const NoiseParameters<T>& noise) {
+                              const StepModel<ModelJ, T>& model_j) {
   using std::log;
   constexpr int ni = ModelI::kDim;
   constexpr int nj = ModelJ::kDim;
+  constexpr int shared = ni < nj ? ni : nj;
   PairResult<ModelI, T> out;
-  const Eigen::Matrix<T, nj, ni> l_ji = Eigen::Matrix<T, nj, ni>::Identity();
-  const Eigen::Matrix<T, nj, nj> f_j = ModelJ::Transition(dt_s);
-  const Eigen::Matrix<T, nj, ni> f_l = f_j * l_ji;
-  const State<ModelJ, T> x_pred = f_l * x_i;
-  const Eigen::Matrix<T, ni, nj> cross = p_i * f_l.transpose();
-  Cov<ModelJ, T> p_pred = f_l * cross + ModelJ::ProcessNoise(dt_s, ProcessSigma<ModelJ>(noise));
+  State<ModelJ, T> x_pred = State<ModelJ, T>::Zero();
+  x_pred.template head<shared>() = x_i.template head<shared>();
+  ModelJ::PredictState(model_j.a, &x_pred);
+  Eigen::Matrix<T, ni, nj> cross = Eigen::Matrix<T, ni, nj>::Zero();
+  cross.template leftCols<shared>() = p_i.template leftCols<shared>();
+  MultiplyByTransitionTranspose<ModelJ>(model_j.a, &cross);
+  Cov<ModelJ, T> p_pred_t = Cov<ModelJ, T>::Zero();  // (F_j L_ji C_ij)^T = C_ij^T L_ji^T F_j^T
+  p_pred_t.template leftCols<shared>() = cross.template topRows<shared>().transpose();
+  MultiplyByTransitionTranspose<ModelJ>(model_j.a, &p_pred_t);
+  Cov<ModelJ, T> p_pred = p_pred_t.transpose() + model_j.q;
   p_pred = (T(0.5) * (p_pred + p_pred.transpose())).eval();
   const Eigen::LLT<Cov<ModelJ, T>> llt(p_pred);
   if (llt.info() != Eigen::Success) {
@@ -148,14 +207,21 @@ PairResult<ModelI, T> PairRts(const State<ModelI, T>& x_i, const Cov<ModelI, T>&
     out.p = p_i;
     return out;
   }
+  const Cov<ModelJ, T> l = llt.matrixL();
   const State<ModelJ, T> residual = xs_j - x_pred;
-  const State<ModelJ, T> whitened = llt.matrixL().solve(residual);
+  State<ModelJ, T> whitened = residual;
+  for (int r = 0; r < nj; ++r) {
+    for (int c = 0; c < r; ++c) whitened(r) -= l(r, c) * whitened(c);
+    whitened(r) /= l(r, r);
+  }
   T log_det = T(0.0);
-  for (int r = 0; r < nj; ++r) log_det += T(2.0) * log(llt.matrixL()(r, r));
+  for (int r = 0; r < nj; ++r) log_det += T(2.0) * log(l(r, r));
   out.log_density = T(-0.5) * (whitened.squaredNorm() + log_det + T(nj * kLog2Pi));
-  const Eigen::Matrix<T, ni, nj> gain = llt.solve(cross.transpose()).transpose();
-  out.x = x_i + gain * residual;
-  const Cov<ModelI, T> p = p_i + gain * (ps_j - p_pred) * gain.transpose();
+  Eigen::Matrix<T, ni, nj> gain = cross;
+  RightSolveLlt(l, &gain);
+  out.x = x_i + gain.lazyProduct(residual);
+  const Eigen::Matrix<T, ni, nj> gain_d = gain.lazyProduct(ps_j - p_pred);
+  const Cov<ModelI, T> p = p_i + gain_d.lazyProduct(gain.transpose());
   out.p = T(0.5) * (p + p.transpose());
   out.ok = true;
   return out;
@@ -223,30 +289,32 @@ void ImmSmoothBack(const ImmSettings& settings, const ImmFilterState<T>& f, cons
   ImmSmoothedState<T>& s = *out;
   T mu[kNumModels];
   for (int i = 0; i < kNumModels; ++i) mu[i] = exp(f.log_mu(i));
-  // Step 2, every pair that the prior allows (lambda_ij mu_i > 0).
+  // Step 1, every pair that the prior allows (lambda_ij mu_i > 0).
   T prior[kNumModels][kNumModels];
   d::PairResult<ConstantVelocity, T> from_cv[kNumModels];
   d::PairResult<ConstantJerk, T> from_cj[kNumModels];
   for (int i = 0; i < kNumModels; ++i) {
     for (int j = 0; j < kNumModels; ++j) prior[i][j] = T(settings.trans(i, j)) * mu[i];
   }
+  const d::StepModel<ConstantVelocity, T> cv(dt_s, noise);
+  const d::StepModel<ConstantJerk, T> cj(dt_s, noise);
   if (prior[kCvModel][kCvModel] > T(0.0)) {
     from_cv[kCvModel] = d::PairRts<ConstantVelocity, ConstantVelocity>(
-        f.x_cv, f.p_cv, next.x_cv, next.p_cv, dt_s, noise);
+        f.x_cv, f.p_cv, next.x_cv, next.p_cv, cv);
   }
   if (prior[kCvModel][kCjModel] > T(0.0)) {
     from_cv[kCjModel] = d::PairRts<ConstantVelocity, ConstantJerk>(
-        f.x_cv, f.p_cv, next.x_cj, next.p_cj, dt_s, noise);
+        f.x_cv, f.p_cv, next.x_cj, next.p_cj, cj);
   }
   if (prior[kCjModel][kCvModel] > T(0.0)) {
     from_cj[kCvModel] = d::PairRts<ConstantJerk, ConstantVelocity>(
-        f.x_cj, f.p_cj, next.x_cv, next.p_cv, dt_s, noise);
+        f.x_cj, f.p_cj, next.x_cv, next.p_cv, cv);
   }
   if (prior[kCjModel][kCjModel] > T(0.0)) {
     from_cj[kCjModel] = d::PairRts<ConstantJerk, ConstantJerk>(f.x_cj, f.p_cj, next.x_cj,
-                                                               next.p_cj, dt_s, noise);
+                                                               next.p_cj, cj);
   }
-  // Step 1 with the correction: per j, P(m_k = i | m_k+1 = j, Z_1:N) proportional to
+  // Step 2 with the correction: per j, P(m_k = i | m_k+1 = j, Z_1:N) proportional to
   // lambda_ij mu_i N(x^s_j; x-_ij, P-_ij), normalised over i in log space.
   T weight[kNumModels][kNumModels];
   for (int j = 0; j < kNumModels; ++j) {

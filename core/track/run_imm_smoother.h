@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "core/estimation/imm_smoother.h"
-#include "core/estimation/imm_smoother_store.h"
+#include "core/track/imm_smoother_store.h"
 #include "core/track/run_imm.h"
 
 namespace adsbtrack {
 
 // Wraps a RunImm provider; records what the smoother needs of every step, packed
-// (core/estimation/imm_smoother_store.h). RunImm asks NoiseFor(k) and then Observe(k) once
+// (core/track/imm_smoother_store.h). RunImm asks NoiseFor(k) and then Observe(k) once
 // for every k in order.
 template <class Provider>
 class SmootherRecorder {

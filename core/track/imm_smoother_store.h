@@ -6,14 +6,16 @@
 //
 // Layout per step (PackedStep): 6 + 12 + 21 + 78 + 2 + 1 = 120 doubles = 960 bytes, against
 // 1,704 bytes for ImmSmootherInput<double> (full 12 x 12 covariances and the 12 sigmas).
-// A covariance whose lower triangle is not the bitwise mirror of its upper one (the filter's
-// mixing and prediction do not mirror; a gated step keeps the prediction) also keeps its
-// strict lower triangles in a side table (15 + 66 doubles and the step index). The noise
-// is stored once per run of steps with the same 12 sigmas (ConstantNoise: one run per track;
-// an adaptive provider: up to one per step).
-// Invariant: the store holds at most kMaxBytesPerStep bytes per appended step
-// (BytesUsed(), counting the vectors' capacity; steps reserved up front), 960 for a track
-// with constant noise and symmetric covariances.
+// A covariance whose lower triangle is not the bitwise mirror of its upper one also keeps
+// its strict lower triangles in a side table (15 + 66 doubles and the step index), so that
+// the store is exact for any input; the filter mirrors every covariance it outputs
+// (kalman.h's update, the models' PredictCovariance), so for its steps the table stays
+// empty. The noise is stored once per run of steps with the same 12 sigmas (ConstantNoise:
+// one run per track; an adaptive provider: up to one per step).
+// Invariant: after ShrinkToFit, BytesUsed() (the vectors' capacity) is at most
+// kMaxBytesPerStep = 960 + 656 + 112 = 1,728 bytes per appended step, and 960 bytes per step
+// plus 112 per noise run when every covariance is symmetric. The steps are reserved up
+// front; the side tables grow by doubling until ShrinkToFit.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +24,7 @@
 
 #include "core/estimation/imm_filter.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/util/huge_page_allocator.h"
 
 namespace adsbtrack {
 
@@ -55,6 +58,8 @@ class ImmSmootherStore {
   // Worst case per step: a packed step, a strict-lower entry and a noise run.
   static constexpr size_t kMaxBytesPerStep =
       sizeof(PackedStep) + sizeof(StrictLower) + sizeof(NoiseRun);
+  static_assert(sizeof(PackedStep) == 960 && kMaxBytesPerStep == 1728,
+                "the header's byte counts");
 
   ImmSmootherStore() = default;
   explicit ImmSmootherStore(size_t steps) { steps_.reserve(steps); }
@@ -65,13 +70,14 @@ class ImmSmootherStore {
   void Append(const ImmFilterState<double>& filtered, double dt_s,
               const NoiseParameters<double>& noise) {
     const size_t k = steps_.size();
-    PackedStep& step = steps_.emplace_back();
+    PackedStep step;  // every field is written below
     std::memcpy(step.x_cv, filtered.x_cv.data(), sizeof(step.x_cv));
     std::memcpy(step.x_cj, filtered.x_cj.data(), sizeof(step.x_cj));
     std::memcpy(step.log_mu, filtered.log_mu.data(), sizeof(step.log_mu));
     step.dt_s = dt_s;
     PackUpper(filtered.p_cv, step.p_cv_upper);
     PackUpper(filtered.p_cj, step.p_cj_upper);
+    steps_.push_back(step);
     if (!IsBitwiseSymmetric(filtered.p_cv) || !IsBitwiseSymmetric(filtered.p_cj)) {
       StrictLower& lower = lower_.emplace_back();
       lower.k = k;
@@ -189,9 +195,11 @@ class ImmSmootherStore {
     return noise_[lo - 1].noise;
   }
 
-  std::vector<PackedStep> steps_;
-  std::vector<StrictLower> lower_;  // by ascending k
-  std::vector<NoiseRun> noise_;     // by ascending first_k; noise_[0].first_k == 0
+  // Transparent huge pages for the per-step arrays (core/util/huge_page_allocator.h): filling
+  // 10^6 steps' 960 MB with 4 KB pages is 234,000 page faults.
+  std::vector<PackedStep, HugePageAllocator<PackedStep>> steps_;
+  std::vector<StrictLower, HugePageAllocator<StrictLower>> lower_;  // by ascending k
+  std::vector<NoiseRun, HugePageAllocator<NoiseRun>> noise_;  // ascending first_k; [0] is 0
 };
 
 }  // namespace adsbtrack
