@@ -151,20 +151,32 @@ class FilterStage {
   const RunEvents& events() const { return events_; }
 
  private:
-  // kf6d, kf6d-smoother, --smooth: the whole track as the head, one run over it.
+  // kf6d, kf6d-smoother, --smooth: the whole track, one run over it. The noise estimate is
+  // the block path's: that of the blocks up to the one that reaches the window.
   void RunWholeTrack() {
     BlockPtr whole = std::make_unique<StreamBlock>();
     CartesianTrack track;
     BlockPtr block;
+    size_t head_samples = 0;  // samples of the blocks up to the one reaching the window
     while (in_->Pop(&block)) {
       whole->grid = block->grid;
       track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
+      if (head_samples < options_.window) head_samples = track.samples.size();
     }
     track.geodetic = whole->grid != nullptr;
     NoteColumns(track.samples);
     ImmParameters params = request_.params ? *request_.params : ImmParameters();
     if (EstimatesTrackNoise(request_)) {
-      head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
+      if (head_samples < track.samples.size()) {
+        CartesianTrack head;
+        head.geodetic = track.geodetic;
+        head.samples.assign(track.samples.begin(),
+                            track.samples.begin() + static_cast<std::ptrdiff_t>(head_samples));
+        head_info_->estimate = EstimateTrackNoise(head, request_.run.gap_s);
+        head_info_->estimate_from_window = true;
+      } else {
+        head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
+      }
       params.noise = head_info_->estimate->noise;
     }
     isa_ = FilterOneTrack(request_, track, params, &whole->run, nullptr);

@@ -29,7 +29,9 @@
 // path's bytes (FilterTracks, FilterMetricsJson); a test checks it on the test data.
 //
 // Methods that need the whole track (kf6d, kf6d-smoother, --smooth: IsBlockFilterable is
-// false) hold the whole track: their memory is bounded by the track, as before.
+// false) hold the whole track: their memory is bounded by the track. Their noise estimate
+// is the same head's (the blocks up to the one reaching `window`), so `filter` and
+// `filter --smooth` of one track use the same noise.
 #pragma once
 
 #include <cstddef>

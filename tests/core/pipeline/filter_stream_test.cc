@@ -121,12 +121,14 @@ TEST(FilterStream, GivesTheLoadedPathsBytesForBothKindsOfRnnModel) {
 }
 
 // A synthetic 1 Hz orbit with truth, in the Cartesian CSV (the performance table's input).
-std::string OrbitCsv(int rows) {
+// Noise amplitude 3 m, or `later_amplitude_m` from row `later_from` on.
+std::string OrbitCsv(int rows, int later_from = 0, double later_amplitude_m = 3.0) {
   std::string text = "t,x,y,z,vx,vy,vz,tx,ty,tz\n";
   char line[256];
   for (int k = 0; k < rows; ++k) {
     const double w = k / 300.0;
-    const double noise = 3.0 * std::sin(12.9898 * k) * std::cos(78.233 * k);
+    const double amplitude_m = later_from > 0 && k >= later_from ? later_amplitude_m : 3.0;
+    const double noise = amplitude_m * std::sin(12.9898 * k) * std::cos(78.233 * k);
     std::snprintf(line, sizeof(line), "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", k,
                   6000 * std::sin(w) + noise, 6000 * std::cos(w) - noise, 500 + noise / 2,
                   20 * std::cos(w) + noise / 20, -20 * std::sin(w) - noise / 20, noise / 40,
@@ -206,6 +208,32 @@ TEST(FilterStream, LongTrackTakesTheNoiseEstimateOfItsFirstWindowAndSaysSo) {
   EXPECT_EQ(short_track.metrics.find("noise_estimate_window"), std::string::npos);
   EXPECT_EQ(short_track.csv, loaded.csv);
   EXPECT_EQ(short_track.metrics, loaded.metrics);
+}
+
+// --smooth holds the whole track, but its noise estimate is the same head's as the
+// filter's: `filter` and `filter --smooth` of one long track use the same noise.
+TEST(FilterStream, LongTrackSmoothedTakesTheFiltersNoiseEstimate) {
+  const std::string text = OrbitCsv(5000, 2500, 9.0);  // noisier after the window
+  StreamOptions options = SmallBlocks();
+  options.window = 1200;
+  auto summary = [&](bool smooth) {
+    std::istringstream in(text);
+    CsvTrackStream reader(in, "in.csv", CsvTrackStream::Kind::kCartesian, CsvReadOptions(),
+                          GridChoice());
+    std::ostringstream csv;
+    return FilterTrackStream(&reader, Request("imm", false, smooth), csv, options);
+  };
+  const FilterSummary filtered = summary(false);
+  const FilterSummary smoothed = summary(true);
+  ASSERT_EQ(smoothed.estimates.size(), 1u);
+  EXPECT_EQ(smoothed.noise_estimate_window, 1200u);
+  EXPECT_EQ(smoothed.estimates[0].noise.Flat(), filtered.estimates[0].noise.Flat());
+  // Not the whole track's estimate (the loaded path's).
+  const LoadedTracks inputs = LoadTracksFromText(text, "in.csv", "cartesian", LoadOptions());
+  std::ostringstream csv;
+  const FilterResult whole = FilterTracks(inputs, Request("imm", false, true), csv);
+  ASSERT_EQ(whole.estimates.size(), 1u);
+  EXPECT_NE(whole.estimates[0].noise.Flat(), smoothed.estimates[0].noise.Flat());
 }
 
 TEST(FilterStream, ReadErrorsAreTheLoadedReadersErrors) {
