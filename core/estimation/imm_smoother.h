@@ -29,7 +29,7 @@
 //        C_ij = Cov(x_k, x_k+1) = P_i,k L_ji^T F_j^T   (n_i x n_j),
 //      so conditioning on x_k+1 ~ N(x^s_j,k+1, P^s_j,k+1) (Kim's approximation: the
 //      smoothed density given m_k+1 = j stands for the one given (m_k, m_k+1)) gives
-//        G_ij = C_ij (P-_ij)^-1   (P-_ij = LL^T; G^T = P-^-1 C^T by two triangular solves),
+//        G_ij = C_ij (P-_ij)^-1   (P-_ij = L D L^T, small_ldlt.h; two triangular sweeps),
 //        x^s_ij = x_i,k + G_ij (x^s_j,k+1 - x-_ij),
 //        P^s_ij = P_i,k + G_ij (P^s_j,k+1 - P-_ij) G_ij^T   (symmetrised).
 //      For i = CV the rows of a and j of x_k are zero with zero variance, so the CV
@@ -73,8 +73,9 @@
 //
 // Arithmetic per backward step: F_j L_ji x, C_ij and F_j L_ji C_ij use F = A (x) I3 with A
 // unit upper triangular (column-block updates, not dense products), F_j and Q_j are formed
-// once per model and step, and G_ij = C_ij (P-_ij)^-1 is two triangular sweeps over C's
-// columns with P-_ij's Cholesky factor.
+// once per model and step, and P-_ij is factored by small_ldlt.h (fixed-size loops; Eigen's
+// LLT dispatches to dynamic-size kernels that cost more than the arithmetic at 6 and 12),
+// whose right solve gives G_ij by two sweeps over C's columns.
 // Memory invariant of the whole-track driver (core/track/run_imm_smoother.h): per message
 // it keeps the packed forward step of core/track/imm_smoother_store.h, at most
 // ImmSmootherStore::kMaxBytesPerStep = 1,728 bytes (960 with symmetric covariances and
@@ -85,7 +86,6 @@
 // not (a Jet and a double run agree to rounding).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
@@ -94,6 +94,7 @@
 #include "core/estimation/imm_filter.h"
 #include "core/estimation/model_embedding.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/estimation/small_ldlt.h"
 
 namespace adsbtrack {
 
@@ -164,20 +165,6 @@ void MultiplyByTransitionTranspose(const typename Model::template Block<T>& a,
   }
 }
 
-// G = C P^-1 for P = L L^T (n x n) and C (m x n), in place on `c`, by columns:
-// Z L^T = C forwards, then G L = Z backwards (contiguous column updates).
-template <typename T, int m, int n>
-void RightSolveLlt(const Eigen::Matrix<T, n, n>& l, Eigen::Matrix<T, m, n>* c) {
-  for (int col = 0; col < n; ++col) {
-    for (int prev = 0; prev < col; ++prev) c->col(col) -= l(col, prev) * c->col(prev);
-    c->col(col) /= l(col, col);
-  }
-  for (int col = n; col-- > 0;) {
-    for (int later = col + 1; later < n; ++later) c->col(col) -= l(later, col) * c->col(later);
-    c->col(col) /= l(col, col);
-  }
-}
-
 // Step 1 for the pair (ModelI at k, ModelJ at k+1), with L_ji x = the first min(ni, nj)
 // entries of x zero-padded to nj: F_j L_ji and C_ij = P_i L_ji^T F_j^T by F's structure,
 // P-_ij = F_j L_ji C_ij + Q_j (symmetrised).
@@ -201,24 +188,19 @@ PairResult<ModelI, T> PairRts(const State<ModelI, T>& x_i, const Cov<ModelI, T>&
   MultiplyByTransitionTranspose<ModelJ>(model_j.a, &p_pred_t);
   Cov<ModelJ, T> p_pred = p_pred_t.transpose() + model_j.q;
   p_pred = (T(0.5) * (p_pred + p_pred.transpose())).eval();
-  const Eigen::LLT<Cov<ModelJ, T>> llt(p_pred);
-  if (llt.info() != Eigen::Success) {
+  SmallLdlt<T, nj> ldlt;  // P-_ij = L D L^T
+  if (!ldlt.Factor(p_pred)) {
     out.x = x_i;
     out.p = p_i;
     return out;
   }
-  const Cov<ModelJ, T> l = llt.matrixL();
   const State<ModelJ, T> residual = xs_j - x_pred;
-  State<ModelJ, T> whitened = residual;
-  for (int r = 0; r < nj; ++r) {
-    for (int c = 0; c < r; ++c) whitened(r) -= l(r, c) * whitened(c);
-    whitened(r) /= l(r, r);
-  }
-  T log_det = T(0.0);
-  for (int r = 0; r < nj; ++r) log_det += T(2.0) * log(l(r, r));
-  out.log_density = T(-0.5) * (whitened.squaredNorm() + log_det + T(nj * kLog2Pi));
-  Eigen::Matrix<T, ni, nj> gain = cross;
-  RightSolveLlt(l, &gain);
+  T log_det = T(0.0);  // sum of logs: a product of 12 pivots could leave double's range
+  for (int r = 0; r < nj; ++r) log_det += log(ldlt.vector_d()(r));
+  out.log_density =
+      T(-0.5) * (ldlt.QuadraticForm(residual) + log_det + T(nj * kLog2Pi));
+  Eigen::Matrix<T, ni, nj> gain = cross;  // G = C (P-)^-1
+  ldlt.RightSolveInPlace(&gain);
   out.x = x_i + gain.lazyProduct(residual);
   const Eigen::Matrix<T, ni, nj> gain_d = gain.lazyProduct(ps_j - p_pred);
   const Cov<ModelI, T> p = p_i + gain_d.lazyProduct(gain.transpose());
