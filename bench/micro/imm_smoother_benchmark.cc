@@ -1,6 +1,7 @@
-// IMM smoother cost (core/estimation/imm_smoother.h): the backward pass alone per step, and
-// `filter --smooth`'s whole run (recording forward pass + backward pass) over a
-// 10^4-step flight, against the forward filter alone on the same flight.
+// IMM smoother cost (core/estimation/imm_smoother.h): the backward pass alone per step, with
+// the bytes the recorded store keeps per message as a counter, and `filter --smooth`'s
+// whole run (recording forward pass + backward pass) over a 10^4-step flight, against the
+// forward filter alone on the same flight.
 #include <benchmark/benchmark.h>
 
 #include <vector>
