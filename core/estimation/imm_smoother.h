@@ -82,8 +82,8 @@
 // constant noise, which is what the filter and ConstantNoise give), and per track two
 // smoothed states; the smoothed rows are written as the recursion reaches them.
 // WARNING 2: the results depend on the order of the floating-point operations. The driver
-// and ImmSmooth run this same code, so they agree bit for bit; a rearranged product does
-// not (a Jet and a double run agree to rounding).
+// and ImmSmooth run this same code, so they agree bit for bit
+// (tests/core/track/run_imm_smoother_test.cc); a rearranged product agrees to rounding only.
 #pragma once
 
 #include <Eigen/Core>

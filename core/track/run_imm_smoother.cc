@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace adsbtrack {
@@ -27,6 +29,10 @@ void WriteSmoothedRow(const ImmSmoothedState<double>& s, const CartesianSample& 
 void SmoothSegments(const CartesianTrack& track, const ImmSettings& settings,
                     const ImmSmootherStore& steps, FilterRun* run) {
   const size_t n = run->rows.size();
+  if (steps.size() != n) {
+    throw std::logic_error("SmoothSegments: " + std::to_string(steps.size()) +
+                           " recorded steps for " + std::to_string(n) + " rows");
+  }
   ImmFilterState<double> filtered;
   NoiseParameters<double> noise, noise_next;
   double dt_s = 0.0, dt_next_s = 0.0;
