@@ -142,6 +142,19 @@ struct PairResult {
   bool ok = false;
 };
 
+// M <- (M + M^T) / 2 over one triangle: entry (i, j) and (j, i) both get
+// 0.5 * (M_ij + M_ji), the same bits as the expression (addition commutes).
+template <typename T, int n>
+void SymmetriseInPlace(Eigen::Matrix<T, n, n>* m) {
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      const T mean = T(0.5) * ((*m)(i, j) + (*m)(j, i));
+      (*m)(i, j) = mean;
+      (*m)(j, i) = mean;
+    }
+  }
+}
+
 // F_j = A_j (x) I3 and Q_j of model j over the step into k + 1, shared by both pairs into j.
 template <class Model, typename T>
 struct StepModel {
@@ -187,7 +200,7 @@ PairResult<ModelI, T> PairRts(const State<ModelI, T>& x_i, const Cov<ModelI, T>&
   p_pred_t.template leftCols<shared>() = cross.template topRows<shared>().transpose();
   MultiplyByTransitionTranspose<ModelJ>(model_j.a, &p_pred_t);
   Cov<ModelJ, T> p_pred = p_pred_t.transpose() + model_j.q;
-  p_pred = (T(0.5) * (p_pred + p_pred.transpose())).eval();
+  SymmetriseInPlace(&p_pred);
   SmallLdlt<T, nj> ldlt;  // P-_ij = L D L^T
   if (!ldlt.Factor(p_pred)) {
     out.x = x_i;
@@ -203,8 +216,8 @@ PairResult<ModelI, T> PairRts(const State<ModelI, T>& x_i, const Cov<ModelI, T>&
   ldlt.RightSolveInPlace(&gain);
   out.x = x_i + gain.lazyProduct(residual);
   const Eigen::Matrix<T, ni, nj> gain_d = gain.lazyProduct(ps_j - p_pred);
-  const Cov<ModelI, T> p = p_i + gain_d.lazyProduct(gain.transpose());
-  out.p = T(0.5) * (p + p.transpose());
+  out.p = p_i + gain_d.lazyProduct(gain.transpose());
+  SymmetriseInPlace(&out.p);
   out.ok = true;
   return out;
 }
