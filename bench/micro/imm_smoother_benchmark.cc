@@ -1,6 +1,7 @@
-// IMM smoother cost (core/estimation/imm_smoother.h): the backward pass alone per step, and
-// `filter --smooth`'s whole run (recording forward pass + backward pass) over a
-// 10^4-step flight, against the forward filter alone on the same flight.
+// IMM smoother cost (core/estimation/imm_smoother.h): the backward pass alone per step, with
+// the bytes the recorded store keeps per message as a counter, and `filter --smooth`'s
+// whole run (recording forward pass + backward pass) over a 10^4-step flight, against the
+// forward filter alone on the same flight.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -14,18 +15,23 @@ namespace {
 
 constexpr int kSteps = 10000;
 
+// The backward pass over the recorded store, writing the rows (SmoothSegments); counter
+// `store_bytes_per_step`: what the store keeps per message (ImmSmootherStore::BytesUsed).
 void BM_ImmSmootherBackwardPass(benchmark::State& state) {
   const CartesianTrack track = SyntheticTrack(kSteps);
   const ImmParameters params;
   ConstantNoise inner(params.noise);
   SmootherRecorder<ConstantNoise> recorder(&inner, track);
-  RunImm(track, params.settings, RunOptions(), &recorder);
-  std::vector<ImmSmoothedState<double>> smoothed;
+  FilterRun run;
+  RunImm(track, params.settings, RunOptions(), &recorder, &run);
+  recorder.mutable_store()->ShrinkToFit();
   for (auto _ : state) {
-    ImmSmooth(params.settings, recorder.steps(), &smoothed);
-    benchmark::DoNotOptimize(smoothed.data());
+    SmoothSegments(track, params.settings, recorder.store(), &run);
+    benchmark::DoNotOptimize(run.rows.data());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kSteps);
+  state.counters["store_bytes_per_step"] =
+      static_cast<double>(recorder.store().BytesUsed()) / kSteps;
 }
 BENCHMARK(BM_ImmSmootherBackwardPass)->Unit(benchmark::kMillisecond);
 

@@ -29,7 +29,7 @@
 //        C_ij = Cov(x_k, x_k+1) = P_i,k L_ji^T F_j^T   (n_i x n_j),
 //      so conditioning on x_k+1 ~ N(x^s_j,k+1, P^s_j,k+1) (Kim's approximation: the
 //      smoothed density given m_k+1 = j stands for the one given (m_k, m_k+1)) gives
-//        G_ij = C_ij (P-_ij)^-1   (P-_ij = LL^T; G^T = P-^-1 C^T by two triangular solves),
+//        G_ij = C_ij (P-_ij)^-1   (P-_ij = L D L^T, small_ldlt.h; two triangular sweeps),
 //        x^s_ij = x_i,k + G_ij (x^s_j,k+1 - x-_ij),
 //        P^s_ij = P_i,k + G_ij (P^s_j,k+1 - P-_ij) G_ij^T   (symmetrised).
 //      For i = CV the rows of a and j of x_k are zero with zero variance, so the CV
@@ -68,10 +68,24 @@
 //
 // Inputs per step k = 0 .. N: the filter's state after step k (ImmFilter::filter_state())
 // and the dt_s, noise of the step into k (unused for k = 0). One segment: the caller splits
-// a run at its restarts.
+// a run at its restarts. ImmSmoothLast (k = N) and ImmSmoothBack (k < N, from the smoothed
+// state at k + 1) are the recursion; ImmSmooth runs it over a vector of inputs.
+//
+// Arithmetic per backward step: F_j L_ji x, C_ij and F_j L_ji C_ij use F = A (x) I3 with A
+// unit upper triangular (column-block updates, not dense products), F_j and Q_j are formed
+// once per model and step, and P-_ij is factored by small_ldlt.h (fixed-size loops; Eigen's
+// LLT dispatches to dynamic-size kernels that cost more than the arithmetic at 6 and 12),
+// whose right solve gives G_ij by two sweeps over C's columns.
+// Memory invariant of the whole-track driver (core/track/run_imm_smoother.h): per message
+// it keeps the packed forward step of core/track/imm_smoother_store.h, at most
+// ImmSmootherStore::kMaxBytesPerStep = 1,728 bytes (960 with symmetric covariances and
+// constant noise, which is what the filter and ConstantNoise give), and per track two
+// smoothed states; the smoothed rows are written as the recursion reaches them.
+// WARNING 2: the results depend on the order of the floating-point operations. The driver
+// and ImmSmooth run this same code, so they agree bit for bit
+// (tests/core/track/run_imm_smoother_test.cc); a rearranged product agrees to rounding only.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
@@ -80,6 +94,7 @@
 #include "core/estimation/imm_filter.h"
 #include "core/estimation/model_embedding.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/estimation/small_ldlt.h"
 
 namespace adsbtrack {
 
@@ -117,8 +132,8 @@ Eigen::Matrix<T, 3, 1> ProcessSigma(const NoiseParameters<T>& noise) {
   }
 }
 
-// Step 2 for the pair (ModelI at k, ModelJ at k+1): x^s_ij, P^s_ij in ModelI's space and
-// log N(x^s_j,k+1; x-_ij, P-_ij) (false: P-_ij not positive definite).
+// What step 1 gives for the pair (ModelI at k, ModelJ at k+1): x^s_ij, P^s_ij in ModelI's
+// space and log N(x^s_j,k+1; x-_ij, P-_ij) (false: P-_ij not positive definite).
 template <class ModelI, typename T>
 struct PairResult {
   State<ModelI, T> x;
@@ -127,36 +142,82 @@ struct PairResult {
   bool ok = false;
 };
 
+// M <- (M + M^T) / 2 over one triangle: entry (i, j) and (j, i) both get
+// 0.5 * (M_ij + M_ji), the same bits as the expression (addition commutes).
+template <typename T, int n>
+void SymmetriseInPlace(Eigen::Matrix<T, n, n>* m) {
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      const T mean = T(0.5) * ((*m)(i, j) + (*m)(j, i));
+      (*m)(i, j) = mean;
+      (*m)(j, i) = mean;
+    }
+  }
+}
+
+// F_j = A_j (x) I3 and Q_j of model j over the step into k + 1, shared by both pairs into j.
+template <class Model, typename T>
+struct StepModel {
+  StepModel(const T& dt_s, const NoiseParameters<T>& noise)
+      : a(Model::TransitionBlock(dt_s)), q(Model::ProcessNoise(dt_s, ProcessSigma<Model>(noise))) {}
+  typename Model::template Block<T> a;
+  Cov<Model, T> q;
+};
+
+// X <- X F^T for any number of rows, F = A (x) I3 with A upper triangular (unit diagonal):
+// column block i (width 3) becomes sum_{j >= i} a_ij X_{:,j}, in increasing i so that every
+// source block is still unmodified (the models' PredictCovariance does the same on P).
+template <class Model, typename T, int kRows>
+void MultiplyByTransitionTranspose(const typename Model::template Block<T>& a,
+                                   Eigen::Matrix<T, kRows, Model::kDim>* x) {
+  for (int i = 0; i < Model::kNumQuantities; ++i) {
+    for (int j = i + 1; j < Model::kNumQuantities; ++j) {
+      x->template middleCols<kNumAxes>(kNumAxes * i) +=
+          a(i, j) * x->template middleCols<kNumAxes>(kNumAxes * j);
+    }
+  }
+}
+
+// Step 1 for the pair (ModelI at k, ModelJ at k+1), with L_ji x = the first min(ni, nj)
+// entries of x zero-padded to nj: F_j L_ji and C_ij = P_i L_ji^T F_j^T by F's structure,
+// P-_ij = F_j L_ji C_ij + Q_j (symmetrised).
 template <class ModelI, class ModelJ, typename T>
 PairResult<ModelI, T> PairRts(const State<ModelI, T>& x_i, const Cov<ModelI, T>& p_i,
                               const State<ModelJ, T>& xs_j, const Cov<ModelJ, T>& ps_j,
-                              const T& dt_s, const NoiseParameters<T>& noise) {
+                              const StepModel<ModelJ, T>& model_j) {
   using std::log;
   constexpr int ni = ModelI::kDim;
   constexpr int nj = ModelJ::kDim;
+  constexpr int shared = ni < nj ? ni : nj;
   PairResult<ModelI, T> out;
-  const Eigen::Matrix<T, nj, ni> l_ji = Eigen::Matrix<T, nj, ni>::Identity();
-  const Eigen::Matrix<T, nj, nj> f_j = ModelJ::Transition(dt_s);
-  const Eigen::Matrix<T, nj, ni> f_l = f_j * l_ji;
-  const State<ModelJ, T> x_pred = f_l * x_i;
-  const Eigen::Matrix<T, ni, nj> cross = p_i * f_l.transpose();
-  Cov<ModelJ, T> p_pred = f_l * cross + ModelJ::ProcessNoise(dt_s, ProcessSigma<ModelJ>(noise));
-  p_pred = (T(0.5) * (p_pred + p_pred.transpose())).eval();
-  const Eigen::LLT<Cov<ModelJ, T>> llt(p_pred);
-  if (llt.info() != Eigen::Success) {
+  State<ModelJ, T> x_pred = State<ModelJ, T>::Zero();
+  x_pred.template head<shared>() = x_i.template head<shared>();
+  ModelJ::PredictState(model_j.a, &x_pred);
+  Eigen::Matrix<T, ni, nj> cross = Eigen::Matrix<T, ni, nj>::Zero();
+  cross.template leftCols<shared>() = p_i.template leftCols<shared>();
+  MultiplyByTransitionTranspose<ModelJ>(model_j.a, &cross);
+  Cov<ModelJ, T> p_pred_t = Cov<ModelJ, T>::Zero();  // (F_j L_ji C_ij)^T = C_ij^T L_ji^T F_j^T
+  p_pred_t.template leftCols<shared>() = cross.template topRows<shared>().transpose();
+  MultiplyByTransitionTranspose<ModelJ>(model_j.a, &p_pred_t);
+  Cov<ModelJ, T> p_pred = p_pred_t.transpose() + model_j.q;
+  SymmetriseInPlace(&p_pred);
+  SmallLdlt<T, nj> ldlt;  // P-_ij = L D L^T
+  if (!ldlt.Factor(p_pred)) {
     out.x = x_i;
     out.p = p_i;
     return out;
   }
   const State<ModelJ, T> residual = xs_j - x_pred;
-  const State<ModelJ, T> whitened = llt.matrixL().solve(residual);
-  T log_det = T(0.0);
-  for (int r = 0; r < nj; ++r) log_det += T(2.0) * log(llt.matrixL()(r, r));
-  out.log_density = T(-0.5) * (whitened.squaredNorm() + log_det + T(nj * kLog2Pi));
-  const Eigen::Matrix<T, ni, nj> gain = llt.solve(cross.transpose()).transpose();
-  out.x = x_i + gain * residual;
-  const Cov<ModelI, T> p = p_i + gain * (ps_j - p_pred) * gain.transpose();
-  out.p = T(0.5) * (p + p.transpose());
+  T log_det = T(0.0);  // sum of logs: a product of 12 pivots could leave double's range
+  for (int r = 0; r < nj; ++r) log_det += log(ldlt.vector_d()(r));
+  out.log_density =
+      T(-0.5) * (ldlt.QuadraticForm(residual) + log_det + T(nj * kLog2Pi));
+  Eigen::Matrix<T, ni, nj> gain = cross;  // G = C (P-)^-1
+  ldlt.RightSolveInPlace(&gain);
+  out.x = x_i + gain.lazyProduct(residual);
+  const Eigen::Matrix<T, ni, nj> gain_d = gain.lazyProduct(ps_j - p_pred);
+  out.p = p_i + gain_d.lazyProduct(gain.transpose());
+  SymmetriseInPlace(&out.p);
   out.ok = true;
   return out;
 }
@@ -198,91 +259,104 @@ void Fuse(ImmSmoothedState<T>* s) {
 
 }  // namespace imm_smoother_detail
 
-// Smooths one segment: `steps` k = 0 .. N of one filter run without restarts; `out` gets
-// N + 1 smoothed states (resized here). lambda = settings.trans.
+// Step k = N of a segment: the filtered state itself, fused.
 template <typename T>
-void ImmSmooth(const ImmSettings& settings, const std::vector<ImmSmootherInput<T>>& steps,
-               std::vector<ImmSmoothedState<T>>* out) {
+void ImmSmoothLast(const ImmFilterState<T>& filtered, ImmSmoothedState<T>* out) {
+  using std::exp;
+  out->x_cv = filtered.x_cv;
+  out->p_cv = filtered.p_cv;
+  out->x_cj = filtered.x_cj;
+  out->p_cj = filtered.p_cj;
+  for (int j = 0; j < kNumModels; ++j) out->mu(j) = exp(filtered.log_mu(j));
+  imm_smoother_detail::Fuse(out);
+}
+
+// One backward step k < N: from the filtered state after step k, the interval dt_s and
+// noise of the step into k + 1, and the smoothed state at k + 1 (`next`), the smoothed
+// state at k (`out`, not `next`). lambda = settings.trans.
+template <typename T>
+void ImmSmoothBack(const ImmSettings& settings, const ImmFilterState<T>& f, const T& dt_s,
+                   const NoiseParameters<T>& noise, const ImmSmoothedState<T>& next,
+                   ImmSmoothedState<T>* out) {
   using std::exp;
   using std::log;
   namespace d = imm_smoother_detail;
+  ImmSmoothedState<T>& s = *out;
+  T mu[kNumModels];
+  for (int i = 0; i < kNumModels; ++i) mu[i] = exp(f.log_mu(i));
+  // Step 1, every pair that the prior allows (lambda_ij mu_i > 0).
+  T prior[kNumModels][kNumModels];
+  d::PairResult<ConstantVelocity, T> from_cv[kNumModels];
+  d::PairResult<ConstantJerk, T> from_cj[kNumModels];
+  for (int i = 0; i < kNumModels; ++i) {
+    for (int j = 0; j < kNumModels; ++j) prior[i][j] = T(settings.trans(i, j)) * mu[i];
+  }
+  const d::StepModel<ConstantVelocity, T> cv(dt_s, noise);
+  const d::StepModel<ConstantJerk, T> cj(dt_s, noise);
+  if (prior[kCvModel][kCvModel] > T(0.0)) {
+    from_cv[kCvModel] = d::PairRts<ConstantVelocity, ConstantVelocity>(
+        f.x_cv, f.p_cv, next.x_cv, next.p_cv, cv);
+  }
+  if (prior[kCvModel][kCjModel] > T(0.0)) {
+    from_cv[kCjModel] = d::PairRts<ConstantVelocity, ConstantJerk>(
+        f.x_cv, f.p_cv, next.x_cj, next.p_cj, cj);
+  }
+  if (prior[kCjModel][kCvModel] > T(0.0)) {
+    from_cj[kCvModel] = d::PairRts<ConstantJerk, ConstantVelocity>(
+        f.x_cj, f.p_cj, next.x_cv, next.p_cv, cv);
+  }
+  if (prior[kCjModel][kCjModel] > T(0.0)) {
+    from_cj[kCjModel] = d::PairRts<ConstantJerk, ConstantJerk>(f.x_cj, f.p_cj, next.x_cj,
+                                                               next.p_cj, cj);
+  }
+  // Step 2 with the correction: per j, P(m_k = i | m_k+1 = j, Z_1:N) proportional to
+  // lambda_ij mu_i N(x^s_j; x-_ij, P-_ij), normalised over i in log space.
+  T weight[kNumModels][kNumModels];
+  for (int j = 0; j < kNumModels; ++j) {
+    const bool allowed[kNumModels] = {prior[kCvModel][j] > T(0.0), prior[kCjModel][j] > T(0.0)};
+    const bool ok[kNumModels] = {from_cv[j].ok, from_cj[j].ok};
+    const T log_density[kNumModels] = {from_cv[j].log_density, from_cj[j].log_density};
+    const bool corrected = (!allowed[0] || ok[0]) && (!allowed[1] || ok[1]);
+    T log_term[kNumModels] = {T(0.0), T(0.0)};
+    T log_max = T(-std::numeric_limits<double>::infinity());
+    for (int i = 0; i < kNumModels; ++i) {
+      if (!allowed[i]) continue;
+      log_term[i] = log(prior[i][j]) + (corrected ? log_density[i] : T(0.0));
+      if (log_term[i] > log_max) log_max = log_term[i];
+    }
+    T sum = T(0.0);
+    T term[kNumModels];
+    for (int i = 0; i < kNumModels; ++i) {
+      term[i] = allowed[i] ? T(exp(log_term[i] - log_max)) : T(0.0);
+      sum += term[i];
+    }
+    for (int i = 0; i < kNumModels; ++i) {
+      weight[i][j] = sum > T(0.0) ? T(term[i] / sum * next.mu(j)) : T(0.0);
+    }
+  }
+  for (int i = 0; i < kNumModels; ++i) s.mu(i) = weight[i][kCvModel] + weight[i][kCjModel];
+  // The weights sum to sum_j mu^s_j = 1 up to rounding; renormalised.
+  const T total = s.mu.sum();
+  if (total > T(0.0)) s.mu /= total;
+  d::MomentMatch<ConstantVelocity>(f.x_cv, f.p_cv, from_cv, weight[kCvModel], &s.x_cv, &s.p_cv);
+  d::MomentMatch<ConstantJerk>(f.x_cj, f.p_cj, from_cj, weight[kCjModel], &s.x_cj, &s.p_cj);
+  d::Fuse(&s);
+}
+
+// Smooths one segment: `steps` k = 0 .. N of one filter run without restarts; `out` gets
+// N + 1 smoothed states (resized here). lambda = settings.trans. (The whole-track driver,
+// core/track/run_imm_smoother.h, runs the same two steps over an ImmSmootherStore and keeps
+// only the state at k + 1.)
+template <typename T>
+void ImmSmooth(const ImmSettings& settings, const std::vector<ImmSmootherInput<T>>& steps,
+               std::vector<ImmSmoothedState<T>>* out) {
   const size_t n = steps.size();
   out->assign(n, ImmSmoothedState<T>());
   if (n == 0) return;
-  {
-    ImmSmoothedState<T>& last = (*out)[n - 1];
-    const ImmFilterState<T>& f = steps[n - 1].filtered;
-    last.x_cv = f.x_cv;
-    last.p_cv = f.p_cv;
-    last.x_cj = f.x_cj;
-    last.p_cj = f.p_cj;
-    for (int j = 0; j < kNumModels; ++j) last.mu(j) = exp(f.log_mu(j));
-    d::Fuse(&last);
-  }
+  ImmSmoothLast(steps[n - 1].filtered, &(*out)[n - 1]);
   for (size_t k = n - 1; k-- > 0;) {
-    const ImmFilterState<T>& f = steps[k].filtered;
-    const ImmSmoothedState<T>& next = (*out)[k + 1];
-    ImmSmoothedState<T>& s = (*out)[k];
-    T mu[kNumModels];
-    for (int i = 0; i < kNumModels; ++i) mu[i] = exp(f.log_mu(i));
-    const T& dt_s = steps[k + 1].dt_s;
-    const NoiseParameters<T>& noise = steps[k + 1].noise;
-    // Step 2, every pair that the prior allows (lambda_ij mu_i > 0).
-    T prior[kNumModels][kNumModels];
-    d::PairResult<ConstantVelocity, T> from_cv[kNumModels];
-    d::PairResult<ConstantJerk, T> from_cj[kNumModels];
-    for (int i = 0; i < kNumModels; ++i) {
-      for (int j = 0; j < kNumModels; ++j) prior[i][j] = T(settings.trans(i, j)) * mu[i];
-    }
-    if (prior[kCvModel][kCvModel] > T(0.0)) {
-      from_cv[kCvModel] = d::PairRts<ConstantVelocity, ConstantVelocity>(
-          f.x_cv, f.p_cv, next.x_cv, next.p_cv, dt_s, noise);
-    }
-    if (prior[kCvModel][kCjModel] > T(0.0)) {
-      from_cv[kCjModel] = d::PairRts<ConstantVelocity, ConstantJerk>(
-          f.x_cv, f.p_cv, next.x_cj, next.p_cj, dt_s, noise);
-    }
-    if (prior[kCjModel][kCvModel] > T(0.0)) {
-      from_cj[kCvModel] = d::PairRts<ConstantJerk, ConstantVelocity>(
-          f.x_cj, f.p_cj, next.x_cv, next.p_cv, dt_s, noise);
-    }
-    if (prior[kCjModel][kCjModel] > T(0.0)) {
-      from_cj[kCjModel] = d::PairRts<ConstantJerk, ConstantJerk>(f.x_cj, f.p_cj, next.x_cj,
-                                                                 next.p_cj, dt_s, noise);
-    }
-    // Step 1 with the correction: per j, P(m_k = i | m_k+1 = j, Z_1:N) proportional to
-    // lambda_ij mu_i N(x^s_j; x-_ij, P-_ij), normalised over i in log space.
-    T weight[kNumModels][kNumModels];
-    for (int j = 0; j < kNumModels; ++j) {
-      const bool allowed[kNumModels] = {prior[kCvModel][j] > T(0.0), prior[kCjModel][j] > T(0.0)};
-      const bool ok[kNumModels] = {from_cv[j].ok, from_cj[j].ok};
-      const T log_density[kNumModels] = {from_cv[j].log_density, from_cj[j].log_density};
-      const bool corrected = (!allowed[0] || ok[0]) && (!allowed[1] || ok[1]);
-      T log_term[kNumModels] = {T(0.0), T(0.0)};
-      T log_max = T(-std::numeric_limits<double>::infinity());
-      for (int i = 0; i < kNumModels; ++i) {
-        if (!allowed[i]) continue;
-        log_term[i] = log(prior[i][j]) + (corrected ? log_density[i] : T(0.0));
-        if (log_term[i] > log_max) log_max = log_term[i];
-      }
-      T sum = T(0.0);
-      T term[kNumModels];
-      for (int i = 0; i < kNumModels; ++i) {
-        term[i] = allowed[i] ? T(exp(log_term[i] - log_max)) : T(0.0);
-        sum += term[i];
-      }
-      for (int i = 0; i < kNumModels; ++i) {
-        weight[i][j] = sum > T(0.0) ? T(term[i] / sum * next.mu(j)) : T(0.0);
-      }
-    }
-    for (int i = 0; i < kNumModels; ++i) s.mu(i) = weight[i][kCvModel] + weight[i][kCjModel];
-    // The weights sum to sum_j mu^s_j = 1 up to rounding; renormalised.
-    const T total = s.mu.sum();
-    if (total > T(0.0)) s.mu /= total;
-    d::MomentMatch<ConstantVelocity>(f.x_cv, f.p_cv, from_cv, weight[kCvModel], &s.x_cv,
-                                     &s.p_cv);
-    d::MomentMatch<ConstantJerk>(f.x_cj, f.p_cj, from_cj, weight[kCjModel], &s.x_cj, &s.p_cj);
-    d::Fuse(&s);
+    ImmSmoothBack(settings, steps[k].filtered, steps[k + 1].dt_s, steps[k + 1].noise,
+                  (*out)[k + 1], &(*out)[k]);
   }
 }
 
