@@ -59,9 +59,9 @@
 // into that j are Kim's (no density to evaluate).
 // WARNING 1: the smoother trusts the models more than the filter does. With a jerk noise
 // far too small for the manoeuvres (the documented defaults on data/uav10's racetracks),
-// the smoothed track cuts the turns that the filter follows by switching modes (flight04:
-// 5.3 m against the filter's 2.3 m); with `filter`'s default, each track's own noise
-// estimate, it is 19 to 37 % below the filter on every uav10 flight.
+// the smoothed track cuts the turns that the filter follows by switching modes; with
+// `filter`'s default, each track's own noise estimate, it is below the filter on every uav10
+// flight (docs/design.md, IMM smoother).
 // With one mode (lambda = I, mu0 = (1, 0)) this is the RTS smoother of that model, and
 // x^s_N = x_N (tests/core/estimation/imm_smoother_test.cc checks both, and the smoothed mean against
 // the exact posterior over every mode sequence of short tracks).
