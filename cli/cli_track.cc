@@ -39,6 +39,9 @@ DEFINE_int32(max_reconnects, -1,
              "exit status 1 (a connection that delivers data resets the count; < 0: until a "
              "stop signal)");
 DEFINE_double(status_every_s, 10.0, "track: seconds between status lines in the log (0: none)");
+DEFINE_int32(max_aircraft, 10000,
+             "track: most aircraft held at once (and merge entries); a new one beyond evicts "
+             "the least recently heard");
 
 namespace adsbtrack {
 namespace {
@@ -83,6 +86,7 @@ int RunTrackCommand() {
   ValidateGridAndGapFlags();
   RequireFlagInRange("status_every_s", FLAGS_status_every_s, 0.0, 86400.0);
   RequireFlagInRange("max_reconnects", static_cast<double>(FLAGS_max_reconnects), -1.0, 1e6);
+  RequireFlagInRange("max_aircraft", static_cast<double>(FLAGS_max_aircraft), 1.0, 1e7);
   if (!FLAGS_connect.empty()) {
     std::string host, port;
     SplitHostPort(FLAGS_connect, &host, &port);
@@ -98,6 +102,7 @@ int RunTrackCommand() {
   }
   options.run.gap_s = FLAGS_gap_s;
   options.drop_after_s = FLAGS_drop_after_s;
+  options.max_aircraft = static_cast<size_t>(FLAGS_max_aircraft);
   options.sbs.feed.max_gap_s = FLAGS_gap_s;
   options.sbs.altitude = ParseAltitudeSource(FLAGS_altitude);
   if (options.sbs.altitude == AltitudeSource::kGeometric) {

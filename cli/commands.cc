@@ -35,7 +35,8 @@ const std::vector<Command>& AllCommands() {
       {"track",
        "track --output=FILE|- [--connect=HOST:PORT] [--input_format=auto|sbs|avr|beast] "
        "[--format=csv|jsonl] [--method=imm] [--params=JSON] [--model=FILE] "
-       "[--drop_after_s=300] [--max_reconnects=-1] [--noise=estimate|broadcast]",
+       "[--drop_after_s=300] [--max_aircraft=10000] [--max_reconnects=-1] "
+       "[--noise=estimate|broadcast]",
        "live tracking: SBS-1 lines, AVR text or Beast binary from standard input or a TCP feed "
        "(dump1090/readsb ports 30003, 30002, 30005), one estimate per position written as "
        "soon as it is processed",

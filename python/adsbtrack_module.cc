@@ -354,6 +354,9 @@ IngestCounts CountsFromReport(const ReadReport& report) {
   if (report.rows_skipped > 0) counts.dropped.emplace_back("skipped", report.rows_skipped);
   if (report.duplicates > 0) counts.dropped.emplace_back("duplicate time", report.duplicates);
   if (report.out_of_order > 0) counts.dropped.emplace_back("out of order", report.out_of_order);
+  if (report.clock_outliers > 0) {
+    counts.dropped.emplace_back("off its aircraft's clock", report.clock_outliers);
+  }
   return counts;
 }
 

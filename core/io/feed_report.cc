@@ -44,6 +44,9 @@ std::string FeedReport::Counts() const {
   out << ", on ground " << on_ground << ", duplicates " << duplicates << ", out of order "
       << out_of_order << ", short segments " << short_segments << " ("
       << messages_in_short_segments << " messages)";
+  if (clock_outliers > 0) out << ", off their aircraft's clock " << clock_outliers;
+  if (clock_restarts > 0) out << ", restarts on a clock stepped back " << clock_restarts;
+  if (clock_steps > 0) out << ", feed clock steps back " << clock_steps;
   if (ignored_records > 0) out << ", ignored records " << ignored_records;
   if (undecoded_messages > 0) out << ", undecoded messages " << undecoded_messages;
   if (positions_without_velocity > 0) {

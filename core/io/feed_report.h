@@ -70,6 +70,11 @@ struct FeedReport {
   int altitude_unavailable = 0;
   int duplicates = 0;          // same time as the aircraft's previous kept message
   int out_of_order = 0;        // earlier than the aircraft's previous kept message
+  // core/io/aircraft_clock_guard.h: messages off their aircraft's clock (dropped), and
+  // aircraft started afresh on a clock that stepped back (each a new segment).
+  int clock_outliers = 0;
+  int clock_restarts = 0;
+  int clock_steps = 0;         // steps back of the feed clock in arrival order (feed_clock.h)
   int aircraft = 0;            // distinct icao24 among the returned flights
   int segments = 0;            // flights returned
   int short_segments = 0;      // segments dropped for having too few messages

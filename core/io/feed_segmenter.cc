@@ -15,8 +15,9 @@ constexpr size_t kScanEvery = 512;
 }  // namespace
 
 FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                             SegmentSpill* spill)
-    : options_(options), report_(report), spill_(spill) {}
+                             SegmentSpill* spill, bool arrival_order)
+    : options_(options), report_(report), spill_(spill), arrival_order_(arrival_order),
+      feed_clock_(options.max_gap_s) {}
 
 void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
   if (last_ == nullptr || last_->icao24 != icao24) {
@@ -26,27 +27,49 @@ void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
     last_ = &it->second;  // node-based map: the address survives rehashing
   }
   Aircraft& aircraft = *last_;
+  if (arrival_order_) {
+    feed_clock_.Offer(offered.t_s);
+    report_->clock_steps = static_cast<int>(feed_clock_.steps_back());
+  }
   AdsbMessage message = offered;
   if (message.callsign.empty()) {
     message.callsign = aircraft.callsign;
   } else {
     aircraft.callsign = message.callsign;
   }
-  if (!std::isnan(aircraft.last_t_s)) {
-    if (message.t_s == aircraft.last_t_s) {
+  aircraft.clock.Offer(message, GapS(aircraft),
+                       [&](const AdsbMessage& m, ClockVerdict verdict) {
+                         Take(&aircraft, m, verdict);
+                       });
+}
+
+void FeedSegmenter::Take(Aircraft* aircraft_in, const AdsbMessage& message,
+                         ClockVerdict verdict) {
+  Aircraft& aircraft = *aircraft_in;
+  switch (verdict) {
+    case ClockVerdict::kDuplicate:
       ++report_->duplicates;
       return;
-    }
-    if (message.t_s < aircraft.last_t_s) {
+    case ClockVerdict::kOutOfOrder:
       ++report_->out_of_order;
       return;
-    }
-    const double interval_s = message.t_s - aircraft.last_t_s;
-    if (interval_s > GapS(aircraft)) {
+    case ClockVerdict::kOutlier:
+      ++report_->clock_outliers;
+      return;
+    case ClockVerdict::kRestart:
+      ++report_->clock_restarts;
       Close(&aircraft);
-    } else {
-      aircraft.intervals.Add(interval_s);
-    }
+      break;
+    case ClockVerdict::kContinue:
+      if (!std::isnan(aircraft.last_t_s)) {
+        const double interval_s = message.t_s - aircraft.last_t_s;
+        if (interval_s > GapS(aircraft)) {
+          Close(&aircraft);
+        } else {
+          aircraft.intervals.Add(interval_s);
+        }
+      }
+      break;
   }
   if (!aircraft.has_segment) {
     aircraft.has_segment = true;
@@ -118,6 +141,12 @@ void FeedSegmenter::Close(Aircraft* aircraft) {
 }
 
 std::vector<FeedSegment> FeedSegmenter::FinishSegments() {
+  for (auto& entry : aircraft_) {
+    Aircraft* aircraft = &entry.second;
+    aircraft->clock.Release([&](const AdsbMessage& m, ClockVerdict verdict) {
+      Take(aircraft, m, verdict);
+    });
+  }
   for (auto& entry : aircraft_) Close(&entry.second);
   in_view_.clear();
   std::vector<FeedSegment> kept;

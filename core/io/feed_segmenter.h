@@ -4,13 +4,20 @@
 // Rules, applied per aircraft in the order messages are added (file order):
 //   0. a message without a callsign takes the aircraft's latest one; a message with one
 //      makes it the aircraft's latest (AdsbMessage::callsign: the latest known at t_s);
-//   1. t_s equal to the aircraft's previous kept message: dropped, counted in duplicates;
-//      t_s earlier: dropped, counted in out_of_order. Kept messages are therefore
-//      strictly increasing in time, across segments too.
+//   1. the aircraft's clock (core/io/aircraft_clock_guard.h, with the gap of rule 2): t_s
+//      equal to the aircraft's previous kept message: dropped, counted in duplicates; t_s
+//      earlier by at most the gap: dropped, counted in out_of_order; more than the gap
+//      ahead or behind: held until the aircraft's next message confirms it (kept; behind:
+//      a step back of the clock, the open segment is closed and a new one begins, counted
+//      in clock_restarts) or refutes it (dropped, counted in clock_outliers). Kept
+//      messages are therefore strictly increasing in time within a segment.
 //   2. t_s - t_prev > the aircraft's gap (strictly): the open segment is closed and a new one
 //      begins. The gap is max(max_gap_s, kGapIntervals x the median of the aircraft's last
 //      kIntervalWindow intervals within segments; core/track/track_gap.h), so an aircraft
 //      heard every 29 s is not cut at every message.
+// With arrival_order, every offered time also goes to a feed clock (core/io/feed_clock.h)
+// whose steps back are counted in clock_steps (a table sorted per aircraft is not in
+// arrival order: there nothing is counted).
 //   3. A closed segment with fewer than min_segment_messages messages is dropped and
 //      counted (short_segments, messages_in_short_segments).
 // Segments come out sorted by icao24, then by start time. Every Flight has
@@ -38,6 +45,8 @@
 #include <vector>
 
 #include "core/track/flight.h"
+#include "core/io/aircraft_clock_guard.h"
+#include "core/io/feed_clock.h"
 #include "core/io/feed_report.h"
 #include "core/io/position_velocity_merger.h"
 #include "core/track/track_gap.h"
@@ -75,7 +84,7 @@ class FeedSegmenter {
   // `report` must outlive the segmenter; its source names the flights. `spill` (may be
   // null: everything in memory) must outlive it too.
   FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                SegmentSpill* spill = nullptr);
+                SegmentSpill* spill = nullptr, bool arrival_order = true);
 
   // Offers one message of aircraft `icao24` (t_s finite).
   void Add(std::string_view icao24, const AdsbMessage& message);
@@ -99,6 +108,7 @@ class FeedSegmenter {
     bool in_view = false;      // listed in in_view_
     FeedMessages open;         // the open segment's messages not yet spilled
     IntervalMedian intervals;  // of its last intervals within segments
+    AircraftClockGuard clock;  // rule 1
   };
   // The gap that closes `aircraft`'s segment (rule 2).
   double GapS(const Aircraft& aircraft) const {
@@ -111,6 +121,7 @@ class FeedSegmenter {
     bool kept = false;           // closed with at least min_segment_messages
     FeedMessages held;           // without a spill: every message
   };
+  void Take(Aircraft* aircraft, const AdsbMessage& message, ClockVerdict verdict);
   void Close(Aircraft* aircraft);
   void Flush(Aircraft* aircraft);
   void LeaveView(double clock_t_s);
@@ -127,6 +138,8 @@ class FeedSegmenter {
   size_t adds_since_scan_ = 0;
   size_t buffered_ = 0;             // messages in open buffers
   SegmenterStats stats_;
+  bool arrival_order_;
+  FeedClock feed_clock_;
 };
 
 // Every merged message (core/io/position_velocity_merger.h) to the segmenter, which cuts the

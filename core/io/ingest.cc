@@ -326,7 +326,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
     return pa.t_s < pb.t_s;
   });
 
-  FeedSegmenter segmenter(feed_options, &feed);
+  FeedSegmenter segmenter(feed_options, &feed, nullptr, /*arrival_order=*/false);
   // A row with both is a velocity, then a position (as an SBS-1 feed sends MSG,4 then MSG,3):
   // the one merge rule of core/io/position_velocity_merger.h.
   SegmenterSink sink(&segmenter);
@@ -369,6 +369,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
   AddDropped(&counts, "position without velocity", feed.positions_without_velocity);
   AddDropped(&counts, "duplicate time", feed.duplicates);
   AddDropped(&counts, "out of order", feed.out_of_order);
+  AddDropped(&counts, "off its aircraft's clock", feed.clock_outliers);
   AddDropped(&counts, kShortSegment, feed.messages_in_short_segments);
   return out;
 }

@@ -135,6 +135,9 @@ ReadReport FeedReadReport(const FeedReport& feed, AltitudeSource altitude) {
   report.rows_skipped = feed.skipped_total();
   report.duplicates = feed.duplicates;
   report.out_of_order = feed.out_of_order;
+  report.clock_outliers = feed.clock_outliers;
+  report.clock_restarts = feed.clock_restarts;
+  report.clock_steps = feed.clock_steps;
   return report;
 }
 

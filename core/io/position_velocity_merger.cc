@@ -10,9 +10,37 @@ PositionVelocityMerger::PositionVelocityMerger(double max_velocity_age_s, FeedRe
 
 PositionVelocityMerger::AircraftMerge& PositionVelocityMerger::State(const std::string& icao24,
                                                                      double t_s) {
-  AircraftMerge& aircraft = merge_[icao24];
-  if (!(aircraft.latest_t_s >= t_s)) aircraft.latest_t_s = t_s;
+  auto [it, inserted] = merge_.try_emplace(icao24);
+  AircraftMerge& aircraft = it->second;
+  if (clock_ != nullptr) {
+    clock_->Offer(t_s);
+    aircraft.heard_s = clock_->elapsed_s();
+  } else if (!(aircraft.heard_s >= t_s)) {
+    aircraft.heard_s = t_s;
+  }
+  if (max_aircraft_ > 0) {
+    if (inserted) {
+      aircraft.recency = recency_.insert(recency_.end(), &it->first);
+      while (merge_.size() > max_aircraft_) {
+        const auto oldest = merge_.find(*recency_.front());
+        if (oldest == merge_.end()) break;  // never: every key is listed once
+        ++evicted_;
+        Forget(oldest);
+      }
+    } else {
+      recency_.splice(recency_.end(), recency_, aircraft.recency);
+    }
+  }
   return aircraft;
+}
+
+void PositionVelocityMerger::Forget(std::unordered_map<std::string, AircraftMerge>::iterator it) {
+  if (it->second.has_pending) {
+    ++report_->positions_without_velocity;
+    --pending_;
+  }
+  if (max_aircraft_ > 0) recency_.erase(it->second.recency);
+  merge_.erase(it);
 }
 
 void PositionVelocityMerger::Identification(const std::string& icao24, double t_s,
@@ -61,15 +89,11 @@ void PositionVelocityMerger::Emit(const std::string& icao24, AdsbMessage message
   sink_->Message(icao24, message);
 }
 
-size_t PositionVelocityMerger::DropSilent(double before_t_s) {
+size_t PositionVelocityMerger::DropSilent(double before_s) {
   size_t dropped = 0;
   for (auto it = merge_.begin(); it != merge_.end();) {
-    if (it->second.latest_t_s < before_t_s) {
-      if (it->second.has_pending) {
-        ++report_->positions_without_velocity;
-        --pending_;
-      }
-      it = merge_.erase(it);
+    if (it->second.heard_s < before_s) {
+      Forget(it++);
       ++dropped;
     } else {
       ++it;
@@ -83,6 +107,7 @@ void PositionVelocityMerger::Finish() {
     if (entry.second.has_pending) ++report_->positions_without_velocity;
   }
   merge_.clear();
+  recency_.clear();
   pending_ = 0;
 }
 

@@ -15,14 +15,22 @@
 //   Each position is used at most once; a velocity may serve several positions.
 //   - an identification at t_i makes its callsign the aircraft's; a position without a
 //     callsign of its own takes the aircraft's when it arrives (the latest known at t_p).
-// Memory: one small entry per aircraft heard and not yet dropped.
+// Clock (set_clock): every position, velocity and identification time is offered to the
+// feed clock (core/io/feed_clock.h) in arrival order, and an aircraft's entry is stamped with
+// the clock's elapsed time when heard; DropSilent then compares those stamps. Without a clock
+// the stamp is the record's own time.
+// Memory: one small entry per aircraft heard and not yet dropped; with set_max_aircraft(N),
+// at most N: a new aircraft beyond N evicts the least recently heard (its waiting position
+// counted in positions_without_velocity), counted in evicted().
 #pragma once
 
 #include <cstddef>
+#include <list>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 
+#include "core/io/feed_clock.h"
 #include "core/io/feed_report.h"
 #include "core/track/flight.h"
 
@@ -52,14 +60,20 @@ class PositionVelocityMerger {
   // `callsign` non-empty: the aircraft's from now on.
   void Identification(const std::string& icao24, double t_s, const Callsign& callsign);
 
-  // Forgets every aircraft whose latest position or velocity is before `before_t_s` (a
-  // waiting position is counted); returns how many.
-  size_t DropSilent(double before_t_s);
+  // `clock` (may be null; must outlive the merger) gets every record's time.
+  void set_clock(FeedClock* clock) { clock_ = clock; }
+  // 0: no cap.
+  void set_max_aircraft(size_t max_aircraft) { max_aircraft_ = max_aircraft; }
+
+  // Forgets every aircraft last heard before `before_s` (the clock's elapsed time, or the
+  // record time without a clock; a waiting position is counted); returns how many.
+  size_t DropSilent(double before_s);
   // Counts every waiting position and forgets all aircraft.
   void Finish();
 
   size_t pending_positions() const { return pending_; }
   size_t aircraft() const { return merge_.size(); }
+  size_t evicted() const { return evicted_; }
 
  private:
   struct AircraftMerge {
@@ -67,8 +81,9 @@ class PositionVelocityMerger {
     VelocityMessage velocity;
     bool has_pending = false;
     AdsbMessage pending;       // a position waiting for a fresh velocity
-    double latest_t_s = kNaN;  // the latest position, velocity or identification time
+    double heard_s = kNaN;     // when last heard: the clock's elapsed time or the latest time
     Callsign callsign;         // the latest identification's
+    std::list<const std::string*>::iterator recency;  // with a cap: its place in recency_
   };
   AircraftMerge& State(const std::string& icao24, double t_s);
   void Emit(const std::string& icao24, AdsbMessage message, const VelocityMessage& velocity);
@@ -76,8 +91,14 @@ class PositionVelocityMerger {
   double max_velocity_age_s_;
   FeedReport* report_;
   SbsMessageSink* sink_;
+  void Forget(std::unordered_map<std::string, AircraftMerge>::iterator it);
+
   std::unordered_map<std::string, AircraftMerge> merge_;
   size_t pending_ = 0;
+  FeedClock* clock_ = nullptr;
+  size_t max_aircraft_ = 0;
+  size_t evicted_ = 0;
+  std::list<const std::string*> recency_;  // with a cap: keys, least recently heard first
 };
 
 }  // namespace adsbtrack

@@ -16,6 +16,12 @@ struct ReadReport {
   int rows_skipped = 0;     // bad rows: unparsable, non-finite or impossible values
   int duplicates = 0;       // same time as the previous message: dropped
   int out_of_order = 0;     // earlier than the previous message: dropped
+  // Feeds (core/io/aircraft_clock_guard.h, core/io/feed_clock.h): messages off their
+  // aircraft's clock (dropped), aircraft restarted on a clock stepped back, steps back of
+  // the feed clock.
+  int clock_outliers = 0;
+  int clock_restarts = 0;
+  int clock_steps = 0;
   std::vector<int> skipped_lines;  // the first kMaxListedLines bad rows' line numbers
   std::map<std::string, int> skipped_by_reason;
   // Feeds only (core/io/altitude_source.h): the altitude asked for, the positions given the

@@ -94,6 +94,8 @@ class SbsLineMerger {
   // Positions waiting for a velocity now.
   size_t pending_positions() const { return merger_.pending_positions(); }
   size_t aircraft() const { return merger_.aircraft(); }
+  PositionVelocityMerger& merger() { return merger_; }
+  const PositionVelocityMerger& merger() const { return merger_; }
 
  private:
   bool Time(int line, double* t_s);

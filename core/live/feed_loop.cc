@@ -317,7 +317,12 @@ class Loop {
     const Clock::time_point now = Clock::now();
     std::ostringstream s;
     s << c.Summary() << "; aircraft " << tracker_->aircraft_in_view() << " (dropped "
-      << c.aircraft_dropped << ")";
+      << c.aircraft_dropped;
+    if (c.aircraft_evicted > 0) s << ", evicted " << c.aircraft_evicted;
+    s << ")";
+    if (c.merge_entries_evicted > 0) s << "; merge entries evicted " << c.merge_entries_evicted;
+    if (c.clock_steps > 0) s << "; feed clock steps back " << c.clock_steps;
+    if (c.clock_restarts > 0) s << "; clock restarts " << c.clock_restarts;
     if (c.garbage_bytes > 0) s << "; garbage " << c.garbage_bytes << " bytes";
     if (c.broadcast_position_sigmas + c.broadcast_velocity_sigmas > 0) {
       s << "; broadcast sigmas: position " << c.broadcast_position_sigmas << ", velocity "

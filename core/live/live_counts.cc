@@ -36,7 +36,7 @@ int64_t LiveCounts::ignored() const {
 
 int64_t LiveCounts::rejected() const {
   int64_t total = positions_without_velocity + duplicates + out_of_order + unprojectable +
-                  filter_failures + partial_lines + long_lines + malformed_frames +
+                  filter_failures + clock_outliers + partial_lines + long_lines + malformed_frames +
                   ModesOutcomes(modes_outcomes, false);
   for (const int64_t count : skipped) total += count;
   return total;
@@ -58,6 +58,7 @@ std::string LiveCounts::Summary() const {
   reason("position without velocity", positions_without_velocity);
   reason("duplicate", duplicates);
   reason("out of order", out_of_order);
+  reason("off the aircraft's clock", clock_outliers);
   reason("unprojectable", unprojectable);
   reason("filter failure", filter_failures);
   reason("partial line", partial_lines);

@@ -44,6 +44,7 @@ struct LiveCounts {
   int64_t out_of_order = 0;      // earlier than the aircraft's previous estimate
   int64_t unprojectable = 0;     // no finite image in the aircraft's grid
   int64_t filter_failures = 0;   // not finite even after a restart: the track was dropped
+  int64_t clock_outliers = 0;    // off the aircraft's clock, refuted by its next message
   int64_t partial_lines = 0;     // no line end before a disconnect or the end of input
   int64_t long_lines = 0;        // longer than kMaxLineBytes: discarded up to its line end
   int64_t pending_positions = 0;
@@ -56,6 +57,10 @@ struct LiveCounts {
   int64_t blank_lines = 0;       // blank or '#' lines, not data
   int64_t aircraft_started = 0;
   int64_t aircraft_dropped = 0;  // silent for longer than drop_after_s
+  int64_t aircraft_evicted = 0;  // the least recently heard, for a new one beyond max_aircraft
+  int64_t merge_entries_evicted = 0;  // likewise, of the position/velocity merge
+  int64_t clock_restarts = 0;    // aircraft restarted on a clock that stepped back
+  int64_t clock_steps = 0;       // steps back of the feed clock (core/io/feed_clock.h)
   int64_t reinitialisations = 0, divergence_resets = 0, non_finite_resets = 0;
   int64_t gated_messages = 0;
   int64_t garbage_bytes = 0;       // Beast: bytes outside any frame (core/io/modes/beast.h)

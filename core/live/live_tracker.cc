@@ -1,6 +1,9 @@
 #include "core/live/live_tracker.h"
 
 #include <algorithm>
+#include <list>
+#include <memory>
+#include <optional>
 #include <climits>
 #include <cmath>
 #include <stdexcept>
@@ -8,6 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "core/io/aircraft_clock_guard.h"
 #include "core/io/modes/accuracy.h"
 #include "core/noise/adaptive_noise.h"
 #include "core/util/errors.h"
@@ -26,14 +30,20 @@ namespace adsbtrack {
 class AircraftTable {
  public:
   virtual ~AircraftTable() = default;
-  // One merged position of `icao24`: appends its estimate to `out` or counts the reject.
-  // `broadcast`: the aircraft's categories in force (read by a BroadcastNoise provider).
+  // One merged position of `icao24`, heard at `heard_s` (the feed clock's elapsed time):
+  // appends its estimate to `out` or counts the reject (core/io/aircraft_clock_guard.h may
+  // hold it until the aircraft's next message). `broadcast`: the aircraft's categories in
+  // force (read by a BroadcastNoise provider).
   virtual void Track(std::string_view icao24, const AdsbMessage& message,
-                     const BroadcastSigmas& broadcast, LiveCounts* counts,
+                     const BroadcastSigmas& broadcast, double heard_s, LiveCounts* counts,
                      std::string* out) = 0;
-  // Drops every aircraft whose last estimate is before `before_t_s`; returns how many.
-  virtual size_t DropSilent(double before_t_s) = 0;
+  // Drops every aircraft last heard before `before_s` (a held message counted as a clock
+  // outlier); returns how many.
+  virtual size_t DropSilent(double before_s, LiveCounts* counts) = 0;
+  // The end of the input: every held message judged without its confirmation.
+  virtual void Finish(LiveCounts* counts, std::string* out) = 0;
   virtual size_t size() const = 0;
+  virtual size_t held() const = 0;  // messages held by the aircraft's clock guards
 };
 
 namespace {
@@ -50,37 +60,147 @@ template <class Provider, class MakeProvider>
 class AircraftTableOf : public AircraftTable {
  public:
   AircraftTableOf(const ImmSettings& settings, const RunOptions& run,
-                  const EstimateLineWriter* writer, MakeProvider make_provider)
-      : settings_(settings), run_(run), writer_(writer),
+                  const EstimateLineWriter* writer, size_t max_aircraft,
+                  MakeProvider make_provider)
+      : settings_(settings), run_(run), writer_(writer), max_aircraft_(max_aircraft),
         make_provider_(std::move(make_provider)) {}
 
   void Track(std::string_view icao24, const AdsbMessage& message,
-             const BroadcastSigmas& broadcast, LiveCounts* counts, std::string* out) override {
+             const BroadcastSigmas& broadcast, double heard_s, LiveCounts* counts,
+             std::string* out) override {
     key_.assign(icao24.data(), icao24.size());
     auto it = aircraft_.find(key_);
     if (it == aircraft_.end()) {
+      if (max_aircraft_ > 0 && aircraft_.size() >= max_aircraft_) {
+        const auto oldest = aircraft_.find(*recency_.front());
+        if (oldest != aircraft_.end()) {
+          ++counts->aircraft_evicted;
+          Forget(oldest, counts);
+        }
+      }
       const GaussKrugerGrid grid(message.lon_deg, {message.lat_deg, message.lon_deg, 0.0});
       it = aircraft_.try_emplace(key_, grid, make_provider_(), settings_, run_).first;
+      it->second.recency = recency_.insert(recency_.end(), &it->first);
       ++counts->aircraft_started;
+    } else {
+      recency_.splice(recency_.end(), recency_, it->second.recency);
     }
     Aircraft& aircraft = it->second;
-    if (!std::isnan(aircraft.last_t_s)) {
-      if (message.t_s == aircraft.last_t_s) {
+    aircraft.heard_s = heard_s;
+    const bool was_held = aircraft.clock.held();
+    bool failed = false;
+    aircraft.clock.Offer(message, run_.gap_s, [&](const AdsbMessage& m, ClockVerdict verdict) {
+      if (failed) {
+        ++counts->filter_failures;
+      } else {
+        failed = !Take(key_, &aircraft, m, verdict, broadcast, counts, out);
+      }
+    });
+    held_ += static_cast<size_t>(aircraft.clock.held()) - static_cast<size_t>(was_held);
+    if (failed) Forget(it, counts);
+  }
+
+  size_t DropSilent(double before_s, LiveCounts* counts) override {
+    size_t dropped = 0;
+    for (auto it = aircraft_.begin(); it != aircraft_.end();) {
+      if (it->second.heard_s < before_s) {
+        Forget(it++, counts);
+        ++dropped;
+      } else {
+        ++it;
+      }
+    }
+    return dropped;
+  }
+
+  void Finish(LiveCounts* counts, std::string* out) override {
+    for (auto& [icao24, aircraft] : aircraft_) {
+      if (!aircraft.clock.held()) continue;
+      --held_;
+      bool failed = false;
+      aircraft.clock.Release([&](const AdsbMessage& m, ClockVerdict verdict) {
+        failed = !Take(icao24, &aircraft, m, verdict, BroadcastSigmas(), counts, out);
+      });
+      (void)failed;  // the input has ended: the track is not used again
+    }
+  }
+
+  size_t size() const override { return aircraft_.size(); }
+  size_t held() const override { return held_; }
+
+ private:
+  // The stepper stands in for nothing with the raw method (an empty type would do, but
+  // one layout keeps the table simple).
+  using Stepper = std::conditional_t<std::is_same_v<Provider, RawObservation>, RawObservation,
+                                     ImmTrackStepper<Provider>>;
+  struct Aircraft {
+    Aircraft(const GaussKrugerGrid& grid_in, Provider provider_in,
+             const ImmSettings& settings, const RunOptions& run)
+        : grid(grid_in), provider(std::in_place, std::move(provider_in)) {
+      Restart(settings, run);
+    }
+    // A fresh stepper (the provider is the caller's).
+    void Restart(const ImmSettings& settings, const RunOptions& run) {
+      if constexpr (std::is_same_v<Provider, RawObservation>) {
+        stepper.emplace();
+      } else {
+        stepper.emplace(settings, run);
+      }
+    }
+    GaussKrugerGrid grid;
+    std::optional<Provider> provider;  // optional: emplaced afresh at a clock restart
+    std::optional<Stepper> stepper;
+    AircraftClockGuard clock;
+    double last_t_s = kNaN;  // the last estimate's time
+    double heard_s = kNaN;   // the feed clock's elapsed time when last heard
+    int segment = -1;        // the estimate CSV's segment: restarts since first seen
+    std::list<const std::string*>::iterator recency;  // its place in recency_
+  };
+  using Map = std::unordered_map<std::string, Aircraft>;
+
+  void Forget(typename Map::iterator it, LiveCounts* counts) {
+    if (it->second.clock.held()) {
+      --held_;
+      ++counts->clock_outliers;  // never confirmed by a next message
+    }
+    recency_.erase(it->second.recency);
+    aircraft_.erase(it);
+  }
+
+  // One message the aircraft's clock guard let through, with its verdict; false when the
+  // filter failed (the caller forgets the aircraft).
+  bool Take(const std::string& icao24, Aircraft* aircraft_in, const AdsbMessage& message,
+            ClockVerdict verdict, const BroadcastSigmas& broadcast, LiveCounts* counts,
+            std::string* out) {
+    Aircraft& aircraft = *aircraft_in;
+    switch (verdict) {
+      case ClockVerdict::kDuplicate:
         ++counts->duplicates;
-        return;
-      }
-      if (message.t_s < aircraft.last_t_s) {
+        return true;
+      case ClockVerdict::kOutOfOrder:
         ++counts->out_of_order;
-        return;
-      }
+        return true;
+      case ClockVerdict::kOutlier:
+        ++counts->clock_outliers;
+        return true;
+      case ClockVerdict::kRestart:
+        // The aircraft's clock stepped back: a fresh filter and noise estimate on the new
+        // clock, in the same grid.
+        ++counts->clock_restarts;
+        aircraft.provider.emplace(make_provider_());
+        aircraft.Restart(settings_, run_);
+        aircraft.last_t_s = kNaN;
+        break;
+      case ClockVerdict::kContinue:
+        break;
     }
     CartesianSample sample;
     try {
       sample = ToCartesianSample(message, aircraft.grid, VelocityForm::kGroundSpeedTrackVrate,
-                                 key_);
+                                 icao24);
     } catch (const InputError&) {
       ++counts->unprojectable;
-      return;
+      return true;
     }
     EstimateRow row;
     Eigen::Matrix<double, kThetaSize, 1> sigmas;
@@ -95,14 +215,13 @@ class AircraftTableOf : public AircraftTable {
                                          aircraft.last_t_s, sample.t_s, 0,
                                          run_) != Restart::kNone;
     } else {
-      if constexpr (IsBroadcastNoise<Provider>::value) aircraft.provider.SetBroadcast(broadcast);
+      if constexpr (IsBroadcastNoise<Provider>::value) aircraft.provider->SetBroadcast(broadcast);
       RunEvents events;
       try {
-        aircraft.stepper.Step(sample, &aircraft.provider, &row, &events, &sigmas);
+        aircraft.stepper->Step(sample, &*aircraft.provider, &row, &events, &sigmas);
       } catch (const std::runtime_error&) {  // ThrowNonFiniteRestart: unusable parameters
         ++counts->filter_failures;
-        aircraft_.erase(it);
-        return;
+        return false;
       }
       counts->reinitialisations += events.reinitialisations;
       counts->divergence_resets += events.divergence_resets;
@@ -118,61 +237,26 @@ class AircraftTableOf : public AircraftTable {
       counts->broadcast_position_sigmas += broadcast.position.known();
       counts->broadcast_velocity_sigmas += broadcast.velocity.known();
     }
+    return true;
   }
-
-  size_t DropSilent(double before_t_s) override {
-    size_t dropped = 0;
-    for (auto it = aircraft_.begin(); it != aircraft_.end();) {
-      // NaN: an aircraft that never produced an estimate goes too.
-      if (!(it->second.last_t_s >= before_t_s)) {
-        it = aircraft_.erase(it);
-        ++dropped;
-      } else {
-        ++it;
-      }
-    }
-    return dropped;
-  }
-
-  size_t size() const override { return aircraft_.size(); }
-
- private:
-  // The stepper stands in for nothing with the raw method (an empty type would do, but
-  // one layout keeps the table simple).
-  using Stepper = std::conditional_t<std::is_same_v<Provider, RawObservation>, RawObservation,
-                                     ImmTrackStepper<Provider>>;
-  struct Aircraft {
-    Aircraft(const GaussKrugerGrid& grid_in, Provider provider_in,
-             const ImmSettings& settings, const RunOptions& run)
-        : grid(grid_in), provider(std::move(provider_in)), stepper(MakeStepper(settings, run)) {}
-    static Stepper MakeStepper(const ImmSettings& settings, const RunOptions& run) {
-      if constexpr (std::is_same_v<Provider, RawObservation>) {
-        return RawObservation();
-      } else {
-        return Stepper(settings, run);
-      }
-    }
-    GaussKrugerGrid grid;
-    Provider provider;
-    Stepper stepper;
-    double last_t_s = kNaN;
-    int segment = -1;  // the estimate CSV's segment: restarts since first seen
-  };
 
   ImmSettings settings_;
   RunOptions run_;
   const EstimateLineWriter* writer_;
+  size_t max_aircraft_;
   MakeProvider make_provider_;
-  std::unordered_map<std::string, Aircraft> aircraft_;
+  Map aircraft_;
+  std::list<const std::string*> recency_;  // keys, least recently heard first
+  size_t held_ = 0;
   std::string key_;
 };
 
 template <class Provider, class MakeProvider>
 std::unique_ptr<AircraftTable> MakeTable(const ImmSettings& settings, const RunOptions& run,
-                                         const EstimateLineWriter* writer,
+                                         const EstimateLineWriter* writer, size_t max_aircraft,
                                          MakeProvider make_provider) {
-  return std::make_unique<AircraftTableOf<Provider, MakeProvider>>(settings, run, writer,
-                                                                   std::move(make_provider));
+  return std::make_unique<AircraftTableOf<Provider, MakeProvider>>(
+      settings, run, writer, max_aircraft, std::move(make_provider));
 }
 
 bool ReportsSigmas(const std::string& method) { return method == "rnn" || method == "adaptive"; }
@@ -192,6 +276,7 @@ void ValidateLiveTrackOptions(const LiveTrackOptions& options) {
     throw UsageError("--drop_after_s must be a positive number of seconds");
   }
   if (!(options.run.gap_s > 0.0)) throw UsageError("--gap_s must be positive");
+  if (options.max_aircraft < 1) throw UsageError("--max_aircraft must be at least 1");
   if (options.noise_source == NoiseSource::kBroadcast && (m != "imm" || options.params_given)) {
     throw UsageError("--noise=broadcast puts the broadcast categories over the online noise "
                      "estimate: it needs --method=imm without --params");
@@ -201,7 +286,8 @@ void ValidateLiveTrackOptions(const LiveTrackOptions& options) {
 
 LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& name,
                          std::string* out)
-    : options_(options), out_(out), writer_(options.format, ReportsSigmas(options.method)) {
+    : options_(options), out_(out), writer_(options.format, ReportsSigmas(options.method)),
+      clock_(options.run.gap_s) {
   ValidateLiveTrackOptions(options_);
   options_.sbs.feed.strict = false;  // a live feed is never stopped by one bad line
   report_.source = name;
@@ -210,14 +296,18 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
   modes_router_ =
       std::make_unique<ModesRecordRouter>(options_.sbs.max_velocity_age_s, &report_, sink,
                                           nullptr, options_.sbs.altitude);
+  for (PositionVelocityMerger* merger : {&merger_->merger(), &modes_router_->merger()}) {
+    merger->set_clock(&clock_);
+    merger->set_max_aircraft(options_.max_aircraft);
+  }
   const std::string& m = options_.method;
   const ImmParameters& p = options_.params;
   if (m == "raw") {
-    table_ = MakeTable<RawObservation>(p.settings, options_.run, &writer_,
+    table_ = MakeTable<RawObservation>(p.settings, options_.run, &writer_, options_.max_aircraft,
                                        [] { return RawObservation(); });
   } else if (m == "adaptive") {
     table_ = MakeTable<AdaptiveObservationNoise>(
-        p.settings, options_.run, &writer_,
+        p.settings, options_.run, &writer_, options_.max_aircraft,
         [p] { return AdaptiveObservationNoise(p.noise, p.settings); });
   } else if (m == "rnn") {
     const rnn::RnnModel& model = *options_.model;
@@ -234,17 +324,17 @@ LiveTracker::LiveTracker(const LiveTrackOptions& options, const std::string& nam
     std::shared_ptr<const rnn::NetworkWeightsF> weights =
         std::make_shared<const rnn::NetworkWeightsF>(rnn::CastToFloat(model.weights));
     table_ = MakeTable<rnn::RnnNoiseProvider>(
-        rnn::TrainedImmSettings(model, options_.model_source), options_.run, &writer_,
+        rnn::TrainedImmSettings(model, options_.model_source), options_.run, &writer_, options_.max_aircraft,
         [&model, features, weights] { return rnn::RnnNoiseProvider(model, features, weights); });
   } else if (options_.noise_source == NoiseSource::kBroadcast) {
     table_ = MakeTable<BroadcastNoise<OnlineTrackNoise>>(
-        p.settings, options_.run, &writer_,
+        p.settings, options_.run, &writer_, options_.max_aircraft,
         [p] { return BroadcastNoise<OnlineTrackNoise>(OnlineTrackNoise(p.noise)); });
   } else if (options_.params_given) {
-    table_ = MakeTable<ConstantNoise>(p.settings, options_.run, &writer_,
+    table_ = MakeTable<ConstantNoise>(p.settings, options_.run, &writer_, options_.max_aircraft,
                                       [p] { return ConstantNoise(p.noise); });
   } else {
-    table_ = MakeTable<OnlineTrackNoise>(p.settings, options_.run, &writer_,
+    table_ = MakeTable<OnlineTrackNoise>(p.settings, options_.run, &writer_, options_.max_aircraft,
                                          [p] { return OnlineTrackNoise(p.noise); });
   }
 }
@@ -262,6 +352,7 @@ void LiveTracker::Line(std::string_view text) {
     return;
   }
   merger_->Line(line_number_, trimmed);
+  Sweep();
   // The merger's counts are int: fold them into the 64-bit base long before they overflow.
   if (report_.rows_read >= (1 << 30)) FoldReport();
 }
@@ -315,6 +406,7 @@ void LiveTracker::RouteRecords() {
     if (modes_record_index_ < INT_MAX) ++modes_record_index_;
     current_broadcast_ = modes::BroadcastSigmasOf(record.accuracy);
     modes_router_->Route(record, modes_record_index_);
+    Sweep();
   }
   current_broadcast_ = BroadcastSigmas();
   if (report_.velocity_records + report_.ignored_records + report_.positions_without_velocity >=
@@ -326,27 +418,26 @@ void LiveTracker::RouteRecords() {
 void LiveTracker::Finish() {
   merger_->Finish();
   modes_router_->merger().Finish();
+  table_->Finish(&own_, out_);
 }
 
 void LiveTracker::Message(std::string_view icao24, const AdsbMessage& message) {
-  table_->Track(icao24, message, current_broadcast_, &own_, out_);
-  AdvanceClock(message.t_s);
+  table_->Track(icao24, message, current_broadcast_, clock_.elapsed_s(), &own_, out_);
 }
 
-void LiveTracker::AdvanceClock(double t_s) {
-  if (std::isnan(clock_s_)) {
-    clock_s_ = last_sweep_s_ = t_s;
-    return;
+void LiveTracker::Sweep() {
+  const double elapsed_s = clock_.elapsed_s();
+  if (std::isnan(elapsed_s)) return;
+  if (std::isnan(last_sweep_s_)) last_sweep_s_ = elapsed_s;
+  if (elapsed_s - last_sweep_s_ < 1.0) return;
+  last_sweep_s_ = elapsed_s;
+  const double before_s = elapsed_s - options_.drop_after_s;
+  own_.aircraft_dropped += static_cast<int64_t>(table_->DropSilent(before_s, &own_));
+  merger_->DropSilent(before_s);
+  modes_router_->merger().DropSilent(before_s);
+  if (modes_feed_ != nullptr) {
+    modes_feed_->decoder().DropSilent(clock_.now_s() - options_.drop_after_s);
   }
-  if (!(t_s > clock_s_)) return;
-  clock_s_ = std::min(t_s, clock_s_ + options_.run.gap_s);
-  if (clock_s_ - last_sweep_s_ < 1.0) return;
-  last_sweep_s_ = clock_s_;
-  const double before_t_s = clock_s_ - options_.drop_after_s;
-  own_.aircraft_dropped += static_cast<int64_t>(table_->DropSilent(before_t_s));
-  merger_->DropSilent(before_t_s);
-  modes_router_->merger().DropSilent(before_t_s);
-  if (modes_feed_ != nullptr) modes_feed_->decoder().DropSilent(before_t_s);
 }
 
 LiveCounts LiveTracker::counts() const {
@@ -361,7 +452,11 @@ LiveCounts LiveTracker::counts() const {
   c.positions_without_velocity =
       base_.positions_without_velocity + report_.positions_without_velocity;
   c.pending_positions = static_cast<int64_t>(merger_->pending_positions() +
-                                             modes_router_->merger().pending_positions());
+                                             modes_router_->merger().pending_positions() +
+                                             table_->held());
+  c.clock_steps = clock_.steps_back();
+  c.merge_entries_evicted = static_cast<int64_t>(merger_->merger().evicted() +
+                                                 modes_router_->merger().evicted());
   AddModesCounts(&c);
   return c;
 }
@@ -389,5 +484,9 @@ void LiveTracker::AddModesCounts(LiveCounts* c) const {
 }
 
 size_t LiveTracker::aircraft_in_view() const { return table_->size(); }
+
+size_t LiveTracker::merge_entries() const {
+  return merger_->aircraft() + modes_router_->merger().aircraft();
+}
 
 }  // namespace adsbtrack

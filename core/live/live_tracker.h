@@ -26,12 +26,20 @@
 // broadcast NACp/NUCp and NACv (core/noise/broadcast_noise.h): the categories in force when
 // the message is merged, as a causal tracker knows them. SBS-1 carries no categories: there
 // broadcast is the estimate.
-// Memory, O(aircraft in view): the feed clock c is the newest accepted position time,
-// advanced by at most gap_s per message (so one bad far-future time cannot age out every
-// aircraft at once). Whenever c passes a whole second, every aircraft, merge entry and Mode S
-// decoder entry (CPR pair and reference) last heard before c - drop_after_s is dropped; its
-// last estimate was written when it was made.
-//
+// Clocks: per aircraft, core/io/aircraft_clock_guard.h with gap_s (a message more than gap_s
+// ahead of or behind the aircraft's last is held until its next message confirms it: one
+// bad time costs that message only; a step back of the feed's clock restarts each aircraft
+// on the new clock, counted in clock_restarts). Feed-wide, the feed clock of
+// core/io/feed_clock.h over every timed record (positions, velocities, identifications, of
+// aircraft that never merge too), in arrival order: no minority of bad times moves it; its
+// steps back are counted in clock_steps.
+// Memory, O(min(aircraft in view, max_aircraft)): whenever the feed clock's elapsed time
+// passes a whole second, every aircraft and merge entry last heard more than drop_after_s
+// of elapsed feed time ago, and every Mode S decoder entry (CPR pair and reference) older
+// than the clock's now - drop_after_s, is dropped (a held message counted as a clock
+// outlier); its last estimate was written when it was made. A new aircraft beyond
+// max_aircraft evicts the least recently heard one (aircraft_evicted), and the merge
+// entries are capped alike, so memory stays bounded whatever the addresses.
 // WARNING 1: estimate x, y, z are in each aircraft's own grid; compare aircraft by lon/lat.
 // WARNING 2: the feed clock is the messages' time, not the wall clock: an accelerated
 //   replay ages aircraft out at replay speed, and a stalled feed drops nobody.
@@ -44,6 +52,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/io/feed_clock.h"
 #include "core/io/feed_report.h"
 #include "core/io/modes/feed_decoder.h"
 #include "core/io/modes_record_router.h"
@@ -59,6 +68,9 @@ namespace adsbtrack {
 
 // Lines longer than this (SBS lines are about 100-150 bytes) are rejected unread.
 inline constexpr std::size_t kMaxLineBytes = 4096;
+// track --max_aircraft's default: an aircraft table of about 60 MB with the online noise
+// estimate (core/noise/online_track_noise.h keeps 600 messages per aircraft).
+inline constexpr std::size_t kDefaultMaxAircraft = 10000;
 // A Mode S stream taken up again after a cut: its first timed frame re-anchors the receiver
 // clock when its counter step from the last frame differs from its arrival step by more than
 // this (a restarted receiver, or another one; core/io/modes/tick_clock.h, Resume), s.
@@ -72,13 +84,15 @@ struct LiveTrackOptions {
   std::string model_source;
   RunOptions run;                   // gap_s, divergence_steps
   double drop_after_s = 300.0;      // silence before an aircraft is dropped, feed seconds
+  // Most aircraft (and merge entries) held at once; beyond, the least recently heard goes.
+  size_t max_aircraft = kDefaultMaxAircraft;
   SbsReadOptions sbs;               // velocity age, warning caps
   EstimateFormat format = EstimateFormat::kCsv;
   NoiseSource noise_source = NoiseSource::kEstimate;
 };
 
 // Throws UsageError for an unknown or unavailable method, rnn without a model, a
-// non-positive drop_after_s / gap_s, or broadcast noise other than over imm's online
+// non-positive drop_after_s / gap_s / max_aircraft, or broadcast noise other than over imm's online
 // estimate.
 void ValidateLiveTrackOptions(const LiveTrackOptions& options);
 
@@ -115,11 +129,13 @@ class LiveTracker : private SbsMessageSink {
   // The buffer estimates are appended to (the constructor's `out`).
   std::string* output() const { return out_; }
   size_t aircraft_in_view() const;
-  double feed_clock_s() const { return clock_s_; }
+  // Entries of the position/velocity merges (SBS-1 and Mode S): aircraft heard, merged or not.
+  size_t merge_entries() const;
+  double feed_clock_s() const { return clock_.now_s(); }
 
  private:
   void Message(std::string_view icao24, const AdsbMessage& message) override;
-  void AdvanceClock(double t_s);
+  void Sweep();
   void FoldReport();
   void RouteRecords();
   void AddModesCounts(LiveCounts* c) const;
@@ -138,8 +154,8 @@ class LiveTracker : private SbsMessageSink {
   BroadcastSigmas current_broadcast_;                // of the record being routed
   std::unique_ptr<AircraftTable> table_;
   EstimateLineWriter writer_;
-  double clock_s_ = kNaN;
-  double last_sweep_s_ = kNaN;
+  FeedClock clock_;
+  double last_sweep_s_ = kNaN;  // the clock's elapsed time at the last sweep
   int line_number_ = 0;  // for warnings; saturates
 };
 

@@ -310,6 +310,11 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   }
   json.Set("duplicates_dropped", Json(summary.report.duplicates));
   json.Set("out_of_order_dropped", Json(summary.report.out_of_order));
+  if (summary.report.altitude) {  // feeds: the clocks (core/io/aircraft_clock_guard.h)
+    json.Set("clock_outliers_dropped", Json(summary.report.clock_outliers));
+    json.Set("clock_restarts", Json(summary.report.clock_restarts));
+    json.Set("clock_steps", Json(summary.report.clock_steps));
+  }
   json.Set("gap_reinitialisations", Json(events.reinitialisations));
   json.Set("divergence_resets", Json(events.divergence_resets));
   json.Set("gated_messages", Json(events.gated_messages));

@@ -246,5 +246,121 @@ TEST(LiveTracker, RefusesKf6dAndRnnWithoutAModel) {
   EXPECT_THROW(ValidateLiveTrackOptions(options), UsageError);
 }
 
+// Issue 34, class 6: the live clock.
+
+// 20 aircraft for 400 s; at second 200, 11 of them send a velocity and a position dated a
+// day ahead. The feed clock stays on the feed, nobody is dropped, and each bad pair costs
+// its own position only.
+TEST(RobustnessClock, FutureDatedLinesDropNoAircraftInView) {
+  LiveTrackOptions options;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  for (int step = 0; step < 400; ++step) {
+    std::string text;
+    for (int a = 0; a < 20; ++a) text += SbsAircraftSecond(a, step);
+    if (step == 200) {
+      for (int a = 0; a < 11; ++a) text += SbsAircraftSecond(a, step, kFeedStartS + 86400.0);
+    }
+    Feed(&tracker, text);
+    out.clear();
+  }
+  EXPECT_LT(tracker.feed_clock_s(), kFeedStartS + 400.0);
+  tracker.Finish();
+  const LiveCounts c = tracker.counts();
+  EXPECT_EQ(c.aircraft_dropped, 0);
+  EXPECT_EQ(c.aircraft_started, 20);
+  EXPECT_EQ(c.estimates_out, 20 * 400);
+  EXPECT_EQ(c.clock_outliers, 11);
+  EXPECT_EQ(c.out_of_order, 0);
+  EXPECT_TRUE(c.Balanced()) << c.Summary();
+}
+
+// The feed's clock steps back an hour after 600 s (a local clock at a DST change), the
+// aircraft flying on: every position is estimated, each aircraft restarts once on the new
+// clock, and the step is counted once.
+std::string HourStepBackFeed(int aircraft, int seconds) {
+  std::string text;
+  for (int step = 0; step < seconds; ++step) {
+    const double start_s = step < seconds / 2 ? kFeedStartS : kFeedStartS - 3600.0;
+    for (int a = 0; a < aircraft; ++a) text += SbsAircraftSecond(a, step, start_s);
+  }
+  return text;
+}
+
+TEST(RobustnessClock, AnHourStepBackKeepsEveryPositionInTrack) {
+  LiveTrackOptions options;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  Feed(&tracker, HourStepBackFeed(20, 1200));
+  tracker.Finish();
+  const LiveCounts c = tracker.counts();
+  EXPECT_EQ(c.estimates_out, 20 * 1200);
+  EXPECT_EQ(c.out_of_order, 0);
+  EXPECT_EQ(c.clock_restarts, 20);
+  EXPECT_EQ(c.clock_steps, 1);
+  EXPECT_EQ(c.aircraft_dropped, 0);
+  EXPECT_TRUE(c.Balanced()) << c.Summary();
+}
+
+TEST(RobustnessClock, AnHourStepBackKeepsEveryPositionInFilter) {
+  FeedReport report;
+  const LoadedTracks loaded =
+      LoadTracksFromText(HourStepBackFeed(20, 1200), "feed.sbs", "sbs", LoadOptions());
+  size_t messages = 0;
+  for (const auto& track : loaded.tracks) messages += track.samples.size();
+  EXPECT_EQ(messages, 20u * 1200u);
+  EXPECT_EQ(loaded.tracks.size(), 40u);  // each aircraft: one track per clock
+  EXPECT_EQ(loaded.report.out_of_order, 0);
+  EXPECT_EQ(loaded.report.clock_restarts, 20);
+  EXPECT_EQ(loaded.report.clock_steps, 1);
+}
+
+// Issue 34, class 7: track's memory.
+
+// 2,000 addresses that send velocities only (they never merge), a new one every second
+// for 2,000 s: their merge entries expire on the feed clock like aircraft.
+TEST(RobustnessMemory, MergeEntriesOfAircraftThatNeverMergeExpire) {
+  LiveTrackOptions options;
+  options.drop_after_s = 60.0;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  size_t peak = 0;
+  for (int step = 0; step < 2000; ++step) {
+    for (int a = std::max(0, step - 4); a <= step; ++a) {
+      std::string line = testing::SbsVelocity(testing::SbsHex(a), kFeedStartS + step, 194, 90, 0);
+      line.pop_back();  // its '\n'
+      tracker.Line(line);
+    }
+    peak = std::max(peak, tracker.merge_entries());
+  }
+  EXPECT_LE(peak, 100u);
+  EXPECT_EQ(tracker.aircraft_in_view(), 0u);
+  EXPECT_TRUE(tracker.counts().Balanced()) << tracker.counts().Summary();
+}
+
+// 300 aircraft in view with a cap of 100: the table and the merge hold 100, the least
+// recently heard are evicted and counted, every line is accounted for.
+TEST(RobustnessMemory, AircraftBeyondTheCapEvictTheLeastRecentlyHeard) {
+  LiveTrackOptions options;
+  options.max_aircraft = 100;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  for (int step = 0; step < 10; ++step) {
+    std::string text;
+    for (int a = 0; a < 300; ++a) text += SbsAircraftSecond(a, step);
+    Feed(&tracker, text);
+  }
+  tracker.Finish();
+  const LiveCounts c = tracker.counts();
+  EXPECT_EQ(tracker.aircraft_in_view(), 100u);
+  EXPECT_LE(tracker.merge_entries(), 100u);
+  EXPECT_EQ(c.aircraft_started, 3000);  // each aircraft comes back after its eviction
+  EXPECT_EQ(c.aircraft_evicted, 2900);
+  EXPECT_EQ(c.estimates_out, 3000);
+  EXPECT_TRUE(c.Balanced()) << c.Summary();
+  options.max_aircraft = 0;
+  EXPECT_THROW(ValidateLiveTrackOptions(options), UsageError);
+}
+
 }  // namespace
 }  // namespace adsbtrack
