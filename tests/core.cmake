@@ -36,6 +36,9 @@ adsbtrack_add_test(core_io_test
     core/io/estimate_csv_test.cc
     core/io/utc_time_test.cc
     core/io/feed_format_test.cc
+    core/io/aircraft_clock_guard_test.cc
+    core/io/bounded_line_test.cc
+    core/io/feed_clock_test.cc
     core/io/feed_segmenter_test.cc
     core/io/file_names_test.cc
     core/io/flight_csv_test.cc

@@ -1,5 +1,7 @@
 #include "core/io/csv_table.h"
 
+#include "core/io/bounded_line.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -63,6 +65,9 @@ CsvTable::CsvTable(std::istream& in, std::string name) : in_(in), name_(std::mov
   while (ReadLine()) {
     const std::string_view trimmed = TrimSpaces(line_);
     if (trimmed.empty() || trimmed.front() == '#') continue;
+    if (line_.size() > kMaxInputLineBytes) {
+      throw InputError(name_, line_number_, "", "header: " + LineTooLongReason());
+    }
     SplitLine(line_, &fields_, &unquoted_);
     header_line_ = line_number_;
     for (std::string_view field : fields_) header_.emplace_back(TrimSpaces(field));
@@ -87,7 +92,7 @@ int CsvTable::Column(std::string_view column) const {
 }
 
 bool CsvTable::ReadLine() {
-  if (!std::getline(in_, line_)) return false;
+  if (ReadBoundedLine(in_, &line_) == LineRead::kEnd) return false;
   ++line_number_;
   if (!line_.empty() && line_.back() == '\r') line_.pop_back();
   // A UTF-8 byte-order mark on the first line is not part of the header.
@@ -140,6 +145,11 @@ void CsvTable::SplitLine(std::string_view line, std::vector<std::string_view>* f
 void CsvLines::Record(size_t i, CsvRecord* record, std::string* scratch) const {
   const Line& line = lines_[i];
   record->line = line.number;
+  record->too_long = line.size > kMaxInputLineBytes;
+  if (record->too_long) {
+    record->fields.clear();
+    return;
+  }
   CsvTable::SplitLine(std::string_view(text_.data() + line.begin, line.size), &record->fields,
                       scratch);
 }
@@ -212,11 +222,17 @@ bool CsvTable::ReadLines(size_t max_bytes, CsvLines* lines) {
       cut = text.size();
       break;
     }
-    const auto last_newline = std::find(text.rbegin(), text.rend(), '\n');
-    if (last_newline != text.rend()) {  // a line longer than max_bytes reads on
+    // Only the bytes just read can hold the first line end: linear in a long line.
+    const auto fresh = text.rbegin() + static_cast<std::ptrdiff_t>(text.size() - used);
+    const auto last_newline = std::find(text.rbegin(), fresh, '\n');
+    if (last_newline != fresh) {
       cut = static_cast<size_t>(text.rend() - last_newline);
       break;
     }
+    // No line end yet: text is one line longer than max_bytes, which reads on; past
+    // kMaxInputLineBytes its bytes are dropped but kMaxInputLineBytes + 1 (its size says
+    // it is too long).
+    if (text.size() > kMaxInputLineBytes + 1) text.resize(kMaxInputLineBytes + 1);
   }
   if (at_end) in_.setstate(std::ios::eofbit);
   carry_.assign(text.data() + cut, text.size() - cut);
@@ -229,8 +245,13 @@ bool CsvTable::Next(CsvRecord* record) {
   while (ReadLine()) {
     const std::string_view trimmed = TrimSpaces(line_);
     if (trimmed.empty() || trimmed.front() == '#') continue;
-    SplitLine(line_, &fields_, &unquoted_);
     record->line = line_number_;
+    record->too_long = line_.size() > kMaxInputLineBytes;
+    if (record->too_long) {
+      record->fields.clear();
+      return true;
+    }
+    SplitLine(line_, &fields_, &unquoted_);
     record->fields = fields_;
     return true;
   }

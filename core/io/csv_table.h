@@ -21,6 +21,9 @@ namespace adsbtrack {
 struct CsvRecord {
   int line = 0;                         // 1-based line number in the file
   std::vector<std::string_view> fields;
+  // Longer than kMaxInputLineBytes (core/io/bounded_line.h): fields empty, not parsed; the
+  // reader skips it as SkipReason::kLineTooLong.
+  bool too_long = false;
 };
 
 // The data lines of a file after its header, read in one go so that they can be parsed
@@ -67,7 +70,9 @@ class CsvTable {
   // The next data lines, read as a stream: about `max_bytes` of input (at least one whole
   // line), cut after the last complete line; the cut line's start is kept for the next
   // call. Line numbers continue across calls. Returns false, with `*lines` empty, once
-  // the input is exhausted. Holds at most max_bytes plus one line of the input.
+  // the input is exhausted. Holds at most max_bytes plus one line of the input, and of a
+  // line longer than kMaxInputLineBytes (core/io/bounded_line.h) its first
+  // kMaxInputLineBytes + 1 bytes: its record is too_long. Time linear in the bytes read.
   bool ReadLines(size_t max_bytes, CsvLines* lines);
 
   // Splits one line into fields (the rules above); quoted fields are unquoted into

@@ -19,6 +19,7 @@ const char* SkipReasonName(SkipReason reason) {
     case SkipReason::kNotANumber: return "not a number";
     case SkipReason::kNotFinite: return "not finite";
     case SkipReason::kOutOfRange: return "out of range";
+    case SkipReason::kLineTooLong: return "line too long";
   }
   return "unknown";
 }

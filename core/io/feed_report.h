@@ -25,10 +25,12 @@ enum class SkipReason {
   kNotANumber,    // text where a number, flag, hex address, date, time or callsign belongs
   kNotFinite,     // NaN, Inf, or a number that overflows a double
   kOutOfRange,    // a finite value that cannot be real (limits in feed_report.h below)
+  kLineTooLong,   // longer than kMaxInputLineBytes (core/io/bounded_line.h): not parsed
 };
-inline constexpr std::size_t kSkipReasonCount = 5;
+inline constexpr std::size_t kSkipReasonCount = 6;
 
-// "too few fields", "missing value", "not a number", "not finite", "out of range".
+// "too few fields", "missing value", "not a number", "not finite", "out of range",
+// "line too long".
 const char* SkipReasonName(SkipReason reason);
 
 // Physical limits beyond which a decoded value is a decoding or transmission error.

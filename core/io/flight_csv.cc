@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 #include "core/io/input_file.h"
 #include "core/util/two_halves.h"
@@ -91,6 +92,7 @@ void RejectRow(const CsvTable& table, const RowError& error, const CsvReadOption
 }
 
 std::optional<RowError> FieldCountError(const CsvTable& table, const CsvRecord& record) {
+  if (record.too_long) return RowError{record.line, "", LineTooLongReason()};
   const size_t expected = table.header().size();
   if (record.fields.size() == expected) return std::nullopt;
   return RowError{record.line, "",

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <variant>
 
+#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 #include "core/io/modes/feed_decoder.h"
 #include "core/io/modes/frame.h"
@@ -60,8 +61,16 @@ void ReadModesCsv(std::istream& in, const std::string& name, const FeedReadOptio
   SkipRecorder skips(feed_options, r);
   std::vector<std::string_view> fields;
   std::string unquoted;
-  while (std::getline(in, line)) {
+  while (true) {
+    const LineRead read = ReadBoundedLine(in, &line);
+    if (read == LineRead::kEnd) break;
     ++line_number;
+    if (read == LineRead::kTooLong) {
+      if (t_column < 0) throw InputError(name, line_number, "", "header: " + LineTooLongReason());
+      ++r->rows_read;
+      skips.Skip(line_number, SkipReason::kLineTooLong, "", LineTooLongReason());
+      continue;
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string_view trimmed = TrimSpaces(line);
     if (trimmed.empty() || trimmed.front() == '#') continue;

@@ -8,6 +8,7 @@
 
 #include "core/util/errors.h"
 #include "core/io/input_file.h"
+#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 #include "core/io/feed_segmenter.h"
 
@@ -93,6 +94,10 @@ void ReadRows(std::istream& in, const std::string& name, const OpenSkyReadOption
     ++r.rows_read;
     const int line = record.line;
     const std::vector<std::string_view>& f = record.fields;
+    if (record.too_long) {
+      skips.Skip(line, SkipReason::kLineTooLong, "", LineTooLongReason());
+      continue;
+    }
     if (f.size() < fields_needed) {
       skips.Skip(line, SkipReason::kTooFewFields, "",
                  std::to_string(f.size()) + " fields, need " + std::to_string(fields_needed));

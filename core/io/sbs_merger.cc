@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/util/errors.h"
+#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 
 namespace adsbtrack {
@@ -151,6 +152,11 @@ void SbsLineMerger::Line(int line, std::string_view text) {
   } else {
     ++report_->ignored_records;
   }
+}
+
+void SbsLineMerger::LineTooLong(int line) {
+  ++report_->rows_read;
+  skips_.Skip(line, SkipReason::kLineTooLong, "", LineTooLongReason());
 }
 
 bool SbsLineMerger::Time(int line, double* t_s) {

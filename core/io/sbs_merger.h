@@ -81,6 +81,8 @@ class SbsLineMerger {
   // One record: not blank, not a comment, trimmed, without its line end. `line` is the
   // 1-based line number used in warnings.
   void Line(int line, std::string_view text);
+  // A line longer than kMaxInputLineBytes (core/io/bounded_line.h): counted and skipped.
+  void LineTooLong(int line);
 
   // Drops the merge state of every aircraft whose latest MSG,3 / MSG,4 time is before
   // `before_t_s`; a position still waiting is counted in positions_without_velocity.

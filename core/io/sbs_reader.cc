@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/util/errors.h"
+#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 #include "core/io/feed_segmenter.h"
 #include "core/io/input_file.h"
@@ -19,8 +20,14 @@ void ReadLines(std::istream& in, const SbsReadOptions& options, FeedReport& r,
   SbsLineMerger merger(options, &r, &sink);
   std::string line;
   int line_number = 0;
-  while (std::getline(in, line)) {
+  while (true) {
+    const LineRead read = ReadBoundedLine(in, &line);
+    if (read == LineRead::kEnd) break;
     ++line_number;
+    if (read == LineRead::kTooLong) {
+      merger.LineTooLong(line_number);
+      continue;
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line_number == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
     const std::string_view trimmed = TrimSpaces(line);
