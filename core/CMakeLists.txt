@@ -11,6 +11,7 @@ add_library(adsbtrack_core STATIC
   io/utc_time.cc
   io/feed_format.cc
   io/feed_report.cc
+  io/address_twins.cc
   io/bounded_line.cc
   io/feed_clock.cc
   io/feed_segmenter.cc

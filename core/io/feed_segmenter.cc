@@ -19,14 +19,26 @@ FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
     : options_(options), report_(report), spill_(spill), arrival_order_(arrival_order),
       feed_clock_(options.max_gap_s) {}
 
-void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
-  if (last_ == nullptr || last_->icao24 != icao24) {
-    key_.assign(icao24.data(), icao24.size());
+FeedSegmenter::Aircraft& FeedSegmenter::Find(std::string_view key) {
+  if (last_ == nullptr || last_->icao24 != key) {
+    key_.assign(key.data(), key.size());
     auto [it, inserted] = aircraft_.try_emplace(key_);
     if (inserted) it->second.icao24 = key_;
     last_ = &it->second;  // node-based map: the address survives rehashing
   }
-  Aircraft& aircraft = *last_;
+  return *last_;
+}
+
+void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
+  Aircraft* found = &Find(icao24);
+  const AddressTwins::Route route = found->twins.Next(offered, GapS(*found));
+  if (route.twin) {
+    report_->address_twins += route.confirmed;
+    twin_key_.assign(icao24.data(), icao24.size());
+    twin_key_ += kTwinSuffix;
+    found = &Find(twin_key_);
+  }
+  Aircraft& aircraft = *found;
   if (arrival_order_) {
     feed_clock_.Offer(offered.t_s);
     report_->clock_steps = static_cast<int>(feed_clock_.steps_back());

@@ -1,7 +1,10 @@
 // Splits a multi-aircraft stream of decoded messages into segments: one per aircraft
 // (icao24) and per continuous segment.
 //
-// Rules, applied per aircraft in the order messages are added (file order):
+// Rules, applied per aircraft in the order messages are added (file order), after the
+// address's positions are split between it and a twin (core/io/address_twins.h: a position
+// no aircraft could reach from the address's track, twice, starts a second aircraft
+// ICAO24#2 with its own segments; counted in address_twins):
 //   0. a message without a callsign takes the aircraft's latest one; a message with one
 //      makes it the aircraft's latest (AdsbMessage::callsign: the latest known at t_s);
 //   1. the aircraft's clock (core/io/aircraft_clock_guard.h, with the gap of rule 2): t_s
@@ -45,6 +48,7 @@
 #include <vector>
 
 #include "core/track/flight.h"
+#include "core/io/address_twins.h"
 #include "core/io/aircraft_clock_guard.h"
 #include "core/io/feed_clock.h"
 #include "core/io/feed_report.h"
@@ -109,6 +113,7 @@ class FeedSegmenter {
     FeedMessages open;         // the open segment's messages not yet spilled
     IntervalMedian intervals;  // of its last intervals within segments
     AircraftClockGuard clock;  // rule 1
+    AddressTwins twins;        // of the address (unused in a twin's own entry)
   };
   // The gap that closes `aircraft`'s segment (rule 2).
   double GapS(const Aircraft& aircraft) const {
@@ -121,6 +126,7 @@ class FeedSegmenter {
     bool kept = false;           // closed with at least min_segment_messages
     FeedMessages held;           // without a spill: every message
   };
+  Aircraft& Find(std::string_view key);
   void Take(Aircraft* aircraft, const AdsbMessage& message, ClockVerdict verdict);
   void Close(Aircraft* aircraft);
   void Flush(Aircraft* aircraft);
@@ -132,6 +138,7 @@ class FeedSegmenter {
   std::unordered_map<std::string, Aircraft> aircraft_;
   Aircraft* last_ = nullptr;  // consecutive rows usually share the aircraft
   std::string key_;           // reused lookup key
+  std::string twin_key_;      // reused: ICAO24 + kTwinSuffix
   std::vector<Segment> segments_;
   std::vector<Aircraft*> in_view_;  // with a spill: aircraft whose buffer is in use
   double clock_t_s_ = kNaN;         // the latest kept t_s

@@ -22,6 +22,7 @@ struct ReadReport {
   int clock_outliers = 0;
   int clock_restarts = 0;
   int clock_steps = 0;
+  int address_twins = 0;  // feeds: addresses split into two aircraft (address_twins.h)
   std::vector<int> skipped_lines;  // the first kMaxListedLines bad rows' line numbers
   std::map<std::string, int> skipped_by_reason;
   // Feeds only (core/io/altitude_source.h): the altitude asked for, the positions given the

@@ -323,6 +323,7 @@ class Loop {
     if (c.merge_entries_evicted > 0) s << "; merge entries evicted " << c.merge_entries_evicted;
     if (c.clock_steps > 0) s << "; feed clock steps back " << c.clock_steps;
     if (c.clock_restarts > 0) s << "; clock restarts " << c.clock_restarts;
+    if (c.address_twins > 0) s << "; addresses with two aircraft " << c.address_twins;
     if (c.garbage_bytes > 0) s << "; garbage " << c.garbage_bytes << " bytes";
     if (c.broadcast_position_sigmas + c.broadcast_velocity_sigmas > 0) {
       s << "; broadcast sigmas: position " << c.broadcast_position_sigmas << ", velocity "

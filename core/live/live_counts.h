@@ -61,6 +61,7 @@ struct LiveCounts {
   int64_t merge_entries_evicted = 0;  // likewise, of the position/velocity merge
   int64_t clock_restarts = 0;    // aircraft restarted on a clock that stepped back
   int64_t clock_steps = 0;       // steps back of the feed clock (core/io/feed_clock.h)
+  int64_t address_twins = 0;     // second aircraft found on an address (address_twins.h)
   int64_t reinitialisations = 0, divergence_resets = 0, non_finite_resets = 0;
   int64_t gated_messages = 0;
   int64_t garbage_bytes = 0;       // Beast: bytes outside any frame (core/io/modes/beast.h)

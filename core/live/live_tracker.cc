@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "core/io/address_twins.h"
 #include "core/io/aircraft_clock_guard.h"
 #include "core/io/modes/accuracy.h"
 #include "core/noise/adaptive_noise.h"
@@ -69,21 +70,12 @@ class AircraftTableOf : public AircraftTable {
              const BroadcastSigmas& broadcast, double heard_s, LiveCounts* counts,
              std::string* out) override {
     key_.assign(icao24.data(), icao24.size());
-    auto it = aircraft_.find(key_);
-    if (it == aircraft_.end()) {
-      if (max_aircraft_ > 0 && aircraft_.size() >= max_aircraft_) {
-        const auto oldest = aircraft_.find(*recency_.front());
-        if (oldest != aircraft_.end()) {
-          ++counts->aircraft_evicted;
-          Forget(oldest, counts);
-        }
-      }
-      const GaussKrugerGrid grid(message.lon_deg, {message.lat_deg, message.lon_deg, 0.0});
-      it = aircraft_.try_emplace(key_, grid, make_provider_(), settings_, run_).first;
-      it->second.recency = recency_.insert(recency_.end(), &it->first);
-      ++counts->aircraft_started;
-    } else {
-      recency_.splice(recency_.end(), recency_, it->second.recency);
+    auto it = FindOrAdd(message, counts);
+    const AddressTwins::Route route = it->second.twins.Next(message, run_.gap_s);
+    if (route.twin) {
+      counts->address_twins += route.confirmed;
+      key_ += kTwinSuffix;
+      it = FindOrAdd(message, counts);
     }
     Aircraft& aircraft = it->second;
     aircraft.heard_s = heard_s;
@@ -151,12 +143,36 @@ class AircraftTableOf : public AircraftTable {
     std::optional<Provider> provider;  // optional: emplaced afresh at a clock restart
     std::optional<Stepper> stepper;
     AircraftClockGuard clock;
+    AddressTwins twins;      // of the address (unused in a twin's own entry)
     double last_t_s = kNaN;  // the last estimate's time
     double heard_s = kNaN;   // the feed clock's elapsed time when last heard
     int segment = -1;        // the estimate CSV's segment: restarts since first seen
     std::list<const std::string*>::iterator recency;  // its place in recency_
   };
   using Map = std::unordered_map<std::string, Aircraft>;
+
+  // The entry of key_, made when new (evicting the least recently heard beyond the cap,
+  // its grid at `message`); it becomes the most recently heard.
+  typename std::unordered_map<std::string, Aircraft>::iterator FindOrAdd(
+      const AdsbMessage& message, LiveCounts* counts) {
+    auto it = aircraft_.find(key_);
+    if (it == aircraft_.end()) {
+      if (max_aircraft_ > 0 && aircraft_.size() >= max_aircraft_) {
+        const auto oldest = aircraft_.find(*recency_.front());
+        if (oldest != aircraft_.end()) {
+          ++counts->aircraft_evicted;
+          Forget(oldest, counts);
+        }
+      }
+      const GaussKrugerGrid grid(message.lon_deg, {message.lat_deg, message.lon_deg, 0.0});
+      it = aircraft_.try_emplace(key_, grid, make_provider_(), settings_, run_).first;
+      it->second.recency = recency_.insert(recency_.end(), &it->first);
+      ++counts->aircraft_started;
+    } else {
+      recency_.splice(recency_.end(), recency_, it->second.recency);
+    }
+    return it;
+  }
 
   void Forget(typename Map::iterator it, LiveCounts* counts) {
     if (it->second.clock.held()) {

@@ -314,6 +314,7 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
     json.Set("clock_outliers_dropped", Json(summary.report.clock_outliers));
     json.Set("clock_restarts", Json(summary.report.clock_restarts));
     json.Set("clock_steps", Json(summary.report.clock_steps));
+    json.Set("address_twins", Json(summary.report.address_twins));
   }
   json.Set("gap_reinitialisations", Json(events.reinitialisations));
   json.Set("divergence_resets", Json(events.divergence_resets));

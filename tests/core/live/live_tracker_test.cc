@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -178,10 +179,11 @@ TEST(LiveTracker, CountsEveryRejectedLineByReason) {
   text += "MSG,4,1,1,400002\n";                                      // too few fields
   text += "MSG,8,1,1,400002,1,2023/11/14,22:13:21.000,,,,,,,,,,,,,,0\n";  // ignored
   text += "\n# a comment\n";                                         // not data
-  text += SbsPosition(testing::SbsHex(1), t, 47.0, 8.0, 30000.0);    // duplicate time
+  // Where aircraft 1 is (a position 2 km off, twice, would be a second aircraft).
+  text += SbsPosition(testing::SbsHex(1), t, 47.02, 8.0, 30000.0);   // duplicate time
   text += SbsAircraftSecond(1, 2);                                   // 1 estimate
   text += SbsVelocity(testing::SbsHex(1), t + 1.5, 194, 90, 0) +
-          SbsPosition(testing::SbsHex(1), t + 1.5, 47.0, 8.0, 30000.0);  // out of order
+          SbsPosition(testing::SbsHex(1), t + 1.5, 47.02, 8.002, 30000.0);  // out of order
   text += SbsPosition("400009", t + 3, 47.0, 8.0, 30000.0);          // waits for a velocity
   Feed(&tracker, text);
   tracker.RejectPartialLine();
@@ -313,6 +315,73 @@ TEST(RobustnessClock, AnHourStepBackKeepsEveryPositionInFilter) {
   EXPECT_EQ(loaded.report.out_of_order, 0);
   EXPECT_EQ(loaded.report.clock_restarts, 20);
   EXPECT_EQ(loaded.report.clock_steps, 1);
+}
+
+// Two aircraft 22 km apart on one address, heard alternately: two tracks, no estimate
+// between them but the first position of the second (which the first track takes before
+// the second is confirmed).
+std::string TwinFeed() {
+  std::string text;
+  const std::string hex = testing::SbsHex(7);
+  for (int step = 0; step < 200; ++step) {
+    const double t_s = kFeedStartS + step;
+    const double lon_deg = 8.0 + step * 100.0 / 75800.0;
+    text += testing::SbsVelocity(hex, t_s, 194.0, 90.0, 0.0);
+    text += testing::SbsPosition(hex, t_s, 47.0, lon_deg, 30000.0);
+    text += testing::SbsVelocity(hex, t_s + 0.5, 194.0, 90.0, 0.0);
+    text += testing::SbsPosition(hex, t_s + 0.5, 47.2, lon_deg + 0.0007, 31000.0);
+  }
+  return text;
+}
+
+// Latitudes of the rows of `csv` (icao24 in column 0) by aircraft.
+std::map<std::string, std::vector<double>> LatitudesByAircraft(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) header.push_back(field);
+  }
+  const size_t lat = static_cast<size_t>(
+      std::find(header.begin(), header.end(), "lat_deg") - header.begin());
+  std::map<std::string, std::vector<double>> by_aircraft;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) f.push_back(field);
+    by_aircraft[f[0]].push_back(std::stod(f[lat]));
+  }
+  return by_aircraft;
+}
+
+void ExpectTwoTracksWithoutAPhantom(const std::string& csv) {
+  const auto by_aircraft = LatitudesByAircraft(csv);
+  ASSERT_EQ(by_aircraft.size(), 2u);
+  const std::string hex = testing::SbsHex(7);
+  ASSERT_EQ(by_aircraft.count(hex), 1u);
+  ASSERT_EQ(by_aircraft.count(hex + "#2"), 1u);
+  int between = 0;
+  for (const auto& [name, latitudes] : by_aircraft) {
+    for (const double lat_deg : latitudes) between += lat_deg > 47.02 && lat_deg < 47.18;
+  }
+  EXPECT_LE(between, 1);
+  for (const double lat_deg : by_aircraft.at(hex + "#2")) EXPECT_NEAR(lat_deg, 47.2, 0.02);
+  EXPECT_EQ(by_aircraft.at(hex).size() + by_aircraft.at(hex + "#2").size(), 400u);
+}
+
+TEST(RobustnessClock, TwoAircraftOnOneAddressAreSplitInTrack) {
+  const std::string live = LiveCsv(TwinFeed(), "imm");
+  ExpectTwoTracksWithoutAPhantom(live);
+}
+
+TEST(RobustnessClock, TwoAircraftOnOneAddressAreSplitInFilter) {
+  ExpectTwoTracksWithoutAPhantom(BatchCsv(TwinFeed(), "imm"));
+  const LoadedTracks loaded = LoadTracksFromText(TwinFeed(), "feed.sbs", "sbs", LoadOptions());
+  EXPECT_EQ(loaded.report.address_twins, 1);
 }
 
 // Issue 34, class 7: track's memory.
