@@ -14,7 +14,8 @@
 // with good ones in any window of kWindow, never move now; the cost is a lag of about half
 // the window's records behind the newest time (a few ms in a busy feed, 32 records in a
 // feed of one aircraft).
-// Cost: O(kWindow) per record (a selection over the window).
+// Cost: O(log kWindow) comparisons and at most kWindow moves of a double per record (the
+// window is kept sorted).
 //
 // WARNING 1: the clock is the messages' time, not the wall clock: a stalled feed stops it.
 // WARNING 2: a step back is seen once half the window is on the new clock; per aircraft the
@@ -45,7 +46,7 @@ class FeedClock {
  private:
   double step_s_;
   std::array<double, kWindow> recent_{};
-  std::array<double, kWindow> scratch_{};
+  std::array<double, kWindow> sorted_{};  // recent_'s times, ascending
   std::size_t count_ = 0;  // records in recent_, at most kWindow
   std::size_t next_ = 0;   // where the next record goes
   double now_s_ = kNaN;
