@@ -76,7 +76,6 @@ struct FeedReport {
   // aircraft started afresh on a clock that stepped back (each a new segment).
   int clock_outliers = 0;
   int clock_restarts = 0;
-  int clock_steps = 0;         // steps back of the feed clock in arrival order (feed_clock.h)
   int address_twins = 0;       // second aircraft found on an address (address_twins.h)
   int aircraft = 0;            // distinct icao24 among the returned flights
   int segments = 0;            // flights returned

@@ -15,9 +15,8 @@ constexpr size_t kScanEvery = 512;
 }  // namespace
 
 FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                             SegmentSpill* spill, bool arrival_order)
-    : options_(options), report_(report), spill_(spill), arrival_order_(arrival_order),
-      feed_clock_(options.max_gap_s) {}
+                             SegmentSpill* spill)
+    : options_(options), report_(report), spill_(spill) {}
 
 FeedSegmenter::Aircraft& FeedSegmenter::Find(std::string_view key) {
   if (last_ == nullptr || last_->icao24 != key) {
@@ -39,10 +38,6 @@ void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
     found = &Find(twin_key_);
   }
   Aircraft& aircraft = *found;
-  if (arrival_order_) {
-    feed_clock_.Offer(offered.t_s);
-    report_->clock_steps = static_cast<int>(feed_clock_.steps_back());
-  }
   AdsbMessage message = offered;
   if (message.callsign.empty()) {
     message.callsign = aircraft.callsign;

@@ -18,9 +18,6 @@
 //      begins. The gap is max(max_gap_s, kGapIntervals x the median of the aircraft's last
 //      kIntervalWindow intervals within segments; core/track/track_gap.h), so an aircraft
 //      heard every 29 s is not cut at every message.
-// With arrival_order, every offered time also goes to a feed clock (core/io/feed_clock.h)
-// whose steps back are counted in clock_steps (a table sorted per aircraft is not in
-// arrival order: there nothing is counted).
 //   3. A closed segment with fewer than min_segment_messages messages is dropped and
 //      counted (short_segments, messages_in_short_segments).
 // Segments come out sorted by icao24, then by start time. Every Flight has
@@ -50,7 +47,6 @@
 #include "core/track/flight.h"
 #include "core/io/address_twins.h"
 #include "core/io/aircraft_clock_guard.h"
-#include "core/io/feed_clock.h"
 #include "core/io/feed_report.h"
 #include "core/io/position_velocity_merger.h"
 #include "core/track/track_gap.h"
@@ -88,7 +84,7 @@ class FeedSegmenter {
   // `report` must outlive the segmenter; its source names the flights. `spill` (may be
   // null: everything in memory) must outlive it too.
   FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                SegmentSpill* spill = nullptr, bool arrival_order = true);
+                SegmentSpill* spill = nullptr);
 
   // Offers one message of aircraft `icao24` (t_s finite).
   void Add(std::string_view icao24, const AdsbMessage& message);
@@ -145,8 +141,6 @@ class FeedSegmenter {
   size_t adds_since_scan_ = 0;
   size_t buffered_ = 0;             // messages in open buffers
   SegmenterStats stats_;
-  bool arrival_order_;
-  FeedClock feed_clock_;
 };
 
 // Every merged message (core/io/position_velocity_merger.h) to the segmenter, which cuts the

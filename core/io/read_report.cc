@@ -21,15 +21,14 @@ void ReadReport::Skip(const std::string& file, int line, const std::string& fiel
 
 void ReadReport::LogSummary(const std::string& file) const {
   if (rows_skipped == 0 && duplicates == 0 && out_of_order == 0 && clock_outliers == 0 &&
-      clock_restarts == 0 && clock_steps == 0) {
+      clock_restarts == 0) {
     return;
   }
   LOG(WARNING) << file << ": " << rows_read << " rows, " << rows_used << " used, "
                << rows_skipped << " skipped, " << duplicates << " duplicate, "
                << out_of_order << " out-of-order and " << clock_outliers
                << " off-clock messages dropped; " << clock_restarts
-               << " restarts on a clock stepped back, " << clock_steps
-               << " feed clock steps back";
+               << " restarts on a clock stepped back";
 }
 
 }  // namespace adsbtrack

@@ -16,12 +16,10 @@ struct ReadReport {
   int rows_skipped = 0;     // bad rows: unparsable, non-finite or impossible values
   int duplicates = 0;       // same time as the previous message: dropped
   int out_of_order = 0;     // earlier than the previous message: dropped
-  // Feeds (core/io/aircraft_clock_guard.h, core/io/feed_clock.h): messages off their
-  // aircraft's clock (dropped), aircraft restarted on a clock stepped back, steps back of
-  // the feed clock.
+  // Feeds (core/io/aircraft_clock_guard.h): messages off their aircraft's clock (dropped),
+  // aircraft restarted on a clock stepped back.
   int clock_outliers = 0;
   int clock_restarts = 0;
-  int clock_steps = 0;
   int address_twins = 0;  // feeds: addresses split into two aircraft (address_twins.h)
   std::vector<int> skipped_lines;  // the first kMaxListedLines bad rows' line numbers
   std::map<std::string, int> skipped_by_reason;

@@ -314,7 +314,6 @@ TEST(RobustnessClock, AnHourStepBackKeepsEveryPositionInFilter) {
   EXPECT_EQ(loaded.tracks.size(), 40u);  // each aircraft: one track per clock
   EXPECT_EQ(loaded.report.out_of_order, 0);
   EXPECT_EQ(loaded.report.clock_restarts, 20);
-  EXPECT_EQ(loaded.report.clock_steps, 1);
 }
 
 // Two aircraft 22 km apart on one address, heard alternately: two tracks, no estimate
