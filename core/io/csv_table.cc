@@ -1,7 +1,5 @@
 #include "core/io/csv_table.h"
 
-#include "core/io/bounded_line.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <string>
 #include <fstream>
 
+#include "core/io/bounded_line.h"
 #include "core/util/errors.h"
 #include "core/io/input_file.h"
 

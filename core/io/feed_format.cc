@@ -4,6 +4,7 @@
 #include <fstream>
 #include <vector>
 
+#include "core/io/bounded_line.h"
 #include "core/util/errors.h"
 #include "core/io/csv_table.h"
 #include "core/io/input_file.h"
@@ -80,7 +81,12 @@ FeedFormat DetectFeedFormat(const std::string& path) {
 FeedFormat DetectFeedFormat(std::istream& in, const std::string& path, std::string* peeked) {
   std::string line;
   int line_number = 0;
-  while (std::getline(in, line)) {
+  // Text is peeked a bounded line at a time (core/io/bounded_line.h: a longer line is kept
+  // cut, which its reader then skips as too long); a Beast stream (first byte 0x1a) is
+  // binary and judged by its first bytes, whole.
+  const bool binary = in.peek() == 0x1a;
+  while (binary ? static_cast<bool>(std::getline(in, line))
+                : ReadBoundedLine(in, &line) != LineRead::kEnd) {
     ++line_number;
     peeked->append(line);
     if (!in.eof()) peeked->push_back('\n');

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/io/csv_table.h"
+#include "core/io/feed_format.h"
 #include "core/io/feed_report.h"
 #include "core/io/sbs_reader.h"
 #include "core/util/errors.h"
@@ -94,6 +95,13 @@ TEST(RobustnessMemory, TheSbsReaderCountsALongLineAndReadsOn) {
   strict.feed.strict = true;
   std::istringstream again(text);
   EXPECT_THROW(ReadSbs(again, "f.sbs", strict, &report), InputError);
+}
+
+TEST(RobustnessMemory, FormatDetectionPeeksALongLineCut) {
+  std::istringstream in("MSG,3," + LongLine() + "\n" + testing::SbsAircraftSecond(1, 0));
+  std::string peeked;
+  EXPECT_EQ(DetectFeedFormat(in, "f.sbs", &peeked), FeedFormat::kSbs);
+  EXPECT_EQ(peeked.size(), kMaxInputLineBytes + 2);  // the cut line and its line end
 }
 
 }  // namespace
