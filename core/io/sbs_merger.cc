@@ -301,7 +301,7 @@ bool SbsLineMerger::HexIdent(int line) {
   return true;
 }
 
-size_t SbsLineMerger::DropSilent(double before_t_s) { return merger_.DropSilent(before_t_s); }
+size_t SbsLineMerger::DropSilent(double before_s) { return merger_.DropSilent(before_s); }
 
 void SbsLineMerger::Finish() {
   merger_.Finish();

@@ -84,10 +84,11 @@ class SbsLineMerger {
   // A line longer than kMaxInputLineBytes (core/io/bounded_line.h): counted and skipped.
   void LineTooLong(int line);
 
-  // Drops the merge state of every aircraft whose latest MSG,3 / MSG,4 time is before
-  // `before_t_s`; a position still waiting is counted in positions_without_velocity.
-  // Returns the number of aircraft dropped.
-  size_t DropSilent(double before_t_s);
+  // Drops the merge state of every aircraft last heard before `before_s`
+  // (PositionVelocityMerger::DropSilent: the feed clock's elapsed time with a clock, else
+  // the latest record time); a position still waiting is counted in
+  // positions_without_velocity. Returns the number of aircraft dropped.
+  size_t DropSilent(double before_s);
 
   // Counts every waiting position in positions_without_velocity and forgets all aircraft;
   // logs the suppressed-warning summary.

@@ -10,9 +10,11 @@
 //   - a new aircraft gets a Gauss-Krueger grid with its central meridian and origin at its
 //     first fix (track_builder.h's MakeGrid without a dataset; the file reader instead
 //     shares one grid per file), a provider and an ImmTrackStepper (core/track/imm_track_stepper.h);
-//   - t_s equal to / earlier than the aircraft's previous estimate: rejected (duplicate /
-//     out of order), the segmenter's rule 1;
-//   - otherwise the stepper steps (gap, divergence and non-finite restarts as in RunImm;
+//   - positions no aircraft could reach from the address's track, twice, go to a second
+//     aircraft ICAO24#2 (core/io/address_twins.h), as in the segmenter;
+//   - the aircraft's clock rule (Clocks, below; the segmenter's rule 1) rejects, holds or
+//     passes each message;
+//   - a passed one steps the stepper (gap, divergence and non-finite restarts as in RunImm;
 //     a gap longer than gap_s re-initialises where `filter` would start a new segment) and
 //     the estimate is appended to the output buffer (estimate_line.h).
 // Methods: imm (constant parameters when given; without them the causal noise estimate of
