@@ -32,6 +32,9 @@ DEFINE_string(input_format, "auto",
               "port 30003) | avr (AVR text, port 30002) | beast (Beast binary, port 30005)");
 DEFINE_double(drop_after_s, 300.0,
               "track: an aircraft silent for longer than this (feed seconds) is dropped");
+DEFINE_int32(max_aircraft, 10000,
+             "track: most aircraft held at once (and merge entries); a new one beyond evicts "
+             "the least recently heard");
 
 namespace adsbtrack {
 namespace {
@@ -53,6 +56,7 @@ int RunTrackCommand() {
   ValidateGridAndGapFlags();
   RequireFlagInRange("status_every_s", FLAGS_status_every_s, 0.0, 86400.0);
   RequireFlagInRange("max_reconnects", static_cast<double>(FLAGS_max_reconnects), -1.0, 1e6);
+  RequireFlagInRange("max_aircraft", static_cast<double>(FLAGS_max_aircraft), 1.0, 1e7);
   if (!FLAGS_connect.empty()) {
     std::string host, port;
     SplitHostPort(FLAGS_connect, &host, &port);
@@ -68,6 +72,7 @@ int RunTrackCommand() {
   }
   options.run.gap_s = FLAGS_gap_s;
   options.drop_after_s = FLAGS_drop_after_s;
+  options.max_aircraft = static_cast<size_t>(FLAGS_max_aircraft);
   options.sbs.feed.max_gap_s = FLAGS_gap_s;
   options.sbs.altitude = ParseAltitudeSource(FLAGS_altitude);
   options.noise_source = ParseNoiseSource(FLAGS_noise);

@@ -19,6 +19,7 @@ const char* SkipReasonName(SkipReason reason) {
     case SkipReason::kNotANumber: return "not a number";
     case SkipReason::kNotFinite: return "not finite";
     case SkipReason::kOutOfRange: return "out of range";
+    case SkipReason::kLineTooLong: return "line too long";
   }
   return "unknown";
 }
@@ -44,6 +45,9 @@ std::string FeedReport::Counts() const {
   out << ", on ground " << on_ground << ", duplicates " << duplicates << ", out of order "
       << out_of_order << ", short segments " << short_segments << " ("
       << messages_in_short_segments << " messages)";
+  if (clock_outliers > 0) out << ", off their aircraft's clock " << clock_outliers;
+  if (clock_restarts > 0) out << ", restarts on a clock stepped back " << clock_restarts;
+  if (address_twins > 0) out << ", addresses with two aircraft " << address_twins;
   if (ignored_records > 0) out << ", ignored records " << ignored_records;
   if (undecoded_messages > 0) out << ", undecoded messages " << undecoded_messages;
   if (positions_without_velocity > 0) {

@@ -25,10 +25,12 @@ enum class SkipReason {
   kNotANumber,    // text where a number, flag, hex address, date, time or callsign belongs
   kNotFinite,     // NaN, Inf, or a number that overflows a double
   kOutOfRange,    // a finite value that cannot be real (limits in feed_report.h below)
+  kLineTooLong,   // longer than kMaxInputLineBytes (core/io/bounded_line.h): not parsed
 };
-inline constexpr std::size_t kSkipReasonCount = 5;
+inline constexpr std::size_t kSkipReasonCount = 6;
 
-// "too few fields", "missing value", "not a number", "not finite", "out of range".
+// "too few fields", "missing value", "not a number", "not finite", "out of range",
+// "line too long".
 const char* SkipReasonName(SkipReason reason);
 
 // Physical limits beyond which a decoded value is a decoding or transmission error.
@@ -70,6 +72,11 @@ struct FeedReport {
   int altitude_unavailable = 0;
   int duplicates = 0;          // same time as the aircraft's previous kept message
   int out_of_order = 0;        // earlier than the aircraft's previous kept message
+  // core/io/aircraft_clock_guard.h: messages off their aircraft's clock (dropped), and
+  // aircraft started afresh on a clock that stepped back (each a new segment).
+  int clock_outliers = 0;
+  int clock_restarts = 0;
+  int address_twins = 0;       // second aircraft found on an address (address_twins.h)
   int aircraft = 0;            // distinct icao24 among the returned flights
   int segments = 0;            // flights returned
   int short_segments = 0;      // segments dropped for having too few messages

@@ -1,12 +1,19 @@
 // Splits a multi-aircraft stream of decoded messages into segments: one per aircraft
 // (icao24) and per continuous segment.
 //
-// Rules, applied per aircraft in the order messages are added (file order):
+// Rules, applied per aircraft in the order messages are added (file order), after the
+// address's positions are split between it and a twin (core/io/address_twins.h: a position
+// no aircraft could reach from the address's track, twice, starts a second aircraft
+// ICAO24#2 with its own segments; counted in address_twins):
 //   0. a message without a callsign takes the aircraft's latest one; a message with one
 //      makes it the aircraft's latest (AdsbMessage::callsign: the latest known at t_s);
-//   1. t_s equal to the aircraft's previous kept message: dropped, counted in duplicates;
-//      t_s earlier: dropped, counted in out_of_order. Kept messages are therefore
-//      strictly increasing in time, across segments too.
+//   1. the aircraft's clock (core/io/aircraft_clock_guard.h, with the gap of rule 2): t_s
+//      equal to the aircraft's previous kept message: dropped, counted in duplicates; t_s
+//      earlier by at most the gap: dropped, counted in out_of_order; more than the gap
+//      ahead or behind: held until the aircraft's next message confirms it (kept; behind:
+//      a step back of the clock, the open segment is closed and a new one begins, counted
+//      in clock_restarts) or refutes it (dropped, counted in clock_outliers). Kept
+//      messages are therefore strictly increasing in time within a segment.
 //   2. t_s - t_prev > the aircraft's gap (strictly): the open segment is closed and a new one
 //      begins. The gap is max(max_gap_s, kGapIntervals x the median of the aircraft's last
 //      kIntervalWindow intervals within segments; core/track/track_gap.h), so an aircraft
@@ -38,6 +45,8 @@
 #include <vector>
 
 #include "core/track/flight.h"
+#include "core/io/address_twins.h"
+#include "core/io/aircraft_clock_guard.h"
 #include "core/io/feed_report.h"
 #include "core/io/position_velocity_merger.h"
 #include "core/track/track_gap.h"
@@ -99,6 +108,8 @@ class FeedSegmenter {
     bool in_view = false;      // listed in in_view_
     FeedMessages open;         // the open segment's messages not yet spilled
     IntervalMedian intervals;  // of its last intervals within segments
+    AircraftClockGuard clock;  // rule 1
+    AddressTwins twins;        // of the address (unused in a twin's own entry)
   };
   // The gap that closes `aircraft`'s segment (rule 2).
   double GapS(const Aircraft& aircraft) const {
@@ -111,6 +122,8 @@ class FeedSegmenter {
     bool kept = false;           // closed with at least min_segment_messages
     FeedMessages held;           // without a spill: every message
   };
+  Aircraft& Find(std::string_view key);
+  void Take(Aircraft* aircraft, const AdsbMessage& message, ClockVerdict verdict);
   void Close(Aircraft* aircraft);
   void Flush(Aircraft* aircraft);
   void LeaveView(double clock_t_s);
@@ -121,6 +134,7 @@ class FeedSegmenter {
   std::unordered_map<std::string, Aircraft> aircraft_;
   Aircraft* last_ = nullptr;  // consecutive rows usually share the aircraft
   std::string key_;           // reused lookup key
+  std::string twin_key_;      // reused: ICAO24 + kTwinSuffix
   std::vector<Segment> segments_;
   std::vector<Aircraft*> in_view_;  // with a spill: aircraft whose buffer is in use
   double clock_t_s_ = kNaN;         // the latest kept t_s

@@ -369,6 +369,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
   AddDropped(&counts, "position without velocity", feed.positions_without_velocity);
   AddDropped(&counts, "duplicate time", feed.duplicates);
   AddDropped(&counts, "out of order", feed.out_of_order);
+  AddDropped(&counts, "off its aircraft's clock", feed.clock_outliers);
   AddDropped(&counts, kShortSegment, feed.messages_in_short_segments);
   return out;
 }

@@ -22,11 +22,11 @@ ModesRecordRouter::ModesRecordRouter(double max_velocity_age_s, FeedReport* repo
     : report_(report), log_(log), altitude_(altitude), max_difference_age_s_(max_velocity_age_s),
       merger_(max_velocity_age_s, report, sink) {}
 
-size_t ModesRecordRouter::DropSilent(double before_t_s) {
+size_t ModesRecordRouter::DropSilent(double before_s, double before_t_s) {
   for (auto it = differences_.begin(); it != differences_.end();) {
     it = it->second.t_s < before_t_s ? differences_.erase(it) : std::next(it);
   }
-  return merger_.DropSilent(before_t_s);
+  return merger_.DropSilent(before_s);
 }
 
 void ModesRecordRouter::Route(const modes::Record& record, int line) {

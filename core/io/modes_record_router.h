@@ -53,9 +53,10 @@ class ModesRecordRouter {
   // `line`: the record's position in its input (AdsbMessage::source_line).
   void Route(const modes::Record& record, int line);
 
-  // The merger's DropSilent, and every GNSS-minus-barometric difference older than
-  // `before_t_s` forgotten; returns the merger's count.
-  size_t DropSilent(double before_t_s);
+  // The merger's DropSilent(before_s) (PositionVelocityMerger: the feed clock's elapsed time
+  // with a clock, else the record time), and every GNSS-minus-barometric difference heard
+  // before the message time `before_t_s` forgotten; returns the merger's count.
+  size_t DropSilent(double before_s, double before_t_s);
 
   PositionVelocityMerger& merger() { return merger_; }
   const PositionVelocityMerger& merger() const { return merger_; }

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/util/errors.h"
+#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 
 namespace adsbtrack {
@@ -153,6 +154,11 @@ void SbsLineMerger::Line(int line, std::string_view text) {
   }
 }
 
+void SbsLineMerger::LineTooLong(int line) {
+  ++report_->rows_read;
+  skips_.Skip(line, SkipReason::kLineTooLong, "", LineTooLongReason());
+}
+
 bool SbsLineMerger::Time(int line, double* t_s) {
   std::size_t date_index = kDateGenerated, time_index = kTimeGenerated;
   if (IsMissingField(f_[kDateGenerated]) || IsMissingField(f_[kTimeGenerated])) {
@@ -295,7 +301,7 @@ bool SbsLineMerger::HexIdent(int line) {
   return true;
 }
 
-size_t SbsLineMerger::DropSilent(double before_t_s) { return merger_.DropSilent(before_t_s); }
+size_t SbsLineMerger::DropSilent(double before_s) { return merger_.DropSilent(before_s); }
 
 void SbsLineMerger::Finish() {
   merger_.Finish();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -178,10 +179,11 @@ TEST(LiveTracker, CountsEveryRejectedLineByReason) {
   text += "MSG,4,1,1,400002\n";                                      // too few fields
   text += "MSG,8,1,1,400002,1,2023/11/14,22:13:21.000,,,,,,,,,,,,,,0\n";  // ignored
   text += "\n# a comment\n";                                         // not data
-  text += SbsPosition(testing::SbsHex(1), t, 47.0, 8.0, 30000.0);    // duplicate time
+  // Where aircraft 1 is (a position 2 km off, twice, would be a second aircraft).
+  text += SbsPosition(testing::SbsHex(1), t, 47.02, 8.0, 30000.0);   // duplicate time
   text += SbsAircraftSecond(1, 2);                                   // 1 estimate
   text += SbsVelocity(testing::SbsHex(1), t + 1.5, 194, 90, 0) +
-          SbsPosition(testing::SbsHex(1), t + 1.5, 47.0, 8.0, 30000.0);  // out of order
+          SbsPosition(testing::SbsHex(1), t + 1.5, 47.02, 8.002, 30000.0);  // out of order
   text += SbsPosition("400009", t + 3, 47.0, 8.0, 30000.0);          // waits for a velocity
   Feed(&tracker, text);
   tracker.RejectPartialLine();
@@ -243,6 +245,188 @@ TEST(LiveTracker, RefusesKf6dAndRnnWithoutAModel) {
   EXPECT_THROW(ValidateLiveTrackOptions(options), UsageError);
   options.method = "imm";
   options.drop_after_s = 0.0;
+  EXPECT_THROW(ValidateLiveTrackOptions(options), UsageError);
+}
+
+// Issue 34, class 6: the live clock.
+
+// 20 aircraft for 400 s; at second 200, 11 of them send a velocity and a position dated a
+// day ahead. The feed clock stays on the feed, nobody is dropped, and each bad pair costs
+// its own position only.
+TEST(RobustnessClock, FutureDatedLinesDropNoAircraftInView) {
+  LiveTrackOptions options;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  for (int step = 0; step < 400; ++step) {
+    std::string text;
+    for (int a = 0; a < 20; ++a) text += SbsAircraftSecond(a, step);
+    if (step == 200) {
+      for (int a = 0; a < 11; ++a) text += SbsAircraftSecond(a, step, kFeedStartS + 86400.0);
+    }
+    Feed(&tracker, text);
+    out.clear();
+  }
+  EXPECT_LT(tracker.feed_clock_s(), kFeedStartS + 400.0);
+  tracker.Finish();
+  const LiveCounts c = tracker.counts();
+  EXPECT_EQ(c.aircraft_dropped, 0);
+  EXPECT_EQ(c.aircraft_started, 20);
+  EXPECT_EQ(c.estimates_out, 20 * 400);
+  EXPECT_EQ(c.clock_outliers, 11);
+  EXPECT_EQ(c.out_of_order, 0);
+  EXPECT_TRUE(c.Balanced()) << c.Summary();
+}
+
+// The feed's clock steps back an hour after 600 s (a local clock at a DST change), the
+// aircraft flying on: every position is estimated, each aircraft restarts once on the new
+// clock, and the step is counted once.
+std::string HourStepBackFeed(int aircraft, int seconds) {
+  std::string text;
+  for (int step = 0; step < seconds; ++step) {
+    const double start_s = step < seconds / 2 ? kFeedStartS : kFeedStartS - 3600.0;
+    for (int a = 0; a < aircraft; ++a) text += SbsAircraftSecond(a, step, start_s);
+  }
+  return text;
+}
+
+TEST(RobustnessClock, AnHourStepBackKeepsEveryPositionInTrack) {
+  LiveTrackOptions options;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  Feed(&tracker, HourStepBackFeed(20, 1200));
+  tracker.Finish();
+  const LiveCounts c = tracker.counts();
+  EXPECT_EQ(c.estimates_out, 20 * 1200);
+  EXPECT_EQ(c.out_of_order, 0);
+  EXPECT_EQ(c.clock_restarts, 20);
+  EXPECT_EQ(c.clock_steps, 1);
+  EXPECT_EQ(c.aircraft_dropped, 0);
+  EXPECT_TRUE(c.Balanced()) << c.Summary();
+}
+
+TEST(RobustnessClock, AnHourStepBackKeepsEveryPositionInFilter) {
+  FeedReport report;
+  const LoadedTracks loaded =
+      LoadTracksFromText(HourStepBackFeed(20, 1200), "feed.sbs", "sbs", LoadOptions());
+  size_t messages = 0;
+  for (const auto& track : loaded.tracks) messages += track.samples.size();
+  EXPECT_EQ(messages, 20u * 1200u);
+  EXPECT_EQ(loaded.tracks.size(), 40u);  // each aircraft: one track per clock
+  EXPECT_EQ(loaded.report.out_of_order, 0);
+  EXPECT_EQ(loaded.report.clock_restarts, 20);
+}
+
+// Two aircraft 22 km apart on one address, heard alternately: two tracks, no estimate
+// between them but the first position of the second (which the first track takes before
+// the second is confirmed).
+std::string TwinFeed() {
+  std::string text;
+  const std::string hex = testing::SbsHex(7);
+  for (int step = 0; step < 200; ++step) {
+    const double t_s = kFeedStartS + step;
+    const double lon_deg = 8.0 + step * 100.0 / 75800.0;
+    text += testing::SbsVelocity(hex, t_s, 194.0, 90.0, 0.0);
+    text += testing::SbsPosition(hex, t_s, 47.0, lon_deg, 30000.0);
+    text += testing::SbsVelocity(hex, t_s + 0.5, 194.0, 90.0, 0.0);
+    text += testing::SbsPosition(hex, t_s + 0.5, 47.2, lon_deg + 0.0007, 31000.0);
+  }
+  return text;
+}
+
+// Latitudes of the rows of `csv` (icao24 in column 0) by aircraft.
+std::map<std::string, std::vector<double>> LatitudesByAircraft(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) header.push_back(field);
+  }
+  const size_t lat = static_cast<size_t>(
+      std::find(header.begin(), header.end(), "lat_deg") - header.begin());
+  std::map<std::string, std::vector<double>> by_aircraft;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) f.push_back(field);
+    by_aircraft[f[0]].push_back(std::stod(f[lat]));
+  }
+  return by_aircraft;
+}
+
+void ExpectTwoTracksWithoutAPhantom(const std::string& csv) {
+  const auto by_aircraft = LatitudesByAircraft(csv);
+  ASSERT_EQ(by_aircraft.size(), 2u);
+  const std::string hex = testing::SbsHex(7);
+  ASSERT_EQ(by_aircraft.count(hex), 1u);
+  ASSERT_EQ(by_aircraft.count(hex + "#2"), 1u);
+  int between = 0;
+  for (const auto& [name, latitudes] : by_aircraft) {
+    for (const double lat_deg : latitudes) between += lat_deg > 47.02 && lat_deg < 47.18;
+  }
+  EXPECT_LE(between, 1);
+  for (const double lat_deg : by_aircraft.at(hex + "#2")) EXPECT_NEAR(lat_deg, 47.2, 0.02);
+  EXPECT_EQ(by_aircraft.at(hex).size() + by_aircraft.at(hex + "#2").size(), 400u);
+}
+
+TEST(RobustnessClock, TwoAircraftOnOneAddressAreSplitInTrack) {
+  const std::string live = LiveCsv(TwinFeed(), "imm");
+  ExpectTwoTracksWithoutAPhantom(live);
+}
+
+TEST(RobustnessClock, TwoAircraftOnOneAddressAreSplitInFilter) {
+  ExpectTwoTracksWithoutAPhantom(BatchCsv(TwinFeed(), "imm"));
+  const LoadedTracks loaded = LoadTracksFromText(TwinFeed(), "feed.sbs", "sbs", LoadOptions());
+  EXPECT_EQ(loaded.report.address_twins, 1);
+}
+
+// Issue 34, class 7: track's memory.
+
+// 2,000 addresses that send velocities only (they never merge), a new one every second
+// for 2,000 s: their merge entries expire on the feed clock like aircraft.
+TEST(RobustnessMemory, MergeEntriesOfAircraftThatNeverMergeExpire) {
+  LiveTrackOptions options;
+  options.drop_after_s = 60.0;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  size_t peak = 0;
+  for (int step = 0; step < 2000; ++step) {
+    for (int a = std::max(0, step - 4); a <= step; ++a) {
+      std::string line = testing::SbsVelocity(testing::SbsHex(a), kFeedStartS + step, 194, 90, 0);
+      line.pop_back();  // its '\n'
+      tracker.Line(line);
+    }
+    peak = std::max(peak, tracker.merge_entries());
+  }
+  EXPECT_LE(peak, 100u);
+  EXPECT_EQ(tracker.aircraft_in_view(), 0u);
+  EXPECT_TRUE(tracker.counts().Balanced()) << tracker.counts().Summary();
+}
+
+// 300 aircraft in view with a cap of 100: the table and the merge hold 100, the least
+// recently heard are evicted and counted, every line is accounted for.
+TEST(RobustnessMemory, AircraftBeyondTheCapEvictTheLeastRecentlyHeard) {
+  LiveTrackOptions options;
+  options.max_aircraft = 100;
+  std::string out;
+  LiveTracker tracker(options, "test", &out);
+  for (int step = 0; step < 10; ++step) {
+    std::string text;
+    for (int a = 0; a < 300; ++a) text += SbsAircraftSecond(a, step);
+    Feed(&tracker, text);
+  }
+  tracker.Finish();
+  const LiveCounts c = tracker.counts();
+  EXPECT_EQ(tracker.aircraft_in_view(), 100u);
+  EXPECT_LE(tracker.merge_entries(), 100u);
+  EXPECT_EQ(c.aircraft_started, 3000);  // each aircraft comes back after its eviction
+  EXPECT_EQ(c.aircraft_evicted, 2900);
+  EXPECT_EQ(c.estimates_out, 3000);
+  EXPECT_TRUE(c.Balanced()) << c.Summary();
+  options.max_aircraft = 0;
   EXPECT_THROW(ValidateLiveTrackOptions(options), UsageError);
 }
 
