@@ -47,7 +47,8 @@ const std::vector<Command>& AllCommands() {
        "(dump1090/readsb ports 30003, 30002, 30005), one estimate per position written as "
        "soon as it is processed",
        {"output", "connect", "format", "method", "params", "model", "drop_after_s",
-        "max_reconnects", "status_every_s", "gap_s", "altitude", "input_format", "noise"},
+        "max_aircraft", "max_reconnects", "status_every_s", "gap_s", "altitude", "input_format",
+        "noise"},
        &RunTrackCommand,
        {{"output", "estimates file, or - for standard output (written as they come)"},
         {"format", "output format: csv | jsonl (auto: csv)"},

@@ -125,3 +125,16 @@ TEST_F(TrackCli, AltitudeGeoOnSbsIsRefusedSayingWhyWithNothingWritten) {
 }
 
 }  // namespace
+
+// --max_aircraft is a flag of track: beyond the cap the least recently heard aircraft is
+// evicted and the final status line counts it; the range is checked.
+TEST_F(TrackCli, MaxAircraftCapsTheAircraftInViewAndCountsTheEvicted) {
+  const std::string feed = Write("feed.sbs", adsbtrack::testing::SbsFeed(5, 40));
+  std::string err;
+  ASSERT_EQ(Run("--output=" + Path("capped.csv") + " --max_aircraft=2", feed, &err), 0) << err;
+  EXPECT_NE(err.find(", evicted "), std::string::npos) << err;
+  ASSERT_EQ(Run("--output=" + Path("all.csv") + " --max_aircraft=5", feed, &err), 0) << err;
+  EXPECT_EQ(err.find(", evicted "), std::string::npos) << err;
+  EXPECT_EQ(Run("--output=" + Path("none.csv") + " --max_aircraft=0", feed, &err), 2) << err;
+  EXPECT_NE(err.find("max_aircraft"), std::string::npos) << err;
+}
