@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/cli_flags.h"
+#include "core/io/altitude_source.h"
 #include "core/util/errors.h"
 #include "core/io/json.h"
 #include "plots/figures_loader.h"
@@ -68,6 +69,8 @@ int PlotEstimates() {
     request.Set("central_meridian_deg", Json(FLAGS_central_meridian_deg));
   }
   request.Set("gap_s", Json(FLAGS_gap_s));
+  ParseAltitudeSource(FLAGS_altitude);  // validates --altitude
+  request.Set("altitude", Json(FLAGS_altitude));
   request.Set("track", Json(FLAGS_track));
   request.Set("max_tracks", Json(FLAGS_max_tracks));
   request.Set("units", Json(FLAGS_units));

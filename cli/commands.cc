@@ -154,14 +154,16 @@ const std::vector<Command>& AllCommands() {
        "altitude, speed, NIS, mode probabilities, innovations), an overview map and "
        "index.html; off-screen, PNG",
        {"results", "out", "estimates", "input", "format", "origin", "central_meridian_deg",
-        "gap_s", "track", "max_tracks", "units", "map"},
+        "gap_s", "altitude", "track", "max_tracks", "units", "map"},
        &RunPlotCommand,
        {{"input", "with --estimates: the raw messages they were made from (any format filter "
                   "reads), drawn as dots"},
         {"origin", "with --input: the --origin filter had (file | track), so that the raw "
                    "messages are projected into the estimates' grid"},
         {"central_meridian_deg", "with --input: the --central_meridian_deg filter had"},
-        {"gap_s", "with --input: the --gap_s filter had (how the feed is split into tracks)"}}},
+        {"gap_s", "with --input: the --gap_s filter had (how the feed is split into tracks)"},
+        {"altitude", "with --input: the --altitude filter had (auto | geo | baro), so that the "
+                     "raw altitudes are the ones filtered"}}},
   };
   return kCommands;
 }

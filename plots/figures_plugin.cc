@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/altitude_source.h"
 #include "core/util/errors.h"
 #include "core/io/json.h"
 #include "plots/estimate_figures.h"
@@ -75,6 +76,9 @@ adsbtrack::plots::EstimateFigureRequest ParseEstimateRequest(const char* request
     request.load.grid.central_meridian_deg = meridian->number();
   }
   request.load.gap_s = json.Find("gap_s")->number();
+  if (const adsbtrack::Json* altitude = json.Find("altitude")) {
+    request.load.altitude = adsbtrack::ParseAltitudeSource(altitude->string());
+  }
   request.track = json.Find("track")->string();
   request.max_tracks = static_cast<int>(json.Find("max_tracks")->number());
   if (const adsbtrack::Json* units = json.Find("units")) {

@@ -368,6 +368,29 @@ TEST_F(PlotEstimates, HugeAndNonFiniteValuesDoNotHangTheFigures) {
   EXPECT_EQ(Files(Path("figs")), ExpectedFiles({"track"}, false));
 }
 
+// --altitude reads the raw input's altitudes as filter read them: the OpenSky sample's
+// geometric and barometric altitudes differ, so the raw dots of the altitude figure move; a
+// bad value is refused.
+TEST_F(PlotEstimates, RawAltitudesAreReadWithFiltersAltitudeSource) {
+  const std::string est = Filter(OpenSkySample(), "est.csv");
+  for (const std::string altitude : {"geo", "baro"}) {
+    ASSERT_EQ(Run("plot --estimates=" + est + " --input=" + OpenSkySample() + " --altitude=" +
+                  altitude + " --out=" + Path(altitude)),
+              0);
+  }
+  const std::string aircraft = *Aircraft(est).begin();
+  EXPECT_GT(DifferentPixels(Path("geo/" + aircraft + "_altitude.png"),
+                            Path("baro/" + aircraft + "_altitude.png")),
+            500);
+  std::string err;
+  EXPECT_EQ(Run("plot --estimates=" + est + " --input=" + OpenSkySample() +
+                    " --altitude=gps --out=" + Path("bad"),
+                &err),
+            2);
+  EXPECT_NE(err.find("altitude"), std::string::npos) << err;
+}
+
 }  // namespace
+
 }  // namespace plots
 }  // namespace adsbtrack

@@ -209,12 +209,14 @@ TEST_F(Crossval, SbsFixesAreTheMsg3Positions) {
 }
 
 TEST_F(Crossval, AHeldOutFixIsNeverSeenByAnyMethod) {
-  // The same recording with every held-out fix moved 5 km: what the methods get is the
-  // same, bit for bit, and holds no held-out time; only the scores change.
+  // The same recording with every held-out fix moved 900 m: what the methods get is the
+  // same, bit for bit, and holds no held-out time; only the scores change. (Moved further
+  // than 1 km plus 1,000 m/s x the interval, the moved fixes would be read as a second
+  // aircraft on the address, core/io/address_twins.h, and the kept tracks be cut there.)
   const CrossvalOptions options = TestOptions();
   const CrossvalSplit split = SplitForCrossval(Write("a.csv", SixStraightLinesFile()), options);
   const CrossvalSplit moved =
-      SplitForCrossval(Write("b.csv", SixStraightLinesFile(5000.0)), options);
+      SplitForCrossval(Write("b.csv", SixStraightLinesFile(900.0)), options);
   ASSERT_EQ(split.kept.tracks.size(), moved.kept.tracks.size());
   ASSERT_FALSE(split.kept.tracks.empty());
   for (size_t i = 0; i < split.kept.tracks.size(); ++i) {
@@ -241,7 +243,7 @@ TEST_F(Crossval, AHeldOutFixIsNeverSeenByAnyMethod) {
   // second of flight (100 m) short, and with its small process noise it lags ever further
   // behind (1.5 km after 125 s).
   for (size_t m = 0; m < methods.size(); ++m) {
-    EXPECT_GT(Rms(moved_scores.error_m[m]), 4000.0) << methods[m].name;
+    EXPECT_GT(Rms(moved_scores.error_m[m]), 700.0) << methods[m].name;
     if (methods[m].request.method == "kf6d" || methods[m].request.method == "kf6d-smoother") {
       continue;
     }
