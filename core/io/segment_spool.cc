@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -24,14 +23,6 @@ struct SpoolRecord {
 };
 static_assert(sizeof(SpoolRecord) == 72 && std::is_trivially_copyable_v<SpoolRecord>);
 
-std::string SpoolPath() {
-  static std::atomic<int> counter{0};
-  const char* dir = std::getenv("TMPDIR");
-  const std::string base = dir != nullptr && *dir != '\0' ? dir : "/tmp";
-  return base + "/adsbtrack-spool." + std::to_string(::getpid()) + "." +
-         std::to_string(counter.fetch_add(1));
-}
-
 std::runtime_error SpoolError(const std::string& what) {
   return std::runtime_error("segment spool: " + what + ": " + std::strerror(errno));
 }
@@ -39,14 +30,7 @@ std::runtime_error SpoolError(const std::string& what) {
 }  // namespace
 
 SegmentSpool::SegmentSpool() {
-  const std::string path = SpoolPath();
-  const int slot = RegisterTemporaryFile(path);
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-  const int open_errno = errno;
-  if (fd_ >= 0) ::unlink(path.c_str());
-  UnregisterTemporaryFile(slot);
-  errno = open_errno;
-  if (fd_ < 0) throw SpoolError("cannot create " + path);
+  fd_ = OpenAnonymousTemporary("spool", "segment spool");
   buffer_.reserve(kWriteBufferBytes);
 }
 

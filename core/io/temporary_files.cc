@@ -1,13 +1,18 @@
 #include "core/io/temporary_files.h"
 
+#include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <array>
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 namespace adsbtrack {
 namespace {
@@ -112,6 +117,23 @@ int RegisterTemporaryFile(const std::string& path) {
 void UnregisterTemporaryFile(int slot) {
   if (slot < 0 || slot >= kTemporarySlots) return;
   Slots()[static_cast<size_t>(slot)].state.store(0, std::memory_order_release);
+}
+
+int OpenAnonymousTemporary(const std::string& stem, const std::string& what) {
+  static std::atomic<int> counter{0};
+  const char* dir = std::getenv("TMPDIR");
+  const std::string base = dir != nullptr && *dir != '\0' ? dir : "/tmp";
+  const std::string path = base + "/adsbtrack-" + stem + "." + std::to_string(::getpid()) + "." +
+                           std::to_string(counter.fetch_add(1));
+  const int slot = RegisterTemporaryFile(path);
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  const int open_errno = errno;
+  if (fd >= 0) ::unlink(path.c_str());
+  UnregisterTemporaryFile(slot);
+  if (fd < 0) {
+    throw std::runtime_error(what + ": cannot create " + path + ": " + std::strerror(open_errno));
+  }
+  return fd;
 }
 
 }  // namespace adsbtrack

@@ -28,4 +28,10 @@ int RegisterTemporaryFile(const std::string& path);
 // Frees a slot returned by RegisterTemporaryFile (no-op for -1).
 void UnregisterTemporaryFile(int slot);
 
+// A new file $TMPDIR/adsbtrack-STEM.PID.N (else /tmp), opened O_RDWR and unlinked at once
+// (registered meanwhile, so a signal between the two removes it): no exit, not even
+// SIGKILL, leaves it behind. Returns its descriptor (the caller closes it); throws
+// std::runtime_error "WHAT: cannot create PATH: REASON".
+int OpenAnonymousTemporary(const std::string& stem, const std::string& what);
+
 }  // namespace adsbtrack

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -17,14 +16,6 @@
 namespace adsbtrack {
 namespace {
 
-std::string RecordingPath() {
-  static std::atomic<int> counter{0};
-  const char* dir = std::getenv("TMPDIR");
-  const std::string base = dir != nullptr && *dir != '\0' ? dir : "/tmp";
-  return base + "/adsbtrack-recording." + std::to_string(::getpid()) + "." +
-         std::to_string(counter.fetch_add(1));
-}
-
 std::runtime_error RecordingError(const std::string& what) {
   return std::runtime_error("feed recording: " + what + ": " + std::strerror(errno));
 }
@@ -32,14 +23,7 @@ std::runtime_error RecordingError(const std::string& what) {
 }  // namespace
 
 RecordingFile::RecordingFile() {
-  const std::string path = RecordingPath();
-  const int slot = RegisterTemporaryFile(path);
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-  const int open_errno = errno;
-  if (fd_ >= 0) ::unlink(path.c_str());
-  UnregisterTemporaryFile(slot);
-  errno = open_errno;
-  if (fd_ < 0) throw RecordingError("cannot create " + path);
+  fd_ = OpenAnonymousTemporary("recording", "feed recording");
   buffer_.reserve(kRecordingBufferBytes);
 }
 

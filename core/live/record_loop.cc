@@ -13,26 +13,13 @@
 #include <vector>
 
 #include "core/live/feed_loop.h"
+#include "core/live/loop_clock.h"
 #include "core/live/tcp_connect.h"
 
 namespace adsbtrack {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsBetween(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
-
-double WallClockS() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
-int PollTimeoutMs(double seconds) {
-  if (!(seconds > 0.0)) return 0;
-  return static_cast<int>(std::min(std::ceil(seconds * 1000.0), 3.6e6));
-}
+using Clock = LoopClock;
 
 class Recording {
  public:

@@ -513,6 +513,22 @@ struct LiveRun {
   std::string counts;
 };
 
+// Calls deliver(chunk, length) over `bytes` in order: one chunk for seed 0, else chunks of
+// 0-96 bytes drawn from `seed` (a linear congruential generator, so a run repeats).
+template <class Deliver>
+void InChunks(const char* bytes, std::size_t n, std::uint32_t seed, Deliver deliver) {
+  std::uint32_t state = seed;
+  for (std::size_t at = 0; at < n;) {
+    std::size_t length = n - at;
+    if (seed != 0) {
+      state = state * 1103515245u + 12345u;
+      length = std::min<std::size_t>((state >> 16) % 97, n - at);
+    }
+    deliver(bytes + at, length);
+    at += length;
+  }
+}
+
 // `bytes` through LiveFeedInput into a tracker (every read arriving at one time, so that
 // frames without a counter time alike), in chunks drawn from `seed` (0: one chunk).
 LiveRun RunLiveFeed(LiveFormat format, const char* bytes, std::size_t n, std::uint32_t seed) {
@@ -521,16 +537,9 @@ LiveRun RunLiveFeed(LiveFormat format, const char* bytes, std::size_t n, std::ui
   LiveFeedInput input(format, &tracker, "fuzz");
   constexpr double kArrivalS = 1.7e9;
   try {
-    std::uint32_t state = seed;
-    for (std::size_t at = 0; at < n;) {
-      std::size_t length = n - at;
-      if (seed != 0) {
-        state = state * 1103515245u + 12345u;
-        length = std::min<std::size_t>((state >> 16) % 97, n - at);
-      }
-      input.Bytes(bytes + at, length, kArrivalS);
-      at += length;
-    }
+    InChunks(bytes, n, seed, [&](const char* chunk, std::size_t length) {
+      input.Bytes(chunk, length, kArrivalS);
+    });
     input.Cut(kArrivalS);
   } catch (const InputError&) {
     run.refused = true;
@@ -583,16 +592,9 @@ RecordRun RunRecorder(const char* bytes, std::size_t n, std::uint32_t seed) {
   RecordingFile file;
   FeedRecorder recorder(LiveFormat::kAuto, "fuzz", &file);
   try {
-    std::uint32_t state = seed;
-    for (std::size_t at = 0; at < n;) {
-      std::size_t length = n - at;
-      if (seed != 0) {
-        state = state * 1103515245u + 12345u;
-        length = std::min<std::size_t>((state >> 16) % 97, n - at);
-      }
-      recorder.Bytes(bytes + at, length, kArrivalS);
-      at += length;
-    }
+    InChunks(bytes, n, seed, [&](const char* chunk, std::size_t length) {
+      recorder.Bytes(chunk, length, kArrivalS);
+    });
     recorder.Finish(kArrivalS);
   } catch (const InputError&) {
     run.refused = true;
