@@ -13,6 +13,7 @@ set(ADSBTRACK_TUNING_SOURCES
   perturbation_cloud.cc
   rmse_dispatch.cc
   rmse_objective.cc
+  solver_options.cc
   synthetic_track.cc
   tune_job.cc
   tune_result.cc

@@ -15,6 +15,7 @@
 #include "tuning/multi_start.h"
 #include "tuning/rmse_dispatch.h"
 #include "tuning/rmse_objective.h"
+#include "tuning/solver_options.h"
 #include "tuning/solver_progress.h"
 
 namespace adsbtrack {
@@ -132,20 +133,18 @@ BfgsPolishResult PolishWithBfgs(const std::vector<CartesianTrack>& tracks,
       constant.empty() ? nullptr : new ceres::SubsetManifold(kThetaSize, constant);
   ceres::GradientProblem problem(function.release(), manifold);
 
-  ceres::GradientProblemSolver::Options solver;
-  solver.line_search_direction_type = ceres::BFGS;
-  solver.line_search_type = ceres::WOLFE;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = 1e-12;
-  solver.parameter_tolerance = 1e-10;
-  solver.gradient_tolerance = 1e-9;
-  solver.logging_type = ceres::SILENT;
   SolverProgressLogger logger(options.label, [](const ceres::IterationSummary& summary) {
     std::ostringstream text;
     text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
     return text.str();
   });
-  if (options.progress) solver.callbacks.push_back(&logger);
+  SolverStop stop;
+  stop.max_iterations = options.max_iterations;
+  stop.function_tolerance = 1e-12;
+  stop.parameter_tolerance = 1e-10;
+  stop.gradient_tolerance = 1e-9;
+  const ceres::GradientProblemSolver::Options solver =
+      LineSearchOptions(ceres::BFGS, stop, options.progress ? &logger : nullptr);
 
   LogSigmaVector x = start;
   ceres::GradientProblemSolver::Summary summary;

@@ -13,6 +13,7 @@
 
 #include "tuning/likelihood_objective.h"
 #include "tuning/multi_start.h"
+#include "tuning/solver_options.h"
 #include "tuning/solver_progress.h"
 #include "tuning/rmse_objective.h"
 
@@ -34,23 +35,21 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   ceres::GradientProblem problem(
       new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood, kThetaSize>(
           new NegativeLogLikelihood(&tracks, settings, options.run, options.bounds)));
-  ceres::GradientProblemSolver::Options solver;
-  solver.line_search_direction_type = ceres::LBFGS;
-  solver.max_lbfgs_rank = 20;
-  solver.line_search_type = ceres::WOLFE;
-  solver.max_num_iterations = 4 * options.max_iterations;
-  // The NLL is 10^4-10^5 nats on 10^3-10^4 messages: 1e-7 relative is about 0.01 nats,
-  // far below what separates two parameter sets (docs/design.md, "Evidence: tuning and speed").
-  solver.function_tolerance = 1e-7;
-  solver.parameter_tolerance = 1e-10;
-  solver.gradient_tolerance = 1e-8;
-  solver.logging_type = ceres::SILENT;
   SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
     std::ostringstream text;
     text << "nll " << summary.cost;
     return text.str();
   });
-  if (options.progress) solver.callbacks.push_back(&logger);
+  SolverStop stop;
+  stop.max_iterations = 4 * options.max_iterations;
+  // The NLL is 10^4-10^5 nats on 10^3-10^4 messages: 1e-7 relative is about 0.01 nats,
+  // far below what separates two parameter sets (docs/design.md, "Evidence: tuning and speed").
+  stop.function_tolerance = 1e-7;
+  stop.parameter_tolerance = 1e-10;
+  stop.gradient_tolerance = 1e-8;
+  ceres::GradientProblemSolver::Options solver =
+      LineSearchOptions(ceres::LBFGS, stop, options.progress ? &logger : nullptr);
+  solver.max_lbfgs_rank = 20;
   ceres::Solve(solver, problem, solve.u.data(), &solve.summary);
   solve.time_s = SecondsSince(begin);
   if (options.progress && log_summary) {

@@ -18,6 +18,7 @@
 #include "tuning/multi_start.h"
 #include "tuning/perturbation_cloud.h"
 #include "tuning/rmse_dispatch.h"
+#include "tuning/solver_options.h"
 #include "tuning/solver_progress.h"
 #include "tuning/rmse_objective.h"
 
@@ -80,34 +81,18 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   if (!held.empty()) {
     problem.SetManifold(solve.log_sigma.data(), new ceres::SubsetManifold(kThetaSize, held));
   }
-  ceres::Solver::Options solver;
-  solver.minimizer_type = ceres::TRUST_REGION;
-  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  // One evaluation thread: Ceres sums the blocks' costs per thread in a scheduling-dependent
-  // order, which would make the solve (and the CI determinism gate) depend on timing.
-  solver.num_threads = 1;
-  solver.logging_type = ceres::SILENT;
-  solver.minimizer_progress_to_stdout = false;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = 1e-7;
-  solver.parameter_tolerance = 1e-8;
-  solver.gradient_tolerance = 1e-14;
-  // With bounds, Ceres follows every trust-region step with a projected Armijo line search.
-  // Its default cubic interpolation asks for the gradient at each trial point, a whole Jet
-  // pass. Bisection needs costs only (double passes). Without the line search
-  // (max_num_line_search_step_size_iterations = 0) a start costs less, but the best of the starts
-  // ends higher: its shorter steps find better basins (docs/design.md, "Evidence: tuning and
-  // speed").
-  solver.line_search_interpolation_type = ceres::BISECTION;
   SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
     std::ostringstream text;
     text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
     return text.str();
   });
-  if (options.progress) {
-    solver.callbacks.push_back(&logger);
-  }
+  SolverStop stop;
+  stop.max_iterations = options.max_iterations;
+  stop.function_tolerance = 1e-7;
+  stop.parameter_tolerance = 1e-8;
+  stop.gradient_tolerance = 1e-14;
+  const ceres::Solver::Options solver =
+      LevenbergMarquardtOptions(stop, options.progress ? &logger : nullptr);
   ceres::Solve(solver, &problem, &solve.summary);
   solve.time_s = SecondsSince(begin);
   if (options.progress && log_summary) {
