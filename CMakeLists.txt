@@ -21,8 +21,9 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(glog REQUIRED)
 find_package(gflags REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
-list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
-find_package(GeographicLib REQUIRED)
+# cmake/FindGeographicLib.cmake: the imported target GeographicLib::GeographicLib.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(GeographicLib 2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -2,7 +2,8 @@
 # instruction-set modules where the executable looks for them (P/lib, its ../lib), the
 # libraries and public headers (P/include/adsbtrack/<folder>/*.h, included as
 # "core/track/flight.h"), and the CMake package P/lib/cmake/adsbtrack (adsbtrackConfig.cmake,
-# adsbtrackConfigVersion.cmake, the exported targets adsbtrack::core, ::data, ::tuning).
+# adsbtrackConfigVersion.cmake, the exported targets adsbtrack::core, ::data, ::tuning, and
+# FindGeographicLib.cmake, with which the config finds GeographicLib).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -35,4 +36,5 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/adsbtrackConfigVersion.cmak
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/adsbtrackConfig.cmake
               ${CMAKE_BINARY_DIR}/adsbtrackConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindGeographicLib.cmake
         DESTINATION ${ADSBTRACK_CMAKE_DIR})

@@ -86,7 +86,7 @@ target_include_directories(adsbtrack_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
                                                  $<INSTALL_INTERFACE:include/adsbtrack>)
 target_compile_features(adsbtrack_core PUBLIC cxx_std_17)
 target_link_libraries(adsbtrack_core
-  PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog Threads::Threads
+  PUBLIC Eigen3::Eigen GeographicLib::GeographicLib glog::glog Threads::Threads
   PRIVATE $<BUILD_INTERFACE:adsbtrack_warnings>)
 # nlohmann-json is header-only and used by io/json.cc alone: nothing of it is in a public
 # header, so consumers of the installed package do not need it.
@@ -100,7 +100,6 @@ set_source_files_properties(track/run_imm.cc pipeline/block_filter.cc live/live_
 # new commit recompiles this file only.
 set_source_files_properties(util/git_revision.cc PROPERTIES COMPILE_DEFINITIONS
                             "ADSBTRACK_GIT_REVISION=\"${ADSBTRACK_GIT_REVISION}\"")
-target_include_directories(adsbtrack_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 # Network inference (LSTM/FC/PReLU) for the RNN-enhanced filter.
 include(${CMAKE_CURRENT_SOURCE_DIR}/rnn/rnn.cmake)
