@@ -27,16 +27,23 @@ find_package(GeographicLib 2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Warnings and sanitizers on our targets only (never global flags).
+# Warnings on our targets only (never global flags): every target of ours links
+# adsbtrack_warnings, and nothing else is in it.
 add_library(adsbtrack_warnings INTERFACE)
 target_compile_options(adsbtrack_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
   -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2)
+
+# How the whole project is compiled: the instruction set (ADSBTRACK_NATIVE) and the
+# instrumentation (ADSBTRACK_SANITIZE, ADSBTRACK_FUZZ). These are properties of the build, not
+# of a target, so they are directory options that every target below inherits (every
+# translation unit here is ours); a project that includes this one with add_subdirectory
+# does not get them.
 if(ADSBTRACK_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native ADSBTRACK_HAVE_MARCH_NATIVE)
   if(ADSBTRACK_HAVE_MARCH_NATIVE)
-    target_compile_options(adsbtrack_warnings INTERFACE -march=native)
+    add_compile_options(-march=native)
     # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics headers
     # whenever Eigen vectorises exp/tanh (GCC bug 105593, fixed in GCC 13).
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -44,10 +51,21 @@ if(ADSBTRACK_NATIVE)
     endif()
   endif()
 endif()
-if(ADSBTRACK_SANITIZE)
-  target_compile_options(adsbtrack_warnings INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(adsbtrack_warnings INTERFACE -fsanitize=address,undefined)
+# AddressSanitizer and UndefinedBehaviorSanitizer; with ADSBTRACK_FUZZ also libFuzzer's
+# coverage instrumentation (without it the fuzzer is blind inside the readers). One build can
+# have both: the suites then run instrumented (the ASan runtime provides the coverage
+# callbacks), and only the fuzz executables link libFuzzer's main (tests/fuzz.cmake).
+if(ADSBTRACK_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ADSBTRACK_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
+if(ADSBTRACK_SANITIZE OR ADSBTRACK_FUZZ)
+  set(adsbtrack_sanitizers address,undefined)
+  if(ADSBTRACK_FUZZ)
+    set(adsbtrack_sanitizers fuzzer-no-link,${adsbtrack_sanitizers})
+  endif()
+  add_compile_options(-fsanitize=${adsbtrack_sanitizers} -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # The targets whose hot path is the templated filter: the tuning library (ceres::Jet<double,

@@ -15,17 +15,8 @@ adsbtrack_add_test(fuzz_regression_test
   LIBS adsbtrack_fuzz_targets)
 
 if(ADSBTRACK_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "ADSBTRACK_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
-  endif()
-  # Coverage instrumentation and the sanitizers on every target of ours (adsbtrack_core
-  # included, or the fuzzer would be blind inside the readers), through the interface
-  # target that carries our warnings; -fsanitize=fuzzer (libFuzzer's main) only on the
-  # fuzz executables.
-  target_compile_options(adsbtrack_warnings INTERFACE
-    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g1)
-  target_link_options(adsbtrack_warnings INTERFACE -fsanitize=address,undefined)
+  # Every target of ours carries the coverage instrumentation and the sanitizers
+  # (CMakeLists.txt); libFuzzer's main (-fsanitize=fuzzer) only the fuzz executables.
   foreach(target ${ADSBTRACK_FUZZ_TARGETS})
     add_executable(fuzz_${target} ${CMAKE_CURRENT_LIST_DIR}/fuzz/${target}_fuzzer.cc)
     target_link_libraries(fuzz_${target} PRIVATE adsbtrack_fuzz_targets adsbtrack_warnings)
