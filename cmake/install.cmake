@@ -20,11 +20,30 @@ install(TARGETS adsbtrack_core adsbtrack_data adsbtrack_tuning
         EXPORT adsbtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/adsbtrack)
-foreach(folder core data tuning)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/adsbtrack/${folder}
-          FILES_MATCHING PATTERN "*.h")
+
+# The public headers: the entry points of the exported libraries below and every header of
+# the project they include (cmake/install_headers.cmake, at install time). Internal headers
+# are not installed.
+set(ADSBTRACK_PUBLIC_HEADERS
+  core/pipeline/filter_job.h   # FilterTracks: `filter` on loaded tracks
+  core/io/load_tracks.h        # LoadTracks: any supported recording
+  core/io/params_json.h        # the parameters JSON (`tune` writes, `filter --params` reads)
+  core/rnn/model_file.h        # the RNN model file (`train` writes)
+  core/isa/isa.h               # SetModuleDirectory(ADSBTRACK_MODULE_DIR)
+  data/dataset.h               # adsbtrack::data: the simulated dataset
+  data/traffic_preset.h        # and its presets
+  tuning/tune_job.h            # adsbtrack::tuning: `tune` on loaded inputs
+  tuning/tune_result.h         # the tuners' options and result
+  tuning/rnn_trainer.h)        # `train`
+foreach(header ${ADSBTRACK_PUBLIC_HEADERS})
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${header})
+    message(FATAL_ERROR "cmake/install.cmake: public header ${header} does not exist")
+  endif()
 endforeach()
+install(CODE "set(ADSBTRACK_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\")
+  set(ADSBTRACK_PUBLIC_HEADERS \"${ADSBTRACK_PUBLIC_HEADERS}\")
+  set(ADSBTRACK_HEADER_DIR \"${CMAKE_INSTALL_INCLUDEDIR}/adsbtrack\")
+  include(\"${PROJECT_SOURCE_DIR}/cmake/install_headers.cmake\")")
 
 set(ADSBTRACK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/adsbtrack)
 install(EXPORT adsbtrackTargets NAMESPACE adsbtrack:: DESTINATION ${ADSBTRACK_CMAKE_DIR})

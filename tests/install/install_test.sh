@@ -3,7 +3,8 @@
 # example consumer (examples/filter_flight) configured with find_package(adsbtrack) against
 # that prefix only, built and run; its estimates must be the installed executable's, byte
 # for byte; the installed executable finds its figures plugin; the installed Python package
-# imports and filters (when the module was built).
+# imports and filters (when the module was built). Only public headers are installed, and
+# every project header an installed one includes is installed too.
 # Usage: install_test.sh SOURCE_DIR BUILD_DIR [PYTHON]
 set -euo pipefail
 source_dir="$1"
@@ -18,6 +19,26 @@ test -x "$prefix/bin/adsbtrack"
 test -f "$prefix/lib/libadsbtrack_figures.so"
 test -f "$prefix/lib/cmake/adsbtrack/adsbtrackConfig.cmake" ||
   test -f "$prefix"/lib/*/cmake/adsbtrack/adsbtrackConfig.cmake
+
+# The exported package names its dependencies by imported target, never by a path of this
+# machine's (a consumer's GeographicLib, Ceres or glog may be elsewhere).
+if grep -rn -E '"/usr/|/usr/(lib|include|share)/' "$prefix"/lib/cmake/adsbtrack \
+    "$prefix"/lib/*/cmake/adsbtrack 2>/dev/null; then
+  echo "install_test: the exported package above names system paths"
+  exit 1
+fi
+headers="$prefix/include/adsbtrack"
+test -f "$headers/core/pipeline/filter_job.h"
+# An internal header (the boundary of the instruction-set modules), not reachable from an
+# entry point.
+test ! -e "$headers/core/isa/imm_module.h"
+while IFS= read -r header; do
+  sed -n 's/^#include "\(core\/[^"]*\|data\/[^"]*\|tuning\/[^"]*\)".*/\1/p' "$header" |
+    while IFS= read -r included; do
+      test -f "$headers/$included" ||
+        { echo "install_test: ${header#$headers/} includes $included, not installed"; exit 1; }
+    done
+done < <(find "$headers" -name '*.h')
 
 cmake -S "$source_dir/examples/filter_flight" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
