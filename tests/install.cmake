@@ -6,7 +6,7 @@ if(ADSBTRACK_SANITIZE OR ADSBTRACK_FUZZ)
   return()
 endif()
 if(ADSBTRACK_BUILD_PYTHON)
-  set(adsbtrack_install_test_python ${Python_EXECUTABLE})
+  set(adsbtrack_install_test_python ${Python_EXECUTABLE} ${ADSBTRACK_INSTALL_PYTHONDIR})
 endif()
 add_test(NAME install_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR}

@@ -5,11 +5,13 @@
 # for byte; the installed executable finds its figures plugin; the installed Python package
 # imports and filters (when the module was built). Only public headers are installed, and
 # every project header an installed one includes is installed too.
-# Usage: install_test.sh SOURCE_DIR BUILD_DIR [PYTHON]
+# Usage: install_test.sh SOURCE_DIR BUILD_DIR [PYTHON PYTHON_DIR]
+#   PYTHON_DIR: where the package is installed, relative to the prefix
 set -euo pipefail
 source_dir="$1"
 build_dir="$2"
 python="${3:-}"
+python_dir="${4:-}"
 work="$(mktemp -d "${TMPDIR:-/tmp}/adsbtrack_install_XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
@@ -60,12 +62,13 @@ cmp "$work/consumer.csv" "$work/cli.csv"
 test -f "$work/figures/rmse_bars.png"
 
 if [ -n "$python" ]; then
-  site="$prefix/lib/python3/dist-packages"
-  (cd "$work" && PYTHONPATH="$site" "$python" - "$flight" "$work/cli-auto.csv" <<'PY'
+  site="$prefix/$python_dir"
+  (cd "$work" && PYTHONPATH="$site" "$python" - "$flight" "$work/cli-auto.csv" "$site" <<'PY'
+import os
 import sys
 import pandas as pd
 import adsbtrack
-assert "/prefix/lib/python3/dist-packages/" in adsbtrack.__file__, adsbtrack.__file__
+assert adsbtrack.__file__.startswith(os.path.join(sys.argv[3], "adsbtrack")), adsbtrack.__file__
 flight = pd.read_csv(sys.argv[1], comment="#", float_precision="round_trip")
 estimates = adsbtrack.filter(flight)
 # The package points the loader at the prefix's lib/: the modules load where the CPU has them.
