@@ -72,11 +72,9 @@ endif()
 # 12>: the tuners, the RNN trainer), RunImm on double (core/track/run_imm.cc) and the filter
 # benchmarks. Every Jet operation is a 12-vector Eigen expression; under GCC's default growth
 # limits the inliner stops inside the filter's long functions and leaves those expressions as
-# out-of-line calls (58 % of a Jacobian pass in `perf`). Raising the limits inlines them,
-# measured side by side with and without: one 1000-step Jacobian (BM_RmseJacobian) 22 against
-# 60 ms, RNN training ~25 % faster, the double IMM step (BM_ImmStep) 958-1017 against
-# 1064-1092 ns. Cost: compile time of rnn_trainer.cc 40 against 19 s, likelihood_fit.cc 24
-# against 16 s (rmse_objective.cc and run_imm.cc the same). Inlining does not change the arithmetic (no -ffast-math, no
+# out-of-line calls. Raising the limits inlines them: faster Jacobian passes, training and
+# IMM steps, for longer compiles of these translation units (docs/performance.md, "Design
+# decisions the figures justify"). Inlining does not change the arithmetic (no -ffast-math, no
 # FMA in the portable ISA): same bits.
 set(ADSBTRACK_INLINING_OPTIONS "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

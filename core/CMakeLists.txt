@@ -91,9 +91,9 @@ target_link_libraries(adsbtrack_core
 # nlohmann-json is header-only and used by io/json.cc alone: nothing of it is in a public
 # header, so consumers of the installed package do not need it.
 target_link_libraries(adsbtrack_core PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# RunImm's, the block filters' and the live tracker's (their steppers) translation units only (CMakeLists.txt,
-# adsbtrack_inlining; the live tracker's in-memory rate 276k -> 392k lines/s): on the readers the
-# raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
+# RunImm's, the block filters' and the live tracker's (their steppers) translation units only
+# (CMakeLists.txt, adsbtrack_inlining; docs/performance.md): on the readers the raised limits
+# expose false -Wnull-dereference reports inside std::vector (params_json.cc).
 set_source_files_properties(track/run_imm.cc pipeline/block_filter.cc live/live_tracker.cc PROPERTIES COMPILE_OPTIONS
                             "${ADSBTRACK_INLINING_OPTIONS}")
 # The revision compiled in (GitRevision's fallback) on its own translation unit, so that a

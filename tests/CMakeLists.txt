@@ -6,8 +6,8 @@ function(adsbtrack_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main
                         adsbtrack_warnings)
-  # Test code at -O1 in Release builds: these Eigen-heavy files compile in about a third
-  # less time (motion_model_test.cc 30 against 48 s), and the library under test keeps -O3.
+  # Test code at -O1 in Release builds: these Eigen-heavy files compile in markedly less time
+  # (docs/performance.md, "CI"), and the library under test keeps -O3.
   # Without -march the results are the same bits: GCC reorders no floating point without
   # -ffast-math and baseline x86-64 has no FMA to contract into (with ADSBTRACK_NATIVE it
   # has, so there the tests keep the library's level).
