@@ -96,10 +96,17 @@ target_link_libraries(adsbtrack_core PRIVATE $<BUILD_INTERFACE:nlohmann_json::nl
 # expose false -Wnull-dereference reports inside std::vector (params_json.cc).
 set_source_files_properties(track/run_imm.cc pipeline/block_filter.cc live/live_tracker.cc PROPERTIES COMPILE_OPTIONS
                             "${ADSBTRACK_INLINING_OPTIONS}")
-# The revision compiled in (GitRevision's fallback) on its own translation unit, so that a
-# new commit recompiles this file only.
-set_source_files_properties(util/git_revision.cc PROPERTIES COMPILE_DEFINITIONS
-                            "ADSBTRACK_GIT_REVISION=\"${ADSBTRACK_GIT_REVISION}\"")
+# The revision compiled in (GitRevision's fallback), in a generated header that only
+# util/git_revision.cc includes and that is rewritten only when the revision changes: a new
+# commit recompiles that file alone (a per-source definition would sit in the target's
+# flags.make, which every object of the target depends on).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/git_revision_value.h.new
+     "#define ADSBTRACK_GIT_REVISION \"${ADSBTRACK_GIT_REVISION}\"\n")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated/core/util)
+file(COPY_FILE ${CMAKE_CURRENT_BINARY_DIR}/git_revision_value.h.new
+     ${CMAKE_CURRENT_BINARY_DIR}/generated/core/util/git_revision_value.h ONLY_IF_DIFFERENT)
+set_source_files_properties(util/git_revision.cc PROPERTIES INCLUDE_DIRECTORIES
+                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # Network inference (LSTM/FC/PReLU) for the RNN-enhanced filter.
 include(${CMAKE_CURRENT_SOURCE_DIR}/rnn/rnn.cmake)
