@@ -92,21 +92,27 @@ target_include_directories(adsbtrack_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
                                                  $<INSTALL_INTERFACE:include/adsbtrack>)
 target_compile_features(adsbtrack_core PUBLIC cxx_std_17)
 target_link_libraries(adsbtrack_core
-  PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} glog::glog Threads::Threads
+  PUBLIC Eigen3::Eigen GeographicLib::GeographicLib glog::glog Threads::Threads
   PRIVATE $<BUILD_INTERFACE:adsbtrack_warnings>)
 # nlohmann-json is header-only and used by io/json.cc alone: nothing of it is in a public
 # header, so consumers of the installed package do not need it.
 target_link_libraries(adsbtrack_core PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# RunImm's, the block filters' and the live tracker's (their steppers) translation units only (CMakeLists.txt,
-# adsbtrack_inlining; the live tracker's in-memory rate 276k -> 392k lines/s): on the readers the
-# raised limits expose false -Wnull-dereference reports inside std::vector (params_json.cc).
+# RunImm's, the block filters' and the live tracker's (their steppers) translation units only
+# (CMakeLists.txt, adsbtrack_inlining; docs/performance.md): on the readers the raised limits
+# expose false -Wnull-dereference reports inside std::vector (params_json.cc).
 set_source_files_properties(track/run_imm.cc pipeline/block_filter.cc live/live_tracker.cc PROPERTIES COMPILE_OPTIONS
                             "${ADSBTRACK_INLINING_OPTIONS}")
-# The revision compiled in (GitRevision's fallback) on its own translation unit, so that a
-# new commit recompiles this file only.
-set_source_files_properties(util/git_revision.cc PROPERTIES COMPILE_DEFINITIONS
-                            "ADSBTRACK_GIT_REVISION=\"${ADSBTRACK_GIT_REVISION}\"")
-target_include_directories(adsbtrack_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
+# The revision compiled in (GitRevision's fallback), in a generated header that only
+# util/git_revision.cc includes and that is rewritten only when the revision changes: a new
+# commit recompiles that file alone (a per-source definition would sit in the target's
+# flags.make, which every object of the target depends on).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/git_revision_value.h.new
+     "#define ADSBTRACK_GIT_REVISION \"${ADSBTRACK_GIT_REVISION}\"\n")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated/core/util)
+file(COPY_FILE ${CMAKE_CURRENT_BINARY_DIR}/git_revision_value.h.new
+     ${CMAKE_CURRENT_BINARY_DIR}/generated/core/util/git_revision_value.h ONLY_IF_DIFFERENT)
+set_source_files_properties(util/git_revision.cc PROPERTIES INCLUDE_DIRECTORIES
+                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # Network inference (LSTM/FC/PReLU) for the RNN-enhanced filter.
 include(${CMAKE_CURRENT_SOURCE_DIR}/rnn/rnn.cmake)
