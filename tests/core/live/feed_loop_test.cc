@@ -29,21 +29,6 @@
 #include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
 
-// The loopback replay's throughput floor. The sanitized build (.ci/sanitize: ASan, UBSan and
-// libFuzzer's coverage instrumentation on the tracker) runs the loop several times slower, so
-// its floor is a quarter, still above a busy receiver's rate. GCC says __SANITIZE_ADDRESS__,
-// clang __has_feature(address_sanitizer).
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ADSBTRACK_FEED_LOOP_TEST_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(ADSBTRACK_FEED_LOOP_TEST_SANITIZED)
-constexpr double kMinLinesPerS = 5000.0;
-#else
-constexpr double kMinLinesPerS = 20000.0;
-#endif
-
 extern char** environ;
 
 namespace adsbtrack {
@@ -222,7 +207,7 @@ TEST(FeedLoop, LoopbackReplayOf2000AircraftAccountsForEveryLine) {
   // Keeping up: far above a busy receiver's ~2000 lines/s even on a loaded CI core (the
   // throughput target is the benchmark's, bench/micro/track_benchmark.cc). 0.05 s back-off.
   const double lines_per_s = static_cast<double>(c.lines_in) / elapsed_s;
-  EXPECT_GT(lines_per_s, kMinLinesPerS) << elapsed_s << " s";
+  EXPECT_GT(lines_per_s, 20000.0) << elapsed_s << " s";
   std::remove(output.c_str());
 }
 
