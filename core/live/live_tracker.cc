@@ -106,7 +106,10 @@ class AircraftTableOf : public AircraftTable {
   }
 
   void Finish(LiveCounts* counts, std::string* out) override {
-    for (auto& [icao24, aircraft] : aircraft_) {
+    for (auto& entry : aircraft_) {
+      // Named, not a structured binding: a lambda may not capture one before C++20.
+      const auto& icao24 = entry.first;
+      auto& aircraft = entry.second;
       if (!aircraft.clock.held()) continue;
       --held_;
       bool failed = false;
