@@ -59,10 +59,98 @@ bool FuseScalar(int j, double z, double r2, double log_inlier_prior, double log_
   return true;
 }
 
+// What the backward pass reads of one forward step of one axis: the filtered state, the
+// interval to the next step (its prediction is recomputed), the observations and whether they
+// were fused.
+struct AxisStep {
+  AxisState filtered;
+  double dt_next_s = 0.0;  // the interval to step k + 1 of the same segment; 0 at its end
+  double zp = 0.0, zv = 0.0;
+  bool position_fused = false;
+  bool velocity_fused = false;  // false also when the velocities are not used
+};
+
+// The prediction over dt: x = F x, P = F P F^T + Q (the header's F and Q, q = sigma_a^2).
+void Predict(double dt, double q, AxisState* s) {
+  s->p += s->v * dt;
+  s->p00 += dt * (2.0 * s->p01 + dt * s->p11) + q * dt * dt * dt / 3.0;
+  s->p01 += dt * s->p11 + q * dt * dt / 2.0;
+  s->p11 += q * dt;
+}
+
+// The leave-one-out score of the positions of one axis (the header's LeaveOneOut objective):
+// a Rauch-Tung-Striebel pass backwards over each segment of `steps`, then, at each position,
+// the density of the fix under its prediction from every other observation. With the smoothed
+// p_s, P_s (P_s00 < r_p exactly when the other observations say anything about p_k), deleting
+// the scalar observation z_k of noise variance r_p gives
+//   e_loo = (z_k - p_s) r_p / (r_p - P_s00),   S_loo = r_p^2 / (r_p - P_s00)
+// (the deleted residual; e.g. Cook & Weisberg 1982 for the regression form). A position the
+// forward pass did not fuse is predicted by the smoothed state as it is: e = z_k - p_s,
+// S = P_s00 + r_p.
+void ScoreLeaveOneOut(const std::vector<AxisStep>& steps, double q, double rp2, double rv2,
+                      bool score_velocity, double log_inlier_prior, double log_outlier_p,
+                      double log_outlier_v, CvAxisPass* pass) {
+  AxisState smoothed;
+  for (size_t k = steps.size(); k-- > 0;) {
+    const AxisStep& step = steps[k];
+    if (step.dt_next_s == 0.0) {
+      smoothed = step.filtered;
+    } else {
+      // G = P_f F^T (P_pred)^-1, F = [1, dt; 0, 1]; x_s = x_f + G (x_s' - x_pred'),
+      // P_s = P_f + G (P_s' - P_pred') G^T.
+      const AxisState& f = step.filtered;
+      const double dt = step.dt_next_s;
+      AxisState pr = f;
+      Predict(dt, q, &pr);
+      // P_f F^T = [[p00 + dt p01, p01], [p01 + dt p11, p11]].
+      const double a00 = f.p00 + dt * f.p01, a01 = f.p01;
+      const double a10 = f.p01 + dt * f.p11, a11 = f.p11;
+      const double det = pr.p00 * pr.p11 - pr.p01 * pr.p01;
+      const double i00 = pr.p11 / det, i01 = -pr.p01 / det, i11 = pr.p00 / det;
+      const double g00 = a00 * i00 + a01 * i01, g01 = a00 * i01 + a01 * i11;
+      const double g10 = a10 * i00 + a11 * i01, g11 = a10 * i01 + a11 * i11;
+      const double dp = smoothed.p - pr.p, dv = smoothed.v - pr.v;
+      const double d00 = smoothed.p00 - pr.p00, d01 = smoothed.p01 - pr.p01,
+                   d11 = smoothed.p11 - pr.p11;
+      AxisState s;
+      s.p = f.p + g00 * dp + g01 * dv;
+      s.v = f.v + g10 * dp + g11 * dv;
+      // G D G^T, D symmetric.
+      const double h00 = g00 * d00 + g01 * d01, h01 = g00 * d01 + g01 * d11;
+      const double h10 = g10 * d00 + g11 * d01, h11 = g10 * d01 + g11 * d11;
+      s.p00 = f.p00 + h00 * g00 + h01 * g01;
+      s.p01 = f.p01 + h00 * g10 + h01 * g11;
+      s.p11 = f.p11 + h10 * g10 + h11 * g11;
+      smoothed = s;
+    }
+    // Each component deleted on its own (the other kept): the pseudo-likelihood
+    // prod_j f(z_j | all but z_j) of Besag (1975).
+    auto score = [&](double z, double mean, double variance, double r2, bool fused,
+                     double log_outlier) {
+      const double e = z - mean;
+      double e_loo = e, s_loo = variance + r2;
+      if (fused) {
+        const double remaining = r2 - variance;
+        // Nothing else informs the component (a one-message segment): nothing to score.
+        if (!(remaining > 1e-9 * r2)) return;
+        e_loo = e * r2 / remaining;
+        s_loo = r2 * r2 / remaining;
+      }
+      pass->leave_one_out_log_likelihood +=
+          Mixture(e_loo, s_loo, log_inlier_prior, log_outlier).log_density;
+      ++pass->leave_one_out_scored;
+    };
+    score(step.zp, smoothed.p, smoothed.p00, rp2, step.position_fused, log_outlier_p);
+    if (score_velocity) {
+      score(step.zv, smoothed.v, smoothed.p11, rv2, step.velocity_fused, log_outlier_v);
+    }
+  }
+}
+
 }  // namespace
 
 CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& axes,
-                           const CvAxisNoise& noise, double gap_s) {
+                           const CvAxisNoise& noise, double gap_s, bool leave_one_out) {
   const auto& samples = track.samples;
   const size_t n = samples.size();
   const double rp2 = noise.position_sigma_m * noise.position_sigma_m;
@@ -77,6 +165,12 @@ CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& 
   const double log_outlier_v = std::log(kOutlierProbability / kVelocityOutlierWidthMps);
   CvAxisPass pass;
   AxisState state[3];
+  // Per axis, what the leave-one-out score's backward pass reads (unused without it); kept
+  // per thread, since a fit makes a few hundred passes over the same track.
+  thread_local std::vector<AxisStep> steps[3];
+  if (leave_one_out) {
+    for (size_t i = 0; i < axes.size(); ++i) steps[i].resize(n);
+  }
   for (size_t k = 0; k < n; ++k) {
     const double dt = k == 0 ? 0.0 : samples[k].t_s - samples[k - 1].t_s;
     const bool restart = k == 0 || !(dt > 0.0) || dt > gap_s;
@@ -85,23 +179,37 @@ CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& 
       AxisState& s = state[i];
       const double zp = samples[k].obs(a);
       const double zv = samples[k].obs(a + 3);
+      bool position_fused = true, velocity_fused = use_velocity;
       if (restart) {
+        // The start is the fusion of [zp, zv] with a flat prior: P = diag(r_p, r_v).
         s = {zp, zv, rp2, 0.0, rv2};
-        continue;
+      } else {
+        Predict(dt, q, &s);
+        if (leave_one_out) steps[i][k - 1].dt_next_s = dt;
+        // Position, then velocity (R diagonal: the sequential updates are the joint one).
+        ++pass.position_updates;
+        position_fused = FuseScalar(0, zp, rp2, log_inlier_prior, log_outlier_p, &s, &pass);
+        if (!position_fused) ++pass.position_outliers;
+        if (use_velocity) {
+          velocity_fused = FuseScalar(1, zv, rv2, log_inlier_prior, log_outlier_v, &s, &pass);
+          if (!velocity_fused) ++pass.velocity_outliers;
+        }
       }
-      // Predict: x = F x, P = F P F^T + Q.
-      s.p += s.v * dt;
-      s.p00 += dt * (2.0 * s.p01 + dt * s.p11) + q * dt * dt * dt / 3.0;
-      s.p01 += dt * s.p11 + q * dt * dt / 2.0;
-      s.p11 += q * dt;
-      // Position, then velocity (R diagonal: the sequential updates are the joint one).
-      ++pass.position_updates;
-      if (!FuseScalar(0, zp, rp2, log_inlier_prior, log_outlier_p, &s, &pass)) {
-        ++pass.position_outliers;
+      if (leave_one_out) {
+        AxisStep& step = steps[i][k];
+        step.filtered = s;
+        step.dt_next_s = 0.0;  // until step k + 1 continues the segment
+        step.zp = zp;
+        step.zv = zv;
+        step.position_fused = position_fused;
+        step.velocity_fused = velocity_fused;
       }
-      if (use_velocity && !FuseScalar(1, zv, rv2, log_inlier_prior, log_outlier_v, &s, &pass)) {
-        ++pass.velocity_outliers;
-      }
+    }
+  }
+  if (leave_one_out) {
+    for (size_t i = 0; i < axes.size(); ++i) {
+      ScoreLeaveOneOut(steps[i], q, rp2, rv2, use_velocity, log_inlier_prior, log_outlier_p,
+                       log_outlier_v, &pass);
     }
   }
   return pass;
@@ -116,8 +224,10 @@ namespace {
 // `half_width` > 0 limits each coordinate's bracket to +- half_width around its current log
 // value (within the bounds); `steps` golden-section steps per coordinate.
 CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, double gap_s,
-                     const CvAxisNoise& start, const std::vector<int>& coordinates, int sweeps,
-                     int* evaluations, double half_width = 0.0, int steps = kGoldenSteps) {
+                     CvFitObjective objective, const CvAxisNoise& start,
+                     const std::vector<int>& coordinates, int sweeps, int* evaluations,
+                     double half_width = 0.0, int steps = kGoldenSteps) {
+  const bool leave_one_out = objective == CvFitObjective::kLeaveOneOut;
   CvAxisFit fit;
   double log_sigma[3] = {std::log(start.position_sigma_m), std::log(start.velocity_sigma_mps),
                          std::log(start.acceleration_sigma)};
@@ -128,12 +238,13 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
   auto noise_of = [](const double (&ls)[3]) {
     return CvAxisNoise{std::exp(ls[0]), std::exp(ls[1]), std::exp(ls[2])};
   };
-  // The negative log-likelihood at log_sigma with coordinate c set to value.
+  // The negative objective at log_sigma with coordinate c set to value.
   auto cost = [&](int c, double value) {
     double trial[3] = {log_sigma[0], log_sigma[1], log_sigma[2]};
     trial[c] = value;
     ++*evaluations;
-    return -RunCvAxisFilter(track, axes, noise_of(trial), gap_s).log_likelihood;
+    return -ObjectiveOf(RunCvAxisFilter(track, axes, noise_of(trial), gap_s, leave_one_out),
+                        objective);
   };
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);  // 0.618...
   for (int sweep = 0; sweep < sweeps; ++sweep) {
@@ -167,7 +278,7 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
     }
   }
   fit.noise = noise_of(log_sigma);
-  fit.pass = RunCvAxisFilter(track, axes, fit.noise, gap_s);
+  fit.pass = RunCvAxisFilter(track, axes, fit.noise, gap_s, true);
   ++*evaluations;
   for (const int c : coordinates) {
     const double tolerance = 0.02 * (upper[c] - lower[c]);
@@ -178,8 +289,13 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
 
 }  // namespace
 
+double ObjectiveOf(const CvAxisPass& pass, CvFitObjective objective) {
+  return objective == CvFitObjective::kLeaveOneOut ? pass.leave_one_out_log_likelihood
+                                                   : pass.log_likelihood;
+}
+
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
-                         double gap_s) {
+                         double gap_s, CvFitObjective objective) {
   CvAxisFit fit;
   const CvAxisPass start = RunCvAxisFilter(track, axes, fit.noise, gap_s);
   fit.evaluations = 1;
@@ -193,19 +309,21 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
   // end in the basin where they are exact and the positions kilometres of noise or outliers.
   int evaluations = 1;
   const double no_velocity = std::numeric_limits<double>::infinity();
-  CvAxisNoise anchored = SearchFrom(track, axes, gap_s, CvAxisNoise{10.0, no_velocity, 1.0},
-                                    {0, 2}, kFitSweeps, &evaluations)
-                             .noise;
+  CvAxisNoise anchored =
+      SearchFrom(track, axes, gap_s, objective, CvAxisNoise{10.0, no_velocity, 1.0}, {0, 2},
+                 kFitSweeps, &evaluations)
+          .noise;
   anchored.velocity_sigma_mps = kMaxVelocitySigmaMps;
-  fit = SearchFrom(track, axes, gap_s, anchored, {1, 0, 2}, kFitSweeps, &evaluations);
+  fit = SearchFrom(track, axes, gap_s, objective, anchored, {1, 0, 2}, kFitSweeps,
+                   &evaluations);
   fit.evaluations = evaluations;
   return fit;
 }
 
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
-                            double gap_s, const CvAxisNoise& from) {
+                            double gap_s, const CvAxisNoise& from, CvFitObjective objective) {
   int evaluations = 0;
-  CvAxisFit fit = SearchFrom(track, axes, gap_s, from, {1, 0, 2}, 1, &evaluations,
+  CvAxisFit fit = SearchFrom(track, axes, gap_s, objective, from, {1, 0, 2}, 1, &evaluations,
                              kRefineHalfWidth, kRefineSteps);
   fit.evaluations = evaluations;
   return fit;

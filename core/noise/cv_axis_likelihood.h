@@ -1,4 +1,4 @@
-// Maximum-likelihood measurement and process noise of one track, per group of axes, under a
+// Measurement and process noise of one track, per group of axes, fitted under a
 // constant-velocity Kalman filter with an outlier mixture: the fit behind `filter`'s default
 // noise (core/noise/track_noise_estimate.h).
 //
@@ -14,29 +14,44 @@
 // an inlier or, with probability eps = kOutlierProbability, a value from anywhere in a
 // width W (kPositionOutlierWidthM, kVelocityOutlierWidthMps): a stale or wrapped velocity,
 // a position of another aircraft. Where the outlier part is the likelier, the observation is
-// not fused (the state keeps its prediction) and is counted. The log-likelihood is
-//   log L = sum over the scored updates of log f(e_k),
-// in the log domain (log-sum-exp of the two parts); the first message of a track and of each
-// restart (an interval above the gap, or not positive) only initialises the state,
-//   s = [p_obs, v_obs],  P = diag(sigma_p^2, sigma_v^2).
+// not fused (the state keeps its prediction) and is counted. The first message of a track
+// and of each restart (an interval above the gap, or not positive) initialises the state,
+//   s = [p_obs, v_obs],  P = diag(sigma_p^2, sigma_v^2)
+// (the fusion of both observations with a flat prior).
 //
-// Why it reads real ADS-B right: a white error and a manoeuvre leave different traces in the
-// innovations (white noise a negative lag-one correlation, a manoeuvre a run of one sign), so
-// the likelihood separates the two at any interval; a third-difference spread cannot, and at
-// 5-30 s it reads a glider's circles as tens of metres of noise. And a velocity that
-// disagrees with the positions (a heading for a track, a stale or wrapped value) raises
-// sigma_v or falls to the outlier part, component by component, instead of being fused.
+// Two scores of a pass, in the log domain (log-sum-exp of the mixture's parts):
+//   - the one-step log-likelihood, sum over the updates after a start of log f(e_k) with e_k
+//     the innovation against the prediction from the past (Schweppe 1965);
+//   - the leave-one-out log pseudo-likelihood, sum over every observed component z_k,j of
+//     log f(z_k,j | all other observations): the innovation against the prediction from the
+//     past AND the future without z_k,j (Besag 1975; the cross-validation criterion of
+//     Stone 1974). One Rauch-Tung-Striebel pass backwards gives the smoothed p_s, P_s; the
+//     deleted residual of a fused z of noise variance r is
+//       e = (z - H s_s) r / (r - H P_s H^T),   S = r^2 / (r - H P_s H^T).
+// The fit maximises the second (CvFitObjective::kLeaveOneOut). Why: the CV model is wrong for
+// a turning aircraft seen every 5-30 s, and the one-step likelihood, which has to predict each
+// fix from the past alone, gives what the model cannot predict of a turn to the position
+// noise (a calibration flight's fixes, good to a few metres, came out at 10-90 m). A turn is
+// smooth, so its fixes are predicted well from both sides; a white error is not. The fit is
+// then the noise that interpolates the track best, which is what the smoother does and what a
+// held-out fix measures (docs/design.md, "Default parameters").
+//
+// A velocity that disagrees with the positions (a heading for a track, a stale or wrapped
+// value) raises sigma_v or falls to the outlier part, component by component, instead of
+// being fused.
 //
 // The fit: coordinate-wise golden-section search in log sigma over [kMin*, kMax*],
 // kFitSweeps sweeps, kGoldenSteps steps per coordinate, in two stages: sigma_p and sigma_a
 // from (10 m, 1 m s^-3/2) with the velocities unused, then sigma_v, sigma_p, sigma_a from
 // there (FitCvAxisNoise says why). Cost: kFitSweeps x 5 x (kGoldenSteps + 3) passes of a
-// two-state filter per axis, O(n) each.
+// two-state filter and its backward pass per axis, O(n) time each, O(n) memory.
 //
-// References: the innovations form of the likelihood, Schweppe (1965); Bar-Shalom, Li &
+// References: Schweppe (1965), the innovations form of the likelihood; Bar-Shalom, Li &
 // Kirubarajan (2001), 5.2.5 (likelihood of a Kalman filter), 2.5 (white-noise acceleration
-// model); the outlier mixture, e.g. Agamennoni, Nieto & Nebot (2011) and the clutter density
-// of probabilistic data association (Bar-Shalom & Tse 1975).
+// model); Rauch, Tung & Striebel (1965); Besag (1975), "Statistical analysis of non-lattice
+// data" (pseudo-likelihood); Stone (1974), cross-validatory choice; the outlier mixture, e.g.
+// Agamennoni, Nieto & Nebot (2011) and the clutter density of probabilistic data association
+// (Bar-Shalom & Tse 1975).
 #pragma once
 
 #include <vector>
@@ -78,16 +93,27 @@ struct CvAxisPass {
   int position_updates = 0;     // of which position updates
   int position_outliers = 0;    // scalar position updates not fused
   int velocity_outliers = 0;    // scalar velocity updates not fused
+  // With leave_one_out: the positions' leave-one-out log-likelihood (nats) and how many
+  // positions it scored.
+  double leave_one_out_log_likelihood = 0.0;
+  int leave_one_out_scored = 0;
+};
+
+// What a fit maximises (the header's two scores).
+enum class CvFitObjective {
+  kLeaveOneOut,  // the leave-one-out log pseudo-likelihood: the default
+  kOneStep,      // the one-step log-likelihood (the exact likelihood of the model)
 };
 
 // One pass over the axes `axes` (indices 0, 1, 2 into obs: x, y, z; the velocity of axis a is
 // obs(a + 3)), restarting at intervals above `gap_s` or not positive.
+// With `leave_one_out`, also the positions' leave-one-out score (a backward pass; O(n) memory).
 CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& axes,
-                           const CvAxisNoise& noise, double gap_s);
+                           const CvAxisNoise& noise, double gap_s, bool leave_one_out = false);
 
 struct CvAxisFit {
   CvAxisNoise noise;
-  CvAxisPass pass;          // at the fitted noise
+  CvAxisPass pass;          // at the fitted noise, with the leave-one-out score
   int evaluations = 0;      // passes the search made
   bool at_bound[3] = {false, false, false};  // sigma_p, sigma_v, sigma_a at a search bound
 };
@@ -95,12 +121,17 @@ struct CvAxisFit {
 // The maximum-likelihood noise of `axes` (the search above); `track` needs at least two
 // messages after a start to score anything (with none, the starting values are returned).
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
-                         double gap_s);
+                         double gap_s,
+                         CvFitObjective objective = CvFitObjective::kLeaveOneOut);
 
 // One local sweep from `from` (a fit of earlier messages of the same aircraft): the live
-// tracker's re-estimate, about a tenth of a full fit's passes. The likelihood it reaches is
+// tracker's re-estimate, about a tenth of a full fit's passes. The objective it reaches is
 // at least that of `from` on this track.
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
-                            double gap_s, const CvAxisNoise& from);
+                            double gap_s, const CvAxisNoise& from,
+                            CvFitObjective objective = CvFitObjective::kLeaveOneOut);
+
+// The score `objective` names of a pass (the leave-one-out one needs the pass run with it).
+double ObjectiveOf(const CvAxisPass& pass, CvFitObjective objective);
 
 }  // namespace adsbtrack

@@ -3,8 +3,9 @@
 // receiver, the aircraft and the sampling instead of assuming the peer reference's
 // 10 m / 1 m/s.
 //
-// The estimate is the maximum-likelihood noise of a constant-velocity filter per axis group
-// (core/noise/cv_axis_likelihood.h): horizontal (x, y together) and vertical (z), each
+// The estimate is the noise of a constant-velocity filter that predicts each observation best
+// from all the others (the leave-one-out fit of core/noise/cv_axis_likelihood.h), per axis
+// group: horizontal (x, y together) and vertical (z), each
 // giving sigma_p (m), sigma_v (m/s) and sigma_a (m s^-3/2). The IMM takes
 //   r_sigma  = (sigma_p,h, sigma_p,h, sigma_p,z, sigma_v,h, sigma_v,h, sigma_v,z),
 //   sigma_vw = (sigma_a,h, sigma_a,h, sigma_a,z)              (its CV model is that model),
@@ -22,7 +23,7 @@
 namespace adsbtrack {
 
 inline constexpr int kMinMessagesToFit = 8;
-inline constexpr double kJerkPerAcceleration = 0.3;  // sigma_jw / sigma_vw, 1/s^2  // sigma_jw / sigma_vw, 1/s^2  // sigma_jw / sigma_vw, 1/s^2  // sigma_jw / sigma_vw, 1/s^2  // sigma_jw / sigma_vw, 1/s^2
+inline constexpr double kJerkPerAcceleration = 0.3;  // sigma_jw / sigma_vw, 1/s^2
 
 struct TrackNoiseEstimate {
   NoiseParameters<double> noise;

@@ -202,7 +202,7 @@ Json FilterMetricsJson(const LoadedTracks& inputs, const FilterResult& result,
 
 namespace {
 
-// What the likelihood fit of one axis group chose and why (core/noise/cv_axis_likelihood.h).
+// What the leave-one-out fit of one axis group chose and why (core/noise/cv_axis_likelihood.h).
 Json AxisFitEntry(const CvAxisFit& fit) {
   Json entry = Json::Object();
   entry.Set("position_sigma_m", Json(fit.noise.position_sigma_m));
@@ -210,6 +210,10 @@ Json AxisFitEntry(const CvAxisFit& fit) {
   entry.Set("acceleration_sigma", Json(fit.noise.acceleration_sigma));
   const double updates = std::max(1, fit.pass.scored_updates);
   entry.Set("log_likelihood_per_update", Json(fit.pass.log_likelihood / updates));
+  const double scored = std::max(1, fit.pass.leave_one_out_scored);
+  entry.Set("leave_one_out_log_likelihood_per_component",
+            Json(fit.pass.leave_one_out_log_likelihood / scored));
+  entry.Set("leave_one_out_scored", Json(static_cast<double>(fit.pass.leave_one_out_scored)));
   entry.Set("scored_updates", Json(static_cast<double>(fit.pass.scored_updates)));
   entry.Set("position_outliers", Json(static_cast<double>(fit.pass.position_outliers)));
   entry.Set("velocity_outliers", Json(static_cast<double>(fit.pass.velocity_outliers)));
@@ -230,7 +234,7 @@ Json EstimateEntry(const TrackNoiseEstimate& estimate, const FilterRequest& requ
   entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
   entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
   entry.Set("median_interval_s", Json(estimate.median_interval_s));
-  entry.Set("source", Json(estimate.fitted ? "likelihood fit" : "defaults (too few messages)"));
+  entry.Set("source", Json(estimate.fitted ? "leave-one-out fit" : "defaults (too few messages)"));
   if (estimate.fitted) {
     entry.Set("horizontal", AxisFitEntry(estimate.horizontal));
     entry.Set("vertical", AxisFitEntry(estimate.vertical));

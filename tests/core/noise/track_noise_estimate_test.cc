@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "core/io/load_tracks.h"
 #include "core/track/kf6d.h"
 #include "core/track/metrics.h"
 #include "core/track/run_imm.h"
@@ -30,15 +34,53 @@ TEST(TrackNoiseEstimate, RecoversWhitePositionNoiseOnAManoeuvringTrack) {
 }
 
 // A heading-for-track error (8 m/s on vx) is no white noise: the positions contradict it, so
-// the horizontal velocity sigma rises well above the white 0.5 m/s and the positions keep
-// theirs.
+// the horizontal velocity sigma rises well above the white 0.5 m/s under either objective.
+// The one-step fit keeps the positions' 20 m; the leave-one-out fit, whose interpolations the
+// partly trusted biased velocity still pulls, gives them more (27.7 m at this seed): the cost
+// of the default on a constant bias, bounded here.
 TEST(TrackNoiseEstimate, AVelocityThatContradictsThePositionsLosesItsWeight) {
-  const TrackNoiseEstimate unbiased = EstimateTrackNoise(NoisyTurn(20.0, 0.5, 0.0, 3000, 3));
-  const TrackNoiseEstimate biased = EstimateTrackNoise(NoisyTurn(20.0, 0.5, 8.0, 3000, 3));
+  const CartesianTrack clean = NoisyTurn(20.0, 0.5, 0.0, 3000, 3);
+  const CartesianTrack heading = NoisyTurn(20.0, 0.5, 8.0, 3000, 3);
+  const TrackNoiseEstimate unbiased = EstimateTrackNoise(clean);
+  const TrackNoiseEstimate biased = EstimateTrackNoise(heading);
   EXPECT_LT(unbiased.noise.r_sigma(3), 0.8);
+  EXPECT_NEAR(unbiased.noise.r_sigma(0), 20.0, 0.1 * 20.0);
   EXPECT_GT(biased.noise.r_sigma(3), 3.0);
-  EXPECT_NEAR(biased.noise.r_sigma(0), 20.0, 0.15 * 20.0);
+  EXPECT_NEAR(biased.noise.r_sigma(0), 20.0, 0.45 * 20.0);
   EXPECT_NEAR(biased.noise.r_sigma(2), unbiased.noise.r_sigma(2), 0.1 * 20.0);
+  const CvAxisFit one_step = FitCvAxisNoise(heading, {0, 1}, 30.0, CvFitObjective::kOneStep);
+  EXPECT_GT(one_step.noise.velocity_sigma_mps, 3.0);
+  EXPECT_NEAR(one_step.noise.position_sigma_m, 20.0, 0.15 * 20.0);
+}
+
+// Why the default fits by leave-one-out, on real fixes: the first 1,000 rows of a
+// navaid-calibration flight around Vienna (data/samples, OpenSky state vectors every 5 s,
+// GNSS fixes good to a few metres, a heading column wrapped to a signed byte). Each fix is
+// predicted badly from the past alone (the CV model cannot follow its turns), so the
+// one-step fit gives much of the turns to the position noise; predicted from both sides they
+// are not. Measured medians over its 13 segments: 13.4 m against 38.8 m.
+TEST(TrackNoiseEstimate, ACalibrationFlightsTurnsAreNotReadAsPositionNoise) {
+  const LoadedTracks loaded =
+      LoadTracks(std::string(ADSBTRACK_SOURCE_DIR) +
+                     "/data/samples/traffic-calibration-vienna-head.csv",
+                 "auto", LoadOptions());
+  std::vector<double> leave_one_out, one_step;
+  for (const CartesianTrack& track : loaded.tracks) {
+    const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
+    if (!estimate.fitted) continue;
+    leave_one_out.push_back(estimate.noise.r_sigma(0));
+    one_step.push_back(
+        FitCvAxisNoise(track, {0, 1}, 30.0, CvFitObjective::kOneStep).noise.position_sigma_m);
+  }
+  ASSERT_GE(leave_one_out.size(), 8u);
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("median sigma_p over %zu segments: leave-one-out %.1f m, one-step %.1f m\n",
+              leave_one_out.size(), median(leave_one_out), median(one_step));
+  EXPECT_LT(median(leave_one_out), 20.0);
+  EXPECT_GT(median(one_step), 2.0 * median(leave_one_out));
 }
 
 // A frozen velocity (an OpenSky state vector repeating the last velocity it heard) is
