@@ -372,39 +372,38 @@ cv::Point2d Axes::DataToPixel(double x, double y) const {
   return {px, py};
 }
 
-void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
-  const double s = fonts.scale;
-  const int tick_len = Px(10, s);
-  const int gap = Px(10, s);
-  const double grid_w = std::max(1.0, 1.5 * s);
-  const cv::Point2d origin(plot_.x, plot_.y);
-  cv::Mat roi = (*image)(plot_);
+// Draw's steps, in drawing order: each later layer covers the earlier ones. Pixel
+// coordinates are the image's; `roi` is the image's plot_ rectangle (its origin at
+// plot_.tl()), which clips what is drawn on it to the plot.
 
-  // Spans, then the grid.
+void Axes::DrawSpansAndGrid(cv::Mat* roi, double scale) const {
+  const double grid_w = std::max(1.0, 1.5 * scale);
   for (const XSpan& span : x_spans_) {
     const double a = std::clamp(DataToPixel(span.lo, y_hi_).x - plot_.x, -1.0, plot_.width + 1.0);
     const double b = std::clamp(DataToPixel(span.hi, y_hi_).x - plot_.x, -1.0, plot_.width + 1.0);
     if (!std::isfinite(a) || !std::isfinite(b) || b - a < 0.5) continue;
     const cv::Rect band = cv::Rect(cv::Point(static_cast<int>(std::lround(a)), 0),
-                                   cv::Point(static_cast<int>(std::lround(b)), roi.rows)) &
-                          cv::Rect(0, 0, roi.cols, roi.rows);
-    if (!band.empty()) cv::rectangle(roi, band, span.color, cv::FILLED);
+                                   cv::Point(static_cast<int>(std::lround(b)), roi->rows)) &
+                          cv::Rect(0, 0, roi->cols, roi->rows);
+    if (!band.empty()) cv::rectangle(*roi, band, span.color, cv::FILLED);
   }
   for (double value : y_ticks_.minor) {
     const double py = DataToPixel(x_lo_, value).y - plot_.y;
-    DrawSegment(&roi, {0, py}, {static_cast<double>(plot_.width), py}, kMinorGrid, grid_w);
+    DrawSegment(roi, {0, py}, {static_cast<double>(plot_.width), py}, kMinorGrid, grid_w);
   }
   for (double value : x_ticks_.major) {
     if (!x_category_positions_.empty()) break;
     const double px = DataToPixel(value, y_hi_).x - plot_.x;
-    DrawSegment(&roi, {px, 0}, {px, static_cast<double>(plot_.height)}, kGridGrey, grid_w);
+    DrawSegment(roi, {px, 0}, {px, static_cast<double>(plot_.height)}, kGridGrey, grid_w);
   }
   for (double value : y_ticks_.major) {
     const double py = DataToPixel(x_lo_, value).y - plot_.y;
-    DrawSegment(&roi, {0, py}, {static_cast<double>(plot_.width), py}, kGridGrey, grid_w);
+    DrawSegment(roi, {0, py}, {static_cast<double>(plot_.width), py}, kGridGrey, grid_w);
   }
+}
 
-  // Bars, clipped to the plot.
+void Axes::DrawBars(cv::Mat* roi) const {
+  const cv::Point2d origin(plot_.x, plot_.y);
   for (const BarItem& bar : bars_) {
     const cv::Point2d top_left = DataToPixel(bar.x_center - bar.width / 2.0, bar.height) - origin;
     const cv::Point2d bottom_right =
@@ -417,26 +416,28 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
       return static_cast<int>(std::lround(std::clamp(v, -1.0, size + 1.0)));
     };
     const cv::Rect clipped =
-        cv::Rect(cv::Point(px(r.x, roi.cols), px(r.y, roi.rows)),
-                 cv::Point(px(r.x + r.width, roi.cols), px(r.y + r.height, roi.rows))) &
-        cv::Rect(0, 0, roi.cols, roi.rows);
-    if (!clipped.empty()) cv::rectangle(roi, clipped, bar.color, cv::FILLED);
+        cv::Rect(cv::Point(px(r.x, roi->cols), px(r.y, roi->rows)),
+                 cv::Point(px(r.x + r.width, roi->cols), px(r.y + r.height, roi->rows))) &
+        cv::Rect(0, 0, roi->cols, roi->rows);
+    if (!clipped.empty()) cv::rectangle(*roi, clipped, bar.color, cv::FILLED);
   }
+}
 
-  // Lines and markers, clipped to the plot.
-  std::vector<cv::Point2d> occupied;
+void Axes::DrawLines(cv::Mat* roi, std::vector<cv::Point2d>* occupied) const {
+  const cv::Point2d origin(plot_.x, plot_.y);
   for (const Line& line : lines_) {
     std::vector<cv::Point2d> points(line.x.size());
     for (size_t i = 0; i < line.x.size(); ++i) {
       points[i] = DataToPixel(line.x[i], line.y[i]) - origin;
     }
-    DrawPolyline(&roi, points, line.style);
+    DrawPolyline(roi, points, line.style);
     if (line.style.marker != Marker::kNone) {
       const size_t every = static_cast<size_t>(std::max(1, line.style.marker_every));
-      for (size_t i = 0; i < points.size(); i += every) DrawMarker(&roi, points[i], line.style);
+      for (size_t i = 0; i < points.size(); i += every) DrawMarker(roi, points[i], line.style);
     }
+    // At most ~400 of the line's own points mark it occupied for the legend's placement.
     const size_t stride = std::max<size_t>(1, points.size() / 400);
-    for (size_t i = 0; i < points.size(); i += stride) occupied.push_back(points[i] + origin);
+    for (size_t i = 0; i < points.size(); i += stride) occupied->push_back(points[i] + origin);
     // Interpolate long segments so the legend also avoids lines between sparse points.
     for (size_t i = 1; i < points.size(); ++i) {
       const double length = cv::norm(points[i] - points[i - 1]);
@@ -445,12 +446,16 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
       // clamped before the conversion to int, which would overflow.
       const int pieces = static_cast<int>(std::min(200.0, length / 20.0));
       for (int k = 1; k < pieces; ++k) {
-        occupied.push_back(points[i - 1] + (points[i] - points[i - 1]) * (static_cast<double>(k) / pieces) +
-                           origin);
+        occupied->push_back(points[i - 1] + (points[i] - points[i - 1]) * (static_cast<double>(k) / pieces) +
+                            origin);
       }
     }
   }
+}
 
+void Axes::DrawTexts(cv::Mat* image, const FontSet& fonts,
+                     std::vector<cv::Point2d>* occupied) const {
+  const double s = fonts.scale;
   for (const TextItem& text : texts_) {
     const cv::Point2d at = DataToPixel(text.x, text.y);
     if (!plot_.contains(cv::Point(static_cast<int>(at.x), static_cast<int>(at.y)))) continue;
@@ -464,10 +469,13 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
                   kWhite, cv::FILLED);
     const cv::Rect box = DrawText(image, text.text, {at.x + Px(8, s), at.y}, fonts.annotation,
                                   text.color, HAlign::kLeft, VAlign::kCenter);
-    occupied.push_back({box.x + box.width / 2.0, box.y + box.height / 2.0});
+    occupied->push_back({box.x + box.width / 2.0, box.y + box.height / 2.0});
   }
+}
 
-  // Bar value labels (may rise above the bars into the plot's headroom).
+void Axes::DrawBarValueLabels(cv::Mat* image, const FontSet& fonts,
+                              std::vector<cv::Point2d>* occupied) const {
+  const double s = fonts.scale;
   for (const BarItem& bar : bars_) {
     if (bar.value_label.empty()) continue;
     const cv::Point2d top = DataToPixel(bar.x_center, bar.height);
@@ -475,13 +483,18 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
                           DataToPixel(bar.x_center - bar.width / 2.0, bar.height).x;
     if (!std::isfinite(top.y)) continue;
     const double y = std::max<double>(top.y, plot_.y) - Px(6, s);
+    // Vertical when the label is wider than the bar (with 5 % slack).
     const bool vertical = TextSize(bar.value_label, fonts.annotation).width > 1.05 * bar_px;
     DrawText(image, bar.value_label, {top.x, y}, fonts.annotation, kTextColor, HAlign::kCenter,
              VAlign::kBottom, vertical);
-    occupied.push_back({top.x, y - 10});
+    occupied->push_back({top.x, y - 10});
   }
+}
 
-  // Spines and ticks.
+int Axes::DrawSpinesAndTicks(cv::Mat* image, const FontSet& fonts) const {
+  const double s = fonts.scale;
+  const int tick_len = Px(10, s);
+  const int gap = Px(10, s);
   const int spine = std::max(1, static_cast<int>(std::lround(1.6 * s)));
   cv::rectangle(*image, plot_, kSpineGrey, spine, cv::LINE_AA);
   const double bottom = plot_.y + plot_.height;
@@ -510,8 +523,15 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
                                   kTextColor, HAlign::kRight, VAlign::kCenter);
     widest = std::max(widest, box.width);
   }
+  return widest;
+}
 
-  // Axis labels and title.
+void Axes::DrawAxisLabelsAndTitle(cv::Mat* image, const FontSet& fonts,
+                                  int widest_y_label) const {
+  const double s = fonts.scale;
+  const int tick_len = Px(10, s);
+  const int gap = Px(10, s);
+  const double bottom = plot_.y + plot_.height;
   if (!x_label_.empty()) {
     const double y = bottom + tick_len + gap +
                      (x_tick_labels_visible_ ? TextSize("0123456789", fonts.tick).height + gap : 0);
@@ -519,7 +539,7 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
              HAlign::kCenter, VAlign::kTop);
   }
   if (!y_label_.empty()) {
-    const double x = plot_.x - tick_len - gap * 0.8 - widest - Px(16, s);
+    const double x = plot_.x - tick_len - gap * 0.8 - widest_y_label - Px(16, s);
     DrawText(image, y_label_, {x, plot_.y + plot_.height / 2.0}, fonts.label, kTextColor,
              HAlign::kRight, VAlign::kCenter, /*vertical=*/true);
   }
@@ -527,7 +547,20 @@ void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
     DrawText(image, title_, {plot_.x + plot_.width / 2.0, static_cast<double>(plot_.y - gap)},
              fonts.axes_title, kTextColor, HAlign::kCenter, VAlign::kBottom);
   }
+}
 
+void Axes::Draw(cv::Mat* image, const FontSet& fonts) const {
+  cv::Mat roi = (*image)(plot_);
+  DrawSpansAndGrid(&roi, fonts.scale);
+  DrawBars(&roi);
+  // Pixels the legend should not cover: samples of the lines, the texts, the bar labels.
+  std::vector<cv::Point2d> occupied;
+  DrawLines(&roi, &occupied);
+  DrawTexts(image, fonts, &occupied);
+  // Bar value labels may rise above the bars into the plot's headroom.
+  DrawBarValueLabels(image, fonts, &occupied);
+  const int widest_y_label = DrawSpinesAndTicks(image, fonts);
+  DrawAxisLabelsAndTitle(image, fonts, widest_y_label);
   DrawLegend(image, LegendEntries(), plot_, legend_location_, occupied, fonts);
 }
 

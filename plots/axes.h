@@ -148,6 +148,15 @@ class Axes {
   double ScaleY(double y) const;  // to the scale's unit (log10 on a log axis)
   cv::Rect PlotRectFor(const cv::Rect& cell, const FontSet& fonts, int left, int right) const;
   std::vector<LegendEntry> LegendEntries() const;
+  // Draw's steps (axes.cc), in drawing order; `roi` is the image's plot rectangle.
+  void DrawSpansAndGrid(cv::Mat* roi, double scale) const;
+  void DrawBars(cv::Mat* roi) const;
+  void DrawLines(cv::Mat* roi, std::vector<cv::Point2d>* occupied) const;
+  void DrawTexts(cv::Mat* image, const FontSet& fonts, std::vector<cv::Point2d>* occupied) const;
+  void DrawBarValueLabels(cv::Mat* image, const FontSet& fonts,
+                          std::vector<cv::Point2d>* occupied) const;
+  int DrawSpinesAndTicks(cv::Mat* image, const FontSet& fonts) const;  // widest y tick label, px
+  void DrawAxisLabelsAndTitle(cv::Mat* image, const FontSet& fonts, int widest_y_label) const;
 
   std::string title_, x_label_, y_label_;
   bool x_fixed_ = false, y_fixed_ = false;
