@@ -157,14 +157,10 @@ EstimateTable ReadEstimateCsv(const std::string& path) {
   return table;
 }
 
-std::vector<std::pair<std::string, std::string>> RenderAllFigures(
-    const Json& results, const std::string& results_dir, const std::string& results_name) {
-  const Reader reader(results_name);
-  if (!results.is_object()) throw reader.Error(results, "", "not a JSON object");
-  const Json* kind = results.Find("kind");
-  if (kind != nullptr && kind->is_string() && kind->string() == "study") {
-    return RenderStudyFigures(results, results_name);  // study.json (plots/study_figures.h)
-  }
+namespace {
+
+// results.json's "methods": a non-empty array of strings.
+std::vector<std::string> ReadMethodNames(const Reader& reader, const Json& results) {
   const Json& methods_json = reader.Array(results, "methods", "");
   std::vector<std::string> methods;
   for (size_t i = 0; i < methods_json.items().size(); ++i) {
@@ -173,26 +169,37 @@ std::vector<std::pair<std::string, std::string>> RenderAllFigures(
     methods.push_back(item.string());
   }
   if (methods.empty()) throw reader.Error(methods_json, "methods", "empty");
+  return methods;
+}
 
+// The first flight with split "test" (the one drawn), its key path and the number of test
+// flights (the bars' mean is over them).
+struct TestFlight {
+  const Json* flight = nullptr;
+  std::string path;
+  int count = 0;
+};
+
+TestFlight FirstTestFlight(const Reader& reader, const Json& results) {
   const Json& flights = reader.Array(results, "flights", "");
-  const Json* test_flight = nullptr;
-  std::string flight_path;
-  int test_count = 0;
+  TestFlight test;
   for (size_t i = 0; i < flights.items().size(); ++i) {
     const std::string path = "flights[" + std::to_string(i) + "]";
     const Json& flight = flights.items()[i];
     if (reader.String(flight, "split", path) != "test") continue;
-    ++test_count;
-    if (test_flight == nullptr) {
-      test_flight = &flight;
-      flight_path = path;
+    ++test.count;
+    if (test.flight == nullptr) {
+      test.flight = &flight;
+      test.path = path;
     }
   }
-  if (test_flight == nullptr) throw reader.Error(flights, "flights", "no flight with split \"test\"");
-  const std::string flight_name = reader.String(*test_flight, "name", flight_path);
-  const Json& flight_methods = reader.Object(*test_flight, "methods", flight_path);
+  if (test.flight == nullptr) throw reader.Error(flights, "flights", "no flight with split \"test\"");
+  return test;
+}
 
-  // Summary RMSE for the bars (validated before anything is drawn).
+// Summary RMSE per method, in method order, for the bars.
+std::vector<MethodRmse> SummaryRmse(const Reader& reader, const Json& results,
+                                    const std::vector<std::string>& methods) {
   const Json& summary = reader.Object(results, "summary", "");
   std::vector<MethodRmse> rmse;
   for (const std::string& method : methods) {
@@ -202,8 +209,16 @@ std::vector<std::pair<std::string, std::string>> RenderAllFigures(
                     reader.Number(entry, "rmse_y_m", path), reader.Number(entry, "rmse_z_m", path),
                     reader.Number(entry, "rmse_total_m", path)});
   }
+  return rmse;
+}
 
-  // Estimate tables, in method order.
+// The test flight's estimate tables (flight_methods: its "methods"), in method order; a
+// relative estimate_csv is relative to results_dir.
+std::vector<EstimateTable> ReadMethodTables(const Reader& reader, const Json& flight_methods,
+                                            const std::string& flight_path,
+                                            const std::vector<std::string>& methods,
+                                            const std::string& results_dir,
+                                            const std::string& results_name) {
   std::vector<EstimateTable> tables;
   for (const std::string& method : methods) {
     const std::string path = flight_path + ".methods";
@@ -217,12 +232,14 @@ std::vector<std::pair<std::string, std::string>> RenderAllFigures(
                               Reader::Join(Reader::Join(path, method), "estimate_csv"));
     tables.push_back(ReadEstimateCsv(csv_path.string()));
   }
-  const EstimateTable* truth = nullptr;
-  for (const EstimateTable& table : tables) {
-    if (truth == nullptr && HasTruth(table)) truth = &table;
-  }
+  return tables;
+}
 
-  // Trajectories.
+// The truth (from `truth`, when there is one) and every method's track; raw is drawn as
+// observations.
+std::vector<Series> TrajectorySeries(const EstimateTable* truth,
+                                     const std::vector<std::string>& methods,
+                                     const std::vector<EstimateTable>& tables) {
   std::vector<Series> tracks;
   if (truth != nullptr) {
     tracks.push_back({"truth", SeriesKind::kTruth, truth->Column("t_s"), truth->Column("true_x_m"),
@@ -234,7 +251,96 @@ std::vector<std::pair<std::string, std::string>> RenderAllFigures(
                       table.Column("t_s"), table.Column("x_m"), table.Column("y_m"),
                       table.Column("z_m")});
   }
+  return tracks;
+}
 
+// Per-step 3D error |p_hat - p_true| (m) of each method: against the table's own truth
+// columns, or the truth table's aligned by time (NaN where no time matches).
+std::vector<ErrorSeries> ErrorsAgainstTruth(const EstimateTable& truth,
+                                            const std::vector<std::string>& methods,
+                                            const std::vector<EstimateTable>& tables) {
+  std::vector<ErrorSeries> errors;
+  for (size_t m = 0; m < methods.size(); ++m) {
+    const EstimateTable& table = tables[m];
+    const std::vector<double>& t = table.Column("t_s");
+    std::vector<double> tx, ty, tz;
+    if (HasTruth(table)) {
+      tx = table.Column("true_x_m");
+      ty = table.Column("true_y_m");
+      tz = table.Column("true_z_m");
+    } else {
+      tx = AlignByTime(truth, "true_x_m", t);
+      ty = AlignByTime(truth, "true_y_m", t);
+      tz = AlignByTime(truth, "true_z_m", t);
+    }
+    ErrorSeries e{methods[m], t, std::vector<double>(table.rows, kNaN)};
+    const std::vector<double>& x = table.Column("x_m");
+    const std::vector<double>& y = table.Column("y_m");
+    const std::vector<double>& z = table.Column("z_m");
+    for (size_t i = 0; i < table.rows; ++i) {
+      e.error_3d_m[i] = std::sqrt((x[i] - tx[i]) * (x[i] - tx[i]) + (y[i] - ty[i]) * (y[i] - ty[i]) +
+                                  (z[i] - tz[i]) * (z[i] - tz[i]));
+    }
+    errors.push_back(std::move(e));
+  }
+  return errors;
+}
+
+bool HasSigmaColumns(const EstimateTable& table) {
+  bool has_sigmas = false;
+  for (const char* name : kSigmaColumns) has_sigmas = has_sigmas || table.Has(name);
+  return has_sigmas;
+}
+
+// The sigmas the RNN chose (the rnn table's columns) and the true noise sigmas, from the rnn
+// table or the first table that has them, aligned by time.
+SigmaHistory RnnSigmaHistory(const EstimateTable& table, const std::vector<EstimateTable>& tables) {
+  SigmaHistory history;
+  history.t_s = table.Column("t_s");
+  const char* axes[3] = {"x", "y", "z"};
+  for (size_t a = 0; a < 3; ++a) {
+    history.r_sigma_pos_m[a] = table.Column(std::string("r_sigma_") + axes[a] + "_m");
+    history.r_sigma_vel_mps[a] = table.Column(std::string("r_sigma_v") + axes[a] + "_mps");
+    history.sigma_vw[a] = table.Column(std::string("sigma_vw_") + axes[a]);
+    history.sigma_jw[a] = table.Column(std::string("sigma_jw_") + axes[a]);
+  }
+  auto noise = [&](const std::string& name) {
+    if (table.Has(name)) return table.Column(name);
+    for (const EstimateTable& other : tables) {
+      if (other.Has(name)) return AlignByTime(other, name, history.t_s);
+    }
+    return std::vector<double>();
+  };
+  history.noise_sigma_h_m = noise("noise_sigma_h_m");
+  history.noise_sigma_v_m = noise("noise_sigma_v_m");
+  history.noise_sigma_vel_mps = noise("noise_sigma_vel_mps");
+  return history;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> RenderAllFigures(
+    const Json& results, const std::string& results_dir, const std::string& results_name) {
+  const Reader reader(results_name);
+  if (!results.is_object()) throw reader.Error(results, "", "not a JSON object");
+  const Json* kind = results.Find("kind");
+  if (kind != nullptr && kind->is_string() && kind->string() == "study") {
+    return RenderStudyFigures(results, results_name);  // study.json (plots/study_figures.h)
+  }
+  // Everything is read and validated before anything is drawn.
+  const std::vector<std::string> methods = ReadMethodNames(reader, results);
+  const TestFlight test = FirstTestFlight(reader, results);
+  const std::string flight_name = reader.String(*test.flight, "name", test.path);
+  const Json& flight_methods = reader.Object(*test.flight, "methods", test.path);
+  const std::vector<MethodRmse> rmse = SummaryRmse(reader, results, methods);
+  const std::vector<EstimateTable> tables =
+      ReadMethodTables(reader, flight_methods, test.path, methods, results_dir, results_name);
+  const EstimateTable* truth = nullptr;
+  for (const EstimateTable& table : tables) {
+    if (truth == nullptr && HasTruth(table)) truth = &table;
+  }
+
+  const std::vector<Series> tracks = TrajectorySeries(truth, methods, tables);
   const std::string flight_title = flight_name + " (test flight)";
   std::vector<std::pair<std::string, std::string>> pngs;
   pngs.emplace_back("trajectory_top.png",
@@ -242,72 +348,25 @@ std::vector<std::pair<std::string, std::string>> RenderAllFigures(
   pngs.emplace_back("trajectory_3d.png",
                     Trajectory3dFigure(tracks, flight_title + ": trajectories, oblique 3D view")
                         .EncodePng());
-
-  // Per-step 3D error against the truth.
   if (truth != nullptr) {
-    std::vector<ErrorSeries> errors;
-    for (size_t m = 0; m < methods.size(); ++m) {
-      const EstimateTable& table = tables[m];
-      const std::vector<double>& t = table.Column("t_s");
-      std::vector<double> tx, ty, tz;
-      if (HasTruth(table)) {
-        tx = table.Column("true_x_m");
-        ty = table.Column("true_y_m");
-        tz = table.Column("true_z_m");
-      } else {
-        tx = AlignByTime(*truth, "true_x_m", t);
-        ty = AlignByTime(*truth, "true_y_m", t);
-        tz = AlignByTime(*truth, "true_z_m", t);
-      }
-      ErrorSeries e{methods[m], t, std::vector<double>(table.rows, kNaN)};
-      const std::vector<double>& x = table.Column("x_m");
-      const std::vector<double>& y = table.Column("y_m");
-      const std::vector<double>& z = table.Column("z_m");
-      for (size_t i = 0; i < table.rows; ++i) {
-        e.error_3d_m[i] = std::sqrt((x[i] - tx[i]) * (x[i] - tx[i]) + (y[i] - ty[i]) * (y[i] - ty[i]) +
-                                    (z[i] - tz[i]) * (z[i] - tz[i]));
-      }
-      errors.push_back(std::move(e));
-    }
     pngs.emplace_back("error_3d.png",
-                      Error3dFigure(errors, flight_title + ": 3D position error per time step")
+                      Error3dFigure(ErrorsAgainstTruth(*truth, methods, tables),
+                                    flight_title + ": 3D position error per time step")
                           .EncodePng());
   }
-
   const std::string bars_title =
-      "RMSE per axis, mean over " + std::to_string(test_count) + " test flight" +
-      (test_count == 1 ? "" : "s");
+      "RMSE per axis, mean over " + std::to_string(test.count) + " test flight" +
+      (test.count == 1 ? "" : "s");
   pngs.emplace_back("rmse_bars.png", RmseBarsFigure(rmse, bars_title).EncodePng());
 
-  // The RNN's sigmas.
   const auto rnn = std::find(methods.begin(), methods.end(), "rnn");
   if (rnn != methods.end()) {
     const EstimateTable& table = tables[static_cast<size_t>(rnn - methods.begin())];
-    bool has_sigmas = false;
-    for (const char* name : kSigmaColumns) has_sigmas = has_sigmas || table.Has(name);
-    if (has_sigmas) {
-      SigmaHistory history;
-      history.t_s = table.Column("t_s");
-      const char* axes[3] = {"x", "y", "z"};
-      for (size_t a = 0; a < 3; ++a) {
-        history.r_sigma_pos_m[a] = table.Column(std::string("r_sigma_") + axes[a] + "_m");
-        history.r_sigma_vel_mps[a] = table.Column(std::string("r_sigma_v") + axes[a] + "_mps");
-        history.sigma_vw[a] = table.Column(std::string("sigma_vw_") + axes[a]);
-        history.sigma_jw[a] = table.Column(std::string("sigma_jw_") + axes[a]);
-      }
-      auto noise = [&](const std::string& name) {
-        if (table.Has(name)) return table.Column(name);
-        for (const EstimateTable& other : tables) {
-          if (other.Has(name)) return AlignByTime(other, name, history.t_s);
-        }
-        return std::vector<double>();
-      };
-      history.noise_sigma_h_m = noise("noise_sigma_h_m");
-      history.noise_sigma_v_m = noise("noise_sigma_v_m");
-      history.noise_sigma_vel_mps = noise("noise_sigma_vel_mps");
+    if (HasSigmaColumns(table)) {
       pngs.emplace_back("rnn_sigmas.png",
-                        RnnSigmasFigure(history, flight_title +
-                                                     ": noise sigmas chosen by the RNN vs the true noise")
+                        RnnSigmasFigure(RnnSigmaHistory(table, tables),
+                                        flight_title +
+                                            ": noise sigmas chosen by the RNN vs the true noise")
                             .EncodePng());
     }
   }
