@@ -512,64 +512,256 @@ WindowResult RunTrainingWindow(const rnn::NetworkWeights& weights,
   return result;
 }
 
-RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
-                           const std::vector<CartesianTrack>& val,
-                           const ImmParameters& empirical, const RnnTrainerOptions& options) {
-  ValidateOptions(options);
-  const auto start_time = std::chrono::steady_clock::now();
+namespace {
+
+int TruthRowCount(const std::vector<CartesianTrack>& tracks) {
   int truth_rows = 0;
-  for (const CartesianTrack& track : train) {
+  for (const CartesianTrack& track : tracks) {
     for (const CartesianSample& sample : track.samples) truth_rows += sample.has_truth ? 1 : 0;
   }
-  if (truth_rows == 0) throw std::invalid_argument("rnn trainer: no training flight with truth");
+  return truth_rows;
+}
 
-  rnn::NetworkShape shape = options.shape;
-  shape.input_dim = rnn::FeatureDimension(options.features);
-  rnn::ValidateShape(shape);
+// The untrained model: the features' normalisation over the training flights, the sigma
+// mapping around the empirical sigmas, weights from options.seed, and the start of its
+// training record.
+void InitialiseModel(const std::vector<CartesianTrack>& train, const ImmParameters& empirical,
+                     const RnnTrainerOptions& options, const rnn::NetworkShape& shape,
+                     rnn::RnnModel* model) {
+  model->window = options.window;
+  model->normalisation = ComputeNormalisation(train, empirical, options.features, options.run,
+                                              options.sigma_base);
+  model->sigma_mapping =
+      rnn::SigmaMapping::WithFactor(empirical.noise.Flat(), options.sigma_factor);
+  model->weights = rnn::InitialiseWeights(shape, options.seed);
+  model->training = Json::Object();
+  model->training.Set("features", Json(rnn::FeatureSetName(options.features)));
+  model->training.Set("sigma_base", Json(rnn::SigmaBaseName(options.sigma_base)));
+  model->training.Set("imm_settings", ImmParametersToJson(empirical));
+}
 
-  RnnTrainingResult result;
-  rnn::RnnModel& model = result.model;
-  model.window = options.window;
-  model.normalisation = ComputeNormalisation(train, empirical, options.features, options.run,
-                                             options.sigma_base);
-  model.sigma_mapping = rnn::SigmaMapping::WithFactor(empirical.noise.Flat(), options.sigma_factor);
-  model.weights = rnn::InitialiseWeights(shape, options.seed);
-  model.training = Json::Object();
-  model.training.Set("features", Json(rnn::FeatureSetName(options.features)));
-  model.training.Set("sigma_base", Json(rnn::SigmaBaseName(options.sigma_base)));
-  model.training.Set("imm_settings", ImmParametersToJson(empirical));
-
-  const ImmSettings& settings = empirical.settings;
-  // Each training flight's base, mapping and normalisation (the model's own, or centred on
-  // the flight's noise estimate: core/rnn/track_scaling.h).
+// Each training flight's base, mapping and normalisation (the model's own, or centred on
+// the flight's noise estimate: core/rnn/track_scaling.h).
+std::vector<rnn::TrackScaling> TrackScalings(const std::vector<CartesianTrack>& train,
+                                             const rnn::RnnModel& model,
+                                             const RnnTrainerOptions& options) {
   std::vector<rnn::TrackScaling> scalings;
   scalings.reserve(train.size());
   for (const CartesianTrack& track : train) {
     scalings.push_back(
         rnn::ScalingForTrack(model, options.features, options.sigma_base, track));
   }
-  const int parameter_count = rnn::ParameterCount(shape);
-  const int flights = static_cast<int>(train.size());
+  return scalings;
+}
 
-  AdamOptions adam_options;
-  adam_options.learning_rate = options.learning_rate;
-  adam_options.max_gradient_norm = options.max_gradient_norm;
-  GradientOptions gradient_options;
-  gradient_options.horizon_windows = options.horizon_windows;
-  gradient_options.loss = options.loss;
-  Adam adam(parameter_count, adam_options);
-  Eigen::VectorXd parameters = rnn::PackParameters(model.weights);
+void RecordValidation(const std::vector<CartesianTrack>& val, const rnn::RnnModel& model,
+                      const ImmSettings& settings, const RnnTrainerOptions& options,
+                      EpochRecord* record) {
+  const Validation v = Validate(val, model, options.features, settings, options.run,
+                                options.threads);
+  record->val_mae_3d_m = v.mae_3d_m;
+  record->val_rmse_total_m = v.rmse_total_m;
+}
 
-  auto record_validation = [&](EpochRecord* record) {
-    const Validation v = Validate(val, model, options.features, settings, options.run,
-                                  options.threads);
-    record->val_mae_3d_m = v.mae_3d_m;
-    record->val_rmse_total_m = v.rmse_total_m;
-  };
+// What one epoch's training steps produced: the sum and count of the window losses (m) and
+// the training steps.
+struct EpochTotals {
+  double loss_sum = 0.0;
+  int loss_count = 0;
+  long steps = 0;
+};
+
+// The optimisation of the network's weights: per epoch the flights in batches of
+// batch_flights (their order shuffled each epoch when there are several batches), each
+// batch advanced chunk_windows windows per flight per Adam step, the gradient the mean over
+// the batch's window losses plus the L1 term.
+class EpochTrainer {
+ public:
+  EpochTrainer(const std::vector<CartesianTrack>& train,
+               const std::vector<rnn::TrackScaling>& scalings, const ImmSettings& settings,
+               const RnnTrainerOptions& options, const rnn::NetworkShape& shape,
+               const rnn::NetworkWeights& initial)
+      : train_(train),
+        scalings_(scalings),
+        settings_(settings),
+        options_(options),
+        parameter_count_(rnn::ParameterCount(shape)),
+        flights_(static_cast<int>(train.size())),
+        batch_(options.batch_flights <= 0 ? flights_
+                                          : std::min(options.batch_flights, flights_)),
+        chunk_(static_cast<size_t>(options.chunk_windows)),
+        adam_(parameter_count_, AdamConfig(options)),
+        parameters_(rnn::PackParameters(initial)),
+        order_(static_cast<size_t>(flights_)),
+        shuffle_rng_(options.seed ^ kShuffleSeedSalt) {
+    gradient_options_.horizon_windows = options.horizon_windows;
+    gradient_options_.loss = options.loss;
+    // One batch (the default) keeps the flight order.
+    std::iota(order_.begin(), order_.end(), 0);
+  }
+
+  // One epoch over every training flight; updates model->weights.
+  EpochTotals RunEpoch(rnn::RnnModel* model) {
+    EpochTotals totals;
+    if (batch_ < flights_) ShuffleFlights(&order_, &shuffle_rng_);
+    for (int first = 0; first < flights_; first += batch_) {
+      const std::vector<int> members(order_.begin() + first,
+                                     order_.begin() + std::min(first + batch_, flights_));
+      RunBatch(members, model, &totals);
+    }
+    return totals;
+  }
+
+ private:
+  static AdamOptions AdamConfig(const RnnTrainerOptions& options) {
+    AdamOptions adam_options;
+    adam_options.learning_rate = options.learning_rate;
+    adam_options.max_gradient_norm = options.max_gradient_norm;
+    return adam_options;
+  }
+
+  // Until every member flight is done: each advances one chunk (in parallel, the gradients
+  // reduced in member order so the sum does not depend on the threads), then one Adam step
+  // on the mean gradient.
+  void RunBatch(const std::vector<int>& members, rnn::RnnModel* model, EpochTotals* totals) {
+    const int size = static_cast<int>(members.size());
+    std::vector<FlightProgress> progress(members.size());
+    auto any_left = [&] {
+      for (int m = 0; m < size; ++m) {
+        const size_t f = static_cast<size_t>(members[static_cast<size_t>(m)]);
+        if (progress[static_cast<size_t>(m)].cursor.next < train_[f].samples.size()) return true;
+      }
+      return false;
+    };
+    while (any_left()) {
+      const rnn::NetworkWeights& weights = model->weights;
+      Eigen::VectorXd gradient = Eigen::VectorXd::Zero(parameter_count_);
+      int count = 0;
+      ForEachReducedInOrder(
+          size, options_.threads, parameter_count_,
+          [&](int m, Eigen::VectorXd* flight_gradient) {
+            FlightProgress& p = progress[static_cast<size_t>(m)];
+            p.loss_sum = 0.0;
+            p.loss_count = 0;
+            const size_t f = static_cast<size_t>(members[static_cast<size_t>(m)]);
+            AdvanceFlight(train_[f], weights, scalings_[f], settings_, options_.features,
+                          options_.window, options_.run, chunk_, &p, flight_gradient,
+                          gradient_options_);
+          },
+          [&](int m, const Eigen::VectorXd& flight_gradient) {
+            const FlightProgress& p = progress[static_cast<size_t>(m)];
+            gradient += flight_gradient;
+            count += p.loss_count;
+            totals->loss_sum += p.loss_sum;
+          });
+      totals->loss_count += count;
+      if (count == 0) continue;
+      gradient /= static_cast<double>(count);
+      rnn::AddL1Regularisation(model->weights, options_.l1_lambda, &gradient);
+      adam_.Step(gradient, &parameters_);
+      rnn::UnpackParameters(parameters_, &model->weights);
+    }
+    for (const FlightProgress& p : progress) totals->steps += p.steps;
+  }
+
+  const std::vector<CartesianTrack>& train_;
+  const std::vector<rnn::TrackScaling>& scalings_;
+  const ImmSettings& settings_;
+  const RnnTrainerOptions& options_;
+  const int parameter_count_;
+  const int flights_;
+  const int batch_;
+  const size_t chunk_;
+  GradientOptions gradient_options_;
+  Adam adam_;
+  Eigen::VectorXd parameters_;
+  std::vector<int> order_;
+  std::mt19937_64 shuffle_rng_;
+};
+
+void LogEpoch(const EpochRecord& record, const RnnTrainerOptions& options,
+              std::chrono::steady_clock::time_point start_time) {
+  const int epoch = record.epoch;
+  const double elapsed = SecondsSince(start_time);
+  const double eta = elapsed / epoch * (options.epochs - epoch);
+  LOG(INFO) << "train: epoch " << epoch << "/" << options.epochs << " train loss "
+            << record.train_loss_m << " m, val MAE " << record.val_mae_3d_m
+            << " m, val RMSE total " << record.val_rmse_total_m << " m, "
+            << std::lround(record.steps / std::max(record.step_seconds, 1e-9))
+            << " training steps/s, " << std::lround(record.seconds * 10.0) / 10.0
+            << " s, ETA " << std::lround(eta) << " s";
+}
+
+Json OptionalNumber(double value) { return std::isfinite(value) ? Json(value) : Json(); }
+
+// The losses per epoch (null where not finite).
+Json PerEpochJson(const std::vector<EpochRecord>& epochs) {
+  Json losses = Json::Array();
+  for (const EpochRecord& record : epochs) {
+    Json entry = Json::Object();
+    entry.Set("epoch", Json(record.epoch));
+    entry.Set("train_loss_m", OptionalNumber(record.train_loss_m));
+    entry.Set("val_mae_3d_m", OptionalNumber(record.val_mae_3d_m));
+    entry.Set("val_rmse_total_m", OptionalNumber(record.val_rmse_total_m));
+    losses.Append(entry);
+  }
+  return losses;
+}
+
+// The rest of the model's training record: the options, the run's size and time, the
+// losses per epoch and the selection.
+void FinishTrainingRecord(const RnnTrainerOptions& options, size_t train_tracks,
+                          size_t val_tracks, RnnTrainingResult* result) {
+  Json& training = result->model.training;
+  training.Set("seconds", Json(result->seconds));
+  training.Set("epochs", Json(options.epochs));
+  training.Set("lr", Json(options.learning_rate));
+  training.Set("l1", Json(options.l1_lambda));
+  training.Set("seed", Json(static_cast<unsigned long>(options.seed)));
+  training.Set("sigma_factor", Json(options.sigma_factor));
+  training.Set("chunk_windows", Json(options.chunk_windows));
+  training.Set("batch_flights", Json(options.batch_flights));
+  training.Set("training_steps", Json(static_cast<double>(result->steps)));
+  training.Set("horizon_windows", Json(options.horizon_windows));
+  training.Set("max_gradient_norm", Json(options.max_gradient_norm));
+  training.Set("window_loss", Json(options.loss == WindowLoss::kMeanSquared ? "mse" : "mae"));
+  training.Set("threads", Json(options.threads));
+  training.Set("gap_s", Json(options.run.gap_s));
+  training.Set("train_tracks", Json(static_cast<int>(train_tracks)));
+  training.Set("val_tracks", Json(static_cast<int>(val_tracks)));
+  training.Set("loss", Json(std::string(options.loss == WindowLoss::kMeanSquared
+                                              ? "mean (p_hat - p_true)^2 per axis"
+                                              : "mean |p_hat - p_true| per axis") +
+                            " over each window, summed over horizon_windows windows + L1"));
+  training.Set("selection", Json("lowest validation rmse_total_m, epoch 0 = untrained"));
+  training.Set("per_epoch", PerEpochJson(result->epochs));
+  training.Set("best_epoch", Json(result->best_epoch));
+}
+
+}  // namespace
+
+RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
+                           const std::vector<CartesianTrack>& val,
+                           const ImmParameters& empirical, const RnnTrainerOptions& options) {
+  ValidateOptions(options);
+  const auto start_time = std::chrono::steady_clock::now();
+  if (TruthRowCount(train) == 0) {
+    throw std::invalid_argument("rnn trainer: no training flight with truth");
+  }
+  rnn::NetworkShape shape = options.shape;
+  shape.input_dim = rnn::FeatureDimension(options.features);
+  rnn::ValidateShape(shape);
+
+  RnnTrainingResult result;
+  rnn::RnnModel& model = result.model;
+  InitialiseModel(train, empirical, options, shape, &model);
+  const ImmSettings& settings = empirical.settings;
+  const std::vector<rnn::TrackScaling> scalings = TrackScalings(train, model, options);
+  EpochTrainer trainer(train, scalings, settings, options, shape, model.weights);
 
   EpochRecord initial;
   initial.epoch = 0;
-  record_validation(&initial);
+  RecordValidation(val, model, settings, options, &initial);
   initial.seconds = SecondsSince(start_time);
   result.epochs.push_back(initial);
   rnn::NetworkWeights best_weights = model.weights;
@@ -580,75 +772,24 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
               << " m, val RMSE total " << initial.val_rmse_total_m << " m";
   }
 
-  const size_t chunk = static_cast<size_t>(options.chunk_windows);
-  const int batch = options.batch_flights <= 0 ? flights : std::min(options.batch_flights, flights);
-  // The flights' order, shuffled every epoch when there are several batches; one batch (the
-  // default) keeps the flight order.
-  std::vector<int> order(static_cast<size_t>(flights));
-  std::iota(order.begin(), order.end(), 0);
-  std::mt19937_64 shuffle_rng(options.seed ^ kShuffleSeedSalt);
   long total_steps = 0;
   double total_step_seconds = 0.0;
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     const auto epoch_start = std::chrono::steady_clock::now();
-    double epoch_loss_sum = 0.0;
-    int epoch_loss_count = 0;
-    long epoch_steps = 0;
-    if (batch < flights) ShuffleFlights(&order, &shuffle_rng);
-    for (int first = 0; first < flights; first += batch) {
-      const std::vector<int> members(order.begin() + first,
-                                     order.begin() + std::min(first + batch, flights));
-      const int size = static_cast<int>(members.size());
-      std::vector<FlightProgress> progress(members.size());
-      auto any_left = [&] {
-        for (int m = 0; m < size; ++m) {
-          const size_t f = static_cast<size_t>(members[static_cast<size_t>(m)]);
-          if (progress[static_cast<size_t>(m)].cursor.next < train[f].samples.size()) return true;
-        }
-        return false;
-      };
-      while (any_left()) {
-        const rnn::NetworkWeights& weights = model.weights;
-        Eigen::VectorXd gradient = Eigen::VectorXd::Zero(parameter_count);
-        int count = 0;
-        ForEachReducedInOrder(
-            size, options.threads, parameter_count,
-            [&](int m, Eigen::VectorXd* flight_gradient) {
-              FlightProgress& p = progress[static_cast<size_t>(m)];
-              p.loss_sum = 0.0;
-              p.loss_count = 0;
-              const size_t f = static_cast<size_t>(members[static_cast<size_t>(m)]);
-              AdvanceFlight(train[f], weights, scalings[f], settings, options.features,
-                            options.window, options.run, chunk, &p, flight_gradient,
-                            gradient_options);
-            },
-            [&](int m, const Eigen::VectorXd& flight_gradient) {
-              const FlightProgress& p = progress[static_cast<size_t>(m)];
-              gradient += flight_gradient;
-              count += p.loss_count;
-              epoch_loss_sum += p.loss_sum;
-            });
-        epoch_loss_count += count;
-        if (count == 0) continue;
-        gradient /= static_cast<double>(count);
-        rnn::AddL1Regularisation(model.weights, options.l1_lambda, &gradient);
-        adam.Step(gradient, &parameters);
-        rnn::UnpackParameters(parameters, &model.weights);
-      }
-      for (const FlightProgress& p : progress) epoch_steps += p.steps;
-    }
+    const EpochTotals totals = trainer.RunEpoch(&model);
     const double step_seconds = SecondsSince(epoch_start);
-    total_steps += epoch_steps;
+    total_steps += totals.steps;
     total_step_seconds += step_seconds;
 
     EpochRecord record;
     record.epoch = epoch;
-    record.train_loss_m = epoch_loss_count > 0 ? epoch_loss_sum / epoch_loss_count : kNaN;
-    record.steps = epoch_steps;
+    record.train_loss_m = totals.loss_count > 0 ? totals.loss_sum / totals.loss_count : kNaN;
+    record.steps = totals.steps;
     record.step_seconds = step_seconds;
-    record_validation(&record);
+    RecordValidation(val, model, settings, options, &record);
     record.seconds = SecondsSince(epoch_start);
     result.epochs.push_back(record);
+    // Selection: the lowest validation RMSE; without validation flights, the last epoch.
     if (!val.empty() && record.val_rmse_total_m < best_val) {
       best_val = record.val_rmse_total_m;
       best_weights = model.weights;
@@ -657,58 +798,14 @@ RnnTrainingResult TrainRnn(const std::vector<CartesianTrack>& train,
       best_weights = model.weights;
       result.best_epoch = epoch;
     }
-    if (options.progress) {
-      const double elapsed = SecondsSince(start_time);
-      const double eta = elapsed / epoch * (options.epochs - epoch);
-      LOG(INFO) << "train: epoch " << epoch << "/" << options.epochs << " train loss "
-                << record.train_loss_m << " m, val MAE " << record.val_mae_3d_m
-                << " m, val RMSE total " << record.val_rmse_total_m << " m, "
-                << std::lround(epoch_steps / std::max(step_seconds, 1e-9))
-                << " training steps/s, " << std::lround(record.seconds * 10.0) / 10.0
-                << " s, ETA " << std::lround(eta) << " s";
-    }
+    if (options.progress) LogEpoch(record, options, start_time);
   }
 
   model.weights = best_weights;
   result.seconds = SecondsSince(start_time);
   result.steps = total_steps;
   result.steps_per_second = total_step_seconds > 0.0 ? total_steps / total_step_seconds : 0.0;
-  Json& training = model.training;
-  training.Set("seconds", Json(result.seconds));
-  training.Set("epochs", Json(options.epochs));
-  training.Set("lr", Json(options.learning_rate));
-  training.Set("l1", Json(options.l1_lambda));
-  training.Set("seed", Json(static_cast<unsigned long>(options.seed)));
-  training.Set("sigma_factor", Json(options.sigma_factor));
-  training.Set("chunk_windows", Json(options.chunk_windows));
-  training.Set("batch_flights", Json(options.batch_flights));
-  training.Set("training_steps", Json(static_cast<double>(total_steps)));
-  training.Set("horizon_windows", Json(options.horizon_windows));
-  training.Set("max_gradient_norm", Json(options.max_gradient_norm));
-  training.Set("window_loss", Json(options.loss == WindowLoss::kMeanSquared ? "mse" : "mae"));
-  training.Set("threads", Json(options.threads));
-  training.Set("gap_s", Json(options.run.gap_s));
-  training.Set("train_tracks", Json(static_cast<int>(train.size())));
-  training.Set("val_tracks", Json(static_cast<int>(val.size())));
-  training.Set("loss", Json(std::string(options.loss == WindowLoss::kMeanSquared
-                                              ? "mean (p_hat - p_true)^2 per axis"
-                                              : "mean |p_hat - p_true| per axis") +
-                            " over each window, summed over horizon_windows windows + L1"));
-  training.Set("selection", Json("lowest validation rmse_total_m, epoch 0 = untrained"));
-  Json losses = Json::Array();
-  for (const EpochRecord& record : result.epochs) {
-    Json entry = Json::Object();
-    entry.Set("epoch", Json(record.epoch));
-    entry.Set("train_loss_m", std::isfinite(record.train_loss_m) ? Json(record.train_loss_m)
-                                                                 : Json());
-    entry.Set("val_mae_3d_m", std::isfinite(record.val_mae_3d_m) ? Json(record.val_mae_3d_m)
-                                                                 : Json());
-    entry.Set("val_rmse_total_m",
-              std::isfinite(record.val_rmse_total_m) ? Json(record.val_rmse_total_m) : Json());
-    losses.Append(entry);
-  }
-  training.Set("per_epoch", losses);
-  training.Set("best_epoch", Json(result.best_epoch));
+  FinishTrainingRecord(options, train.size(), val.size(), &result);
   return result;
 }
 
