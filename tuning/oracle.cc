@@ -260,36 +260,26 @@ class OracleSearch {
   std::string termination_;
 };
 
-}  // namespace
+// The best point of the search so far: where it is, its pooled RMSE (m), the stage that
+// reached it and the termination of its last solve.
+struct SearchPoint {
+  LogSigmaVector theta;
+  double rmse_m = kNaN;
+  std::string label;
+  std::string termination;
+};
 
-TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParameters& initial,
-                      const TuneOptions& requested_options) {
-  const auto begin = std::chrono::steady_clock::now();
-  // kAuto resolved once, so that every residual block of every solve runs the same code.
-  TuneOptions options = requested_options;
-  options.isa = isa::ResolveRmseIsa(requested_options.isa);
-  const int truth_rows = TotalTruthRows(tracks);
-  if (truth_rows == 0) throw std::invalid_argument("TuneOracle: no row with truth");
-  const double residual_scale = 1.0 / std::sqrt(3.0 * truth_rows);
+// Multi-start: screening, then LM from the `starts` best on `threads` threads (the solves
+// recorded in start order, so the record does not depend on the threads), then the descent
+// from the lowest LM end.
+SearchPoint MultiStart(const std::vector<CartesianTrack>& tracks, const ImmParameters& initial,
+                       const TuneOptions& options, double residual_scale,
+                       OracleSearch* search) {
   const ImmSettings& settings = initial.settings;
-
-  TuneResult result;
-  result.objective = TuneObjective::kRmse;
-  result.parameters = initial;
-  result.tracks = static_cast<int>(tracks.size());
-  result.truth_rows = truth_rows;
-  result.isa = isa::IsaName(options.isa);
-  const ObservationNoiseSource source = options.observation_noise;
-  result.rmse_before_m =
-      EvaluatePooledRmse(tracks, settings, options.run, initial.noise, source);
-  result.initial_objective = result.rmse_before_m;
-  OracleSearch search(tracks, settings, options, residual_scale, &result);
-
-  // Multi-start: screening, then LM from the `starts` best on `threads` threads.
   std::vector<double> screened;
   std::vector<size_t> selected;
   const std::vector<StartCandidate> candidates =
-      search.Candidates(initial.noise, options.init, options.starts, &screened, &selected);
+      search->Candidates(initial.noise, options.init, options.starts, &screened, &selected);
   std::vector<LocalSolve> solves(selected.size());
   StartsEta eta(static_cast<int>(selected.size()));
   RunParallel(static_cast<int>(selected.size()), options.threads, [&](int s) {
@@ -311,26 +301,30 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
   });
   size_t best = 0;
   for (size_t s = 0; s < solves.size(); ++s) {
-    search.Record(candidates[selected[s]].label, solves[s]);
+    search->Record(candidates[selected[s]].label, solves[s]);
     if (solves[s].summary.final_cost < solves[best].summary.final_cost) best = s;
   }
-  std::string label = candidates[selected[best]].label;
-  auto [theta, rmse_m] = search.Descend(solves[best].log_sigma, &label);
-  std::string termination = search.termination();
+  SearchPoint point;
+  point.label = candidates[selected[best]].label;
+  std::tie(point.theta, point.rmse_m) = search->Descend(solves[best].log_sigma, &point.label);
+  point.termination = search->termination();
+  return point;
+}
 
-  // Kicks (basin hopping; opt-in): a cloud at kick_factor around the best point, the
-  // candidate design of tuning/multi_start.h around the cloud's best, one LM start from the
-  // best screened candidate and the descent above; kept when it ends lower.
+// Kicks (basin hopping; opt-in): a cloud at kick_factor around the best point, the
+// candidate design of tuning/multi_start.h around the cloud's best, one LM start from the
+// best screened candidate and the descent above; kept when it ends lower.
+void Kick(const TuneOptions& options, OracleSearch* search, SearchPoint* point) {
   for (int k = 1; k <= options.kicks; ++k) {
-    const CloudBest kick = search.Cloud(theta, options.kick_factor,
-                                        OracleSearch::kKickSeedBase + k,
-                                        options.perturbation_samples);
+    const CloudBest kick = search->Cloud(point->theta, options.kick_factor,
+                                         OracleSearch::kKickSeedBase + k,
+                                         options.perturbation_samples);
     if (!std::isfinite(kick.rmse_m)) break;
     std::vector<double> kick_screened;
     std::vector<size_t> kick_selected;
     const std::vector<StartCandidate> kick_candidates =
-        search.Candidates(FromLogSigma(kick.log_sigma.data()), std::nullopt, 1, &kick_screened,
-                          &kick_selected);
+        search->Candidates(FromLogSigma(kick.log_sigma.data()), std::nullopt, 1, &kick_screened,
+                           &kick_selected);
     std::string kick_label = "kick " + std::to_string(k) + " " +
                              kick_candidates[kick_selected[0]].label;
     if (options.progress) {
@@ -339,46 +333,78 @@ TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParame
                 << kick_label << "] " << kick_screened[kick_selected[0]] << " m";
     }
     const LocalSolve solve =
-        search.Lm(kick_candidates[kick_selected[0]].log_sigma, kick_label);
-    const auto [kick_theta, kick_rmse_m] = search.Descend(solve.log_sigma, &kick_label);
+        search->Lm(kick_candidates[kick_selected[0]].log_sigma, kick_label);
+    const auto [kick_theta, kick_rmse_m] = search->Descend(solve.log_sigma, &kick_label);
     if (options.progress) {
       LOG(INFO) << "tune: kick " << k << " ends at " << kick_rmse_m << " m against "
-                << rmse_m << " m";
+                << point->rmse_m << " m";
     }
-    if (kick_rmse_m < rmse_m) {
-      theta = kick_theta;
-      rmse_m = kick_rmse_m;
-      label = kick_label;
-      termination = search.termination();
+    if (kick_rmse_m < point->rmse_m) {
+      point->theta = kick_theta;
+      point->rmse_m = kick_rmse_m;
+      point->label = kick_label;
+      point->termination = search->termination();
     }
   }
+}
 
-  // Final clouds (opt-in): final_cloud_samples points at perturbation_factor around the
-  // result, seeded kFinalSeedBase + f; from a lower best, LM, then the descent from the
-  // lower of LM's end and the cloud's point, which is then the result.
+// Final clouds (opt-in): final_cloud_samples points at perturbation_factor around the
+// result, seeded kFinalSeedBase + f; from a lower best, LM, then the descent from the
+// lower of LM's end and the cloud's point, which is then the result.
+void FinalClouds(const TuneOptions& options, OracleSearch* search, SearchPoint* point) {
   for (int f = 1; f <= options.perturbation_rounds && options.final_cloud_samples > 0; ++f) {
-    const CloudBest lower = search.Cloud(theta, options.perturbation_factor,
-                                         OracleSearch::kFinalSeedBase + f,
-                                         options.final_cloud_samples);
+    const CloudBest lower = search->Cloud(point->theta, options.perturbation_factor,
+                                          OracleSearch::kFinalSeedBase + f,
+                                          options.final_cloud_samples);
     if (options.progress) {
       LOG(INFO) << "tune: final cloud " << f << ": best of " << options.final_cloud_samples
                 << " at x" << options.perturbation_factor << " " << lower.rmse_m
-                << " m against " << rmse_m << " m";
+                << " m against " << point->rmse_m << " m";
     }
-    if (!(lower.rmse_m < rmse_m)) break;
+    if (!(lower.rmse_m < point->rmse_m)) break;
     std::string final_label = "final cloud " + std::to_string(f);
-    std::tie(theta, rmse_m) =
-        search.Descend(search.LmFromCloud(lower, final_label).theta, &final_label);
-    label = final_label;
-    termination = search.termination();
+    std::tie(point->theta, point->rmse_m) =
+        search->Descend(search->LmFromCloud(lower, final_label).theta, &final_label);
+    point->label = final_label;
+    point->termination = search->termination();
   }
+}
 
-  result.best_start = label;
-  result.termination = termination;
-  result.parameters.noise = FromLogSigma(theta.data());
+}  // namespace
+
+TuneResult TuneOracle(const std::vector<CartesianTrack>& tracks, const ImmParameters& initial,
+                      const TuneOptions& requested_options) {
+  const auto begin = std::chrono::steady_clock::now();
+  // kAuto resolved once, so that every residual block of every solve runs the same code.
+  TuneOptions options = requested_options;
+  options.isa = isa::ResolveRmseIsa(requested_options.isa);
+  const int truth_rows = TotalTruthRows(tracks);
+  if (truth_rows == 0) throw std::invalid_argument("TuneOracle: no row with truth");
+  // Residuals e / sqrt(3 N): the LM cost 1/2 sum r^2 is half the pooled MSE, so
+  // sqrt(2 cost) is the pooled RMSE (m).
+  const double residual_scale = 1.0 / std::sqrt(3.0 * truth_rows);
+
+  TuneResult result;
+  result.objective = TuneObjective::kRmse;
+  result.parameters = initial;
+  result.tracks = static_cast<int>(tracks.size());
+  result.truth_rows = truth_rows;
+  result.isa = isa::IsaName(options.isa);
+  result.rmse_before_m = EvaluatePooledRmse(tracks, initial.settings, options.run,
+                                            initial.noise, options.observation_noise);
+  result.initial_objective = result.rmse_before_m;
+  OracleSearch search(tracks, initial.settings, options, residual_scale, &result);
+
+  SearchPoint point = MultiStart(tracks, initial, options, residual_scale, &search);
+  Kick(options, &search, &point);
+  FinalClouds(options, &search, &point);
+
+  result.best_start = point.label;
+  result.termination = point.termination;
+  result.parameters.noise = FromLogSigma(point.theta.data());
   // Every stage sets rmse_m by EvaluatePooledRmse at theta itself (OracleSearch::Rmse or
   // the cloud's own evaluation), so it is the figure `filter --params` reproduces.
-  result.rmse_after_m = rmse_m;
+  result.rmse_after_m = point.rmse_m;
   result.final_objective = result.rmse_after_m;
   result.time_s = SecondsSince(begin);
   return result;
