@@ -237,10 +237,16 @@ Json ModelToJson(const RnnModel& model) {
   return doc;
 }
 
-RnnModel ModelFromJson(const Json& json, const std::string& source) {
-  const Reader in(source);
+namespace {
+
+// ModelFromJson's steps, in the order the document is checked (so a given corrupt file gets
+// the same first error). After the first, each reads one top-level member, which the first
+// step's CheckKeys has made sure exists.
+
+// "format" and "version" first, so that a foreign file gets the most useful message; then
+// the top-level keys.
+void CheckFormatVersionAndKeys(const Reader& in, const Json& json) {
   in.RequireObject(json, "document");
-  // Format and version first, so that a foreign file gets the most useful message.
   const Json* format = json.Find("format");
   if (format == nullptr) in.Fail(json, "format", "missing");
   in.ExpectString(*format, "format", kModelFormat);
@@ -253,9 +259,11 @@ RnnModel ModelFromJson(const Json& json, const std::string& source) {
   in.CheckKeys(json, "",
                {"format", "version", "architecture", "window", "normalisation", "sigma_mapping",
                 "weights", "training", "git_revision"});
+}
 
-  RnnModel model;
-  const Json& architecture = *json.Find("architecture");
+// "architecture": the sizes, and the fixed parts (outputs, cell, activations, heads) checked
+// against this build's network.
+NetworkShape ReadArchitecture(const Reader& in, const Json& architecture) {
   in.CheckKeys(architecture, "architecture",
                {"input_dim", "hidden", "fc", "outputs", "cell", "activation", "heads",
                 "head_activation"});
@@ -276,51 +284,51 @@ RnnModel ModelFromJson(const Json& json, const std::string& source) {
   for (int k = 0; k < kNumHeads; ++k) {
     if (head_sizes(k) != kHeadSizes[k]) in.Fail(heads, "architecture.heads", "expected [3, 3, 6]");
   }
+  return shape;
+}
 
-  model.window = in.Integer(*json.Find("window"), "window", 1);
-
-  const Json& normalisation = *json.Find("normalisation");
+// "normalisation": input_dim means and standard deviations, std in [1e-9, 1e9] so that
+// (x - mean) / std stays finite for every finite input the filter produces.
+InputNormalisation ReadNormalisation(const Reader& in, const Json& normalisation, int input_dim) {
   in.CheckKeys(normalisation, "normalisation", {"mean", "std"});
-  model.normalisation.mean =
-      in.Vector(*normalisation.Find("mean"), "normalisation.mean", shape.input_dim);
-  model.normalisation.std =
-      in.Vector(*normalisation.Find("std"), "normalisation.std", shape.input_dim);
-  for (int i = 0; i < shape.input_dim; ++i) {
-    // (x - mean) / std must stay finite for every finite input the filter produces.
-    if (!(model.normalisation.std(i) >= kMinNormalisationStd &&
-          model.normalisation.std(i) <= kMaxNormalisationStd)) {
+  InputNormalisation out;
+  out.mean = in.Vector(*normalisation.Find("mean"), "normalisation.mean", input_dim);
+  out.std = in.Vector(*normalisation.Find("std"), "normalisation.std", input_dim);
+  for (int i = 0; i < input_dim; ++i) {
+    if (!(out.std(i) >= kMinNormalisationStd && out.std(i) <= kMaxNormalisationStd)) {
       in.Fail(*normalisation.Find("std"), "normalisation.std[" + std::to_string(i) + "]",
-              "must be in [1e-9, 1e9], got " + JsonNumber(model.normalisation.std(i)));
+              "must be in [1e-9, 1e9], got " + JsonNumber(out.std(i)));
     }
   }
+  return out;
+}
 
-  const Json& mapping = *json.Find("sigma_mapping");
+// "sigma_mapping": kNumOutputs base sigmas and log ranges. The sigmas the network can set,
+// base x e^(+-log_range), stay inside the range that params JSON accepts
+// (core/estimation/noise_parameters.h: kMinSigma .. kMaxSigma, give or take the range), so
+// the filter's covariances stay finite.
+SigmaMapping ReadSigmaMapping(const Reader& in, const Json& mapping) {
   in.CheckKeys(mapping, "sigma_mapping", {"base_sigma", "log_range"});
-  model.sigma_mapping.base_sigma =
-      in.Vector(*mapping.Find("base_sigma"), "sigma_mapping.base_sigma", kNumOutputs);
-  model.sigma_mapping.log_range =
-      in.Vector(*mapping.Find("log_range"), "sigma_mapping.log_range", kNumOutputs);
+  SigmaMapping out;
+  out.base_sigma = in.Vector(*mapping.Find("base_sigma"), "sigma_mapping.base_sigma", kNumOutputs);
+  out.log_range = in.Vector(*mapping.Find("log_range"), "sigma_mapping.log_range", kNumOutputs);
   for (int i = 0; i < kNumOutputs; ++i) {
-    // The sigmas the network can set, base x 10^(+-log_range), stay inside the range
-    // that params JSON accepts (core/estimation/noise_parameters.h: kMinSigma .. kMaxSigma, give or
-    // take the range), so the filter's covariances stay finite.
-    if (!(model.sigma_mapping.base_sigma(i) >= kMinSigma &&
-          model.sigma_mapping.base_sigma(i) <= kMaxSigma)) {
+    if (!(out.base_sigma(i) >= kMinSigma && out.base_sigma(i) <= kMaxSigma)) {
       in.Fail(*mapping.Find("base_sigma"), "sigma_mapping.base_sigma[" + std::to_string(i) + "]",
-              "must be in [1e-9, 1e6], got " + JsonNumber(model.sigma_mapping.base_sigma(i)));
+              "must be in [1e-9, 1e6], got " + JsonNumber(out.base_sigma(i)));
     }
-    if (!(model.sigma_mapping.log_range(i) >= 0.0 &&
-          model.sigma_mapping.log_range(i) <= kMaxLogRange)) {
+    if (!(out.log_range(i) >= 0.0 && out.log_range(i) <= kMaxLogRange)) {
       in.Fail(*mapping.Find("log_range"), "sigma_mapping.log_range[" + std::to_string(i) + "]",
-              "must be in [0, 14], got " + JsonNumber(model.sigma_mapping.log_range(i)));
+              "must be in [0, 14], got " + JsonNumber(out.log_range(i)));
     }
   }
+  return out;
+}
 
-  const Json& weights = *json.Find("weights");
-  in.CheckKeys(weights, "weights", WeightKeys());
-  // The declared sizes against the document before anything is allocated from them (64-bit,
-  // with Matrix()'s message): a corrupt hidden or fc must be an InputError, not a 4H int
-  // overflow or a huge allocation. lstm_w_x (4H x I) bounds H, fc_w (F x H) bounds F.
+// The declared sizes against the document before anything is allocated from them (64-bit,
+// with Matrix()'s message): a corrupt hidden or fc must be an InputError, not a 4H int
+// overflow or a huge allocation. lstm_w_x (4H x I) bounds H, fc_w (F x H) bounds F.
+void CheckDeclaredSizes(const Reader& in, const Json& weights, const NetworkShape& shape) {
   for (const auto& [key, rows, cols] :
        {std::tuple<const char*, long long, long long>{"lstm_w_x", 4LL * shape.hidden,
                                                       shape.input_dim},
@@ -339,7 +347,13 @@ RnnModel ModelFromJson(const Json& json, const std::string& source) {
                                 std::to_string(got_cols));
     }
   }
-  NetworkWeights& w = model.weights;
+}
+
+// "weights": every block of `shape`, then CheckShape.
+NetworkWeights ReadWeights(const Reader& in, const Json& weights, const NetworkShape& shape) {
+  in.CheckKeys(weights, "weights", WeightKeys());
+  CheckDeclaredSizes(in, weights, shape);
+  NetworkWeights w;
   w.shape = shape;
   // Blocks in ParameterBlocks() order; the weight matrices are nested arrays, the rest flat.
   Eigen::MatrixXd* const matrices[] = {&w.lstm_w_x,   &w.lstm_w_h,   &w.fc_w,
@@ -358,7 +372,20 @@ RnnModel ModelFromJson(const Json& json, const std::string& source) {
     }
   }
   CheckShape(w);
+  return w;
+}
 
+}  // namespace
+
+RnnModel ModelFromJson(const Json& json, const std::string& source) {
+  const Reader in(source);
+  CheckFormatVersionAndKeys(in, json);
+  RnnModel model;
+  const NetworkShape shape = ReadArchitecture(in, *json.Find("architecture"));
+  model.window = in.Integer(*json.Find("window"), "window", 1);
+  model.normalisation = ReadNormalisation(in, *json.Find("normalisation"), shape.input_dim);
+  model.sigma_mapping = ReadSigmaMapping(in, *json.Find("sigma_mapping"));
+  model.weights = ReadWeights(in, *json.Find("weights"), shape);
   const Json& training = *json.Find("training");
   in.RequireObject(training, "training");
   model.training = training;
