@@ -6,6 +6,7 @@ adsbtrack_add_test(cli_test
     cli/cli_filter_connect_test.cc
     cli/cli_filter_modes_test.cc
     cli/cli_filter_outputs_test.cc
+    cli/cli_filter_real_dev_test.cc
     cli/cli_filter_test.cc
     cli/cli_help_test.cc
     cli/cli_plot_estimates_test.cc

@@ -29,7 +29,6 @@ adsbtrack_add_test(core_pipeline_test
   SOURCES
     core/pipeline/feed_stream_test.cc
     core/pipeline/filter_stream_test.cc
-    core/pipeline/real_dev_default_test.cc
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_io_test
   SOURCES
