@@ -28,3 +28,8 @@ target_link_libraries(track_benchmark PRIVATE adsbtrack_core benchmark::benchmar
 add_executable(imm_smoother_benchmark imm_smoother_benchmark.cc)
 target_link_libraries(imm_smoother_benchmark PRIVATE adsbtrack_core benchmark::benchmark
                       adsbtrack_warnings adsbtrack_inlining)
+
+# The OpenSky and SBS-1 file readers on 10^5 lines from memory (lines per second).
+add_executable(reader_benchmark reader_benchmark.cc)
+target_link_libraries(reader_benchmark PRIVATE adsbtrack_core benchmark::benchmark
+                      adsbtrack_warnings adsbtrack_inlining)

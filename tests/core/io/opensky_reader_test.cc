@@ -2,53 +2,32 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <fstream>
-#include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/util/errors.h"
+#include "tests/support/reader_inputs.h"
 
 namespace adsbtrack {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr double kSanitizerSlowdown = 4.0;
-#else
-constexpr double kSanitizerSlowdown = 1.0;
-#endif
+using testing::kOpenSkyHeader;
+using testing::OpenSkyBulkText;
+using testing::OpenSkyRow;
 
 const std::string kSample =
     std::string(ADSBTRACK_SOURCE_DIR) + "/data/samples/opensky-belevingsvlucht-head.csv";
 const std::string kMalformed =
     std::string(ADSBTRACK_SOURCE_DIR) + "/tests/core/io/data/opensky_malformed.csv";
 
-const char kHeader[] =
-    "time,icao24,lat,lon,velocity,heading,vertrate,callsign,onground,alert,spi,squawk,"
-    "baroaltitude,geoaltitude,lastposupdate,lastcontact\n";
-
 std::vector<Flight> Read(const std::string& text, FeedReport* report,
                          const OpenSkyReadOptions& options = {}) {
   std::istringstream in(text);
   return ReadOpenSky(in, "test.csv", options, report);
-}
-
-// One row; the state-vector `time` is lastposupdate rounded up, as OpenSky writes it.
-std::string Row(const std::string& icao24, double lastposupdate_s, double lat_deg,
-                double lon_deg, const std::string& onground = "false",
-                const std::string& geoaltitude = "1050.0") {
-  std::ostringstream row;
-  row.precision(10);
-  row << std::ceil(lastposupdate_s + 0.01) << "," << icao24 << "," << lat_deg << "," << lon_deg
-      << ",100.0,90.0,-1.5,CALL,";
-  row << onground << ",false,false,1000,1000.0," << geoaltitude << "," << lastposupdate_s << ","
-      << lastposupdate_s + 0.3 << "\n";
-  return row.str();
 }
 
 void ExpectStrictlyIncreasing(const Flight& flight) {
@@ -109,13 +88,13 @@ TEST(OpenSkyReader, BarometricOptionReadsBaroaltitude) {
 }
 
 TEST(OpenSkyReader, SplitsInterleavedAircraftAndGaps) {
-  std::string text = kHeader;
+  std::string text = kOpenSkyHeader;
   // aaaaaa: 0..4 s, then a 40 s gap, then 44..46 s. bbbbbb: interleaved 0.5..3.5 s.
   for (int i = 0; i < 5; ++i) {
-    text += Row("aaaaaa", 100.0 + i, 52.0, 5.0 + 0.001 * i);
-    if (i < 4) text += Row("BBBBBB", 100.5 + i, 51.0, 4.0 + 0.001 * i);
+    text += OpenSkyRow("aaaaaa", 100.0 + i, 52.0, 5.0 + 0.001 * i);
+    if (i < 4) text += OpenSkyRow("BBBBBB", 100.5 + i, 51.0, 4.0 + 0.001 * i);
   }
-  for (int i = 0; i < 3; ++i) text += Row("aaaaaa", 144.0 + i, 52.0, 5.1 + 0.001 * i);
+  for (int i = 0; i < 3; ++i) text += OpenSkyRow("aaaaaa", 144.0 + i, 52.0, 5.1 + 0.001 * i);
   FeedReport report;
   const std::vector<Flight> flights = Read(text, &report);
   ASSERT_EQ(flights.size(), 3u);
@@ -133,8 +112,8 @@ TEST(OpenSkyReader, SplitsInterleavedAircraftAndGaps) {
 }
 
 TEST(OpenSkyReader, GapThresholdIsAnOption) {
-  std::string text = kHeader;
-  for (int i = 0; i < 3; ++i) text += Row("aaaaaa", 100.0 + 20.0 * i, 52.0, 5.0);
+  std::string text = kOpenSkyHeader;
+  for (int i = 0; i < 3; ++i) text += OpenSkyRow("aaaaaa", 100.0 + 20.0 * i, 52.0, 5.0);
   FeedReport report;
   EXPECT_EQ(Read(text, &report).size(), 1u);  // 20 s gaps under the default 30 s
   OpenSkyReadOptions options;
@@ -144,14 +123,14 @@ TEST(OpenSkyReader, GapThresholdIsAnOption) {
 }
 
 TEST(OpenSkyReader, DropsOnGroundRowsInEverySpelling) {
-  std::string text = kHeader;
-  text += Row("aaaaaa", 100.0, 52.0, 5.0);
-  text += Row("aaaaaa", 101.0, 52.0, 5.0, "true");
-  text += Row("aaaaaa", 102.0, 52.0, 5.0, "True");
-  text += Row("aaaaaa", 103.0, 52.0, 5.0, "TRUE");
-  text += Row("aaaaaa", 104.0, 52.0, 5.0, "1");
-  text += Row("aaaaaa", 105.0, 52.0, 5.0, "False");
-  text += Row("aaaaaa", 106.0, 52.0, 5.0, "0");
+  std::string text = kOpenSkyHeader;
+  text += OpenSkyRow("aaaaaa", 100.0, 52.0, 5.0);
+  text += OpenSkyRow("aaaaaa", 101.0, 52.0, 5.0, "true");
+  text += OpenSkyRow("aaaaaa", 102.0, 52.0, 5.0, "True");
+  text += OpenSkyRow("aaaaaa", 103.0, 52.0, 5.0, "TRUE");
+  text += OpenSkyRow("aaaaaa", 104.0, 52.0, 5.0, "1");
+  text += OpenSkyRow("aaaaaa", 105.0, 52.0, 5.0, "False");
+  text += OpenSkyRow("aaaaaa", 106.0, 52.0, 5.0, "0");
   FeedReport report;
   const std::vector<Flight> flights = Read(text, &report);
   ASSERT_EQ(flights.size(), 1u);
@@ -161,7 +140,7 @@ TEST(OpenSkyReader, DropsOnGroundRowsInEverySpelling) {
 }
 
 TEST(OpenSkyReader, DropsRepeatedPositionUpdatesAsDuplicates) {
-  std::string text = kHeader;
+  std::string text = kOpenSkyHeader;
   // The state vector's 1 s grid repeats lastposupdate while no new position arrives.
   text += "1,aaaaaa,52.0,5.0,100,90,0,C,false,false,false,1,1000,1050,0.4,0.9\n";
   text += "2,aaaaaa,52.0,5.0,100,90,0,C,false,false,false,1,1000,1050,0.4,1.9\n";
@@ -208,11 +187,11 @@ TEST(OpenSkyReader, UsesTimeColumnWithoutLastposupdate) {
 }
 
 TEST(OpenSkyReader, FallsBackToBaroaltitudePerRowUnlessGeometricOnly) {
-  std::string text = kHeader;
-  text += Row("aaaaaa", 100.0, 52.0, 5.0);
-  text += Row("aaaaaa", 101.0, 52.0, 5.0, "false", "NA");
-  text += Row("aaaaaa", 102.0, 52.0, 5.0, "false", "");
-  text += Row("aaaaaa", 103.0, 52.0, 5.0);
+  std::string text = kOpenSkyHeader;
+  text += OpenSkyRow("aaaaaa", 100.0, 52.0, 5.0);
+  text += OpenSkyRow("aaaaaa", 101.0, 52.0, 5.0, "false", "NA");
+  text += OpenSkyRow("aaaaaa", 102.0, 52.0, 5.0, "false", "");
+  text += OpenSkyRow("aaaaaa", 103.0, 52.0, 5.0);
   FeedReport report;
   std::vector<Flight> flights = Read(text, &report);
   ASSERT_EQ(flights[0].messages.size(), 4u);
@@ -246,10 +225,10 @@ TEST(OpenSkyReader, SkipsAndCountsMalformedLinesByReason) {
 }
 
 TEST(OpenSkyReader, KeepsOnlyTheFirstLineNumbersPerReason) {
-  std::string text = kHeader;
-  text += Row("aaaaaa", 100.0, 52.0, 5.0);
-  for (int i = 0; i < 10; ++i) text += Row("aaaaaa", 101.0 + i, 95.0, 5.0);
-  text += Row("aaaaaa", 120.0, 52.0, 5.0);
+  std::string text = kOpenSkyHeader;
+  text += OpenSkyRow("aaaaaa", 100.0, 52.0, 5.0);
+  for (int i = 0; i < 10; ++i) text += OpenSkyRow("aaaaaa", 101.0 + i, 95.0, 5.0);
+  text += OpenSkyRow("aaaaaa", 120.0, 52.0, 5.0);
   OpenSkyReadOptions options;
   options.feed.max_lines_kept = 3;
   options.feed.max_line_warnings = 2;
@@ -260,9 +239,9 @@ TEST(OpenSkyReader, KeepsOnlyTheFirstLineNumbersPerReason) {
 }
 
 TEST(OpenSkyReader, FileWithoutUsableRowsIsAnInputError) {
-  std::string text = kHeader;
-  text += Row("aaaaaa", 100.0, 95.0, 5.0);
-  text += Row("aaaaaa", 101.0, 52.0, 5.0, "true");
+  std::string text = kOpenSkyHeader;
+  text += OpenSkyRow("aaaaaa", 100.0, 95.0, 5.0);
+  text += OpenSkyRow("aaaaaa", 101.0, 52.0, 5.0, "true");
   try {
     Read(text, nullptr);
     FAIL() << "expected InputError";
@@ -270,16 +249,16 @@ TEST(OpenSkyReader, FileWithoutUsableRowsIsAnInputError) {
     EXPECT_NE(std::string(e.what()).find("test.csv: no usable rows"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(Read(kHeader, nullptr), InputError);
+  EXPECT_THROW(Read(kOpenSkyHeader, nullptr), InputError);
 }
 
 // By default a one-message segment is kept (the filter passes it through); with a minimum
 // of two it is dropped and counted.
 TEST(OpenSkyReader, SingleMessageSegmentsAreKeptOrDroppedAndCounted) {
-  std::string text = kHeader;
-  text += Row("aaaaaa", 100.0, 52.0, 5.0);
-  text += Row("bbbbbb", 100.0, 52.0, 5.0);
-  text += Row("bbbbbb", 101.0, 52.0, 5.0);
+  std::string text = kOpenSkyHeader;
+  text += OpenSkyRow("aaaaaa", 100.0, 52.0, 5.0);
+  text += OpenSkyRow("bbbbbb", 100.0, 52.0, 5.0);
+  text += OpenSkyRow("bbbbbb", 101.0, 52.0, 5.0);
   FeedReport kept_report;
   const std::vector<Flight> kept = Read(text, &kept_report);
   ASSERT_EQ(kept.size(), 2u);
@@ -314,8 +293,8 @@ TEST(OpenSkyReader, MissingColumnIsAnInputErrorNamingIt) {
 }
 
 TEST(OpenSkyReader, AcceptsCrlfAndComments) {
-  std::string lf = kHeader;
-  for (int i = 0; i < 4; ++i) lf += Row("aaaaaa", 100.0 + i, 52.0, 5.0 + 0.001 * i);
+  std::string lf = kOpenSkyHeader;
+  for (int i = 0; i < 4; ++i) lf += OpenSkyRow("aaaaaa", 100.0 + i, 52.0, 5.0 + 0.001 * i);
   std::string crlf = "# exported by hand\r\n";
   for (char ch : lf) {
     if (ch == '\n') crlf += '\r';
@@ -374,27 +353,19 @@ TEST(OpenSkyReader, CorruptedInputGivesFlightsOrInputError) {
   }
 }
 
-TEST(OpenSkyReader, ReadsOneHundredThousandRowsInLinearTime) {
-  std::string text = kHeader;
-  text.reserve(140u * 100000u);
-  const char* const icao[] = {"aaaaaa", "bbbbbb", "cccccc", "dddddd"};
-  for (int i = 0; i < 100000; ++i) {
-    text += Row(icao[i % 4], 1.0e9 + i, 52.0 + 1e-6 * i, 5.0 + 1e-6 * i);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const std::clock_t start_cpu = std::clock();
+// 10^5 rows of four aircraft: every row a message, one flight each, rows in order. The read
+// time is bench/micro/reader_benchmark.cc's (BM_ReadOpenSky100k).
+TEST(OpenSkyReader, ReadsOneHundredThousandRowsIntoFourFlights) {
   FeedReport report;
-  const std::vector<Flight> flights = Read(text, &report);
-  const double elapsed_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu_s = static_cast<double>(std::clock() - start_cpu) / CLOCKS_PER_SEC;
+  const std::vector<Flight> flights = Read(OpenSkyBulkText(100000), &report);
+  EXPECT_EQ(report.rows_read, 100000);
   EXPECT_EQ(report.messages_used, 100000);
-  EXPECT_EQ(flights.size(), 4u);
-  RecordProperty("read_100k_rows_s", std::to_string(elapsed_s));
-  std::cout << "OpenSky: 100000 rows read in " << elapsed_s << " s wall, " << cpu_s
-            << " s CPU\n";
-  // CPU time, so that other jobs on a shared machine do not fail the test.
-  EXPECT_LT(cpu_s, 1.0 * kSanitizerSlowdown);
+  EXPECT_EQ(report.skipped_total(), 0);
+  ASSERT_EQ(flights.size(), 4u);
+  for (const Flight& flight : flights) {
+    EXPECT_EQ(flight.messages.size(), 25000u);
+    ExpectStrictlyIncreasing(flight);
+  }
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <cstdio>
@@ -15,15 +14,10 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "tests/support/reader_inputs.h"
 
 namespace adsbtrack {
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr double kSanitizerSlowdown = 4.0;
-#else
-constexpr double kSanitizerSlowdown = 1.0;
-#endif
 
 const std::string kDataDir = std::string(ADSBTRACK_SOURCE_DIR) + "/tests/core/io/data/";
 
@@ -428,43 +422,21 @@ TEST(SbsReader, CorruptedInputGivesFlightsOrInputError) {
   }
 }
 
-TEST(SbsReader, ReadsOneHundredThousandLinesInLinearTime) {
-  std::string text;
-  text.reserve(110u * 100000u);
-  const char* const hex[] = {"AAAAAA", "BBBBBB", "CCCCCC", "DDDDDD", "EEEEEE"};
-  char buffer[200];
-  for (int i = 0; i < 100000; ++i) {
-    const int t_ms = 50 * i;  // 5000 s in all: crosses into the next hour
-    const int whole = t_ms / 1000;
-    const int ms = t_ms % 1000;
-    const int h = 17 + whole / 3600, m = whole / 60 % 60, s = whole % 60;
-    if (i % 2 == 0) {
-      std::snprintf(buffer, sizeof(buffer),
-                    "MSG,4,1,1,%s,1,2016/01/27,%02d:%02d:%02d.%03d,2016/01/27,"
-                    "%02d:%02d:%02d.%03d,,,420,90,,,64,,,,,0\r\n",
-                    hex[(i / 2) % 5], h, m, s, ms, h, m, s, ms);
-    } else {
-      std::snprintf(buffer, sizeof(buffer),
-                    "MSG,3,1,1,%s,1,2016/01/27,%02d:%02d:%02d.%03d,2016/01/27,"
-                    "%02d:%02d:%02d.%03d,,35000,,,52.%05d,5.%05d,,,,,,0\r\n",
-                    hex[(i / 2) % 5], h, m, s, ms, h, m, s, ms, i % 100000, i % 100000);
-    }
-    text += buffer;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const std::clock_t start_cpu = std::clock();
+// 10^5 lines of five aircraft, MSG,4 then MSG,3 of one aircraft each 100 ms: every pair one
+// message, one flight each, across the hour. The read time is bench/micro/reader_benchmark.cc's
+// (BM_ReadSbs100k).
+TEST(SbsReader, ReadsOneHundredThousandLinesIntoFiveFlights) {
   FeedReport report;
-  const std::vector<Flight> flights = Read(text, &report);
-  const double elapsed_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu_s = static_cast<double>(std::clock() - start_cpu) / CLOCKS_PER_SEC;
+  const std::vector<Flight> flights = Read(testing::SbsBulkText(100000), &report);
   EXPECT_EQ(report.messages_used, 50000);
-  EXPECT_EQ(flights.size(), 5u);
-  RecordProperty("read_100k_lines_s", std::to_string(elapsed_s));
-  std::cout << "SBS: 100000 lines read in " << elapsed_s << " s wall, " << cpu_s
-            << " s CPU\n";
-  // CPU time, so that other jobs on a shared machine do not fail the test.
-  EXPECT_LT(cpu_s, 1.0 * kSanitizerSlowdown);
+  EXPECT_EQ(report.skipped_total(), 0);
+  ASSERT_EQ(flights.size(), 5u);
+  for (const Flight& flight : flights) {
+    ASSERT_EQ(flight.messages.size(), 10000u);
+    for (size_t i = 1; i < flight.messages.size(); ++i) {
+      ASSERT_LT(flight.messages[i - 1].t_s, flight.messages[i].t_s);
+    }
+  }
 }
 
 }  // namespace
