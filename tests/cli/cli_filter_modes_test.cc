@@ -15,6 +15,7 @@
 
 #include "core/io/json.h"
 #include "core/io/modes/encoder.h"
+#include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
 #include "tests/support/temp_dir_test.h"
 
@@ -76,16 +77,8 @@ class FilterModes : public adsbtrack::testing::TempDirTest {
     std::vector<modes::Frame> frames;
     const std::uint32_t icao24 = 0x4b1a2c;
     if (nac_p > 0) {  // a version 2 operational status first
-      modes::OperationalStatusFields status;
-      status.version = 2;
-      status.nac_p = nac_p;
-      status.nic_supplement_a = false;
-      status.gva = 2;
-      status.sil = 3;
-      status.nic_baro = true;
-      status.heading_magnetic = false;
-      status.sil_per_sample = false;
-      frames.push_back(modes::EncodeOperationalStatus(icao24, status));
+      frames.push_back(
+          modes::EncodeOperationalStatus(icao24, adsbtrack::testing::Version2Status(nac_p)));
       frames.back().ticks_12mhz = 1'000'000'000ULL - 12'000ULL;
     }
     modes::VelocityEncoding velocity;
@@ -109,15 +102,8 @@ class FilterModes : public adsbtrack::testing::TempDirTest {
 
 TEST_F(FilterModes, AnEncodedFlightComesBackAsOneTrackInAvrAndBeast) {
   const std::vector<modes::Frame> frames = Flight(120);
-  std::string avr;
-  std::string beast;
-  for (const modes::Frame& frame : frames) {
-    avr += modes::AvrLineOf(frame) + "\n";
-    const std::vector<std::uint8_t> bytes = modes::BeastBytesOf(frame);
-    beast.append(bytes.begin(), bytes.end());
-  }
-  Write("flight.avr", avr);
-  Write("flight.beast", beast);
+  Write("flight.avr", adsbtrack::testing::AvrText(frames));
+  Write("flight.beast", adsbtrack::testing::BeastBytes(frames));
   std::string err;
   for (const char* name : {"flight.avr", "flight.beast"}) {
     SCOPED_TRACE(name);
@@ -171,12 +157,7 @@ TEST_F(FilterModes, TheRealDf17SampleIsDetectedAndFiltered) {
 }
 
 TEST_F(FilterModes, BroadcastNoiseTakesTheHorizontalSigmasFromNacpAndNacv) {
-  std::string beast;
-  for (const modes::Frame& frame : Flight(120, /*nac_p=*/9, /*nac_v=*/2)) {
-    const std::vector<std::uint8_t> bytes = modes::BeastBytesOf(frame);
-    beast.append(bytes.begin(), bytes.end());
-  }
-  Write("flight.beast", beast);
+  Write("flight.beast", adsbtrack::testing::BeastBytes(Flight(120, /*nac_p=*/9, /*nac_v=*/2)));
   std::string err;
   ASSERT_EQ(Run("filter --input=" + Path("flight.beast") + " --output=" + Path("e.csv") +
                     " --metrics=" + Path("m.json") + " --noise=broadcast",
@@ -301,12 +282,7 @@ TEST_F(FilterModes, AvrWithoutTimestampsIsRefusedWithTheReason) {
 // crossval --noise=broadcast scores `filter --noise=broadcast`: the filter and its smoother
 // take the aircraft's NACp 9 / NACv 2, which the document records and the scores show.
 TEST_F(FilterModes, CrossvalScoresTheBroadcastNoiseAsFilterTakesIt) {
-  std::string beast;
-  for (const modes::Frame& frame : Flight(200, /*nac_p=*/9, /*nac_v=*/2)) {
-    const std::vector<std::uint8_t> bytes = modes::BeastBytesOf(frame);
-    beast.append(bytes.begin(), bytes.end());
-  }
-  Write("flight.beast", beast);
+  Write("flight.beast", adsbtrack::testing::BeastBytes(Flight(200, /*nac_p=*/9, /*nac_v=*/2)));
   std::string err;
   std::vector<Json> documents;
   for (const std::string noise : {"estimate", "broadcast"}) {

@@ -34,6 +34,21 @@ inline Flight UavFlight(int number) {
   return ReadFlightCsv(std::string(ADSBTRACK_SOURCE_DIR) + name, CsvReadOptions(), &report);
 }
 
+// The operational status every test feed sends: version 2 with NACp `nac_p`, NIC
+// supplement A clear, GVA 2, SIL 3 per hour, NICbaro set, headings to true north.
+inline modes::OperationalStatusFields Version2Status(int nac_p) {
+  modes::OperationalStatusFields status;
+  status.version = 2;
+  status.nac_p = nac_p;
+  status.nic_supplement_a = false;
+  status.gva = 2;
+  status.sil = 3;
+  status.nic_baro = true;
+  status.heading_magnetic = false;
+  status.sil_per_sample = false;
+  return status;
+}
+
 // nac_p 0: no operational status is sent. `max_messages` per flight (0: all).
 inline ModesFeed EncodeFlights(const std::vector<Flight>& flights, int nac_p, int nac_v,
                                std::size_t max_messages = 0) {
@@ -50,16 +65,8 @@ inline ModesFeed EncodeFlights(const std::vector<Flight>& flights, int nac_p, in
     const std::size_t n =
         max_messages > 0 ? std::min(max_messages, messages.size()) : messages.size();
     if (nac_p > 0 && n > 0) {
-      modes::OperationalStatusFields status;
-      status.version = 2;
-      status.nac_p = nac_p;
-      status.nic_supplement_a = false;
-      status.gva = 2;
-      status.sil = 3;
-      status.nic_baro = true;
-      status.heading_magnetic = false;
-      status.sil_per_sample = false;
-      timed.push_back({messages[0].t_s - 0.01, modes::EncodeOperationalStatus(icao24, status)});
+      timed.push_back(
+          {messages[0].t_s - 0.01, modes::EncodeOperationalStatus(icao24, Version2Status(nac_p))});
       ++feed.statuses;
     }
     modes::VelocityEncoding velocity;

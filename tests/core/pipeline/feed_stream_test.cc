@@ -21,6 +21,7 @@
 #include "core/io/load_tracks.h"
 #include "core/io/modes/encoder.h"
 #include "tests/support/filter_outputs.h"
+#include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
 
 namespace adsbtrack {
@@ -125,26 +126,16 @@ std::string TwoAircraftBroadcastingCategories() {
     frame.ticks_12mhz = 1'000'000'000ULL + static_cast<std::uint64_t>(t_s * 12e6);
     text += modes::AvrLineOf(frame) + "\n";
   };
-  const auto status = [](int nac_p) {
-    modes::OperationalStatusFields fields;
-    fields.version = 2;
-    fields.nac_p = nac_p;
-    fields.nic_supplement_a = false;
-    fields.gva = 2;
-    fields.sil = 3;
-    fields.nic_baro = true;
-    fields.heading_magnetic = false;
-    fields.sil_per_sample = false;
-    return fields;
-  };
-  add(modes::EncodeOperationalStatus(0x4b1a2c, status(9)), 0.0);
+  add(modes::EncodeOperationalStatus(0x4b1a2c, testing::Version2Status(9)), 0.0);
   modes::VelocityEncoding east_velocity;
   east_velocity.nac_v = 2;
   const double m_per_deg = 6378137.0 * M_PI / 180.0;
   for (int half = 0; half < 400; ++half) {
     const double t_s = 0.5 * half + 0.1;
     const int second = half / 2;
-    if (half == 120) add(modes::EncodeOperationalStatus(0x3c6444, status(10)), t_s);
+    if (half == 120) {
+      add(modes::EncodeOperationalStatus(0x3c6444, testing::Version2Status(10)), t_s);
+    }
     if (half % 2 == 0) {
       const double lon_deg = 8.0 + 200.0 * t_s / (m_per_deg * std::cos(47.0 * M_PI / 180.0));
       add(modes::EncodeAirbornePosition(0x4b1a2c, 47.0, lon_deg, 10000.0, second % 2 == 1), t_s);
