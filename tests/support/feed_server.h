@@ -1,7 +1,8 @@
-// A receiver's TCP feed for the tests of `--connect`: serves payloads[i] to the i-th
-// connection on 127.0.0.1 (an ephemeral port), in chunks of chunk_bytes with pause_ms
-// between them, then closes it; with hold_last, the last connection stays open (after its
-// payload) until Release() or the server's destruction.
+// A receiver's TCP feed for the tests of `--connect` and the live loop: serves payloads[i] to
+// the i-th connection on 127.0.0.1 (an ephemeral port), in chunks of chunk_bytes with
+// pause_ms between them, then closes it; with hold_last, the last connection stays open
+// (after its payload) until Release() or the server's destruction; with refuse_when_served,
+// the receiver goes once the last one is closed: further connections are refused.
 #pragma once
 
 #include <netinet/in.h>
@@ -26,6 +27,7 @@ class FeedServer {
     bool hold_last = false;
     std::size_t chunk_bytes = 65536;
     int pause_ms = 0;
+    bool refuse_when_served = false;
   };
 
   FeedServer(std::vector<std::string> payloads, Options options)
@@ -80,6 +82,8 @@ class FeedServer {
       }
       close(fd);
     }
+    // Out of the listening state (the destructor closes the descriptor): a SYN gets a reset.
+    if (options_.refuse_when_served) shutdown(listen_fd_, SHUT_RDWR);
   }
 
   std::vector<std::string> payloads_;

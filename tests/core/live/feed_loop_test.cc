@@ -1,23 +1,21 @@
-// The live tracker over a loopback socket: a replay server in the test streams a synthetic
-// SBS-1 feed of 2000 aircraft with known good and bad lines, cuts the connection in the
-// middle of a line and serves the rest on the reconnect; every line must be accounted for.
+// The live tracker over a loopback socket: a replay server (tests/support/feed_server.h)
+// streams a synthetic SBS-1 feed of 2000 aircraft with known good and bad lines, cuts the
+// connection in the middle of a line and serves the rest on the reconnect; every line must
+// be accounted for.
 // The same for simulated flights as Beast and AVR (cut inside a frame, format detected), and
 // the binary on standard input (the real Beast capture). Then a stop request mid-feed, and
 // the binary itself under SIGTERM.
 #include "core/live/feed_loop.h"
 
 #include <fcntl.h>
-#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -26,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/feed_server.h"
 #include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
 
@@ -34,62 +33,14 @@ extern char** environ;
 namespace adsbtrack {
 namespace {
 
-// Serves payloads[i] to the i-th connection on 127.0.0.1 (an ephemeral port), then closes
-// it; with hold_last, the last connection stays open until Release().
-class ReplayServer {
- public:
-  explicit ReplayServer(std::vector<std::string> payloads, bool hold_last = false)
-      : payloads_(std::move(payloads)), hold_last_(hold_last) {
-    listen_fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    address.sin_port = 0;
-    EXPECT_EQ(bind(listen_fd_, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
-    EXPECT_EQ(listen(listen_fd_, 4), 0);
-    socklen_t length = sizeof(address);
-    getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&address), &length);
-    port_ = ntohs(address.sin_port);
-    thread_ = std::thread([this] { Serve(); });
-  }
-  ~ReplayServer() {
-    Release();
-    thread_.join();
-    if (listen_fd_ >= 0) close(listen_fd_);
-  }
-  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
-  void Release() { released_ = true; }
-
- private:
-  void Serve() {
-    for (size_t i = 0; i < payloads_.size(); ++i) {
-      const int fd = accept(listen_fd_, nullptr, nullptr);
-      if (fd < 0) return;
-      const std::string& data = payloads_[i];
-      size_t sent = 0;
-      while (sent < data.size()) {
-        const ssize_t n = send(fd, data.data() + sent, std::min<size_t>(65536, data.size() - sent),
-                               MSG_NOSIGNAL);
-        if (n <= 0) break;
-        sent += static_cast<size_t>(n);
-      }
-      if (hold_last_ && i + 1 == payloads_.size()) {
-        while (!released_) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      }
-      close(fd);
-    }
-    // Served: further connections are refused, as by a receiver that has gone.
-    close(listen_fd_);
-    listen_fd_ = -1;
-  }
-
-  std::vector<std::string> payloads_;
-  bool hold_last_;
-  int listen_fd_ = -1;
-  int port_ = 0;
-  std::atomic<bool> released_{false};
-  std::thread thread_;
-};
+// A receiver that serves `payloads` (hold_last: the last connection open until Release()) and
+// then goes: the reconnect after the last one is refused.
+testing::FeedServer::Options ThenGone(bool hold_last = false) {
+  testing::FeedServer::Options options;
+  options.hold_last = hold_last;
+  options.refuse_when_served = true;
+  return options;
+}
 
 int CountLines(const std::string& path) {
   std::ifstream in(path);
@@ -160,7 +111,7 @@ TEST(FeedLoop, LoopbackReplayOf2000AircraftAccountsForEveryLine) {
   for (size_t i = 0; i < cut; ++i) first += feed.lines[i];
   first += feed.lines[cut].substr(0, 30);
   for (size_t i = cut + 1; i < feed.lines.size(); ++i) second += feed.lines[i];
-  ReplayServer server({first, second});
+  testing::FeedServer server({first, second}, ThenGone());
 
   const std::string output = TempPath("loopback.csv");
   FeedLoopOptions options;
@@ -231,7 +182,7 @@ TEST(FeedLoop, LoopbackModesFeedsAreDetectedAndCountedAcrossACutFrame) {
     const std::string cut_frame = bytes_of(cut, cut + 1);
     const std::string first = bytes_of(0, cut) + cut_frame.substr(0, cut_frame.size() / 2);
     const std::string second = bytes_of(cut + 1, feed.frames.size());
-    ReplayServer server({first, second});
+    testing::FeedServer server({first, second}, ThenGone());
     FeedLoopOptions options;
     options.connect = server.address();
     options.input_format = LiveFormat::kAuto;
@@ -301,7 +252,7 @@ TEST(TrackCommand, BeastAndAvrOnStandardInputAreTracked) {
 
 TEST(FeedLoop, StopFlushesEverythingReceivedAndEnds) {
   const std::string feed = testing::SbsFeed(50, 10);  // 500 positions
-  ReplayServer server({feed}, /*hold_last=*/true);
+  testing::FeedServer server({feed}, ThenGone(/*hold_last=*/true));
   int stop[2];
   ASSERT_EQ(pipe(stop), 0);
   const std::string output = TempPath("stop.csv");
@@ -333,7 +284,7 @@ TEST(FeedLoop, StopFlushesEverythingReceivedAndEnds) {
 TEST(FeedLoop, RefusedConnectionIsRetriedThenGivenUp) {
   int port = 0;
   {
-    ReplayServer server({});  // bound, then closed: nothing listens there afterwards
+    testing::FeedServer server({});  // bound, then closed: nothing listens there afterwards
     port = std::stoi(server.address().substr(10));
   }
   FeedLoopOptions options;
@@ -357,7 +308,7 @@ TEST(FeedLoop, RefusedConnectionIsRetriedThenGivenUp) {
 TEST(TrackCommand, SigtermFlushesAndExitsZero) {
   std::string feed = testing::SbsFeed(100, 5);  // 500 positions
   feed += "garbage\nMSG,3,1,1,4000aa,1,2023/11";   // a bad line and a cut-off one
-  ReplayServer server({feed}, /*hold_last=*/true);
+  testing::FeedServer server({feed}, ThenGone(/*hold_last=*/true));
   const std::string output = TempPath("sigterm.csv");
   const std::string connect = "--connect=" + server.address();
   const std::string out_flag = "--output=" + output;
