@@ -53,6 +53,7 @@ add_library(adsbtrack_core STATIC
   live/tcp_connect.cc
   live/live_counts.cc
   live/live_tracker.cc
+  live/reconnect_loop.cc
   live/record_loop.cc
   noise/broadcast_noise.cc
   noise/online_track_noise.cc

@@ -18,28 +18,13 @@
 #include <utility>
 
 #include "core/live/loop_clock.h"
-#include "core/live/tcp_connect.h"
+#include "core/live/reconnect_loop.h"
 #include "core/util/errors.h"
 
 namespace adsbtrack {
 namespace {
 
 using Clock = LoopClock;
-
-// True when `stop_fd` is readable within `seconds` (false: the time passed).
-bool WaitForStop(int stop_fd, double seconds) {
-  const Clock::time_point until =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(seconds));
-  while (true) {
-    const double left_s = SecondsBetween(Clock::now(), until);
-    if (left_s <= 0.0) return false;
-    pollfd p{stop_fd, POLLIN, 0};
-    const int ready = poll(&p, stop_fd >= 0 ? 1 : 0, PollTimeoutMs(left_s));
-    if (ready > 0) return true;
-    if (ready < 0 && errno != EINTR) return false;
-  }
-}
 
 // Writes all of `data` to `fd`. A pipe or socket output is non-blocking (Loop's
 // constructor): while its reader does not take the bytes, the write waits in poll(2), and once
@@ -122,50 +107,27 @@ class Loop {
   }
 
  private:
-  // Connect, read, and on loss back off and reconnect, until stopped or out of attempts.
-  // `failures` counts the consecutive attempts that delivered no line: a connection that
-  // delivers data resets it, so max_reconnects bounds an outage, not the run.
+  // Connect, read, and on loss back off and reconnect (reconnect_loop.h), until stopped or
+  // out of attempts: a connection that delivers a line resets the failure count, and the
+  // estimates so far are flushed before each backoff.
   void Feed() {
-    std::string host, port;
-    SplitHostPort(options_.connect, &host, &port);
-    double backoff_s = options_.initial_backoff_s;
-    for (int failures = 0;; ++failures) {
-      std::string why;
-      bool stopped = false;
-      const int fd = ConnectTcp(host, port, options_.stop_fd, &why, &stopped);
-      if (stopped) {
-        result_.stopped = true;
-        return;
-      }
-      if (fd >= 0) {
-        ++result_.connections;
-        LOG(INFO) << "track: connected to " << options_.connect;
-        const int64_t before = tracker_->counts().lines_in;
-        why = Read(fd);
-        close(fd);
-        if (result_.stopped) return;
-        if (tracker_->counts().lines_in > before) {
-          backoff_s = options_.initial_backoff_s;
-          failures = 0;
-        }
-      }
-      if (options_.max_reconnects >= 0 && failures >= options_.max_reconnects) {
-        LOG(ERROR) << "track: " << options_.connect << ": " << why << "; "
-                   << options_.max_reconnects << " consecutive reconnect(s) failed, giving up";
-        result_.gave_up = true;
-        result_.why = why;
-        return;
-      }
-      ++result_.reconnect_attempts;
-      LOG(WARNING) << "track: " << options_.connect << ": " << why << "; retry "
-                   << (failures + 1) << " in " << backoff_s << " s";
-      Flush();
-      if (WaitForStop(options_.stop_fd, backoff_s)) {
-        result_.stopped = true;
-        return;
-      }
-      backoff_s = std::min(2.0 * backoff_s, options_.max_backoff_s);
-    }
+    const ReconnectOptions reconnect = ReconnectOptionsOf(options_, "track", "connected to");
+    const ReconnectResult ended = RunReconnectLoop(
+        reconnect,
+        [this](int fd, std::string* why) {
+          const int64_t before = tracker_->counts().lines_in;
+          *why = Read(fd);
+          SessionEnd end;
+          end.stopped = result_.stopped;
+          end.delivered = tracker_->counts().lines_in > before;
+          return end;
+        },
+        [this] { Flush(); });
+    result_.connections = ended.connections;
+    result_.reconnect_attempts = ended.reconnect_attempts;
+    result_.stopped = result_.stopped || ended.stopped;
+    result_.gave_up = ended.gave_up;
+    if (ended.gave_up) result_.why = ended.why;
   }
 
   // Reads `fd` until its end, an error or stop; returns why it ended.

@@ -15,8 +15,8 @@
 //     line (a cut Beast frame as a malformed frame), and the address is tried again after 0.5 s, 1 s, 2 s ... (at most
 //     max_backoff_s), until max_reconnects consecutive attempts have delivered no line
 //     (< 0: until stopped; a connection that delivers data resets the count and the backoff);
-//     then the result says gave_up. Each loss and retry is logged. Standard input ends at its
-//     end;
+//     then the result says gave_up (the loop of reconnect_loop.h). Each loss and retry is
+//     logged. Standard input ends at its end;
 //   - a pipe or socket output is written non-blocking: a reader that takes nothing keeps the
 //     loop waiting, and after a stop at most kStalledOutputS more, then RunFeedLoop throws;
 //   - the stop descriptor readable (the CLI's signalfd for SIGINT / SIGTERM, a test's pipe)

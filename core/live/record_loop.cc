@@ -12,9 +12,8 @@
 #include <cstring>
 #include <vector>
 
-#include "core/live/feed_loop.h"
+#include "core/live/feed_loop.h"  // kReadBytes
 #include "core/live/loop_clock.h"
-#include "core/live/tcp_connect.h"
 
 namespace adsbtrack {
 namespace {
@@ -38,68 +37,21 @@ class Recording {
  private:
   enum class End { kClosed, kError, kStopped };
 
+  // The reconnect loop (reconnect_loop.h) over Read: a connection that delivers bytes resets
+  // the failure count, and the peer closing it after it delivered ends the recording.
   void Connections() {
-    std::string host, port;
-    SplitHostPort(options_.connect, &host, &port);
-    double backoff_s = options_.initial_backoff_s;
-    for (int failures = 0;; ++failures) {
-      std::string why;
-      bool stopped = false;
-      const int fd = ConnectTcp(host, port, options_.stop_fd, &why, &stopped);
-      if (stopped) {
-        result_.stopped = true;
-        return;
-      }
-      if (fd >= 0) {
-        ++result_.connections;
-        LOG(INFO) << "filter: recording " << options_.connect;
-        const std::int64_t before = recorder_->counts().bytes_received;
-        const End end = Read(fd, &why);
-        close(fd);
-        result_.why = why;
-        if (end == End::kStopped) {
-          result_.stopped = true;
-          return;
-        }
-        const bool delivered = recorder_->counts().bytes_received > before;
-        if (delivered && end == End::kClosed) return;  // the feed ended
-        if (delivered) {
-          backoff_s = options_.initial_backoff_s;
-          failures = 0;
-        }
-        if (end == End::kClosed) why = "closed before sending anything";
-      }
-      result_.why = why;
-      if (options_.max_reconnects >= 0 && failures >= options_.max_reconnects) {
-        LOG(ERROR) << "filter: " << options_.connect << ": " << why << "; "
-                   << options_.max_reconnects << " consecutive reconnect(s) failed, giving up";
-        result_.gave_up = true;
-        return;
-      }
-      ++result_.reconnect_attempts;
-      LOG(WARNING) << "filter: " << options_.connect << ": " << why << "; retry "
-                   << (failures + 1) << " in " << backoff_s << " s";
-      if (WaitForStop(backoff_s)) {
-        result_.stopped = true;
-        return;
-      }
-      backoff_s = std::min(2.0 * backoff_s, options_.max_backoff_s);
-    }
-  }
-
-  // True when the stop descriptor is readable within `seconds`.
-  bool WaitForStop(double seconds) {
-    const Clock::time_point until =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(seconds));
-    while (true) {
-      const double left_s = SecondsBetween(Clock::now(), until);
-      if (left_s <= 0.0) return false;
-      pollfd p{options_.stop_fd, POLLIN, 0};
-      const int ready = poll(&p, options_.stop_fd >= 0 ? 1 : 0, PollTimeoutMs(left_s));
-      if (ready > 0) return true;
-      if (ready < 0 && errno != EINTR) return false;
-    }
+    const ReconnectOptions reconnect = ReconnectOptionsOf(options_, "filter", "recording");
+    const auto session = [this](int fd, std::string* why) {
+      const std::int64_t before = recorder_->counts().bytes_received;
+      const End end = Read(fd, why);
+      SessionEnd ended;
+      ended.stopped = end == End::kStopped;
+      ended.delivered = recorder_->counts().bytes_received > before;
+      ended.finished = ended.delivered && end == End::kClosed;  // the feed ended
+      if (end == End::kClosed && !ended.delivered) *why = "closed before sending anything";
+      return ended;
+    };
+    static_cast<ReconnectResult&>(result_) = RunReconnectLoop(reconnect, session);
   }
 
   // Reads `fd` until the peer closes it, an error, or stop; *why says how it ended.

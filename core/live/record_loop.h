@@ -9,8 +9,8 @@
 //     to an error (reset, timeout) after delivering are retried after 0.5 s, 1 s, 2 s ...
 //     (at most max_backoff_s), the recorder told of the cut; max_reconnects bounds the
 //     consecutive attempts that deliver nothing (a connection that delivers resets the
-//     count; < 0: no bound), as `track --max_reconnects` (feed_loop.h); past it the result
-//     says gave_up;
+//     count; < 0: no bound), as `track --max_reconnects` (feed_loop.h; both run the loop of
+//     reconnect_loop.h); past it the result says gave_up;
 //   - the stop descriptor readable (the CLI's signalfd for SIGINT and SIGTERM, a test's
 //     pipe) ends the recording with what was received;
 //   - every status_interval_s a status line goes to the log: bytes and messages recorded.
@@ -20,6 +20,7 @@
 #include <string>
 
 #include "core/live/feed_recorder.h"
+#include "core/live/reconnect_loop.h"
 
 namespace adsbtrack {
 
@@ -32,13 +33,10 @@ struct RecordOptions {
   int stop_fd = -1;                 // readable: stop (never read here)
 };
 
-struct RecordResult {
-  bool stopped = false;     // ended by the stop descriptor
-  bool gave_up = false;     // max_reconnects consecutive attempts delivered nothing
-  std::string why;          // how the last connection or attempt ended
-  int connections = 0;      // successful connects
-  int reconnect_attempts = 0;
-  double seconds = 0.0;     // wall-clock duration of the recording
+// The reconnect loop's result (stopped, gave_up, why, connections, reconnect_attempts) and
+// the recording's length.
+struct RecordResult : ReconnectResult {
+  double seconds = 0.0;  // wall-clock duration of the recording
 };
 
 // Records until the feed ends, the attempts run out, or stop; calls recorder->Finish at the
