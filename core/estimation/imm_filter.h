@@ -27,11 +27,11 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "core/estimation/kalman.h"
 #include "core/estimation/model_embedding.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/estimation/scalar_value.h"
 
 namespace adsbtrack {
 
@@ -85,23 +85,12 @@ struct ImmFilterState {
   template <typename U>
   ImmFilterState<U> Cast() const {
     ImmFilterState<U> out;
-    out.x_cv = x_cv.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.p_cv = p_cv.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.x_cj = x_cj.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.p_cj = p_cj.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.log_mu = log_mu.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
+    out.x_cv = x_cv.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.p_cv = p_cv.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.x_cj = x_cj.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.p_cj = p_cj.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.log_mu = log_mu.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
     return out;
-  }
-
- private:
-  // double -> U is a constant; a Jet -> double keeps the value part.
-  template <typename U, typename V>
-  static U ScalarCast(const V& v) {
-    if constexpr (std::is_arithmetic_v<V>) {
-      return U(v);
-    } else {
-      return U(v.a);
-    }
   }
 };
 
@@ -369,13 +358,13 @@ class ImmFilter {
     for (int j = 0; j < kObsDim; ++j) {
       const double width = j < 3 ? settings_.outlier_width_m : settings_.outlier_width_mps;
       const double log_outlier = std::log(eps / width);
-      const double r2 = ValueOf((*r_sigma)(j)) * ValueOf((*r_sigma)(j));
+      const double r2 = ScalarValue((*r_sigma)(j)) * ScalarValue((*r_sigma)(j));
       const double predictions[kNumModels][2] = {
-          {ValueOf(x_cv_(j)), ValueOf(p_cv_(j, j)) + r2},
-          {ValueOf(x_cj_(j)), ValueOf(p_cj_(j, j)) + r2}};
+          {ScalarValue(x_cv_(j)), ScalarValue(p_cv_(j, j)) + r2},
+          {ScalarValue(x_cj_(j)), ScalarValue(p_cj_(j, j)) + r2}};
       bool inlier = false;
       for (const auto& [z, variance] : predictions) {
-        const double e = ValueOf(obs(j)) - z;
+        const double e = ScalarValue(obs(j)) - z;
         inlier = inlier || log_inlier_prior - 0.5 * (e * e / variance + std::log(variance) +
                                                      kLogTwoPi) >= log_outlier;
       }
@@ -389,14 +378,6 @@ class ImmFilter {
       }
     }
     return rejected;
-  }
-
-  static double ValueOf(const T& v) {
-    if constexpr (std::is_arithmetic_v<T>) {
-      return v;
-    } else {
-      return v.a;
-    }
   }
 
   // mu from log mu, then the combination.

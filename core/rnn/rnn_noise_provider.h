@@ -50,6 +50,7 @@
 #include "core/track/flight.h"
 #include "core/estimation/imm_filter.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/estimation/scalar_value.h"
 #include "core/rnn/model_file.h"
 #include "core/rnn/network.h"
 #include "core/rnn/sigma_mapping.h"
@@ -97,13 +98,6 @@ std::string FeatureSetName(FeatureSet features);
 // (naming the groups) for anything else.
 FeatureSet ParseFeatureSet(const std::string& name);
 int FeatureDimension(FeatureSet features);
-
-// The value of a filter scalar: itself for double, the value part of a ceres::Jet.
-inline double ScalarValue(double value) { return value; }
-template <typename Jet>
-double ScalarValue(const Jet& value) {
-  return value.a;
-}
 
 // Unnormalised features after the update at step k (see above) from the observation o_k,
 // dt_k (0 at a segment's first message) and the filter after that update, for the filter
