@@ -31,6 +31,7 @@
 #include "core/estimation/kalman.h"
 #include "core/estimation/model_embedding.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/estimation/outlier_mixture.h"
 #include "core/estimation/scalar_value.h"
 
 namespace adsbtrack {
@@ -351,7 +352,6 @@ class ImmFilter {
   // manoeuvre, which the CV model does not expect but the CJ model does, is fused. The test is
   // on values (a Jet's derivative does not decide it).
   unsigned OutlierComponents(const ObsVector<T>& obs, ObsVector<T>* r_sigma) const {
-    constexpr double kLogTwoPi = 1.8378770664093453;
     const double eps = settings_.outlier_probability;
     const double log_inlier_prior = std::log1p(-eps);
     unsigned rejected = 0;
@@ -365,8 +365,7 @@ class ImmFilter {
       bool inlier = false;
       for (const auto& [z, variance] : predictions) {
         const double e = ScalarValue(obs(j)) - z;
-        inlier = inlier || log_inlier_prior - 0.5 * (e * e / variance + std::log(variance) +
-                                                     kLogTwoPi) >= log_outlier;
+        inlier = inlier || LogInlierDensity(e, variance, log_inlier_prior) >= log_outlier;
       }
       // A component rejected at the previous step is fused now: a run of outliers says the
       // filter, not the data, has gone astray (persistent disagreement is the noise fit's to

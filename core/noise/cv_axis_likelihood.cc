@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/estimation/outlier_mixture.h"
+
 namespace adsbtrack {
 namespace {
-
-constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
 
 // One axis: state [p, v], covariance [[p00, p01], [p01, p11]] (symmetric, stored once).
 struct AxisState {
@@ -26,8 +26,7 @@ struct MixtureTerm {
 // exp or log1p on the common path).
 MixtureTerm Mixture(double innovation, double variance, double log_inlier_prior,
                     double log_outlier) {
-  const double log_inlier =
-      log_inlier_prior - 0.5 * (innovation * innovation / variance + std::log(variance) + kLog2Pi);
+  const double log_inlier = LogInlierDensity(innovation, variance, log_inlier_prior);
   const double difference = log_inlier - log_outlier;
   if (difference > 40.0) return {log_inlier, true};
   if (difference < -40.0) return {log_outlier, false};
