@@ -27,11 +27,12 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "core/estimation/kalman.h"
 #include "core/estimation/model_embedding.h"
 #include "core/estimation/noise_parameters.h"
+#include "core/estimation/outlier_mixture.h"
+#include "core/estimation/scalar_value.h"
 
 namespace adsbtrack {
 
@@ -85,23 +86,12 @@ struct ImmFilterState {
   template <typename U>
   ImmFilterState<U> Cast() const {
     ImmFilterState<U> out;
-    out.x_cv = x_cv.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.p_cv = p_cv.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.x_cj = x_cj.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.p_cj = p_cj.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
-    out.log_mu = log_mu.unaryExpr([](const T& v) { return ScalarCast<U>(v); });
+    out.x_cv = x_cv.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.p_cv = p_cv.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.x_cj = x_cj.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.p_cj = p_cj.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
+    out.log_mu = log_mu.unaryExpr([](const T& v) { return U(ScalarValue(v)); });
     return out;
-  }
-
- private:
-  // double -> U is a constant; a Jet -> double keeps the value part.
-  template <typename U, typename V>
-  static U ScalarCast(const V& v) {
-    if constexpr (std::is_arithmetic_v<V>) {
-      return U(v);
-    } else {
-      return U(v.a);
-    }
   }
 };
 
@@ -362,22 +352,20 @@ class ImmFilter {
   // manoeuvre, which the CV model does not expect but the CJ model does, is fused. The test is
   // on values (a Jet's derivative does not decide it).
   unsigned OutlierComponents(const ObsVector<T>& obs, ObsVector<T>* r_sigma) const {
-    constexpr double kLogTwoPi = 1.8378770664093453;
     const double eps = settings_.outlier_probability;
     const double log_inlier_prior = std::log1p(-eps);
     unsigned rejected = 0;
     for (int j = 0; j < kObsDim; ++j) {
       const double width = j < 3 ? settings_.outlier_width_m : settings_.outlier_width_mps;
       const double log_outlier = std::log(eps / width);
-      const double r2 = ValueOf((*r_sigma)(j)) * ValueOf((*r_sigma)(j));
+      const double r2 = ScalarValue((*r_sigma)(j)) * ScalarValue((*r_sigma)(j));
       const double predictions[kNumModels][2] = {
-          {ValueOf(x_cv_(j)), ValueOf(p_cv_(j, j)) + r2},
-          {ValueOf(x_cj_(j)), ValueOf(p_cj_(j, j)) + r2}};
+          {ScalarValue(x_cv_(j)), ScalarValue(p_cv_(j, j)) + r2},
+          {ScalarValue(x_cj_(j)), ScalarValue(p_cj_(j, j)) + r2}};
       bool inlier = false;
       for (const auto& [z, variance] : predictions) {
-        const double e = ValueOf(obs(j)) - z;
-        inlier = inlier || log_inlier_prior - 0.5 * (e * e / variance + std::log(variance) +
-                                                     kLogTwoPi) >= log_outlier;
+        const double e = ScalarValue(obs(j)) - z;
+        inlier = inlier || LogInlierDensity(e, variance, log_inlier_prior) >= log_outlier;
       }
       // A component rejected at the previous step is fused now: a run of outliers says the
       // filter, not the data, has gone astray (persistent disagreement is the noise fit's to
@@ -389,14 +377,6 @@ class ImmFilter {
       }
     }
     return rejected;
-  }
-
-  static double ValueOf(const T& v) {
-    if constexpr (std::is_arithmetic_v<T>) {
-      return v;
-    } else {
-      return v.a;
-    }
   }
 
   // mu from log mu, then the combination.
