@@ -378,6 +378,9 @@ bool CsvTrackStream::ReadBlock(size_t max_bytes, Samples* samples) {
     return false;
   }
   const std::string& path = st.table.name();
+  // At most one sample per line: one allocation per block instead of a doubling per row
+  // (each a copy of the block's samples into fresh pages).
+  samples->reserve(samples->size() + st.lines.size());
   AdsbMessage message;
   CartesianSample sample;
   // The order of KeepRows: count the row, reject it if bad, drop it if it does not advance.

@@ -18,6 +18,7 @@
 #include "core/track/metrics.h"
 #include "core/noise/track_noise_estimate.h"
 #include "core/track/track_gap.h"
+#include "core/util/median.h"
 
 namespace adsbtrack {
 namespace {
@@ -26,6 +27,9 @@ struct StreamBlock {
   CsvTrackStream::Samples samples;
   FilterRun run;                           // one row per sample, once filtered
   const GaussKrugerGrid* grid = nullptr;   // the reader's, for the geodetic columns
+  // The end (in samples) of each text block of block_bytes read into this block, in order:
+  // one, or several while the head is read (StreamOptions::head_block_samples).
+  std::vector<size_t> parts;
 };
 using BlockPtr = std::unique_ptr<StreamBlock>;
 
@@ -47,6 +51,7 @@ class BlockPool {
   void Give(BlockPtr block) {
     if (block->samples.capacity() > max_samples_) return;
     block->samples.clear();
+    block->parts.clear();
     block->run.rows.clear();
     block->run.sigmas.clear();
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -98,46 +103,94 @@ class FilterStage {
     }
     const bool estimate = EstimatesTrackNoise(request_);
     ImmParameters params = request_.params ? *request_.params : ImmParameters();
-    // The head is filtered once it is complete: its noise estimate and its restart gap
-    // (core/track/track_gap.h) come from it.
+    // The head's restart gap (core/track/track_gap.h) and, when estimated, its noise are the
+    // whole head's. Without an estimate the head's blocks are filtered while the rest of it
+    // is read ("eagerly"), with the gap's floor: the gap is at least the floor, and a
+    // restart depends on the gap only at an interval above the floor, so up to the first
+    // such interval these rows are those of the head's gap. If the head's gap turns out
+    // above the floor, the head is filtered again from its start.
+    const double floor_s = request_.run.gap_s;
     std::unique_ptr<BlockFilter> filter;
+    if (!estimate) filter = MakeBlockFilter(request_, params);
+    bool eager = filter != nullptr;
     std::vector<BlockPtr> head;  // the first blocks, at least `window` samples when so many
     size_t head_samples = 0;
+    size_t head_filtered = 0;    // head[0, head_filtered) are filtered
+    std::vector<double> intervals_s;  // the head's positive intervals (MedianPositiveIntervalS)
+    intervals_s.reserve(options_.window);
+    bool have_t = false;
+    double last_t_s = 0.0;
+    size_t beyond_head = 0;  // samples of the last head block after the head's end
     bool ended = false;
     while (head_samples < options_.window) {
       BlockPtr block;
-      if (!in_->Pop(&block)) {
+      if (eager && head_filtered < head.size()) {
+        // Reading first: a block is filtered only while none waits.
+        const auto result = in_->TryPop(&block);
+        if (result == BoundedQueue<BlockPtr>::TryResult::kEmpty) {
+          Filter(filter.get(), head[head_filtered++].get());
+          continue;
+        }
+        if (result == BoundedQueue<BlockPtr>::TryResult::kEnd) {
+          ended = true;
+          break;
+        }
+      } else if (!in_->Pop(&block)) {
         ended = true;
         break;
       }
-      NoteColumns(block->samples);
-      head_samples += block->samples.size();
+      // The head ends at the first text block that reaches the window; samples of the
+      // block after that end are not the head's (its decisions see only the head).
+      size_t end = block->samples.size();
+      for (const size_t part_end : block->parts) {
+        if (head_samples + part_end >= options_.window) {
+          end = part_end;
+          break;
+        }
+      }
+      const CartesianSample* const samples = block->samples.data();
+      NoteColumns(samples, end);
+      for (size_t k = 0; k < block->samples.size(); ++k) {
+        if (have_t) {
+          const double dt_s = samples[k].t_s - last_t_s;
+          if (k < end && dt_s > 0.0) intervals_s.push_back(dt_s);
+          if (dt_s > floor_s) eager = false;
+        }
+        have_t = true;
+        last_t_s = samples[k].t_s;
+      }
+      head_samples += end;
+      beyond_head = block->samples.size() - end;
       head.push_back(std::move(block));
     }
     // A track that fills the window exactly is whole: look one block ahead to know.
     BlockPtr next;
-    if (!ended && !in_->Pop(&next)) ended = true;
-    {
-      CartesianTrack track;  // a copy of the head, for its estimate and gap only
-      track.samples.reserve(head_samples);
+    if (beyond_head == 0 && !ended && !in_->Pop(&next)) ended = true;
+    if (estimate) {
+      CartesianTrack track;  // a copy of the head, for its estimate only
+      track.samples.reserve(head_samples + beyond_head);
       for (const BlockPtr& block : head) {
         track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
       }
-      if (estimate) {
-        head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
-        head_info_->estimate_from_window = !ended;
-        params.noise = head_info_->estimate->noise;
-      }
-      FilterRequest request = request_;
-      request.run.gap_s = TrackGapS(track, request_.run.gap_s);
-      track = CartesianTrack();
-      filter = MakeBlockFilter(request, params);
-      for (const BlockPtr& block : head) Filter(filter.get(), block.get());
+      track.samples.resize(head_samples);
+      head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
+      head_info_->estimate_from_window = !ended;
+      params.noise = head_info_->estimate->noise;
     }
-    // The reader threw "no usable row" before an empty head could get here.
-    head_info_->columns.has_sigmas = !head.empty() && head.front()->run.has_sigmas;
-    for (BlockPtr& block : head) {
-      if (!out_->Push(std::move(block))) return;
+    const double gap_s =
+        GapFromIntervalS(floor_s, intervals_s.empty() ? 0.0 : Median(&intervals_s));
+    if (filter == nullptr || gap_s != floor_s) {
+      FilterRequest request = request_;
+      request.run.gap_s = gap_s;
+      filter = MakeBlockFilter(request, params);
+      head_filtered = 0;
+    }
+    // The reader threw "no usable row" before an empty head could get here. Each block goes
+    // to the writer as soon as it is filtered.
+    for (size_t i = 0; i < head.size(); ++i) {
+      if (i >= head_filtered) Filter(filter.get(), head[i].get());
+      if (i == 0) head_info_->columns.has_sigmas = head.front()->run.has_sigmas;
+      if (!out_->Push(std::move(head[i]))) return;
     }
     BlockPtr block = std::move(next);
     while (block != nullptr || in_->Pop(&block)) {
@@ -160,11 +213,14 @@ class FilterStage {
     size_t head_samples = 0;  // samples of the blocks up to the one reaching the window
     while (in_->Pop(&block)) {
       whole->grid = block->grid;
+      const size_t base = track.samples.size();
       track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
-      if (head_samples < options_.window) head_samples = track.samples.size();
+      for (const size_t part_end : block->parts) {  // the text blocks, as StreamBlock::parts
+        if (head_samples < options_.window) head_samples = base + part_end;
+      }
     }
     track.geodetic = whole->grid != nullptr;
-    NoteColumns(track.samples);
+    NoteColumns(track.samples.data(), track.samples.size());
     ImmParameters params = request_.params ? *request_.params : ImmParameters();
     if (EstimatesTrackNoise(request_)) {
       if (head_samples < track.samples.size()) {
@@ -186,11 +242,11 @@ class FilterStage {
     out_->Push(std::move(whole));
   }
 
-  void NoteColumns(const CsvTrackStream::Samples& samples) {
+  void NoteColumns(const CartesianSample* samples, size_t n) {
     EstimateColumns& columns = head_info_->columns;
-    for (const CartesianSample& s : samples) {
-      columns.has_truth = columns.has_truth || s.has_truth;
-      columns.has_noise = columns.has_noise || s.has_noise_sigma;
+    for (size_t k = 0; k < n; ++k) {
+      columns.has_truth = columns.has_truth || samples[k].has_truth;
+      columns.has_noise = columns.has_noise || samples[k].has_noise_sigma;
     }
   }
 
@@ -254,11 +310,24 @@ FilterSummary FilterTrackStream(CsvTrackStream* reader, const FilterRequest& req
     // Declared in this order, joined in the reverse: the filter before the reader.
     StageThread reader_thread(
         [&] {
+          size_t samples_read = 0;
+          size_t part_samples = 0;  // the most samples of one text block so far
           while (true) {
             BlockPtr block = pool.Take();
-            const bool more = reader->ReadBlock(options.block_bytes, &block->samples);
+            const size_t merge_samples =
+                samples_read < options.window ? options.head_block_samples : 0;
+            // Room for the parts to come at once, so that the samples go on huge pages.
+            if (merge_samples > 0) block->samples.reserve(merge_samples);
+            bool more = true;
+            do {  // one text block, or while merging, as many as are expected to fit
+              const size_t before = block->samples.size();
+              more = reader->ReadBlock(options.block_bytes, &block->samples);
+              part_samples = std::max(part_samples, block->samples.size() - before);
+              block->parts.push_back(block->samples.size());
+            } while (more && block->samples.size() + part_samples <= merge_samples);
+            samples_read += block->samples.size();
             block->grid = reader->grid();
-            ++blocks_read;
+            blocks_read += block->parts.size();
             if (!block->samples.empty()) {
               live.Add(block->samples.size());
               if (!read_queue.Push(std::move(block))) return;

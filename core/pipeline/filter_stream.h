@@ -12,8 +12,9 @@
 //            when it is complete, every later block as soon as it is filtered;
 //   writer   the caller's thread formats each row (core/io/estimate_csv.h) and adds it to
 //            the metrics' running sums (core/track/metrics.h), then frees the block.
-// Samples held at any time: at most window + (2 queue_blocks + 5) blocks, whatever the
-// length of the input (StreamStats::peak_live_samples counts them; a test bounds it).
+// Samples held at any time: at most window + (2 queue_blocks + 5) blocks (merged ones while
+// the head is read: head_block_samples), whatever the length of the input
+// (StreamStats::peak_live_samples counts them; a test bounds it).
 //
 // Bytes. The head decides what needs more than one row:
 //   - the noise estimate (no --params, imm and adaptive; core/noise/track_noise_estimate.h) is
@@ -41,6 +42,8 @@
 #include "core/pipeline/filter_job.h"
 #include "core/io/flight_csv.h"
 #include "core/io/load_tracks.h"
+#include "core/track/filter_run.h"
+#include "core/util/huge_page_allocator.h"
 
 namespace adsbtrack {
 
@@ -48,6 +51,16 @@ struct StreamOptions {
   // The head: the noise estimate's and the optional columns' window, in messages.
   size_t window = 100000;
   size_t block_bytes = size_t{1} << 18;  // input text per block (~1200 flight CSV rows)
+  // While the head is read, the reader puts consecutive text blocks of block_bytes into one
+  // block as long as the next is expected to fit in this many samples (0: one text block a
+  // block). The head is held whole anyway, and the default puts a block's rows in one 2 MB
+  // huge page and its samples (at least 1 MB from 6,000 samples) in another
+  // (core/util/huge_page_allocator.h): the head, all fresh memory, costs a few hundred page
+  // faults instead of ~10^4 (a third of the process's CPU on 10^5 Cartesian rows). The head
+  // ends where it would with one text block a block (StreamBlock::parts), so its decisions,
+  // and the bytes out, do not depend on this.
+  size_t head_block_samples =
+      HugePageAllocator<EstimateRow>::kHugePageBytes / sizeof(EstimateRow);
   size_t queue_blocks = 4;               // blocks waiting between two stages
 };
 

@@ -47,6 +47,22 @@ class BoundedQueue {
     return true;
   }
 
+  // Pop without waiting: kItem (moved to *item), kEmpty (open, nothing waiting) or kEnd
+  // (closed and drained; the producer's exception is rethrown as Pop does).
+  enum class TryResult { kItem, kEmpty, kEnd };
+  TryResult TryPop(T* item) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (items_.empty()) {
+      if (!closed_) return TryResult::kEmpty;
+      if (error_) std::rethrow_exception(error_);
+      return TryResult::kEnd;
+    }
+    *item = std::move(items_.front());
+    items_.pop_front();
+    not_full_.notify_one();
+    return TryResult::kItem;
+  }
+
   void Close(std::exception_ptr error = nullptr) {
     const std::lock_guard<std::mutex> lock(mutex_);
     closed_ = true;

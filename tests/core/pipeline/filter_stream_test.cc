@@ -144,6 +144,7 @@ TEST(FilterStream, HoldsABoundedNumberOfSamplesWhateverTheTrackLength) {
   StreamOptions options;
   options.window = 1000;
   options.block_bytes = 8192;
+  options.head_block_samples = 0;  // one text block a block: the bound below is in those
   options.queue_blocks = 2;
   // A row is at least 40 bytes, so a block holds at most block_bytes / 40 + 1 samples; the
   // head holds the window plus at most one block; 2 queues, the reader's, the filter's and
@@ -163,6 +164,62 @@ TEST(FilterStream, HoldsABoundedNumberOfSamplesWhateverTheTrackLength) {
       const Output loaded = Loaded(text, "cartesian", request);
       EXPECT_EQ(streamed.csv, loaded.csv);
       EXPECT_EQ(streamed.metrics, loaded.metrics);
+    }
+  }
+}
+
+// An orbit at `interval_s` with a gap of `gap_s` before every `gap_every`-th row.
+std::string SpacedOrbitCsv(int rows, double interval_s, int gap_every, double gap_s) {
+  std::string text = "t,x,y,z,vx,vy,vz\n";
+  char line[256];
+  double t_s = 0.0;
+  for (int k = 0; k < rows; ++k) {
+    if (k > 0) t_s += k % gap_every == 0 ? gap_s : interval_s;
+    const double w = t_s / 3000.0;
+    const double noise = 3.0 * std::sin(12.9898 * k) * std::cos(78.233 * k);
+    std::snprintf(line, sizeof(line), "%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", t_s,
+                  6000 * std::sin(w) + noise, 6000 * std::cos(w) - noise, 500 + noise / 2,
+                  2 * std::cos(w) + noise / 20, -2 * std::sin(w) - noise / 20, noise / 40);
+    text += line;
+  }
+  return text;
+}
+
+// The head's text blocks merged into larger blocks (head_block_samples), and its blocks
+// filtered while it is read (with --params), give the bytes of one text block a block: with
+// a head shorter than the track (its estimate and gap from the same samples), with gaps
+// above the floor that do not restart (10 s intervals: a 40 s gap) and that do (1 s: 30 s).
+TEST(FilterStream, MergedHeadBlocksGiveTheBytesOfOneTextBlockEach) {
+  struct Case {
+    double interval_s, gap_s;
+  };
+  for (const Case c : {Case{10.0, 35.0}, Case{1.0, 45.0}, Case{1.0, 2.0}}) {
+    const std::string text = SpacedOrbitCsv(5000, c.interval_s, 700, c.gap_s);
+    for (const bool params : {true, false}) {
+      for (const size_t window : {size_t{1200}, size_t{5000}}) {
+        SCOPED_TRACE(std::to_string(c.interval_s) + " s, gap " + std::to_string(c.gap_s) +
+                     (params ? " s, params, window " : " s, estimate, window ") +
+                     std::to_string(window));
+        const FilterRequest request = Request("imm", params);
+        StreamOptions merged = SmallBlocks();  // ~100 rows of text a block
+        merged.window = window;
+        merged.head_block_samples = 450;
+        StreamOptions single = merged;
+        single.head_block_samples = 0;
+        StreamStats merged_stats, single_stats;
+        const Output a =
+            Streamed(text, CsvTrackStream::Kind::kCartesian, request, merged, &merged_stats);
+        const Output b =
+            Streamed(text, CsvTrackStream::Kind::kCartesian, request, single, &single_stats);
+        EXPECT_EQ(a.csv, b.csv);
+        EXPECT_EQ(a.metrics, b.metrics);
+        EXPECT_EQ(merged_stats.blocks, single_stats.blocks);  // text blocks read
+        if (window == 5000) {
+          const Output loaded = Loaded(text, "cartesian", request);
+          EXPECT_EQ(a.csv, loaded.csv);
+          EXPECT_EQ(a.metrics, loaded.metrics);
+        }
+      }
     }
   }
 }
