@@ -1,7 +1,10 @@
 #include "core/io/estimate_csv.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 
@@ -21,6 +24,57 @@ void DropNegativeZero(std::string* line, size_t start) {
   line->erase(start, 1);
 }
 
+// std::to_chars' fixed form of a finite `value` of magnitude below 2^53 with 0-9 decimals,
+// in integer arithmetic: |value| = m 2^e exactly (m < 2^53, e <= 0), so m 10^decimals < 2^83
+// fits in 128 bits and one shift with its remainder rounds the exact value half to even, as
+// std::to_chars (printf's %.*f) does. About 4x faster than libstdc++'s general path, which
+// was a third of the writer's time on a 31-column estimate CSV. Null outside that range.
+__extension__ using Uint128 = unsigned __int128;  // GCC and Clang on 64-bit targets
+
+char* FixedDecimals(double value, int decimals, char* out) {
+  static constexpr std::uint64_t kPow10[] = {1,         10,         100,      1000,
+                                             10000,     100000,     1000000,  10000000,
+                                             100000000, 1000000000};
+  const double magnitude = std::fabs(value);
+  if (decimals < 0 || decimals > 9 || !(magnitude < 9007199254740992.0)) return nullptr;
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &magnitude, sizeof(bits));
+  const auto biased = static_cast<int>(bits >> 52);  // the sign bit is clear
+  std::uint64_t m = bits & ((std::uint64_t{1} << 52) - 1);
+  if (biased != 0) m |= std::uint64_t{1} << 52;      // normal; subnormal: 2^-1074 units
+  const int shift = 1075 - std::max(biased, 1);      // |value| = m 2^-shift, shift >= 0
+  const Uint128 scaled = static_cast<Uint128>(m) * kPow10[decimals];
+  Uint128 q = 0;
+  if (shift == 0) {
+    q = scaled;
+  } else if (shift < 100) {  // beyond, scaled 2^-shift < 2^-16: rounds to 0
+    q = scaled >> shift;
+    const Uint128 remainder = scaled - (q << shift);
+    const Uint128 half = static_cast<Uint128>(1) << (shift - 1);
+    if (remainder > half || (remainder == half && (q & 1) != 0)) ++q;
+  }
+  std::uint64_t whole = 0;
+  std::uint64_t fractional = 0;
+  if ((q >> 64) == 0) {  // 64-bit division: every |value| < 1.8e16 / 10^decimals
+    whole = static_cast<std::uint64_t>(q) / kPow10[decimals];
+    fractional = static_cast<std::uint64_t>(q) % kPow10[decimals];
+  } else {
+    whole = static_cast<std::uint64_t>(q / kPow10[decimals]);
+    fractional = static_cast<std::uint64_t>(q % kPow10[decimals]);
+  }
+  if (std::signbit(value)) *out++ = '-';
+  out = std::to_chars(out, out + 20, whole).ptr;
+  if (decimals > 0) {
+    *out++ = '.';
+    for (int i = decimals - 1; i >= 0; --i) {
+      out[i] = static_cast<char>('0' + fractional % 10);
+      fractional /= 10;
+    }
+    out += decimals;
+  }
+  return out;
+}
+
 }  // namespace
 
 // std::to_chars: the shortest text that reads back to the same double, or fixed decimals
@@ -28,12 +82,15 @@ void DropNegativeZero(std::string* line, size_t start) {
 void AppendEstimateNumber(std::string* line, double value, int decimals) {
   if (!std::isfinite(value)) return;
   char buffer[400];
-  const std::to_chars_result result =
-      decimals >= 0 ? std::to_chars(buffer, buffer + sizeof(buffer), value,
-                                    std::chars_format::fixed, decimals)
-                    : std::to_chars(buffer, buffer + sizeof(buffer), value);
+  char* end = FixedDecimals(value, decimals, buffer);
+  if (end == nullptr) {
+    end = (decimals >= 0 ? std::to_chars(buffer, buffer + sizeof(buffer), value,
+                                         std::chars_format::fixed, decimals)
+                         : std::to_chars(buffer, buffer + sizeof(buffer), value))
+              .ptr;
+  }
   const size_t start = line->size();
-  line->append(buffer, result.ptr);
+  line->append(buffer, static_cast<size_t>(end - buffer));
   if (decimals >= 0) DropNegativeZero(line, start);
 }
 
@@ -42,7 +99,7 @@ void AppendSignificantNumber(std::string* line, double value, int digits) {
   char buffer[64];
   const std::to_chars_result result = std::to_chars(
       buffer, buffer + sizeof(buffer), value, std::chars_format::general, digits);
-  line->append(buffer, result.ptr);
+  line->append(buffer, static_cast<size_t>(result.ptr - buffer));
 }
 
 const std::vector<std::string>& AnalysisColumnNames() {

@@ -2,6 +2,7 @@
 // format (core/io/estimate_csv.h), and the IMM's predictive innovation behind nis.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <random>
@@ -95,6 +96,56 @@ TEST(EstimateCsvNumbers, RoundToTheResolutionTheDataCarry) {
   std::string sigma;
   AppendSignificantNumber(&sigma, 1.23456789e-7, kSigmaSignificantDigits);
   EXPECT_EQ(sigma, "1.23457e-07");
+}
+
+// The fixed-decimal fast path is std::to_chars' text (with "-0.000" made "0.000"): over
+// magnitudes from 2^-80 to 2^60 (the fast path ends at 2^53), exact halves at every decimal,
+// integers, signed zeros and the largest doubles below 2^53.
+TEST(EstimateCsvNumbers, FixedDecimalsAreStdToCharsText) {
+  const auto reference = [](double value, int decimals) {
+    char buffer[400];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value,
+                                      std::chars_format::fixed, decimals);
+    std::string text(buffer, result.ptr);
+    if (text[0] == '-' && text.find_first_not_of("0.", 1) == std::string::npos) text.erase(0, 1);
+    return text;
+  };
+  const auto check = [&](double value, int decimals) {
+    std::string line;
+    AppendEstimateNumber(&line, value, decimals);
+    if (line != reference(value, decimals)) {
+      ADD_FAILURE() << std::hexfloat << value << " " << decimals << ": " << line << " against "
+                    << reference(value, decimals);
+      return false;
+    }
+    return true;
+  };
+  std::mt19937_64 rng(34);
+  std::uniform_real_distribution<double> exponent(-80.0, 60.0);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int failures = 0;
+  for (int i = 0; i < 300000 && failures < 10; ++i) {
+    const double value = unit(rng) * std::exp2(exponent(rng));
+    for (const int decimals : {0, 1, 3, 6, 9}) failures += check(value, decimals) ? 0 : 1;
+  }
+  for (int decimals = 0; decimals <= 9; ++decimals) {
+    for (int k = -4000; k <= 4000 && failures < 10; ++k) {
+      // k / 2^j: exact halves of the last decimal for j = decimals + 1 and more
+      for (const int j : {1, 2, decimals + 1, decimals + 2, 12}) {
+        failures += check(k / std::exp2(j), decimals) ? 0 : 1;
+        failures += check((k + 0.5) * std::pow(10.0, -decimals), decimals) ? 0 : 1;
+      }
+    }
+    for (const double value : {0.0, -0.0, 1.0, -1.0, 0.5, 2.5, -2.5, 1e-300, -1e-300,
+                               4.9e-324, 9007199254740991.0, -9007199254740991.0,
+                               9007199254740992.0, 1e17, -1e300, 0.0005, 0.0015, 0.0025,
+                               1.0005, 123456.0625}) {
+      failures += check(value, decimals) ? 0 : 1;
+      failures += check(std::nextafter(value, 1e308), decimals) ? 0 : 1;
+      failures += check(std::nextafter(value, -1e308), decimals) ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(failures, 0);
 }
 
 TEST(EstimateCsvHeader, AddsTheAnalysisThenTheRecordGroupAfterEveryOptionalGroup) {
