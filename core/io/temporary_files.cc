@@ -20,9 +20,12 @@ namespace {
 constexpr size_t kMaxPath = PATH_MAX;
 
 // A slot is free (0), being written (1) or holding a path the handler may unlink (2).
+// Every member initialised: the constructor is constexpr, so the 1 MB of slots is constant-
+// initialised (zero pages of .bss, touched only when a slot is used) instead of being
+// cleared at the first registration (~256 page faults at every start of `filter`).
 struct Slot {
   std::atomic<int> state{0};
-  char path[kMaxPath];
+  char path[kMaxPath] = {};
 };
 
 std::array<Slot, kTemporarySlots>& Slots() {
