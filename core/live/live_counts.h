@@ -58,7 +58,8 @@ struct LiveCounts {
   int64_t aircraft_started = 0;
   int64_t aircraft_dropped = 0;  // silent for longer than drop_after_s
   int64_t aircraft_evicted = 0;  // the least recently heard, for a new one beyond max_aircraft
-  int64_t merge_entries_evicted = 0;  // likewise, of the position/velocity merge
+  int64_t merge_entries_evicted = 0;  // likewise, of the position/velocity merge and the
+                                      // Mode S decoder's CPR entries
   int64_t clock_restarts = 0;    // aircraft restarted on a clock that stepped back
   int64_t clock_steps = 0;       // steps back of the feed clock (core/io/feed_clock.h)
   int64_t address_twins = 0;     // second aircraft found on an address (address_twins.h)

@@ -404,6 +404,7 @@ void LiveTracker::ModesBytes(modes::Framing framing, const std::uint8_t* data, s
     modes::FeedDecoderOptions feed_options;
     feed_options.framing = framing;
     modes_feed_ = std::make_unique<modes::FeedDecoder>(feed_options);
+    modes_feed_->decoder().set_max_aircraft(options_.max_aircraft);  // its CPR entries
     modes_framing_ = framing;
   } else if (framing != modes_framing_) {
     throw std::logic_error("LiveTracker::ModesBytes: the framing changed");
@@ -483,6 +484,8 @@ LiveCounts LiveTracker::counts() const {
 
 void LiveTracker::AddModesCounts(LiveCounts* c) const {
   if (modes_feed_ == nullptr) return;
+  // The decoder's CPR entries are capped as the merge entries are, and counted with them.
+  c->merge_entries_evicted += static_cast<int64_t>(modes_feed_->decoder().evicted());
   const modes::OutcomeCounts& outcomes = modes_feed_->decoder().counts();
   for (std::size_t i = 0; i < modes::kOutcomeCount; ++i) {
     if (!modes::IsRecordOutcome(static_cast<modes::Outcome>(i))) {
@@ -507,6 +510,10 @@ size_t LiveTracker::aircraft_in_view() const { return table_->size(); }
 
 size_t LiveTracker::merge_entries() const {
   return merger_->aircraft() + modes_router_->merger().aircraft();
+}
+
+size_t LiveTracker::modes_decoder_entries() const {
+  return modes_feed_ != nullptr ? modes_feed_->decoder().aircraft() : 0;
 }
 
 }  // namespace adsbtrack

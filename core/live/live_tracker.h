@@ -41,7 +41,8 @@
 // than the clock's now - drop_after_s, is dropped (a held message counted as a clock
 // outlier); its last estimate was written when it was made. A new aircraft beyond
 // max_aircraft evicts the least recently heard one (aircraft_evicted), and the merge
-// entries are capped alike, so memory stays bounded whatever the addresses.
+// entries and the Mode S decoder's CPR entries are capped alike (merge_entries_evicted), so
+// memory stays bounded whatever the addresses.
 // WARNING 1: estimate x, y, z are in each aircraft's own grid; compare aircraft by lon/lat.
 // WARNING 2: the feed clock is the messages' time, not the wall clock: an accelerated
 //   replay ages aircraft out at replay speed, and a stalled feed drops nobody.
@@ -134,6 +135,8 @@ class LiveTracker : private SbsMessageSink {
   size_t aircraft_in_view() const;
   // Entries of the position/velocity merges (SBS-1 and Mode S): aircraft heard, merged or not.
   size_t merge_entries() const;
+  // Entries of the Mode S decoder (CPR pairs and references), at most max_aircraft.
+  size_t modes_decoder_entries() const;
   double feed_clock_s() const { return clock_.now_s(); }
 
  private:

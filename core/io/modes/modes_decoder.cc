@@ -55,7 +55,7 @@ Outcome Decoder::Decode(const Frame& frame, double t_s, Record* record) {
   Message message;
   Outcome outcome = DecodeMessage(frame, &message);
   if (IsRecordOutcome(outcome)) {
-    Aircraft& aircraft = aircraft_[message.icao24];
+    Aircraft& aircraft = Heard(message.icao24);
     aircraft.latest_t_s = std::fmax(aircraft.latest_t_s, t_s);
     if (const auto* id = std::get_if<IdentificationFields>(&message.fields)) {
       IdentificationRecord body;
@@ -214,10 +214,29 @@ Outcome Decoder::Velocity(const Message& message, const AirborneVelocityFields& 
   return Outcome::kVelocity;
 }
 
+Decoder::Aircraft& Decoder::Heard(std::uint32_t icao24) {
+  auto [it, inserted] = aircraft_.try_emplace(icao24);
+  if (max_aircraft_ == 0) return it->second;
+  if (!inserted) {
+    recency_.splice(recency_.end(), recency_, it->second.recency);
+    return it->second;
+  }
+  it->second.recency = recency_.insert(recency_.end(), icao24);
+  while (aircraft_.size() > max_aircraft_) {  // the front is never the new entry (N >= 1)
+    const auto oldest = aircraft_.find(recency_.front());
+    recency_.pop_front();
+    if (oldest == aircraft_.end()) continue;  // never: every address is listed once
+    aircraft_.erase(oldest);
+    ++evicted_;
+  }
+  return it->second;  // unordered_map nodes: erasing others leaves the reference valid
+}
+
 std::size_t Decoder::DropSilent(double before_t_s) {
   std::size_t dropped = 0;
   for (auto it = aircraft_.begin(); it != aircraft_.end();) {
     if (it->second.latest_t_s < before_t_s) {
+      if (max_aircraft_ > 0) recency_.erase(it->second.recency);
       it = aircraft_.erase(it);
       ++dropped;
     } else {

@@ -27,15 +27,20 @@
 // counter time). The decoder never reorders; every age is |t_s - t|, so a message slightly
 // out of order still pairs.
 //
-// Memory: one small entry per aircraft heard; DropSilent forgets aircraft gone quiet.
+// Memory: one small entry per aircraft heard; DropSilent forgets aircraft gone quiet. With
+// set_max_aircraft(N), at most N entries: a new aircraft beyond N evicts the least recently
+// heard one (its CPR pair and reference; a later message of it starts afresh, as after
+// DropSilent), counted in evicted(). `track` sets its --max_aircraft.
 //
 // WARNING 1: the local decode trusts its reference (cpr.h WARNING 1). A receiver reference
 //   decodes wrongly beyond half a zone (about 180 NM) from the receiver: give one only
 //   for a receiver whose range is shorter.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <list>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -122,6 +127,9 @@ class Decoder {
 
   // Forgets every aircraft last heard before `before_t_s`; returns how many.
   std::size_t DropSilent(double before_t_s);
+  // 0: no cap (the default). Set before the first Decode.
+  void set_max_aircraft(std::size_t max_aircraft) { max_aircraft_ = max_aircraft; }
+  std::size_t evicted() const { return evicted_; }
 
   const OutcomeCounts& counts() const { return counts_; }
   std::int64_t positions_without_altitude() const { return positions_without_altitude_; }
@@ -143,7 +151,10 @@ class Decoder {
     std::optional<bool> heading_magnetic;  // HRD of the latest TC 31
     std::optional<int> position_type_code;
     bool nic_supplement_b = false;
+    std::list<std::uint32_t>::iterator recency;  // with a cap: its place in recency_
   };
+  // The entry of `icao24`, created (evicting beyond the cap) when new; most recent now.
+  Aircraft& Heard(std::uint32_t icao24);
 
   Outcome Position(const Message& message, const AirbornePositionFields& fields, double t_s,
                    Aircraft* aircraft, Record* record);
@@ -163,6 +174,9 @@ class Decoder {
   OutcomeCounts counts_;
   std::int64_t positions_without_altitude_ = 0;
   std::unordered_map<std::uint32_t, Aircraft> aircraft_;
+  std::size_t max_aircraft_ = 0;
+  std::size_t evicted_ = 0;
+  std::list<std::uint32_t> recency_;  // with a cap: addresses, least recently heard first
 };
 
 }  // namespace adsbtrack::modes

@@ -13,6 +13,7 @@
 #include "core/util/errors.h"
 #include "core/pipeline/filter_job.h"
 #include "core/io/load_tracks.h"
+#include "core/io/modes/encoder.h"
 #include "core/rnn/model_file.h"
 #include "core/rnn/network.h"
 #include "tests/support/sbs_feed.h"
@@ -428,6 +429,47 @@ TEST(RobustnessMemory, AircraftBeyondTheCapEvictTheLeastRecentlyHeard) {
   EXPECT_TRUE(c.Balanced()) << c.Summary();
   options.max_aircraft = 0;
   EXPECT_THROW(ValidateLiveTrackOptions(options), UsageError);
+}
+
+// Raw Mode S from 300 aircraft, one CPR half each per second, with a cap of 100: the
+// decoder holds at most 100 CPR entries too, the least recently heard evicted and counted
+// with the merge entries'. Each aircraft is evicted before it is heard again (300 in
+// turn), so no pair ever forms: 1500 entries made, 1400 evicted. Uncapped: 300 held.
+TEST(RobustnessMemory, ModesDecoderEntriesBeyondTheCapEvictTheLeastRecentlyHeard) {
+  std::string avr;
+  for (int step = 0; step < 5; ++step) {
+    for (int a = 0; a < 300; ++a) {
+      avr += modes::AvrLineOf(modes::EncodeAirbornePosition(
+                 0x4CA000 + static_cast<std::uint32_t>(a), 47.0 + 0.01 * a, 8.0, 10000.0,
+                 step % 2 == 1)) +
+             "\n";
+    }
+  }
+  const auto bytes = reinterpret_cast<const std::uint8_t*>(avr.data());
+  for (const size_t cap : {size_t{100}, size_t{1000}}) {
+    SCOPED_TRACE(cap);
+    LiveTrackOptions options;
+    options.max_aircraft = cap;
+    std::string out;
+    LiveTracker tracker(options, "test", &out);
+    size_t peak = 0;
+    for (size_t at = 0; at < avr.size(); at += 4096) {
+      tracker.ModesBytes(modes::Framing::kAvr, bytes + at, std::min<size_t>(4096, avr.size() - at),
+                         kFeedStartS);
+      peak = std::max(peak, tracker.modes_decoder_entries());
+    }
+    tracker.ModesCut(kFeedStartS);
+    const LiveCounts c = tracker.counts();
+    if (cap == 100) {
+      EXPECT_EQ(peak, 100u);
+      EXPECT_EQ(c.merge_entries_evicted, 1400);
+    } else {
+      EXPECT_EQ(peak, 300u);
+      EXPECT_EQ(c.merge_entries_evicted, 0);
+    }
+    EXPECT_EQ(c.estimates_out, 0);  // no velocity was sent
+    EXPECT_TRUE(c.Balanced()) << c.Summary();
+  }
 }
 
 }  // namespace

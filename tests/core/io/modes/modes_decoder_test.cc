@@ -51,6 +51,42 @@ TEST(Decoder, GlobalDecodeOfTheRiddlePair) {
   EXPECT_EQ(decoder.counts()[Outcome::kPosition], 1);
 }
 
+// With a cap of 2 aircraft a third evicts the least recently heard, its CPR half with it:
+// that aircraft's next half finds no pair; a pair of the aircraft heard since decodes.
+TEST(Decoder, AircraftBeyondTheCapEvictTheLeastRecentlyHeard) {
+  constexpr std::uint32_t kA = 0x4CA001, kB = 0x4CA002, kC = 0x4CA003;
+  const auto position = [](std::uint32_t icao, bool odd) {
+    return EncodeAirbornePosition(icao, 52.25, 3.92, 11000.0, odd);
+  };
+  Decoder decoder;
+  decoder.set_max_aircraft(2);
+  Record record;
+  EXPECT_EQ(decoder.Decode(position(kA, true), 0.0, &record), Outcome::kNoCprPair);
+  EXPECT_EQ(decoder.Decode(position(kB, true), 1.0, &record), Outcome::kNoCprPair);
+  EXPECT_EQ(decoder.Decode(position(kA, false), 2.0, &record), Outcome::kPosition);
+  EXPECT_EQ(decoder.evicted(), 0u);
+  // C evicts B (heard at 1 s; A at 2 s).
+  EXPECT_EQ(decoder.Decode(position(kC, true), 3.0, &record), Outcome::kNoCprPair);
+  EXPECT_EQ(decoder.aircraft(), 2u);
+  EXPECT_EQ(decoder.evicted(), 1u);
+  // B's odd half went with it: its even half at 4 s pairs with nothing (uncapped it would
+  // decode), and B's new entry evicts A.
+  EXPECT_EQ(decoder.Decode(position(kB, false), 4.0, &record), Outcome::kNoCprPair);
+  EXPECT_EQ(decoder.evicted(), 2u);
+  EXPECT_EQ(decoder.aircraft(), 2u);
+  EXPECT_EQ(decoder.Decode(position(kC, false), 5.0, &record), Outcome::kPosition);
+  // DropSilent keeps the recency list in step: C, heard last, outlives B.
+  EXPECT_EQ(decoder.DropSilent(4.5), 1u);
+  EXPECT_EQ(decoder.Decode(position(kA, true), 6.0, &record), Outcome::kNoCprPair);
+  EXPECT_EQ(decoder.aircraft(), 2u);
+  EXPECT_EQ(decoder.evicted(), 2u);
+  Decoder uncapped;
+  uncapped.Decode(position(kB, true), 1.0, &record);
+  for (const std::uint32_t icao : {kA, kC}) uncapped.Decode(position(icao, true), 2.0, &record);
+  EXPECT_EQ(uncapped.Decode(position(kB, false), 4.0, &record), Outcome::kPosition);
+  EXPECT_EQ(uncapped.evicted(), 0u);
+}
+
 TEST(Decoder, CprPairsTooFarApartAreCountedNotDecoded) {
   Decoder decoder;
   Record record;
