@@ -296,6 +296,7 @@ FilterSummary FilterTrackStream(CsvTrackStream* reader, const FilterRequest& req
                                 std::ostream& out, const StreamOptions& options,
                                 StreamStats* stats) {
   ValidateFilterRequest(request);
+  const bool block_filterable = IsBlockFilterable(request);
   LiveSamples live;
   size_t blocks_read = 0;
   BoundedQueue<BlockPtr> read_queue(options.queue_blocks);
@@ -326,6 +327,14 @@ FilterSummary FilterTrackStream(CsvTrackStream* reader, const FilterRequest& req
               block->parts.push_back(block->samples.size());
             } while (more && block->samples.size() + part_samples <= merge_samples);
             samples_read += block->samples.size();
+            // The block's rows, when they need fresh memory, are touched here: the page
+            // faults (and huge-page clearing) are the reader's, which waits on the filter,
+            // not the filter's, the pipeline's slowest stage (10^5 Cartesian rows: 0.18
+            // against 0.27 s wall). BlockFilter::Run assigns them. (A whole-track method
+            // fills rows of its own.)
+            if (block_filterable && block->run.rows.capacity() < block->samples.size()) {
+              block->run.rows.resize(block->samples.size());
+            }
             block->grid = reader->grid();
             blocks_read += block->parts.size();
             if (!block->samples.empty()) {
