@@ -21,17 +21,24 @@ struct MixtureTerm {
   bool inlier;
 };
 
-// log_inlier_prior = log(1 - eps), log_outlier = log(eps / width). Where the two parts differ by
-// more than 40 nats the smaller changes the sum by less than 5e-18 of it and is left out (no
-// exp or log1p on the common path).
+// log(1 + exp(-d)) for d >= 0: the log-sum-exp's correction. Where the two parts differ by
+// more than 40 nats it is below 5e-18 and left out; from 8 nats on, y = exp(-d) <= 3.4e-4 and
+// the series y - y^2/2 + y^3/3 is log1p(y) to within y^4/4 <= 3.4e-15 of y (no log1p on the
+// common path: most inliers lie 8-20 nats above the outlier part).
+double LogOnePlusExpMinus(double d) {
+  if (d > 40.0) return 0.0;
+  const double y = std::exp(-d);
+  if (d >= 8.0) return y * (1.0 - y * (0.5 - y / 3.0));
+  return std::log1p(y);
+}
+
+// log_inlier_prior = log(1 - eps), log_outlier = log(eps / width).
 MixtureTerm Mixture(double innovation, double variance, double log_inlier_prior,
                     double log_outlier) {
   const double log_inlier = LogInlierDensity(innovation, variance, log_inlier_prior);
   const double difference = log_inlier - log_outlier;
-  if (difference > 40.0) return {log_inlier, true};
-  if (difference < -40.0) return {log_outlier, false};
   const double high = std::max(log_inlier, log_outlier);
-  return {high + std::log1p(std::exp(-std::fabs(difference))), difference >= 0.0};
+  return {high + LogOnePlusExpMinus(std::fabs(difference)), difference >= 0.0};
 }
 
 // The sequential update of `s` with one scalar observation z of state component j (0: p,
