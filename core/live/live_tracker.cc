@@ -245,6 +245,7 @@ class AircraftTableOf : public AircraftTable {
       counts->reinitialisations += events.reinitialisations;
       counts->divergence_resets += events.divergence_resets;
       counts->non_finite_resets += events.non_finite_resets;
+      counts->physical_limit_resets += events.physical_limit_resets;
       counts->gated_messages += events.gated_messages;
     }
     aircraft.last_t_s = message.t_s;

@@ -178,6 +178,7 @@ void AddTrackToSummary(const CartesianTrack& track, const FilterRun& run,
   events.rejected_position_components += run.events.rejected_position_components;
   events.rejected_velocity_components += run.events.rejected_velocity_components;
   events.non_finite_resets += run.events.non_finite_resets;
+  events.physical_limit_resets += run.events.physical_limit_resets;
 }
 
 FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& result) {
@@ -338,6 +339,7 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   json.Set("rejected_position_components", Json(events.rejected_position_components));
   json.Set("rejected_velocity_components", Json(events.rejected_velocity_components));
   json.Set("non_finite_resets", Json(events.non_finite_resets));
+  json.Set("physical_limit_resets", Json(events.physical_limit_resets));
   json.Set("failed_updates", Json(events.failed_updates));
   return json;
 }

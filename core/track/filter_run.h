@@ -17,9 +17,18 @@ namespace adsbtrack {
 
 // Divergence: `divergence_steps` consecutive messages that every model gates mean the
 // track is lost (the filter is confidently elsewhere); it re-initialises from the next one.
+// Physical envelope: an estimate faster than any aircraft ADS-B tracks (ground speed above
+// max_ground_speed_mps or vertical rate above max_vertical_rate_mps) is no aircraft's state;
+// the track restarts at that message from its observation. 600 m/s (Mach 2 at altitude) is
+// far above the fastest civil ground speeds (about 360 m/s in a jet stream), and 300 m/s
+// (59,000 ft/min) above any climb or dive; both are above the speeds the recorded truths of
+// the development sets reach where their tracks jump (490 m/s, 225 m/s), so that the
+// envelope catches a filter running off, never an aircraft.
 struct RunOptions {
   double gap_s = 30.0;       // dt above this re-initialises the track
   int divergence_steps = 5;  // consecutive fully gated messages before a re-initialisation
+  double max_ground_speed_mps = 600.0;   // sqrt(vx^2 + vy^2) of the estimate, grid frame
+  double max_vertical_rate_mps = 300.0;  // |vz| of the estimate
 };
 
 // Why sample k (re)starts the track instead of stepping, the one rule RunImm, the tuners'
@@ -83,6 +92,7 @@ struct RunEvents {
   int rejected_position_components = 0;
   int rejected_velocity_components = 0;
   int non_finite_resets = 0;   // steps whose estimate was not finite: track restarted there
+  int physical_limit_resets = 0;  // estimates beyond RunOptions' envelope: restarted there
 };
 
 struct FilterRun {
@@ -112,6 +122,11 @@ class ConstantNoise {
 // True when the row's state and variances are all finite (out of line: the check stays
 // off the filter's inlined hot path).
 bool EstimateIsFinite(const EstimateRow& row);
+// True when the row's velocity is within `options`' physical envelope (RunOptions).
+bool EstimateIsPhysical(const EstimateRow& row, const RunOptions& options);
+// `obs` with its horizontal velocity scaled down to max_ground_speed_mps and its vertical
+// rate clamped to +-max_vertical_rate_mps where they exceed them; unchanged otherwise.
+ObsVector<double> WithinEnvelope(const ObsVector<double>& obs, const RunOptions& options);
 // Throws std::runtime_error: the state is not finite even right after a restart at t_s, so
 // the noise parameters themselves cannot be used.
 [[noreturn]] void ThrowNonFiniteRestart(double t_s);

@@ -12,6 +12,9 @@
 //      noise), counting failed updates and gated messages;
 //   4. a non-finite fused state or variance restarts from o_k (non_finite_resets); a
 //      restart that is still not finite throws std::runtime_error (ThrowNonFiniteRestart);
+//      a step whose estimate leaves the physical envelope (RunOptions: ground speed, vertical
+//      rate) restarts from o_k too (physical_limit_resets): the filter took a stale velocity
+//      or a bad fix for a manoeuvre, and no estimate may run off faster than an aircraft;
 //   5. Provider::Observe(k, sample, filter).
 // The row gets t_s, the fused state and variances, mu, the per-model NIS, the IMM's
 // innovation and its NIS (EstimateRow::nis), NEES (with truth) and the restart / gated
@@ -83,10 +86,14 @@ class ImmTrackStepper {
     // A non-finite estimate (dt or sigmas so large that a covariance overflows) is caught
     // where it arises: the track restarts from this message, and the run counts it. A
     // restart that is still not finite means the parameters themselves cannot be used.
-    if (!EstimateIsFinite(*row)) {
-      ++events->non_finite_resets;
+    // An estimate beyond the physical envelope restarts the same way, from the observation
+    // with its velocity brought within the envelope (an observed velocity beyond it is no
+    // aircraft's either).
+    const bool finite = EstimateIsFinite(*row);
+    if (!finite || !EstimateIsPhysical(*row, options_)) {
+      ++(finite ? events->physical_limit_resets : events->non_finite_resets);
       provider->Reset();
-      filter_.Initialize(sample.obs, noise);
+      filter_.Initialize(WithinEnvelope(sample.obs, options_), noise);
       row->reinitialised = true;
       row->gated = false;
       row->nis_cv = row->nis_cj = row->nis = kNaN;

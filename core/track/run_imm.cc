@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +13,23 @@ double PositionNees(const ImmFilter<double>& filter, const Eigen::Vector3d& trut
   const Eigen::LLT<Eigen::Matrix3d> llt(filter.position_covariance());
   if (llt.info() != Eigen::Success) return kNaN;
   return llt.matrixL().solve(Eigen::Vector3d(filter.state().head<3>() - truth_m)).squaredNorm();
+}
+
+bool EstimateIsPhysical(const EstimateRow& row, const RunOptions& options) {
+  const double vx = row.state(3), vy = row.state(4);
+  return vx * vx + vy * vy <= options.max_ground_speed_mps * options.max_ground_speed_mps &&
+         std::fabs(row.state(5)) <= options.max_vertical_rate_mps;
+}
+
+ObsVector<double> WithinEnvelope(const ObsVector<double>& obs, const RunOptions& options) {
+  ObsVector<double> bounded = obs;
+  const double speed = std::hypot(obs(3), obs(4));
+  if (speed > options.max_ground_speed_mps) {
+    bounded(3) *= options.max_ground_speed_mps / speed;
+    bounded(4) *= options.max_ground_speed_mps / speed;
+  }
+  bounded(5) = std::clamp(obs(5), -options.max_vertical_rate_mps, options.max_vertical_rate_mps);
+  return bounded;
 }
 
 bool EstimateIsFinite(const EstimateRow& row) {

@@ -232,6 +232,36 @@ TEST(RunImm, PersistentRejectionResetsTheTrack) {
   EXPECT_LT((run.rows[150].state.head<3>() - track.samples[150].truth.head<3>()).norm(), 30.0);
 }
 
+// One corrupted velocity message (vx 1,500 m/s) on a track seen every 5 s, under a noise that
+// trusts the velocities more than the motion model: the filter takes it. No aircraft flies
+// that fast: the track restarts there from the message's own position, with the velocity
+// brought within the envelope, and no estimate of the run is beyond the envelope.
+TEST(RunImm, AnEstimateFasterThanAnyAircraftRestartsTheTrackAtItsObservation) {
+  const CartesianTrack dense = MakeTrack(400, 4);
+  CartesianTrack clean;
+  for (size_t k = 0; k < dense.samples.size(); k += 5) clean.samples.push_back(dense.samples[k]);
+  CartesianTrack corrupted = clean;
+  corrupted.samples[40].obs(3) = 1500.0;
+  ImmParameters p = Tuned();
+  p.noise.sigma_vw.setConstant(60.0);
+  p.noise.sigma_jw.setConstant(20.0);
+  p.noise.r_sigma << 10, 10, 10, 50, 50, 50;
+  const FilterRun steady = RunConstant(clean, p);
+  const FilterRun run = RunConstant(corrupted, p);
+  EXPECT_EQ(steady.events.physical_limit_resets, 0);
+  EXPECT_EQ(run.events.physical_limit_resets, 1);
+  const RunOptions options;
+  for (size_t k = 0; k < run.rows.size(); ++k) {
+    EXPECT_TRUE(EstimateIsPhysical(run.rows[k], options)) << k;
+    EXPECT_EQ(run.rows[k].reinitialised, k == 0 || k == 40) << k;
+  }
+  EXPECT_EQ(run.rows[40].state.head<3>(), corrupted.samples[40].obs.head<3>());
+  EXPECT_DOUBLE_EQ(std::hypot(run.rows[40].state(3), run.rows[40].state(4)),
+                   options.max_ground_speed_mps);
+  EXPECT_EQ(run.events.reinitialisations, 0);
+  EXPECT_EQ(run.events.divergence_resets, 0);
+}
+
 TEST(RunImm, ConsistentFilterHasNeesNearThree) {
   const CartesianTrack track = MakeTrack(2000, 4);
   const FilterRun run = RunConstant(track, Tuned());
