@@ -47,6 +47,7 @@ std::string FeedReport::Counts() const {
       << messages_in_short_segments << " messages)";
   if (clock_outliers > 0) out << ", off their aircraft's clock " << clock_outliers;
   if (clock_restarts > 0) out << ", restarts on a clock stepped back " << clock_restarts;
+  if (clock_steps > 0) out << ", feed clock steps back " << clock_steps;
   if (address_twins > 0) out << ", addresses with two aircraft " << address_twins;
   if (ignored_records > 0) out << ", ignored records " << ignored_records;
   if (undecoded_messages > 0) out << ", undecoded messages " << undecoded_messages;

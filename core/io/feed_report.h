@@ -76,6 +76,9 @@ struct FeedReport {
   // aircraft started afresh on a clock that stepped back (each a new segment).
   int clock_outliers = 0;
   int clock_restarts = 0;
+  // Steps back of the feed clock (core/io/feed_clock.h over every message's time in arrival
+  // order, step: the feed's max_gap_s), each re-anchoring it (core/io/feed_segmenter.h).
+  int clock_steps = 0;
   int address_twins = 0;       // second aircraft found on an address (address_twins.h)
   int aircraft = 0;            // distinct icao24 among the returned flights
   int segments = 0;            // flights returned

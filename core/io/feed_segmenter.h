@@ -20,6 +20,10 @@
 //      heard every 29 s is not cut at every message.
 //   3. A closed segment with fewer than min_segment_messages messages is dropped and
 //      counted (short_segments, messages_in_short_segments).
+// The feed clock (core/io/feed_clock.h, step max_gap_s) takes every message's time in the
+// order added, as `track`'s takes every record's: its steps back, each a re-anchoring of
+// the feed's "now" (a receiver restart, a local clock at a DST change), are counted in
+// clock_steps. The aircraft themselves are re-anchored by rule 1 (clock_restarts).
 // Segments come out sorted by icao24, then by start time. Every Flight has
 // velocity_form = kGroundSpeedTrackVrate, icao24 set and source = the file name.
 //
@@ -47,6 +51,7 @@
 #include "core/track/flight.h"
 #include "core/io/address_twins.h"
 #include "core/io/aircraft_clock_guard.h"
+#include "core/io/feed_clock.h"
 #include "core/io/feed_report.h"
 #include "core/io/position_velocity_merger.h"
 #include "core/track/track_gap.h"
@@ -138,6 +143,7 @@ class FeedSegmenter {
   std::vector<Segment> segments_;
   std::vector<Aircraft*> in_view_;  // with a spill: aircraft whose buffer is in use
   double clock_t_s_ = kNaN;         // the latest kept t_s
+  FeedClock feed_clock_;            // every message's time, for clock_steps only
   size_t adds_since_scan_ = 0;
   size_t buffered_ = 0;             // messages in open buffers
   SegmenterStats stats_;

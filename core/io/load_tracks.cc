@@ -138,6 +138,7 @@ ReadReport FeedReadReport(const FeedReport& feed, AltitudeSource altitude) {
   report.out_of_order = feed.out_of_order;
   report.clock_outliers = feed.clock_outliers;
   report.clock_restarts = feed.clock_restarts;
+  report.clock_steps = feed.clock_steps;
   report.address_twins = feed.address_twins;
   return report;
 }

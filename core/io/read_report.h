@@ -20,6 +20,7 @@ struct ReadReport {
   // aircraft restarted on a clock stepped back.
   int clock_outliers = 0;
   int clock_restarts = 0;
+  int clock_steps = 0;  // feeds: steps back of the feed clock (FeedReport::clock_steps)
   int address_twins = 0;  // feeds: addresses split into two aircraft (address_twins.h)
   std::vector<int> skipped_lines;  // the first kMaxListedLines bad rows' line numbers
   std::map<std::string, int> skipped_by_reason;

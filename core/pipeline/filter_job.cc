@@ -329,6 +329,7 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   if (summary.report.altitude) {  // feeds: the clocks (core/io/aircraft_clock_guard.h)
     json.Set("clock_outliers_dropped", Json(summary.report.clock_outliers));
     json.Set("clock_restarts", Json(summary.report.clock_restarts));
+    json.Set("clock_steps", Json(summary.report.clock_steps));
     json.Set("address_twins", Json(summary.report.address_twins));
   }
   json.Set("gap_reinitialisations", Json(events.reinitialisations));

@@ -223,6 +223,35 @@ TEST(FeedStream, GivesTheLoadedPathsBytesOnAFeedOutOfOrderAcrossAircraft) {
   }
 }
 
+// A local clock at a DST change: four aircraft, 300 s, then the feed's clock one hour back
+// for 300 s more. The feed clock's step back is counted once, feed-wide (clock_steps, as
+// `track`'s status line counts it), each aircraft restarts on the new clock
+// (clock_restarts) and no position of the second part is lost.
+TEST(FeedStream, CountsTheFeedClocksStepBackOfAnHour) {
+  const double start_s = testing::kFeedStartS;
+  std::string text = testing::SbsFeed(4, 300, start_s);
+  for (int step = 300; step < 600; ++step) {
+    for (int a = 0; a < 4; ++a) text += testing::SbsAircraftSecond(a, step, start_s - 3600.0);
+  }
+  const FilterRequest request = Request("imm", true);
+  const Output loaded = Loaded(text, "sbs", request, LoadOptions());
+  const Output streamed = Streamed(text, FeedFormat::kSbs, request, LoadOptions());
+  EXPECT_EQ(streamed.csv, loaded.csv);
+  EXPECT_EQ(streamed.metrics, loaded.metrics);
+  const Json metrics = Json::Parse(streamed.metrics, "metrics");
+  const auto count = [](const Json& json, const std::string& key) {
+    const Json* value = json.Find(key);
+    return value != nullptr && value->is_number() ? value->number() : -1.0;
+  };
+  EXPECT_EQ(count(metrics, "clock_steps"), 1.0) << streamed.metrics;
+  EXPECT_EQ(count(metrics, "clock_restarts"), 4.0);
+  EXPECT_EQ(count(metrics, "messages"), 4.0 * 600);
+  // A feed on one clock: none.
+  const Output steady =
+      Streamed(testing::SbsFeed(4, 600, start_s), FeedFormat::kSbs, request, LoadOptions());
+  EXPECT_EQ(count(Json::Parse(steady.metrics, "metrics"), "clock_steps"), 0.0);
+}
+
 // A long feed: 600 aircraft, 30 in view at once, 10 minutes each. The segmenter holds
 // only the buffers of the aircraft in view and the filter a few segments, however long
 // the feed.
