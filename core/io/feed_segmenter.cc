@@ -15,8 +15,12 @@ constexpr size_t kScanEvery = 512;
 }  // namespace
 
 FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                             SegmentSpill* spill)
-    : options_(options), report_(report), spill_(spill), feed_clock_(options.max_gap_s) {}
+                             SegmentSpill* spill, Order order)
+    : options_(options),
+      report_(report),
+      spill_(spill),
+      feed_clock_(options.max_gap_s),
+      arrival_order_(order == Order::kArrival) {}
 
 FeedSegmenter::Aircraft& FeedSegmenter::Find(std::string_view key) {
   if (last_ == nullptr || last_->icao24 != key) {
@@ -29,8 +33,10 @@ FeedSegmenter::Aircraft& FeedSegmenter::Find(std::string_view key) {
 }
 
 void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
-  feed_clock_.Offer(offered.t_s);
-  report_->clock_steps = static_cast<int>(feed_clock_.steps_back());
+  if (arrival_order_) {
+    feed_clock_.Offer(offered.t_s);
+    report_->clock_steps = static_cast<int>(feed_clock_.steps_back());
+  }
   Aircraft* found = &Find(icao24);
   const AddressTwins::Route route = found->twins.Next(offered, GapS(*found));
   if (route.twin) {

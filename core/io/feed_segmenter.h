@@ -21,9 +21,12 @@
 //   3. A closed segment with fewer than min_segment_messages messages is dropped and
 //      counted (short_segments, messages_in_short_segments).
 // The feed clock (core/io/feed_clock.h, step max_gap_s) takes every message's time in the
-// order added, as `track`'s takes every record's: its steps back, each a re-anchoring of
-// the feed's "now" (a receiver restart, a local clock at a DST change), are counted in
-// clock_steps. The aircraft themselves are re-anchored by rule 1 (clock_restarts).
+// order added, as `track`'s takes every record's, when that order is the arrival order
+// (FeedOrder::kArrival: a receiver's stream, SBS-1 and raw Mode S): its steps back, each a
+// re-anchoring of the feed's "now" (a receiver restart, a local clock at a DST change), are
+// counted in clock_steps. A recording whose rows are not in arrival order (OpenSky state
+// vectors, exported per aircraft or by time; a table) has no feed clock: clock_steps stays 0,
+// since an aircraft listed after one that ended later would be a step back. The aircraft themselves are re-anchored by rule 1 (clock_restarts).
 // Segments come out sorted by icao24, then by start time. Every Flight has
 // velocity_form = kGroundSpeedTrackVrate, icao24 set and source = the file name.
 //
@@ -88,8 +91,11 @@ class FeedSegmenter {
 
   // `report` must outlive the segmenter; its source names the flights. `spill` (may be
   // null: everything in memory) must outlive it too.
+  // Whether the messages come in the order a receiver heard them (the feed clock above).
+  enum class Order { kArrival, kNotArrival };
+
   FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                SegmentSpill* spill = nullptr);
+                SegmentSpill* spill = nullptr, Order order = Order::kArrival);
 
   // Offers one message of aircraft `icao24` (t_s finite).
   void Add(std::string_view icao24, const AdsbMessage& message);
@@ -144,6 +150,7 @@ class FeedSegmenter {
   std::vector<Aircraft*> in_view_;  // with a spill: aircraft whose buffer is in use
   double clock_t_s_ = kNaN;         // the latest kept t_s
   FeedClock feed_clock_;            // every message's time, for clock_steps only
+  bool arrival_order_ = true;       // Order::kArrival: the feed clock runs
   size_t adds_since_scan_ = 0;
   size_t buffered_ = 0;             // messages in open buffers
   SegmenterStats stats_;

@@ -326,7 +326,8 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
     return pa.t_s < pb.t_s;
   });
 
-  FeedSegmenter segmenter(feed_options, &feed);
+  // A table's rows carry no arrival order (they are sorted per aircraft above): no feed clock.
+  FeedSegmenter segmenter(feed_options, &feed, nullptr, FeedSegmenter::Order::kNotArrival);
   // A row with both is a velocity, then a position (as an SBS-1 feed sends MSG,4 then MSG,3):
   // the one merge rule of core/io/position_velocity_merger.h.
   SegmenterSink sink(&segmenter);

@@ -192,7 +192,7 @@ std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
                                 const OpenSkyReadOptions& options, FeedReport* report) {
   FeedReport local;
   FeedReport& r = ResetReport(name, options, report, &local);
-  FeedSegmenter segmenter(options.feed, &r);
+  FeedSegmenter segmenter(options.feed, &r, nullptr, FeedSegmenter::Order::kNotArrival);
   ReadRows(in, name, options, r, segmenter);
   std::vector<Flight> flights = segmenter.Finish();
   for (Flight& flight : flights) flight.unix_time = true;
@@ -206,7 +206,7 @@ std::vector<FeedSegment> ReadOpenSkySegments(std::istream& in, const std::string
                                              SegmenterStats* stats) {
   FeedReport local;
   FeedReport& r = ResetReport(name, options, report, &local);
-  FeedSegmenter segmenter(options.feed, &r, spill);
+  FeedSegmenter segmenter(options.feed, &r, spill, FeedSegmenter::Order::kNotArrival);
   ReadRows(in, name, options, r, segmenter);
   std::vector<FeedSegment> segments = segmenter.FinishSegments();
   if (stats != nullptr) *stats = segmenter.stats();

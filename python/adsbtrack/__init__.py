@@ -358,16 +358,12 @@ class _Spec:
         }
 
     def row_order(self) -> np.ndarray:
-        """The rows per aircraft (as the reader spells it: trimmed, lower case), then by
-        time, ties in table order: the order the C++ side takes them in."""
+        """The rows by time, ties in table order: a table has no arrival order, so the file
+        ``input_text`` writes is one whose order a feed reader's clock takes for it (no step
+        back); the C++ side takes each aircraft's rows in this order too."""
         key = "time" if "time" in self.columns else "t_s" if "t_s" in self.columns else "t"
         t = self.columns[key][1]
-        if self.aircraft is None or self.spec["layout"] != "feed":
-            return np.argsort(t, kind="stable")
-        names = pd.Series(self.aircraft_names, dtype=object).str.strip().str.lower()
-        normalised, _ = pd.factorize(names)
-        groups = np.append(normalised, -1)[self.aircraft]
-        return np.lexsort((t, groups))
+        return np.argsort(t, kind="stable")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -465,7 +461,7 @@ def _estimates_frame(output: Mapping[str, Any], spec: Optional[_Spec]) -> pd.Dat
 def input_text(data: Data) -> Tuple[str, str]:
     """(text, format): the file the command line would read for ``data``.
 
-    Its rows are the table's in the order ``filter`` takes them (per aircraft, by time), in
+    Its rows are the table's by time (ties in table order), in
     the CLI's units and columns: a traffic table becomes an OpenSky state-vector CSV (m, m/s);
     OpenSky, flight and Cartesian tables are written with their own columns. For a table
     whose rows each carry a position and a velocity, ``adsbtrack filter --input=FILE

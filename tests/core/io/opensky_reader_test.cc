@@ -111,6 +111,21 @@ TEST(OpenSkyReader, SplitsInterleavedAircraftAndGaps) {
   for (const Flight& flight : flights) ExpectStrictlyIncreasing(flight);
 }
 
+// State vectors exported per aircraft are not in arrival order: the second aircraft, an
+// hour earlier, listed after the first, is no step back of a feed clock (there is none for
+// OpenSky files), and both keep every row.
+TEST(OpenSkyReader, AFileListedPerAircraftHasNoClockSteps) {
+  std::string text = kOpenSkyHeader;
+  for (int i = 0; i < 100; ++i) text += OpenSkyRow("aaaaaa", 7300.0 + i, 52.0, 5.0 + 0.001 * i);
+  for (int i = 0; i < 100; ++i) text += OpenSkyRow("bbbbbb", 3700.0 + i, 51.0, 4.0 + 0.001 * i);
+  FeedReport report;
+  const std::vector<Flight> flights = Read(text, &report);
+  ASSERT_EQ(flights.size(), 2u);
+  EXPECT_EQ(flights[0].messages.size() + flights[1].messages.size(), 200u);
+  EXPECT_EQ(report.clock_steps, 0);
+  EXPECT_EQ(report.clock_restarts, 0);
+}
+
 TEST(OpenSkyReader, GapThresholdIsAnOption) {
   std::string text = kOpenSkyHeader;
   for (int i = 0; i < 3; ++i) text += OpenSkyRow("aaaaaa", 100.0 + 20.0 * i, 52.0, 5.0);
