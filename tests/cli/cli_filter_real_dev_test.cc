@@ -141,8 +141,8 @@ TEST_F(RealDevDefault, TheSmootherIsBelowTheFilterOnEveryFlight) {
 }
 
 // The nine real flights at 5-19 s of ../shared/real-dev/sparse: the default below raw on the
-// mean (33.79 against 47.63 m) and on five of the nine (three calibration flights at 5 s and a
-// glider at 7-8 s are not).
+// mean (32.32 against 47.63 m) and on seven of the nine (two calibration flights at 5 s are
+// not).
 TEST_F(RealDevDefault, BeatsRawOnTheMeanOfTheSparseFlights) {
   const fs::path dev = fs::path(ADSBTRACK_SHARED_DIR) / "real-dev" / "sparse";
   std::vector<fs::path> flights;
@@ -164,7 +164,7 @@ TEST_F(RealDevDefault, BeatsRawOnTheMeanOfTheSparseFlights) {
     better += default_m < raw_m;
   }
   EXPECT_LT(sum_default_m, 0.8 * sum_raw_m);
-  EXPECT_GE(better, 5);
+  EXPECT_GE(better, 7);
 }
 
 }  // namespace
