@@ -8,7 +8,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -133,11 +132,7 @@ BfgsPolishResult PolishWithBfgs(const std::vector<CartesianTrack>& tracks,
       constant.empty() ? nullptr : new ceres::SubsetManifold(kThetaSize, constant);
   ceres::GradientProblem problem(function.release(), manifold);
 
-  SolverProgressLogger logger(options.label, [](const ceres::IterationSummary& summary) {
-    std::ostringstream text;
-    text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
-    return text.str();
-  });
+  SolverProgressLogger logger(options.label, RmseCostText);
   SolverStop stop;
   stop.max_iterations = options.max_iterations;
   stop.function_tolerance = 1e-12;

@@ -9,7 +9,6 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -81,11 +80,7 @@ LocalSolve SolveFrom(const std::vector<CartesianTrack>& tracks, const ImmSetting
   if (!held.empty()) {
     problem.SetManifold(solve.log_sigma.data(), new ceres::SubsetManifold(kThetaSize, held));
   }
-  SolverProgressLogger logger(label, [](const ceres::IterationSummary& summary) {
-    std::ostringstream text;
-    text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
-    return text.str();
-  });
+  SolverProgressLogger logger(label, RmseCostText);
   SolverStop stop;
   stop.max_iterations = options.max_iterations;
   stop.function_tolerance = 1e-7;

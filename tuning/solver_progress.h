@@ -10,6 +10,7 @@
 #include <glog/logging.h>
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <mutex>
 #include <sstream>
@@ -65,5 +66,14 @@ class SolverProgressLogger : public ceres::IterationCallback {
   std::string label_;
   std::function<std::string(const ceres::IterationSummary&)> cost_text_;
 };
+
+// The cost part of an RMSE solve's line: its cost is half the sum of squares of a mean,
+// 0.5 rmse^2 (the oracle's and the polish's PooledRmseFunction), so "rmse_total R m" with
+// R = sqrt(2 cost).
+inline std::string RmseCostText(const ceres::IterationSummary& summary) {
+  std::ostringstream text;
+  text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
+  return text.str();
+}
 
 }  // namespace adsbtrack
