@@ -223,6 +223,12 @@ CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& 
 
 namespace {
 
+// The score `objective` names of a pass (the leave-one-out one needs the pass run with it).
+double ObjectiveOf(const CvAxisPass& pass, CvFitObjective objective) {
+  return objective == CvFitObjective::kLeaveOneOut ? pass.leave_one_out_log_likelihood
+                                                   : pass.log_likelihood;
+}
+
 // One coordinate-wise golden-section search from `start` (the header's fit); adds its passes
 // to *evaluations.
 // `coordinates` lists the coordinates searched (0: sigma_p, 1: sigma_v, 2: sigma_a), the others
@@ -294,11 +300,6 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
 }
 
 }  // namespace
-
-double ObjectiveOf(const CvAxisPass& pass, CvFitObjective objective) {
-  return objective == CvFitObjective::kLeaveOneOut ? pass.leave_one_out_log_likelihood
-                                                   : pass.log_likelihood;
-}
 
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                          double gap_s, CvFitObjective objective) {

@@ -131,7 +131,4 @@ CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>&
                             double gap_s, const CvAxisNoise& from,
                             CvFitObjective objective = CvFitObjective::kLeaveOneOut);
 
-// The score `objective` names of a pass (the leave-one-out one needs the pass run with it).
-double ObjectiveOf(const CvAxisPass& pass, CvFitObjective objective);
-
 }  // namespace adsbtrack

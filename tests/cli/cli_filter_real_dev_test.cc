@@ -68,7 +68,7 @@ TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
     sum_default_m += default_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_default_m, 0.8 * sum_kf6d_m);  // 15.54 against 25.67 m on the mean
+  EXPECT_LT(sum_default_m, 0.8 * sum_kf6d_m);  // 15.84 against 25.67 m on the mean
 }
 
 // The live tracker's causal default (core/noise/online_track_noise.h) against kf6d.
@@ -90,12 +90,12 @@ TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
     sum_online_m += online_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_online_m, 0.8 * sum_kf6d_m);  // 18.44 against 25.67 m on the mean
+  EXPECT_LT(sum_online_m, 0.8 * sum_kf6d_m);  // 19.66 against 25.67 m on the mean
 }
 
 // Sparser than 1 Hz: each flight keeping one data row in ten (10 s between messages). The
-// likelihood fit finds the noise at the track's own interval (core/noise/track_noise_estimate.h):
-// better than raw on every flight (dev07, the closest: 87.07 against 90.55 m).
+// leave-one-out fit finds the noise at the track's own interval (core/noise/track_noise_estimate.h):
+// better than raw on every flight (dev07, the closest: 88.11 against 90.55 m).
 TEST_F(RealDevDefault, BeatsRawOnEveryFlightWithOneMessageInTen) {
   const std::vector<fs::path> flights = DevelopmentFlights();
   if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
@@ -124,10 +124,10 @@ TEST_F(RealDevDefault, BeatsRawOnEveryFlightWithOneMessageInTen) {
     sum_default_m += default_m;
     sum_raw_m += raw_m;
   }
-  EXPECT_LT(sum_default_m, 0.8 * sum_raw_m);  // 61.94 against 80.85 m on the mean
+  EXPECT_LT(sum_default_m, 0.8 * sum_raw_m);  // 61.47 against 80.85 m on the mean
 }
 
-// `filter --smooth` below the filter on every flight (8.41-19.00 against 9.01-26.54 m).
+// `filter --smooth` below the filter on every flight (5.72-20.22 against 8.06-26.58 m).
 TEST_F(RealDevDefault, TheSmootherIsBelowTheFilterOnEveryFlight) {
   const std::vector<fs::path> flights = DevelopmentFlights();
   if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev flights here";
