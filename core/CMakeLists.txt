@@ -59,6 +59,7 @@ add_library(adsbtrack_core STATIC
   noise/online_track_noise.cc
   noise/cv_axis_likelihood.cc
   noise/track_noise_estimate.cc
+  noise/velocity_consistency.cc
   pipeline/block_filter.cc
   pipeline/feed_stream.cc
   pipeline/filter_job.cc

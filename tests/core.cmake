@@ -14,6 +14,7 @@ adsbtrack_add_test(core_noise_test
     core/noise/broadcast_noise_test.cc
     core/noise/online_track_noise_test.cc
     core/noise/track_noise_estimate_test.cc
+    core/noise/velocity_consistency_test.cc
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_track_test
   SOURCES

@@ -211,7 +211,11 @@ AircraftEstimates RawEstimates(const CrossvalSplit& split) {
   AircraftEstimates estimates(split.aircraft.size());
   for (size_t a = 0; a < split.aircraft.size(); ++a) {
     for (const CartesianSample& sample : split.aircraft[a].kept) {
-      estimates[a].push_back({true, sample.obs.head<2>(), sample.obs.segment<2>(3)});
+      // A fix without a reported velocity (NaN: a feed row kept for its position) is moved
+      // by nothing: raw extrapolation holds it.
+      const Eigen::Vector2d v_mps = sample.obs.segment<2>(3);
+      estimates[a].push_back(
+          {true, sample.obs.head<2>(), v_mps.allFinite() ? v_mps : Eigen::Vector2d::Zero()});
     }
   }
   return estimates;

@@ -19,9 +19,16 @@
 // Initialisation from the first observation o_0 (the peer reference's convention):
 //   x_cv = o_0, P_cv = diag(r_pos^2, r_vel^2); x_cj = [o_0; 0; 0],
 //   P_cj = diag(r_pos^2, r_vel^2, p0_acc^2, p0_jerk^2); mu = mu0.
+// Unobserved velocity components: a NaN velocity component of o is not observed (a message
+// without a usable velocity, core/track/flight.h). At the start it is 0 with sigma
+// kUnobservedVelocitySigmaMps; in a step its R is raised to kRejectedComponentSigma with o_j
+// at the CV prediction (its gain is then below 1e-7), and each model's log-likelihood gets
+// back the term 1/2 (log 2 pi + 2 log kRejectedComponentSigma) of that component, so that
+// log L_j is the density of the observed components alone (to O(P_jj / 1e10)).
 //
 // Invariants: mode probabilities sum to one; P_cv, P_cj symmetric positive semi-definite;
 // dt >= 0 is the real interval between messages (never a fixed period).
+// WARNING: the position components of o must be finite; only velocities may be NaN.
 #pragma once
 
 #include <Eigen/Core>
@@ -50,6 +57,8 @@ struct ImmStepInfo {
   // Bit j set: component j of the observation failed the outlier test (step 2b) and was not
   // fused.
   unsigned rejected_components = 0;
+  // Bit j set: component j of the observation was NaN, not observed (header).
+  unsigned unobserved_components = 0;
   // log cbar_j, the predicted mode probabilities of step 1 (what the mixture predictive
   // density log sum_j cbar_j L_j needs); -inf for a model no model can switch into.
   T log_cbar[kNumModels] = {T(0.0), T(0.0)};
@@ -102,12 +111,28 @@ class ImmFilter {
 
   const ImmSettings& settings() const { return settings_; }
 
+  // The bits of the NaN velocity components of `obs` (ImmStepInfo::unobserved_components).
+  static unsigned UnobservedVelocity(const ObsVector<T>& obs) {
+    using std::isfinite;
+    unsigned unobserved = 0;
+    for (int j = kNumAxes; j < kObsDim; ++j) {
+      if (!isfinite(ScalarValue(obs(j)))) unobserved |= 1u << j;
+    }
+    return unobserved;
+  }
+
   void Initialize(const ObsVector<T>& obs, const NoiseParameters<T>& noise) {
     x_cv_ = obs;
     p_cv_.setZero();
     p_cv_.diagonal() = noise.r_sigma.cwiseProduct(noise.r_sigma);
+    const unsigned unobserved = UnobservedVelocity(obs);
+    for (int j = kNumAxes; j < kObsDim; ++j) {
+      if ((unobserved >> j & 1u) == 0) continue;
+      x_cv_(j) = T(0.0);
+      p_cv_(j, j) = T(kUnobservedVelocitySigmaMps * kUnobservedVelocitySigmaMps);
+    }
     x_cj_.setZero();
-    x_cj_.template head<kObsDim>() = obs;
+    x_cj_.template head<kObsDim>() = x_cv_;
     p_cj_.setZero();
     p_cj_.template topLeftCorner<kObsDim, kObsDim>() = p_cv_;
     for (int axis = 0; axis < kNumAxes; ++axis) {
@@ -190,14 +215,27 @@ class ImmFilter {
     // the mixture's outlier part being the likelier; its R is raised so that the others are
     // fused alone.
     ObsVector<T> r_sigma = noise.r_sigma;
+    ObsVector<T> observed = obs;
+    const unsigned unobserved = UnobservedVelocity(obs);
+    T unobserved_log_density = T(0.0);  // what the raised R adds to each log L_j (header)
+    for (int j = kNumAxes; j < kObsDim; ++j) {
+      if ((unobserved >> j & 1u) == 0) continue;
+      observed(j) = x_cv_(j);
+      r_sigma(j) = T(kRejectedComponentSigma);
+      unobserved_log_density -= T(0.5 * kLog2Pi + std::log(kRejectedComponentSigma));
+    }
     unsigned rejected = 0;
-    if (settings_.outlier_probability > 0.0) rejected = OutlierComponents(obs, &r_sigma);
+    if (settings_.outlier_probability > 0.0) {
+      rejected = OutlierComponents(observed, unobserved, &r_sigma);
+    }
     const double max_nis = settings_.gate_nis > 0.0 ? settings_.gate_nis
                                                     : std::numeric_limits<double>::infinity();
-    const UpdateResult<T> cv =
-        KalmanUpdate<ConstantVelocity>(obs, r_sigma, &x_cv_, &p_cv_, max_nis);
-    const UpdateResult<T> cj =
-        KalmanUpdate<ConstantJerk>(obs, r_sigma, &x_cj_, &p_cj_, max_nis);
+    UpdateResult<T> cv =
+        KalmanUpdate<ConstantVelocity>(observed, r_sigma, &x_cv_, &p_cv_, max_nis);
+    UpdateResult<T> cj =
+        KalmanUpdate<ConstantJerk>(observed, r_sigma, &x_cj_, &p_cj_, max_nis);
+    cv.log_likelihood -= unobserved_log_density;
+    cj.log_likelihood -= unobserved_log_density;
 
     // 3. Mode probabilities; a model whose update failed gets likelihood zero.
     ImmStepInfo<T> info;
@@ -210,6 +248,7 @@ class ImmFilter {
     info.gated[kCvModel] = cv.gated;
     info.gated[kCjModel] = cj.gated;
     info.rejected_components = rejected;
+    info.unobserved_components = unobserved;
     info.ok = cv.ok || cj.ok;
     info.log_cbar[kCvModel] = log_cbar(kCvModel);
     info.log_cbar[kCjModel] = log_cbar(kCjModel);
@@ -351,11 +390,14 @@ class ImmFilter {
   // model's own prediction (z_j = H x-_j, S = (H P-_j H^T)_jj + r_j^2): the onset of a
   // manoeuvre, which the CV model does not expect but the CJ model does, is fused. The test is
   // on values (a Jet's derivative does not decide it).
-  unsigned OutlierComponents(const ObsVector<T>& obs, ObsVector<T>* r_sigma) const {
+  // An unobserved component (bit set in `unobserved`) is not tested.
+  unsigned OutlierComponents(const ObsVector<T>& obs, unsigned unobserved,
+                             ObsVector<T>* r_sigma) const {
     const double eps = settings_.outlier_probability;
     const double log_inlier_prior = std::log1p(-eps);
     unsigned rejected = 0;
     for (int j = 0; j < kObsDim; ++j) {
+      if ((unobserved >> j & 1u) != 0) continue;
       const double width = j < 3 ? settings_.outlier_width_m : settings_.outlier_width_mps;
       const double log_outlier = std::log(eps / width);
       const double r2 = ScalarValue((*r_sigma)(j)) * ScalarValue((*r_sigma)(j));

@@ -92,6 +92,11 @@ struct ImmSettings {
 // the update is then below (sigma_prior / 1e5)^2 of an inlier's.
 inline constexpr double kRejectedComponentSigma = 1e5;
 
+// The prior sigma (m/s) of a velocity component a track starts without (a message with no
+// usable velocity, core/estimation/imm_filter.h): the envelope's ground speed, 600 m/s
+// (core/track/filter_run.h), is two of them.
+inline constexpr double kUnobservedVelocitySigmaMps = 300.0;
+
 // Everything a constant-parameter IMM-KF run needs (the parameters JSON).
 struct ImmParameters {
   NoiseParameters<double> noise;

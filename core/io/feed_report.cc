@@ -58,6 +58,7 @@ std::string FeedReport::Counts() const {
   if (altitude_unavailable > 0) {
     out << ", without the chosen altitude " << altitude_unavailable;
   }
+  if (velocity_unavailable > 0) out << ", kept without velocity " << velocity_unavailable;
   return out.str();
 }
 

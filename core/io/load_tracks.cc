@@ -131,6 +131,7 @@ ReadReport FeedReadReport(const FeedReport& feed, AltitudeSource altitude) {
   report.altitude = altitude;
   report.altitude_fallbacks = feed.altitude_fallbacks;
   report.altitude_unavailable = feed.altitude_unavailable;
+  report.velocity_unavailable = feed.velocity_unavailable;
   report.rows_read = feed.rows_read;
   report.rows_used = feed.messages_used;
   report.rows_skipped = feed.skipped_total();

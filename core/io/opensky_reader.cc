@@ -75,6 +75,23 @@ Flag ParseOnGround(std::string_view text) {
   return Flag::kBad;
 }
 
+// An optional number field: kValue (in [lo, hi]), kUnavailable (missing, or finite and out of
+// range: *value NaN, nothing recorded) or kCorrupt (text that is not a finite number: the row's
+// skip recorded).
+enum class Optional { kValue, kUnavailable, kCorrupt };
+
+Optional ParseOptional(SkipRecorder& skips, int line, std::string_view field,
+                       std::string_view text, double lo, double hi, double* value) {
+  *value = kNaN;
+  if (IsMissingField(text)) return Optional::kUnavailable;
+  if (!skips.Number(line, field, text, value)) return Optional::kCorrupt;
+  if (!(*value >= lo && *value <= hi)) {
+    *value = kNaN;
+    return Optional::kUnavailable;
+  }
+  return Optional::kValue;
+}
+
 }  // namespace
 
 namespace {
@@ -136,19 +153,25 @@ void ReadRows(std::istream& in, const std::string& name, const OpenSkyReadOption
                        "deg")) {
       continue;
     }
-    if (!skips.Number(line, "velocity", f[c.velocity], &m.speed_mps) ||
-        !skips.InRange(line, "velocity", m.speed_mps, kMinSpeedMps, kMaxSpeedMps, "m/s")) {
+    // The velocity is optional: the message is kept for its position (a NaN velocity
+    // component is unobserved, core/estimation/imm_filter.h) and counted once.
+    const Optional speed = ParseOptional(skips, line, "velocity", f[c.velocity], kMinSpeedMps,
+                                         kMaxSpeedMps, &m.speed_mps);
+    const Optional track = ParseOptional(skips, line, "heading", f[c.heading], kMinTrackDeg,
+                                         kMaxTrackDeg, &m.heading_deg);
+    const Optional vrate = ParseOptional(skips, line, "vertrate", f[c.vertrate],
+                                         -kMaxAbsVerticalRateMps, kMaxAbsVerticalRateMps,
+                                         &m.vrate_mps);
+    if (speed == Optional::kCorrupt || track == Optional::kCorrupt ||
+        vrate == Optional::kCorrupt) {
       continue;
     }
-    if (!skips.Number(line, "heading", f[c.heading], &m.heading_deg) ||
-        !skips.InRange(line, "heading", m.heading_deg, kMinTrackDeg, kMaxTrackDeg, "deg")) {
-      continue;
+    if (speed == Optional::kUnavailable || track == Optional::kUnavailable) {
+      m.speed_mps = m.heading_deg = kNaN;  // no horizontal velocity without both
     }
-    if (!skips.Number(line, "vertrate", f[c.vertrate], &m.vrate_mps) ||
-        !skips.InRange(line, "vertrate", m.vrate_mps, -kMaxAbsVerticalRateMps,
-                       kMaxAbsVerticalRateMps, "m/s")) {
-      continue;
-    }
+    const bool velocity_unavailable =
+        speed == Optional::kUnavailable || track == Optional::kUnavailable ||
+        vrate == Optional::kUnavailable;
     const bool use_geo = c.geoaltitude >= 0 &&
                          (options.altitude == AltitudeSource::kGeometric ||
                           c.baroaltitude < 0 || !IsMissingField(f[c.geoaltitude]));
@@ -170,6 +193,7 @@ void ReadRows(std::istream& in, const std::string& name, const OpenSkyReadOption
     if (!use_geo && options.altitude == AltitudeSource::kGeometricElseBarometric) {
       ++r.altitude_fallbacks;
     }
+    if (velocity_unavailable) ++r.velocity_unavailable;
     segmenter.Add(icao24, m);
   }
   skips.Finish();

@@ -30,6 +30,7 @@ struct ReadReport {
   std::optional<AltitudeSource> altitude;
   int altitude_fallbacks = 0;
   int altitude_unavailable = 0;
+  int velocity_unavailable = 0;  // FeedReport::velocity_unavailable
 
   static constexpr int kMaxListedLines = 50;
 

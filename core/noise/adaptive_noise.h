@@ -65,7 +65,11 @@ class AdaptiveObservationNoise {
     const Vector6d limit = kClipSigmas * base_.r_sigma;
     const Vector6d residual =
         (sample.obs - reference_.state().head<6>()).cwiseMax(-limit).cwiseMin(limit);
-    const Vector6d squared = residual.cwiseProduct(residual);
+    Vector6d squared = residual.cwiseProduct(residual);
+    // An unobserved (NaN) component says nothing: its square is the base variance.
+    for (int i = 0; i < 6; ++i) {
+      if (!std::isfinite(sample.obs(i))) squared(i) = base_.r_sigma(i) * base_.r_sigma(i);
+    }
     squares_.push_back(squared);
     sum_squares_ += squared;
     if (static_cast<int>(squares_.size()) > window_) {

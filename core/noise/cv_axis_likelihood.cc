@@ -74,6 +74,7 @@ struct AxisStep {
   double zp = 0.0, zv = 0.0;
   bool position_fused = false;
   bool velocity_fused = false;  // false also when the velocities are not used
+  bool velocity_observed = false;  // zv finite and the velocities used: scored
 };
 
 // The prediction over dt: x = F x, P = F P F^T + Q (the header's F and Q, q = sigma_a^2).
@@ -147,7 +148,7 @@ void ScoreLeaveOneOut(const std::vector<AxisStep>& steps, double q, double rp2, 
       ++pass->leave_one_out_scored;
     };
     score(step.zp, smoothed.p, smoothed.p00, rp2, step.position_fused, log_outlier_p);
-    if (score_velocity) {
+    if (score_velocity && step.velocity_observed) {
       score(step.zv, smoothed.v, smoothed.p11, rv2, step.velocity_fused, log_outlier_v);
     }
   }
@@ -185,10 +186,15 @@ CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& 
       AxisState& s = state[i];
       const double zp = samples[k].obs(a);
       const double zv = samples[k].obs(a + 3);
-      bool position_fused = true, velocity_fused = use_velocity;
+      // A NaN velocity is unobserved (core/estimation/imm_filter.h): not fused, not scored.
+      const bool velocity_observed = std::isfinite(zv);
+      bool position_fused = true, velocity_fused = use_velocity && velocity_observed;
       if (restart) {
-        // The start is the fusion of [zp, zv] with a flat prior: P = diag(r_p, r_v).
-        s = {zp, zv, rp2, 0.0, rv2};
+        // The start is the fusion of [zp, zv] with a flat prior: P = diag(r_p, r_v); without
+        // zv, v = 0 with the variance of the widest search bound.
+        s = velocity_observed
+                ? AxisState{zp, zv, rp2, 0.0, rv2}
+                : AxisState{zp, 0.0, rp2, 0.0, kMaxVelocitySigmaMps * kMaxVelocitySigmaMps};
       } else {
         Predict(dt, q, &s);
         if (leave_one_out) steps[i][k - 1].dt_next_s = dt;
@@ -196,7 +202,7 @@ CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& 
         ++pass.position_updates;
         position_fused = FuseScalar(0, zp, rp2, log_inlier_prior, log_outlier_p, &s, &pass);
         if (!position_fused) ++pass.position_outliers;
-        if (use_velocity) {
+        if (use_velocity && velocity_observed) {
           velocity_fused = FuseScalar(1, zv, rv2, log_inlier_prior, log_outlier_v, &s, &pass);
           if (!velocity_fused) ++pass.velocity_outliers;
         }
@@ -209,6 +215,7 @@ CvAxisPass RunCvAxisFilter(const CartesianTrack& track, const std::vector<int>& 
         step.zv = zv;
         step.position_fused = position_fused;
         step.velocity_fused = velocity_fused;
+        step.velocity_observed = use_velocity && velocity_observed;
       }
     }
   }

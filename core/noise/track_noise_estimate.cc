@@ -42,6 +42,17 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_fl
   return estimate;
 }
 
+TrackNoiseEstimate EstimateCheckedTrackNoise(CartesianTrack* track, double gap_floor_s) {
+  TrackNoiseEstimate estimate = EstimateTrackNoise(*track, gap_floor_s);
+  if (!estimate.fitted) return estimate;
+  const ContradictedVelocities contradicted =
+      DropContradictedVelocities(track, estimate.noise.r_sigma(0), estimate.noise.r_sigma(2),
+                                 TrackGapS(*track, gap_floor_s));
+  if (contradicted.any()) estimate = RefineTrackNoise(*track, estimate, gap_floor_s);
+  estimate.contradicted = contradicted;
+  return estimate;
+}
+
 TrackNoiseEstimate RefineTrackNoise(const CartesianTrack& track,
                                     const TrackNoiseEstimate& previous, double gap_floor_s) {
   if (!previous.fitted) return EstimateTrackNoise(track, gap_floor_s);

@@ -18,6 +18,7 @@
 
 #include "core/estimation/noise_parameters.h"
 #include "core/noise/cv_axis_likelihood.h"
+#include "core/noise/velocity_consistency.h"
 #include "core/track/flight.h"
 
 namespace adsbtrack {
@@ -33,11 +34,18 @@ struct TrackNoiseEstimate {
   bool fitted = false;   // false: fewer than kMinMessagesToFit messages, the defaults kept
   CvAxisFit horizontal;  // x and y
   CvAxisFit vertical;    // z
+  // EstimateCheckedTrackNoise: the velocities left out for contradicting the positions.
+  ContradictedVelocities contradicted;
 };
 
 // The estimate of a whole track; its restarts follow the filter's (TrackGapS with the floor
 // `gap_floor_s`, core/track/track_gap.h).
 TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_floor_s = 30.0);
+
+// EstimateTrackNoise, then the velocities that contradict the positions left out of `track`
+// (DropContradictedVelocities, core/noise/velocity_consistency.h, with the fitted sigma_p,h and
+// sigma_p,z); when any were, the estimate refined on the track without them (RefineTrackNoise).
+TrackNoiseEstimate EstimateCheckedTrackNoise(CartesianTrack* track, double gap_floor_s = 30.0);
 
 // The same from a fitted estimate of earlier messages of the aircraft, refined locally
 // (RefineCvAxisNoise) instead of searched afresh; a full fit when `previous` is not fitted.

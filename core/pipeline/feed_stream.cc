@@ -117,7 +117,7 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
     flight.messages = FeedMessages();
     ImmParameters track_params = params;
     if (estimate_noise) {
-      job->estimate = EstimateTrackNoise(job->track, request.run.gap_s);
+      job->estimate = EstimateCheckedTrackNoise(&job->track, request.run.gap_s);
       if (request.noise_source == NoiseSource::kBroadcast) {
         job->origins = ApplyBroadcastSigmas(broadcast, &*job->estimate);
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <memory>
 #include <thread>
 
 #include "core/noise/adaptive_noise.h"
@@ -108,13 +109,19 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
   std::vector<RowProgress> progress(n_tracks);
   const std::vector<CartesianTrack>& tracks = inputs.tracks;
   const bool estimate_noise = EstimatesTrackNoise(request);
+  // The filter's input per track: the track itself, or its copy without the velocities that
+  // contradict its positions (EstimateCheckedTrackNoise). The estimate CSV is written from
+  // the track as given (it reads no observed velocity).
   if (estimate_noise) {
+    result.checked.resize(n_tracks);
     // Each estimate is a likelihood fit of a few hundred passes over its track: the two
     // halves of the tracks on the two cores.
     result.estimates.resize(n_tracks);
     ForTwoHalves(n_tracks, 2, [&](size_t begin, size_t end, int) {
       for (size_t i = begin; i < end; ++i) {
-        result.estimates[i] = EstimateTrackNoise(tracks[i], request.run.gap_s);
+        auto copy = std::make_unique<CartesianTrack>(tracks[i]);
+        result.estimates[i] = EstimateCheckedTrackNoise(copy.get(), request.run.gap_s);
+        if (result.estimates[i].contradicted.any()) result.checked[i] = std::move(copy);
       }
     });
     if (request.noise_source == NoiseSource::kBroadcast) {
@@ -141,8 +148,9 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
       for (; i < n_tracks; ++i) {
         ImmParameters track_params = params;
         if (estimate_noise) track_params.noise = result.estimates[i].noise;
+        const CartesianTrack& input = result.Filtered(i, tracks[i]);
         result.isa_used =
-            FilterOneTrack(request, tracks[i], track_params, &result.runs[i], &progress[i]);
+            FilterOneTrack(request, input, track_params, &result.runs[i], &progress[i]);
       }
     } catch (...) {
       filter_error = std::current_exception();
@@ -185,7 +193,7 @@ FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& re
   FilterSummary summary;
   ErrorMetricsAccumulator errors;  // all tracks pooled, in order; health counts summed
   for (size_t i = 0; i < inputs.tracks.size(); ++i) {
-    AddTrackToSummary(inputs.tracks[i], result.runs[i], &errors, &summary);
+    AddTrackToSummary(result.Filtered(i, inputs.tracks[i]), result.runs[i], &errors, &summary);
   }
   summary.errors = errors.Result();
   summary.tracks = static_cast<int>(inputs.tracks.size());
@@ -239,6 +247,8 @@ Json EstimateEntry(const TrackNoiseEstimate& estimate, const FilterRequest& requ
   if (estimate.fitted) {
     entry.Set("horizontal", AxisFitEntry(estimate.horizontal));
     entry.Set("vertical", AxisFitEntry(estimate.vertical));
+    entry.Set("contradicted_horizontal_velocities", Json(estimate.contradicted.horizontal));
+    entry.Set("contradicted_vertical_rates", Json(estimate.contradicted.vertical));
   }
   if (request.noise_source == NoiseSource::kBroadcast) {
     Json sources = Json::Array();
@@ -323,6 +333,7 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
     json.Set("altitude_source", Json(AltitudeSourceName(*summary.report.altitude)));
     json.Set("altitude_fallbacks", Json(summary.report.altitude_fallbacks));
     json.Set("altitude_unavailable", Json(summary.report.altitude_unavailable));
+    json.Set("velocity_unavailable", Json(summary.report.velocity_unavailable));
   }
   json.Set("duplicates_dropped", Json(summary.report.duplicates));
   json.Set("out_of_order_dropped", Json(summary.report.out_of_order));
@@ -340,6 +351,15 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   json.Set("rejected_velocity_components", Json(events.rejected_velocity_components));
   json.Set("non_finite_resets", Json(events.non_finite_resets));
   json.Set("physical_limit_resets", Json(events.physical_limit_resets));
+  // Velocities left out before filtering for contradicting the positions
+  // (core/noise/velocity_consistency.h), summed over the tracks.
+  int contradicted_horizontal = 0, contradicted_vertical = 0;
+  for (const TrackNoiseEstimate& estimate : summary.estimates) {
+    contradicted_horizontal += estimate.contradicted.horizontal;
+    contradicted_vertical += estimate.contradicted.vertical;
+  }
+  json.Set("contradicted_horizontal_velocities", Json(contradicted_horizontal));
+  json.Set("contradicted_vertical_rates", Json(contradicted_vertical));
   json.Set("failed_updates", Json(events.failed_updates));
   return json;
 }

@@ -14,6 +14,7 @@
 //     (core/util/row_progress.h); the bytes are a sequential run's.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -56,7 +57,15 @@ struct FilterResult {
   std::vector<TrackNoiseEstimate> estimates;  // one per track when the noise was estimated
   // With NoiseSource::kBroadcast: one per estimate, where each r_sigma came from.
   std::vector<NoiseOrigins> noise_origins;
+  // One per track when the noise was estimated: null, or the track as filtered, without the
+  // velocities that contradict its positions (EstimateCheckedTrackNoise).
+  std::vector<std::shared_ptr<const CartesianTrack>> checked;
   isa::Isa isa_used = isa::Isa::kPortable;
+
+  // The track the filter ran on: checked[i] when there is one, else `given`.
+  const CartesianTrack& Filtered(size_t i, const CartesianTrack& given) const {
+    return i < checked.size() && checked[i] ? *checked[i] : given;
+  }
 };
 
 // What the --metrics document is made of, for loaded and streamed input alike: the error

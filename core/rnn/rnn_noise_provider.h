@@ -109,7 +109,10 @@ void ComputeFeatures(FeatureSet features, const Vector6d& obs, double dt_s,
   Derived& x = out->derived();
   int i = 0;
   if (features.Has(FeatureGroup::kPaper)) {
-    for (int a = 0; a < 6; ++a) x(i++) = obs(a) - ScalarValue(filter.state()(a));
+    // An unobserved (NaN) component has no residual: 0.
+    for (int a = 0; a < 6; ++a) {
+      x(i++) = std::isfinite(obs(a)) ? obs(a) - ScalarValue(filter.state()(a)) : 0.0;
+    }
   }
   const ImmStepInfo<T>& step = filter.last_step();
   if (features.Has(FeatureGroup::kInnovation)) {

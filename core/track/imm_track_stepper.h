@@ -25,6 +25,7 @@
 // owned by the caller, beside the stepper) so the pair can be moved freely.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <type_traits>
 
@@ -118,12 +119,27 @@ class ImmTrackStepper {
 
  private:
   // row->innovation = o - z and row->nis = (o - z)^T S^-1 (o - z) (EstimateRow::nis); NaN
-  // when S is not positive definite.
+  // when S is not positive definite. An unobserved component (NaN in o) has a NaN innovation
+  // and is left out of the NIS: the quadratic form of the observed components' own block of
+  // S (its row and column replaced by those of the identity, its innovation by 0).
   static void SetInnovation(const ObsVector<double>& obs,
                             const ImmPredictedObservation<double>& predicted, EstimateRow* row) {
     row->innovation = obs - predicted.z;
     SmallLdlt<double, kObsDim> ldlt;
-    row->nis = ldlt.Factor(predicted.s) ? ldlt.QuadraticForm(row->innovation) : kNaN;
+    if (row->innovation.allFinite()) {
+      row->nis = ldlt.Factor(predicted.s) ? ldlt.QuadraticForm(row->innovation) : kNaN;
+      return;
+    }
+    ObsMatrix<double> s = predicted.s;
+    ObsVector<double> innovation = row->innovation;
+    for (int j = 0; j < kObsDim; ++j) {
+      if (std::isfinite(innovation(j))) continue;
+      s.row(j).setZero();
+      s.col(j).setZero();
+      s(j, j) = 1.0;
+      innovation(j) = 0.0;
+    }
+    row->nis = ldlt.Factor(s) ? ldlt.QuadraticForm(innovation) : kNaN;
   }
 
   ImmFilter<double> filter_;

@@ -17,8 +17,14 @@ constexpr int kRollingWindow = 17;
 constexpr double kRejectSigma = 3.0;
 constexpr double kInitialVariance = 1e5;
 
-// Sample standard deviation (ddof 1) of v_i - mean(v_{i-w+1..i}) over i >= w - 1.
-double RollingResidualStd(const std::vector<double>& v, int window) {
+// Sample standard deviation (ddof 1) of v_i - mean(v_{i-w+1..i}) over i >= w - 1, of the
+// finite values of `values` (a NaN one is an unobserved velocity: left out, as pandas does).
+double RollingResidualStd(const std::vector<double>& values, int window) {
+  std::vector<double> v;
+  v.reserve(values.size());
+  for (const double x : values) {
+    if (std::isfinite(x)) v.push_back(x);
+  }
   const int n = static_cast<int>(v.size());
   if (n < 2) return 0.0;
   window = std::min(window, n - 1);
@@ -53,8 +59,14 @@ bool Kf6dStep(double dt_s, const Kf6dNoise& noise, const Vector6d& obs, Vector6d
   const Matrix6d p_pre = a * p * a.transpose() + Kf6dProcessNoise(noise.q, dt_s);
   Vector6d z = obs;
   Matrix6d h = Matrix6d::Identity();
+  // An unobserved (NaN) component is replaced by the prediction, as a faulty one below.
+  for (int j = 0; j < 6; ++j) {
+    if (std::isfinite(z(j))) continue;
+    z(j) = x_pre(j);
+    h(j, j) = 0.0;
+  }
   Vector6d nu = z - x_pre;
-  Matrix6d s = p_pre + noise.r;
+  Matrix6d s = h * p_pre * h.transpose() + noise.r;
   Vector6d s_inv_nu = s.ldlt().solve(nu);
   if (nu.dot(s_inv_nu) > kRejectSigma * kRejectSigma * 6.0) {
     // Per-component fault replacement, as traffic: (S^-1 nu)_j nu_j above 3^2.
@@ -79,6 +91,12 @@ bool Kf6dStep(double dt_s, const Kf6dNoise& noise, const Vector6d& obs, Vector6d
   p = i_kh * p_pre * i_kh.transpose() + k_gain * noise.r * k_gain.transpose();
   p = 0.5 * (p + p.transpose());
   return gated;
+}
+
+// The observation with its unobserved (NaN) components 0: the start (their variance is
+// kInitialVariance's, as every component's).
+Vector6d Observed(const Vector6d& obs) {
+  return obs.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
 }
 
 // The step from sample k - 1 to k (k >= 1), s.
@@ -140,7 +158,7 @@ void RunKf6d(const CartesianTrack& track, Kf6dDt dt, FilterRun* run, RowProgress
     row.t_s = sample.t_s;
     row.mu.setConstant(kNaN);
     if (k == 0) {
-      x = sample.obs;
+      x = Observed(sample.obs);
       row.reinitialised = true;
     } else {
       row.gated = Kf6dStep(StepS(track, k, dt), noise, sample.obs, &x, &p);
@@ -173,7 +191,7 @@ void RunKf6dSmoother(const CartesianTrack& track, Kf6dDt dt, FilterRun* run,
   std::vector<Vector6d> x_forward(n);
   std::vector<Matrix6d> p_forward(n);
   {
-    Vector6d x = track.samples[0].obs;
+    Vector6d x = Observed(track.samples[0].obs);
     Matrix6d p = kInitialVariance * Matrix6d::Identity();
     for (size_t k = 0; k < n; ++k) {
       if (k > 0 && Kf6dStep(StepS(track, k, dt), noise, track.samples[k].obs, &x, &p)) {

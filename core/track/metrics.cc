@@ -11,7 +11,9 @@ namespace adsbtrack {
 void ErrorMetricsAccumulator::Add(const CartesianSample& s, const EstimateRow& row) {
   // The sums are separate accumulators, each added to in row order: the bits do not depend
   // on whether the NIS and the truth errors are summed in one loop or two.
-  if (std::isfinite(row.nis_cv) && std::isfinite(row.nis_cj)) {
+  // The NIS mean is over fully observed messages (6 degrees of freedom); a message without a
+  // velocity has fewer.
+  if (std::isfinite(row.nis_cv) && std::isfinite(row.nis_cj) && s.obs.allFinite()) {
     nis_sum_ += row.mu(0) * row.nis_cv + row.mu(1) * row.nis_cj;
     ++nis_count_;
   }

@@ -58,9 +58,16 @@ CartesianSample ToCartesianSample(const AdsbMessage& m, const GaussKrugerGrid& g
   }
   // Transverse Mercator diverges 90 deg of longitude from the central meridian, and the
   // optional truth speed has no upper limit: a value with no finite grid image is bad
-  // input, never a NaN or Inf handed to the filter.
+  // input, never a NaN or Inf handed to the filter. A velocity the message does not carry
+  // (NaN speed and heading, or NaN vertical rate: a feed row kept for its position) stays
+  // NaN: unobserved (core/estimation/imm_filter.h).
+  const bool horizontal_reported = std::isfinite(m.speed_mps) && std::isfinite(m.heading_deg);
+  const bool vertical_reported = paper_form ? horizontal_reported && std::isfinite(m.pitch_deg)
+                                            : std::isfinite(m.vrate_mps);
+  const bool velocity_projects = (!horizontal_reported || s.obs.segment<2>(3).allFinite()) &&
+                                 (!vertical_reported || std::isfinite(s.obs(5)));
   const char* unprojectable = !s.obs.head<3>().allFinite()     ? "lon_deg"
-                              : !s.obs.tail<3>().allFinite()   ? "speed_mps"
+                              : !velocity_projects             ? "speed_mps"
                               : !s.truth.head<3>().allFinite() ? "true_lon_deg"
                               : !s.truth.tail<3>().allFinite() ? "true_speed_mps"
                                                                : nullptr;

@@ -315,4 +315,44 @@ TEST_F(FilterCli, RealFeedsAreTrackedPerAircraftWithFiniteOutput) {
   }
 }
 
+
+// The first 1,000 rows of a navaid-calibration flight (data/samples) whose heading column is
+// wrapped to a signed byte: every row is a fix and gives an estimate; the rows whose heading
+// is out of range keep their positions without a velocity, and the in-range headings, which
+// contradict the positions too often to be trusted, are left out as well.
+TEST_F(FilterCli, AWrappedHeadingColumnKeepsEveryFixAndLeavesItsVelocitiesOut) {
+  const std::string input =
+      std::string(ADSBTRACK_SOURCE_DIR) + "/data/samples/traffic-calibration-vienna-head.csv";
+  std::ifstream in(input);
+  std::string line;
+  std::getline(in, line);  // header: time,icao24,lat,lon,velocity,heading,...
+  int rows = 0, negative_headings = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::stringstream fields(line);
+    std::string field;
+    for (int i = 0; i < 6; ++i) std::getline(fields, field, ',');
+    negative_headings += !field.empty() && field[0] == '-';
+  }
+  ASSERT_GT(negative_headings, 100);
+  const std::string output = (dir_ / "out.csv").string();
+  const std::string metrics = (dir_ / "m.json").string();
+  std::string err;
+  ASSERT_EQ(Run("filter --smooth --input=" + input + " --output=" + output +
+                    " --metrics=" + metrics, &err), 0) << err;
+  const adsbtrack::Json m = adsbtrack::Json::ParseFile(metrics);
+  EXPECT_EQ(m.Find("messages")->number(), rows);
+  EXPECT_EQ(m.Find("rows_skipped")->number(), 0);
+  EXPECT_EQ(m.Find("velocity_unavailable")->number(), negative_headings);
+  EXPECT_EQ(m.Find("contradicted_horizontal_velocities")->number(), rows - negative_headings);
+  std::ifstream estimates(output);
+  int estimate_rows = -1;  // the header
+  while (std::getline(estimates, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    ++estimate_rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+  }
+  EXPECT_EQ(estimate_rows, rows);
+}
+
 }  // namespace

@@ -88,13 +88,21 @@ void CheckFlight(const Flight& flight) {
     Finite(m.lon_deg, at + "lon_deg");
     Finite(m.lat_deg, at + "lat_deg");
     Finite(m.alt_m, at + "alt_m");
-    Finite(m.speed_mps, at + "speed_mps");
-    Finite(m.heading_deg, at + "heading_deg");
+    // The paper form carries every velocity component; a feed's message may lack its
+    // horizontal velocity (speed and heading NaN together) or its vertical rate (NaN: kept for
+    // its position, core/io/feed_report.h velocity_unavailable).
     if (flight.velocity_form == VelocityForm::kSpeedHeadingPitch) {
+      Finite(m.speed_mps, at + "speed_mps");
+      Finite(m.heading_deg, at + "heading_deg");
       Finite(m.pitch_deg, at + "pitch_deg");
     } else {
-      Finite(m.vrate_mps, at + "vrate_mps");
+      FiniteOrAbsent(m.speed_mps, at + "speed_mps");
+      FiniteOrAbsent(m.heading_deg, at + "heading_deg");
+      if (std::isnan(m.speed_mps) != std::isnan(m.heading_deg)) {
+        Violation(at + "speed_mps and heading_deg not absent together");
+      }
     }
+    FiniteOrAbsent(m.speed_mps, at + "speed_mps");
     FiniteOrAbsent(m.pitch_deg, at + "pitch_deg");
     FiniteOrAbsent(m.vrate_mps, at + "vrate_mps");
     for (const double value : {m.true_lon_deg, m.true_lat_deg, m.true_alt_m, m.true_speed_mps,
@@ -115,7 +123,8 @@ void CheckFlight(const Flight& flight) {
     if (std::fabs(m.lat_deg) > 90.0 || std::fabs(m.lon_deg) > 180.0) {
       Violation(at + "position outside WGS84 ranges");
     }
-    if (!(m.speed_mps >= 0.0 && m.speed_mps <= AdsbLimits::kMaxSpeedMps)) {
+    if (!std::isnan(m.speed_mps) &&
+        !(m.speed_mps >= 0.0 && m.speed_mps <= AdsbLimits::kMaxSpeedMps)) {
       Violation(at + "speed outside [0, 600] m/s");
     }
     if (!(m.alt_m >= AdsbLimits::kMinAltM && m.alt_m <= AdsbLimits::kMaxAltM)) {
@@ -147,7 +156,11 @@ void CheckTrack(const CartesianTrack& track) {
     const std::string at = "sample " + std::to_string(i) + " (line " +
                            std::to_string(s.source_line) + ") ";
     Finite(s.t_s, at + "t_s");
-    AllFinite(s.obs, at + "obs");
+    AllFinite(s.obs.head<3>(), at + "obs position");
+    for (int j = 3; j < 6; ++j) FiniteOrAbsent(s.obs(j), at + "obs velocity");  // NaN: unobserved
+    if (std::isnan(s.obs(3)) != std::isnan(s.obs(4))) {
+      Violation(at + "obs vx and vy not absent together");
+    }
     AllFinite(s.truth, at + "truth");
     FiniteOrAbsent(s.noise_sigma_h_m, at + "noise_sigma_h_m");
     FiniteOrAbsent(s.noise_sigma_v_m, at + "noise_sigma_v_m");

@@ -9,8 +9,12 @@
 #include "core/estimation/imm_filter.h"
 #include "core/estimation/model_embedding.h"
 
+#include <limits>
+
 namespace adsbtrack {
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 NoiseParameters<double> TestNoise() {
   NoiseParameters<double> noise;
@@ -241,6 +245,67 @@ TEST(ImmFilter, ZeroIntervalStepIsAPureUpdate) {
   filter.Step(0.0, o2, noise);
   // Two equal-variance position measurements average: x = 5 in both models.
   EXPECT_NEAR(filter.state()(0), 5.0, 1e-9);
+}
+
+
+// A message without a velocity (NaN components) is a position fix: the track starts with
+// velocity 0 and sigma kUnobservedVelocitySigmaMps, and a step's log-likelihood is the density
+// of the three positions alone. With mu0 = (1, 0) and no switching, the CV model is the IMM,
+// so log L_cv = log N(o_p - z_p; 0, S_pp) with the predictive moments Step reports.
+TEST(ImmFilter, AMessageWithoutVelocityIsScoredOnItsPositionsAlone) {
+  ImmSettings settings;
+  settings.trans.setIdentity();
+  settings.mu0 << 1.0, 0.0;
+  ImmFilter<double> filter(settings);
+  const NoiseParameters<double> noise = TestNoise();
+  ObsVector<double> o;
+  o << 100.0, -50.0, 300.0, kNaN, kNaN, kNaN;
+  filter.Initialize(o, noise);
+  EXPECT_EQ(filter.state().segment<3>(3), Eigen::Vector3d::Zero());
+  EXPECT_NEAR(std::sqrt(filter.position_velocity_variance()(3)), kUnobservedVelocitySigmaMps,
+              1e-9);
+  o << 118.0, -44.0, 301.0, kNaN, kNaN, -0.5;  // the vertical rate alone observed
+  ImmPredictedObservation<double> predicted;
+  const ImmStepInfo<double> info = filter.Step(1.0, o, noise, &predicted);
+  ASSERT_TRUE(info.ok);
+  EXPECT_EQ(info.unobserved_components, (1u << 3) | (1u << 4));
+  EXPECT_EQ(info.rejected_components, 0u);
+  // The observed components' block: x, y, z and vz.
+  const int observed[4] = {0, 1, 2, 5};
+  Eigen::Matrix4d s;
+  Eigen::Vector4d y;
+  for (int i = 0; i < 4; ++i) {
+    y(i) = o(observed[i]) - predicted.z(observed[i]);
+    for (int j = 0; j < 4; ++j) s(i, j) = predicted.s(observed[i], observed[j]);
+  }
+  const Eigen::LLT<Eigen::Matrix4d> llt(s);
+  const double log_det = 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  const double expected =
+      -0.5 * (llt.matrixL().solve(y).squaredNorm() + log_det + 4.0 * kLog2Pi);
+  EXPECT_NEAR(info.log_likelihood[kCvModel], expected, 1e-6 * std::fabs(expected));
+  EXPECT_TRUE(filter.state().allFinite());
+}
+
+// Positions alone still give the velocity: a target at constant velocity, its fixes 5 s
+// apart without any reported velocity.
+TEST(ImmFilter, PositionFixesAloneGiveTheVelocity) {
+  ImmFilter<double> filter;
+  NoiseParameters<double> noise = TestNoise();
+  const Eigen::Vector3d v_mps(80.0, -30.0, 2.0);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  for (int k = 0; k < 40; ++k) {
+    ObsVector<double> o;
+    o.head<3>() = 5.0 * k * v_mps + Eigen::Vector3d(8.0 * normal(rng), 9.0 * normal(rng),
+                                                   5.0 * normal(rng));
+    o.tail<3>().setConstant(kNaN);
+    if (k == 0) {
+      filter.Initialize(o, noise);
+    } else {
+      filter.Step(5.0, o, noise);
+    }
+  }
+  EXPECT_LT((filter.state().segment<3>(3) - v_mps).norm(), 3.0);
 }
 
 }  // namespace

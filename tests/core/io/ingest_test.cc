@@ -108,7 +108,10 @@ void ExpectSameTracks(const LoadedTracks& a, const LoadedTracks& b) {
       const CartesianSample& sa = a.tracks[i].samples[k];
       const CartesianSample& sb = b.tracks[i].samples[k];
       ASSERT_EQ(sa.t_s, sb.t_s) << "track " << i << " sample " << k;
-      for (int j = 0; j < 6; ++j) ASSERT_EQ(sa.obs(j), sb.obs(j)) << "track " << i << " " << k;
+      for (int j = 0; j < 6; ++j) {
+        if (std::isnan(sa.obs(j)) && std::isnan(sb.obs(j))) continue;  // unobserved in both
+        ASSERT_EQ(sa.obs(j), sb.obs(j)) << "track " << i << " " << k;
+      }
     }
   }
 }
@@ -151,7 +154,8 @@ TEST(IngestFeed, WholeRowsGiveTheOpenSkyReadersTracksAndCounts) {
   rows.names = {"484506"};
   AddWholeRows(&rows, 0, kStart, 40, 52.4);
   rows.lat[5] = 95.0;                      // out of range
-  rows.speed[9] = kNaN;                    // missing
+  rows.speed[9] = kNaN;                    // missing: the position kept without velocity
+  rows.track[15] = -111.0;                 // out of range: the same
   rows.t[12] = rows.t[11];                 // duplicate
   std::ostringstream text;
   text.precision(17);
@@ -168,8 +172,9 @@ TEST(IngestFeed, WholeRowsGiveTheOpenSkyReadersTracksAndCounts) {
   EXPECT_EQ(table.loaded.report.rows_used, cli.report.rows_used);
   EXPECT_EQ(table.loaded.report.rows_skipped, cli.report.rows_skipped);
   EXPECT_EQ(table.loaded.report.duplicates, cli.report.duplicates);
-  const std::map<std::string, int> expected = {
-      {"out of range", 1}, {"missing value", 1}, {"duplicate time", 1}};
+  EXPECT_EQ(table.loaded.report.velocity_unavailable, 2);
+  EXPECT_EQ(cli.report.velocity_unavailable, 2);
+  const std::map<std::string, int> expected = {{"out of range", 1}, {"duplicate time", 1}};
   EXPECT_EQ(Dropped(table.counts), expected);
   EXPECT_EQ(Accounted(table.counts), 40);
 }

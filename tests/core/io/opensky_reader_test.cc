@@ -229,14 +229,46 @@ TEST(OpenSkyReader, SkipsAndCountsMalformedLinesByReason) {
   ASSERT_EQ(flights.size(), 1u);
   std::vector<int> used;
   for (const AdsbMessage& m : flights[0].messages) used.push_back(m.source_line);
-  EXPECT_EQ(used, (std::vector<int>{3, 4, 12, 14, 17}));
+  // Line 9's 700 m/s is no aircraft's speed: its position is kept without a velocity.
+  EXPECT_EQ(used, (std::vector<int>{3, 4, 9, 12, 14, 17}));
+  EXPECT_TRUE(std::isnan(flights[0].messages[2].speed_mps));
+  EXPECT_EQ(report.velocity_unavailable, 1);
   EXPECT_EQ(report.rows_read, 15);
   EXPECT_EQ(report.Skipped(SkipReason::kTooFewFields).lines, std::vector<int>{5});
   EXPECT_EQ(report.Skipped(SkipReason::kNotFinite).lines, (std::vector<int>{6, 13}));
   EXPECT_EQ(report.Skipped(SkipReason::kNotANumber).lines, (std::vector<int>{7, 15, 16}));
-  EXPECT_EQ(report.Skipped(SkipReason::kOutOfRange).lines, (std::vector<int>{8, 9, 10}));
+  EXPECT_EQ(report.Skipped(SkipReason::kOutOfRange).lines, (std::vector<int>{8, 10}));
   EXPECT_EQ(report.Skipped(SkipReason::kMissingValue).lines, std::vector<int>{11});
-  EXPECT_EQ(report.skipped_total(), 10);
+  EXPECT_EQ(report.skipped_total(), 9);
+}
+
+// A fix is a fix without its velocity: a row whose ground speed or track is missing or out of
+// range (a heading column wrapped to a signed byte, as in data/samples' Vienna calibration
+// flight) keeps its position with no horizontal velocity, one without a vertical rate keeps
+// its horizontal velocity; text in a velocity field is still a corrupt row.
+TEST(OpenSkyReader, KeepsARowsPositionWhenItsVelocityIsMissingOrOutOfRange) {
+  std::string text = kOpenSkyHeader;
+  const std::string tail = ",CALL,false,false,false,1000,1000.0,1050.0,";
+  text += "101,aaaaaa,52.0,5.000,100.0,90.0,-1.5" + tail + "100.0,100.3\n";
+  text += "102,aaaaaa,52.0,5.001,100.0,-111,-1.5" + tail + "101.0,101.3\n";
+  text += "103,aaaaaa,52.0,5.002,,90.0,-1.5" + tail + "102.0,102.3\n";
+  text += "104,aaaaaa,52.0,5.003,100.0,90.0," + tail + "103.0,103.3\n";
+  text += "105,aaaaaa,52.0,5.004,100.0,north,-1.5" + tail + "104.0,104.3\n";
+  text += "106,aaaaaa,52.0,5.005,100.0,90.0,-1.5" + tail + "105.0,105.3\n";
+  FeedReport report;
+  const std::vector<Flight> flights = Read(text, &report);
+  ASSERT_EQ(flights.size(), 1u);
+  const auto& m = flights[0].messages;
+  ASSERT_EQ(m.size(), 5u);
+  EXPECT_TRUE(std::isfinite(m[0].speed_mps) && std::isfinite(m[0].vrate_mps));
+  EXPECT_TRUE(std::isnan(m[1].speed_mps) && std::isnan(m[1].heading_deg));
+  EXPECT_DOUBLE_EQ(m[1].vrate_mps, -1.5);
+  EXPECT_TRUE(std::isnan(m[2].speed_mps) && std::isnan(m[2].heading_deg));
+  EXPECT_DOUBLE_EQ(m[3].heading_deg, 90.0);
+  EXPECT_TRUE(std::isnan(m[3].vrate_mps));
+  EXPECT_EQ(report.velocity_unavailable, 3);
+  EXPECT_EQ(report.Skipped(SkipReason::kNotANumber).lines, std::vector<int>{6});
+  EXPECT_EQ(report.skipped_total(), 1);
 }
 
 TEST(OpenSkyReader, KeepsOnlyTheFirstLineNumbersPerReason) {

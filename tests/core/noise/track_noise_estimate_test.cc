@@ -58,7 +58,8 @@ TEST(TrackNoiseEstimate, AVelocityThatContradictsThePositionsLosesItsWeight) {
 // GNSS fixes good to a few metres, a heading column wrapped to a signed byte). Each fix is
 // predicted badly from the past alone (the CV model cannot follow its turns), so the
 // one-step fit gives much of the turns to the position noise; predicted from both sides they
-// are not. Measured medians over its 13 segments: 13.4 m against 38.8 m.
+// are not. Measured on its one segment (the rows with an out-of-range heading kept as fixes):
+// 17.3 m against 53.4 m.
 TEST(TrackNoiseEstimate, ACalibrationFlightsTurnsAreNotReadAsPositionNoise) {
   const LoadedTracks loaded =
       LoadTracks(std::string(ADSBTRACK_SOURCE_DIR) +
@@ -72,7 +73,7 @@ TEST(TrackNoiseEstimate, ACalibrationFlightsTurnsAreNotReadAsPositionNoise) {
     one_step.push_back(
         FitCvAxisNoise(track, {0, 1}, 30.0, CvFitObjective::kOneStep).noise.position_sigma_m);
   }
-  ASSERT_GE(leave_one_out.size(), 8u);
+  ASSERT_GE(leave_one_out.size(), 1u);
   auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];

@@ -1,0 +1,159 @@
+#include "core/noise/velocity_consistency.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace adsbtrack {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegPerRad = 180.0 / kPi;
+
+// An angle in (-pi, pi].
+double Wrap(double angle_rad) {
+  angle_rad = std::remainder(angle_rad, 2.0 * kPi);
+  return angle_rad <= -kPi ? angle_rad + 2.0 * kPi : angle_rad;
+}
+
+// How far direction r lies outside the shorter arc from a to a + delta (|delta| <= pi), rad;
+// 0 inside it.
+double OutsideArc(double a, double delta, double r) {
+  double x = Wrap(r - a);
+  if (delta < 0.0) {
+    x = -x;
+    delta = -delta;
+  }
+  if (x >= 0.0 && x <= delta) return 0.0;
+  return std::min(std::fabs(x), std::fabs(Wrap(x - delta)));
+}
+
+// One neighbour's chord to message k: valid when the neighbour is in k's segment and within
+// the checked interval.
+struct Chord {
+  bool valid = false;
+  double dt_s = 0.0;
+  Eigen::Vector3d v_mps = Eigen::Vector3d::Zero();  // displacement / dt (from earlier to later)
+  double length_m = 0.0;                            // horizontal
+};
+
+Chord ChordBetween(const CartesianSample& earlier, const CartesianSample& later, double gap_s) {
+  Chord chord;
+  chord.dt_s = later.t_s - earlier.t_s;
+  if (!(chord.dt_s > 0.0 && chord.dt_s <= gap_s && chord.dt_s <= kCheckMaxIntervalS)) {
+    return chord;
+  }
+  const Eigen::Vector3d d = later.obs.head<3>() - earlier.obs.head<3>();
+  chord.valid = true;
+  chord.v_mps = d / chord.dt_s;
+  chord.length_m = d.head<2>().norm();
+  return chord;
+}
+
+enum class Verdict { kNotTested, kConsistent, kContradicted };
+
+Verdict Of(bool contradicted) {
+  return contradicted ? Verdict::kContradicted : Verdict::kConsistent;
+}
+
+// The header's horizontal test at one message with its chords (at least one valid).
+Verdict HorizontalVerdict(const Eigen::Vector2d& reported_mps, const Chord& back,
+                            const Chord& forward, double sigma_p_m) {
+  if (reported_mps.norm() < kCheckMinSpeedMps) return Verdict::kNotTested;
+  const double min_length_m = kCheckChordSigmas * std::sqrt(2.0) * sigma_p_m;
+  double sigma_angle_rad = 0.0;
+  double extra_deg = 0.0;
+  const Chord* chords[2] = {&back, &forward};
+  for (const Chord* c : chords) {
+    if (!c->valid) continue;
+    if (c->length_m < min_length_m || c->v_mps.head<2>().norm() < kCheckMinSpeedMps) {
+      return Verdict::kNotTested;
+    }
+    sigma_angle_rad = std::max(sigma_angle_rad, std::sqrt(2.0) * sigma_p_m / c->length_m);
+  }
+  const Chord& first = back.valid ? back : forward;
+  const Chord& last = forward.valid ? forward : back;
+  if (!(back.valid && forward.valid)) extra_deg = kCheckTurnRateDegPerS * first.dt_s / 2.0;
+  const double a = std::atan2(first.v_mps.y(), first.v_mps.x());
+  const double delta = Wrap(std::atan2(last.v_mps.y(), last.v_mps.x()) - a);
+  if (std::fabs(delta) * kDegPerRad > kCheckMaxArcDeg) return Verdict::kNotTested;
+  const double r = std::atan2(reported_mps.y(), reported_mps.x());
+  const double margin_deg =
+      kCheckTrackMarginDeg + extra_deg + kCheckChordSigmas * sigma_angle_rad * kDegPerRad;
+  return Of(OutsideArc(a, delta, r) * kDegPerRad > margin_deg);
+}
+
+// The header's vertical test.
+Verdict VerticalVerdict(double reported_mps, const Chord& back, const Chord& forward,
+                          double sigma_z_m) {
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  double dt_s = std::numeric_limits<double>::infinity();
+  for (const Chord* c : {&back, &forward}) {
+    if (!c->valid) continue;
+    low = std::min(low, c->v_mps.z());
+    high = std::max(high, c->v_mps.z());
+    dt_s = std::min(dt_s, c->dt_s);
+  }
+  double tolerance_mps =
+      kCheckVerticalMarginMps + kCheckChordSigmas * std::sqrt(2.0) * sigma_z_m / dt_s;
+  if (!(back.valid && forward.valid)) tolerance_mps += kCheckVerticalAccelerationMps2 * dt_s;
+  return Of(reported_mps < low - tolerance_mps || reported_mps > high + tolerance_mps);
+}
+
+}  // namespace
+
+ContradictedVelocities DropContradictedVelocities(CartesianTrack* track, double sigma_p_m,
+                                                  double sigma_z_m, double gap_s) {
+  ContradictedVelocities dropped;
+  auto& samples = track->samples;
+  const size_t n = samples.size();
+  if (n < 2) return dropped;
+  // Decided on the reported values of every message first, then set: one message's verdict
+  // does not depend on another's. Bit 0: horizontal, bit 1: vertical.
+  std::vector<unsigned char> contradicted(n, 0);
+  int tested[2] = {0, 0}, against[2] = {0, 0};
+  for (size_t k = 0; k < n; ++k) {
+    const Chord back = k > 0 ? ChordBetween(samples[k - 1], samples[k], gap_s) : Chord();
+    const Chord forward = k + 1 < n ? ChordBetween(samples[k], samples[k + 1], gap_s) : Chord();
+    if (!back.valid && !forward.valid) continue;
+    const Vector6d& obs = samples[k].obs;
+    const Verdict verdicts[2] = {
+        obs.segment<2>(3).allFinite()
+            ? HorizontalVerdict(obs.segment<2>(3), back, forward, sigma_p_m)
+            : Verdict::kNotTested,
+        std::isfinite(obs(5)) ? VerticalVerdict(obs(5), back, forward, sigma_z_m)
+                              : Verdict::kNotTested};
+    for (int c = 0; c < 2; ++c) {
+      if (verdicts[c] == Verdict::kNotTested) continue;
+      ++tested[c];
+      if (verdicts[c] == Verdict::kContradicted) {
+        ++against[c];
+        contradicted[k] |= static_cast<unsigned char>(1u << c);
+      }
+    }
+  }
+  // A source whose velocities contradict the positions this often is broken (a wrapped
+  // heading column): none of its values is trusted.
+  bool untrusted[2];
+  for (int c = 0; c < 2; ++c) {
+    untrusted[c] = tested[c] >= kCheckMinTestedForVerdict &&
+                   against[c] >= kCheckUntrustedFraction * tested[c];
+  }
+  dropped.untrusted_horizontal = untrusted[0];
+  dropped.untrusted_vertical = untrusted[1];
+  for (size_t k = 0; k < n; ++k) {
+    Vector6d& obs = samples[k].obs;
+    if (std::isfinite(obs(3)) && (untrusted[0] || (contradicted[k] & 1u) != 0)) {
+      obs(3) = obs(4) = kNaN;
+      ++dropped.horizontal;
+    }
+    if (std::isfinite(obs(5)) && (untrusted[1] || (contradicted[k] & 2u) != 0)) {
+      obs(5) = kNaN;
+      ++dropped.vertical;
+    }
+  }
+  return dropped;
+}
+
+}  // namespace adsbtrack
