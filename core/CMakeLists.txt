@@ -10,6 +10,7 @@ add_library(adsbtrack_core STATIC
   io/estimate_export.cc
   io/utc_time.cc
   io/feed_format.cc
+  io/feed_reader.cc
   io/feed_report.cc
   io/address_twins.cc
   io/bounded_line.cc

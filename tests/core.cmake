@@ -38,6 +38,7 @@ adsbtrack_add_test(core_io_test
     core/io/estimate_export_test.cc
     core/io/utc_time_test.cc
     core/io/feed_format_test.cc
+    core/io/feed_reader_test.cc
     core/io/aircraft_clock_guard_test.cc
     core/io/bounded_line_test.cc
     core/io/feed_clock_test.cc
