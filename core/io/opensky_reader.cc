@@ -1,15 +1,12 @@
 #include "core/io/opensky_reader.h"
 
-#include <glog/logging.h>
-
 #include <algorithm>
-#include <fstream>
 #include <string_view>
 
 #include "core/util/errors.h"
-#include "core/io/input_file.h"
 #include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
+#include "core/io/feed_reader.h"
 #include "core/io/feed_segmenter.h"
 
 namespace adsbtrack {
@@ -79,9 +76,20 @@ Flag ParseOnGround(std::string_view text) {
 
 namespace {
 
-// Every row of `in` into `segmenter`, whose report is `r`.
-void ReadRows(std::istream& in, const std::string& name, const OpenSkyReadOptions& options,
-              FeedReport& r, FeedSegmenter& segmenter) {
+// OpenSky's parts of the feed reader (core/io/feed_reader.h).
+struct OpenSkyFormat {
+  static constexpr FeedSegmenter::Order kOrder = FeedSegmenter::Order::kNotArrival;
+  static constexpr const char* kNothingUsable = "no usable rows";
+  const OpenSkyReadOptions& options;
+
+  void Validate() const { ValidateFeedReadOptions(options.feed); }
+  // Every row of `in` into `segmenter`, whose report is `r`.
+  void Rows(std::istream& in, const std::string& name, FeedReport& r,
+            FeedSegmenter& segmenter) const;
+};
+
+void OpenSkyFormat::Rows(std::istream& in, const std::string& name, FeedReport& r,
+                         FeedSegmenter& segmenter) const {
   CsvTable table(in, name);
   const OpenSkyColumns c = FindColumns(table, options.altitude);
   const char* const time_name = c.lastposupdate >= 0 ? "lastposupdate" : "time";
@@ -175,49 +183,23 @@ void ReadRows(std::istream& in, const std::string& name, const OpenSkyReadOption
   skips.Finish();
 }
 
-void LogAndCheckSegments(const std::string& name, const FeedReport& r, bool empty) {
-  LOG(INFO) << r.Summary();
-  if (empty) throw InputError(name, 0, "", "no usable rows (" + r.Counts() + ")");
-}
-
-FeedReport& ResetReport(const std::string& name, const OpenSkyReadOptions& options,
-                        FeedReport* report, FeedReport* local) {
-  ValidateFeedReadOptions(options.feed);
-  return StartFeedReport(name, report, local);
-}
-
 }  // namespace
 
 std::vector<Flight> ReadOpenSky(std::istream& in, const std::string& name,
                                 const OpenSkyReadOptions& options, FeedReport* report) {
-  FeedReport local;
-  FeedReport& r = ResetReport(name, options, report, &local);
-  FeedSegmenter segmenter(options.feed, &r, nullptr, FeedSegmenter::Order::kNotArrival);
-  ReadRows(in, name, options, r, segmenter);
-  std::vector<Flight> flights = segmenter.Finish();
-  for (Flight& flight : flights) flight.unix_time = true;
-  LogAndCheckSegments(name, r, flights.empty());
-  return flights;
+  return ReadFeed(OpenSkyFormat{options}, in, name, report);
 }
 
 std::vector<FeedSegment> ReadOpenSkySegments(std::istream& in, const std::string& name,
                                              const OpenSkyReadOptions& options,
                                              SegmentSpill* spill, FeedReport* report,
                                              SegmenterStats* stats) {
-  FeedReport local;
-  FeedReport& r = ResetReport(name, options, report, &local);
-  FeedSegmenter segmenter(options.feed, &r, spill, FeedSegmenter::Order::kNotArrival);
-  ReadRows(in, name, options, r, segmenter);
-  std::vector<FeedSegment> segments = segmenter.FinishSegments();
-  if (stats != nullptr) *stats = segmenter.stats();
-  LogAndCheckSegments(name, r, segments.empty());
-  return segments;
+  return ReadFeedSegments(OpenSkyFormat{options}, in, name, spill, report, stats);
 }
 
 std::vector<Flight> ReadOpenSkyFile(const std::string& path, const OpenSkyReadOptions& options,
                                     FeedReport* report) {
-  const InputFile input = OpenInputFile(path);
-  return ReadOpenSky(*input.stream, path, options, report);
+  return ReadFeedFile(OpenSkyFormat{options}, path, report);
 }
 
 }  // namespace adsbtrack
