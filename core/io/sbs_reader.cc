@@ -1,21 +1,29 @@
 #include "core/io/sbs_reader.h"
 
-#include <glog/logging.h>
-
 #include <string_view>
 
-#include "core/util/errors.h"
 #include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
+#include "core/io/feed_reader.h"
 #include "core/io/feed_segmenter.h"
-#include "core/io/input_file.h"
 
 namespace adsbtrack {
 namespace {
 
-// Every line of `in` through the merger into `segmenter`, whose report is `r`.
-void ReadLines(std::istream& in, const SbsReadOptions& options, FeedReport& r,
-               FeedSegmenter& segmenter) {
+// SBS-1's parts of the feed reader (core/io/feed_reader.h).
+struct SbsFormat {
+  static constexpr FeedSegmenter::Order kOrder = FeedSegmenter::Order::kArrival;
+  static constexpr const char* kNothingUsable = "no usable MSG,3/MSG,4 records";
+  const SbsReadOptions& options;
+
+  void Validate() const { ValidateSbsReadOptions(options); }
+  // Every line of `in` through the merger into `segmenter`, whose report is `r`.
+  void Rows(std::istream& in, const std::string& name, FeedReport& r,
+            FeedSegmenter& segmenter) const;
+};
+
+void SbsFormat::Rows(std::istream& in, const std::string&, FeedReport& r,
+                     FeedSegmenter& segmenter) const {
   SegmenterSink sink(&segmenter);
   SbsLineMerger merger(options, &r, &sink);
   std::string line;
@@ -37,50 +45,22 @@ void ReadLines(std::istream& in, const SbsReadOptions& options, FeedReport& r,
   merger.Finish();
 }
 
-void LogAndCheckSegments(const std::string& name, const FeedReport& r, bool empty) {
-  LOG(INFO) << r.Summary();
-  if (empty) {
-    throw InputError(name, 0, "", "no usable MSG,3/MSG,4 records (" + r.Counts() + ")");
-  }
-}
-
-FeedReport& ResetReport(const std::string& name, const SbsReadOptions& options,
-                        FeedReport* report, FeedReport* local) {
-  ValidateSbsReadOptions(options);
-  return StartFeedReport(name, report, local);
-}
-
 }  // namespace
 
 std::vector<Flight> ReadSbs(std::istream& in, const std::string& name,
                             const SbsReadOptions& options, FeedReport* report) {
-  FeedReport local;
-  FeedReport& r = ResetReport(name, options, report, &local);
-  FeedSegmenter segmenter(options.feed, &r);
-  ReadLines(in, options, r, segmenter);
-  std::vector<Flight> flights = segmenter.Finish();
-  for (Flight& flight : flights) flight.unix_time = true;
-  LogAndCheckSegments(name, r, flights.empty());
-  return flights;
+  return ReadFeed(SbsFormat{options}, in, name, report);
 }
 
 std::vector<FeedSegment> ReadSbsSegments(std::istream& in, const std::string& name,
                                          const SbsReadOptions& options, SegmentSpill* spill,
                                          FeedReport* report, SegmenterStats* stats) {
-  FeedReport local;
-  FeedReport& r = ResetReport(name, options, report, &local);
-  FeedSegmenter segmenter(options.feed, &r, spill);
-  ReadLines(in, options, r, segmenter);
-  std::vector<FeedSegment> segments = segmenter.FinishSegments();
-  if (stats != nullptr) *stats = segmenter.stats();
-  LogAndCheckSegments(name, r, segments.empty());
-  return segments;
+  return ReadFeedSegments(SbsFormat{options}, in, name, spill, report, stats);
 }
 
 std::vector<Flight> ReadSbsFile(const std::string& path, const SbsReadOptions& options,
                                 FeedReport* report) {
-  const InputFile input = OpenInputFile(path);
-  return ReadSbs(*input.stream, path, options, report);
+  return ReadFeedFile(SbsFormat{options}, path, report);
 }
 
 }  // namespace adsbtrack
