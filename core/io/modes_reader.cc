@@ -14,6 +14,7 @@
 
 #include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
+#include "core/io/feed_reader.h"
 #include "core/io/modes/feed_decoder.h"
 #include "core/io/modes/frame.h"
 #include "core/io/modes/modes_decoder.h"
@@ -149,9 +150,22 @@ void ReadModesStream(std::istream& in, const std::string& name, modes::Framing f
   }
 }
 
-void Read(std::istream& in, const std::string& name, FeedFormat format,
-          const SbsReadOptions& options, FeedReport& r, FeedSegmenter& segmenter,
-          BroadcastLog* log) {
+// Mode S's parts of the feed reader (core/io/feed_reader.h).
+struct ModesFormat {
+  static constexpr FeedSegmenter::Order kOrder = FeedSegmenter::Order::kArrival;
+  static constexpr const char* kNothingUsable = "no airborne position merged with a velocity";
+  FeedFormat format;
+  const SbsReadOptions& options;
+  BroadcastLog* log;
+
+  void Validate() const { ValidateSbsReadOptions(options); }
+  // Every record decoded from `in` through the router into `segmenter`, whose report is `r`.
+  void Rows(std::istream& in, const std::string& name, FeedReport& r,
+            FeedSegmenter& segmenter) const;
+};
+
+void ModesFormat::Rows(std::istream& in, const std::string& name, FeedReport& r,
+                       FeedSegmenter& segmenter) const {
   RecordRouter router(options, &r, &segmenter, log);
   switch (format) {
     case FeedFormat::kModesCsv: ReadModesCsv(in, name, options.feed, &router, &r); break;
@@ -162,42 +176,19 @@ void Read(std::istream& in, const std::string& name, FeedFormat format,
   router.Finish();
 }
 
-void LogAndCheck(const std::string& name, const FeedReport& r, bool empty) {
-  LOG(INFO) << r.Summary();
-  if (empty) {
-    throw InputError(name, 0, "", "no airborne position merged with a velocity (" + r.Counts() + ")");
-  }
-}
-
 }  // namespace
 
 std::vector<Flight> ReadModes(std::istream& in, const std::string& name, FeedFormat format,
                               const SbsReadOptions& options, FeedReport* report,
                               BroadcastLog* log) {
-  ValidateSbsReadOptions(options);
-  FeedReport local;
-  FeedReport& r = StartFeedReport(name, report, &local);
-  FeedSegmenter segmenter(options.feed, &r);
-  Read(in, name, format, options, r, segmenter, log);
-  std::vector<Flight> flights = segmenter.Finish();
-  for (Flight& flight : flights) flight.unix_time = FormatHasUnixTime(format);
-  LogAndCheck(name, r, flights.empty());
-  return flights;
+  return ReadFeed(ModesFormat{format, options, log}, in, name, report, FormatHasUnixTime(format));
 }
 
 std::vector<FeedSegment> ReadModesSegments(std::istream& in, const std::string& name,
                                            FeedFormat format, const SbsReadOptions& options,
                                            SegmentSpill* spill, FeedReport* report,
                                            SegmenterStats* stats, BroadcastLog* log) {
-  ValidateSbsReadOptions(options);
-  FeedReport local;
-  FeedReport& r = StartFeedReport(name, report, &local);
-  FeedSegmenter segmenter(options.feed, &r, spill);
-  Read(in, name, format, options, r, segmenter, log);
-  std::vector<FeedSegment> segments = segmenter.FinishSegments();
-  if (stats != nullptr) *stats = segmenter.stats();
-  LogAndCheck(name, r, segments.empty());
-  return segments;
+  return ReadFeedSegments(ModesFormat{format, options, log}, in, name, spill, report, stats);
 }
 
 }  // namespace adsbtrack
