@@ -57,17 +57,13 @@ ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options)
   read.feed = FeedReadOptionsFor(load);
   switch (read.format) {
     case FeedFormat::kOpenSky: {
-      OpenSkyReadOptions opensky;
-      opensky.feed = read.feed;
-      opensky.altitude = options.altitude;
-      read.flights = ReadOpenSky(input.stream(), input.name(), opensky);
+      read.flights = ReadOpenSky(input.stream(), input.name(),
+                                 FeedReaderOptionsFor<OpenSkyReadOptions>(load));
       break;
     }
     case FeedFormat::kSbs: {
-      SbsReadOptions sbs;
-      sbs.feed = read.feed;
-      sbs.altitude = options.altitude;
-      read.flights = ReadSbs(input.stream(), input.name(), sbs);
+      read.flights =
+          ReadSbs(input.stream(), input.name(), FeedReaderOptionsFor<SbsReadOptions>(load));
       break;
     }
     case FeedFormat::kFlight: {
@@ -83,11 +79,9 @@ ReadInput ReadInputFile(const std::string& path, const CrossvalOptions& options)
     case FeedFormat::kAvr:
     case FeedFormat::kBeast:
     case FeedFormat::kModesCsv: {
-      SbsReadOptions modes;
-      modes.feed = read.feed;
-      modes.altitude = options.altitude;
-      read.flights =
-          ReadModes(input.stream(), input.name(), read.format, modes, nullptr, &read.broadcast);
+      read.flights = ReadModes(input.stream(), input.name(), read.format,
+                               FeedReaderOptionsFor<SbsReadOptions>(load), nullptr,
+                               &read.broadcast);
       break;
     }
     case FeedFormat::kAuto:

@@ -28,11 +28,18 @@ void AddFlights(const std::vector<Flight>& flights, const LoadOptions& options,
   }
 }
 
+// A feed's flights (every aircraft's segments) and its reader's counts.
+void AddFeed(const std::vector<Flight>& flights, const FeedReport& feed,
+             const LoadOptions& options, LoadedTracks* loaded) {
+  AddFlights(flights, options, loaded);
+  loaded->report = FeedReadReport(feed, options.altitude);
+  loaded->multi_aircraft = true;
+}
+
 LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedFormat resolved,
                            const LoadOptions& options) {
   CheckAltitudeForFormat(resolved, options.altitude);
   LoadedTracks loaded;
-  const FeedReadOptions feed_options = FeedReadOptionsFor(options);
   switch (resolved) {
     case FeedFormat::kCartesian:
       loaded.tracks.push_back(ReadCartesianCsv(in, path, options.csv, &loaded.report));
@@ -45,36 +52,24 @@ LoadedTracks LoadFromStream(std::istream& in, const std::string& path, FeedForma
       break;
     }
     case FeedFormat::kOpenSky: {
-      OpenSkyReadOptions opensky;
-      opensky.feed = feed_options;
-      opensky.altitude = options.altitude;
       FeedReport feed;
-      AddFlights(ReadOpenSky(in, path, opensky, &feed), options, &loaded);
-      loaded.report = FeedReadReport(feed, options.altitude);
-      loaded.multi_aircraft = true;
+      AddFeed(ReadOpenSky(in, path, FeedReaderOptionsFor<OpenSkyReadOptions>(options), &feed),
+              feed, options, &loaded);
       break;
     }
     case FeedFormat::kSbs: {
-      SbsReadOptions sbs;
-      sbs.feed = feed_options;
-      sbs.altitude = options.altitude;
       FeedReport feed;
-      AddFlights(ReadSbs(in, path, sbs, &feed), options, &loaded);
-      loaded.report = FeedReadReport(feed, options.altitude);
-      loaded.multi_aircraft = true;
+      AddFeed(ReadSbs(in, path, FeedReaderOptionsFor<SbsReadOptions>(options), &feed), feed,
+              options, &loaded);
       break;
     }
     case FeedFormat::kAvr:
     case FeedFormat::kBeast:
     case FeedFormat::kModesCsv: {
-      SbsReadOptions modes;
-      modes.feed = feed_options;
-      modes.altitude = options.altitude;
       FeedReport feed;
-      AddFlights(ReadModes(in, path, resolved, modes, &feed, &loaded.broadcast), options,
-                 &loaded);
-      loaded.report = FeedReadReport(feed, options.altitude);
-      loaded.multi_aircraft = true;
+      AddFeed(ReadModes(in, path, resolved, FeedReaderOptionsFor<SbsReadOptions>(options), &feed,
+                        &loaded.broadcast),
+              feed, options, &loaded);
       break;
     }
     case FeedFormat::kAuto:

@@ -58,6 +58,16 @@ LoadedTracks LoadTracks(PeekableInput* input, FeedFormat resolved, const LoadOpt
 // What LoadTracks hands a feed reader (OpenSky, SBS-1): gap_s and strict.
 FeedReadOptions FeedReadOptionsFor(const LoadOptions& options);
 
+// A feed reader's own options (OpenSkyReadOptions; SbsReadOptions, which the Mode S readers
+// take too): FeedReadOptionsFor and the altitude source.
+template <typename ReaderOptions>
+ReaderOptions FeedReaderOptionsFor(const LoadOptions& options) {
+  ReaderOptions reader;
+  reader.feed = FeedReadOptionsFor(options);
+  reader.altitude = options.altitude;
+  return reader;
+}
+
 // Logs a warning that `tracks` aircraft were too far in longitude from the file's grid and
 // got grids of their own (GridForTrack, core/track/track_builder.h); nothing when 0.
 void LogOwnGrids(int tracks);

@@ -59,23 +59,17 @@ std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, Fee
                                   BroadcastLog* log) {
   switch (format) {
     case FeedFormat::kOpenSky: {
-      OpenSkyReadOptions opensky;
-      opensky.feed = FeedReadOptionsFor(load);
-      opensky.altitude = load.altitude;
+      const OpenSkyReadOptions opensky = FeedReaderOptionsFor<OpenSkyReadOptions>(load);
       return ReadOpenSkySegments(in, name, opensky, spool, report, stats);
     }
     case FeedFormat::kSbs: {
-      SbsReadOptions sbs;
-      sbs.feed = FeedReadOptionsFor(load);
-      sbs.altitude = load.altitude;
+      const SbsReadOptions sbs = FeedReaderOptionsFor<SbsReadOptions>(load);
       return ReadSbsSegments(in, name, sbs, spool, report, stats);
     }
     case FeedFormat::kAvr:
     case FeedFormat::kBeast:
     case FeedFormat::kModesCsv: {
-      SbsReadOptions modes;
-      modes.feed = FeedReadOptionsFor(load);
-      modes.altitude = load.altitude;
+      const SbsReadOptions modes = FeedReaderOptionsFor<SbsReadOptions>(load);
       return ReadModesSegments(in, name, format, modes, spool, report, stats, log);
     }
     default:
