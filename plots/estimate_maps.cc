@@ -182,22 +182,11 @@ Figure AircraftMapFigure(const AircraftRows& aircraft, const RawFixes* raw,
   const size_t turn = SharpestTurn(reference, frame);
   if (turn < reference.x.size() && std::isfinite(reference.x[turn]) &&
       std::isfinite(reference.y[turn])) {
-    // About 300 m across on a 26 km flight (0.006 of the extent, at least 150 m each side);
-    // the box has the zoom panel's aspect, so its outline is what the zoom shows.
-    const double plot_w = 1800 / 2.0 - 190.0 * figure.fonts().scale;
-    const double plot_h = 1100 - 250.0 * figure.fonts().scale;
-    const double half_w_m = std::max(150.0, 0.006 * SpanMetres(reference, frame));
-    const double half_h_m = half_w_m * plot_h / plot_w;
+    const cv::Size2d half_m = ZoomHalfSizeM(figure, SpanMetres(reference, frame));
     const double zx = reference.x[turn], zy = reference.y[turn];
-    const double x0 = zx - half_w_m / frame.metres_per_x(), x1 = zx + half_w_m / frame.metres_per_x();
-    const double y0 = zy - half_h_m / frame.metres_per_y(), y1 = zy + half_h_m / frame.metres_per_y();
-    zoom.SetXLimits(x0, x1);
-    zoom.SetYLimits(y0, y1);
-    Style outline;
-    outline.color = kMidGrey;
-    outline.width_px = 2.0;
-    full.Plot({x0, x1, x1, x0, x0}, {y0, y0, y1, y1, y0}, "", outline);
-    zoom.SetTitle("zoom on the sharpest turn (grey box)");
+    ShowZoomBox(zx - half_m.width / frame.metres_per_x(), zx + half_m.width / frame.metres_per_x(),
+                zy - half_m.height / frame.metres_per_y(),
+                zy + half_m.height / frame.metres_per_y(), &full, &zoom);
   } else {
     zoom.SetTitle("zoom");
   }

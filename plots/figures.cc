@@ -142,6 +142,23 @@ std::vector<size_t> TrajectoryDrawOrder(const std::vector<Series>& tracks) {
   return order;
 }
 
+cv::Size2d ZoomHalfSizeM(const Figure& figure, double span_m) {
+  const double plot_w = figure.size().width / 2.0 - 190.0 * figure.fonts().scale;
+  const double plot_h = figure.size().height - 250.0 * figure.fonts().scale;
+  const double half_w_m = std::max(150.0, 0.006 * span_m);
+  return {half_w_m, half_w_m * plot_h / plot_w};
+}
+
+void ShowZoomBox(double x0, double x1, double y0, double y1, Axes* full, Axes* zoom) {
+  zoom->SetXLimits(x0, x1);
+  zoom->SetYLimits(y0, y1);
+  Style outline;
+  outline.color = kMidGrey;
+  outline.width_px = 2.0;
+  full->Plot({x0, x1, x1, x0, x0}, {y0, y0, y1, y1, y0}, "", outline);
+  zoom->SetTitle("zoom on the sharpest turn (grey box)");
+}
+
 Style TruthUnderlayStyle() {
   Style style;
   style.color = okabe_ito::kBlack;  // kf6d is grey
@@ -268,23 +285,9 @@ Figure TrajectoryTopFigure(const std::vector<Series>& tracks, const std::string&
     PlotTrack(&zoom, tracks[i], i, factor, false, 1.4);
   }
   if (have_zoom) {
-    // The zoom box has the aspect ratio of the zoom panel's plot area, so the outline drawn
-    // on the whole-flight panel is what the zoom panel shows.
-    const double plot_w = size.width / 2.0 - 190.0 * figure.fonts().scale;
-    const double plot_h = size.height - 250.0 * figure.fonts().scale;
-    // About 300 m across on a 26 km flight: the filters lie within metres of the truth and of
-    // each other, which a window of kilometres (0.07 of the extent) drew as one line.
-    const double half_w_m = std::max(150.0, 0.006 * extent.span());
-    const double half_h_m = half_w_m * plot_h / plot_w;
-    const double x0 = (zx - half_w_m) * factor, x1 = (zx + half_w_m) * factor;
-    const double y0 = (zy - half_h_m) * factor, y1 = (zy + half_h_m) * factor;
-    zoom.SetXLimits(x0, x1);
-    zoom.SetYLimits(y0, y1);
-    Style outline;
-    outline.color = kMidGrey;
-    outline.width_px = 2.0;
-    full.Plot({x0, x1, x1, x0, x0}, {y0, y0, y1, y1, y0}, "", outline);
-    zoom.SetTitle("zoom on the sharpest turn (grey box)");
+    const cv::Size2d half_m = ZoomHalfSizeM(figure, extent.span());
+    ShowZoomBox((zx - half_m.width) * factor, (zx + half_m.width) * factor,
+                (zy - half_m.height) * factor, (zy + half_m.height) * factor, &full, &zoom);
   } else {
     zoom.SetTitle("zoom");
   }

@@ -70,6 +70,17 @@ std::vector<size_t> TrajectoryDrawOrder(const std::vector<Series>& tracks);
 // The truth's style in the top view: under the estimates, thinner and lighter than they are.
 Style TruthUnderlayStyle();
 
+// A two-panel map's zoom window (whole flight left, zoom right, in `figure`): its half width
+// and height [m], about 300 m across on a 26 km flight (0.006 of the horizontal extent
+// `span_m`, at least 150 m each side; the estimates lie within metres of the truth and of each
+// other, which a window of kilometres drew as one line), in the aspect ratio of the zoom
+// panel's plot area, so that its outline on the whole-flight panel is what the zoom shows.
+cv::Size2d ZoomHalfSizeM(const Figure& figure, double span_m);
+
+// Sets `zoom`'s limits to [x0, x1] x [y0, y1], outlines that box in grey on `full` and titles
+// the zoom panel.
+void ShowZoomBox(double x0, double x1, double y0, double y1, Axes* full, Axes* zoom);
+
 struct AxisRange {
   double lo = 0.0, hi = 1.0;
 };
