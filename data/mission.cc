@@ -120,6 +120,26 @@ void PolarPoint(double range_m, double bearing_rad, double lateral_m, double* no
   *east_m = range_m * std::sin(bearing_rad) + lateral_m * std::cos(bearing_rad);
 }
 
+// Waypoints 1..steps from range r0_m to r1_m along bearing_rad, alternately right and left
+// of that line by a random manoeuvre offset (on it at the last), each at a random bank and
+// airspeed. next_height_m(i): waypoint i's height, drawn after its offset and before its bank.
+template <typename Height>
+void Zigzag(MissionBuilder* builder, const AircraftClassProfile& c, double r0_m, double r1_m,
+            double bearing_rad, int steps, Height next_height_m) {
+  for (int i = 1; i <= steps; ++i) {
+    const double range_m = r0_m + (r1_m - r0_m) * i / steps;
+    const double side = (i % 2 == 1) ? 1.0 : -1.0;
+    const double lateral_m =
+        i == steps ? 0.0 : side * builder->U(c.ManoeuvreM(800.0), c.ManoeuvreM(2000.0));
+    double north_m = 0.0, east_m = 0.0;
+    PolarPoint(range_m, bearing_rad, lateral_m, &north_m, &east_m);
+    const double height_m = next_height_m(i);
+    const double bank_deg = builder->U(c.BankDeg(25.0), c.BankDeg(45.0));
+    const double airspeed_mps = builder->U(c.AirspeedMps(20.0), c.AirspeedMps(35.0));
+    builder->Waypoint(north_m, east_m, height_m, airspeed_mps, bank_deg);
+  }
+}
+
 Mission OutboundSurvey(std::mt19937_64* engine, const AircraftClassProfile& c) {
   const double bearing_rad = Uniform(*engine, 0.0, 2.0 * M_PI);
   const double r0_m = Uniform(*engine, c.RangeM(1000.0), c.RangeM(2500.0));
@@ -129,18 +149,11 @@ Mission OutboundSurvey(std::mt19937_64* engine, const AircraftClassProfile& c) {
   MissionBuilder builder(engine, c, n0, e0);
   const int steps = 6 + static_cast<int>(builder.U(0.0, 3.0));
   double height_m = builder.U(c.HeightM(150.0), c.HeightM(400.0));
-  for (int i = 1; i <= steps; ++i) {
-    const double range_m = r0_m + (r1_m - r0_m) * i / steps;
-    const double side = (i % 2 == 1) ? 1.0 : -1.0;
-    const double lateral_m = i == steps ? 0.0 : side * builder.U(c.ManoeuvreM(800.0), c.ManoeuvreM(2000.0));
-    double north_m = 0.0, east_m = 0.0;
-    PolarPoint(range_m, bearing_rad, lateral_m, &north_m, &east_m);
+  Zigzag(&builder, c, r0_m, r1_m, bearing_rad, steps, [&](int) {
     height_m = builder.ClampHeight(height_m +
                                    builder.U(c.HeightStepM(-100.0), c.HeightStepM(250.0)));
-    const double bank_deg = builder.U(c.BankDeg(25.0), c.BankDeg(45.0));
-    const double airspeed_mps = builder.U(c.AirspeedMps(20.0), c.AirspeedMps(35.0));
-    builder.Waypoint(north_m, east_m, height_m, airspeed_mps, bank_deg);
-  }
+    return height_m;
+  });
   return builder.Finish("outbound_survey", builder.estimated_time_s() + builder.U(60.0, 200.0));
 }
 
@@ -154,17 +167,10 @@ Mission Inbound(std::mt19937_64* engine, const AircraftClassProfile& c) {
   const int steps = 6 + static_cast<int>(builder.U(0.0, 3.0));
   const double h0_m = builder.U(c.HeightM(1000.0), c.HeightM(1500.0));
   const double h1_m = builder.U(c.HeightM(150.0), c.HeightM(400.0));
-  for (int i = 1; i <= steps; ++i) {
-    const double range_m = r0_m + (r1_m - r0_m) * i / steps;
-    const double side = (i % 2 == 1) ? 1.0 : -1.0;
-    const double lateral_m = i == steps ? 0.0 : side * builder.U(c.ManoeuvreM(800.0), c.ManoeuvreM(2000.0));
-    double north_m = 0.0, east_m = 0.0;
-    PolarPoint(range_m, bearing_rad, lateral_m, &north_m, &east_m);
-    const double height_m = h0_m + (h1_m - h0_m) * i / steps + builder.U(c.HeightStepM(-50.0), c.HeightStepM(50.0));
-    const double bank_deg = builder.U(c.BankDeg(25.0), c.BankDeg(45.0));
-    const double airspeed_mps = builder.U(c.AirspeedMps(20.0), c.AirspeedMps(35.0));
-    builder.Waypoint(north_m, east_m, height_m, airspeed_mps, bank_deg);
-  }
+  Zigzag(&builder, c, r0_m, r1_m, bearing_rad, steps, [&](int i) {
+    return h0_m + (h1_m - h0_m) * i / steps +
+           builder.U(c.HeightStepM(-50.0), c.HeightStepM(50.0));
+  });
   double north_m = 0.0, east_m = 0.0;
   PolarPoint(r1_m, bearing_rad, 0.0, &north_m, &east_m);
   const double orbit_time_s = builder.U(150.0, 300.0);
