@@ -33,6 +33,25 @@ Ticks TicksWithStep(double lo, double hi, double step, const Ticks& own) {
 const cv::Scalar kMinorGrid = Rgb(0xF1F1F1);
 const cv::Scalar kLegendEdge = Rgb(0xC8C8C8);
 
+// A legend's labels: the widest and the tallest [px], and a row's height (the taller of a
+// label and the 20 px sample, and the 12 px gap).
+struct LegendLabels {
+  int width = 0;
+  int height = 0;
+  int row_h = 0;
+};
+
+LegendLabels MeasureLegendLabels(const std::vector<LegendEntry>& entries, const FontSet& fonts) {
+  LegendLabels labels;
+  for (const LegendEntry& entry : entries) {
+    const cv::Size size = TextSize(entry.label, fonts.legend);
+    labels.width = std::max(labels.width, size.width);
+    labels.height = std::max(labels.height, size.height);
+  }
+  labels.row_h = std::max(labels.height, Px(20, fonts.scale)) + Px(12, fonts.scale);
+  return labels;
+}
+
 }  // namespace
 
 FontSet FontSet::ForCanvas(cv::Size canvas) {
@@ -52,16 +71,9 @@ FontSet FontSet::ForCanvas(cv::Size canvas) {
 cv::Size LegendSize(const std::vector<LegendEntry>& entries, const FontSet& fonts) {
   if (entries.empty()) return {0, 0};
   const double s = fonts.scale;
-  int text_w = 0;
-  int text_h = 0;
-  for (const LegendEntry& entry : entries) {
-    const cv::Size size = TextSize(entry.label, fonts.legend);
-    text_w = std::max(text_w, size.width);
-    text_h = std::max(text_h, size.height);
-  }
-  const int row_h = std::max(text_h, Px(20, s)) + Px(12, s);
-  return {Px(16, s) + Px(52, s) + Px(12, s) + text_w + Px(16, s),
-          2 * Px(16, s) + static_cast<int>(entries.size()) * row_h - Px(12, s)};
+  const LegendLabels labels = MeasureLegendLabels(entries, fonts);
+  return {Px(16, s) + Px(52, s) + Px(12, s) + labels.width + Px(16, s),
+          2 * Px(16, s) + static_cast<int>(entries.size()) * labels.row_h - Px(12, s)};
 }
 
 cv::Rect DrawLegend(cv::Mat* image, const std::vector<LegendEntry>& entries, const cv::Rect& plot,
@@ -72,14 +84,9 @@ cv::Rect DrawLegend(cv::Mat* image, const std::vector<LegendEntry>& entries, con
   const int pad = Px(16, s);
   const int sample = Px(52, s);
   const int gap = Px(12, s);
-  int text_w = 0;
-  int text_h = 0;
-  for (const LegendEntry& entry : entries) {
-    const cv::Size size = TextSize(entry.label, fonts.legend);
-    text_w = std::max(text_w, size.width);
-    text_h = std::max(text_h, size.height);
-  }
-  const int row_h = std::max(text_h, Px(20, s)) + Px(12, s);
+  const LegendLabels labels = MeasureLegendLabels(entries, fonts);
+  const int text_h = labels.height;
+  const int row_h = labels.row_h;
   const cv::Size box_size = LegendSize(entries, fonts);
   const int box_w = box_size.width;
   const int box_h = box_size.height;
