@@ -170,6 +170,16 @@ class EstimateExportBuffer : public std::streambuf {
     *out += buffer;
   }
 
+  // A vertex's position as both formats write it: lon and lat to 7 decimals (about 1 cm), alt_m
+  // to 2, joined by `separator`.
+  static void LonLatAlt(std::string* out, const Vertex& vertex, const char* separator) {
+    Coordinate(out, vertex.lon_deg, 7);
+    *out += separator;
+    Coordinate(out, vertex.lat_deg, 7);
+    *out += separator;
+    Coordinate(out, vertex.alt_m, 2);
+  }
+
   // A vertex's UTC time as a JSON value: its text, or null.
   static std::string UtcJson(const Vertex& vertex) {
     return vertex.time_utc.empty() ? std::string("null") : Quoted(vertex.time_utc);
@@ -183,11 +193,7 @@ class EstimateExportBuffer : public std::streambuf {
     for (size_t i = 0; i < vertices_.size(); ++i) {
       if (i > 0) f += ", ";
       f += "[";
-      Coordinate(&f, vertices_[i].lon_deg, 7);
-      f += ", ";
-      Coordinate(&f, vertices_[i].lat_deg, 7);
-      f += ", ";
-      Coordinate(&f, vertices_[i].alt_m, 2);
+      LonLatAlt(&f, vertices_[i], ", ");
       f += "]";
     }
     f += point ? "}" : "]}";
@@ -232,11 +238,7 @@ class EstimateExportBuffer : public std::streambuf {
     k += "<altitudeMode>absolute</altitudeMode><coordinates>";
     for (size_t i = 0; i < vertices_.size(); ++i) {
       if (i > 0) k += " ";
-      Coordinate(&k, vertices_[i].lon_deg, 7);
-      k += ",";
-      Coordinate(&k, vertices_[i].lat_deg, 7);
-      k += ",";
-      Coordinate(&k, vertices_[i].alt_m, 2);
+      LonLatAlt(&k, vertices_[i], ",");
     }
     k += "</coordinates>";
     k += point ? "</Point>" : "</LineString>";
