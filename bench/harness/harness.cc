@@ -145,18 +145,11 @@ TuneOptions BenchTuneOptions(const BenchOptions& options) {
   TuneOptions tune;
   tune.threads = options.threads;
   tune.progress = false;
-  if (options.quick) {
-    tune.starts = 1;
-    tune.max_iterations = 15;
-    tune.polish_max_iterations = 20;
-    tune.perturbation_rounds = 0;
-  }
+  if (options.quick) CutToQuickBudget(&tune);
   return tune;
 }
 
-int RnnEpochs(const BenchOptions& options) {
-  return options.quick ? std::min(options.epochs, 3) : options.epochs;
-}
+int RnnEpochs(const BenchOptions& options) { return QuickEpochs(options.quick, options.epochs); }
 
 // What a fold fits on its training split: the empirical (joint) parameters and the RNN.
 struct FoldFit {

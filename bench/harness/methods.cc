@@ -1,5 +1,6 @@
 #include "bench/harness/methods.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -136,5 +137,14 @@ TuneResult FitOracleTv(const CartesianTrack& track, const ImmParameters& oracle,
   tv_tune.observation_noise = ObservationNoiseSource::kTrueColumns;
   return TuneOracle({track}, oracle, tv_tune);
 }
+
+void CutToQuickBudget(TuneOptions* tune) {
+  tune->starts = 1;
+  tune->max_iterations = 15;
+  tune->polish_max_iterations = 20;
+  tune->perturbation_rounds = 0;
+}
+
+int QuickEpochs(bool quick, int epochs) { return quick ? std::min(epochs, 3) : epochs; }
 
 }  // namespace adsbtrack

@@ -57,4 +57,9 @@ std::string MethodDefinition(const std::string& method);
 TuneResult FitOracleTv(const CartesianTrack& track, const ImmParameters& oracle,
                        const TuneOptions& tune);
 
+// bench's and study's --quick: `tune` cut to one start, 15 LM and 20 polish iterations and
+// no perturbation rounds; `epochs` of RNN training cut to at most 3.
+void CutToQuickBudget(TuneOptions* tune);
+int QuickEpochs(bool quick, int epochs);
+
 }  // namespace adsbtrack

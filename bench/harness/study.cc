@@ -49,7 +49,7 @@ Json ConfigJson(const StudyOptions& o) {
   config.Set("val_count", Json(o.val_count));
   config.Set("preset", Json(o.preset));
   config.Set("test_preset", Json(o.test_preset.empty() ? o.preset : o.test_preset));
-  config.Set("epochs", Json(o.quick ? std::min(o.epochs, 3) : o.epochs));
+  config.Set("epochs", Json(QuickEpochs(o.quick, o.epochs)));
   config.Set("features", Json(o.features));
   // Recorded only when set, so that studies made before the option existed still resume.
   if (o.batch_flights != 0) config.Set("batch_flights", Json(o.batch_flights));
@@ -113,12 +113,7 @@ TuneOptions BaseTune(const StudyOptions& o) {
   TuneOptions tune;
   tune.progress = false;
   tune.threads = 1;
-  if (o.quick) {
-    tune.starts = 1;
-    tune.max_iterations = 15;
-    tune.polish_max_iterations = 20;
-    tune.perturbation_rounds = 0;
-  }
+  if (o.quick) CutToQuickBudget(&tune);
   return tune;
 }
 
@@ -239,7 +234,7 @@ rnn::RnnModel TrainTask(const fs::path& dir, const std::vector<CartesianTrack>& 
   if (fs::exists(dir / "rnn.json")) return rnn::LoadModel(model_path.string());
   LOG(INFO) << "study: training the RNN on " << train.size() << " flights";
   RnnTrainerOptions trainer;
-  trainer.epochs = o.quick ? std::min(o.epochs, 3) : o.epochs;
+  trainer.epochs = QuickEpochs(o.quick, o.epochs);
   trainer.seed = o.seed;
   trainer.threads = o.threads;
   trainer.features = rnn::ParseFeatureSet(o.features);
