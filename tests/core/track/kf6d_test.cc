@@ -33,7 +33,8 @@ CartesianTrack StraightTrack(int steps) {
 }
 
 // The same statistic written out the long way: residuals against the trailing 17-sample
-// mean, then their sample standard deviation.
+// mean, then their sample standard deviation from the pairwise identity
+// s^2 = sum_{i<j} (r_i - r_j)^2 / (n (n - 1)), which needs no mean.
 double BruteForceRollingStd(const std::vector<double>& v) {
   std::vector<double> residuals;
   for (size_t i = 16; i < v.size(); ++i) {
@@ -41,12 +42,14 @@ double BruteForceRollingStd(const std::vector<double>& v) {
     for (size_t j = i - 16; j <= i; ++j) mean += v[j];
     residuals.push_back(v[i] - mean / 17.0);
   }
-  double mean = 0.0;
-  for (double r : residuals) mean += r;
-  mean /= static_cast<double>(residuals.size());
-  double squares = 0.0;
-  for (double r : residuals) squares += (r - mean) * (r - mean);
-  return std::sqrt(squares / static_cast<double>(residuals.size() - 1));
+  const double n = static_cast<double>(residuals.size());
+  double pairs = 0.0;
+  for (size_t i = 0; i < residuals.size(); ++i) {
+    for (size_t j = i + 1; j < residuals.size(); ++j) {
+      pairs += (residuals[i] - residuals[j]) * (residuals[i] - residuals[j]);
+    }
+  }
+  return std::sqrt(pairs / (n * (n - 1.0)));
 }
 
 TEST(Kf6d, ReproducesTheTrafficPeerOnTheCommittedTestFlight) {
