@@ -42,18 +42,30 @@ NetworkShape ShapeOf(const benchmark::State& bench) {
   return shape;
 }
 
+// A benchmark's network (its hidden size the argument), 64 inputs to cycle through and the
+// initial state.
+template <typename Scalar>
+struct LstmSetup {
+  explicit LstmSetup(const benchmark::State& bench)
+      : shape(ShapeOf(bench)),
+        w(MakeWeights<Scalar>(shape)),
+        inputs(RandomInputs<Scalar>(shape.input_dim, 64)),
+        state(InitialState<Scalar>(shape)) {}
+  NetworkShape shape;
+  NetworkWeightsT<Scalar> w;
+  std::vector<VectorX<Scalar>> inputs;
+  LstmStateT<Scalar> state;
+};
+
 // The per-measurement cost: one LSTM step without allocation.
 template <typename Scalar>
 void BM_LstmStepInto(benchmark::State& bench) {
-  const NetworkShape shape = ShapeOf(bench);
-  const NetworkWeightsT<Scalar> w = MakeWeights<Scalar>(shape);
-  const std::vector<VectorX<Scalar>> inputs = RandomInputs<Scalar>(shape.input_dim, 64);
-  LstmStateT<Scalar> state = InitialState<Scalar>(shape);
+  LstmSetup<Scalar> run(bench);
   LstmWorkspaceT<Scalar> workspace;
   size_t k = 0;
   for (auto _ : bench) {
-    StepInto(w, inputs[k++ % inputs.size()], &state, &workspace);
-    benchmark::DoNotOptimize(state.h.data());
+    StepInto(run.w, run.inputs[k++ % run.inputs.size()], &run.state, &workspace);
+    benchmark::DoNotOptimize(run.state.h.data());
     benchmark::ClobberMemory();
   }
 }
@@ -61,14 +73,11 @@ void BM_LstmStepInto(benchmark::State& bench) {
 // The allocating convenience form.
 template <typename Scalar>
 void BM_LstmStep(benchmark::State& bench) {
-  const NetworkShape shape = ShapeOf(bench);
-  const NetworkWeightsT<Scalar> w = MakeWeights<Scalar>(shape);
-  const std::vector<VectorX<Scalar>> inputs = RandomInputs<Scalar>(shape.input_dim, 64);
-  LstmStateT<Scalar> state = InitialState<Scalar>(shape);
+  LstmSetup<Scalar> run(bench);
   size_t k = 0;
   for (auto _ : bench) {
-    state = Step(w, state, inputs[k++ % inputs.size()]);
-    benchmark::DoNotOptimize(state.h.data());
+    run.state = Step(run.w, run.state, run.inputs[k++ % run.inputs.size()]);
+    benchmark::DoNotOptimize(run.state.h.data());
     benchmark::ClobberMemory();
   }
 }
@@ -76,13 +85,11 @@ void BM_LstmStep(benchmark::State& bench) {
 // FC, PReLU and the three heads (once per window of tau = 3 measurements).
 template <typename Scalar>
 void BM_Heads(benchmark::State& bench) {
-  const NetworkShape shape = ShapeOf(bench);
-  const NetworkWeightsT<Scalar> w = MakeWeights<Scalar>(shape);
-  LstmStateT<Scalar> state = InitialState<Scalar>(shape);
+  LstmSetup<Scalar> run(bench);
   LstmWorkspaceT<Scalar> workspace;
-  StepInto(w, RandomInputs<Scalar>(shape.input_dim, 1)[0], &state, &workspace);
+  StepInto(run.w, run.inputs[0], &run.state, &workspace);
   for (auto _ : bench) {
-    OutputVector<Scalar> u = Heads(w, state.h);
+    OutputVector<Scalar> u = Heads(run.w, run.state.h);
     benchmark::DoNotOptimize(u.data());
     benchmark::ClobberMemory();
   }
