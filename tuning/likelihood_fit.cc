@@ -95,23 +95,12 @@ TuneResult FitLikelihood(const std::vector<CartesianTrack>& tracks, const ImmPar
   }
   const std::vector<size_t> selected = SelectStarts(candidates, screened, options.starts);
 
-  std::vector<LocalSolve> solves(selected.size());
-  StartsEta eta(static_cast<int>(selected.size()));
-  RunParallel(static_cast<int>(selected.size()), options.threads, [&](int s) {
-    const StartCandidate& start = candidates[selected[static_cast<size_t>(s)]];
-    if (options.progress) {
-      VLOG(1) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
-              << "], nll " << screened[selected[static_cast<size_t>(s)]];
-    }
-    LocalSolve& solve = solves[static_cast<size_t>(s)];
-    solve = SolveFrom(tracks, settings, options, start.log_sigma, start.label, false);
-    if (options.progress) {
-      LOG(INFO) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
-                << "] nll " << solve.summary.initial_cost << " -> " << solve.summary.final_cost
-                << ", " << solve.summary.iterations.size() << " iterations, " << solve.time_s
-                << " s (" << eta.Finish() << ")";
-    }
-  });
+  const StartCostText nll_text{"nll", "", [](double cost) { return cost; }};
+  const std::vector<LocalSolve> solves = SolveStarts<LocalSolve>(
+      candidates, selected, screened, options.threads, options.progress, nll_text,
+      [&](const StartCandidate& start) {
+        return SolveFrom(tracks, settings, options, start.log_sigma, start.label, false);
+      });
 
   size_t best = 0;
   for (size_t s = 0; s < solves.size(); ++s) {

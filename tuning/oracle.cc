@@ -275,25 +275,14 @@ SearchPoint MultiStart(const std::vector<CartesianTrack>& tracks, const ImmParam
   std::vector<size_t> selected;
   const std::vector<StartCandidate> candidates =
       search->Candidates(initial.noise, options.init, options.starts, &screened, &selected);
-  std::vector<LocalSolve> solves(selected.size());
-  StartsEta eta(static_cast<int>(selected.size()));
-  RunParallel(static_cast<int>(selected.size()), options.threads, [&](int s) {
-    const StartCandidate& start = candidates[selected[static_cast<size_t>(s)]];
-    if (options.progress) {
-      VLOG(1) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
-              << "], rmse_total " << screened[selected[static_cast<size_t>(s)]] << " m";
-    }
-    LocalSolve& solve = solves[static_cast<size_t>(s)];
-    solve = SolveFrom(tracks, settings, options, residual_scale, start.log_sigma, start.label,
-                      false);
-    if (options.progress) {
-      LOG(INFO) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
-                << "] rmse_total " << std::sqrt(2.0 * solve.summary.initial_cost) << " -> "
-                << std::sqrt(2.0 * solve.summary.final_cost) << " m, "
-                << solve.summary.iterations.size() << " iterations, " << solve.time_s
-                << " s (" << eta.Finish() << ")";
-    }
-  });
+  const StartCostText rmse_text{"rmse_total", " m",
+                                [](double cost) { return std::sqrt(2.0 * cost); }};
+  const std::vector<LocalSolve> solves = SolveStarts<LocalSolve>(
+      candidates, selected, screened, options.threads, options.progress, rmse_text,
+      [&](const StartCandidate& start) {
+        return SolveFrom(tracks, settings, options, residual_scale, start.log_sigma,
+                         start.label, false);
+      });
   size_t best = 0;
   for (size_t s = 0; s < solves.size(); ++s) {
     search->Record(candidates[selected[s]].label, solves[s]);

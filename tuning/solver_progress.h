@@ -16,6 +16,9 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
+
+#include "tuning/multi_start.h"
 
 namespace adsbtrack {
 
@@ -74,6 +77,46 @@ inline std::string RmseCostText(const ceres::IterationSummary& summary) {
   std::ostringstream text;
   text << "rmse_total " << std::sqrt(2.0 * summary.cost) << " m";
   return text.str();
+}
+
+// How a multi-start's progress lines write its objective: "nll C" (the likelihood fit),
+// "rmse_total R m" (the oracle).
+struct StartCostText {
+  const char* name;              // "nll", "rmse_total"
+  const char* unit;              // after the value: "" or " m"
+  double (*reported)(double);    // a Ceres cost as written: the NLL itself, sqrt(2 cost) m
+};
+
+// solves[s] = solve_from(candidates[selected[s]]) for every selected start, on `threads`
+// threads (RunParallel). With `progress`: VLOG(1) "tune: start s/N [LABEL], NAME SCREENED
+// UNIT" before each solve and LOG(INFO) "tune: start s/N [LABEL] NAME A -> B UNIT, I
+// iterations, T s (StartsEta)" after it. `Solve` has a Ceres summary (initial_cost,
+// final_cost, iterations) and time_s.
+template <typename Solve, typename SolveFrom>
+std::vector<Solve> SolveStarts(const std::vector<StartCandidate>& candidates,
+                               const std::vector<size_t>& selected,
+                               const std::vector<double>& screened, int threads, bool progress,
+                               const StartCostText& cost, SolveFrom solve_from) {
+  std::vector<Solve> solves(selected.size());
+  StartsEta eta(static_cast<int>(selected.size()));
+  RunParallel(static_cast<int>(selected.size()), threads, [&](int s) {
+    const StartCandidate& start = candidates[selected[static_cast<size_t>(s)]];
+    if (progress) {
+      VLOG(1) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
+              << "], " << cost.name << " " << screened[selected[static_cast<size_t>(s)]]
+              << cost.unit;
+    }
+    Solve& solve = solves[static_cast<size_t>(s)];
+    solve = solve_from(start);
+    if (progress) {
+      LOG(INFO) << "tune: start " << s + 1 << "/" << selected.size() << " [" << start.label
+                << "] " << cost.name << " " << cost.reported(solve.summary.initial_cost)
+                << " -> " << cost.reported(solve.summary.final_cost) << cost.unit << ", "
+                << solve.summary.iterations.size() << " iterations, " << solve.time_s
+                << " s (" << eta.Finish() << ")";
+    }
+  });
+  return solves;
 }
 
 }  // namespace adsbtrack
