@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/util/errors.h"
+#include "core/util/range_check.h"
 
 DEFINE_string(input, "",
               "input file ('-': standard input): flight CSV, Cartesian CSV, OpenSky, SBS-1 or raw "
@@ -79,10 +80,7 @@ std::string NumberAsWritten(double value) {
 }
 
 void RequireFlagInRange(const char* name, double value, double lo, double hi) {
-  if (value >= lo && value <= hi) return;  // false for NaN
-  std::ostringstream message;
-  message << "--" << name << " must be in [" << lo << ", " << hi << "] (got " << value << ")";
-  throw UsageError(message.str());
+  RequireInRange(std::string("--") + name, value, lo, hi);
 }
 
 void ValidateGridAndGapFlags() {

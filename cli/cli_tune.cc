@@ -23,6 +23,7 @@
 #include "core/io/load_tracks.h"
 #include "core/io/params_json.h"
 #include "tuning/rmse_objective.h"
+#include "tuning/search_settings.h"
 #include "tuning/tune_job.h"
 #include "tuning/tune_result.h"
 
@@ -85,29 +86,23 @@ std::vector<std::string> SplitInputs(const std::string& list) {
   return files;
 }
 
+SearchSettings SearchFlags() {
+  SearchSettings settings;
+  settings.max_iterations = FLAGS_max_iterations;
+  settings.polish_iterations = FLAGS_polish_iterations;
+  settings.perturbation_rounds = FLAGS_perturbation_rounds;
+  settings.perturbation_samples = FLAGS_perturbation_samples;
+  settings.kicks = FLAGS_kicks;
+  settings.kick_factor = FLAGS_kick_factor;
+  settings.final_cloud_samples = FLAGS_final_cloud_samples;
+  return settings;
+}
+
 }  // namespace
 
-void ValidateIterationFlags() {
-  // Upper bounds keep a typo from asking for days of solving: each is 10-100x the default.
-  RequireFlagInRange("max_iterations", FLAGS_max_iterations, 1, 10000);
-  RequireFlagInRange("polish_iterations", FLAGS_polish_iterations, 1, 100000);
-  RequireFlagInRange("perturbation_rounds", FLAGS_perturbation_rounds, 0, 100);
-  RequireFlagInRange("perturbation_samples", FLAGS_perturbation_samples, 1, 100000);
-  RequireFlagInRange("kicks", FLAGS_kicks, 0, 100);
-  RequireFlagInRange("final_cloud_samples", FLAGS_final_cloud_samples, 0, 100000);
-  if (!(FLAGS_kick_factor > 1.0)) throw UsageError("--kick_factor must be > 1");
-  RequireFlagInRange("kick_factor", FLAGS_kick_factor, 1.0, 1e6);
-}
+void ValidateIterationFlags() { CheckSearchSettings(SearchFlags(), "--"); }
 
-void ApplySearchFlags(TuneOptions* options) {
-  options->max_iterations = FLAGS_max_iterations;
-  options->polish_max_iterations = FLAGS_polish_iterations;
-  options->perturbation_rounds = FLAGS_perturbation_rounds;
-  options->perturbation_samples = FLAGS_perturbation_samples;
-  options->kicks = FLAGS_kicks;
-  options->kick_factor = FLAGS_kick_factor;
-  options->final_cloud_samples = FLAGS_final_cloud_samples;
-}
+void ApplySearchFlags(TuneOptions* options) { ApplySearchSettings(SearchFlags(), options); }
 
 int RunTuneCommand() {
   if (FLAGS_input.empty()) throw UsageError("--input is required (CSV[,CSV...])");

@@ -70,6 +70,7 @@ add_library(adsbtrack_core STATIC
   track/run_imm_smoother.cc
   track/track_builder.cc
   util/git_revision.cc
+  util/range_check.cc
 )
 # The layers of core/ (cmake/check_layers.cmake): checked at configure time and again before
 # every build of adsbtrack_core in which a file of core/ changed; a violation fails the build.

@@ -41,9 +41,11 @@
 #include "core/rnn/rnn_noise_provider.h"
 #include "core/rnn/track_scaling.h"
 #include "core/util/errors.h"
+#include "core/util/range_check.h"
 #include "core/util/two_halves.h"
 #include "data/dataset.h"
 #include "data/traffic_preset.h"
+#include "tuning/search_settings.h"
 #include "tuning/tune_job.h"
 #include "tuning/tune_result.h"
 
@@ -145,14 +147,6 @@ auto WithoutGil(Body body) -> decltype(body()) {
   });
 }
 
-// cli_flags.cc's RequireFlagInRange, naming the argument.
-void RequireInRange(const char* name, double value, double lo, double hi) {
-  if (value >= lo && value <= hi) return;  // false for NaN
-  std::ostringstream message;
-  message << name << " must be in [" << lo << ", " << hi << "] (got " << value << ")";
-  throw UsageError(message.str());
-}
-
 // The longest gap_s accepted: a year (cli_flags.h, kMaxGapS).
 constexpr double kMaxGapS = 3.2e7;
 
@@ -228,6 +222,21 @@ void CheckFilterArguments(const std::string& method, bool has_model, bool smooth
   }
 }
 
+// adsbtrack.tune's search keywords.
+SearchSettings SearchKeywords(double max_iterations, double polish_iterations,
+                              double perturbation_rounds, double perturbation_samples,
+                              double kicks, double kick_factor, double final_cloud_samples) {
+  SearchSettings settings;
+  settings.max_iterations = max_iterations;
+  settings.polish_iterations = polish_iterations;
+  settings.perturbation_rounds = perturbation_rounds;
+  settings.perturbation_samples = perturbation_samples;
+  settings.kicks = kicks;
+  settings.kick_factor = kick_factor;
+  settings.final_cloud_samples = final_cloud_samples;
+  return settings;
+}
+
 // cli_tune.cc's RunTuneCommand and ValidateIterationFlags, in their order.
 void CheckTuneArguments(const std::string& objective, double starts, double threads,
                         double max_iterations, double polish_iterations,
@@ -240,15 +249,10 @@ void CheckTuneArguments(const std::string& objective, double starts, double thre
   }
   RequireInRange("starts", starts, 0, 1000);
   RequireInRange("threads", threads, 1, 1024);
-  // Upper bounds keep a typo from asking for days of solving: each is 10-100x the default.
-  RequireInRange("max_iterations", max_iterations, 1, 10000);
-  RequireInRange("polish_iterations", polish_iterations, 1, 100000);
-  RequireInRange("perturbation_rounds", perturbation_rounds, 0, 100);
-  RequireInRange("perturbation_samples", perturbation_samples, 1, 100000);
-  RequireInRange("kicks", kicks, 0, 100);
-  RequireInRange("final_cloud_samples", final_cloud_samples, 0, 100000);
-  if (!(kick_factor > 1.0)) throw UsageError("kick_factor must be > 1");
-  RequireInRange("kick_factor", kick_factor, 1.0, 1e6);
+  CheckSearchSettings(SearchKeywords(max_iterations, polish_iterations, perturbation_rounds,
+                                     perturbation_samples, kicks, kick_factor,
+                                     final_cloud_samples),
+                      "");
   CheckGridAndGap(central_meridian_deg, gap_s);
   ParseFeedFormat(format);
 }
@@ -513,13 +517,10 @@ std::string Tune(std::vector<LoadedTracks> inputs,
   TuneOptions options;
   options.starts = starts;
   options.threads = threads;
-  options.max_iterations = max_iterations;
-  options.polish_max_iterations = polish_iterations;
-  options.perturbation_rounds = perturbation_rounds;
-  options.perturbation_samples = perturbation_samples;
-  options.kicks = kicks;
-  options.kick_factor = kick_factor;
-  options.final_cloud_samples = final_cloud_samples;
+  ApplySearchSettings(SearchKeywords(max_iterations, polish_iterations, perturbation_rounds,
+                                     perturbation_samples, kicks, kick_factor,
+                                     final_cloud_samples),
+                      &options);
   options.run.gap_s = gap_s;
   options.progress = false;
   options.isa = isa::IsaFromEnvironment();

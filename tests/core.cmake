@@ -90,6 +90,7 @@ adsbtrack_depend_on_isa_modules(core_isa_test)
 adsbtrack_add_test(core_util_test
   SOURCES
     core/util/huge_page_allocator_test.cc
+    core/util/range_check_test.cc
     core/util/row_progress_test.cc
     core/util/two_halves_test.cc
   LIBS adsbtrack_core)

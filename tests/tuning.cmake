@@ -13,6 +13,7 @@ adsbtrack_add_test(tuning_test
     tuning/rnn_trainer_features_test.cc
     tuning/rnn_trainer_gradient_test.cc
     tuning/rnn_trainer_test.cc
+    tuning/search_settings_test.cc
     tuning/tune_result_test.cc
   LIBS adsbtrack_tuning)
 adsbtrack_depend_on_isa_modules(tuning_test)

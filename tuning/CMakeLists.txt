@@ -13,6 +13,7 @@ set(ADSBTRACK_TUNING_SOURCES
   perturbation_cloud.cc
   rmse_dispatch.cc
   rmse_objective.cc
+  search_settings.cc
   solver_options.cc
   synthetic_track.cc
   tune_job.cc
