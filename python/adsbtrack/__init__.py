@@ -386,6 +386,17 @@ def _row_error(error: ValueError, frames: Sequence[pd.DataFrame]) -> ValueError:
     return ValueError("%s row %d (index %r): %s" % (which, position, label, text[match.end():]))
 
 
+def _source(data: Any, name: str = "DataFrame") -> Tuple[Any, Optional[_Spec]]:
+    """What the module reads for one table or path: (the table's spec, its _Spec) or (the
+    path, None); anything else is a ValueError."""
+    if isinstance(data, pd.DataFrame):
+        spec = _Spec(data, name)
+        return spec.spec, spec
+    if isinstance(data, (str, os.PathLike)):
+        return os.fspath(data), None
+    raise ValueError("data: a pandas DataFrame or a file path, not " + type(data).__name__)
+
+
 def _dropped(counts: Mapping[str, Any]) -> Dict[str, int]:
     return {reason: int(rows) for reason, rows in counts["dropped"]}
 
@@ -468,12 +479,10 @@ def input_text(data: Data) -> Tuple[str, str]:
     --format=FORMAT`` on that text gives the estimates ``adsbtrack.filter(data)`` gives (the
     command line's OpenSky reader does not merge rows that carry one of the two).
     """
-    if isinstance(data, (str, os.PathLike)):
-        with open(data, "r", encoding="utf-8") as handle:
+    source, spec = _source(data)
+    if spec is None:
+        with open(source, "r", encoding="utf-8") as handle:
             return handle.read(), "auto"
-    if not isinstance(data, pd.DataFrame):
-        raise ValueError("data: a pandas DataFrame or a file path, not " + type(data).__name__)
-    spec = _Spec(data)
     order = spec.row_order()
     if spec.layout in ("traffic", "opensky"):
         table = pd.DataFrame({role: values[order] for role, (_, values) in spec.columns.items()})
@@ -552,14 +561,7 @@ def filter(data: Data, params: Optional[Params] = None, method: str = "imm",
           central_meridian_deg, gap_s, origin, altitude, max_velocity_age_s, fmt, kf6d_dt, noise,
           params is not None, noise_estimate)
     params_json = _params_text(params, "params")
-    spec: Optional[_Spec] = None
-    if isinstance(data, pd.DataFrame):
-        spec = _Spec(data)
-        source: Any = spec.spec
-    elif isinstance(data, (str, os.PathLike)):
-        source = os.fspath(data)
-    else:
-        raise ValueError("data: a pandas DataFrame or a file path, not " + type(data).__name__)
+    source, spec = _source(data)
     try:
         output = _call(_adsbtrack._filter, source, fmt, method, params_json, model, gap_s,
                        strict, noise_estimate, smooth, central_meridian_deg,
@@ -630,19 +632,15 @@ def tune(data: Union[Data, Sequence[Data]], objective: Optional[str] = None,
     frames: List[pd.DataFrame] = []
     layouts = set()
     for i, table in enumerate(tables):
-        if isinstance(table, pd.DataFrame):
-            spec = _Spec(table, "DataFrame %d" % i)
-            sources.append(spec.spec)
+        source, spec = _source(table, "DataFrame %d" % i)
+        sources.append(source)
+        if spec is not None:
             names.append("<DataFrame %d>" % i)
             layouts.add(spec.spec["layout"])
             frames.append(table)
-        elif isinstance(table, (str, os.PathLike)):
-            sources.append(os.fspath(table))
-            names.append(os.fspath(table))
-            frames.append(pd.DataFrame())
         else:
-            raise ValueError("data: a pandas DataFrame or a file path, not " +
-                             type(table).__name__)
+            names.append(source)
+            frames.append(pd.DataFrame())
     if len(layouts) > 1:
         raise ValueError("tune: every table must have the same layout")
     try:
