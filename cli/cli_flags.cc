@@ -83,19 +83,9 @@ void RequireFlagInRange(const char* name, double value, double lo, double hi) {
   RequireInRange(std::string("--") + name, value, lo, hi);
 }
 
-void ValidateGridAndGapFlags() {
-  if (!std::isnan(FLAGS_central_meridian_deg)) {
-    RequireFlagInRange("central_meridian_deg", FLAGS_central_meridian_deg, -180.0, 180.0);
-  }
-  if (!(FLAGS_gap_s > 0.0)) throw UsageError("--gap_s must be > 0");
-  RequireFlagInRange("gap_s", FLAGS_gap_s, 0.0, kMaxGapS);
-}
+void ValidateGridAndGapFlags() { CheckGridAndGap("--", FLAGS_central_meridian_deg, FLAGS_gap_s); }
 
-bool GridPerTrackFromFlag() {
-  if (FLAGS_origin == "file") return false;
-  if (FLAGS_origin == "track") return true;
-  throw UsageError("--origin must be file or track (got '" + FLAGS_origin + "')");
-}
+bool GridPerTrackFromFlag() { return GridPerTrackFromOrigin("--", FLAGS_origin); }
 
 void RequireOutputDirectory(const char* flag, const std::string& dir) {
   std::error_code error;

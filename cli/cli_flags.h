@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "core/io/load_arguments.h"  // kMaxGapS
+
 DECLARE_string(input);
 DECLARE_string(output);
 DECLARE_string(params);
@@ -31,9 +33,6 @@ std::string NumberAsWritten(double value);
 
 // Throws UsageError "--NAME must be in [lo, hi] (got V)" unless lo <= value <= hi.
 void RequireFlagInRange(const char* name, double value, double lo, double hi);
-
-// The longest --gap_s accepted: a year.
-constexpr double kMaxGapS = 3.2e7;
 
 // --central_meridian_deg unset or in [-180, 180]; --gap_s in (0, kMaxGapS].
 void ValidateGridAndGapFlags();

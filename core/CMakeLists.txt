@@ -21,6 +21,7 @@ add_library(adsbtrack_core STATIC
   io/ingest.cc
   io/input_file.cc
   io/json.cc
+  io/load_arguments.cc
   io/load_tracks.cc
   io/metrics_json.cc
   io/modes_reader.cc

@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "core/io/ingest.h"
+#include "core/io/load_arguments.h"
 #include "core/io/load_tracks.h"
 #include "core/io/opensky_reader.h"
 #include "core/io/params_json.h"
@@ -147,23 +149,9 @@ auto WithoutGil(Body body) -> decltype(body()) {
   });
 }
 
-// The longest gap_s accepted: a year (cli_flags.h, kMaxGapS).
-constexpr double kMaxGapS = 3.2e7;
-
-// cli_flags.cc's ValidateGridAndGapFlags: central_meridian_deg unset (None, or NaN as the
-// flag's default) or in [-180, 180]; gap_s in (0, kMaxGapS].
-void CheckGridAndGap(std::optional<double> central_meridian_deg, double gap_s) {
-  if (central_meridian_deg && !std::isnan(*central_meridian_deg)) {
-    RequireInRange("central_meridian_deg", *central_meridian_deg, -180.0, 180.0);
-  }
-  if (!(gap_s > 0.0)) throw UsageError("gap_s must be > 0");
-  RequireInRange("gap_s", gap_s, 0.0, kMaxGapS);
-}
-
-bool GridPerTrack(const std::string& origin) {
-  if (origin == "file") return false;
-  if (origin == "track") return true;
-  throw UsageError("origin must be file or track (got '" + origin + "')");
+// central_meridian_deg None: unset, as the flag's NaN default (CheckGridAndGap).
+double MeridianOrNaN(std::optional<double> central_meridian_deg) {
+  return central_meridian_deg.value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 AltitudeSource AltitudeFromArgument(const std::string& altitude) {
@@ -202,8 +190,8 @@ void CheckFilterArguments(const std::string& method, bool has_model, bool smooth
                           const std::string& kf6d_dt, const std::string& noise, bool has_params,
                           bool noise_estimate) {
   CheckFilterRequest(method, has_model, smooth);
-  CheckGridAndGap(central_meridian_deg, gap_s);
-  GridPerTrack(origin);
+  CheckGridAndGap("", MeridianOrNaN(central_meridian_deg), gap_s);
+  GridPerTrackFromOrigin("", origin);
   AltitudeFromArgument(altitude);
   CheckVelocityAge(max_velocity_age_s);
   ParseFeedFormat(format);
@@ -253,7 +241,7 @@ void CheckTuneArguments(const std::string& objective, double starts, double thre
                                      perturbation_samples, kicks, kick_factor,
                                      final_cloud_samples),
                       "");
-  CheckGridAndGap(central_meridian_deg, gap_s);
+  CheckGridAndGap("", MeridianOrNaN(central_meridian_deg), gap_s);
   ParseFeedFormat(format);
 }
 
@@ -637,8 +625,8 @@ PYBIND11_MODULE(_adsbtrack, m) {
                                  params_json.has_value(), noise_estimate);
             dt = ParseKf6dDt(kf6d_dt);
             noise_source = ParseNoiseSource(noise);
-            const LoadOptions options =
-                MakeLoadOptions(gap_s, strict, central_meridian_deg, GridPerTrack(origin), altitude);
+            const LoadOptions options = MakeLoadOptions(
+                gap_s, strict, central_meridian_deg, GridPerTrackFromOrigin("", origin), altitude);
             if (py::isinstance<py::dict>(data)) {
               table = TableFromSpec(data.cast<py::dict>(), options, altitude, max_velocity_age_s);
             } else {
