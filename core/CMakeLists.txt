@@ -22,6 +22,7 @@ add_library(adsbtrack_core STATIC
   io/ingest.cc
   io/input_file.cc
   io/json.cc
+  io/load_arguments.cc
   io/load_tracks.cc
   io/metrics_json.cc
   io/modes_reader.cc
@@ -72,6 +73,7 @@ add_library(adsbtrack_core STATIC
   track/run_imm_smoother.cc
   track/track_builder.cc
   util/git_revision.cc
+  util/range_check.cc
 )
 # The layers of core/ (cmake/check_layers.cmake): checked at configure time and again before
 # every build of adsbtrack_core in which a file of core/ changed; a violation fails the build.

@@ -48,6 +48,7 @@ adsbtrack_add_test(core_io_test
     core/io/flight_csv_test.cc
     core/io/ingest_test.cc
     core/io/json_test.cc
+    core/io/load_arguments_test.cc
     core/io/modes_record_router_test.cc
     core/io/opensky_reader_test.cc
     core/io/sbs_reader_test.cc
@@ -92,6 +93,7 @@ adsbtrack_depend_on_isa_modules(core_isa_test)
 adsbtrack_add_test(core_util_test
   SOURCES
     core/util/huge_page_allocator_test.cc
+    core/util/range_check_test.cc
     core/util/row_progress_test.cc
     core/util/two_halves_test.cc
   LIBS adsbtrack_core)
