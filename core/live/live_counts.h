@@ -65,6 +65,7 @@ struct LiveCounts {
   int64_t address_twins = 0;     // second aircraft found on an address (address_twins.h)
   int64_t reinitialisations = 0, divergence_resets = 0, non_finite_resets = 0;
   int64_t physical_limit_resets = 0;
+  int64_t initiation_restarts = 0;
   int64_t gated_messages = 0;
   int64_t garbage_bytes = 0;       // Beast: bytes outside any frame (core/io/modes/beast.h)
   // --noise=broadcast: estimates whose horizontal position / velocity sigma was broadcast

@@ -246,6 +246,7 @@ class AircraftTableOf : public AircraftTable {
       counts->divergence_resets += events.divergence_resets;
       counts->non_finite_resets += events.non_finite_resets;
       counts->physical_limit_resets += events.physical_limit_resets;
+      counts->initiation_restarts += events.initiation_restarts;
       counts->gated_messages += events.gated_messages;
     }
     aircraft.last_t_s = message.t_s;

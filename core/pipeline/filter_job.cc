@@ -187,6 +187,7 @@ void AddTrackToSummary(const CartesianTrack& track, const FilterRun& run,
   events.rejected_velocity_components += run.events.rejected_velocity_components;
   events.non_finite_resets += run.events.non_finite_resets;
   events.physical_limit_resets += run.events.physical_limit_resets;
+  events.initiation_restarts += run.events.initiation_restarts;
 }
 
 FilterSummary SummariseFilter(const LoadedTracks& inputs, const FilterResult& result) {
@@ -351,6 +352,7 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   json.Set("rejected_velocity_components", Json(events.rejected_velocity_components));
   json.Set("non_finite_resets", Json(events.non_finite_resets));
   json.Set("physical_limit_resets", Json(events.physical_limit_resets));
+  json.Set("initiation_restarts", Json(events.initiation_restarts));
   // Velocities left out before filtering for contradicting the positions
   // (core/noise/velocity_consistency.h), summed over the tracks.
   int contradicted_horizontal = 0, contradicted_vertical = 0;

@@ -24,11 +24,17 @@ namespace adsbtrack {
 // (59,000 ft/min) above any climb or dive; both are above the speeds the recorded truths of
 // the development sets reach where their tracks jump (490 m/s, 225 m/s), so that the
 // envelope catches a filter running off, never an aircraft.
+// Initiation (M of N with M = N = confirming_updates): a (re)started track is tentative until
+// that many messages after its start have been fused. While it is, a message that every model
+// gates, or whose position is farther from the start's fix than max_ground_speed_mps allows
+// over the time since, restarts the track at that message from its observation: one bad fix
+// at the start is not followed for divergence_steps messages, nor taken for a velocity.
 struct RunOptions {
   double gap_s = 30.0;       // dt above this re-initialises the track
   int divergence_steps = 5;  // consecutive fully gated messages before a re-initialisation
   double max_ground_speed_mps = 600.0;   // sqrt(vx^2 + vy^2) of the estimate, grid frame
   double max_vertical_rate_mps = 300.0;  // |vz| of the estimate
+  int confirming_updates = 3;  // fused messages after a (re)start before it is confirmed
 };
 
 // Why sample k (re)starts the track instead of stepping, the one rule RunImm, the tuners'
@@ -93,6 +99,7 @@ struct RunEvents {
   int rejected_velocity_components = 0;
   int non_finite_resets = 0;   // steps whose estimate was not finite: track restarted there
   int physical_limit_resets = 0;  // estimates beyond RunOptions' envelope: restarted there
+  int initiation_restarts = 0;    // tentative tracks restarted (RunOptions, initiation)
 };
 
 struct FilterRun {

@@ -59,10 +59,15 @@ class ImmTrackStepper {
       provider->Reset();
     }
     const NoiseParameters<double>& noise = provider->NoiseFor(k, sample);
+    bool tentative_fails = false;
     if (restart) {
       filter_.Initialize(sample.obs, noise);
       row->reinitialised = true;
       consecutive_gated_ = 0;
+      StartAt(sample);
+    } else if (fused_since_start_ < options_.confirming_updates &&
+               FarFromStart(sample, noise.r_sigma(0), options_)) {
+      tentative_fails = true;
     } else {
       ImmPredictedObservation<double> predicted;
       const ImmStepInfo<double> info = filter_.Step(dt_s, sample.obs, noise, &predicted);
@@ -81,6 +86,23 @@ class ImmTrackStepper {
       }
       row->nis_cv = info.nis[kCvModel];
       row->nis_cj = info.nis[kCjModel];
+      if (!row->gated) {
+        ++fused_since_start_;
+      } else if (fused_since_start_ < options_.confirming_updates) {
+        tentative_fails = true;
+      }
+    }
+    if (tentative_fails) {
+      // The tentative track is not confirmed (RunOptions, initiation): it starts again here.
+      ++events->initiation_restarts;
+      provider->Reset();
+      filter_.Initialize(sample.obs, noise);
+      row->reinitialised = true;
+      row->gated = false;
+      row->nis_cv = row->nis_cj = row->nis = kNaN;
+      row->innovation.setConstant(kNaN);
+      consecutive_gated_ = 0;
+      StartAt(sample);
     }
     row->state = filter_.state().head<6>();
     row->variance = filter_.position_velocity_variance();
@@ -103,6 +125,7 @@ class ImmTrackStepper {
       row->state = filter_.state().head<6>();
       row->variance = filter_.position_velocity_variance();
       if (!EstimateIsFinite(*row)) ThrowNonFiniteRestart(sample.t_s);
+      StartAt(sample);
     }
     row->mu = filter_.mode_probabilities();
     if (sample.has_truth) row->nees = PositionNees(filter_, sample.truth.head<3>());
@@ -142,8 +165,28 @@ class ImmTrackStepper {
     row->nis = ldlt.Factor(s) ? ldlt.QuadraticForm(innovation) : kNaN;
   }
 
+  // A (re)start at `sample`: the track is tentative again, from its fix.
+  void StartAt(const CartesianSample& sample) {
+    fused_since_start_ = 0;
+    start_t_s_ = sample.t_s;
+    start_position_m_ = sample.obs.head<3>();
+  }
+
+  // Whether sample's horizontal position is farther from the start's fix than the envelope's
+  // ground speed covers over the time since (RunOptions, initiation), beyond the two fixes'
+  // noise (5 sqrt(2) sigma_p).
+  bool FarFromStart(const CartesianSample& sample, double sigma_p_m,
+                    const RunOptions& options) const {
+    const double reach_m = options.max_ground_speed_mps * (sample.t_s - start_t_s_) +
+                           5.0 * std::sqrt(2.0) * sigma_p_m;
+    return (sample.obs.head<2>() - start_position_m_.head<2>()).norm() > reach_m;
+  }
+
   ImmFilter<double> filter_;
   RunOptions options_;
+  int fused_since_start_ = 0;
+  double start_t_s_ = kNaN;
+  Eigen::Vector3d start_position_m_ = Eigen::Vector3d::Zero();
   size_t steps_ = 0;
   double previous_t_s_ = kNaN;
   int consecutive_gated_ = 0;

@@ -232,6 +232,31 @@ TEST(RunImm, PersistentRejectionResetsTheTrack) {
   EXPECT_LT((run.rows[150].state.head<3>() - track.samples[150].truth.head<3>()).norm(), 30.0);
 }
 
+// A bad first fix (5 km off, a position source glitch): the tentative track gates the next
+// message and starts again there, instead of holding the bad start for divergence_steps
+// messages; a start without a velocity whose second fix lies beyond any aircraft's reach
+// starts again the same way.
+TEST(RunImm, ABadFirstFixIsNotFollowed) {
+  CartesianTrack track = MakeTrack(200, 3);
+  track.samples[0].obs(1) += 5000.0;
+  const FilterRun run = RunConstant(track, Tuned());
+  EXPECT_EQ(run.events.initiation_restarts, 1);
+  EXPECT_EQ(run.events.divergence_resets, 0);
+  EXPECT_TRUE(run.rows[1].reinitialised);
+  for (size_t k = 1; k < 20; ++k) {
+    EXPECT_LT((run.rows[k].state.head<3>() - track.samples[k].truth.head<3>()).norm(), 60.0)
+        << k;
+  }
+  CartesianTrack unobserved = MakeTrack(200, 3);
+  for (CartesianSample& s : unobserved.samples) s.obs.tail<3>().setConstant(kNaN);
+  unobserved.samples[0].obs(1) += 5000.0;
+  const FilterRun positions = RunConstant(unobserved, Tuned());
+  EXPECT_EQ(positions.events.initiation_restarts, 1);
+  EXPECT_TRUE(positions.rows[1].reinitialised);
+  const FilterRun clean = RunConstant(MakeTrack(200, 3), Tuned());
+  EXPECT_EQ(clean.events.initiation_restarts, 0);
+}
+
 // One corrupted velocity message (vx 1,500 m/s) on a track seen every 5 s, under a noise that
 // trusts the velocities more than the motion model: the filter takes it. No aircraft flies
 // that fast: the track restarts there from the message's own position, with the velocity
