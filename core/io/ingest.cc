@@ -301,6 +301,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
                               "deg", &part.lon_deg))) {
       continue;
     }
+    bool velocity_unavailable = false;  // counted when the row is kept
     if (part.has_velocity && !merge) {
       // A whole row keeps its position without the velocity it lacks (opensky_reader.cc).
       using Optional = RowSkips::Optional;
@@ -318,10 +319,8 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
       if (speed == Optional::kUnavailable || track == Optional::kUnavailable) {
         part.speed_mps = part.track_deg = kNaN;
       }
-      if (speed == Optional::kUnavailable || track == Optional::kUnavailable ||
-          vrate == Optional::kUnavailable) {
-        ++feed.velocity_unavailable;
-      }
+      velocity_unavailable = speed == Optional::kUnavailable ||
+                             track == Optional::kUnavailable || vrate == Optional::kUnavailable;
     } else if (part.has_velocity &&
         (!skips.NumberInRange(line, *c.velocity, row, kMinSpeedMps, kMaxSpeedMps, "m/s",
                               &part.speed_mps) ||
@@ -351,6 +350,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
     } else {
       ++feed.velocity_records;
     }
+    if (velocity_unavailable) ++feed.velocity_unavailable;
     parts.push_back(part);
   }
 

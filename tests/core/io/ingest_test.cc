@@ -156,6 +156,8 @@ TEST(IngestFeed, WholeRowsGiveTheOpenSkyReadersTracksAndCounts) {
   rows.lat[5] = 95.0;                      // out of range
   rows.speed[9] = kNaN;                    // missing: the position kept without velocity
   rows.track[15] = -111.0;                 // out of range: the same
+  rows.speed[20] = kNaN;                   // without velocity, but its altitude is out of
+  rows.alt[20] = 1.0e6;                    // range: skipped, not counted as kept
   rows.t[12] = rows.t[11];                 // duplicate
   std::ostringstream text;
   text.precision(17);
@@ -174,7 +176,7 @@ TEST(IngestFeed, WholeRowsGiveTheOpenSkyReadersTracksAndCounts) {
   EXPECT_EQ(table.loaded.report.duplicates, cli.report.duplicates);
   EXPECT_EQ(table.loaded.report.velocity_unavailable, 2);
   EXPECT_EQ(cli.report.velocity_unavailable, 2);
-  const std::map<std::string, int> expected = {{"out of range", 1}, {"duplicate time", 1}};
+  const std::map<std::string, int> expected = {{"out of range", 2}, {"duplicate time", 1}};
   EXPECT_EQ(Dropped(table.counts), expected);
   EXPECT_EQ(Accounted(table.counts), 40);
 }
