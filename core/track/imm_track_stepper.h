@@ -61,10 +61,7 @@ class ImmTrackStepper {
     const NoiseParameters<double>& noise = provider->NoiseFor(k, sample);
     bool tentative_fails = false;
     if (restart) {
-      filter_.Initialize(sample.obs, noise);
-      row->reinitialised = true;
-      consecutive_gated_ = 0;
-      StartAt(sample);
+      Start(sample, sample.obs, noise, row);
     } else if (fused_since_start_ < options_.confirming_updates &&
                FarFromStart(sample, noise.r_sigma(0), options_)) {
       tentative_fails = true;
@@ -95,14 +92,7 @@ class ImmTrackStepper {
     if (tentative_fails) {
       // The tentative track is not confirmed (RunOptions, initiation): it starts again here.
       ++events->initiation_restarts;
-      provider->Reset();
-      filter_.Initialize(sample.obs, noise);
-      row->reinitialised = true;
-      row->gated = false;
-      row->nis_cv = row->nis_cj = row->nis = kNaN;
-      row->innovation.setConstant(kNaN);
-      consecutive_gated_ = 0;
-      StartAt(sample);
+      StartAgain(sample, sample.obs, noise, provider, row);
     }
     row->state = filter_.state().head<6>();
     row->variance = filter_.position_velocity_variance();
@@ -115,17 +105,10 @@ class ImmTrackStepper {
     const bool finite = EstimateIsFinite(*row);
     if (!finite || !EstimateIsPhysical(*row, options_)) {
       ++(finite ? events->physical_limit_resets : events->non_finite_resets);
-      provider->Reset();
-      filter_.Initialize(WithinEnvelope(sample.obs, options_), noise);
-      row->reinitialised = true;
-      row->gated = false;
-      row->nis_cv = row->nis_cj = row->nis = kNaN;
-      row->innovation.setConstant(kNaN);
-      consecutive_gated_ = 0;
+      StartAgain(sample, WithinEnvelope(sample.obs, options_), noise, provider, row);
       row->state = filter_.state().head<6>();
       row->variance = filter_.position_velocity_variance();
       if (!EstimateIsFinite(*row)) ThrowNonFiniteRestart(sample.t_s);
-      StartAt(sample);
     }
     row->mu = filter_.mode_probabilities();
     if (sample.has_truth) row->nees = PositionNees(filter_, sample.truth.head<3>());
@@ -165,11 +148,27 @@ class ImmTrackStepper {
     row->nis = ldlt.Factor(s) ? ldlt.QuadraticForm(innovation) : kNaN;
   }
 
-  // A (re)start at `sample`: the track is tentative again, from its fix.
-  void StartAt(const CartesianSample& sample) {
+  // A (re)start at `sample` from the observation `from`: the row is the first of a track, and
+  // the track is tentative, from sample's fix (RunOptions, initiation).
+  void Start(const CartesianSample& sample, const ObsVector<double>& from,
+             const NoiseParameters<double>& noise, EstimateRow* row) {
+    filter_.Initialize(from, noise);
+    row->reinitialised = true;
+    consecutive_gated_ = 0;
     fused_since_start_ = 0;
     start_t_s_ = sample.t_s;
     start_position_m_ = sample.obs.head<3>();
+  }
+
+  // Start after this row was stepped or judged (an unconfirmed start, an estimate non-finite
+  // or beyond the envelope): the provider forgets, and the row keeps no innovation or gating.
+  void StartAgain(const CartesianSample& sample, const ObsVector<double>& from,
+                  const NoiseParameters<double>& noise, Provider* provider, EstimateRow* row) {
+    provider->Reset();
+    Start(sample, from, noise, row);
+    row->gated = false;
+    row->nis_cv = row->nis_cj = row->nis = kNaN;
+    row->innovation.setConstant(kNaN);
   }
 
   // Whether sample's horizontal position is farther from the start's fix than the envelope's
