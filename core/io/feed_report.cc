@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -168,6 +169,17 @@ std::string NormaliseIcao24(std::string_view text) {
     out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(ch))));
   }
   return out;
+}
+
+RowVelocity CombineRowVelocity(OptionalField speed, OptionalField track, OptionalField vrate,
+                               double* speed_mps, double* track_deg) {
+  RowVelocity row;
+  row.corrupt = speed == OptionalField::kCorrupt || track == OptionalField::kCorrupt ||
+                vrate == OptionalField::kCorrupt;
+  const bool horizontal = speed == OptionalField::kValue && track == OptionalField::kValue;
+  if (!horizontal) *speed_mps = *track_deg = std::numeric_limits<double>::quiet_NaN();
+  row.unavailable = !horizontal || vrate != OptionalField::kValue;
+  return row;
 }
 
 bool IsMissingField(std::string_view field) {

@@ -151,6 +151,22 @@ class SkipRecorder {
 // True for the spellings feeds use for "no value": empty, NA, null, NULL (after trimming).
 bool IsMissingField(std::string_view field);
 
+// A velocity field of a whole feed row (OpenSky, feed tables): a value; unavailable (missing,
+// or finite and out of range: the row keeps its position without it, the value NaN); or
+// corrupt (not a finite number: the row is skipped, its skip recorded by the parser).
+enum class OptionalField { kValue, kUnavailable, kCorrupt };
+
+// What a row's three velocity fields make of it: skipped when one is corrupt; otherwise its
+// ground speed and track are NaN together when either is unavailable (no horizontal velocity
+// without both), and it counts in FeedReport::velocity_unavailable, once it is kept, when any
+// component is.
+struct RowVelocity {
+  bool corrupt = false;
+  bool unavailable = false;
+};
+RowVelocity CombineRowVelocity(OptionalField speed, OptionalField track, OptionalField vrate,
+                               double* speed_mps, double* track_deg);
+
 // A 24-bit ICAO address as 6 hex digits, optionally after '~' (a non-ICAO address, as
 // OpenSky and dump1090 mark TIS-B targets), surrounding spaces allowed. Returns the
 // lower-case form, or an empty string when malformed.

@@ -96,21 +96,19 @@ class RowSkips {
     return Number(line, column, row, value) && InRange(line, column, *value, lo, hi, unit);
   }
 
-  // An optional number (a velocity component of a whole row, opensky_reader.cc's rule):
-  // kUnavailable when missing or finite and out of [lo, hi] (*value NaN, nothing recorded),
-  // kCorrupt when infinite (the skip recorded).
-  enum class Optional { kValue, kUnavailable, kCorrupt };
-  Optional OptionalInRange(int line, const IngestColumn& column, size_t row, double lo,
-                           double hi, double* value) {
+  // A velocity field of a whole row (OptionalField, core/io/feed_report.h) in [lo, hi]: NaN is
+  // missing; an infinity records the row's skip.
+  OptionalField OptionalInRange(int line, const IngestColumn& column, size_t row, double lo,
+                                double hi, double* value) {
     *value = column.values[row];
-    if (std::isnan(*value)) return Optional::kUnavailable;
+    if (std::isnan(*value)) return OptionalField::kUnavailable;
     if (!std::isfinite(*value)) {
       Skip(line, SkipReason::kNotFinite, column.name, "not finite");
-      return Optional::kCorrupt;
+      return OptionalField::kCorrupt;
     }
-    if (*value >= lo && *value <= hi) return Optional::kValue;
+    if (*value >= lo && *value <= hi) return OptionalField::kValue;
     *value = kNaN;
-    return Optional::kUnavailable;
+    return OptionalField::kUnavailable;
   }
 
   int category(SkipReason reason) const { return categories_[static_cast<size_t>(reason)]; }
@@ -304,23 +302,17 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
     bool velocity_unavailable = false;  // counted when the row is kept
     if (part.has_velocity && !merge) {
       // A whole row keeps its position without the velocity it lacks (opensky_reader.cc).
-      using Optional = RowSkips::Optional;
-      const Optional speed = skips.OptionalInRange(line, *c.velocity, row, kMinSpeedMps,
-                                                   kMaxSpeedMps, &part.speed_mps);
-      const Optional track = skips.OptionalInRange(line, *c.heading, row, kMinTrackDeg,
-                                                   kMaxTrackDeg, &part.track_deg);
-      const Optional vrate = skips.OptionalInRange(line, *c.vertrate, row,
-                                                   -kMaxAbsVerticalRateMps,
-                                                   kMaxAbsVerticalRateMps, &part.vrate_mps);
-      if (speed == Optional::kCorrupt || track == Optional::kCorrupt ||
-          vrate == Optional::kCorrupt) {
-        continue;
-      }
-      if (speed == Optional::kUnavailable || track == Optional::kUnavailable) {
-        part.speed_mps = part.track_deg = kNaN;
-      }
-      velocity_unavailable = speed == Optional::kUnavailable ||
-                             track == Optional::kUnavailable || vrate == Optional::kUnavailable;
+      const OptionalField speed = skips.OptionalInRange(line, *c.velocity, row, kMinSpeedMps,
+                                                        kMaxSpeedMps, &part.speed_mps);
+      const OptionalField track = skips.OptionalInRange(line, *c.heading, row, kMinTrackDeg,
+                                                        kMaxTrackDeg, &part.track_deg);
+      const OptionalField vrate = skips.OptionalInRange(line, *c.vertrate, row,
+                                                        -kMaxAbsVerticalRateMps,
+                                                        kMaxAbsVerticalRateMps, &part.vrate_mps);
+      const RowVelocity velocity =
+          CombineRowVelocity(speed, track, vrate, &part.speed_mps, &part.track_deg);
+      if (velocity.corrupt) continue;
+      velocity_unavailable = velocity.unavailable;
     } else if (part.has_velocity &&
         (!skips.NumberInRange(line, *c.velocity, row, kMinSpeedMps, kMaxSpeedMps, "m/s",
                               &part.speed_mps) ||

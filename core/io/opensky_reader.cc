@@ -72,21 +72,18 @@ Flag ParseOnGround(std::string_view text) {
   return Flag::kBad;
 }
 
-// An optional number field: kValue (in [lo, hi]), kUnavailable (missing, or finite and out of
-// range: *value NaN, nothing recorded) or kCorrupt (text that is not a finite number: the row's
-// skip recorded).
-enum class Optional { kValue, kUnavailable, kCorrupt };
-
-Optional ParseOptional(SkipRecorder& skips, int line, std::string_view field,
-                       std::string_view text, double lo, double hi, double* value) {
+// A velocity field (OptionalField, core/io/feed_report.h) in [lo, hi]; text that is not a
+// finite number records the row's skip.
+OptionalField ParseOptional(SkipRecorder& skips, int line, std::string_view field,
+                            std::string_view text, double lo, double hi, double* value) {
   *value = kNaN;
-  if (IsMissingField(text)) return Optional::kUnavailable;
-  if (!skips.Number(line, field, text, value)) return Optional::kCorrupt;
+  if (IsMissingField(text)) return OptionalField::kUnavailable;
+  if (!skips.Number(line, field, text, value)) return OptionalField::kCorrupt;
   if (!(*value >= lo && *value <= hi)) {
     *value = kNaN;
-    return Optional::kUnavailable;
+    return OptionalField::kUnavailable;
   }
-  return Optional::kValue;
+  return OptionalField::kValue;
 }
 
 }  // namespace
@@ -163,23 +160,16 @@ void OpenSkyFormat::Rows(std::istream& in, const std::string& name, FeedReport& 
     }
     // The velocity is optional: the message is kept for its position (a NaN velocity
     // component is unobserved, core/estimation/imm_filter.h) and counted once.
-    const Optional speed = ParseOptional(skips, line, "velocity", f[c.velocity], kMinSpeedMps,
-                                         kMaxSpeedMps, &m.speed_mps);
-    const Optional track = ParseOptional(skips, line, "heading", f[c.heading], kMinTrackDeg,
-                                         kMaxTrackDeg, &m.heading_deg);
-    const Optional vrate = ParseOptional(skips, line, "vertrate", f[c.vertrate],
-                                         -kMaxAbsVerticalRateMps, kMaxAbsVerticalRateMps,
-                                         &m.vrate_mps);
-    if (speed == Optional::kCorrupt || track == Optional::kCorrupt ||
-        vrate == Optional::kCorrupt) {
-      continue;
-    }
-    if (speed == Optional::kUnavailable || track == Optional::kUnavailable) {
-      m.speed_mps = m.heading_deg = kNaN;  // no horizontal velocity without both
-    }
-    const bool velocity_unavailable =
-        speed == Optional::kUnavailable || track == Optional::kUnavailable ||
-        vrate == Optional::kUnavailable;
+    const OptionalField speed = ParseOptional(skips, line, "velocity", f[c.velocity],
+                                              kMinSpeedMps, kMaxSpeedMps, &m.speed_mps);
+    const OptionalField track = ParseOptional(skips, line, "heading", f[c.heading],
+                                              kMinTrackDeg, kMaxTrackDeg, &m.heading_deg);
+    const OptionalField vrate = ParseOptional(skips, line, "vertrate", f[c.vertrate],
+                                              -kMaxAbsVerticalRateMps, kMaxAbsVerticalRateMps,
+                                              &m.vrate_mps);
+    const RowVelocity velocity =
+        CombineRowVelocity(speed, track, vrate, &m.speed_mps, &m.heading_deg);
+    if (velocity.corrupt) continue;
     const bool use_geo = c.geoaltitude >= 0 &&
                          (options.altitude == AltitudeSource::kGeometric ||
                           c.baroaltitude < 0 || !IsMissingField(f[c.geoaltitude]));
@@ -201,7 +191,7 @@ void OpenSkyFormat::Rows(std::istream& in, const std::string& name, FeedReport& 
     if (!use_geo && options.altitude == AltitudeSource::kGeometricElseBarometric) {
       ++r.altitude_fallbacks;
     }
-    if (velocity_unavailable) ++r.velocity_unavailable;
+    if (velocity.unavailable) ++r.velocity_unavailable;
     segmenter.Add(icao24, m);
   }
   skips.Finish();
