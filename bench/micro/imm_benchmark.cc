@@ -59,12 +59,12 @@ void BM_OnlineDefault10k(benchmark::State& state) {
 BENCHMARK(BM_OnlineDefault10k)->Unit(benchmark::kMillisecond);
 
 // `filter`'s default preparation of a 1500-message track: the noise estimate and the check of
-// its velocities against its positions (EstimateCheckedTrackNoise), on a copy of the track.
+// its velocities against its positions (EstimateCheckedTrackNoise).
 void BM_DefaultPreparation1500(benchmark::State& state) {
   const CartesianTrack input = SyntheticTrack(1500);
   for (auto _ : state) {
-    CartesianTrack track = input;
-    const TrackNoiseEstimate estimate = EstimateCheckedTrackNoise(&track);
+    CartesianTrack checked;
+    const TrackNoiseEstimate estimate = EstimateCheckedTrackNoise(input, 30.0, &checked);
     benchmark::DoNotOptimize(estimate.noise.r_sigma.data());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *

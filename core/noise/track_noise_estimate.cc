@@ -42,14 +42,19 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_fl
   return estimate;
 }
 
-TrackNoiseEstimate EstimateCheckedTrackNoise(CartesianTrack* track, double gap_floor_s) {
-  TrackNoiseEstimate estimate = EstimateTrackNoise(*track, gap_floor_s);
+TrackNoiseEstimate EstimateCheckedTrackNoise(const CartesianTrack& track, double gap_floor_s,
+                                             CartesianTrack* checked) {
+  TrackNoiseEstimate estimate = EstimateTrackNoise(track, gap_floor_s);
   if (!estimate.fitted) return estimate;
-  const ContradictedVelocities contradicted =
-      DropContradictedVelocities(track, estimate.noise.r_sigma(0), estimate.noise.r_sigma(2),
-                                 TrackGapS(*track, gap_floor_s));
-  if (contradicted.any()) estimate = RefineTrackNoise(*track, estimate, gap_floor_s);
-  estimate.contradicted = contradicted;
+  const VelocityVerdicts verdicts =
+      FindContradictedVelocities(track, estimate.noise.r_sigma(0), estimate.noise.r_sigma(2),
+                                 TrackGapS(track, gap_floor_s));
+  if (verdicts.counts.any()) {
+    *checked = track;
+    LeaveOutVelocities(verdicts, checked);
+    estimate = RefineTrackNoise(*checked, estimate, gap_floor_s);
+  }
+  estimate.contradicted = verdicts.counts;
   return estimate;
 }
 

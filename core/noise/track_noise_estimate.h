@@ -42,10 +42,13 @@ struct TrackNoiseEstimate {
 // `gap_floor_s`, core/track/track_gap.h).
 TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_floor_s = 30.0);
 
-// EstimateTrackNoise, then the velocities that contradict the positions left out of `track`
-// (DropContradictedVelocities, core/noise/velocity_consistency.h, with the fitted sigma_p,h and
-// sigma_p,z); when any were, the estimate refined on the track without them (RefineTrackNoise).
-TrackNoiseEstimate EstimateCheckedTrackNoise(CartesianTrack* track, double gap_floor_s = 30.0);
+// EstimateTrackNoise, then the velocities that contradict the positions found
+// (FindContradictedVelocities, core/noise/velocity_consistency.h, with the fitted sigma_p,h and
+// sigma_p,z). When there are any (estimate.contradicted.any()), *checked is `track` without them
+// and the estimate is refined on it (RefineTrackNoise); otherwise *checked is not touched (the
+// track is filtered as it is, with no copy).
+TrackNoiseEstimate EstimateCheckedTrackNoise(const CartesianTrack& track, double gap_floor_s,
+                                             CartesianTrack* checked);
 
 // The same from a fitted estimate of earlier messages of the aircraft, refined locally
 // (RefineCvAxisNoise) instead of searched afresh; a full fit when `previous` is not fitted.

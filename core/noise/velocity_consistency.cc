@@ -103,14 +103,14 @@ Verdict VerticalVerdict(double reported_mps, const Chord& back, const Chord& for
 
 }  // namespace
 
-ContradictedVelocities DropContradictedVelocities(CartesianTrack* track, double sigma_p_m,
-                                                  double sigma_z_m, double gap_s) {
-  ContradictedVelocities dropped;
-  auto& samples = track->samples;
+VelocityVerdicts FindContradictedVelocities(const CartesianTrack& track, double sigma_p_m,
+                                            double sigma_z_m, double gap_s) {
+  VelocityVerdicts verdicts;
+  const auto& samples = track.samples;
   const size_t n = samples.size();
-  if (n < 2) return dropped;
-  // Decided on the reported values of every message first, then set: one message's verdict
-  // does not depend on another's. Bit 0: horizontal, bit 1: vertical.
+  verdicts.left_out.assign(n, 0);
+  if (n < 2) return verdicts;
+  // Each message judged on the reported values alone (bit 0: horizontal, bit 1: vertical).
   std::vector<unsigned char> contradicted(n, 0);
   int tested[2] = {0, 0}, against[2] = {0, 0};
   for (size_t k = 0; k < n; ++k) {
@@ -118,16 +118,16 @@ ContradictedVelocities DropContradictedVelocities(CartesianTrack* track, double 
     const Chord forward = k + 1 < n ? ChordBetween(samples[k], samples[k + 1], gap_s) : Chord();
     if (!back.valid && !forward.valid) continue;
     const Vector6d& obs = samples[k].obs;
-    const Verdict verdicts[2] = {
+    const Verdict verdict[2] = {
         obs.segment<2>(3).allFinite()
             ? HorizontalVerdict(obs.segment<2>(3), back, forward, sigma_p_m)
             : Verdict::kNotTested,
         std::isfinite(obs(5)) ? VerticalVerdict(obs(5), back, forward, sigma_z_m)
                               : Verdict::kNotTested};
     for (int c = 0; c < 2; ++c) {
-      if (verdicts[c] == Verdict::kNotTested) continue;
+      if (verdict[c] == Verdict::kNotTested) continue;
       ++tested[c];
-      if (verdicts[c] == Verdict::kContradicted) {
+      if (verdict[c] == Verdict::kContradicted) {
         ++against[c];
         contradicted[k] |= static_cast<unsigned char>(1u << c);
       }
@@ -140,20 +140,37 @@ ContradictedVelocities DropContradictedVelocities(CartesianTrack* track, double 
     untrusted[c] = tested[c] >= kCheckMinTestedForVerdict &&
                    against[c] >= kCheckUntrustedFraction * tested[c];
   }
-  dropped.untrusted_horizontal = untrusted[0];
-  dropped.untrusted_vertical = untrusted[1];
+  ContradictedVelocities& counts = verdicts.counts;
+  counts.untrusted_horizontal = untrusted[0];
+  counts.untrusted_vertical = untrusted[1];
   for (size_t k = 0; k < n; ++k) {
-    Vector6d& obs = samples[k].obs;
+    const Vector6d& obs = samples[k].obs;
     if (std::isfinite(obs(3)) && (untrusted[0] || (contradicted[k] & 1u) != 0)) {
-      obs(3) = obs(4) = kNaN;
-      ++dropped.horizontal;
+      verdicts.left_out[k] |= 1u;
+      ++counts.horizontal;
     }
     if (std::isfinite(obs(5)) && (untrusted[1] || (contradicted[k] & 2u) != 0)) {
-      obs(5) = kNaN;
-      ++dropped.vertical;
+      verdicts.left_out[k] |= 2u;
+      ++counts.vertical;
     }
   }
-  return dropped;
+  return verdicts;
+}
+
+void LeaveOutVelocities(const VelocityVerdicts& verdicts, CartesianTrack* track) {
+  for (size_t k = 0; k < track->samples.size(); ++k) {
+    Vector6d& obs = track->samples[k].obs;
+    if ((verdicts.left_out[k] & 1u) != 0) obs(3) = obs(4) = kNaN;
+    if ((verdicts.left_out[k] & 2u) != 0) obs(5) = kNaN;
+  }
+}
+
+ContradictedVelocities DropContradictedVelocities(CartesianTrack* track, double sigma_p_m,
+                                                  double sigma_z_m, double gap_s) {
+  const VelocityVerdicts verdicts =
+      FindContradictedVelocities(*track, sigma_p_m, sigma_z_m, gap_s);
+  LeaveOutVelocities(verdicts, track);
+  return verdicts.counts;
 }
 
 }  // namespace adsbtrack

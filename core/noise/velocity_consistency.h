@@ -29,6 +29,8 @@
 // where the positions are noisy the chords say nothing and the test is silent.
 #pragma once
 
+#include <vector>
+
 #include "core/track/flight.h"
 
 namespace adsbtrack {
@@ -52,9 +54,22 @@ struct ContradictedVelocities {
   bool any() const { return horizontal > 0 || vertical > 0; }
 };
 
-// Sets NaN the velocity components of `track` that contradict its positions (above), given
-// the position sigmas sigma_p (horizontal) and sigma_z (vertical, m) and the restart gap
-// gap_s (s). Components already NaN stay so and are not counted.
+// The velocity components of a track that contradict its positions (above) and how many.
+struct VelocityVerdicts {
+  ContradictedVelocities counts;
+  std::vector<unsigned char> left_out;  // per message: bit 0 (vx, vy), bit 1 vz
+};
+
+// The verdicts on `track`, given the position sigmas sigma_p (horizontal) and sigma_z
+// (vertical, m) and the restart gap gap_s (s). A component already NaN is not left out again
+// and not counted.
+VelocityVerdicts FindContradictedVelocities(const CartesianTrack& track, double sigma_p_m,
+                                            double sigma_z_m, double gap_s);
+
+// Sets NaN the components `verdicts` (of this track) leaves out.
+void LeaveOutVelocities(const VelocityVerdicts& verdicts, CartesianTrack* track);
+
+// Both, in place; the counts.
 ContradictedVelocities DropContradictedVelocities(CartesianTrack* track, double sigma_p_m,
                                                   double sigma_z_m, double gap_s);
 

@@ -111,7 +111,9 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
     flight.messages = FeedMessages();
     ImmParameters track_params = params;
     if (estimate_noise) {
-      job->estimate = EstimateCheckedTrackNoise(&job->track, request.run.gap_s);
+      CartesianTrack checked;
+      job->estimate = EstimateCheckedTrackNoise(job->track, request.run.gap_s, &checked);
+      if (job->estimate->contradicted.any()) job->track = std::move(checked);
       if (request.noise_source == NoiseSource::kBroadcast) {
         job->origins = ApplyBroadcastSigmas(broadcast, &*job->estimate);
       }

@@ -109,9 +109,9 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
   std::vector<RowProgress> progress(n_tracks);
   const std::vector<CartesianTrack>& tracks = inputs.tracks;
   const bool estimate_noise = EstimatesTrackNoise(request);
-  // The filter's input per track: the track itself, or its copy without the velocities that
-  // contradict its positions (EstimateCheckedTrackNoise). The estimate CSV is written from
-  // the track as given (it reads no observed velocity).
+  // The filter's input per track: the track itself, or, when some of its velocities contradict
+  // its positions, its copy without them (EstimateCheckedTrackNoise). The estimate CSV is
+  // written from the track as given (it reads no observed velocity).
   if (estimate_noise) {
     result.checked.resize(n_tracks);
     // Each estimate is a likelihood fit of a few hundred passes over its track: the two
@@ -119,9 +119,11 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
     result.estimates.resize(n_tracks);
     ForTwoHalves(n_tracks, 2, [&](size_t begin, size_t end, int) {
       for (size_t i = begin; i < end; ++i) {
-        auto copy = std::make_unique<CartesianTrack>(tracks[i]);
-        result.estimates[i] = EstimateCheckedTrackNoise(copy.get(), request.run.gap_s);
-        if (result.estimates[i].contradicted.any()) result.checked[i] = std::move(copy);
+        CartesianTrack checked;
+        result.estimates[i] = EstimateCheckedTrackNoise(tracks[i], request.run.gap_s, &checked);
+        if (result.estimates[i].contradicted.any()) {
+          result.checked[i] = std::make_shared<const CartesianTrack>(std::move(checked));
+        }
       }
     });
     if (request.noise_source == NoiseSource::kBroadcast) {
