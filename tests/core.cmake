@@ -78,6 +78,7 @@ adsbtrack_add_test(core_live_test
     core/live/feed_input_test.cc
     core/live/feed_loop_test.cc
     core/live/feed_recorder_test.cc
+    core/live/live_counts_test.cc
     core/live/live_tracker_test.cc
   LIBS adsbtrack_core)
 adsbtrack_add_test(core_rnn_test

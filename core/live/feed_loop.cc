@@ -218,6 +218,7 @@ class Loop {
     if (c.clock_restarts > 0) s << "; clock restarts " << c.clock_restarts;
     if (c.address_twins > 0) s << "; addresses with two aircraft " << c.address_twins;
     if (c.garbage_bytes > 0) s << "; garbage " << c.garbage_bytes << " bytes";
+    s << FilterHealth(c);
     if (c.broadcast_position_sigmas + c.broadcast_velocity_sigmas > 0) {
       s << "; broadcast sigmas: position " << c.broadcast_position_sigmas << ", velocity "
         << c.broadcast_velocity_sigmas;

@@ -73,4 +73,21 @@ std::string LiveCounts::Summary() const {
   return out.str();
 }
 
+std::string FilterHealth(const LiveCounts& c) {
+  std::ostringstream out;
+  bool first = true;
+  const auto count = [&](const char* name, int64_t value) {
+    if (value == 0) return;
+    out << (first ? "; filter: " : ", ") << name << " " << value;
+    first = false;
+  };
+  count("gap restarts", c.reinitialisations);
+  count("divergence resets", c.divergence_resets);
+  count("non-finite resets", c.non_finite_resets);
+  count("physical-limit resets", c.physical_limit_resets);
+  count("initiation restarts", c.initiation_restarts);
+  count("gated", c.gated_messages);
+  return out.str();
+}
+
 }  // namespace adsbtrack

@@ -83,4 +83,8 @@ struct LiveCounts {
   std::string Summary() const;
 };
 
+// "; filter: gap restarts 3, divergence resets 1, gated 12": the filters' restarts and gated
+// messages (RunEvents, core/track/filter_run.h), each left out when zero; empty when all are.
+std::string FilterHealth(const LiveCounts& counts);
+
 }  // namespace adsbtrack

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -248,6 +249,40 @@ TEST(TrackCommand, BeastAndAvrOnStandardInputAreTracked) {
   EXPECT_EQ(run(junk), 2);
   EXPECT_EQ(CountLines(output), 0);
   for (const std::string& path : {output, log, avr, junk}) std::remove(path.c_str());
+}
+
+// The filters' restarts reach the status line: an SBS-1 aircraft whose first position is
+// 1.1 km off its track (too close to be a second aircraft on the address) restarts at its
+// second (an initiation restart), and the final status says so.
+TEST(TrackCommand, TheFinalStatusNamesTheFiltersRestarts) {
+  std::ostringstream sbs;
+  const auto clock = [](int t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "12:00:%02d.000", t);
+    return std::string(text);
+  };
+  for (int t = 0; t < 30; ++t) {
+    const std::string when = ",2026/12/24," + clock(t) + ",2026/12/24," + clock(t) + ",,";
+    sbs << "MSG,4,1,1,ABCDEF,1" << when << ",200,90,,,0,,,,,0\n";
+    const double lat = t == 0 ? 52.01 : 52.0;
+    sbs << "MSG,3,1,1,ABCDEF,1" << when << "10000,,," << lat << "," << 5.0 + 0.0015 * t
+        << ",,,,,,0\n";
+  }
+  const std::string input = TempPath("restart.sbs");
+  const std::string output = TempPath("restart.csv");
+  const std::string log = TempPath("restart.log");
+  std::ofstream(input) << sbs.str();
+  const std::string command = std::string(ADSBTRACK_BINARY) + " track --output=" + output +
+                              " --status_every_s=0 < " + input + " 2>" + log;
+  ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
+  std::ifstream in(log);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  EXPECT_NE(text.find("in 60 out 30 velocity 30"), std::string::npos) << text;
+  EXPECT_NE(text.find("aircraft 1 (dropped 0); filter: initiation restarts 1;"), std::string::npos)
+      << text;
+  for (const std::string& path : {input, output, log}) std::remove(path.c_str());
 }
 
 TEST(FeedLoop, StopFlushesEverythingReceivedAndEnds) {
