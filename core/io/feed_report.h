@@ -70,8 +70,10 @@ struct FeedReport {
   // --altitude=geo|baro: positions without that altitude (core/io/altitude_source.h), also
   // counted in the tally they were dropped under (not an extra term of the invariant).
   int altitude_unavailable = 0;
-  // OpenSky: messages kept for their position without a horizontal velocity (ground speed or
-  // track missing or out of range) or without a vertical rate; not a term of the invariant.
+  // Messages kept for their position without a horizontal velocity or without a vertical
+  // rate; not a term of the invariant. OpenSky: ground speed, track or vertical rate missing
+  // or out of range; SBS-1, Mode S and merged tables: a position no velocity accompanied
+  // within the age limit (core/io/position_velocity_merger.h).
   int velocity_unavailable = 0;
   int duplicates = 0;          // same time as the aircraft's previous kept message
   int out_of_order = 0;        // earlier than the aircraft's previous kept message

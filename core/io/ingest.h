@@ -23,7 +23,7 @@
 //               its position part, and per aircraft the parts are merged by sbs_merger.h's
 //               rule (a position takes the aircraft's latest velocity when it is at most
 //               max_velocity_age_s apart, else waits for the next velocity within that age;
-//               superseded or never matched: positions_without_velocity). A row with a
+//               superseded or never matched: kept without one, velocity_unavailable). A row with a
 //               position and every velocity value missing is a position only; a row with
 //               some velocity values missing is missing a value, as without merging.
 //   kFlight     one flight, flight_csv.h's columns and checks (t_s, lon_deg, lat_deg, alt_m,

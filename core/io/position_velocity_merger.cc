@@ -1,6 +1,9 @@
 #include "core/io/position_velocity_merger.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace adsbtrack {
 
@@ -58,7 +61,7 @@ void PositionVelocityMerger::Position(const std::string& icao24, const AdsbMessa
     return;
   }
   if (aircraft.has_pending) {
-    ++report_->positions_without_velocity;  // superseded
+    EmitAlone(icao24, aircraft.pending);  // superseded: no velocity can come before m
   } else {
     ++pending_;
   }
@@ -74,7 +77,7 @@ void PositionVelocityMerger::Velocity(const std::string& icao24, const VelocityM
     if (std::fabs(v.t_s - aircraft.pending.t_s) <= max_velocity_age_s_) {
       Emit(icao24, aircraft.pending, v);
     } else {
-      ++report_->positions_without_velocity;
+      EmitAlone(icao24, aircraft.pending);
     }
   }
   aircraft.velocity = v;
@@ -102,10 +105,24 @@ size_t PositionVelocityMerger::DropSilent(double before_s) {
   return dropped;
 }
 
+void PositionVelocityMerger::EmitAlone(const std::string& icao24, const AdsbMessage& position) {
+  ++report_->velocity_unavailable;
+  Emit(icao24, position, VelocityMessage{});
+}
+
 void PositionVelocityMerger::Finish() {
+  // In time order, then by address: the output does not depend on the map's order.
+  std::vector<const std::pair<const std::string, AircraftMerge>*> waiting;
   for (const auto& entry : merge_) {
-    if (entry.second.has_pending) ++report_->positions_without_velocity;
+    if (entry.second.has_pending) waiting.push_back(&entry);
   }
+  std::sort(waiting.begin(), waiting.end(), [](const auto* a, const auto* b) {
+    if (a->second.pending.t_s != b->second.pending.t_s) {
+      return a->second.pending.t_s < b->second.pending.t_s;
+    }
+    return a->first < b->first;
+  });
+  for (const auto* entry : waiting) EmitAlone(entry->first, entry->second.pending);
   merge_.clear();
   recency_.clear();
   pending_ = 0;

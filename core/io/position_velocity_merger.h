@@ -9,10 +9,15 @@
 //   - a position at t_p: if the latest velocity satisfies |t_p - t_v| <= max_velocity_age_s,
 //     one message (that position, that velocity) is emitted at once. Otherwise the position
 //     waits: the aircraft's next velocity at t_v emits it (at t_p, with the new velocity) when
-//     t_v - t_p <= max_velocity_age_s. A waiting position that is superseded by a newer one,
-//     is too old for the next velocity, or is still waiting at Finish or when its aircraft
-//     is dropped (DropSilent) is counted in FeedReport::positions_without_velocity.
-//   Each position is used at most once; a velocity may serve several positions.
+//     t_v - t_p <= max_velocity_age_s. A waiting position that no velocity will accompany
+//     (superseded by a newer position, too old for the next velocity, or still waiting at
+//     Finish) is emitted on its own, its velocity unobserved (NaN: the filter scores it on
+//     its position alone, core/estimation/imm_filter.h), and counted in
+//     FeedReport::velocity_unavailable. Only a position still waiting when its aircraft is
+//     forgotten (DropSilent, or evicted by the cap) is dropped, counted in
+//     FeedReport::positions_without_velocity.
+//   Each position is emitted at most once, and an aircraft's in time order; a velocity may
+//   serve several positions.
 //   - an identification at t_i makes its callsign the aircraft's; a position without a
 //     callsign of its own takes the aircraft's when it arrives (the latest known at t_p).
 // Clock (set_clock): every position, velocity and identification time is offered to the
@@ -21,7 +26,7 @@
 // the stamp is the record's own time.
 // Memory: one small entry per aircraft heard and not yet dropped; with set_max_aircraft(N),
 // at most N: a new aircraft beyond N evicts the least recently heard (its waiting position
-// counted in positions_without_velocity), counted in evicted().
+// dropped, counted in positions_without_velocity), counted in evicted().
 #pragma once
 
 #include <cstddef>
@@ -68,7 +73,8 @@ class PositionVelocityMerger {
   // Forgets every aircraft last heard before `before_s` (the clock's elapsed time, or the
   // record time without a clock; a waiting position is counted); returns how many.
   size_t DropSilent(double before_s);
-  // Counts every waiting position and forgets all aircraft.
+  // Emits every waiting position on its own (in time order, then by address) and forgets all
+  // aircraft.
   void Finish();
 
   size_t pending_positions() const { return pending_; }
@@ -87,6 +93,8 @@ class PositionVelocityMerger {
   };
   AircraftMerge& State(const std::string& icao24, double t_s);
   void Emit(const std::string& icao24, AdsbMessage message, const VelocityMessage& velocity);
+  // A waiting position that no velocity will accompany: emitted with its velocity unobserved.
+  void EmitAlone(const std::string& icao24, const AdsbMessage& position);
 
   double max_velocity_age_s_;
   FeedReport* report_;

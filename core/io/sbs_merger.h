@@ -33,7 +33,8 @@
 //     Otherwise the position waits: the next MSG,4 of that aircraft at t_v emits it (at t_p,
 //     with the new velocity) when t_v - t_p <= max_velocity_age_s. A waiting position that
 //     is superseded by a newer MSG,3, is too old for the next MSG,4, or is still waiting
-//     at the end of the input (Finish) or when its aircraft is dropped (DropSilent) is
+//     at the end of the input (Finish) is emitted without a velocity (counted in
+//     velocity_unavailable); one still waiting when its aircraft is dropped (DropSilent) is
 //     dropped and counted in positions_without_velocity.
 //   Each MSG,3 is used at most once; a velocity may serve several positions.
 //
@@ -90,8 +91,8 @@ class SbsLineMerger {
   // positions_without_velocity. Returns the number of aircraft dropped.
   size_t DropSilent(double before_s);
 
-  // Counts every waiting position in positions_without_velocity and forgets all aircraft;
-  // logs the suppressed-warning summary.
+  // Emits every waiting position without a velocity and forgets all aircraft; logs the
+  // suppressed-warning summary.
   void Finish();
 
   // Positions waiting for a velocity now.

@@ -7,7 +7,8 @@
 // disconnect or at the end of input and an over-long line included. velocity_records are
 // the usable MSG,4 lines: their values ride on the estimates of the positions they merge
 // with. pending_positions are MSG,3 lines waiting for a velocity (at most one per
-// aircraft); Finish() turns each into a positions_without_velocity reject.
+// aircraft); Finish() tracks each without one (velocity_unavailable); one whose aircraft is
+// dropped or evicted first is a positions_without_velocity reject.
 // Raw Mode S (AVR, Beast): lines_in counts every AVR line that is not blank and every Beast
 // frame (Mode A/C and malformed ones included); a decoded message that gives no record is
 // ignored (a format the tracker does not read: modes_outcomes of IsUnusedModesOutcome) or
@@ -63,6 +64,7 @@ struct LiveCounts {
   int64_t clock_restarts = 0;    // aircraft restarted on a clock that stepped back
   int64_t clock_steps = 0;       // steps back of the feed clock (core/io/feed_clock.h)
   int64_t address_twins = 0;     // second aircraft found on an address (address_twins.h)
+  int64_t velocity_unavailable = 0;  // positions tracked without a velocity (no fresh one)
   int64_t reinitialisations = 0, divergence_resets = 0, non_finite_resets = 0;
   int64_t physical_limit_resets = 0;
   int64_t initiation_restarts = 0;

@@ -385,6 +385,7 @@ void LiveTracker::FoldReport() {
   base_.on_ground += report_.on_ground;
   for (std::size_t i = 0; i < kSkipReasonCount; ++i) base_.skipped[i] += report_.skipped[i].count;
   base_.positions_without_velocity += report_.positions_without_velocity;
+  base_.velocity_unavailable += report_.velocity_unavailable;
   const std::string source = report_.source;
   report_ = FeedReport();
   report_.source = source;
@@ -474,6 +475,7 @@ LiveCounts LiveTracker::counts() const {
   }
   c.positions_without_velocity =
       base_.positions_without_velocity + report_.positions_without_velocity;
+  c.velocity_unavailable = base_.velocity_unavailable + report_.velocity_unavailable;
   c.pending_positions = static_cast<int64_t>(merger_->pending_positions() +
                                              modes_router_->merger().pending_positions() +
                                              table_->held());

@@ -126,7 +126,8 @@ class LiveTracker : private SbsMessageSink {
   // rejected (malformed), a last AVR line without line end is read, and the next connection's
   // first timed frame may re-anchor the clock (kModesResumeReanchorS).
   void ModesCut(double arrival_t_s);
-  // End of the input: every waiting position is rejected (positions_without_velocity).
+  // End of the input: every waiting position is tracked without a velocity
+  // (velocity_unavailable).
   void Finish();
 
   LiveCounts counts() const;

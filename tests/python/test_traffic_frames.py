@@ -144,17 +144,22 @@ def test_a_velocity_older_than_max_velocity_age_s_is_not_merged():
     merged, _ = quiet_filter(frame, max_velocity_age_s=1.0)
     assert len(merged) > 0.9 * positions.sum()
     # The velocity rows are 0.5 s before their position and the next 0.5 s after it (the
-    # sample's 1 s grid): a limit of 0.25 s leaves every position without one.
-    with pytest.raises(ValueError, match="no usable rows"):
-        quiet_filter(frame, max_velocity_age_s=0.25)
+    # sample's 1 s grid): a limit of 0.25 s leaves every position without one. Each is still
+    # a fix: kept, its velocity unobserved, and counted.
+    alone, _ = quiet_filter(frame, max_velocity_age_s=0.25)
+    assert len(alone) == len(merged)
+    assert alone.attrs["metrics"]["velocity_unavailable"] >= len(alone)
+    assert merged.attrs["metrics"]["velocity_unavailable"] < 0.1 * len(merged)
+    assert "position without velocity" not in alone.attrs["dropped"]
+    assert np.isfinite(alone[["x_m", "y_m", "vx_mps", "vy_mps"]].to_numpy()).all()
     # One velocity row in eight: positions up to several seconds from the nearest one.
     velocities = frame.index[~positions]
     sparse = frame.drop(velocities.difference(velocities[::8]))
     five, _ = quiet_filter(sparse, max_velocity_age_s=5.0)
     two, _ = quiet_filter(sparse, max_velocity_age_s=1.5)
-    assert len(two) < len(five)
-    assert two.attrs["dropped"]["position without velocity"] > \
-        five.attrs["dropped"].get("position without velocity", 0)
+    assert len(two) == len(five)
+    assert two.attrs["metrics"]["velocity_unavailable"] > \
+        five.attrs["metrics"]["velocity_unavailable"]
 
 
 def test_extra_columns_and_the_index_follow_each_estimate_to_its_row():

@@ -235,9 +235,11 @@ TEST(IngestFeed, SeparatePositionAndVelocityRowsMergeAsTheSbsReaderMerges) {
   // The table ordered by aircraft (as traffic orders flights), the SBS text by time.
   const IngestedTable table = IngestColumns(rows.Table(), Merging());
   ExpectSameTracks(sbs, table.loaded);
-  ASSERT_GT(sbs_report.positions_without_velocity, 10);
-  EXPECT_EQ(Dropped(table.counts)["position without velocity"],
-            sbs_report.positions_without_velocity);
+  // Positions no velocity accompanied are kept, without one, by both.
+  ASSERT_GT(sbs_report.velocity_unavailable, 10);
+  EXPECT_EQ(table.loaded.report.velocity_unavailable, sbs_report.velocity_unavailable);
+  EXPECT_EQ(sbs_report.positions_without_velocity, 0);
+  EXPECT_EQ(Dropped(table.counts).count("position without velocity"), 0u);
   EXPECT_EQ(table.counts.velocity_rows, sbs_report.velocity_records);
   EXPECT_EQ(table.counts.used, sbs_report.messages_used);
   EXPECT_EQ(Accounted(table.counts), 600);
@@ -250,20 +252,27 @@ TEST(IngestFeed, APositionTakesTheLatestVelocityWithinTheAgeOrWaitsForTheNext) {
   rows.Position(0, 105.0, 52.0, 5.0, 1000.0);    // 5 s after: takes it
   rows.Position(0, 130.0, 52.0, 5.01, 1000.0);   // 30 s after: waits
   rows.Velocity(0, 133.0, 60.0, 90.0, 1.0);      // 3 s after it: served with this one
-  rows.Position(0, 150.0, 52.0, 5.02, 1000.0);   // waits, superseded by the next
-  rows.Position(0, 151.0, 52.0, 5.03, 1000.0);   // waits, never matched
+  rows.Position(0, 150.0, 52.0, 5.02, 1000.0);   // waits, superseded by the next: alone
+  rows.Position(0, 151.0, 52.0, 5.03, 1000.0);   // waits, never matched: alone
   IngestOptions options = Merging();
   options.load.gap_s = 100.0;
   const IngestedTable table = IngestColumns(rows.Table(), options);
   ASSERT_EQ(table.loaded.tracks.size(), 1u);
   const auto& samples = table.loaded.tracks[0].samples;
-  ASSERT_EQ(samples.size(), 2u);
+  ASSERT_EQ(samples.size(), 4u);
   EXPECT_EQ(samples[0].t_s, 105.0);
   EXPECT_EQ(samples[1].t_s, 130.0);
   EXPECT_NEAR(samples[1].obs.tail<3>().head<2>().norm(), 60.0, 1e-3);  // not 50
   EXPECT_EQ(samples[1].source_line, 3);
-  const std::map<std::string, int> expected = {{"position without velocity", 2}};
-  EXPECT_EQ(Dropped(table.counts), expected);
+  // The two positions no velocity accompanied keep their positions, velocity unobserved.
+  for (const size_t k : {2u, 3u}) {
+    EXPECT_TRUE(samples[k].obs.head<3>().allFinite()) << k;
+    EXPECT_TRUE(samples[k].obs.tail<3>().array().isNaN().all()) << k;
+  }
+  EXPECT_EQ(samples[2].t_s, 150.0);
+  EXPECT_EQ(samples[3].source_line, 6);
+  EXPECT_EQ(table.loaded.report.velocity_unavailable, 2);
+  EXPECT_TRUE(Dropped(table.counts).empty());
   EXPECT_EQ(table.counts.velocity_rows, 2);
   EXPECT_EQ(Accounted(table.counts), 6);
 }

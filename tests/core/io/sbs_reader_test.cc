@@ -100,7 +100,6 @@ TEST(SbsReader, MergesPositionWithVelocityAndConvertsUnits) {
 TEST(SbsReader, PositionWaitsForAFreshVelocity) {
   SbsReadOptions options;
   options.max_velocity_age_s = 10.0;
-  options.feed.min_segment_messages = 1;  // keep the one-message second segment
   const std::string text =
       Msg3("ABCDEF", 0.0, "10000", "52.00000", "5.00000") +  // no velocity yet: waits
       Msg4("ABCDEF", 2.0, "200", "90", "0") +                 // emits line 1 at t=0
@@ -108,27 +107,33 @@ TEST(SbsReader, PositionWaitsForAFreshVelocity) {
       Msg3("ABCDEF", 12.5, "10000", "52.00000", "5.01100") +  // 10.5 s old: waits
       Msg4("ABCDEF", 13.0, "300", "95", "640") +              // emits line 4 at 12.5
       Msg3("ABCDEF", 30.0, "10000", "52.00000", "5.02000") +  // 17 s old: waits
-      Msg3("ABCDEF", 31.0, "10000", "52.00000", "5.02100") +  // supersedes line 6: waits
-      Msg4("ABCDEF", 42.0, "300", "95", "640") +              // 11 s after line 7: drops it
+      Msg3("ABCDEF", 31.0, "10000", "52.00000", "5.02100") +  // line 6 alone; waits
+      Msg4("ABCDEF", 42.0, "300", "95", "640") +              // 11 s after line 7: alone
       Msg3("ABCDEF", 43.0, "10000", "52.00000", "5.03000") +  // fresh: used
-      Msg3("ABCDEF", 60.0, "10000", "52.00000", "5.04000");   // waits until end of file
+      Msg3("ABCDEF", 60.0, "10000", "52.00000", "5.04000");   // waits: alone at the end
   FeedReport report;
   const std::vector<Flight> flights = Read(text, &report, options);
-  ASSERT_EQ(flights.size(), 2u);  // 12.5 -> 43 is a gap over 30 s
-  ASSERT_EQ(flights[0].messages.size(), 3u);
-  ASSERT_EQ(flights[1].messages.size(), 1u);
+  ASSERT_EQ(flights.size(), 1u);
   const auto& a = flights[0].messages;
-  EXPECT_NEAR(a[0].t_s, T(0.0), 1e-6);
+  ASSERT_EQ(a.size(), 7u);
+  const double times[] = {0.0, 11.0, 12.5, 30.0, 31.0, 43.0, 60.0};
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k].t_s, T(times[k]), 1e-6) << k;
   EXPECT_NEAR(a[0].speed_mps, 200 * 1852.0 / 3600.0, 1e-9);
-  EXPECT_NEAR(a[1].t_s, T(11.0), 1e-6);
   EXPECT_NEAR(a[1].speed_mps, 200 * 1852.0 / 3600.0, 1e-9);
-  EXPECT_NEAR(a[2].t_s, T(12.5), 1e-6);
   EXPECT_NEAR(a[2].speed_mps, 300 * 1852.0 / 3600.0, 1e-9);  // the later MSG,4
   EXPECT_DOUBLE_EQ(a[2].heading_deg, 95.0);
   EXPECT_NEAR(a[2].vrate_mps, 3.2512, 1e-12);
-  EXPECT_NEAR(flights[1].messages[0].t_s, T(43.0), 1e-6);
-  // Lines 6 (superseded), 7 (too old for line 8) and 10 (end of file).
-  EXPECT_EQ(report.positions_without_velocity, 3);
+  EXPECT_NEAR(a[5].speed_mps, 300 * 1852.0 / 3600.0, 1e-9);
+  // Lines 6 (superseded), 7 (too old for line 8) and 10 (end of file): kept, without velocity.
+  for (const size_t k : {3u, 4u, 6u}) {
+    EXPECT_TRUE(std::isnan(a[k].speed_mps) && std::isnan(a[k].heading_deg) &&
+                std::isnan(a[k].vrate_mps))
+        << k;
+    EXPECT_DOUBLE_EQ(a[k].lat_deg, 52.0) << k;
+  }
+  EXPECT_EQ(a[3].source_line, 6);
+  EXPECT_EQ(report.velocity_unavailable, 3);
+  EXPECT_EQ(report.positions_without_velocity, 0);
   EXPECT_EQ(report.velocity_records, 3);
   EXPECT_EQ(report.rows_read, 10);
 }
@@ -139,8 +144,17 @@ TEST(SbsReader, VelocityAgeLimitIsAnOption) {
                            Msg3("ABCDEF", 4.0, "10000", "52.00000", "5.00100");
   SbsReadOptions strict;
   strict.max_velocity_age_s = 2.0;
-  EXPECT_THROW(Read(text, nullptr, strict), InputError);  // both positions wait forever
-  EXPECT_EQ(Read(text, nullptr)[0].messages.size(), 2u);
+  FeedReport report;
+  const std::vector<Flight> alone = Read(text, &report, strict);  // no velocity within 2 s
+  ASSERT_EQ(alone.size(), 1u);
+  ASSERT_EQ(alone[0].messages.size(), 2u);
+  for (const AdsbMessage& m : alone[0].messages) EXPECT_TRUE(std::isnan(m.speed_mps));
+  EXPECT_EQ(report.velocity_unavailable, 2);
+  const std::vector<Flight> merged = Read(text, nullptr);
+  ASSERT_EQ(merged[0].messages.size(), 2u);
+  for (const AdsbMessage& m : merged[0].messages) {
+    EXPECT_NEAR(m.speed_mps, 200 * 1852.0 / 3600.0, 1e-9);
+  }
 }
 
 TEST(SbsReader, SplitsInterleavedAircraftAndGaps) {
@@ -252,7 +266,8 @@ TEST(SbsReader, SkipsAndCountsMalformedLinesByReason) {
 TEST(SbsReader, FileWithoutUsableRecordsIsAnInputError) {
   const std::string text =
       "MSG,1,1,1,ABCDEF,1,2016/01/27,17:20:00.000,2016/01/27,17:20:00.000,RYR4TG  ,,,,,,,,,,,\n" +
-      Msg3("ABCDEF", 0.5, "10000", "52.00000", "5.00000");
+      Msg4("ABCDEF", 0.2, "200", "90", "0") +
+      Msg3("ABCDEF", 0.5, "10000", "52.00000", "5.00000", "-1");  // on the ground
   try {
     Read(text, nullptr);
     FAIL() << "expected InputError";

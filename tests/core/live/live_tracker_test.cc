@@ -208,9 +208,13 @@ TEST(LiveTracker, CountsEveryRejectedLineByReason) {
   tracker.Finish();
   c = tracker.counts();
   EXPECT_EQ(c.pending_positions, 0);
-  EXPECT_EQ(c.positions_without_velocity, 1);
+  // The waiting position is tracked at the end, without a velocity.
+  EXPECT_EQ(c.positions_without_velocity, 0);
+  EXPECT_EQ(c.velocity_unavailable, 1);
+  EXPECT_EQ(c.estimates_out, 3);
   EXPECT_TRUE(c.Balanced()) << c.Summary();
-  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 2);
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 3);
+  EXPECT_NE(out.find("400009,"), std::string::npos) << out;
 }
 
 TEST(LiveTracker, DropsAircraftSilentForLongerThanDropAfter) {
@@ -463,11 +467,18 @@ TEST(RobustnessMemory, ModesDecoderEntriesBeyondTheCapEvictTheLeastRecentlyHeard
     if (cap == 100) {
       EXPECT_EQ(peak, 100u);
       EXPECT_EQ(c.merge_entries_evicted, 1400);
+      EXPECT_EQ(c.estimates_out, 0);  // no pair, no position
     } else {
       EXPECT_EQ(peak, 300u);
       EXPECT_EQ(c.merge_entries_evicted, 0);
+      // No velocity was sent. Of each aircraft's 4 decoded positions, the first 3 are
+      // superseded and emitted without one, the 4th waits; all are at one feed time, so the
+      // first is tracked and the next two are duplicates.
+      EXPECT_EQ(c.velocity_unavailable, 900);
+      EXPECT_EQ(c.estimates_out, 300);
+      EXPECT_EQ(c.duplicates, 600);
+      EXPECT_EQ(c.pending_positions, 300);
     }
-    EXPECT_EQ(c.estimates_out, 0);  // no velocity was sent
     EXPECT_TRUE(c.Balanced()) << c.Summary();
   }
 }
