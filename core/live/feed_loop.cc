@@ -218,6 +218,9 @@ class Loop {
     if (c.clock_restarts > 0) s << "; clock restarts " << c.clock_restarts;
     if (c.address_twins > 0) s << "; addresses with two aircraft " << c.address_twins;
     if (c.velocity_unavailable > 0) s << "; without velocity " << c.velocity_unavailable;
+    if (c.untrusted_velocities > 0) {
+      s << "; untrusted velocities left out " << c.untrusted_velocities;
+    }
     if (c.garbage_bytes > 0) s << "; garbage " << c.garbage_bytes << " bytes";
     s << FilterHealth(c);
     if (c.broadcast_position_sigmas + c.broadcast_velocity_sigmas > 0) {

@@ -65,6 +65,9 @@ struct LiveCounts {
   int64_t clock_steps = 0;       // steps back of the feed clock (core/io/feed_clock.h)
   int64_t address_twins = 0;     // second aircraft found on an address (address_twins.h)
   int64_t velocity_unavailable = 0;  // positions tracked without a velocity (no fresh one)
+  // Messages whose velocity (or vertical rate) was left out: the aircraft's recent velocities
+  // contradict its positions (core/noise/online_track_noise.h)
+  int64_t untrusted_velocities = 0;
   int64_t reinitialisations = 0, divergence_resets = 0, non_finite_resets = 0;
   int64_t physical_limit_resets = 0;
   int64_t initiation_restarts = 0;

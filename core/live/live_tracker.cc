@@ -57,6 +57,14 @@ struct IsBroadcastNoise : std::false_type {};
 template <class Base>
 struct IsBroadcastNoise<BroadcastNoise<Base>> : std::true_type {};
 
+// The providers whose velocity check screens messages before the step (OnlineTrackNoise).
+template <class Provider>
+struct ScreensVelocities : std::false_type {};
+template <>
+struct ScreensVelocities<OnlineTrackNoise> : std::true_type {};
+template <>
+struct ScreensVelocities<BroadcastNoise<OnlineTrackNoise>> : std::true_type {};
+
 template <class Provider, class MakeProvider>
 class AircraftTableOf : public AircraftTable {
  public:
@@ -235,6 +243,9 @@ class AircraftTableOf : public AircraftTable {
                                          run_) != Restart::kNone;
     } else {
       if constexpr (IsBroadcastNoise<Provider>::value) aircraft.provider->SetBroadcast(broadcast);
+      if constexpr (ScreensVelocities<Provider>::value) {
+        if (aircraft.provider->Screen(&sample)) ++counts->untrusted_velocities;
+      }
       RunEvents events;
       try {
         aircraft.stepper->Step(sample, &*aircraft.provider, &row, &events, &sigmas);

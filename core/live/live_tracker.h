@@ -71,8 +71,8 @@ namespace adsbtrack {
 
 // Lines longer than this (SBS lines are about 100-150 bytes) are rejected unread.
 inline constexpr std::size_t kMaxLineBytes = 4096;
-// track --max_aircraft's default: at most about 340 MB of aircraft with full online noise
-// windows (core/noise/online_track_noise.h: 600 messages, 33.6 KB an aircraft).
+// track --max_aircraft's default: at most about 370 MB of aircraft with full online noise
+// windows (core/noise/online_track_noise.h: 600 + 60 messages, 37.0 KB an aircraft).
 inline constexpr std::size_t kDefaultMaxAircraft = 10000;
 // A Mode S stream taken up again after a cut: its first timed frame re-anchors the receiver
 // clock when its counter step from the last frame differs from its arrival step by more than

@@ -71,6 +71,8 @@ class BroadcastNoise {
   void Observe(size_t k, const CartesianSample& sample, const Filter& filter) {
     base_.Observe(k, sample, filter);
   }
+  // The base's velocity screen (OnlineTrackNoise::Screen); instantiated only where used.
+  bool Screen(CartesianSample* sample) { return base_.Screen(sample); }
   void Reset() { base_.Reset(); }
 
   const Base& base() const { return base_; }

@@ -1,19 +1,79 @@
 #include "core/noise/online_track_noise.h"
 
+#include <cmath>
+
 #include "core/noise/track_noise_estimate.h"
+#include "core/noise/velocity_consistency.h"
+#include "core/track/track_gap.h"
 
 namespace adsbtrack {
 
 OnlineTrackNoise::OnlineTrackNoise(const NoiseParameters<double>& defaults) : noise_(defaults) {
   window_.reserve(kOnlineNoiseWindow);
+  evidence_.reserve(kOnlineTrustEvidence);
+}
+
+namespace {
+
+// `ring` (oldest at `next` once full) in time order, in `track`.
+template <class Ring>
+void Unroll(const Ring& ring, size_t next, CartesianTrack* track) {
+  track->samples.resize(ring.size());
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const auto& m = ring[(next + i) % ring.size()];
+    track->samples[i].t_s = m.t_s;
+    track->samples[i].obs = m.obs;
+  }
+}
+
+template <class Ring, class Message>
+void Push(const Message& m, size_t capacity, Ring* ring, size_t* next) {
+  if (ring->size() < capacity) {
+    ring->push_back(m);
+  } else {
+    (*ring)[*next] = m;
+    *next = (*next + 1) % ring->size();
+  }
+}
+
+constexpr double kGapFloorS = 30.0;  // RefineTrackNoise's default floor
+
+}  // namespace
+
+void OnlineTrackNoise::CheckTrust() {
+  thread_local CartesianTrack evidence;
+  Unroll(evidence_, evidence_next_, &evidence);
+  const VelocityVerdicts verdicts =
+      FindContradictedVelocities(evidence, noise_.r_sigma(0), noise_.r_sigma(2),
+                                 TrackGapS(evidence, kGapFloorS));
+  trusted_horizontal_ = !verdicts.counts.untrusted_horizontal;
+  trusted_vertical_ = !verdicts.counts.untrusted_vertical;
+}
+
+bool OnlineTrackNoise::Screen(CartesianSample* sample) {
+  screened_t_s_ = sample->t_s;
+  screened_obs_ = sample->obs;
+  bool left_out = false;
+  const auto leave_out = [&](int j) {
+    if (std::isfinite(sample->obs(j))) left_out = true;
+    sample->obs(j) = kNaN;
+  };
+  if (!trusted_horizontal_) {
+    leave_out(3);
+    leave_out(4);
+  }
+  if (!trusted_vertical_) leave_out(5);
+  return left_out;
 }
 
 void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmFilter<double>&) {
-  if (window_.size() < static_cast<size_t>(kOnlineNoiseWindow)) {
-    window_.push_back({sample.t_s, sample.obs});
-  } else {
-    window_[next_] = {sample.t_s, sample.obs};
-    next_ = (next_ + 1) % window_.size();
+  // The message as received when Screen saw it (its time is the screened one's).
+  const Vector6d& obs = sample.t_s == screened_t_s_ ? screened_obs_ : sample.obs;
+  Push(Message{sample.t_s, obs}, kOnlineNoiseWindow, &window_, &next_);
+  Push(Message{sample.t_s, obs}, kOnlineTrustEvidence, &evidence_, &evidence_next_);
+  if (++since_trust_check_ >= kOnlineTrustCheckEvery) {
+    since_trust_check_ = 0;
+    CheckTrust();
   }
   ++since_estimate_;
   // The window and since_estimate_ grow together from a restart: the first estimate after
@@ -23,14 +83,19 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
   // The window in time order (oldest at next_ once it is full), in one scratch track per
   // thread: no allocation per estimate, and no copy of the track per aircraft.
   thread_local CartesianTrack recent;
-  recent.samples.resize(window_.size());
-  for (size_t i = 0; i < window_.size(); ++i) {
-    const Message& m = window_[(next_ + i) % window_.size()];
-    recent.samples[i].t_s = m.t_s;
-    recent.samples[i].obs = m.obs;
-  }
+  Unroll(window_, next_, &recent);
   // The first estimate is a full fit; later ones refine the last (a tenth of the passes).
   estimate_ = RefineTrackNoise(recent, estimate_);
+  if (estimate_.fitted) {
+    // The velocity check, as EstimateCheckedTrackNoise makes it over a whole track.
+    const VelocityVerdicts verdicts =
+        FindContradictedVelocities(recent, estimate_.noise.r_sigma(0),
+                                   estimate_.noise.r_sigma(2), TrackGapS(recent, kGapFloorS));
+    if (verdicts.counts.any()) {
+      LeaveOutVelocities(verdicts, &recent);
+      estimate_ = RefineTrackNoise(recent, estimate_, kGapFloorS);
+    }
+  }
   noise_ = estimate_.noise;
   since_estimate_ = 0;
   estimated_since_restart_ = true;

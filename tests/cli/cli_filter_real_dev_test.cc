@@ -90,7 +90,7 @@ TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
     sum_online_m += online_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_online_m, 0.8 * sum_kf6d_m);  // 19.66 against 25.67 m on the mean
+  EXPECT_LT(sum_online_m, 0.8 * sum_kf6d_m);  // 17.83 against 25.67 m on the mean
 }
 
 // Sparser than 1 Hz: each flight keeping one data row in ten (10 s between messages). The

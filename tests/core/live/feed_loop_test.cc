@@ -285,6 +285,36 @@ TEST(TrackCommand, TheFinalStatusNamesTheFiltersRestarts) {
   for (const std::string& path : {input, output, log}) std::remove(path.c_str());
 }
 
+// An SBS-1 aircraft flying east whose MSG,4 says west. Each unconfirmed start fails on the
+// velocity, but the trust check (core/noise/online_track_noise.h) runs on messages that the
+// restarts do not discard: after 10 messages the velocities are untrusted and left out of the
+// other 190, and the track stops restarting.
+TEST(TrackCommand, VelocitiesThatContradictThePositionsAreLeftOut) {
+  std::ostringstream sbs;
+  for (int t = 0; t < 200; ++t) {
+    char when[96];
+    std::snprintf(when, sizeof when, ",2026/12/24,12:%02d:%02d.000,2026/12/24,12:%02d:%02d.000,,",
+                  t / 60, t % 60, t / 60, t % 60);
+    sbs << "MSG,4,1,1,ABCDEF,1" << when << ",200,270,,,0,,,,,0\n";
+    sbs << "MSG,3,1,1,ABCDEF,1" << when << "10000,,,52.0," << 5.0 + 0.0015 * t << ",,,,,,0\n";
+  }
+  const std::string input = TempPath("backwards.sbs");
+  const std::string output = TempPath("backwards.csv");
+  const std::string log = TempPath("backwards.log");
+  std::ofstream(input) << sbs.str();
+  const std::string command = std::string(ADSBTRACK_BINARY) + " track --output=" + output +
+                              " --status_every_s=0 < " + input + " 2>" + log;
+  ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
+  std::ifstream in(log);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  EXPECT_NE(text.find("in 400 out 200 velocity 200"), std::string::npos) << text;
+  EXPECT_NE(text.find("; untrusted velocities left out 190"), std::string::npos) << text;
+  EXPECT_NE(text.find("filter: initiation restarts 4, gated 4;"), std::string::npos) << text;
+  for (const std::string& path : {input, output, log}) std::remove(path.c_str());
+}
+
 TEST(FeedLoop, StopFlushesEverythingReceivedAndEnds) {
   const std::string feed = testing::SbsFeed(50, 10);  // 500 positions
   testing::FeedServer server({feed}, ThenGone(/*hold_last=*/true));

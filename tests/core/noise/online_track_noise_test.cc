@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -112,6 +113,49 @@ TEST(OnlineTrackNoise, FiltersBetterThanTheFixedDefaultsWithoutLookingAhead) {
     online_sq += (online_run.rows[k].state.head<3>() - track.samples[k].truth.head<3>()).squaredNorm();
   }
   EXPECT_LT(online_sq, 0.8 * fixed_sq);
+}
+
+// Velocities pointing backwards (a heading 180 deg off) for the first 300 messages of a
+// 1200-message track. The first trust check (after message 9) distrusts the aircraft's
+// horizontal velocities, and Screen leaves them out from message 10, keeping the vertical
+// rate. The check after message 349 sees messages 290..349, of which 10 of 60 are
+// contradicted (under a fifth): from message 350 they are trusted and used again.
+TEST(OnlineTrackNoise, UntrustedVelocitiesAreLeftOutUntilTrustedAgain) {
+  CartesianTrack track = NoisyTrack(5.0, 1200, 9);
+  for (size_t k = 0; k < 300; ++k) track.samples[k].obs.segment<2>(3) *= -1.0;
+  const ImmFilter<double> unused{ImmSettings()};
+  OnlineTrackNoise provider;
+  int left_out = 0, first_left_out = -1, last_left_out = -1;
+  for (size_t k = 0; k < track.samples.size(); ++k) {
+    CartesianSample sample = track.samples[k];
+    if (provider.Screen(&sample)) {
+      ++left_out;
+      if (first_left_out < 0) first_left_out = static_cast<int>(k);
+      last_left_out = static_cast<int>(k);
+      EXPECT_TRUE(std::isnan(sample.obs(3)) && std::isnan(sample.obs(4))) << k;
+      EXPECT_EQ(sample.obs(5), track.samples[k].obs(5)) << k;
+    } else {
+      EXPECT_EQ(sample.obs, track.samples[k].obs) << k;
+    }
+    provider.Observe(k, sample, unused);
+    if (k == kOnlineFirstEstimate - 1) {
+      EXPECT_FALSE(provider.horizontal_velocity_trusted());
+      EXPECT_TRUE(provider.vertical_rate_trusted());
+    }
+  }
+  EXPECT_EQ(first_left_out, kOnlineTrustCheckEvery);
+  EXPECT_EQ(last_left_out, 349);
+  EXPECT_EQ(left_out, 340);
+  EXPECT_TRUE(provider.horizontal_velocity_trusted());
+  // The clean track is trusted throughout.
+  const CartesianTrack clean = NoisyTrack(5.0, 400, 9);
+  OnlineTrackNoise trusting;
+  for (size_t k = 0; k < clean.samples.size(); ++k) {
+    CartesianSample sample = clean.samples[k];
+    EXPECT_FALSE(trusting.Screen(&sample)) << k;
+    trusting.Observe(k, sample, unused);
+  }
+  EXPECT_TRUE(trusting.horizontal_velocity_trusted());
 }
 
 }  // namespace
