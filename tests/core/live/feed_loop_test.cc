@@ -251,38 +251,46 @@ TEST(TrackCommand, BeastAndAvrOnStandardInputAreTracked) {
   for (const std::string& path : {output, log, avr, junk}) std::remove(path.c_str());
 }
 
+// One aircraft ABCDEF at 52 N flying east at 200 kt (0.0015 deg of longitude a second), a
+// MSG,4 and a MSG,3 each second from 12:00:00; its MSG,4 reports `track_deg`, and its first
+// position is at `first_lat_deg`.
+std::string EastboundSbs(int seconds, double track_deg, double first_lat_deg) {
+  std::ostringstream sbs;
+  for (int t = 0; t < seconds; ++t) {
+    char when[96];
+    std::snprintf(when, sizeof when, ",2026/12/24,12:%02d:%02d.000,2026/12/24,12:%02d:%02d.000,,",
+                  t / 60, t % 60, t / 60, t % 60);
+    sbs << "MSG,4,1,1,ABCDEF,1" << when << ",200," << track_deg << ",,,0,,,,,0\n";
+    sbs << "MSG,3,1,1,ABCDEF,1" << when << "10000,,," << (t == 0 ? first_lat_deg : 52.0) << ","
+        << 5.0 + 0.0015 * t << ",,,,,,0\n";
+  }
+  return sbs.str();
+}
+
+// `track` over `sbs` on standard input: its log (exit status 0 asserted).
+std::string TrackLog(const std::string& sbs, const std::string& name) {
+  const std::string input = TempPath(name + ".sbs");
+  const std::string output = TempPath(name + ".csv");
+  const std::string log = TempPath(name + ".log");
+  std::ofstream(input) << sbs;
+  const std::string command = std::string(ADSBTRACK_BINARY) + " track --output=" + output +
+                              " --status_every_s=0 < " + input + " 2>" + log;
+  EXPECT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
+  std::ifstream in(log);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  for (const std::string& path : {input, output, log}) std::remove(path.c_str());
+  return buffer.str();
+}
+
 // The filters' restarts reach the status line: an SBS-1 aircraft whose first position is
 // 1.1 km off its track (too close to be a second aircraft on the address) restarts at its
 // second (an initiation restart), and the final status says so.
 TEST(TrackCommand, TheFinalStatusNamesTheFiltersRestarts) {
-  std::ostringstream sbs;
-  const auto clock = [](int t) {
-    char text[32];
-    std::snprintf(text, sizeof text, "12:00:%02d.000", t);
-    return std::string(text);
-  };
-  for (int t = 0; t < 30; ++t) {
-    const std::string when = ",2026/12/24," + clock(t) + ",2026/12/24," + clock(t) + ",,";
-    sbs << "MSG,4,1,1,ABCDEF,1" << when << ",200,90,,,0,,,,,0\n";
-    const double lat = t == 0 ? 52.01 : 52.0;
-    sbs << "MSG,3,1,1,ABCDEF,1" << when << "10000,,," << lat << "," << 5.0 + 0.0015 * t
-        << ",,,,,,0\n";
-  }
-  const std::string input = TempPath("restart.sbs");
-  const std::string output = TempPath("restart.csv");
-  const std::string log = TempPath("restart.log");
-  std::ofstream(input) << sbs.str();
-  const std::string command = std::string(ADSBTRACK_BINARY) + " track --output=" + output +
-                              " --status_every_s=0 < " + input + " 2>" + log;
-  ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
-  std::ifstream in(log);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = TrackLog(EastboundSbs(30, 90.0, 52.01), "restart");
   EXPECT_NE(text.find("in 60 out 30 velocity 30"), std::string::npos) << text;
   EXPECT_NE(text.find("aircraft 1 (dropped 0); filter: initiation restarts 1;"), std::string::npos)
       << text;
-  for (const std::string& path : {input, output, log}) std::remove(path.c_str());
 }
 
 // An SBS-1 aircraft flying east whose MSG,4 says west. Each unconfirmed start fails on the
@@ -290,29 +298,14 @@ TEST(TrackCommand, TheFinalStatusNamesTheFiltersRestarts) {
 // restarts do not discard: after 10 messages the velocities are untrusted and left out of the
 // other 190, and the track stops restarting.
 TEST(TrackCommand, VelocitiesThatContradictThePositionsAreLeftOut) {
-  std::ostringstream sbs;
-  for (int t = 0; t < 200; ++t) {
-    char when[96];
-    std::snprintf(when, sizeof when, ",2026/12/24,12:%02d:%02d.000,2026/12/24,12:%02d:%02d.000,,",
-                  t / 60, t % 60, t / 60, t % 60);
-    sbs << "MSG,4,1,1,ABCDEF,1" << when << ",200,270,,,0,,,,,0\n";
-    sbs << "MSG,3,1,1,ABCDEF,1" << when << "10000,,,52.0," << 5.0 + 0.0015 * t << ",,,,,,0\n";
-  }
-  const std::string input = TempPath("backwards.sbs");
-  const std::string output = TempPath("backwards.csv");
-  const std::string log = TempPath("backwards.log");
-  std::ofstream(input) << sbs.str();
-  const std::string command = std::string(ADSBTRACK_BINARY) + " track --output=" + output +
-                              " --status_every_s=0 < " + input + " 2>" + log;
-  ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
-  std::ifstream in(log);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = TrackLog(EastboundSbs(200, 270.0, 52.0), "backwards");
   EXPECT_NE(text.find("in 400 out 200 velocity 200"), std::string::npos) << text;
   EXPECT_NE(text.find("; untrusted velocities left out 190"), std::string::npos) << text;
   EXPECT_NE(text.find("filter: initiation restarts 4, gated 4;"), std::string::npos) << text;
-  for (const std::string& path : {input, output, log}) std::remove(path.c_str());
+  // Told the truth, the same aircraft trusts every velocity and never restarts.
+  const std::string honest = TrackLog(EastboundSbs(200, 90.0, 52.0), "honest");
+  EXPECT_EQ(honest.find("untrusted"), std::string::npos) << honest;
+  EXPECT_EQ(honest.find("filter:"), std::string::npos) << honest;
 }
 
 TEST(FeedLoop, StopFlushesEverythingReceivedAndEnds) {
