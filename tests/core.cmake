@@ -21,6 +21,7 @@ adsbtrack_add_test(core_track_test
     core/track/geodesy_test.cc
     core/track/imm_track_stepper_test.cc
     core/track/kf6d_test.cc
+    core/track/metrics_test.cc
     core/track/callsign_test.cc
     core/track/run_imm_test.cc
     core/track/imm_smoother_store_test.cc

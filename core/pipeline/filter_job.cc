@@ -283,6 +283,11 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
                      bool with_estimates) {
   const RunEvents& events = summary.events;
   Json json = ErrorMetricsToJson(summary.errors);
+  // The sigma columns' coverage (ErrorMetrics::sigma_in_95_fraction): `filter`'s metrics only,
+  // so the committed benchmark records keep their keys.
+  json.Set("sigma_in_95_fraction_x", Json(summary.errors.sigma_in_95_fraction(0)));
+  json.Set("sigma_in_95_fraction_y", Json(summary.errors.sigma_in_95_fraction(1)));
+  json.Set("sigma_in_95_fraction_z", Json(summary.errors.sigma_in_95_fraction(2)));
   json.Set("method", Json(request.method));
   // What the parameters were: a file, the documented defaults, or each track's estimate.
   if (request.params) {

@@ -21,6 +21,12 @@ void ErrorMetricsAccumulator::Add(const CartesianSample& s, const EstimateRow& r
   const Eigen::Vector3d error = row.state.head<3>() - s.truth.head<3>();
   sum_squared_ += error.cwiseProduct(error);
   sum_norm_ += error.norm();
+  for (int j = 0; j < 3; ++j) {
+    const double variance = row.variance(j);
+    if (!(std::isfinite(variance) && variance >= 0.0) || !std::isfinite(error(j))) continue;
+    ++sigma_count_(j);
+    if (std::fabs(error(j)) <= 1.959964 * std::sqrt(variance)) ++sigma_inside_(j);
+  }
   if (!row.reinitialised && std::isfinite(row.nees)) {
     nees_sum_ += row.nees;
     ++nees_count_;
@@ -36,6 +42,11 @@ ErrorMetrics ErrorMetricsAccumulator::Result() const {
   if (nees_count_ > 0) {
     m.nees_mean = nees_sum_ / nees_count_;
     m.nees_in_95_fraction = static_cast<double>(nees_inside_) / nees_count_;
+  }
+  for (int j = 0; j < 3; ++j) {
+    if (sigma_count_(j) > 0) {
+      m.sigma_in_95_fraction(j) = static_cast<double>(sigma_inside_(j)) / sigma_count_(j);
+    }
   }
   if (m.n == 0) return m;
   const double n = static_cast<double>(m.n);

@@ -22,6 +22,10 @@ struct ErrorMetrics {
   double rmse_total_m = kNaN, rmse_3d_m = kNaN, mae_3d_m = kNaN;
   int n = 0;
   double nees_mean = kNaN, nees_in_95_fraction = kNaN, nis_mean = kNaN;
+  // Per axis (x, y, z): the fraction of rows with truth and a finite variance whose error
+  // lies within +-1.959964 sigma (sigma = sqrt of the row's variance of that axis, the
+  // estimate CSV's sigma_*_m): 0.95 when the sigmas are honest and the errors Gaussian.
+  Eigen::Vector3d sigma_in_95_fraction = Eigen::Vector3d::Constant(kNaN);
   std::vector<double> error_3d_m;  // per row with truth
   std::vector<double> t_s;         // the matching times
 };
@@ -42,6 +46,7 @@ class ErrorMetricsAccumulator {
   double sum_norm_ = 0.0;                                  // m
   double nees_sum_ = 0.0, nis_sum_ = 0.0;
   int n_ = 0, nees_count_ = 0, nees_inside_ = 0, nis_count_ = 0;
+  Eigen::Vector3i sigma_count_ = Eigen::Vector3i::Zero(), sigma_inside_ = Eigen::Vector3i::Zero();
 };
 
 }  // namespace adsbtrack
