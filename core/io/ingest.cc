@@ -300,8 +300,9 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
       continue;
     }
     bool velocity_unavailable = false;  // counted when the row is kept
-    if (part.has_velocity && !merge) {
-      // A whole row keeps its position without the velocity it lacks (opensky_reader.cc).
+    if (part.has_velocity && (!merge || part.has_position)) {
+      // A row with a position keeps it without the velocity values it lacks, missing or out
+      // of range (opensky_reader.cc); with merging, a velocity part left with none is none.
       const OptionalField speed = skips.OptionalInRange(line, *c.velocity, row, kMinSpeedMps,
                                                         kMaxSpeedMps, &part.speed_mps);
       const OptionalField track = skips.OptionalInRange(line, *c.heading, row, kMinTrackDeg,
@@ -313,6 +314,11 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
           CombineRowVelocity(speed, track, vrate, &part.speed_mps, &part.track_deg);
       if (velocity.corrupt) continue;
       velocity_unavailable = velocity.unavailable;
+      if (merge && std::isnan(part.speed_mps) && std::isnan(part.vrate_mps)) {
+        // The position merges as a row without velocity (the merger counts it if none comes).
+        part.has_velocity = false;
+        velocity_unavailable = false;
+      }
     } else if (part.has_velocity &&
         (!skips.NumberInRange(line, *c.velocity, row, kMinSpeedMps, kMaxSpeedMps, "m/s",
                               &part.speed_mps) ||

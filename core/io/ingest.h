@@ -24,8 +24,10 @@
 //               rule (a position takes the aircraft's latest velocity when it is at most
 //               max_velocity_age_s apart, else waits for the next velocity within that age;
 //               superseded or never matched: kept without one, velocity_unavailable). A row with a
-//               position and every velocity value missing is a position only; a row with
-//               some velocity values missing is missing a value, as without merging.
+//               position judges its velocity values as a whole row does: missing or out of
+//               range, a value is unavailable (the row keeps its position and the others,
+//               counted in velocity_unavailable); not finite, the row is bad. One with none
+//               left is a position only. A row with only velocity values needs all three.
 //   kFlight     one flight, flight_csv.h's columns and checks (t_s, lon_deg, lat_deg, alt_m,
 //               speed_mps, heading_deg, pitch_deg or vrate_mps, optional truth and
 //               noise_sigma_* columns); the flight's icao24 is its first kept row's.

@@ -15,8 +15,9 @@ import pandas as pd
 import pytest
 
 import adsbtrack
-from adsbtrack_testing import (CALFIRE, assert_same_estimates, by_flight, calfire_traffic,
-                               cli_estimates, cli_filter, sbs_text, split_rows, traffic_frame)
+from adsbtrack_testing import (CALFIRE, SHARED_SAMPLES, assert_same_estimates, by_flight,
+                               calfire_traffic, cli_estimates, cli_filter, opensky_to_traffic,
+                               sbs_text, split_rows, traffic_frame)
 
 needs_calfire = pytest.mark.skipif(not os.path.exists(CALFIRE),
                                    reason="no ../shared/samples/traffic-calfire.csv here")
@@ -290,3 +291,22 @@ def test_the_estimates_carry_the_latest_callsign_and_the_utc_time():
     assert estimates["time_utc"].iloc[0] == "2018-05-30T16:59:58.707Z"
     grid = estimates[["grid_origin_lat_deg", "grid_origin_lon_deg", "grid_central_meridian_deg"]]
     assert (grid.nunique() == 1).all()
+
+
+VIENNA = os.path.join(SHARED_SAMPLES, "traffic-calibration-vienna.csv")
+
+
+@pytest.mark.skipif(not os.path.exists(VIENNA), reason="no ../shared/samples here")
+def test_a_traffic_frame_with_wrapped_headings_keeps_every_fix():
+    # The calibration flight's heading column is wrapped to a signed byte: 789 of its 2,738
+    # rows have a negative track. As traffic gives it, each row is still a fix, kept for its
+    # position as the OpenSky layout keeps it, with the same estimates.
+    raw = pd.read_csv(VIENNA, dtype={"icao24": str}, float_precision="round_trip")
+    frame = by_flight(opensky_to_traffic(raw))
+    merged, _ = quiet_filter(frame)
+    whole, _ = quiet_filter(raw)
+    assert len(merged) == len(frame) == len(whole)
+    assert merged.attrs["dropped"] == {}
+    assert merged.attrs["metrics"]["velocity_unavailable"] == 789
+    np.testing.assert_array_equal(merged[["x_m", "y_m", "z_m"]].to_numpy(),
+                                  whole[["x_m", "y_m", "z_m"]].to_numpy())

@@ -285,19 +285,44 @@ TEST(IngestFeed, EveryRowIsAccountedForByReason) {
   rows.Add(0, 1012.0, 52.1, 5.5, 900.0, 70.0, 6.0, 2.0, 1);           // on the ground
   rows.Add(1, 1013.0, 52.1, 5.5, 900.0, 70.0, 6.0, 2.0);              // not an address
   rows.Add(-1, 1014.0, 52.1, 5.5, 900.0, 70.0, 6.0, 2.0);             // no address
-  rows.Add(0, 1015.0, 52.1, 5.5, 900.0, 70.0, 400.0, 2.0);            // track out of range
-  rows.Add(0, 1016.0, 52.1, 5.5, 900.0, 70.0, kNaN, 2.0);             // part of a velocity
-  rows.Add(0, 1017.0, 52.1, 5.5, 900.0, kInf, 6.0, 2.0);          // not finite
-  rows.Add(0, 1009.0, 52.1, 5.5, 900.0, 70.0, 6.0, 2.0);              // duplicate time
-  rows.Add(2, 5000.0, 52.1, 5.5, 900.0, 70.0, 6.0, 2.0);              // a track of one: kept
+  rows.Add(0, 1015.0, 52.1, 5.5, 900.0, 70.0, 400.0, 2.0);  // track out of range: kept
+  rows.Add(0, 1016.0, 52.1, 5.5, 900.0, 70.0, kNaN, 2.0);   // part of a velocity: kept
+  rows.Add(0, 1017.0, 52.1, 5.5, 900.0, kInf, 6.0, 2.0);    // not finite
+  rows.Velocity(0, 1018.0, 70.0, 400.0, 2.0);               // a velocity out of range
+  rows.Add(0, 1009.0, 52.1, 5.5, 900.0, 70.0, 6.0, 2.0);    // duplicate time
+  rows.Add(2, 5000.0, 52.1, 5.5, 900.0, 70.0, 6.0, 2.0);    // a track of one: kept
   const IngestedTable table = IngestColumns(rows.Table(true), Merging());
   const std::map<std::string, int> expected = {
-      {"missing value", 2}, {"not a number", 1}, {"not finite", 1}, {"out of range", 1},
+      {"missing value", 1}, {"not a number", 1}, {"not finite", 1}, {"out of range", 1},
       {"on ground", 1}, {"no position or velocity", 1}, {"duplicate time", 1}};
   EXPECT_EQ(Dropped(table.counts), expected);
-  EXPECT_EQ(table.counts.used, 11);
-  EXPECT_EQ(table.counts.rows, 19);
-  EXPECT_EQ(Accounted(table.counts), 19);
+  EXPECT_EQ(table.counts.used, 13);
+  EXPECT_EQ(table.loaded.report.velocity_unavailable, 2);
+  EXPECT_EQ(table.counts.rows, 20);
+  EXPECT_EQ(Accounted(table.counts), 20);
+}
+
+// Merged rows judge a row's velocity values as whole rows do (opensky_reader.cc): a row with a
+// position keeps it without the values it lacks; one with none left is a position only and
+// takes the aircraft's latest velocity.
+TEST(IngestFeed, AMergedRowKeepsItsPositionWithoutTheVelocityValuesItLacks) {
+  FeedRows rows;
+  rows.names = {"abcdef"};
+  rows.Velocity(0, 100.0, 50.0, 90.0, 1.0);
+  rows.Add(0, 101.0, 52.0, 5.0, 1000.0, 55.0, -100.0, 1.5);     // track out of range
+  rows.Velocity(0, 101.5, 60.0, 90.0, 1.0);
+  rows.Add(0, 102.0, 52.0, 5.001, 1000.0, 5000.0, 400.0, 900.0);  // none in range
+  IngestOptions options = Merging();
+  const IngestedTable table = IngestColumns(rows.Table(), options);
+  ASSERT_EQ(table.loaded.tracks.size(), 1u);
+  const auto& samples = table.loaded.tracks[0].samples;
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_TRUE(std::isnan(samples[0].obs(3)) && std::isnan(samples[0].obs(4)));
+  EXPECT_NEAR(samples[0].obs(5), 1.5, 1e-12);  // its own vertical rate
+  EXPECT_NEAR(samples[1].obs.segment<2>(3).norm(), 60.0, 1e-6);  // the latest velocity's
+  EXPECT_EQ(table.loaded.report.velocity_unavailable, 1);
+  EXPECT_TRUE(Dropped(table.counts).empty());
+  EXPECT_EQ(Accounted(table.counts), 4);
 }
 
 TEST(IngestFeed, StrictNamesTheRowAndColumnOfTheFirstBadValue) {
