@@ -71,4 +71,20 @@ TrackNoiseEstimate RefineTrackNoise(const CartesianTrack& track,
   return estimate;
 }
 
+double SmootherProcessNoiseFactor(const TrackNoiseEstimate& estimate) {
+  return estimate.fitted && estimate.median_interval_s >= kSmootherSparseIntervalS
+             ? kSmootherSparseProcessNoiseFactor
+             : 1.0;
+}
+
+NoiseParameters<double> SmootherNoise(const TrackNoiseEstimate& estimate) {
+  NoiseParameters<double> noise = estimate.noise;
+  const double factor = SmootherProcessNoiseFactor(estimate);
+  for (int axis = 0; axis < 2; ++axis) {
+    noise.sigma_vw(axis) *= factor;
+    noise.sigma_jw(axis) *= factor;
+  }
+  return noise;
+}
+
 }  // namespace adsbtrack

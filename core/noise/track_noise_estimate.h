@@ -14,6 +14,15 @@
 // is needed (a sparse track's fitted sigma_a says how much its motion departs from a straight
 // line between fixes). A track of fewer than kMinMessagesToFit messages keeps the defaults
 // (NoiseParameters<double>()).
+//
+// The smoother (`filter --smooth`) takes the same noise, except on a track seen every
+// kSmootherSparseIntervalS or more (its median interval): there its horizontal process-noise
+// sigmas (sigma_vw and sigma_jw, x and y) are kSmootherSparseProcessNoiseFactor times the
+// estimate's (SmootherNoise). The fit is that of a constant-velocity smoother; the IMM smoother
+// mixing CV and CJ cuts the turns between fixes 5-19 s apart with it. The factor was chosen on
+// `real-dev/sparse` by leaving one flight out (1, 1.5, 2, 3, 4 or 6: 3 for every flight left
+// out), and it is not applied at 1 Hz, where the same factor makes `real-dev` worse
+// (docs/design.md, "Choices and evidence").
 #pragma once
 
 #include "core/estimation/noise_parameters.h"
@@ -25,6 +34,8 @@ namespace adsbtrack {
 
 inline constexpr int kMinMessagesToFit = 8;
 inline constexpr double kJerkPerAcceleration = 0.3;  // sigma_jw / sigma_vw, 1/s^2
+inline constexpr double kSmootherSparseIntervalS = 3.0;
+inline constexpr double kSmootherSparseProcessNoiseFactor = 3.0;
 
 struct TrackNoiseEstimate {
   NoiseParameters<double> noise;
@@ -55,5 +66,12 @@ TrackNoiseEstimate EstimateCheckedTrackNoise(const CartesianTrack& track, double
 TrackNoiseEstimate RefineTrackNoise(const CartesianTrack& track,
                                     const TrackNoiseEstimate& previous,
                                     double gap_floor_s = 30.0);
+
+// The factor SmootherNoise applies to `estimate`'s horizontal process-noise sigmas: 1, or
+// kSmootherSparseProcessNoiseFactor on a fitted track seen every kSmootherSparseIntervalS or
+// more.
+double SmootherProcessNoiseFactor(const TrackNoiseEstimate& estimate);
+// The noise the smoother runs with from `estimate` (the header).
+NoiseParameters<double> SmootherNoise(const TrackNoiseEstimate& estimate);
 
 }  // namespace adsbtrack

@@ -117,7 +117,7 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
       if (request.noise_source == NoiseSource::kBroadcast) {
         job->origins = ApplyBroadcastSigmas(broadcast, &*job->estimate);
       }
-      track_params.noise = job->estimate->noise;
+      track_params.noise = request.smooth ? SmootherNoise(*job->estimate) : job->estimate->noise;
     }
     *isa_used = FilterOneTrack(request, job->track, track_params, &job->run, nullptr);
     live->Add();

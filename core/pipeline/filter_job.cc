@@ -149,7 +149,10 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
     try {
       for (; i < n_tracks; ++i) {
         ImmParameters track_params = params;
-        if (estimate_noise) track_params.noise = result.estimates[i].noise;
+        if (estimate_noise) {
+          track_params.noise = request.smooth ? SmootherNoise(result.estimates[i])
+                                              : result.estimates[i].noise;
+        }
         const CartesianTrack& input = result.Filtered(i, tracks[i]);
         result.isa_used =
             FilterOneTrack(request, input, track_params, &result.runs[i], &progress[i]);
@@ -246,6 +249,10 @@ Json EstimateEntry(const TrackNoiseEstimate& estimate, const FilterRequest& requ
   entry.Set("sigma_jw", SigmasJson(estimate.noise.sigma_jw.data(), 3));
   entry.Set("r_sigma", SigmasJson(estimate.noise.r_sigma.data(), 6));
   entry.Set("median_interval_s", Json(estimate.median_interval_s));
+  if (request.smooth) {
+    // The smoother's own process noise (SmootherNoise, core/noise/track_noise_estimate.h).
+    entry.Set("smoother_process_noise_factor", Json(SmootherProcessNoiseFactor(estimate)));
+  }
   entry.Set("source", Json(estimate.fitted ? "leave-one-out fit" : "defaults (too few messages)"));
   if (estimate.fitted) {
     entry.Set("horizontal", AxisFitEntry(estimate.horizontal));

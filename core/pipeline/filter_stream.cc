@@ -233,7 +233,8 @@ class FilterStage {
       } else {
         head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
       }
-      params.noise = head_info_->estimate->noise;
+      params.noise = request_.smooth ? SmootherNoise(*head_info_->estimate)
+                                     : head_info_->estimate->noise;
     }
     isa_ = FilterOneTrack(request_, track, params, &whole->run, nullptr);
     events_ = whole->run.events;

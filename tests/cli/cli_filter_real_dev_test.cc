@@ -41,8 +41,9 @@ class RealDevDefault : public adsbtrack::testing::TempDirTest {
   }
 };
 
-std::vector<fs::path> DevelopmentFlights() {
-  const fs::path dev = fs::path(ADSBTRACK_SHARED_DIR) / "real-dev";
+// The flights of ../shared/real-dev (or of its subfolder `set`, e.g. "sparse"), sorted.
+std::vector<fs::path> DevelopmentFlights(const std::string& set = "") {
+  const fs::path dev = fs::path(ADSBTRACK_SHARED_DIR) / "real-dev" / set;
   std::vector<fs::path> flights;
   if (fs::is_directory(dev)) {
     for (const auto& entry : fs::directory_iterator(dev)) {
@@ -144,15 +145,8 @@ TEST_F(RealDevDefault, TheSmootherIsBelowTheFilterOnEveryFlight) {
 // mean (32.32 against 47.63 m) and on seven of the nine (two calibration flights at 5 s are
 // not).
 TEST_F(RealDevDefault, BeatsRawOnTheMeanOfTheSparseFlights) {
-  const fs::path dev = fs::path(ADSBTRACK_SHARED_DIR) / "real-dev" / "sparse";
-  std::vector<fs::path> flights;
-  if (fs::is_directory(dev)) {
-    for (const auto& entry : fs::directory_iterator(dev)) {
-      if (entry.path().extension() == ".csv") flights.push_back(entry.path());
-    }
-  }
+  const std::vector<fs::path> flights = DevelopmentFlights("sparse");
   if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev/sparse flights here";
-  std::sort(flights.begin(), flights.end());
   double sum_default_m = 0.0, sum_raw_m = 0.0;
   int better = 0;
   for (const fs::path& flight : flights) {
@@ -165,6 +159,20 @@ TEST_F(RealDevDefault, BeatsRawOnTheMeanOfTheSparseFlights) {
   }
   EXPECT_LT(sum_default_m, 0.8 * sum_raw_m);
   EXPECT_GE(better, 7);
+}
+
+// The smoother at most the filter on every sparse flight (28.69 against 32.32 m on the mean),
+// with its process noise for sparse tracks (SmootherNoise, core/noise/track_noise_estimate.h).
+TEST_F(RealDevDefault, TheSmootherIsAtMostTheFilterOnEverySparseFlight) {
+  const std::vector<fs::path> flights = DevelopmentFlights("sparse");
+  if (flights.empty()) GTEST_SKIP() << "no ../shared/real-dev/sparse flights here";
+  for (const fs::path& flight : flights) {
+    const double filter_m = FilterRmse(flight, "imm");
+    const double smoother_m = FilterRmse(flight, "imm", "--smooth");
+    std::printf("%s: filter %.2f m, smoother %.2f m\n", flight.filename().c_str(), filter_m,
+                smoother_m);
+    EXPECT_LE(smoother_m, filter_m) << flight.filename();
+  }
 }
 
 }  // namespace

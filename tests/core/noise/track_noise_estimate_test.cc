@@ -110,6 +110,33 @@ TEST(TrackNoiseEstimate, KeepsTheDefaultsOnShortTracks) {
   EXPECT_TRUE(EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, kMinMessagesToFit, 1)).fitted);
 }
 
+// The smoother's noise: the estimate's, with the horizontal process noise tripled on a track
+// seen every 3 s or more; unchanged at 1 Hz and on the defaults of a short track.
+TEST(SmootherNoise, TriplesTheHorizontalProcessNoiseOfASparseTrackOnly) {
+  const TrackNoiseEstimate dense = EstimateTrackNoise(NoisyTurn(10.0, 1.0, 0.0, 300, 2));
+  EXPECT_EQ(SmootherProcessNoiseFactor(dense), 1.0);
+  EXPECT_EQ(SmootherNoise(dense).Flat(), dense.noise.Flat());
+  CartesianTrack every_fifth = NoisyTurn(10.0, 1.0, 0.0, 1500, 2);
+  for (size_t k = 0; k < every_fifth.samples.size() / 5; ++k) {
+    every_fifth.samples[k] = every_fifth.samples[5 * k];
+  }
+  every_fifth.samples.resize(every_fifth.samples.size() / 5);
+  const TrackNoiseEstimate sparse = EstimateTrackNoise(every_fifth);
+  ASSERT_TRUE(sparse.fitted);
+  EXPECT_EQ(sparse.median_interval_s, 5.0);
+  EXPECT_EQ(SmootherProcessNoiseFactor(sparse), kSmootherSparseProcessNoiseFactor);
+  const NoiseParameters<double> smoother = SmootherNoise(sparse);
+  for (int axis = 0; axis < 3; ++axis) {
+    const double factor = axis < 2 ? kSmootherSparseProcessNoiseFactor : 1.0;
+    EXPECT_DOUBLE_EQ(smoother.sigma_vw(axis), factor * sparse.noise.sigma_vw(axis)) << axis;
+    EXPECT_DOUBLE_EQ(smoother.sigma_jw(axis), factor * sparse.noise.sigma_jw(axis)) << axis;
+  }
+  EXPECT_EQ(smoother.r_sigma, sparse.noise.r_sigma);
+  CartesianTrack few = every_fifth;
+  few.samples.resize(kMinMessagesToFit - 1);
+  EXPECT_EQ(SmootherProcessNoiseFactor(EstimateTrackNoise(few)), 1.0);
+}
+
 TEST(TrackNoiseEstimate, ANoiselessTrackGivesTheSmallestSigmaNotZero) {
   const TrackNoiseEstimate estimate = EstimateTrackNoise(NoisyTurn(0.0, 0.0, 0.0, 100, 1));
   for (int j = 0; j < 6; ++j) {
