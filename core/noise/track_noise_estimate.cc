@@ -43,12 +43,17 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_fl
 }
 
 TrackNoiseEstimate EstimateCheckedTrackNoise(const CartesianTrack& track, double gap_floor_s,
-                                             CartesianTrack* checked) {
+                                             CartesianTrack* checked,
+                                             VelocityVerdicts* verdicts_out) {
   TrackNoiseEstimate estimate = EstimateTrackNoise(track, gap_floor_s);
-  if (!estimate.fitted) return estimate;
+  if (!estimate.fitted) {
+    if (verdicts_out != nullptr) *verdicts_out = VelocityVerdicts();
+    return estimate;
+  }
   const VelocityVerdicts verdicts =
       FindContradictedVelocities(track, estimate.noise.r_sigma(0), estimate.noise.r_sigma(2),
                                  TrackGapS(track, gap_floor_s));
+  if (verdicts_out != nullptr) *verdicts_out = verdicts;
   if (verdicts.counts.any()) {
     *checked = track;
     LeaveOutVelocities(verdicts, checked);

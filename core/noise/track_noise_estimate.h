@@ -57,9 +57,11 @@ TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_fl
 // (FindContradictedVelocities, core/noise/velocity_consistency.h, with the fitted sigma_p,h and
 // sigma_p,z). When there are any (estimate.contradicted.any()), *checked is `track` without them
 // and the estimate is refined on it (RefineTrackNoise); otherwise *checked is not touched (the
-// track is filtered as it is, with no copy).
+// track is filtered as it is, with no copy). `verdicts` (may be null) gets the check's verdict
+// per message (the streamed flight CSV applies them to its blocks).
 TrackNoiseEstimate EstimateCheckedTrackNoise(const CartesianTrack& track, double gap_floor_s,
-                                             CartesianTrack* checked);
+                                             CartesianTrack* checked,
+                                             VelocityVerdicts* verdicts = nullptr);
 
 // The same from a fitted estimate of earlier messages of the aircraft, refined locally
 // (RefineCvAxisNoise) instead of searched afresh; a full fit when `previous` is not fitted.

@@ -1,6 +1,7 @@
 #include "core/pipeline/filter_stream.h"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <exception>
 #include <memory>
@@ -173,9 +174,12 @@ class FilterStage {
         track.samples.insert(track.samples.end(), block->samples.begin(), block->samples.end());
       }
       track.samples.resize(head_samples);
-      head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
+      CartesianTrack checked;
+      head_info_->estimate =
+          EstimateCheckedTrackNoise(track, request_.run.gap_s, &checked, &verdicts_);
       head_info_->estimate_from_window = !ended;
       params.noise = head_info_->estimate->noise;
+      for (const BlockPtr& block : head) ScreenBlock(block.get());
     }
     const double gap_s =
         GapFromIntervalS(floor_s, intervals_s.empty() ? 0.0 : Median(&intervals_s));
@@ -194,6 +198,7 @@ class FilterStage {
     }
     BlockPtr block = std::move(next);
     while (block != nullptr || in_->Pop(&block)) {
+      if (estimate) ScreenBlock(block.get());
       Filter(filter.get(), block.get());
       if (!out_->Push(std::move(block))) return;
       block = nullptr;
@@ -223,16 +228,20 @@ class FilterStage {
     NoteColumns(track.samples.data(), track.samples.size());
     ImmParameters params = request_.params ? *request_.params : ImmParameters();
     if (EstimatesTrackNoise(request_)) {
+      CartesianTrack checked;
       if (head_samples < track.samples.size()) {
         CartesianTrack head;
         head.geodetic = track.geodetic;
         head.samples.assign(track.samples.begin(),
                             track.samples.begin() + static_cast<std::ptrdiff_t>(head_samples));
-        head_info_->estimate = EstimateTrackNoise(head, request_.run.gap_s);
+        head_info_->estimate =
+            EstimateCheckedTrackNoise(head, request_.run.gap_s, &checked, &verdicts_);
         head_info_->estimate_from_window = true;
       } else {
-        head_info_->estimate = EstimateTrackNoise(track, request_.run.gap_s);
+        head_info_->estimate =
+            EstimateCheckedTrackNoise(track, request_.run.gap_s, &checked, &verdicts_);
       }
+      for (size_t k = 0; k < track.samples.size(); ++k) Screen(k, &track.samples[k]);
       params.noise = request_.smooth ? SmootherNoise(*head_info_->estimate)
                                      : head_info_->estimate->noise;
     }
@@ -251,6 +260,32 @@ class FilterStage {
     }
   }
 
+  // The velocity check's verdicts (EstimateCheckedTrackNoise, core/noise/velocity_consistency.h)
+  // on the k-th sample of the track: a sample of the estimated head loses the components the
+  // check left out; one past the head loses those the head found untrusted, counted in the
+  // estimate's contradicted counts.
+  void Screen(size_t k, CartesianSample* sample) {
+    Vector6d& obs = sample->obs;
+    if (k < verdicts_.left_out.size()) {
+      if ((verdicts_.left_out[k] & 1u) != 0) obs(3) = obs(4) = kNaN;
+      if ((verdicts_.left_out[k] & 2u) != 0) obs(5) = kNaN;
+      return;
+    }
+    ContradictedVelocities& counts = head_info_->estimate->contradicted;
+    if (verdicts_.counts.untrusted_horizontal && std::isfinite(obs(3))) {
+      obs(3) = obs(4) = kNaN;
+      ++counts.horizontal;
+    }
+    if (verdicts_.counts.untrusted_vertical && std::isfinite(obs(5))) {
+      obs(5) = kNaN;
+      ++counts.vertical;
+    }
+  }
+  // Screen over a block's samples, the next in the track's order.
+  void ScreenBlock(StreamBlock* block) {
+    for (CartesianSample& sample : block->samples) Screen(screened_++, &sample);
+  }
+
   void Filter(BlockFilter* filter, StreamBlock* block) {
     filter->Run(block->samples.data(), block->samples.size(), &block->run);
     isa_ = filter->isa();
@@ -264,6 +299,8 @@ class FilterStage {
   StreamHead* head_info_;
   isa::Isa isa_ = isa::Isa::kPortable;
   RunEvents events_;
+  VelocityVerdicts verdicts_;  // the head's velocity check (empty without an estimate)
+  size_t screened_ = 0;        // samples Screen has seen, in track order
 };
 
 // Runs `body` on a thread whose exception closes `out` (and cancels `in`); always joined.

@@ -293,6 +293,43 @@ TEST(FilterStream, LongTrackSmoothedTakesTheFiltersNoiseEstimate) {
   EXPECT_NE(whole.estimates[0].noise.Flat(), smoothed.estimates[0].noise.Flat());
 }
 
+// A 100 m/s orbit whose reported horizontal velocities all point backwards, 1 Hz.
+std::string BackwardsOrbitCsv(int rows) {
+  std::string text = "t,x,y,z,vx,vy,vz\n";
+  char line[256];
+  for (int k = 0; k < rows; ++k) {
+    const double w = k / 300.0;
+    const double noise = 3.0 * std::sin(12.9898 * k) * std::cos(78.233 * k);
+    std::snprintf(line, sizeof(line), "%d,%.4f,%.4f,%.4f,%.4f,%.4f,0\n", k,
+                  30000 * std::sin(w) + noise, 30000 * std::cos(w) - noise, 500 + noise / 2,
+                  -100 * std::cos(w), 100 * std::sin(w));
+    text += line;
+  }
+  return text;
+}
+
+// The velocity check (core/noise/velocity_consistency.h) on a streamed flight: every
+// horizontal velocity of the backwards orbit is left out, on the streamed path as on the
+// loaded one, and past the noise estimate's window by the head's verdict, filtered or smoothed.
+TEST(FilterStream, VelocitiesThatContradictThePositionsAreLeftOutPastTheWindowToo) {
+  const std::string text = BackwardsOrbitCsv(3000);
+  const std::string all = "\"contradicted_horizontal_velocities\": 3000";
+  const FilterRequest request = Request("imm", false);
+  const Output loaded = Loaded(text, "cartesian", request);
+  const Output streamed = Streamed(text, CsvTrackStream::Kind::kCartesian, request, SmallBlocks());
+  EXPECT_EQ(streamed.csv, loaded.csv);
+  EXPECT_EQ(streamed.metrics, loaded.metrics);
+  EXPECT_NE(loaded.metrics.find(all), std::string::npos) << loaded.metrics;
+  StreamOptions options = SmallBlocks();
+  options.window = 1000;
+  for (const bool smooth : {false, true}) {
+    const Output windowed =
+        Streamed(text, CsvTrackStream::Kind::kCartesian, Request("imm", false, smooth), options);
+    EXPECT_NE(windowed.metrics.find("\"noise_estimate_window\": 1000"), std::string::npos);
+    EXPECT_NE(windowed.metrics.find(all), std::string::npos) << smooth << windowed.metrics;
+  }
+}
+
 TEST(FilterStream, ReadErrorsAreTheLoadedReadersErrors) {
   const std::string header = "t,x,y,z,vx,vy,vz\n";
   StreamOptions options = SmallBlocks();
