@@ -18,8 +18,9 @@
 // The smoother (`filter --smooth`) takes the same noise, except on a track seen every
 // kSmootherSparseIntervalS or more (its median interval): there its horizontal process-noise
 // sigmas (sigma_vw and sigma_jw, x and y) are kSmootherSparseProcessNoiseFactor times the
-// estimate's (SmootherNoise). The fit is that of a constant-velocity smoother; the IMM smoother
-// mixing CV and CJ cuts the turns between fixes 5-19 s apart with it. The factor was chosen on
+// estimate's (SmootherNoise). The fit is that of a constant-velocity smoother; with its noise the
+// IMM smoother, which mixes CV and CJ, was worse than the filter on six of the nine sparse
+// development flights (fixes 5-19 s apart). The factor was chosen on
 // `real-dev/sparse` by leaving one flight out (1, 1.5, 2, 3, 4 or 6: 3 for every flight left
 // out), and it is not applied at 1 Hz, where the same factor makes `real-dev` worse
 // (docs/design.md, "Choices and evidence").
