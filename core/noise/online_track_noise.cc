@@ -1,7 +1,5 @@
 #include "core/noise/online_track_noise.h"
 
-#include <cmath>
-
 #include "core/noise/track_noise_estimate.h"
 #include "core/noise/velocity_consistency.h"
 #include "core/track/track_gap.h"
@@ -46,24 +44,13 @@ void OnlineTrackNoise::CheckTrust() {
   const VelocityVerdicts verdicts =
       FindContradictedVelocities(evidence, noise_.r_sigma(0), noise_.r_sigma(2),
                                  TrackGapS(evidence, kGapFloorS));
-  trusted_horizontal_ = !verdicts.counts.untrusted_horizontal;
-  trusted_vertical_ = !verdicts.counts.untrusted_vertical;
+  untrusted_ = UntrustedBits(verdicts.counts);
 }
 
 bool OnlineTrackNoise::Screen(CartesianSample* sample) {
   screened_t_s_ = sample->t_s;
   screened_obs_ = sample->obs;
-  bool left_out = false;
-  const auto leave_out = [&](int j) {
-    if (std::isfinite(sample->obs(j))) left_out = true;
-    sample->obs(j) = kNaN;
-  };
-  if (!trusted_horizontal_) {
-    leave_out(3);
-    leave_out(4);
-  }
-  if (!trusted_vertical_) leave_out(5);
-  return left_out;
+  return LeaveOutComponents(untrusted_, &sample->obs) != 0;
 }
 
 void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmFilter<double>&) {
@@ -86,16 +73,9 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
   Unroll(window_, next_, &recent);
   // The first estimate is a full fit; later ones refine the last (a tenth of the passes).
   estimate_ = RefineTrackNoise(recent, estimate_);
-  if (estimate_.fitted) {
-    // The velocity check, as EstimateCheckedTrackNoise makes it over a whole track.
-    const VelocityVerdicts verdicts =
-        FindContradictedVelocities(recent, estimate_.noise.r_sigma(0),
-                                   estimate_.noise.r_sigma(2), TrackGapS(recent, kGapFloorS));
-    if (verdicts.counts.any()) {
-      LeaveOutVelocities(verdicts, &recent);
-      estimate_ = RefineTrackNoise(recent, estimate_, kGapFloorS);
-    }
-  }
+  // The velocity check, as EstimateCheckedTrackNoise makes it over a whole track (`recent` is
+  // scratch: it may lose the contradicted velocities in place).
+  CheckVelocitiesAndRefine(recent, kGapFloorS, &estimate_, &recent);
   noise_ = estimate_.noise;
   since_estimate_ = 0;
   estimated_since_restart_ = true;

@@ -37,6 +37,7 @@
 #include "core/estimation/imm_filter.h"
 #include "core/estimation/noise_parameters.h"
 #include "core/noise/track_noise_estimate.h"
+#include "core/noise/velocity_consistency.h"
 
 namespace adsbtrack {
 
@@ -64,8 +65,8 @@ class OnlineTrackNoise {
   const NoiseParameters<double>& noise() const { return noise_; }
   int estimates() const { return estimates_; }
   // The last estimate's verdict on the aircraft's velocities.
-  bool horizontal_velocity_trusted() const { return trusted_horizontal_; }
-  bool vertical_rate_trusted() const { return trusted_vertical_; }
+  bool horizontal_velocity_trusted() const { return (untrusted_ & kHorizontalVelocityBit) == 0; }
+  bool vertical_rate_trusted() const { return (untrusted_ & kVerticalRateBit) == 0; }
 
  private:
   struct Message {
@@ -85,7 +86,8 @@ class OnlineTrackNoise {
   int since_estimate_ = 0;       // messages since the last estimate (or the restart)
   bool estimated_since_restart_ = false;
   int estimates_ = 0;
-  bool trusted_horizontal_ = true, trusted_vertical_ = true;
+  // The last trust check's untrusted velocities (kHorizontalVelocityBit, kVerticalRateBit).
+  unsigned char untrusted_ = 0;
   // The last screened message as received (Observe windows it instead of the screened one).
   double screened_t_s_ = kNaN;
   Vector6d screened_obs_ = Vector6d::Zero();

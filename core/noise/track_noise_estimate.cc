@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/track/track_gap.h"
 
@@ -46,21 +47,24 @@ TrackNoiseEstimate EstimateCheckedTrackNoise(const CartesianTrack& track, double
                                              CartesianTrack* checked,
                                              VelocityVerdicts* verdicts_out) {
   TrackNoiseEstimate estimate = EstimateTrackNoise(track, gap_floor_s);
-  if (!estimate.fitted) {
-    if (verdicts_out != nullptr) *verdicts_out = VelocityVerdicts();
-    return estimate;
-  }
-  const VelocityVerdicts verdicts =
-      FindContradictedVelocities(track, estimate.noise.r_sigma(0), estimate.noise.r_sigma(2),
-                                 TrackGapS(track, gap_floor_s));
-  if (verdicts_out != nullptr) *verdicts_out = verdicts;
-  if (verdicts.counts.any()) {
-    *checked = track;
-    LeaveOutVelocities(verdicts, checked);
-    estimate = RefineTrackNoise(*checked, estimate, gap_floor_s);
-  }
-  estimate.contradicted = verdicts.counts;
+  VelocityVerdicts verdicts = CheckVelocitiesAndRefine(track, gap_floor_s, &estimate, checked);
+  if (verdicts_out != nullptr) *verdicts_out = std::move(verdicts);
   return estimate;
+}
+
+VelocityVerdicts CheckVelocitiesAndRefine(const CartesianTrack& track, double gap_floor_s,
+                                          TrackNoiseEstimate* estimate, CartesianTrack* checked) {
+  if (!estimate->fitted) return VelocityVerdicts();
+  VelocityVerdicts verdicts =
+      FindContradictedVelocities(track, estimate->noise.r_sigma(0), estimate->noise.r_sigma(2),
+                                 TrackGapS(track, gap_floor_s));
+  if (verdicts.counts.any()) {
+    if (checked != &track) *checked = track;
+    LeaveOutVelocities(verdicts, checked);
+    *estimate = RefineTrackNoise(*checked, *estimate, gap_floor_s);
+  }
+  estimate->contradicted = verdicts.counts;
+  return verdicts;
 }
 
 TrackNoiseEstimate RefineTrackNoise(const CartesianTrack& track,

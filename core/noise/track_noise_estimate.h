@@ -64,6 +64,13 @@ TrackNoiseEstimate EstimateCheckedTrackNoise(const CartesianTrack& track, double
                                              CartesianTrack* checked,
                                              VelocityVerdicts* verdicts = nullptr);
 
+// Its second half, for a fitted *estimate of `track`: the velocity check with the estimate's
+// sigma_p,h and sigma_p,z, and, when it leaves any out, *checked = `track` without them
+// (checked may be &track) and *estimate refined on it (RefineTrackNoise); its contradicted
+// counts set. Returns the verdicts. An unfitted estimate is left as it is (no verdicts).
+VelocityVerdicts CheckVelocitiesAndRefine(const CartesianTrack& track, double gap_floor_s,
+                                          TrackNoiseEstimate* estimate, CartesianTrack* checked);
+
 // The same from a fitted estimate of earlier messages of the aircraft, refined locally
 // (RefineCvAxisNoise) instead of searched afresh; a full fit when `previous` is not fitted.
 TrackNoiseEstimate RefineTrackNoise(const CartesianTrack& track,

@@ -145,23 +145,40 @@ VelocityVerdicts FindContradictedVelocities(const CartesianTrack& track, double 
   counts.untrusted_vertical = untrusted[1];
   for (size_t k = 0; k < n; ++k) {
     const Vector6d& obs = samples[k].obs;
-    if (std::isfinite(obs(3)) && (untrusted[0] || (contradicted[k] & 1u) != 0)) {
-      verdicts.left_out[k] |= 1u;
+    if (std::isfinite(obs(3)) &&
+        (untrusted[0] || (contradicted[k] & kHorizontalVelocityBit) != 0)) {
+      verdicts.left_out[k] |= kHorizontalVelocityBit;
       ++counts.horizontal;
     }
-    if (std::isfinite(obs(5)) && (untrusted[1] || (contradicted[k] & 2u) != 0)) {
-      verdicts.left_out[k] |= 2u;
+    if (std::isfinite(obs(5)) && (untrusted[1] || (contradicted[k] & kVerticalRateBit) != 0)) {
+      verdicts.left_out[k] |= kVerticalRateBit;
       ++counts.vertical;
     }
   }
   return verdicts;
 }
 
+unsigned char LeaveOutComponents(unsigned char bits, Vector6d* obs) {
+  unsigned char finite = 0;
+  if ((bits & kHorizontalVelocityBit) != 0) {
+    if (obs->segment<2>(3).array().isFinite().any()) finite |= kHorizontalVelocityBit;
+    (*obs)(3) = (*obs)(4) = kNaN;
+  }
+  if ((bits & kVerticalRateBit) != 0) {
+    if (std::isfinite((*obs)(5))) finite |= kVerticalRateBit;
+    (*obs)(5) = kNaN;
+  }
+  return finite;
+}
+
+unsigned char UntrustedBits(const ContradictedVelocities& counts) {
+  return static_cast<unsigned char>((counts.untrusted_horizontal ? kHorizontalVelocityBit : 0) |
+                                    (counts.untrusted_vertical ? kVerticalRateBit : 0));
+}
+
 void LeaveOutVelocities(const VelocityVerdicts& verdicts, CartesianTrack* track) {
   for (size_t k = 0; k < track->samples.size(); ++k) {
-    Vector6d& obs = track->samples[k].obs;
-    if ((verdicts.left_out[k] & 1u) != 0) obs(3) = obs(4) = kNaN;
-    if ((verdicts.left_out[k] & 2u) != 0) obs(5) = kNaN;
+    LeaveOutComponents(verdicts.left_out[k], &track->samples[k].obs);
   }
 }
 

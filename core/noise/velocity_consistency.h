@@ -66,6 +66,16 @@ struct VelocityVerdicts {
 VelocityVerdicts FindContradictedVelocities(const CartesianTrack& track, double sigma_p_m,
                                             double sigma_z_m, double gap_s);
 
+// The bits of VelocityVerdicts::left_out.
+inline constexpr unsigned char kHorizontalVelocityBit = 1u;  // vx, vy
+inline constexpr unsigned char kVerticalRateBit = 2u;        // vz
+
+// Sets NaN the velocity components of `obs` that `bits` names; returns the bits of those that
+// were finite (left out now, not before).
+unsigned char LeaveOutComponents(unsigned char bits, Vector6d* obs);
+// The bits of the velocities `counts` found untrusted (every one of the track's left out).
+unsigned char UntrustedBits(const ContradictedVelocities& counts);
+
 // Sets NaN the components `verdicts` (of this track) leaves out.
 void LeaveOutVelocities(const VelocityVerdicts& verdicts, CartesianTrack* track);
 

@@ -1,7 +1,6 @@
 #include "core/pipeline/filter_stream.h"
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
 #include <exception>
 #include <memory>
@@ -265,21 +264,15 @@ class FilterStage {
   // check left out; one past the head loses those the head found untrusted, counted in the
   // estimate's contradicted counts.
   void Screen(size_t k, CartesianSample* sample) {
-    Vector6d& obs = sample->obs;
     if (k < verdicts_.left_out.size()) {
-      if ((verdicts_.left_out[k] & 1u) != 0) obs(3) = obs(4) = kNaN;
-      if ((verdicts_.left_out[k] & 2u) != 0) obs(5) = kNaN;
+      LeaveOutComponents(verdicts_.left_out[k], &sample->obs);
       return;
     }
+    const unsigned char left_out =
+        LeaveOutComponents(UntrustedBits(verdicts_.counts), &sample->obs);
     ContradictedVelocities& counts = head_info_->estimate->contradicted;
-    if (verdicts_.counts.untrusted_horizontal && std::isfinite(obs(3))) {
-      obs(3) = obs(4) = kNaN;
-      ++counts.horizontal;
-    }
-    if (verdicts_.counts.untrusted_vertical && std::isfinite(obs(5))) {
-      obs(5) = kNaN;
-      ++counts.vertical;
-    }
+    counts.horizontal += (left_out & kHorizontalVelocityBit) != 0;
+    counts.vertical += (left_out & kVerticalRateBit) != 0;
   }
   // Screen over a block's samples, the next in the track's order.
   void ScreenBlock(StreamBlock* block) {
