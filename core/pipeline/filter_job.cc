@@ -295,6 +295,9 @@ Json MetricsDocument(const FilterSummary& summary, const FilterRequest& request,
   json.Set("sigma_in_95_fraction_x", Json(summary.errors.sigma_in_95_fraction(0)));
   json.Set("sigma_in_95_fraction_y", Json(summary.errors.sigma_in_95_fraction(1)));
   json.Set("sigma_in_95_fraction_z", Json(summary.errors.sigma_in_95_fraction(2)));
+  // The horizontal error along and across the track (ErrorMetrics), likewise.
+  json.Set("rmse_along_track_m", Json(summary.errors.rmse_along_track_m));
+  json.Set("rmse_cross_track_m", Json(summary.errors.rmse_cross_track_m));
   json.Set("method", Json(request.method));
   // What the parameters were: a file, the documented defaults, or each track's estimate.
   if (request.params) {

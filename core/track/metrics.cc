@@ -8,6 +8,24 @@
 
 namespace adsbtrack {
 
+namespace {
+
+// The unit horizontal track direction of a row (metrics.h): the truth's velocity, else the
+// estimate's; false when neither is fast enough to have one.
+bool TrackDirection(const CartesianSample& s, const EstimateRow& row, Eigen::Vector2d* u) {
+  for (const Eigen::Vector2d& v : {Eigen::Vector2d(s.truth.segment<2>(3)),
+                                  Eigen::Vector2d(row.state.segment<2>(3))}) {
+    const double speed_mps = v.norm();
+    if (std::isfinite(speed_mps) && speed_mps >= kTrackDirectionMinSpeedMps) {
+      *u = v / speed_mps;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 void ErrorMetricsAccumulator::Add(const CartesianSample& s, const EstimateRow& row) {
   // The sums are separate accumulators, each added to in row order: the bits do not depend
   // on whether the NIS and the truth errors are summed in one loop or two.
@@ -26,6 +44,14 @@ void ErrorMetricsAccumulator::Add(const CartesianSample& s, const EstimateRow& r
     if (!(std::isfinite(variance) && variance >= 0.0) || !std::isfinite(error(j))) continue;
     ++sigma_count_(j);
     if (std::fabs(error(j)) <= 1.959964 * std::sqrt(variance)) ++sigma_inside_(j);
+  }
+  Eigen::Vector2d u;
+  if (error.head<2>().allFinite() && TrackDirection(s, row, &u)) {
+    const double along_m = u.dot(error.head<2>());
+    const double cross_m = u.x() * error.y() - u.y() * error.x();
+    sum_along_squared_ += along_m * along_m;
+    sum_cross_squared_ += cross_m * cross_m;
+    ++along_cross_count_;
   }
   if (!row.reinitialised && std::isfinite(row.nees)) {
     nees_sum_ += row.nees;
@@ -47,6 +73,11 @@ ErrorMetrics ErrorMetricsAccumulator::Result() const {
     if (sigma_count_(j) > 0) {
       m.sigma_in_95_fraction(j) = static_cast<double>(sigma_inside_(j)) / sigma_count_(j);
     }
+  }
+  m.along_cross_rows = along_cross_count_;
+  if (along_cross_count_ > 0) {
+    m.rmse_along_track_m = std::sqrt(sum_along_squared_ / along_cross_count_);
+    m.rmse_cross_track_m = std::sqrt(sum_cross_squared_ / along_cross_count_);
   }
   if (m.n == 0) return m;
   const double n = static_cast<double>(m.n);

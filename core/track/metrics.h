@@ -8,6 +8,13 @@
 // consistent filter averages 3) and the fraction of steps inside the two-sided 95 %
 // chi-square(3) interval [0.216, 9.348]; nis_mean = mean of the mode-weighted NIS
 // (6 degrees of freedom: 6 when consistent).
+// Along and across the track (the decomposition of EUROCONTROL's SASS-C surveillance
+// analysis): the horizontal error e_h = (e_x, e_y) split on the unit track direction u,
+//   e_along = e_h . u,   e_cross = u_perp . e_h = u_x e_y - u_y e_x,   e_along^2 + e_cross^2 = |e_h|^2,
+// u from the truth's horizontal velocity when it is at least kTrackDirectionMinSpeedMps
+// (an input with true_speed_mps), else from the estimate's; a row where neither is (a hover,
+// no velocity) is left out of both. rmse_along_track_m = sqrt(1/M sum e_along^2) over those M
+// rows, and the same across.
 #pragma once
 
 #include <vector>
@@ -16,6 +23,8 @@
 #include "core/track/run_imm.h"
 
 namespace adsbtrack {
+
+inline constexpr double kTrackDirectionMinSpeedMps = 1.0;
 
 struct ErrorMetrics {
   double rmse_x_m = kNaN, rmse_y_m = kNaN, rmse_z_m = kNaN;
@@ -26,6 +35,9 @@ struct ErrorMetrics {
   // lies within +-1.959964 sigma (sigma = sqrt of the row's variance of that axis, the
   // estimate CSV's sigma_*_m): 0.95 when the sigmas are honest and the errors Gaussian.
   Eigen::Vector3d sigma_in_95_fraction = Eigen::Vector3d::Constant(kNaN);
+  // The horizontal error along and across the track (the header), and over how many rows.
+  double rmse_along_track_m = kNaN, rmse_cross_track_m = kNaN;
+  int along_cross_rows = 0;
   std::vector<double> error_3d_m;  // per row with truth
   std::vector<double> t_s;         // the matching times
 };
@@ -47,6 +59,8 @@ class ErrorMetricsAccumulator {
   double nees_sum_ = 0.0, nis_sum_ = 0.0;
   int n_ = 0, nees_count_ = 0, nees_inside_ = 0, nis_count_ = 0;
   Eigen::Vector3i sigma_count_ = Eigen::Vector3i::Zero(), sigma_inside_ = Eigen::Vector3i::Zero();
+  double sum_along_squared_ = 0.0, sum_cross_squared_ = 0.0;  // m^2
+  int along_cross_count_ = 0;
 };
 
 }  // namespace adsbtrack

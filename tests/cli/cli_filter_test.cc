@@ -156,6 +156,9 @@ TEST_F(FilterCli, MetricsReportTheErrorFiguresAgainstTruth) {
   // Raw error is +-3 m in x only: rmse_x = 3, rmse_total = 3 / sqrt(3).
   EXPECT_NE(json.str().find("\"rmse_x_m\": 3,"), std::string::npos) << json.str();
   EXPECT_NE(json.str().find("\"n\": 50"), std::string::npos) << json.str();
+  // The track flies along x: all of it is along the track, none across.
+  EXPECT_NE(json.str().find("\"rmse_along_track_m\": 3,"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"rmse_cross_track_m\": 0,"), std::string::npos) << json.str();
 }
 
 // Without --params, `filter` estimates each track's noise (core/noise/track_noise_estimate.h) and
