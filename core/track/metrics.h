@@ -10,7 +10,7 @@
 // (6 degrees of freedom: 6 when consistent).
 // Along and across the track (the decomposition of EUROCONTROL's SASS-C surveillance
 // analysis): the horizontal error e_h = (e_x, e_y) split on the unit track direction u,
-//   e_along = e_h . u,   e_cross = u_perp . e_h = u_x e_y - u_y e_x,   e_along^2 + e_cross^2 = |e_h|^2,
+//   e_along = e_h . u,   e_cross = u_x e_y - u_y e_x,   e_along^2 + e_cross^2 = |e_h|^2,
 // u from the truth's horizontal velocity when it is at least kTrackDirectionMinSpeedMps
 // (an input with true_speed_mps), else from the estimate's; a row where neither is (a hover,
 // no velocity) is left out of both. rmse_along_track_m = sqrt(1/M sum e_along^2) over those M
