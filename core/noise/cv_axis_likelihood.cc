@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
 
 #include "core/estimation/outlier_mixture.h"
@@ -310,7 +309,7 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
 }  // namespace
 
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
-                         double gap_s, CvFitObjective objective, CvFitStart second_start) {
+                         double gap_s, CvFitObjective objective) {
   CvAxisFit fit;
   const CvAxisPass start = RunCvAxisFilter(track, axes, fit.noise, gap_s);
   fit.evaluations = 1;
@@ -328,39 +327,9 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
       SearchFrom(track, axes, gap_s, objective, CvAxisNoise{10.0, no_velocity, 1.0}, {0, 2},
                  kFitSweeps, &evaluations)
           .noise;
-  // The second stage starts from the corner (the velocities barely trusted) or, screened,
-  // from the best of it and a grid over (sigma_v, sigma_a) at the anchored sigma_p. Why the
-  // grid: sigma_v and sigma_a trade off along a curved ridge (a velocity trusted more needs a
-  // larger acceleration noise to follow it), with several maxima under the outlier mixture,
-  // that a coordinate-wise search from the corner does not climb; and the first stage cannot
-  // see an acceleration that only the velocities show (a speed that swings by 5 m/s every 6 s
-  // under 45 m of position noise), hence absolute values of sigma_a besides its own. A search
-  // from the better start usually ends higher, not always (on `real-dev` it ends 5,789 and
-  // 1,446 nats higher on dev01 and dev06, 9 lower on dev08, level elsewhere); searching from
-  // both would cost 55 % more passes.
-  const bool loo = objective == CvFitObjective::kLeaveOneOut;
-  CvAxisNoise second = anchored;
-  second.velocity_sigma_mps = kMaxVelocitySigmaMps;
-  if (second_start == CvFitStart::kScreened) {
-    std::vector<double> acceleration_sigmas(std::begin(kStartAccelerationSigmas),
-                                            std::end(kStartAccelerationSigmas));
-    acceleration_sigmas.push_back(anchored.acceleration_sigma);
-    double best = ObjectiveOf(RunCvAxisFilter(track, axes, second, gap_s, loo), objective);
-    ++evaluations;
-    for (const double velocity_sigma : kStartVelocitySigmasMps) {
-      for (const double acceleration_sigma : acceleration_sigmas) {
-        const CvAxisNoise trial{anchored.position_sigma_m, velocity_sigma, acceleration_sigma};
-        const double value =
-            ObjectiveOf(RunCvAxisFilter(track, axes, trial, gap_s, loo), objective);
-        ++evaluations;
-        if (value > best) {
-          best = value;
-          second = trial;
-        }
-      }
-    }
-  }
-  fit = SearchFrom(track, axes, gap_s, objective, second, {1, 0, 2}, kFitSweeps, &evaluations);
+  anchored.velocity_sigma_mps = kMaxVelocitySigmaMps;
+  fit = SearchFrom(track, axes, gap_s, objective, anchored, {1, 0, 2}, kFitSweeps,
+                   &evaluations);
   fit.evaluations = evaluations;
   return fit;
 }

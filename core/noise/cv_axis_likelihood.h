@@ -79,10 +79,6 @@ inline constexpr double kRefineHalfWidth = 0.7;
 inline constexpr int kRefineSteps = 5;
 inline constexpr double kMaxPositionOutlierFraction = 0.05;
 inline constexpr int kGoldenSteps = 8;
-// The grid the second stage of FitCvAxisNoise screens for its start: sigma_v (m/s) times
-// sigma_a (m s^-3/2), these and the first stage's, at the first stage's sigma_p.
-inline constexpr double kStartVelocitySigmasMps[] = {0.3, 1.0, 3.0, 10.0};
-inline constexpr double kStartAccelerationSigmas[] = {0.1, 0.3, 1.0, 3.0, 10.0, 30.0};
 
 struct CvAxisNoise {
   double position_sigma_m = 10.0;
@@ -122,24 +118,11 @@ struct CvAxisFit {
   bool at_bound[3] = {false, false, false};  // sigma_p, sigma_v, sigma_a at a search bound
 };
 
-// Where the second stage of the fit starts (FitCvAxisNoise).
-enum class CvFitStart {
-  // The best of the grid kStartVelocitySigmasMps x kStartAccelerationSigmas (and the corner
-  // below) at the first stage's sigma_p: a whole track's fit (`filter`).
-  kScreened,
-  // The velocities barely trusted (sigma_v = kMaxVelocitySigmaMps) at the first stage's
-  // sigma_a: the live tracker's first estimate, on a window of kOnlineFirstEstimate messages,
-  // where the screened start trusts velocities that the next messages contradict (`real-dev`
-  // live dev07: 27.81 m from the corner, 45.08 m screened).
-  kCorner,
-};
-
 // The maximum-likelihood noise of `axes` (the search above); `track` needs at least two
 // messages after a start to score anything (with none, the starting values are returned).
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                          double gap_s,
-                         CvFitObjective objective = CvFitObjective::kLeaveOneOut,
-                         CvFitStart start = CvFitStart::kScreened);
+                         CvFitObjective objective = CvFitObjective::kLeaveOneOut);
 
 // One local sweep from `from` (a fit of earlier messages of the same aircraft): the live
 // tracker's re-estimate, about a tenth of a full fit's passes. The objective it reaches is

@@ -71,10 +71,8 @@ void OnlineTrackNoise::Observe(size_t, const CartesianSample& sample, const ImmF
   // thread: no allocation per estimate, and no copy of the track per aircraft.
   thread_local CartesianTrack recent;
   Unroll(window_, next_, &recent);
-  // The first estimate is a full fit from the corner start (CvFitStart::kCorner says why);
-  // later ones refine the last (a tenth of the passes).
-  estimate_ = estimate_.fitted ? RefineTrackNoise(recent, estimate_, kGapFloorS)
-                               : EstimateTrackNoise(recent, kGapFloorS, CvFitStart::kCorner);
+  // The first estimate is a full fit; later ones refine the last (a tenth of the passes).
+  estimate_ = RefineTrackNoise(recent, estimate_);
   // The velocity check, as EstimateCheckedTrackNoise makes it over a whole track (`recent` is
   // scratch: it may lose the contradicted velocities in place).
   CheckVelocitiesAndRefine(recent, kGapFloorS, &estimate_, &recent);

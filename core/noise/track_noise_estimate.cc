@@ -32,14 +32,13 @@ TrackNoiseEstimate Unfitted(const CartesianTrack& track) {
 
 }  // namespace
 
-TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_floor_s,
-                                      CvFitStart start) {
+TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_floor_s) {
   TrackNoiseEstimate estimate = Unfitted(track);
   if (track.samples.size() < static_cast<size_t>(kMinMessagesToFit)) return estimate;
   const double gap_s = TrackGapS(track, gap_floor_s);
   estimate.fitted = true;
-  estimate.horizontal = FitCvAxisNoise(track, {0, 1}, gap_s, CvFitObjective::kLeaveOneOut, start);
-  estimate.vertical = FitCvAxisNoise(track, {2}, gap_s, CvFitObjective::kLeaveOneOut, start);
+  estimate.horizontal = FitCvAxisNoise(track, {0, 1}, gap_s);
+  estimate.vertical = FitCvAxisNoise(track, {2}, gap_s);
   SetNoiseFromFits(&estimate);
   return estimate;
 }

@@ -52,9 +52,7 @@ struct TrackNoiseEstimate {
 
 // The estimate of a whole track; its restarts follow the filter's (TrackGapS with the floor
 // `gap_floor_s`, core/track/track_gap.h).
-// `start`: where the fits' second stage starts (core/noise/cv_axis_likelihood.h).
-TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_floor_s = 30.0,
-                                      CvFitStart start = CvFitStart::kScreened);
+TrackNoiseEstimate EstimateTrackNoise(const CartesianTrack& track, double gap_floor_s = 30.0);
 
 // EstimateTrackNoise, then the velocities that contradict the positions found
 // (FindContradictedVelocities, core/noise/velocity_consistency.h, with the fitted sigma_p,h and

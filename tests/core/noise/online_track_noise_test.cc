@@ -55,14 +55,11 @@ TEST(OnlineTrackNoise, StartsOnTheDefaultsAndEstimatesFromTheLastWindowOnly) {
   EXPECT_EQ(provider.noise().r_sigma, defaults.r_sigma);
   provider.Observe(kOnlineFirstEstimate - 1, track.samples[kOnlineFirstEstimate - 1], unused);
   EXPECT_EQ(provider.estimates(), 1);
-  // The first estimate is a full fit from the corner start (CvFitStart::kCorner).
   EXPECT_EQ(provider.noise().r_sigma,
-            EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate), 30.0, CvFitStart::kCorner)
-                .noise.r_sigma);
+            EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate)).noise.r_sigma);
   // Later estimates refine the one before over the window, every kOnlineReestimateEvery
   // messages after the first: the last falls due at 30 + 12 x 120 = 1470 (messages 870..1469).
-  TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate), 30.0,
-                                                 CvFitStart::kCorner);
+  TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate));
   for (size_t k = kOnlineFirstEstimate; k < 1500; ++k) {
     provider.Observe(k, track.samples[k], unused);
     if ((k + 1 - kOnlineFirstEstimate) % kOnlineReestimateEvery == 0) {
@@ -91,8 +88,7 @@ TEST(OnlineTrackNoise, ARestartEmptiesTheWindowAndKeepsTheEstimate) {
   EXPECT_EQ(provider.estimates(), estimates);  // no estimate across the restart yet
   provider.Observe(329, track.samples[329], unused);
   // The first estimate after the restart refines the one before it (the aircraft is the same).
-  TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate), 30.0,
-                                                 CvFitStart::kCorner);
+  TrackNoiseEstimate expected = EstimateTrackNoise(Slice(track, 0, kOnlineFirstEstimate));
   for (size_t end = kOnlineFirstEstimate + kOnlineReestimateEvery; end <= 300;
        end += kOnlineReestimateEvery) {
     expected = RefineTrackNoise(Slice(track, 0, end), expected);

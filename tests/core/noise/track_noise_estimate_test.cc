@@ -184,51 +184,6 @@ TEST(TrackNoiseEstimate, TheDefaultBeatsRawAndKf6dOnAHover) {
   EXPECT_LT(default_m, kf6d_m);
 }
 
-// An airliner whose speed swings by 5 m/s every 6 s (the along-track wiggle of `real-dev`'s
-// truths), 45 m of position noise and 0.5 m/s of velocity noise: the velocities show the
-// acceleration and the positions do not. From the corner (velocities barely trusted, the
-// positions' tiny sigma_a) the search stays where the velocities are noise; the screened start
-// finds the trusted velocities and a leave-one-out score thousands of nats higher, and the
-// IMM with its noise is far closer to the truth.
-TEST(TrackNoiseEstimate, TheScreenedStartFindsVelocitiesTheCornerMisses) {
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const double w = 2.0 * M_PI / 6.0;  // rad/s
-  CartesianTrack track;
-  for (int k = 0; k < 3000; ++k) {
-    const double t = k;
-    CartesianSample sample;
-    sample.t_s = t;
-    sample.has_truth = true;
-    sample.truth << 140.0 * t - 5.0 / w * std::cos(w * t), 0.0, 1000.0,
-        140.0 + 5.0 * std::sin(w * t), 0.0, 0.0;
-    sample.obs = sample.truth;
-    for (int j = 0; j < 3; ++j) sample.obs(j) += 45.0 * unit(rng);
-    for (int j = 3; j < 6; ++j) sample.obs(j) += 0.5 * unit(rng);
-    track.samples.push_back(sample);
-  }
-  const CvAxisFit corner =
-      FitCvAxisNoise(track, {0, 1}, 30.0, CvFitObjective::kLeaveOneOut, CvFitStart::kCorner);
-  const CvAxisFit screened = FitCvAxisNoise(track, {0, 1}, 30.0);
-  EXPECT_GT(screened.pass.leave_one_out_log_likelihood,
-            corner.pass.leave_one_out_log_likelihood + 1000.0);
-  EXPECT_GT(corner.noise.velocity_sigma_mps, 2.0);
-  EXPECT_LT(screened.noise.velocity_sigma_mps, 1.0);
-  EXPECT_GT(screened.noise.acceleration_sigma, 0.5);
-  // The estimate takes the screened fit, and the filter gains from it.
-  const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
-  const TrackNoiseEstimate from_corner = EstimateTrackNoise(track, 30.0, CvFitStart::kCorner);
-  EXPECT_EQ(estimate.horizontal.noise.velocity_sigma_mps, screened.noise.velocity_sigma_mps);
-  auto rmse = [&](const NoiseParameters<double>& noise) {
-    ConstantNoise provider(noise);
-    return ComputeErrorMetrics(track, RunImm(track, ImmSettings(), RunOptions(), &provider))
-        .rmse_total_m;
-  };
-  const double screened_m = rmse(estimate.noise), corner_m = rmse(from_corner.noise);
-  std::printf("speed swing: screened start %.2f m, corner start %.2f m\n", screened_m, corner_m);
-  EXPECT_LT(screened_m, 0.9 * corner_m);
-}
-
 // The same turn at 1 s and at 10 s (every 10th message: 0.2 rad and ~150 m of departure from
 // a straight line between fixes). Where the noise is not far below that departure (50-200 m) the
 // positions' white noise is told from the motion; a third-difference spread read 10 s of turning
