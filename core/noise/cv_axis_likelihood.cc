@@ -306,6 +306,20 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
   return fit;
 }
 
+// `fit` when its sigma_p is at most kMaxPlausiblePositionSigmaM; otherwise sigma_v and sigma_a
+// searched again from it with sigma_p there (the header says why).
+CvAxisFit CapPositionSigma(const CartesianTrack& track, const std::vector<int>& axes,
+                           double gap_s, CvFitObjective objective, const CvAxisFit& fit,
+                           int* evaluations) {
+  if (!(fit.noise.position_sigma_m > kMaxPlausiblePositionSigmaM)) return fit;
+  CvAxisNoise start = fit.noise;
+  start.position_sigma_m = kMaxPlausiblePositionSigmaM;
+  CvAxisFit capped =
+      SearchFrom(track, axes, gap_s, objective, start, {1, 2}, kFitSweeps, evaluations);
+  capped.at_bound[0] = true;
+  return capped;
+}
+
 }  // namespace
 
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
@@ -330,6 +344,7 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
   anchored.velocity_sigma_mps = kMaxVelocitySigmaMps;
   fit = SearchFrom(track, axes, gap_s, objective, anchored, {1, 0, 2}, kFitSweeps,
                    &evaluations);
+  fit = CapPositionSigma(track, axes, gap_s, objective, fit, &evaluations);
   fit.evaluations = evaluations;
   return fit;
 }
@@ -339,6 +354,7 @@ CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>&
   int evaluations = 0;
   CvAxisFit fit = SearchFrom(track, axes, gap_s, objective, from, {1, 0, 2}, 1, &evaluations,
                              kRefineHalfWidth, kRefineSteps);
+  fit = CapPositionSigma(track, axes, gap_s, objective, fit, &evaluations);
   fit.evaluations = evaluations;
   return fit;
 }

@@ -67,6 +67,13 @@ inline constexpr double kVelocityOutlierWidthMps = 400.0;
 // Search ranges of the three sigmas (the fit reports when it ends at one).
 inline constexpr double kMinPositionSigmaM = 1.0;
 inline constexpr double kMaxPositionSigmaM = 5000.0;
+// The largest position sigma a fit may end with. ADS-B positions are GNSS fixes (a few metres)
+// or outliers, which the mixture's outlier part takes; a larger sigma is motion that the CV
+// model cannot follow between fixes read as noise: an aircraft circling over a fire, seen
+// every 15-130 s, fitted at 0.6-2.6 km with sigma_a at its lower bound, its estimates
+// 4-6 km from its own fixes. A fit that ends above it is searched again (sigma_v and sigma_a)
+// with sigma_p there, and reports sigma_p at a bound.
+inline constexpr double kMaxPlausiblePositionSigmaM = 500.0;
 inline constexpr double kMinVelocitySigmaMps = 0.1;
 inline constexpr double kMaxVelocitySigmaMps = 200.0;
 inline constexpr double kMinAccelerationSigma = 0.01;  // m s^-3/2
@@ -118,14 +125,15 @@ struct CvAxisFit {
   bool at_bound[3] = {false, false, false};  // sigma_p, sigma_v, sigma_a at a search bound
 };
 
-// The maximum-likelihood noise of `axes` (the search above); `track` needs at least two
-// messages after a start to score anything (with none, the starting values are returned).
+// The maximum-likelihood noise of `axes` (the search above), sigma_p at most
+// kMaxPlausiblePositionSigmaM; `track` needs at least two messages after a start to score
+// anything (with none, the starting values are returned).
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                          double gap_s,
                          CvFitObjective objective = CvFitObjective::kLeaveOneOut);
 
 // One local sweep from `from` (a fit of earlier messages of the same aircraft): the live
-// tracker's re-estimate, about a tenth of a full fit's passes. The objective it reaches is
+// tracker's re-estimate, about a tenth of a full fit's passes; sigma_p capped as above. The objective it reaches is
 // at least that of `from` on this track.
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                             double gap_s, const CvAxisNoise& from,

@@ -184,6 +184,50 @@ TEST(TrackNoiseEstimate, TheDefaultBeatsRawAndKf6dOnAHover) {
   EXPECT_LT(default_m, kf6d_m);
 }
 
+// An aircraft circling at 90 m/s on a 1.5 km radius (a turn every 105 s) seen every 10-30 s,
+// with 10 m of noise: between fixes the CV model cannot follow it, and the fit's best reading
+// is the circle as noise, 1,076 m of it with sigma_a at its lower bound (the estimates then
+// 1.66 km from the fixes, RMSE 778 m). A sigma_p beyond kMaxPlausiblePositionSigmaM is no
+// position source's, so the fit stops there and searches the process noise again: the
+// estimates stay within 1 km of the fixes and the RMSE falls to about 97 m.
+TEST(TrackNoiseEstimate, ACircleSeenRarelyIsNotReadAsKilometresOfPositionNoise) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> jitter(0.5, 1.5);
+  const double speed_mps = 90.0, radius_m = 1500.0, w = speed_mps / radius_m;
+  CartesianTrack track;
+  double t = 0.0;
+  for (int k = 0; k < 80; ++k) {
+    CartesianSample sample;
+    sample.t_s = t;
+    sample.has_truth = true;
+    sample.truth << radius_m * std::sin(w * t), radius_m * (1.0 - std::cos(w * t)), 3000.0,
+        speed_mps * std::cos(w * t), speed_mps * std::sin(w * t), 0.0;
+    sample.obs = sample.truth;
+    for (int j = 0; j < 3; ++j) sample.obs(j) += 10.0 * unit(rng);
+    for (int j = 3; j < 6; ++j) sample.obs(j) += 0.5 * unit(rng);
+    track.samples.push_back(sample);
+    t += 20.0 * jitter(rng);
+  }
+  const CvAxisFit fit = FitCvAxisNoise(track, {0, 1}, 1e9);
+  EXPECT_NEAR(fit.noise.position_sigma_m, kMaxPlausiblePositionSigmaM, 1e-6);
+  EXPECT_TRUE(fit.at_bound[0]);
+  const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
+  EXPECT_LE(estimate.noise.r_sigma(0), kMaxPlausiblePositionSigmaM + 1e-6);
+  ConstantNoise provider(estimate.noise);
+  const FilterRun run = RunImm(track, ImmSettings(), RunOptions(), &provider);
+  double worst_m = 0.0;
+  for (size_t k = 0; k < run.rows.size(); ++k) {
+    worst_m = std::max(worst_m,
+                       (run.rows[k].state.head<2>() - track.samples[k].obs.head<2>()).norm());
+  }
+  const double rmse_m = ComputeErrorMetrics(track, run).rmse_total_m;
+  std::printf("circle every 10-30 s: estimates within %.0f m of the fixes, RMSE %.1f m\n",
+              worst_m, rmse_m);
+  EXPECT_LT(worst_m, 1000.0);
+  EXPECT_LT(rmse_m, 200.0);
+}
+
 // The same turn at 1 s and at 10 s (every 10th message: 0.2 rad and ~150 m of departure from
 // a straight line between fixes). Where the noise is not far below that departure (50-200 m) the
 // positions' white noise is told from the motion; a third-difference spread read 10 s of turning

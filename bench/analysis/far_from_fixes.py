@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Estimates farther from an aircraft's own fixes than 1 km, and whether those fixes were possible.
+
+usage: far_from_fixes.py OPENSKY.csv ESTIMATES.csv
+
+OPENSKY.csv: the recording (OpenSky state vectors: icao24, lat, lon, lastposupdate, velocity,
+onground); ESTIMATES.csv: `adsbtrack filter` (or `--smooth`) run on it (icao24, t_s, lon_deg,
+lat_deg, segment). A fix is a distinct `lastposupdate` of an aircraft's rows in the air.
+
+For each estimate row at t, its horizontal distance to the aircraft's raw polyline within 60 s
+(the segments between consecutive fixes with times in [t - 60, t + 60]; one fix: the distance
+to it), in local east-north metres (R = 6,371,000 m). A row farther than 1 km is counted, and
+it is put down to an impossible fix when the fix at t is one. A step between consecutive
+fixes (dt s apart, at most 60 s) is impossible when its mean speed differs from the reported
+velocity at either end by more than
+    A dt / 2 + 2 SIGMA / dt   (m/s),   A = 10 m/s^2, SIGMA = 50 m:
+no aircraft changes its speed at 1 g for the whole interval, and two fixes' own noise moves
+the mean speed by at most about 2 SIGMA / dt. A fix is impossible when every step it has is
+(both, inside a run; its one step, at a run's first or last fix): a stale position repeated
+under a new stamp, a position stamped well before or after it was measured. Printed: the rows with a polyline, the
+rows farther than 1 km, those at an impossible fix, the aircraft, and the five farthest.
+"""
+import sys
+
+import numpy as np
+import pandas as pd
+
+EARTH_RADIUS_M = 6371000.0
+WINDOW_S = 60.0
+FAR_M = 1000.0
+MAX_ACCELERATION_MPS2 = 10.0
+SIGMA_M = 50.0
+
+
+def segment_distance(px, py, ax, ay, bx, by):
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    along = (px - ax) * dx + (py - ay) * dy
+    u = np.where(length2 > 0, along / np.where(length2 > 0, length2, 1.0), 0.0)
+    u = np.clip(u, 0.0, 1.0)
+    return np.hypot(ax + u * dx - px, ay + u * dy - py)
+
+
+def impossible_fixes(t, x, y, speed):
+    """Per fix: whether every step it has is impossible (the module's rule)."""
+    dt = np.diff(t)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        moved = np.hypot(np.diff(x), np.diff(y)) / dt
+        allowed = 0.5 * MAX_ACCELERATION_MPS2 * dt + 2.0 * SIGMA_M / dt
+        step = (dt > 0) & (dt <= WINDOW_S)
+        bad = step & ((np.abs(moved - speed[:-1]) > allowed) | (np.abs(moved - speed[1:]) > allowed))
+    n = len(t)
+    result = np.zeros(n, dtype=bool)
+    for k in range(n):
+        steps = [j for j in (k - 1, k) if 0 <= j < n - 1 and step[j]]
+        result[k] = bool(steps) and all(bad[j] for j in steps)
+    return result
+
+
+def main(argv):
+    if len(argv) != 2:
+        print("usage: far_from_fixes.py OPENSKY.csv ESTIMATES.csv", file=sys.stderr)
+        return 2
+    raw = pd.read_csv(argv[0]).dropna(subset=["lat", "lon", "lastposupdate"])
+    if "onground" in raw:
+        raw = raw[raw["onground"].astype(str).str.upper() != "TRUE"]
+    estimates = pd.read_csv(argv[1])
+    rows, far = 0, []
+    for icao24, e in estimates.groupby("icao24"):
+        r = raw[raw["icao24"] == icao24].drop_duplicates("lastposupdate").sort_values("lastposupdate")
+        if r.empty:
+            continue
+        lat0 = np.radians(r["lat"].mean())
+        rx = EARTH_RADIUS_M * np.cos(lat0) * np.radians(r["lon"].to_numpy())
+        ry = EARTH_RADIUS_M * np.radians(r["lat"].to_numpy())
+        rt = r["lastposupdate"].to_numpy()
+        speed = r["velocity"].to_numpy()
+        bad_fix = impossible_fixes(rt, rx, ry, speed)
+        ex = EARTH_RADIUS_M * np.cos(lat0) * np.radians(e["lon_deg"].to_numpy())
+        ey = EARTH_RADIUS_M * np.radians(e["lat_deg"].to_numpy())
+        for t, x, y in zip(e["t_s"].to_numpy(), ex, ey):
+            near = np.where(np.abs(rt - t) <= WINDOW_S)[0]
+            if len(near) == 0:
+                continue
+            rows += 1
+            if len(near) == 1:
+                d = np.hypot(rx[near[0]] - x, ry[near[0]] - y)
+            else:
+                a, b = near[:-1], near[1:]
+                d = segment_distance(x, y, rx[a], ry[a], rx[b], ry[b]).min()
+            if d <= FAR_M:
+                continue
+            k = np.searchsorted(rt, t)
+            impossible = k < len(rt) and rt[k] == t and bool(bad_fix[k])
+            far.append((d, icao24, t, impossible))
+    far.sort(reverse=True)
+    print(f"rows with a polyline: {rows}")
+    print(f"farther than 1 km: {len(far)} (at an impossible fix: {sum(f[3] for f in far)}),"
+          f" aircraft: {len(set(f[1] for f in far))}")
+    for d, icao24, t, impossible in far[:5]:
+        print(f"  {icao24} t={t:.0f}: {d:.0f} m{' (impossible fix)' if impossible else ''}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
