@@ -17,15 +17,17 @@ velocity at either end by more than
 no aircraft changes its speed at 1 g for the whole interval, and two fixes' own noise moves
 the mean speed by at most about 2 SIGMA / dt. A fix is impossible when every step it has is
 (both, inside a run; its one step, at a run's first or last fix): a stale position repeated
-under a new stamp, a position stamped well before or after it was measured. Printed: the rows with a polyline, the
-rows farther than 1 km, those at an impossible fix, the aircraft, and the five farthest.
+under a new stamp, a position stamped well before or after it was measured. Printed: the rows
+with a polyline, the rows farther than 1 km, those at an impossible fix, the aircraft, and the
+five farthest.
 """
 import sys
 
 import numpy as np
 import pandas as pd
 
-EARTH_RADIUS_M = 6371000.0
+from opensky_fixes import airborne_fixes, east_north_m
+
 WINDOW_S = 60.0
 FAR_M = 1000.0
 MAX_ACCELERATION_MPS2 = 10.0
@@ -48,7 +50,8 @@ def impossible_fixes(t, x, y, speed):
         moved = np.hypot(np.diff(x), np.diff(y)) / dt
         allowed = 0.5 * MAX_ACCELERATION_MPS2 * dt + 2.0 * SIGMA_M / dt
         step = (dt > 0) & (dt <= WINDOW_S)
-        bad = step & ((np.abs(moved - speed[:-1]) > allowed) | (np.abs(moved - speed[1:]) > allowed))
+        off = np.fmax(np.abs(moved - speed[:-1]), np.abs(moved - speed[1:]))
+        bad = step & (off > allowed)
     n = len(t)
     result = np.zeros(n, dtype=bool)
     for k in range(n):
@@ -61,23 +64,19 @@ def main(argv):
     if len(argv) != 2:
         print("usage: far_from_fixes.py OPENSKY.csv ESTIMATES.csv", file=sys.stderr)
         return 2
-    raw = pd.read_csv(argv[0]).dropna(subset=["lat", "lon", "lastposupdate"])
-    if "onground" in raw:
-        raw = raw[raw["onground"].astype(str).str.upper() != "TRUE"]
+    fixes = airborne_fixes(pd.read_csv(argv[0]))
     estimates = pd.read_csv(argv[1])
     rows, far = 0, []
     for icao24, e in estimates.groupby("icao24"):
-        r = raw[raw["icao24"] == icao24].drop_duplicates("lastposupdate").sort_values("lastposupdate")
+        r = fixes[fixes["icao24"] == icao24]
         if r.empty:
             continue
-        lat0 = np.radians(r["lat"].mean())
-        rx = EARTH_RADIUS_M * np.cos(lat0) * np.radians(r["lon"].to_numpy())
-        ry = EARTH_RADIUS_M * np.radians(r["lat"].to_numpy())
+        lat0, lon0 = r["lat"].mean(), r["lon"].mean()
+        rx, ry = east_north_m(r["lat"].to_numpy(), r["lon"].to_numpy(), lat0, lon0)
         rt = r["lastposupdate"].to_numpy()
         speed = r["velocity"].to_numpy()
         bad_fix = impossible_fixes(rt, rx, ry, speed)
-        ex = EARTH_RADIUS_M * np.cos(lat0) * np.radians(e["lon_deg"].to_numpy())
-        ey = EARTH_RADIUS_M * np.radians(e["lat_deg"].to_numpy())
+        ex, ey = east_north_m(e["lat_deg"].to_numpy(), e["lon_deg"].to_numpy(), lat0, lon0)
         for t, x, y in zip(e["t_s"].to_numpy(), ex, ey):
             near = np.where(np.abs(rt - t) <= WINDOW_S)[0]
             if len(near) == 0:

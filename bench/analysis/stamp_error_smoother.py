@@ -22,19 +22,16 @@ import sys
 import numpy as np
 import pandas as pd
 
-EARTH_RADIUS_M = 6371000.0
+from opensky_fixes import airborne_fixes, east_north_m
+
 SIGMA_V_MPS = 0.46
 SIGMA_A = 1.6
 
 
 def load(path):
-    d = pd.read_csv(path)
-    airborne = d["onground"].astype(str).str.upper() != "TRUE"
-    g = d[airborne].dropna(subset=["lat", "lon", "lastposupdate"])
-    g = g.drop_duplicates("lastposupdate").sort_values("lastposupdate")
-    lat0, lon0 = np.radians(g["lat"].mean()), np.radians(g["lon"].mean())
-    xy = np.c_[EARTH_RADIUS_M * np.cos(lat0) * (np.radians(g["lon"].to_numpy()) - lon0),
-               EARTH_RADIUS_M * (np.radians(g["lat"].to_numpy()) - lat0)]
+    g = airborne_fixes(pd.read_csv(path))
+    xy = np.c_[east_north_m(g["lat"].to_numpy(), g["lon"].to_numpy(), g["lat"].mean(),
+                            g["lon"].mean())]
     heading = np.radians(g["heading"].to_numpy())
     speed = g["velocity"].to_numpy()
     v = np.c_[speed * np.sin(heading), speed * np.cos(heading)]
