@@ -133,8 +133,9 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
                          CvFitObjective objective = CvFitObjective::kLeaveOneOut);
 
 // One local sweep from `from` (a fit of earlier messages of the same aircraft): the live
-// tracker's re-estimate, about a tenth of a full fit's passes; sigma_p capped as above. The objective it reaches is
-// at least that of `from` on this track.
+// tracker's re-estimate, about a tenth of a full fit's passes. The objective the sweep reaches
+// is at least that of `from` on this track; sigma_p is then capped as above, and a sweep that
+// ended beyond the cap is searched again from there, which need not keep that bound.
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                             double gap_s, const CvAxisNoise& from,
                             CvFitObjective objective = CvFitObjective::kLeaveOneOut);

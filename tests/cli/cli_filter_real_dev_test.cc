@@ -142,7 +142,7 @@ TEST_F(RealDevDefault, TheSmootherIsBelowTheFilterOnEveryFlight) {
 }
 
 // The nine real flights at 5-19 s of ../shared/real-dev/sparse: the default below raw on the
-// mean (32.32 against 47.63 m) and on seven of the nine (two calibration flights at 5 s are
+// mean (32.43 against 47.63 m) and on seven of the nine (two calibration flights at 5 s are
 // not).
 TEST_F(RealDevDefault, BeatsRawOnTheMeanOfTheSparseFlights) {
   const std::vector<fs::path> flights = DevelopmentFlights("sparse");
@@ -161,7 +161,7 @@ TEST_F(RealDevDefault, BeatsRawOnTheMeanOfTheSparseFlights) {
   EXPECT_GE(better, 7);
 }
 
-// The smoother at most the filter on every sparse flight (28.69 against 32.32 m on the mean),
+// The smoother at most the filter on every sparse flight (28.68 against 32.43 m on the mean),
 // with its process noise for sparse tracks (SmootherNoise, core/noise/track_noise_estimate.h).
 TEST_F(RealDevDefault, TheSmootherIsAtMostTheFilterOnEverySparseFlight) {
   const std::vector<fs::path> flights = DevelopmentFlights("sparse");
