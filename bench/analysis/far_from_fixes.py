@@ -24,9 +24,8 @@ five farthest.
 import sys
 
 import numpy as np
-import pandas as pd
 
-from opensky_fixes import airborne_fixes, east_north_m
+from analysis_inputs import east_north_m, read_csv_with, read_fixes
 
 WINDOW_S = 60.0
 FAR_M = 1000.0
@@ -64,8 +63,9 @@ def main(argv):
     if len(argv) != 2:
         print("usage: far_from_fixes.py OPENSKY.csv ESTIMATES.csv", file=sys.stderr)
         return 2
-    fixes = airborne_fixes(pd.read_csv(argv[0]))
-    estimates = pd.read_csv(argv[1])
+    fixes = read_fixes(argv[0])
+    estimates = read_csv_with(argv[1], ("icao24", "t_s", "lon_deg", "lat_deg"),
+                              "an adsbtrack estimate CSV")
     rows, far = 0, []
     for icao24, e in estimates.groupby("icao24"):
         r = fixes[fixes["icao24"] == icao24]

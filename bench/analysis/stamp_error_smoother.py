@@ -20,16 +20,15 @@ sigma_t (s) is the stamps' error. Printed: raw interpolation and the smoother fo
 import sys
 
 import numpy as np
-import pandas as pd
 
-from opensky_fixes import airborne_fixes, east_north_m
+from analysis_inputs import east_north_m, read_fixes
 
 SIGMA_V_MPS = 0.46
 SIGMA_A = 1.6
 
 
 def load(path):
-    g = airborne_fixes(pd.read_csv(path))
+    g = read_fixes(path, ("heading",))
     xy = np.c_[east_north_m(g["lat"].to_numpy(), g["lon"].to_numpy(), g["lat"].mean(),
                             g["lon"].mean())]
     heading = np.radians(g["heading"].to_numpy())

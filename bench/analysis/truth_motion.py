@@ -21,13 +21,15 @@ import math
 import sys
 
 import numpy as np
-import pandas as pd
+
+from analysis_inputs import read_csv_with
 
 EARTH_RADIUS_M = 6371000.0
 
 
 def motion(path):
-    d = pd.read_csv(path, comment="#")
+    d = read_csv_with(path, ("t_s", "true_lon_deg", "true_lat_deg"), "a flight CSV with truth",
+                      comment="#")
     t = d["t_s"].to_numpy(float)
     lat = np.radians(d["true_lat_deg"].to_numpy(float))
     lon = np.radians(d["true_lon_deg"].to_numpy(float))
@@ -62,11 +64,11 @@ def main(paths):
     if not paths:
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
         return 2
+    motions = [motion(path) for path in paths]  # every file read before anything is printed
     print("| flight | interval (s) | fixes | along RMS (m/s^2) | across RMS (m/s^2) |"
           " along > 3 m/s^2 | lag-1 along |")
     print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
-    for path in paths:
-        m = motion(path)
+    for path, m in zip(paths, motions):
         name = path.rsplit("/", 1)[-1].rsplit(".", 1)[0]
         print(f"| {name} | {m['interval_s']:.1f} | {m['fixes']} | {m['along_rms']:.2f} |"
               f" {m['cross_rms']:.2f} | {100 * m['above_3']:.0f} % | {m['lag1']:+.2f} |")
