@@ -58,7 +58,7 @@ void FilterPass(const CartesianTrack& track, const ImmSettings& settings,
     } else {
       const T dt_s = T(sample.t_s - track.samples[k - 1].t_s);
       step.info = filter.Step(dt_s, obs, *noise_k);
-      consecutive_gated = step.info.all_gated() ? consecutive_gated + 1 : 0;
+      consecutive_gated = step.info.partly_gated() ? consecutive_gated + 1 : 0;
     }
     (*visitor)(k, sample, filter, step);
   }

@@ -367,7 +367,7 @@ WindowResult RunFirstWindow(const CartesianTrack& track, int window, const ImmSe
       if (RestartsAt(track, k, cursor->consecutive_gated, options)) break;
       const ImmStepInfo<double> info =
           filter.Step(sample.t_s - track.samples[k - 1].t_s, sample.obs, base);
-      cursor->consecutive_gated = info.all_gated() ? cursor->consecutive_gated + 1 : 0;
+      cursor->consecutive_gated = info.partly_gated() ? cursor->consecutive_gated + 1 : 0;
     }
     const Vector6d fused = filter.state().head<6>();
     if (sample.has_truth) {
@@ -407,7 +407,7 @@ Jet RunJetWindow(const CartesianTrack& track, int window, const NoiseParameters<
     const CartesianSample& sample = track.samples[k];
     const double dt_s = sample.t_s - track.samples[k - 1].t_s;
     const ImmStepInfo<Jet> info = filter->Step(Jet(dt_s), sample.obs.cast<Jet>(), noise);
-    cursor->consecutive_gated = info.all_gated() ? cursor->consecutive_gated + 1 : 0;
+    cursor->consecutive_gated = info.partly_gated() ? cursor->consecutive_gated + 1 : 0;
     if (sample.has_truth) {
       for (int a = 0; a < 3; ++a) {
         const Jet error = filter->state()(a) - sample.truth(a);

@@ -32,6 +32,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -54,9 +55,13 @@ struct ImmStepInfo {
   T nis[kNumModels] = {T(0.0), T(0.0)};
   bool model_ok[kNumModels] = {false, false};
   bool gated[kNumModels] = {false, false};  // innovation beyond ImmSettings::gate_nis
-  // Bit j set: component j of the observation failed the outlier test (step 2b) and was not
-  // fused.
+  // Bit j set: component j of the observation failed the outlier test (step 2b) or the gross-
+  // component gate (step 2c) and was not fused.
   unsigned rejected_components = 0;
+  // Bit j set: component j was left out by the gross-component gate (step 2c), with the rest
+  // of its field: a message the whole-message gate would have thrown away, whose other
+  // fields were fused.
+  unsigned gross_components = 0;
   // Bit j set: component j of the observation was NaN, not observed (header).
   unsigned unobserved_components = 0;
   // log cbar_j, the predicted mode probabilities of step 1 (what the mixture predictive
@@ -66,6 +71,10 @@ struct ImmStepInfo {
   // (x_j^- model j's prediction after mixing; position m, velocity m/s).
   ObsVector<T> innovation = ObsVector<T>::Zero();
   bool all_gated() const { return gated[kCvModel] && gated[kCjModel]; }
+  // What the divergence restart counts (core/track/filter_run.h): a message every model
+  // gated, or one with a gross component left out. A diverged filter finds every message's
+  // position gross one step in two (the run rule of step 2c) and must still restart.
+  bool partly_gated() const { return all_gated() || gross_components != 0; }
 };
 
 // The IMM's predictive density of the observation before the update of step k, moment-
@@ -230,10 +239,27 @@ class ImmFilter {
     }
     const double max_nis = settings_.gate_nis > 0.0 ? settings_.gate_nis
                                                     : std::numeric_limits<double>::infinity();
+    // 2c. The gross-component gate (ImmSettings::gate_nis): a field of the message (the
+    // horizontal fix, the altitude, the horizontal velocity, the vertical rate) is left out
+    // when its own NIS e_g^T S_g^-1 e_g is beyond the gate under every model. Since
+    // e^T S^-1 e >= e_g^T S_g^-1 e_g, every model would gate such a message whole; its other
+    // components are fused instead when they agree with the model, their NIS (a left-out
+    // component adds e_j^2 / 1e10: 0.05 for 22 km) within the chi-square 99.9 % point of their number
+    // (ConsistentNis): a geometric altitude 20 km off does not throw away the message's
+    // horizontal fix and velocity, and a message whose every component is off (another
+    // aircraft's, a burst of noise) is still gated whole.
+    unsigned gross = 0;
+    double update_gate = max_nis;
+    if (settings_.gate_nis > 0.0) {
+      int remaining = 0;
+      gross = GrossComponents(observed, unobserved | rejected, max_nis, &r_sigma, &remaining);
+      rejected |= gross;
+      if (gross != 0) update_gate = std::min(max_nis, ConsistentNis(remaining));
+    }
     UpdateResult<T> cv =
-        KalmanUpdate<ConstantVelocity>(observed, r_sigma, &x_cv_, &p_cv_, max_nis);
+        KalmanUpdate<ConstantVelocity>(observed, r_sigma, &x_cv_, &p_cv_, update_gate);
     UpdateResult<T> cj =
-        KalmanUpdate<ConstantJerk>(observed, r_sigma, &x_cj_, &p_cj_, max_nis);
+        KalmanUpdate<ConstantJerk>(observed, r_sigma, &x_cj_, &p_cj_, update_gate);
     cv.log_likelihood -= unobserved_log_density;
     cj.log_likelihood -= unobserved_log_density;
 
@@ -248,6 +274,7 @@ class ImmFilter {
     info.gated[kCvModel] = cv.gated;
     info.gated[kCjModel] = cj.gated;
     info.rejected_components = rejected;
+    info.gross_components = gross;
     info.unobserved_components = unobserved;
     info.ok = cv.ok || cj.ok;
     info.log_cbar[kCvModel] = log_cbar(kCvModel);
@@ -419,6 +446,71 @@ class ImmFilter {
       }
     }
     return rejected;
+  }
+
+  // Step 2c: the bits of the gross components, their sigmas in `r_sigma` raised to
+  // kRejectedComponentSigma. The test is per field of the message, as the receiver decodes
+  // them: the horizontal position (x, y), the altitude (z), the horizontal velocity
+  // (vx, vy) and the vertical rate (vz). Field g, its components observed and not in `skip`,
+  // is gross when e_g^T S_g^-1 e_g > max_nis under both models i, with S_g the field's block
+  // of H P-_i H^T + R (a horizontal fix is one measurement: its error is not split between
+  // the grid's axes). Not for a field with a component rejected at the previous step (the
+  // run rule of step 2b: a run of outliers says the filter has gone astray, and the
+  // whole-message gate and the divergence restart deal with it), and not when every field
+  // is gross (then the message is gated whole).
+  // `*remaining`: the components left to fuse (observed, not in `skip`, not gross).
+  unsigned GrossComponents(const ObsVector<T>& obs, unsigned skip, double max_nis,
+                           ObsVector<T>* r_sigma, int* remaining) const {
+    constexpr unsigned kFields[] = {0b000011u, 0b000100u, 0b011000u, 0b100000u};
+    unsigned gross = 0;
+    int fused = 0;
+    for (const unsigned field : kFields) {
+      if ((field & skip) != 0) {
+        fused += __builtin_popcount(field & ~skip);
+        continue;
+      }
+      const bool beyond = FieldNis(obs, *r_sigma, field, x_cv_, p_cv_) > max_nis &&
+                          FieldNis(obs, *r_sigma, field, x_cj_, p_cj_) > max_nis;
+      const bool rejected_before = (last_step_.rejected_components & field) != 0;
+      if (beyond && !rejected_before) {
+        gross |= field;
+      } else {
+        fused += __builtin_popcount(field);
+      }
+    }
+    *remaining = fused;
+    if (fused == 0) return 0;
+    for (int j = 0; j < kObsDim; ++j) {
+      if ((gross >> j & 1u) != 0) (*r_sigma)(j) = T(kRejectedComponentSigma);
+    }
+    return gross;
+  }
+
+  // e_g^T S_g^-1 e_g for the one or two components of `field` (consecutive bits) under the
+  // model with prediction x, covariance p: e = o - x, S_g = P_gg + diag(r^2)_gg.
+  template <class State, class Covariance>
+  static double FieldNis(const ObsVector<T>& obs, const ObsVector<T>& r_sigma, unsigned field,
+                         const State& x, const Covariance& p) {
+    const int a = __builtin_ctz(field);
+    const auto r2 = [&](int j) { return ScalarValue(r_sigma(j)) * ScalarValue(r_sigma(j)); };
+    const double e_a = ScalarValue(obs(a)) - ScalarValue(x(a));
+    const double s_aa = ScalarValue(p(a, a)) + r2(a);
+    if (__builtin_popcount(field) == 1) return e_a * e_a / s_aa;
+    const int b = a + 1;
+    const double e_b = ScalarValue(obs(b)) - ScalarValue(x(b));
+    const double s_bb = ScalarValue(p(b, b)) + r2(b);
+    const double s_ab = ScalarValue(p(a, b));
+    const double det = s_aa * s_bb - s_ab * s_ab;  // > 0: P PSD plus r^2 > 0 on the diagonal
+    if (!(det > 0.0)) return 0.0;                   // not a gross field: left to the gate
+    return (s_bb * e_a * e_a - 2.0 * s_ab * e_a * e_b + s_aa * e_b * e_b) / det;
+  }
+
+  // The chi-square 99.9 % point with `dof` degrees of freedom (1 to 5; the quantile
+  // function of the chi-square distribution, to 4 digits): the NIS that the components of
+  // a message left after step 2c may have and still be fused.
+  static double ConsistentNis(int dof) {
+    constexpr double kChiSquare999[kObsDim] = {10.828, 13.816, 16.266, 18.467, 20.515, 22.458};
+    return kChiSquare999[std::clamp(dof, 1, kObsDim) - 1];
   }
 
   // mu from log mu, then the combination.

@@ -87,6 +87,7 @@ std::string FilterHealth(const LiveCounts& c) {
   count("physical-limit resets", c.physical_limit_resets);
   count("initiation restarts", c.initiation_restarts);
   count("gated", c.gated_messages);
+  count("components left out", c.rejected_components);
   return out.str();
 }
 

@@ -72,6 +72,9 @@ struct LiveCounts {
   int64_t physical_limit_resets = 0;
   int64_t initiation_restarts = 0;
   int64_t gated_messages = 0;
+  // Components (x, y, z; vx, vy, vz) an update left out, each one alone beyond the gate
+  // (the gross-component gate, core/estimation/imm_filter.h step 2c)
+  int64_t rejected_components = 0;
   int64_t garbage_bytes = 0;       // Beast: bytes outside any frame (core/io/modes/beast.h)
   // --noise=broadcast: estimates whose horizontal position / velocity sigma was broadcast
   int64_t broadcast_position_sigmas = 0, broadcast_velocity_sigmas = 0;
@@ -88,8 +91,9 @@ struct LiveCounts {
   std::string Summary() const;
 };
 
-// "; filter: gap restarts 3, divergence resets 1, gated 12": the filters' restarts and gated
-// messages (RunEvents, core/track/filter_run.h), each left out when zero; empty when all are.
+// "; filter: gap restarts 3, divergence resets 1, gated 12, components left out 2": the
+// filters' restarts, gated messages and left-out components (RunEvents,
+// core/track/filter_run.h), each left out when zero; empty when all are.
 std::string FilterHealth(const LiveCounts& counts);
 
 }  // namespace adsbtrack

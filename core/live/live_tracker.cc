@@ -259,6 +259,8 @@ class AircraftTableOf : public AircraftTable {
       counts->physical_limit_resets += events.physical_limit_resets;
       counts->initiation_restarts += events.initiation_restarts;
       counts->gated_messages += events.gated_messages;
+      counts->rejected_components +=
+          events.rejected_position_components + events.rejected_velocity_components;
     }
     aircraft.last_t_s = message.t_s;
     if (row.reinitialised) ++aircraft.segment;

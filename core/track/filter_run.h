@@ -15,8 +15,9 @@
 
 namespace adsbtrack {
 
-// Divergence: `divergence_steps` consecutive messages that every model gates mean the
-// track is lost (the filter is confidently elsewhere); it re-initialises from the next one.
+// Divergence: `divergence_steps` consecutive messages that every model gates, whole or by a
+// gross component (ImmStepInfo::partly_gated, core/estimation/imm_filter.h), mean the track
+// is lost (the filter is confidently elsewhere); it re-initialises from the next one.
 // Physical envelope: an estimate faster than any aircraft ADS-B tracks (ground speed above
 // max_ground_speed_mps or vertical rate above max_vertical_rate_mps) is no aircraft's state;
 // the track restarts at that message from its observation. 600 m/s (Mach 2 at altitude) is
@@ -26,12 +27,12 @@ namespace adsbtrack {
 // envelope catches a filter running off, never an aircraft.
 // Initiation (M of N with M = N = confirming_updates): a (re)started track is tentative until
 // that many messages after its start have been fused. While it is, a message that every model
-// gates, or whose position is farther from the start's fix than max_ground_speed_mps allows
+// gates, whole or by a gross component, or whose position is farther from the start's fix than max_ground_speed_mps allows
 // over the time since, restarts the track at that message from its observation: one bad fix
 // at the start is not followed for divergence_steps messages, nor taken for a velocity.
 struct RunOptions {
   double gap_s = 30.0;       // dt above this re-initialises the track
-  int divergence_steps = 5;  // consecutive fully gated messages before a re-initialisation
+  int divergence_steps = 5;  // consecutive partly gated messages before a re-initialisation
   double max_ground_speed_mps = 600.0;   // sqrt(vx^2 + vy^2) of the estimate, grid frame
   double max_vertical_rate_mps = 300.0;  // |vz| of the estimate
   int confirming_updates = 3;  // fused messages after a (re)start before it is confirmed
@@ -41,7 +42,7 @@ struct RunOptions {
 // FilterPass and the RNN trainer share:
 //   kFirst       k == 0;
 //   kGap         dt_k = t_k - t_{k-1} is above gap_s, negative or NaN;
-//   kDivergence  the last divergence_steps messages were gated by every model.
+//   kDivergence  the last divergence_steps messages were gated by every model (partly_gated).
 enum class Restart { kNone, kFirst, kGap, kDivergence };
 
 // The same rule from the times alone, for a stepper that keeps only t_{k-1}

@@ -71,7 +71,7 @@ class ImmTrackStepper {
       SetInnovation(sample.obs, predicted, row);
       if (!info.ok) ++events->failed_updates;
       row->gated = info.all_gated();
-      consecutive_gated_ = row->gated ? consecutive_gated_ + 1 : 0;
+      consecutive_gated_ = info.partly_gated() ? consecutive_gated_ + 1 : 0;
       if (row->gated) {
         ++events->gated_messages;
       } else {
@@ -83,7 +83,9 @@ class ImmTrackStepper {
       }
       row->nis_cv = info.nis[kCvModel];
       row->nis_cj = info.nis[kCjModel];
-      if (!row->gated) {
+      // A message with a gross component does not confirm a tentative track: it disagrees
+      // with it as a gated one does.
+      if (!info.partly_gated()) {
         ++fused_since_start_;
       } else if (fused_since_start_ < options_.confirming_updates) {
         tentative_fails = true;

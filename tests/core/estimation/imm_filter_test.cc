@@ -185,11 +185,14 @@ TEST(ImmFilter, GatedOutlierLeavesThePredictionAndPredictedModes) {
     filter.Step(1.0, o, noise);
   }
   const Eigen::Vector2d mu_before = filter.mode_probabilities();
+  // Another aircraft's message: every component far off (each one alone beyond the gate,
+  // so the gross-component gate leaves nothing to fuse and the message is gated whole).
   ObsVector<double> outlier = o;
-  outlier(0) += 20.0;
-  outlier(1) += 2000.0;  // 2 km off
+  outlier.head<3>() += Eigen::Vector3d(2000.0, 2000.0, 2000.0);  // 2 km off
+  outlier.tail<3>() += Eigen::Vector3d(-200.0, 150.0, 50.0);
   const ImmStepInfo<double> info = filter.Step(1.0, outlier, noise);
   EXPECT_TRUE(info.all_gated());
+  EXPECT_EQ(info.gross_components, 0u);
   EXPECT_NEAR(filter.state()(1), 0.0, 1.0);  // the estimate ignored the jump
   const Eigen::Vector2d cbar(mu_before(0) * 0.9 + mu_before(1) * 0.3,
                              mu_before(0) * 0.1 + mu_before(1) * 0.7);
@@ -233,6 +236,60 @@ TEST(ImmFilter, AnOutlierComponentIsLeftOutAndTheOthersFused) {
   const double vy_fused = run(0.0, &bad_step, &next_step);
   EXPECT_EQ(bad_step.rejected_components, 0u);
   EXPECT_GT(vy_fused, 2.0);
+}
+
+// The gross-component gate (step 2c): a message whose geometric altitude is 20 km off (a
+// bad altitude source; calfire a50e83) has its altitude left out and its horizontal fix and
+// velocity fused, where the whole-message gate threw all of it away. The same altitude at
+// the next message is not left out again (the run rule): that message is gated whole.
+TEST(ImmFilter, AGrossAltitudeIsLeftOutAndTheHorizontalFixFused) {
+  const NoiseParameters<double> noise = TestNoise();
+  ImmFilter<double> filter;
+  ObsVector<double> o = ObsVector<double>::Zero();
+  o(2) = 1000.0;
+  o(3) = 20.0;
+  filter.Initialize(o, noise);
+  for (int k = 1; k <= 10; ++k) {
+    o(0) = 20.0 * k;
+    filter.Step(1.0, o, noise);
+  }
+  ImmFilter<double> good_altitude = filter;
+  ObsVector<double> fix = o;
+  fix(0) += 20.0;
+  fix(1) = 25.0;  // 25 m off the predicted track: consistent with it
+  ObsVector<double> bad = fix;
+  bad(2) = 21000.0;  // 20 km above the track
+  const ImmStepInfo<double> info = filter.Step(1.0, bad, noise);
+  EXPECT_EQ(info.gross_components, 1u << 2);
+  EXPECT_EQ(info.rejected_components, 1u << 2);
+  EXPECT_FALSE(info.all_gated());
+  EXPECT_TRUE(info.partly_gated());
+  EXPECT_NEAR(filter.state()(2), 1000.0, 1.0);  // the altitude was not fused
+  // The horizontal fix was, as in the same message with a good altitude (the axes are
+  // independent; only the mode probabilities, whose likelihoods lose the altitude term,
+  // differ).
+  good_altitude.Step(1.0, fix, noise);
+  EXPECT_GT(good_altitude.state()(1), 2.0);
+  EXPECT_NEAR(filter.state()(1), good_altitude.state()(1), 0.5);
+  EXPECT_NEAR(filter.state()(0), good_altitude.state()(0), 0.5);
+  bad(0) += 20.0;
+  const ImmStepInfo<double> next = filter.Step(1.0, bad, noise);
+  EXPECT_EQ(next.gross_components, 0u);
+  EXPECT_TRUE(next.all_gated());
+  EXPECT_NEAR(filter.state()(2), 1000.0, 1.0);
+  // A gross altitude in a message whose other components are all ten sigma off (a burst of
+  // noise): the rest is not consistent with the model either, and the message is gated whole.
+  ImmFilter<double> burst = good_altitude;
+  ObsVector<double> noisy = fix;
+  noisy(0) += 20.0 + 10.0 * noise.r_sigma(0);
+  noisy(1) += 10.0 * noise.r_sigma(1);
+  noisy(2) = 21000.0;
+  noisy.tail<3>() += 10.0 * noise.r_sigma.tail<3>();
+  const double x_predicted = burst.state()(0) + burst.state()(3);
+  const ImmStepInfo<double> gated = burst.Step(1.0, noisy, noise);
+  EXPECT_EQ(gated.gross_components, 1u << 2);
+  EXPECT_TRUE(gated.all_gated());
+  EXPECT_NEAR(burst.state()(0), x_predicted, 1.0);
 }
 
 TEST(ImmFilter, ZeroIntervalStepIsAPureUpdate) {

@@ -43,7 +43,11 @@ CartesianTrack MakeTrack() {
       s.obs(i) = p(i) + 10.0 * normal(rng);
       s.obs(i + 3) = v(i) + 0.5 * normal(rng);
     }
-    if (k >= 1000 && k < 1008) s.obs(0) += 2000.0;
+    if (k >= 1000 && k < 1008) {  // another aircraft's messages: gated whole, then a restart
+      s.obs.head<3>() += Eigen::Vector3d(2000.0, -1500.0, 1000.0);
+      s.obs.tail<3>() += Eigen::Vector3d(300.0, -200.0, 100.0);
+    }
+    if (k == 1200) s.obs(2) += 2000.0;  // one bad altitude: left out alone (a gross component)
     track.samples.push_back(s);
   }
   return track;
@@ -155,6 +159,7 @@ TEST(ImmDispatch, PortableIsTheLibraryRunBitForBit) {
   EXPECT_GE(expected.events.reinitialisations, 1);
   EXPECT_GE(expected.events.divergence_resets, 1);
   EXPECT_GE(expected.events.gated_messages, 5);
+  EXPECT_GE(expected.events.rejected_position_components, 1);
 }
 
 class EveryModule : public ::testing::TestWithParam<Isa> {};

@@ -16,9 +16,10 @@ TEST(FilterHealth, NamesEveryNonZeroCountAndNothingElse) {
   counts.non_finite_resets = 4;
   counts.physical_limit_resets = 5;
   counts.gated_messages = 12;
+  counts.rejected_components = 7;
   EXPECT_EQ(FilterHealth(counts),
             "; filter: gap restarts 3, divergence resets 1, non-finite resets 4, "
-            "physical-limit resets 5, initiation restarts 2, gated 12");
+            "physical-limit resets 5, initiation restarts 2, gated 12, components left out 7");
 }
 
 }  // namespace

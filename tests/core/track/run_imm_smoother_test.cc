@@ -35,8 +35,11 @@ CartesianTrack MakeTrack() {
     s.has_truth = true;
     s.truth << p, v;
     for (int i = 0; i < 3; ++i) {
+      // Outliers: every 74th message is another aircraft's (every component off: gated
+      // whole), 37 messages later one has a bad position only (left out by the
+      // gross-component gate, its velocity fused).
       s.obs(i) = p(i) + 10.0 * normal(rng) + (k % 37 == 20 ? 500.0 : 0.0);
-      s.obs(i + 3) = v(i) + 1.0 * normal(rng);
+      s.obs(i + 3) = v(i) + 1.0 * normal(rng) + (k % 74 == 20 ? 300.0 : 0.0);
     }
     track.samples.push_back(s);
   }
@@ -92,6 +95,7 @@ TEST(RunImmSmoother, RowsEqualTheVectorSmootherBitForBit) {
   FilterRun reference;
   RunImm(track, settings, RunOptions(), &recorder, &reference);
   ASSERT_GE(reference.events.gated_messages, 5);
+  ASSERT_GE(reference.events.rejected_position_components, 5);
   ASSERT_EQ(reference.events.reinitialisations, 1);
   size_t begin = 0;
   int segments = 0;

@@ -195,11 +195,14 @@ TEST(RunImm, TwoKilometreOutlierMovesTheEstimateLessThanFiftyMetresAndRecovers) 
       const double shift = (b.rows[j].state.head<3>() - a.rows[j].state.head<3>()).norm();
       EXPECT_LT(shift, 50.0) << "step " << j;
     }
-    // Within 5 s the runs agree to a quarter of the 10 m noise sigma (the one message
+    // Within 5 s the runs agree to a quarter of the 10 m noise sigma (the one component
     // missing from the spoiled run is all that still separates them).
     EXPECT_LT((b.rows[k + 5].state.head<3>() - a.rows[k + 5].state.head<3>()).norm(), 2.5);
   }
-  EXPECT_EQ(b.events.gated_messages, 2);
+  // Each spoiled field alone is beyond the gate: it is left out (the horizontal fix, x and
+  // y; the altitude), and the rest of its message fused (imm_filter.h step 2c).
+  EXPECT_EQ(b.events.gated_messages, 0);
+  EXPECT_EQ(b.events.rejected_position_components, 3);
   EXPECT_EQ(b.events.divergence_resets, 0);
 }
 
