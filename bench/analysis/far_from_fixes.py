@@ -17,9 +17,18 @@ velocity at either end by more than
 no aircraft changes its speed at 1 g for the whole interval, and two fixes' own noise moves
 the mean speed by at most about 2 SIGMA / dt. A fix is impossible when every step it has is
 (both, inside a run; its one step, at a run's first or last fix): a stale position repeated
-under a new stamp, a position stamped well before or after it was measured. Printed: the rows
-with a polyline, the rows farther than 1 km, those at an impossible fix, the aircraft, and the
-five farthest.
+under a new stamp, a position stamped well before or after it was measured.
+
+The same bound holds for the velocity as a vector: the mean velocity of a step of a path whose
+acceleration is at most A differs from its velocity at either end by at most A dt / 2. A fix is
+impossible too when every step it has misses the reported velocity vectors (speed and heading)
+by more than the limit above, while a step next to those (into its neighbour before, or out of
+its neighbour after) meets them, so that the reported velocity is the fixes' own. This catches
+a fix thrown across the track and back, whose steps keep a plausible speed; a heading that is
+not the track's (a broken heading column) makes no fix impossible.
+
+Printed: the rows with a polyline, the rows farther than 1 km, those at an impossible fix (and
+how many of them the speed rule alone finds), the aircraft, and the five farthest.
 """
 import sys
 
@@ -42,28 +51,41 @@ def segment_distance(px, py, ax, ay, bx, by):
     return np.hypot(ax + u * dx - px, ay + u * dy - py)
 
 
-def impossible_fixes(t, x, y, speed):
-    """Per fix: whether every step it has is impossible (the module's rule)."""
+def impossible_fixes(t, x, y, speed, heading_deg):
+    """Per fix: whether it is impossible by the speed rule, and whether by the velocity rule
+    (the module's rules)."""
     dt = np.diff(t)
+    heading = np.radians(heading_deg)
+    vx, vy = speed * np.sin(heading), speed * np.cos(heading)
     with np.errstate(invalid="ignore", divide="ignore"):
-        moved = np.hypot(np.diff(x), np.diff(y)) / dt
+        mx, my = np.diff(x) / dt, np.diff(y) / dt
         allowed = 0.5 * MAX_ACCELERATION_MPS2 * dt + 2.0 * SIGMA_M / dt
         step = (dt > 0) & (dt <= WINDOW_S)
-        off = np.fmax(np.abs(moved - speed[:-1]), np.abs(moved - speed[1:]))
-        bad = step & (off > allowed)
+        moved = np.hypot(mx, my)
+        off_speed = np.fmax(np.abs(moved - speed[:-1]), np.abs(moved - speed[1:]))
+        off_velocity = np.fmax(np.hypot(mx - vx[:-1], my - vy[:-1]),
+                               np.hypot(mx - vx[1:], my - vy[1:]))
+        bad_speed = step & (off_speed > allowed)
+        bad_velocity = step & (off_velocity > allowed)
+        good_velocity = step & (off_velocity <= allowed)
     n = len(t)
-    result = np.zeros(n, dtype=bool)
+    by_speed = np.zeros(n, dtype=bool)
+    by_velocity = np.zeros(n, dtype=bool)
     for k in range(n):
         steps = [j for j in (k - 1, k) if 0 <= j < n - 1 and step[j]]
-        result[k] = bool(steps) and all(bad[j] for j in steps)
-    return result
+        if not steps:
+            continue
+        by_speed[k] = all(bad_speed[j] for j in steps)
+        confirmed = any(good_velocity[j] for j in (k - 2, k + 1) if 0 <= j < n - 1)
+        by_velocity[k] = confirmed and all(bad_velocity[j] for j in steps)
+    return by_speed, by_velocity
 
 
 def main(argv):
     if len(argv) != 2:
         print("usage: far_from_fixes.py OPENSKY.csv ESTIMATES.csv", file=sys.stderr)
         return 2
-    fixes = read_fixes(argv[0])
+    fixes = read_fixes(argv[0], ("heading",))
     estimates = read_csv_with(argv[1], ("icao24", "t_s", "lon_deg", "lat_deg"),
                               "an adsbtrack estimate CSV")
     rows, far = 0, []
@@ -75,7 +97,8 @@ def main(argv):
         rx, ry = east_north_m(r["lat"].to_numpy(), r["lon"].to_numpy(), lat0, lon0)
         rt = r["lastposupdate"].to_numpy()
         speed = r["velocity"].to_numpy()
-        bad_fix = impossible_fixes(rt, rx, ry, speed)
+        by_speed, by_velocity = impossible_fixes(rt, rx, ry, speed, r["heading"].to_numpy())
+        bad_fix = by_speed | by_velocity
         ex, ey = east_north_m(e["lat_deg"].to_numpy(), e["lon_deg"].to_numpy(), lat0, lon0)
         for t, x, y in zip(e["t_s"].to_numpy(), ex, ey):
             near = np.where(np.abs(rt - t) <= WINDOW_S)[0]
@@ -90,13 +113,15 @@ def main(argv):
             if d <= FAR_M:
                 continue
             k = np.searchsorted(rt, t)
-            impossible = k < len(rt) and rt[k] == t and bool(bad_fix[k])
-            far.append((d, icao24, t, impossible))
+            at_fix = k < len(rt) and rt[k] == t
+            impossible = at_fix and bool(bad_fix[k])
+            far.append((d, icao24, t, impossible, at_fix and bool(by_speed[k])))
     far.sort(reverse=True)
     print(f"rows with a polyline: {rows}")
-    print(f"farther than 1 km: {len(far)} (at an impossible fix: {sum(f[3] for f in far)}),"
+    print(f"farther than 1 km: {len(far)} (at an impossible fix: {sum(f[3] for f in far)};"
+          f" by the speed rule alone: {sum(f[4] for f in far)}),"
           f" aircraft: {len(set(f[1] for f in far))}")
-    for d, icao24, t, impossible in far[:5]:
+    for d, icao24, t, impossible, _ in far[:5]:
         print(f"  {icao24} t={t:.0f}: {d:.0f} m{' (impossible fix)' if impossible else ''}")
     return 0
 
