@@ -49,6 +49,7 @@ adsbtrack_add_test(core_io_test
     core/io/flight_csv_test.cc
     core/io/ingest_test.cc
     core/io/json_test.cc
+    core/io/params_json_test.cc
     core/io/load_arguments_test.cc
     core/io/modes_record_router_test.cc
     core/io/opensky_reader_test.cc

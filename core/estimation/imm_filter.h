@@ -239,7 +239,7 @@ class ImmFilter {
     }
     const double max_nis = settings_.gate_nis > 0.0 ? settings_.gate_nis
                                                     : std::numeric_limits<double>::infinity();
-    // 2c. The gross-component gate (ImmSettings::gate_nis): a field of the message (the
+    // 2c. The gross-field gate (ImmSettings::gross_field_gate, with gate_nis): a field of the message (the
     // horizontal fix, the altitude, the horizontal velocity, the vertical rate) is left out
     // when its own NIS e_g^T S_g^-1 e_g is beyond the gate under every model. Since
     // e^T S^-1 e >= e_g^T S_g^-1 e_g, every model would gate such a message whole; its other
@@ -250,7 +250,7 @@ class ImmFilter {
     // aircraft's, a burst of noise) is still gated whole.
     unsigned gross = 0;
     double update_gate = max_nis;
-    if (settings_.gate_nis > 0.0) {
+    if (settings_.gross_field_gate && settings_.gate_nis > 0.0) {
       int remaining = 0;
       gross = GrossComponents(observed, unobserved | rejected, max_nis, &r_sigma, &remaining);
       rejected |= gross;

@@ -86,6 +86,12 @@ struct ImmSettings {
   double outlier_probability = 0.0;
   double outlier_width_m = 20000.0;
   double outlier_width_mps = 400.0;
+  // The gross-field gate (core/estimation/imm_filter.h, step 2c): a message that the NIS gate
+  // would reject whole for one grossly wrong field (the horizontal fix, the altitude, the
+  // horizontal velocity, the vertical rate) keeps its other fields. Off here, the paper's
+  // filter that `tune`, `bench` and `study` fit; on in the truth-free default
+  // (TrackDefaultParameters) and wherever a parameters JSON sets it.
+  bool gross_field_gate = false;
 };
 
 // The observation sigma of a component the outlier test rejects (m or m/s): its weight in
@@ -102,5 +108,14 @@ struct ImmParameters {
   NoiseParameters<double> noise;
   ImmSettings settings;
 };
+
+// The parameters of a run without a parameters JSON (`filter`, `track`, `crossval` and the
+// Python package on real recordings): the defaults with the gross-field gate on. Each
+// track's noise estimate replaces `noise` where the run estimates it.
+inline ImmParameters TrackDefaultParameters() {
+  ImmParameters p;
+  p.settings.gross_field_gate = true;
+  return p;
+}
 
 }  // namespace adsbtrack

@@ -97,13 +97,16 @@ ImmParameters ParseImmParameters(const Json& json, const std::string& source) {
       }
       (key == "outlier_width_m" ? p.settings.outlier_width_m : p.settings.outlier_width_mps) =
           value.number();
+    } else if (key == "gross_field_gate") {
+      if (!value.is_bool()) throw InputError(source, value.line(), key, "expected true or false");
+      p.settings.gross_field_gate = value.boolean();
     } else if (key == "comment") {
       continue;
     } else {
       throw InputError(source, value.line(), key,
                        "unknown key (expected sigma_vw, sigma_jw, r_sigma, trans, mu0, "
                        "p0_acc, p0_jerk, gate_nis, outlier_probability, outlier_width_m, "
-                       "outlier_width_mps)");
+                       "outlier_width_mps, gross_field_gate)");
     }
   }
   return p;
@@ -137,6 +140,7 @@ Json ImmParametersToJson(const ImmParameters& p) {
   json.Set("outlier_probability", Json(p.settings.outlier_probability));
   json.Set("outlier_width_m", Json(p.settings.outlier_width_m));
   json.Set("outlier_width_mps", Json(p.settings.outlier_width_mps));
+  json.Set("gross_field_gate", Json(p.settings.gross_field_gate));
   return json;
 }
 

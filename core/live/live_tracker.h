@@ -81,7 +81,7 @@ inline constexpr double kModesResumeReanchorS = 5.0;
 
 struct LiveTrackOptions {
   std::string method = "imm";       // raw | imm | adaptive | rnn
-  ImmParameters params;             // imm, adaptive
+  ImmParameters params = TrackDefaultParameters();  // imm, adaptive
   bool params_given = false;        // false: imm estimates the noise online
   const rnn::RnnModel* model = nullptr;  // rnn
   std::string model_source;

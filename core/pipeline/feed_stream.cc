@@ -83,7 +83,7 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
                     SegmentSpool* spool, const BroadcastLog& log, LiveSegments* live,
                     BoundedQueue<JobPtr>* out, isa::Isa* isa_used) {
   const bool estimate_noise = EstimatesTrackNoise(request);
-  const ImmParameters params = request.params ? *request.params : ImmParameters();
+  const ImmParameters params = request.params ? *request.params : TrackDefaultParameters();
   std::optional<GaussKrugerGrid> file_grid;
   Flight flight;
   flight.source = name;

@@ -142,7 +142,7 @@ FilterResult FilterTracks(const LoadedTracks& inputs, const FilterRequest& reque
     estimate_tracks.push_back({&tracks[i], &result.runs[i],
                                inputs.grids[i] ? &*inputs.grids[i] : nullptr, &progress[i]});
   }
-  const ImmParameters params = request.params ? *request.params : ImmParameters();
+  const ImmParameters params = request.params ? *request.params : TrackDefaultParameters();
   std::exception_ptr filter_error;
   std::thread filter_thread([&] {
     size_t i = 0;

@@ -102,7 +102,7 @@ class FilterStage {
       return;
     }
     const bool estimate = EstimatesTrackNoise(request_);
-    ImmParameters params = request_.params ? *request_.params : ImmParameters();
+    ImmParameters params = request_.params ? *request_.params : TrackDefaultParameters();
     // The head's restart gap (core/track/track_gap.h) and, when estimated, its noise are the
     // whole head's. Without an estimate the head's blocks are filtered while the rest of it
     // is read ("eagerly"), with the gap's floor: the gap is at least the floor, and a
@@ -225,7 +225,7 @@ class FilterStage {
     }
     track.geodetic = whole->grid != nullptr;
     NoteColumns(track.samples.data(), track.samples.size());
-    ImmParameters params = request_.params ? *request_.params : ImmParameters();
+    ImmParameters params = request_.params ? *request_.params : TrackDefaultParameters();
     if (EstimatesTrackNoise(request_)) {
       CartesianTrack checked;
       if (head_samples < track.samples.size()) {

@@ -97,13 +97,9 @@ TEST(Oracle, CommittedTestFlightIsNotBeatenByAPerturbationCloud) {
 // A flight whose RMSE surface is rough (uav10-harsh flight07: gated outliers, dropped and
 // jittered messages): the 8 LM starts and the BFGS polish alone ended at 4.494 m, and 2 of
 // 40 perturbations by up to 1.5x were lower (4.420 m). The perturbation rounds
-// (tuning/perturbation_cloud.h) take it to 4.525 m, which this cloud does not beat.
-// The search's end depends on its path: without the gross-field gate (imm_filter.h, step
-// 2c) it ended at 4.278 m, although at those parameters the gate fires on no message and
-// the filter's RMSE is the same with it. `tune` on the ten uav10-harsh flights ends 0.4 %
-// higher on the mean with the gate (3.715 against 3.700 m; 4 flights lower, 5 higher).
+// (tuning/perturbation_cloud.h) take it to 4.278 m, which this cloud does not beat.
 TEST(Oracle, RoughSurfaceFlightIsNotBeatenByAPerturbationCloud) {
-  ExpectCommittedFlightOracle("uav10-harsh/flight07.csv", 4.6);
+  ExpectCommittedFlightOracle("uav10-harsh/flight07.csv", 4.35);
 }
 
 TEST(Oracle, ReportsTheSolverRecord) {

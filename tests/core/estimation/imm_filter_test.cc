@@ -185,14 +185,11 @@ TEST(ImmFilter, GatedOutlierLeavesThePredictionAndPredictedModes) {
     filter.Step(1.0, o, noise);
   }
   const Eigen::Vector2d mu_before = filter.mode_probabilities();
-  // Another aircraft's message: every component far off (each one alone beyond the gate,
-  // so the gross-component gate leaves nothing to fuse and the message is gated whole).
   ObsVector<double> outlier = o;
-  outlier.head<3>() += Eigen::Vector3d(2000.0, 2000.0, 2000.0);  // 2 km off
-  outlier.tail<3>() += Eigen::Vector3d(-200.0, 150.0, 50.0);
+  outlier(0) += 20.0;
+  outlier(1) += 2000.0;  // 2 km off
   const ImmStepInfo<double> info = filter.Step(1.0, outlier, noise);
   EXPECT_TRUE(info.all_gated());
-  EXPECT_EQ(info.gross_components, 0u);
   EXPECT_NEAR(filter.state()(1), 0.0, 1.0);  // the estimate ignored the jump
   const Eigen::Vector2d cbar(mu_before(0) * 0.9 + mu_before(1) * 0.3,
                              mu_before(0) * 0.1 + mu_before(1) * 0.7);
@@ -238,13 +235,15 @@ TEST(ImmFilter, AnOutlierComponentIsLeftOutAndTheOthersFused) {
   EXPECT_GT(vy_fused, 2.0);
 }
 
-// The gross-component gate (step 2c): a message whose geometric altitude is 20 km off (a
-// bad altitude source; calfire a50e83) has its altitude left out and its horizontal fix and
+// The gross-field gate (step 2c): a message whose geometric altitude is 20 km off (a bad
+// altitude source; calfire a50e83) has its altitude left out and its horizontal fix and
 // velocity fused, where the whole-message gate threw all of it away. The same altitude at
 // the next message is not left out again (the run rule): that message is gated whole.
 TEST(ImmFilter, AGrossAltitudeIsLeftOutAndTheHorizontalFixFused) {
   const NoiseParameters<double> noise = TestNoise();
-  ImmFilter<double> filter;
+  ImmSettings settings;
+  settings.gross_field_gate = true;
+  ImmFilter<double> filter(settings);
   ObsVector<double> o = ObsVector<double>::Zero();
   o(2) = 1000.0;
   o(3) = 20.0;
@@ -290,6 +289,17 @@ TEST(ImmFilter, AGrossAltitudeIsLeftOutAndTheHorizontalFixFused) {
   EXPECT_EQ(gated.gross_components, 1u << 2);
   EXPECT_TRUE(gated.all_gated());
   EXPECT_NEAR(burst.state()(0), x_predicted, 1.0);
+  // Off (ImmSettings' default, the paper's filter): the whole message is gated.
+  ImmFilter<double> off;
+  off.Initialize(o, noise);
+  for (int k = 1; k <= 10; ++k) {
+    ObsVector<double> along = o;
+    along(0) = 20.0 * k;
+    off.Step(1.0, along, noise);
+  }
+  const ImmStepInfo<double> whole = off.Step(1.0, bad, noise);
+  EXPECT_TRUE(whole.all_gated());
+  EXPECT_EQ(whole.gross_components, 0u);
 }
 
 TEST(ImmFilter, ZeroIntervalStepIsAPureUpdate) {

@@ -57,6 +57,7 @@ ImmSettings AsymmetricSettings() {
   ImmSettings settings;
   settings.trans << 0.9, 0.1, 0.03, 0.97;
   settings.mu0 << 0.8, 0.2;
+  settings.gross_field_gate = true;  // the truth-free default's, whose step 2c is checked too
   return settings;
 }
 

@@ -86,7 +86,8 @@ class VectorRecorder {
 
 TEST(RunImmSmoother, RowsEqualTheVectorSmootherBitForBit) {
   const CartesianTrack track = MakeTrack();
-  const ImmSettings settings;
+  ImmSettings settings;
+  settings.gross_field_gate = true;
   SteppedNoise noise;
   FilterRun smoothed;
   RunImmSmoother(track, settings, RunOptions(), &noise, &smoothed);

@@ -195,15 +195,25 @@ TEST(RunImm, TwoKilometreOutlierMovesTheEstimateLessThanFiftyMetresAndRecovers) 
       const double shift = (b.rows[j].state.head<3>() - a.rows[j].state.head<3>()).norm();
       EXPECT_LT(shift, 50.0) << "step " << j;
     }
-    // Within 5 s the runs agree to a quarter of the 10 m noise sigma (the one component
+    // Within 5 s the runs agree to a quarter of the 10 m noise sigma (the one message
     // missing from the spoiled run is all that still separates them).
     EXPECT_LT((b.rows[k + 5].state.head<3>() - a.rows[k + 5].state.head<3>()).norm(), 2.5);
   }
-  // Each spoiled field alone is beyond the gate: it is left out (the horizontal fix, x and
-  // y; the altitude), and the rest of its message fused (imm_filter.h step 2c).
-  EXPECT_EQ(b.events.gated_messages, 0);
-  EXPECT_EQ(b.events.rejected_position_components, 3);
+  EXPECT_EQ(b.events.gated_messages, 2);
   EXPECT_EQ(b.events.divergence_resets, 0);
+  // With the gross-field gate (imm_filter.h step 2c) each spoiled field alone is left out
+  // (the horizontal fix, x and y; the altitude) and the rest of its message fused.
+  ImmParameters gated_by_field = p;
+  gated_by_field.settings.gross_field_gate = true;
+  const FilterRun c = RunConstant(spoiled, gated_by_field);
+  EXPECT_EQ(c.events.gated_messages, 0);
+  EXPECT_EQ(c.events.rejected_position_components, 3);
+  EXPECT_EQ(c.events.divergence_resets, 0);
+  for (int k : {200, 420}) {
+    for (int j = k; j < k + 10; ++j) {
+      EXPECT_LT((c.rows[j].state.head<3>() - a.rows[j].state.head<3>()).norm(), 50.0) << j;
+    }
+  }
 }
 
 TEST(RunImm, LongGapReinitialisesInsteadOfPredictingAcross) {
@@ -233,6 +243,15 @@ TEST(RunImm, PersistentRejectionResetsTheTrack) {
   EXPECT_EQ(run.events.divergence_resets, 1);
   EXPECT_TRUE(run.rows[100 + RunOptions().divergence_steps].reinitialised);
   EXPECT_LT((run.rows[150].state.head<3>() - track.samples[150].truth.head<3>()).norm(), 30.0);
+  // With the gross-field gate the fix is left out one message in two and the rest fused:
+  // those messages count toward the divergence rule, which restarts the track as early.
+  ImmParameters by_field = Tuned();
+  by_field.settings.gross_field_gate = true;
+  const FilterRun gated = RunConstant(track, by_field);
+  EXPECT_GT(gated.events.rejected_position_components, 0);
+  EXPECT_EQ(gated.events.divergence_resets, 1);
+  EXPECT_TRUE(gated.rows[100 + RunOptions().divergence_steps].reinitialised);
+  EXPECT_LT((gated.rows[150].state.head<3>() - track.samples[150].truth.head<3>()).norm(), 30.0);
 }
 
 // A bad first fix (5 km off, a position source glitch): the tentative track gates the next
