@@ -55,10 +55,10 @@ struct ImmStepInfo {
   T nis[kNumModels] = {T(0.0), T(0.0)};
   bool model_ok[kNumModels] = {false, false};
   bool gated[kNumModels] = {false, false};  // innovation beyond ImmSettings::gate_nis
-  // Bit j set: component j of the observation failed the outlier test (step 2b) or the gross-
-  // component gate (step 2c) and was not fused.
+  // Bit j set: component j of the observation failed the outlier test (step 2b) or the
+  // gross-field gate (step 2c) and was not fused.
   unsigned rejected_components = 0;
-  // Bit j set: component j was left out by the gross-component gate (step 2c), with the rest
+  // Bit j set: component j was left out by the gross-field gate (step 2c), with the rest
   // of its field: a message the whole-message gate would have thrown away, whose other
   // fields were fused.
   unsigned gross_components = 0;
@@ -72,7 +72,7 @@ struct ImmStepInfo {
   ObsVector<T> innovation = ObsVector<T>::Zero();
   bool all_gated() const { return gated[kCvModel] && gated[kCjModel]; }
   // What the divergence restart counts (core/track/filter_run.h): a message every model
-  // gated, or one with a gross component left out. A diverged filter finds every message's
+  // gated, or one with a gross field left out. A diverged filter finds every message's
   // position gross one step in two (the run rule of step 2c) and must still restart.
   bool partly_gated() const { return all_gated() || gross_components != 0; }
 };
@@ -239,15 +239,15 @@ class ImmFilter {
     }
     const double max_nis = settings_.gate_nis > 0.0 ? settings_.gate_nis
                                                     : std::numeric_limits<double>::infinity();
-    // 2c. The gross-field gate (ImmSettings::gross_field_gate, with gate_nis): a field of the message (the
-    // horizontal fix, the altitude, the horizontal velocity, the vertical rate) is left out
-    // when its own NIS e_g^T S_g^-1 e_g is beyond the gate under every model. Since
-    // e^T S^-1 e >= e_g^T S_g^-1 e_g, every model would gate such a message whole; its other
-    // components are fused instead when they agree with the model, their NIS (a left-out
-    // component adds e_j^2 / 1e10: 0.05 for 22 km) within the chi-square 99.9 % point of their number
-    // (ConsistentNis): a geometric altitude 20 km off does not throw away the message's
-    // horizontal fix and velocity, and a message whose every component is off (another
-    // aircraft's, a burst of noise) is still gated whole.
+    // 2c. The gross-field gate (ImmSettings::gross_field_gate, with gate_nis): a field of the
+    // message (the horizontal fix, the altitude, the horizontal velocity, the vertical rate)
+    // is left out when its own NIS e_g^T S_g^-1 e_g is beyond the gate under every model.
+    // Since e^T S^-1 e >= e_g^T S_g^-1 e_g, every model would gate such a message whole; its
+    // other fields are fused instead when they agree with the model: their NIS (a left-out
+    // component adds e_j^2 / 1e10, 0.05 for 22 km) within the chi-square 99.9 % point of
+    // their number of components (ConsistentNis). A geometric altitude 20 km off does not
+    // throw away the message's horizontal fix and velocity; a message whose every field is
+    // off (another aircraft's, a burst of noise) is still gated whole.
     unsigned gross = 0;
     double update_gate = max_nis;
     if (settings_.gross_field_gate && settings_.gate_nis > 0.0) {
@@ -505,7 +505,7 @@ class ImmFilter {
     return (s_bb * e_a * e_a - 2.0 * s_ab * e_a * e_b + s_aa * e_b * e_b) / det;
   }
 
-  // The chi-square 99.9 % point with `dof` degrees of freedom (1 to 5; the quantile
+  // The chi-square 99.9 % point with `dof` degrees of freedom (1 to 6; the quantile
   // function of the chi-square distribution, to 4 digits): the NIS that the components of
   // a message left after step 2c may have and still be fused.
   static double ConsistentNis(int dof) {

@@ -73,7 +73,7 @@ struct LiveCounts {
   int64_t initiation_restarts = 0;
   int64_t gated_messages = 0;
   // Components (x, y, z; vx, vy, vz) an update left out, each one alone beyond the gate
-  // (the gross-component gate, core/estimation/imm_filter.h step 2c)
+  // (the gross-field gate, core/estimation/imm_filter.h step 2c)
   int64_t rejected_components = 0;
   int64_t garbage_bytes = 0;       // Beast: bytes outside any frame (core/io/modes/beast.h)
   // --noise=broadcast: estimates whose horizontal position / velocity sigma was broadcast

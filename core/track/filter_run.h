@@ -16,7 +16,7 @@
 namespace adsbtrack {
 
 // Divergence: `divergence_steps` consecutive messages that every model gates, whole or by a
-// gross component (ImmStepInfo::partly_gated, core/estimation/imm_filter.h), mean the track
+// gross field (ImmStepInfo::partly_gated, core/estimation/imm_filter.h), mean the track
 // is lost (the filter is confidently elsewhere); it re-initialises from the next one.
 // Physical envelope: an estimate faster than any aircraft ADS-B tracks (ground speed above
 // max_ground_speed_mps or vertical rate above max_vertical_rate_mps) is no aircraft's state;
@@ -27,9 +27,10 @@ namespace adsbtrack {
 // envelope catches a filter running off, never an aircraft.
 // Initiation (M of N with M = N = confirming_updates): a (re)started track is tentative until
 // that many messages after its start have been fused. While it is, a message that every model
-// gates, whole or by a gross component, or whose position is farther from the start's fix than max_ground_speed_mps allows
-// over the time since, restarts the track at that message from its observation: one bad fix
-// at the start is not followed for divergence_steps messages, nor taken for a velocity.
+// gates, whole or by a gross field (ImmStepInfo::partly_gated), or whose position is farther
+// from the start's fix than max_ground_speed_mps allows over the time since, restarts the
+// track at that message from its observation: one bad fix at the start is not followed for
+// divergence_steps messages, nor taken for a velocity.
 struct RunOptions {
   double gap_s = 30.0;       // dt above this re-initialises the track
   int divergence_steps = 5;  // consecutive partly gated messages before a re-initialisation

@@ -83,7 +83,7 @@ class ImmTrackStepper {
       }
       row->nis_cv = info.nis[kCvModel];
       row->nis_cj = info.nis[kCjModel];
-      // A message with a gross component does not confirm a tentative track: it disagrees
+      // A message with a gross field does not confirm a tentative track: it disagrees
       // with it as a gated one does.
       if (!info.partly_gated()) {
         ++fused_since_start_;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -159,6 +160,41 @@ TEST_F(FilterCli, MetricsReportTheErrorFiguresAgainstTruth) {
   // The track flies along x: all of it is along the track, none across.
   EXPECT_NE(json.str().find("\"rmse_along_track_m\": 3,"), std::string::npos) << json.str();
   EXPECT_NE(json.str().find("\"rmse_cross_track_m\": 0,"), std::string::npos) << json.str();
+}
+
+// Without --params, `filter` runs the gross-field gate (core/estimation/imm_filter.h, step
+// 2c): a message whose altitude is 20 km off keeps its horizontal fix and velocity, and the
+// metrics count its left-out altitude. A parameters JSON without the key is the paper's
+// filter, which gates the whole message.
+TEST_F(FilterCli, AnAltitudeTwentyKilometresOffIsLeftOutAloneByDefault) {
+  std::string text = "t,x,y,z,vx,vy,vz,tx,ty,tz,tvx,tvy,tvz\n";
+  for (int k = 0; k < 80; ++k) {
+    const double x = 60.0 * k + 4.0 * std::sin(1.3 * k), y = 3.0 * std::cos(0.7 * k);
+    const double z = 3000.0 + 2.0 * std::sin(2.1 * k) + (k == 50 ? 20000.0 : 0.0);
+    const double vx = 60.0 + 0.4 * std::sin(0.9 * k), vy = 0.4 * std::cos(1.1 * k);
+    text += std::to_string(k) + "," + std::to_string(x) + "," + std::to_string(y) + "," +
+            std::to_string(z) + "," + std::to_string(vx) + "," + std::to_string(vy) + ",0," +
+            std::to_string(60.0 * k) + ",0,3000,60,0,0\n";
+  }
+  const std::string input = Write("alt.csv", text);
+  auto metrics_of = [&](const std::string& extra) {
+    const std::string metrics = (dir_ / "m.json").string();
+    EXPECT_EQ(Run("filter " + extra + " --input=" + input + " --output=" +
+                  (dir_ / "o.csv").string() + " --metrics=" + metrics),
+              0);
+    std::ifstream in(metrics);
+    std::stringstream json;
+    json << in.rdbuf();
+    return json.str();
+  };
+  const std::string by_default = metrics_of("");
+  EXPECT_NE(by_default.find("\"rejected_position_components\": 1,"), std::string::npos)
+      << by_default;
+  EXPECT_NE(by_default.find("\"gated_messages\": 0,"), std::string::npos) << by_default;
+  const std::string params = Write("p.json", R"({"gate_nis": 1000})");
+  const std::string paper = metrics_of("--params=" + params);
+  EXPECT_NE(paper.find("\"rejected_position_components\": 0,"), std::string::npos) << paper;
+  EXPECT_NE(paper.find("\"gated_messages\": 1,"), std::string::npos) << paper;
 }
 
 // Without --params, `filter` estimates each track's noise (core/noise/track_noise_estimate.h) and

@@ -47,7 +47,7 @@ CartesianTrack MakeTrack() {
       s.obs.head<3>() += Eigen::Vector3d(2000.0, -1500.0, 1000.0);
       s.obs.tail<3>() += Eigen::Vector3d(300.0, -200.0, 100.0);
     }
-    if (k == 1200) s.obs(2) += 2000.0;  // one bad altitude: left out alone (a gross component)
+    if (k == 1200) s.obs(2) += 2000.0;  // one bad altitude: left out alone (a gross field)
     track.samples.push_back(s);
   }
   return track;

@@ -37,7 +37,7 @@ CartesianTrack MakeTrack() {
     for (int i = 0; i < 3; ++i) {
       // Outliers: every 74th message is another aircraft's (every component off: gated
       // whole), 37 messages later one has a bad position only (left out by the
-      // gross-component gate, its velocity fused).
+      // gross-field gate, its velocity fused).
       s.obs(i) = p(i) + 10.0 * normal(rng) + (k % 37 == 20 ? 500.0 : 0.0);
       s.obs(i + 3) = v(i) + 1.0 * normal(rng) + (k % 74 == 20 ? 300.0 : 0.0);
     }
