@@ -35,6 +35,18 @@ class FilterCli : public adsbtrack::testing::TempDirTest {
     }
     return WEXITSTATUS(status);
   }
+
+  // The metrics JSON of `filter EXTRA --input=INPUT` (expected to succeed), as text.
+  std::string FilterMetrics(const std::string& extra, const std::string& input) {
+    const std::string metrics = (dir_ / "m.json").string();
+    EXPECT_EQ(Run("filter " + extra + " --input=" + input + " --output=" +
+                  (dir_ / "o.csv").string() + " --metrics=" + metrics),
+              0);
+    std::ifstream in(metrics);
+    std::stringstream json;
+    json << in.rdbuf();
+    return json.str();
+  }
 };
 
 const char kFlightHeader[] = "t_s,lon_deg,lat_deg,alt_m,speed_mps,heading_deg,pitch_deg\n";
@@ -177,22 +189,12 @@ TEST_F(FilterCli, AnAltitudeTwentyKilometresOffIsLeftOutAloneByDefault) {
             std::to_string(60.0 * k) + ",0,3000,60,0,0\n";
   }
   const std::string input = Write("alt.csv", text);
-  auto metrics_of = [&](const std::string& extra) {
-    const std::string metrics = (dir_ / "m.json").string();
-    EXPECT_EQ(Run("filter " + extra + " --input=" + input + " --output=" +
-                  (dir_ / "o.csv").string() + " --metrics=" + metrics),
-              0);
-    std::ifstream in(metrics);
-    std::stringstream json;
-    json << in.rdbuf();
-    return json.str();
-  };
-  const std::string by_default = metrics_of("");
+  const std::string by_default = FilterMetrics("", input);
   EXPECT_NE(by_default.find("\"rejected_position_components\": 1,"), std::string::npos)
       << by_default;
   EXPECT_NE(by_default.find("\"gated_messages\": 0,"), std::string::npos) << by_default;
   const std::string params = Write("p.json", R"({"gate_nis": 1000})");
-  const std::string paper = metrics_of("--params=" + params);
+  const std::string paper = FilterMetrics("--params=" + params, input);
   EXPECT_NE(paper.find("\"rejected_position_components\": 0,"), std::string::npos) << paper;
   EXPECT_NE(paper.find("\"gated_messages\": 1,"), std::string::npos) << paper;
 }
@@ -202,14 +204,7 @@ TEST_F(FilterCli, AnAltitudeTwentyKilometresOffIsLeftOutAloneByDefault) {
 TEST_F(FilterCli, DefaultParametersAreEstimatedFromTheTrackAndReported) {
   const std::string input = std::string(ADSBTRACK_SOURCE_DIR) + "/data/uav10/flight10.csv";
   auto total = [&](const std::string& extra, std::string* json_text) {
-    const std::string metrics = (dir_ / "m.json").string();
-    EXPECT_EQ(Run("filter " + extra + " --input=" + input + " --output=" +
-                  (dir_ / "o.csv").string() + " --metrics=" + metrics),
-              0);
-    std::ifstream in(metrics);
-    std::stringstream json;
-    json << in.rdbuf();
-    *json_text = json.str();
+    *json_text = FilterMetrics(extra, input);
     const size_t at = json_text->find("\"rmse_total_m\": ");
     return at == std::string::npos ? 1e9 : std::stod(json_text->substr(at + 16));
   };
