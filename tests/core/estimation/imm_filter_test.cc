@@ -24,6 +24,18 @@ NoiseParameters<double> TestNoise() {
   return noise;
 }
 
+// Starts `filter` at `*o` flying 20 m/s along x (o(3) set; o(0) is 0 there) and steps it
+// `steps` times, 1 s apart, on fixes 20 m further along each time; `*o` ends as the last.
+void FlyAlongX(ImmFilter<double>* filter, const NoiseParameters<double>& noise, int steps,
+               ObsVector<double>* o) {
+  (*o)(3) = 20.0;
+  filter->Initialize(*o, noise);
+  for (int k = 1; k <= steps; ++k) {
+    (*o)(0) = 20.0 * k;
+    filter->Step(1.0, *o, noise);
+  }
+}
+
 TEST(ModelEmbedding, EmbedThenTruncateIsIdentityAndPadsWithZeros) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> normal;
@@ -178,12 +190,7 @@ TEST(ImmFilter, GatedOutlierLeavesThePredictionAndPredictedModes) {
   ImmFilter<double> filter(settings);
   const NoiseParameters<double> noise = TestNoise();
   ObsVector<double> o = ObsVector<double>::Zero();
-  o(3) = 20.0;
-  filter.Initialize(o, noise);
-  for (int k = 1; k <= 10; ++k) {
-    o(0) = 20.0 * k;
-    filter.Step(1.0, o, noise);
-  }
+  FlyAlongX(&filter, noise, 10, &o);
   const Eigen::Vector2d mu_before = filter.mode_probabilities();
   ObsVector<double> outlier = o;
   outlier(0) += 20.0;
@@ -208,12 +215,7 @@ TEST(ImmFilter, AnOutlierComponentIsLeftOutAndTheOthersFused) {
     settings.outlier_probability = outlier_probability;
     ImmFilter<double> filter(settings);
     ObsVector<double> o = ObsVector<double>::Zero();
-    o(3) = 20.0;
-    filter.Initialize(o, noise);
-    for (int k = 1; k <= 20; ++k) {
-      o(0) = 20.0 * k;
-      filter.Step(1.0, o, noise);
-    }
+    FlyAlongX(&filter, noise, 20, &o);
     ObsVector<double> bad = o;
     bad(0) += 20.0;
     bad(4) = 10.0;  // vy: 10 m/s where the aircraft flies along x (below the NIS gate)
@@ -246,12 +248,7 @@ TEST(ImmFilter, AGrossAltitudeIsLeftOutAndTheHorizontalFixFused) {
   ImmFilter<double> filter(settings);
   ObsVector<double> o = ObsVector<double>::Zero();
   o(2) = 1000.0;
-  o(3) = 20.0;
-  filter.Initialize(o, noise);
-  for (int k = 1; k <= 10; ++k) {
-    o(0) = 20.0 * k;
-    filter.Step(1.0, o, noise);
-  }
+  FlyAlongX(&filter, noise, 10, &o);
   ImmFilter<double> good_altitude = filter;
   ObsVector<double> fix = o;
   fix(0) += 20.0;
@@ -291,12 +288,9 @@ TEST(ImmFilter, AGrossAltitudeIsLeftOutAndTheHorizontalFixFused) {
   EXPECT_NEAR(burst.state()(0), x_predicted, 1.0);
   // Off (ImmSettings' default, the paper's filter): the whole message is gated.
   ImmFilter<double> off;
-  off.Initialize(o, noise);
-  for (int k = 1; k <= 10; ++k) {
-    ObsVector<double> along = o;
-    along(0) = 20.0 * k;
-    off.Step(1.0, along, noise);
-  }
+  ObsVector<double> start = ObsVector<double>::Zero();
+  start(2) = 1000.0;
+  FlyAlongX(&off, noise, 10, &start);
   const ImmStepInfo<double> whole = off.Step(1.0, bad, noise);
   EXPECT_TRUE(whole.all_gated());
   EXPECT_EQ(whole.gross_components, 0u);
