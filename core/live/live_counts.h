@@ -72,8 +72,9 @@ struct LiveCounts {
   int64_t physical_limit_resets = 0;
   int64_t initiation_restarts = 0;
   int64_t gated_messages = 0;
-  // Components (x, y, z; vx, vy, vz) an update left out, each one alone beyond the gate
-  // (the gross-field gate, core/estimation/imm_filter.h step 2c)
+  // Components (x, y, z; vx, vy, vz) an update left out while it fused the rest of the
+  // message: the fields the gross-field gate found beyond the gate on their own
+  // (core/estimation/imm_filter.h step 2c), and the per-component outlier test's (2b)
   int64_t rejected_components = 0;
   int64_t garbage_bytes = 0;       // Beast: bytes outside any frame (core/io/modes/beast.h)
   // --noise=broadcast: estimates whose horizontal position / velocity sigma was broadcast
