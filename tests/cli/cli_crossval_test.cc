@@ -5,23 +5,17 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "core/io/json.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using adsbtrack::testing::ReadText;
 
 const std::string kSample =
     std::string(ADSBTRACK_SOURCE_DIR) + "/data/samples/opensky-belevingsvlucht-head.csv";
@@ -33,7 +27,7 @@ class CrossvalCli : public adsbtrack::testing::TempDirTest {
     const std::string command = std::string(ADSBTRACK_BINARY) + " " + command_and_args + " >" +
                                 (dir_ / "stdout.txt").string() + " 2>" + err_path;
     const int status = std::system(command.c_str());
-    if (err != nullptr) *err = ReadFile(err_path);
+    if (err != nullptr) *err = ReadText(err_path);
     return WEXITSTATUS(status);
   }
 };
@@ -41,9 +35,9 @@ class CrossvalCli : public adsbtrack::testing::TempDirTest {
 TEST_F(CrossvalCli, WritesTheSameTablesTwiceForOneSeed) {
   const fs::path out = dir_ / "out";
   ASSERT_EQ(Run("crossval --inputs=" + kSample + " --out=" + out.string() + " --seed=3"), 0);
-  const std::string json = ReadFile(out / "crossval.json");
-  const std::string markdown = ReadFile(out / "crossval.md");
-  EXPECT_EQ(ReadFile(dir_ / "stdout.txt"), markdown);
+  const std::string json = ReadText(out / "crossval.json");
+  const std::string markdown = ReadText(out / "crossval.md");
+  EXPECT_EQ(ReadText(dir_ / "stdout.txt"), markdown);
   const adsbtrack::Json document = adsbtrack::Json::Parse(json, "crossval.json");
   const adsbtrack::Json& file = document.Find("files")->items().at(0);
   EXPECT_EQ(file.Find("format")->string(), "opensky");
@@ -57,8 +51,8 @@ TEST_F(CrossvalCli, WritesTheSameTablesTwiceForOneSeed) {
   }
   EXPECT_NE(markdown.find("| opensky-belevingsvlucht-head.csv |"), std::string::npos);
   ASSERT_EQ(Run("crossval --inputs=" + kSample + " --out=" + out.string() + " --seed=3"), 0);
-  EXPECT_EQ(ReadFile(out / "crossval.json"), json);
-  EXPECT_EQ(ReadFile(out / "crossval.md"), markdown);
+  EXPECT_EQ(ReadText(out / "crossval.json"), json);
+  EXPECT_EQ(ReadText(out / "crossval.md"), markdown);
 }
 
 TEST_F(CrossvalCli, BadInputNamesTheFileAndLineAndWritesNothing) {

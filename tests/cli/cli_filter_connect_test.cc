@@ -16,8 +16,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -27,6 +25,7 @@
 #include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
@@ -34,47 +33,13 @@ namespace fs = std::filesystem;
 namespace testing = adsbtrack::testing;
 namespace modes = adsbtrack::modes;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using adsbtrack::testing::EstimatePoint;
+using adsbtrack::testing::EstimatePoints;
+using adsbtrack::testing::ReadText;
 
 double WallClockS() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
       .count();
-}
-
-struct Row {
-  double t_s, lon_deg, lat_deg;
-};
-
-std::vector<Row> Rows(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) header.push_back(f);
-  }
-  const auto column = [&](const std::string& name) {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return i;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return size_t{0};
-  };
-  const size_t t = column("t_s"), lon = column("lon_deg"), lat = column("lat_deg");
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream fields(line);
-    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-    rows.push_back({std::stod(f.at(t)), std::stod(f.at(lon)), std::stod(f.at(lat))});
-  }
-  return rows;
 }
 
 const testing::ModesFeed& Feed() {
@@ -122,7 +87,7 @@ class FilterConnect : public testing::TempDirTest {
     const std::string err_path = Path("stderr.txt");
     const int status = std::system(
         (std::string(ADSBTRACK_BINARY) + " " + args + " 2>" + err_path).c_str());
-    if (err != nullptr) *err = ReadAll(err_path);
+    if (err != nullptr) *err = ReadText(err_path);
     return WEXITSTATUS(status);
   }
   bool NoTemporaries() const {
@@ -149,8 +114,8 @@ TEST_F(FilterConnect, BeastRecordedUntilThePeerClosesGivesTheFilesEstimatesAtArr
       << err;
   const double after_s = WallClockS();
   EXPECT_NE(err.find("the peer closed the connection"), std::string::npos) << err;
-  const std::vector<Row> file = Rows(ReadAll(Path("file.csv")));
-  const std::vector<Row> tcp = Rows(ReadAll(Path("tcp.csv")));
+  const std::vector<EstimatePoint> file = EstimatePoints(ReadText(Path("file.csv")));
+  const std::vector<EstimatePoint> tcp = EstimatePoints(ReadText(Path("tcp.csv")));
   ASSERT_EQ(tcp.size(), static_cast<size_t>(Feed().positions - Feed().aircraft));
   ASSERT_EQ(tcp.size(), file.size());
   // The file's times count from its first frame; the feed's from that frame's arrival.
@@ -176,8 +141,8 @@ TEST_F(FilterConnect, SbsFeedGivesTheSameFilesEstimatesByteForByte) {
                 &err),
             0)
       << err;
-  EXPECT_EQ(ReadAll(Path("tcp.csv")), ReadAll(Path("file.csv")));
-  EXPECT_GT(Rows(ReadAll(Path("tcp.csv"))).size(), 300u);
+  EXPECT_EQ(ReadText(Path("tcp.csv")), ReadText(Path("file.csv")));
+  EXPECT_GT(EstimatePoints(ReadText(Path("tcp.csv"))).size(), 300u);
 }
 
 TEST_F(FilterConnect, AvrWithoutTimestampsIsStampedWithItsArrival) {
@@ -198,9 +163,9 @@ TEST_F(FilterConnect, AvrWithoutTimestampsIsStampedWithItsArrival) {
       << err;
   const double after_s = WallClockS();
   EXPECT_NE(err.find("timed by their arrival"), std::string::npos) << err;
-  const std::vector<Row> rows = Rows(ReadAll(Path("tcp.csv")));
+  const std::vector<EstimatePoint> rows = EstimatePoints(ReadText(Path("tcp.csv")));
   ASSERT_GT(rows.size(), 100u);
-  for (const Row& row : rows) {
+  for (const EstimatePoint& row : rows) {
     EXPECT_GE(row.t_s, before_s);
     EXPECT_LE(row.t_s, after_s);
   }
@@ -221,12 +186,12 @@ TEST_F(FilterConnect, SigintAndSigtermEndTheRecordingWhichIsThenFiltered) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the bytes are read
     kill(child, signal_number);
-    EXPECT_EQ(WaitAtMost(child, 30.0), 0) << ReadAll(Path("err.txt"));
-    EXPECT_NE(ReadAll(Path("err.txt")).find(signal_number == SIGINT ? "stopped by SIGINT"
+    EXPECT_EQ(WaitAtMost(child, 30.0), 0) << ReadText(Path("err.txt"));
+    EXPECT_NE(ReadText(Path("err.txt")).find(signal_number == SIGINT ? "stopped by SIGINT"
                                                                      : "stopped by SIGTERM"),
               std::string::npos)
-        << ReadAll(Path("err.txt"));
-    EXPECT_EQ(Rows(ReadAll(Path("tcp.csv"))).size(),
+        << ReadText(Path("err.txt"));
+    EXPECT_EQ(EstimatePoints(ReadText(Path("tcp.csv"))).size(),
               static_cast<size_t>(Feed().positions - Feed().aircraft));
   }
 }
@@ -241,7 +206,7 @@ TEST_F(FilterConnect, AConnectionClosedBeforeSendingIsRetried) {
             0)
       << err;
   EXPECT_NE(err.find("closed before sending anything; retry 1"), std::string::npos) << err;
-  EXPECT_EQ(Rows(ReadAll(Path("tcp.csv"))).size(),
+  EXPECT_EQ(EstimatePoints(ReadText(Path("tcp.csv"))).size(),
             static_cast<size_t>(Feed().positions - Feed().aircraft));
 }
 
@@ -275,8 +240,8 @@ TEST_F(FilterConnect, AFeedThatSendsNothingBeforeTheStopLeavesNoOutput) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(child, SIGTERM);
   EXPECT_EQ(WaitAtMost(child, 30.0), 1);
-  EXPECT_NE(ReadAll(Path("err.txt")).find("no feed data received"), std::string::npos)
-      << ReadAll(Path("err.txt"));
+  EXPECT_NE(ReadText(Path("err.txt")).find("no feed data received"), std::string::npos)
+      << ReadText(Path("err.txt"));
   EXPECT_FALSE(fs::exists(Path("e.csv")));
   EXPECT_TRUE(NoTemporaries());
 }

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
@@ -25,42 +25,9 @@ namespace fs = std::filesystem;
 using adsbtrack::Json;
 namespace modes = adsbtrack::modes;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-// Data rows of an estimate CSV: (t_s, lon_deg, lat_deg) of each.
-struct Row {
-  double t_s, lon_deg, lat_deg;
-};
-std::vector<Row> Rows(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) header.push_back(f);
-  }
-  const auto column = [&](const std::string& name) {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return i;
-    }
-    return size_t{0};
-  };
-  const size_t t = column("t_s"), lon = column("lon_deg"), lat = column("lat_deg");
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream fields(line);
-    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-    rows.push_back({std::stod(f.at(t)), std::stod(f.at(lon)), std::stod(f.at(lat))});
-  }
-  return rows;
-}
+using adsbtrack::testing::EstimatePoint;
+using adsbtrack::testing::EstimatePoints;
+using adsbtrack::testing::ReadText;
 
 class FilterModes : public adsbtrack::testing::TempDirTest {
  protected:
@@ -68,7 +35,7 @@ class FilterModes : public adsbtrack::testing::TempDirTest {
     const std::string err_path = Path("stderr.txt");
     const int status = std::system(
         (std::string(ADSBTRACK_BINARY) + " " + args + " 2>" + err_path).c_str());
-    if (err != nullptr) *err = ReadAll(err_path);
+    if (err != nullptr) *err = ReadText(err_path);
     return WEXITSTATUS(status);
   }
   // A flight due east at 200 m/s from 47 N 8 E, at 10,000 m: every 0.5 s a position (even
@@ -112,11 +79,11 @@ TEST_F(FilterModes, AnEncodedFlightComesBackAsOneTrackInAvrAndBeast) {
                   &err),
               0)
         << err;
-    const std::vector<Row> rows = Rows(ReadAll(Path("e.csv")));
+    const std::vector<EstimatePoint> rows = EstimatePoints(ReadText(Path("e.csv")));
     // The first position has no CPR pair yet; every other position is merged and filtered.
     EXPECT_GE(rows.size(), 115u);
     EXPECT_LE(rows.size(), 120u);
-    for (const Row& row : rows) {
+    for (const EstimatePoint& row : rows) {
       EXPECT_NEAR(row.lat_deg, 47.0, 1e-3);
       const double flown_lon_deg =
           8.0 + 200.0 * row.t_s / (6378137.0 * std::cos(47.0 * M_PI / 180.0)) * 180.0 / M_PI;
@@ -133,10 +100,10 @@ TEST_F(FilterModes, TheRealDf17SampleIsDetectedAndFiltered) {
   if (!fs::exists(sample)) GTEST_SKIP() << "no ../shared/samples/modes here";
   std::string err;
   ASSERT_EQ(Run("filter --input=" + sample + " --output=" + Path("e.csv"), &err), 0) << err;
-  const std::vector<Row> rows = Rows(ReadAll(Path("e.csv")));
+  const std::vector<EstimatePoint> rows = EstimatePoints(ReadText(Path("e.csv")));
   // 933 positions decode; at one-second times many share a second with another (duplicates).
   EXPECT_GT(rows.size(), 500u);
-  for (const Row& row : rows) {
+  for (const EstimatePoint& row : rows) {
     EXPECT_NEAR(row.lat_deg, 51.0, 1.5);
     EXPECT_NEAR(row.lon_deg, 6.5, 2.5);
   }
@@ -254,7 +221,7 @@ TEST_F(FilterModes, TheRealDf17SampleGivesItsIdentificationsCallsignAndUtcTimes)
   if (!fs::exists(sample)) GTEST_SKIP() << "no ../shared/samples/modes here";
   std::string err;
   ASSERT_EQ(Run("filter --input=" + sample + " --output=" + Path("e.csv"), &err), 0) << err;
-  const std::string csv = ReadAll(Path("e.csv"));
+  const std::string csv = ReadText(Path("e.csv"));
   const std::vector<std::string> callsigns = ColumnValues(csv, "callsign");
   const std::vector<std::string> times = ColumnValues(csv, "time_utc");
   ASSERT_GT(callsigns.size(), 500u);

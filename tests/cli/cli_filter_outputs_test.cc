@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,18 +16,14 @@
 #include "core/io/json.h"
 #include "tests/support/sbs_feed.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using adsbtrack::Json;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using adsbtrack::testing::ReadText;
 
 class FilterOutputs : public adsbtrack::testing::TempDirTest {
  protected:
@@ -37,7 +32,7 @@ class FilterOutputs : public adsbtrack::testing::TempDirTest {
     const std::string command =
         std::string(ADSBTRACK_BINARY) + " " + args + " " + suffix + " 2>" + err_path;
     const int status = std::system(command.c_str());
-    if (err != nullptr) *err = ReadAll(err_path);
+    if (err != nullptr) *err = ReadText(err_path);
     return WEXITSTATUS(status);
   }
   // The (icao24, segment) tracks of an estimate CSV with icao24, and its data rows.
@@ -76,7 +71,7 @@ TEST_F(FilterOutputs, DashIsStandardOutputWithTheFilesBytes) {
                 &err, "> " + Path("stdout.csv")),
             0)
       << err;
-  EXPECT_EQ(ReadAll(Path("stdout.csv")), ReadAll(Path("file.csv")));
+  EXPECT_EQ(ReadText(Path("stdout.csv")), ReadText(Path("file.csv")));
   EXPECT_FALSE(fs::exists(Path("-")));
   EXPECT_TRUE(fs::exists(Path("m.json")));
 }
@@ -91,7 +86,7 @@ TEST_F(FilterOutputs, GeoJsonHasOneFeaturePerTrackWithItsRowsAndTimes) {
                 &err),
             0)
       << err;
-  const auto [tracks, rows] = Tracks(ReadAll(Path("e.csv")));
+  const auto [tracks, rows] = Tracks(ReadText(Path("e.csv")));
   const Json doc = Json::ParseFile(Path("e.geojson"));
   EXPECT_EQ(doc.Find("type")->string(), "FeatureCollection");
   const auto& features = doc.Find("features")->items();
@@ -131,13 +126,13 @@ TEST_F(FilterOutputs, KmlHasAPlacemarkWithATimeSpanPerTrack) {
                 &err),
             0)
       << err;
-  const std::string kml = ReadAll(Path("e.kml"));
+  const std::string kml = ReadText(Path("e.kml"));
   const auto count = [&](const std::string& what) {
     int n = 0;
     for (size_t at = kml.find(what); at != std::string::npos; at = kml.find(what, at + 1)) ++n;
     return n;
   };
-  const size_t tracks = Tracks(ReadAll(Path("e.csv"))).first.size();
+  const size_t tracks = Tracks(ReadText(Path("e.csv"))).first.size();
   EXPECT_EQ(count("<Placemark>"), static_cast<int>(tracks));
   EXPECT_EQ(count("</Placemark>"), static_cast<int>(tracks));
   EXPECT_EQ(count("<TimeSpan><begin>"), static_cast<int>(tracks));
@@ -165,7 +160,7 @@ TEST_F(FilterOutputs, GeoJsonAndKmlCarryTheCallsignAndTheRowsUtcTimes) {
                 &err),
             0)
       << err;
-  const std::string kml = ReadAll(Path("e.kml"));
+  const std::string kml = ReadText(Path("e.kml"));
   EXPECT_NE(kml.find("<Data name=\"callsign\"><value>TRA051</value></Data>"), std::string::npos);
   EXPECT_NE(kml.find("<name>TRA051 "), std::string::npos) << kml.substr(0, 400);
   EXPECT_NE(kml.find("<TimeSpan><begin>2018-05-30T16:59:58.707Z</begin>"), std::string::npos);
@@ -183,7 +178,7 @@ TEST_F(FilterOutputs, AFlightCsvsOwnClockHasNoUtcTimeInTheMaps) {
   EXPECT_TRUE(properties.Find("start_utc")->is_null());
   EXPECT_TRUE(properties.Find("callsign")->is_null());
   ASSERT_EQ(Run("filter --input=" + flight + " --export=kml --output=" + Path("f.kml"), &err), 0);
-  EXPECT_EQ(ReadAll(Path("f.kml")).find("<TimeSpan>"), std::string::npos);
+  EXPECT_EQ(ReadText(Path("f.kml")).find("<TimeSpan>"), std::string::npos);
 }
 
 // The first data row's value of `column` in an estimate CSV.
@@ -214,7 +209,7 @@ TEST_F(FilterOutputs, AltitudeBaroGivesTheBarometricAltitudeAndTheMetricsSaySo) 
                   &err),
               0)
         << err;
-    EXPECT_EQ(FirstValue(ReadAll(Path(altitude + ".csv")), "z_m"), z) << altitude;
+    EXPECT_EQ(FirstValue(ReadText(Path(altitude + ".csv")), "z_m"), z) << altitude;
     const Json metrics = Json::ParseFile(Path(altitude + ".json"));
     EXPECT_EQ(metrics.Find("altitude_source")->string(), altitude);
     EXPECT_EQ(metrics.Find("altitude_fallbacks")->number(), 0.0);
@@ -320,7 +315,7 @@ TEST_F(FilterOutputs, SparseFeedsKeepTheirTracksAndEveryMessage) {
                 &err),
             0)
       << err;
-  const auto [tracks, rows] = Tracks(ReadAll(Path("e.csv")));
+  const auto [tracks, rows] = Tracks(ReadText(Path("e.csv")));
   EXPECT_EQ(rows, 41);
   EXPECT_EQ(tracks, (std::set<std::string>{"4b1234 0", "4b1234 1"}));
   const Json metrics = Json::ParseFile(Path("m.json"));

@@ -7,24 +7,19 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/io/json.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using adsbtrack::testing::ReadText;
 
 // Every file under `dir` except the merge's outputs, with its modification time.
 std::map<std::string, fs::file_time_type> TaskFiles(const fs::path& dir) {
@@ -76,7 +71,7 @@ class StudyCli : public adsbtrack::testing::TempDirTest {
     const std::string command = std::string(ADSBTRACK_BINARY) + " study " + args + " >" +
                                 (dir_ / "stdout.txt").string() + " 2>" + err_path;
     const int status = std::system(command.c_str());
-    if (err != nullptr) *err = ReadFile(err_path);
+    if (err != nullptr) *err = ReadText(err_path);
     return WEXITSTATUS(status);
   }
   // The smallest study with every task kind: 3 test flights, 1 validation flight, training
@@ -115,17 +110,17 @@ TEST_F(StudyCli, RunsResumesAndRecomputesTheSameResults) {
   EXPECT_TRUE(fs::exists(out / "study.md"));
   EXPECT_TRUE(fs::exists(out / "learning_curve_x1.png"));
   EXPECT_TRUE(fs::exists(out / "paired_differences_x1.png"));
-  const std::string merged = ReadFile(out / "study.json");
-  EXPECT_NE(ReadFile(out / "study.md").find("| rnn |"), std::string::npos);
+  const std::string merged = ReadText(out / "study.json");
+  EXPECT_NE(ReadText(out / "study.md").find("| rnn |"), std::string::npos);
   // One definition line per method.
-  EXPECT_NE(ReadFile(out / "study.md").find("\n- oracle-tv: IMM-KF, the simulator's true"),
+  EXPECT_NE(ReadText(out / "study.md").find("\n- oracle-tv: IMM-KF, the simulator's true"),
             std::string::npos);
 
   // A second run finds every task done: nothing is rewritten, the merge is the same.
   const auto before = TaskFiles(out);
   ASSERT_EQ(Run(SmallArgs(), &err), 0) << err;
   EXPECT_EQ(TaskFiles(out), before);
-  EXPECT_EQ(ReadFile(out / "study.json"), merged);
+  EXPECT_EQ(ReadText(out / "study.json"), merged);
 
   // study.json holds no wall times; study-times.json has every task's.
   EXPECT_EQ(ResultsOnly(out / "study.json"), merged);
@@ -141,14 +136,14 @@ TEST_F(StudyCli, RunsResumesAndRecomputesTheSameResults) {
   ASSERT_EQ(Run(SmallArgs() + " --task=regime-1/test/flight03.json", &err), 0) << err;
   EXPECT_FALSE(fs::exists(out / "study.json"));
   ASSERT_EQ(Run(SmallArgs(), &err), 0) << err;
-  EXPECT_EQ(ReadFile(out / "study.json"), merged);
+  EXPECT_EQ(ReadText(out / "study.json"), merged);
 }
 
 TEST_F(StudyCli, ListsItsTasksEachAfterThoseItReads) {
   std::string err;
   ASSERT_EQ(Run(SmallArgs() + " --list_tasks", &err), 0) << err;
   const adsbtrack::Json listing =
-      adsbtrack::Json::Parse(ReadFile(dir_ / "stdout.txt"), "stdout");
+      adsbtrack::Json::Parse(ReadText(dir_ / "stdout.txt"), "stdout");
   const std::vector<adsbtrack::Json>& tasks = listing.Find("tasks")->items();
   // 3 simulated sets, 3 oracles, and per size (2, then 3) two fits, a training and 3 scorings.
   ASSERT_EQ(tasks.size(), 3u + 3u + 2u * 6u);
@@ -185,7 +180,7 @@ TEST_F(StudyCli, RunsOneTaskOnlyOnceItsInputsAreDone) {
   EXPECT_FALSE(fs::exists(dir_ / "study" / "regime-1" / "data" / "val"));
   ASSERT_EQ(Run(SmallArgs() + " --list_tasks", &err), 0) << err;
   const adsbtrack::Json listing =
-      adsbtrack::Json::Parse(ReadFile(dir_ / "stdout.txt"), "stdout");
+      adsbtrack::Json::Parse(ReadText(dir_ / "stdout.txt"), "stdout");
   EXPECT_TRUE(listing.Find("tasks")->items()[0].Find("done")->boolean());
   EXPECT_FALSE(listing.Find("tasks")->items()[1].Find("done")->boolean());
   // The merge refuses the incomplete set and names what is missing.
@@ -254,9 +249,9 @@ TEST_F(StudyCli, MergeChecksEveryTaskOutputBeforeWritingAnything) {
   const fs::path out = dir_ / "study";
   const std::vector<std::string> merged = {"study.json", "study-times.json", "study.md"};
   std::map<std::string, std::string> before;
-  for (const std::string& name : merged) before[name] = ReadFile(out / name);
+  for (const std::string& name : merged) before[name] = ReadText(out / name);
   const fs::path task = out / "regime-1" / "n1" / "test" / "flight01.json";
-  const std::string original = ReadFile(task);
+  const std::string original = ReadText(task);
   const adsbtrack::Json document = adsbtrack::Json::Parse(original, task.string());
   const adsbtrack::Json& methods = *document.Find("methods");
   auto with_methods = [&](const adsbtrack::Json& changed) {
@@ -287,13 +282,13 @@ TEST_F(StudyCli, MergeChecksEveryTaskOutputBeforeWritingAnything) {
     const size_t at = err.find(task.string() + ":");
     EXPECT_NE(at, std::string::npos) << err;
     EXPECT_NE(err.find(message, at), std::string::npos) << err;
-    for (const std::string& name : merged) EXPECT_EQ(ReadFile(out / name), before[name]) << name;
+    for (const std::string& name : merged) EXPECT_EQ(ReadText(out / name), before[name]) << name;
     EXPECT_FALSE(HasTemporaries(out));
   }
   // Mended, the merge gives the same bytes.
   std::ofstream(task, std::ios::trunc) << original;
   ASSERT_EQ(Run(args + " --merge_only", &err), 0) << err;
-  for (const std::string& name : merged) EXPECT_EQ(ReadFile(out / name), before[name]) << name;
+  for (const std::string& name : merged) EXPECT_EQ(ReadText(out / name), before[name]) << name;
 }
 
 TEST_F(StudyCli, RefusesATestSeedThatIsATrainingOrValidationSeed) {

@@ -7,49 +7,23 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/io/modes/encoder.h"
 #include "tests/support/sbs_feed.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace modes = adsbtrack::modes;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using adsbtrack::testing::ReadText;
 
 // The alt_m column of a live estimate CSV.
 std::vector<double> Altitudes(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) header.push_back(f);
-  }
-  size_t alt = header.size();
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == "alt_m") alt = i;
-  }
-  EXPECT_LT(alt, header.size()) << "no alt_m column";
-  std::vector<double> altitudes;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream fields(line);
-    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-    if (alt < f.size()) altitudes.push_back(std::stod(f[alt]));
-  }
-  return altitudes;
+  return adsbtrack::testing::NumericColumn(csv, "alt_m");
 }
 
 // A level flight due east at 200 m/s, 10,000 m barometric (TC 11), each second a ground
@@ -81,7 +55,7 @@ class TrackCli : public adsbtrack::testing::TempDirTest {
     const int status = std::system((std::string(ADSBTRACK_BINARY) + " track " + args +
                                     " --status_every_s=0 < " + input + " 2>" + err_path)
                                        .c_str());
-    *err = ReadAll(err_path);
+    *err = ReadText(err_path);
     return WEXITSTATUS(status);
   }
 };
@@ -96,7 +70,7 @@ TEST_F(TrackCli, AltitudeGeoOnModeSIsTheBarometricAltitudePlusTheGnssBaroDiffere
     const std::string out = Path(std::string(sources[i]) + ".csv");
     ASSERT_EQ(Run(std::string("--altitude=") + sources[i] + " --output=" + out, feed, &err), 0)
         << sources[i] << ": " << err;
-    by_source[i] = Altitudes(ReadAll(out));
+    by_source[i] = Altitudes(ReadText(out));
     // The first position has no CPR pair; every other one is estimated.
     EXPECT_EQ(by_source[i].size(), 59u) << sources[i];
   }
@@ -116,12 +90,12 @@ TEST_F(TrackCli, AltitudeGeoOnSbsIsRefusedSayingWhyWithNothingWritten) {
   // Detected.
   EXPECT_EQ(Run("--altitude=geo --output=" + Path("b.csv"), feed, &err), 2);
   EXPECT_NE(err.find("the feed is SBS-1"), std::string::npos) << err;
-  EXPECT_EQ(ReadAll(Path("b.csv")), "");
+  EXPECT_EQ(ReadText(Path("b.csv")), "");
   // baro and auto are the same barometric altitudes.
   ASSERT_EQ(Run("--altitude=baro --output=" + Path("c.csv"), feed, &err), 0) << err;
   ASSERT_EQ(Run("--altitude=auto --output=" + Path("d.csv"), feed, &err), 0) << err;
-  EXPECT_EQ(ReadAll(Path("c.csv")), ReadAll(Path("d.csv")));
-  EXPECT_EQ(Altitudes(ReadAll(Path("c.csv"))).size(), 40u);
+  EXPECT_EQ(ReadText(Path("c.csv")), ReadText(Path("d.csv")));
+  EXPECT_EQ(Altitudes(ReadText(Path("c.csv"))).size(), 40u);
 }
 
 }  // namespace

@@ -25,18 +25,14 @@
 
 #include "tests/support/sbs_feed.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using adsbtrack::testing::ReadText;
 
 int CountLines(const std::string& text) {
   int lines = 0;
@@ -54,7 +50,7 @@ class RobustnessIo : public adsbtrack::testing::TempDirTest {
     const std::string command = prefix + std::string(ADSBTRACK_BINARY) + " " + args + " " +
                                 suffix + " 2>" + err_path;
     const int status = std::system(("/bin/bash -c '" + command + "'").c_str());
-    if (err != nullptr) *err = ReadAll(err_path);
+    if (err != nullptr) *err = ReadText(err_path);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
   bool NoTemporariesIn(const fs::path& dir) const {
@@ -122,10 +118,10 @@ TEST_F(RobustnessIo, InputDestroyedStandardInputParamsAndTrackOutputAreInputs) {
            {"track --output=" + feed, "< " + feed, feed},
            {"track --params=" + params + " --output=" + params, "< " + feed, params},
        }) {
-    const std::string before = ReadAll(c.victim);
+    const std::string before = ReadText(c.victim);
     EXPECT_EQ(Run(c.args, &err, "", c.suffix), 2) << c.args;
     EXPECT_NE(err.find("is an input of this command"), std::string::npos) << c.args << "\n" << err;
-    EXPECT_EQ(ReadAll(c.victim), before) << c.args;
+    EXPECT_EQ(ReadText(c.victim), before) << c.args;
   }
 }
 
@@ -141,7 +137,7 @@ TEST_F(RobustnessIo, InputDestroyedStandardInputIsReadFromTheCallersOffset) {
                 "; } < " + input),
             0)
       << err;
-  EXPECT_EQ(CountLines(ReadAll(Path("o.csv"))), 21);
+  EXPECT_EQ(CountLines(ReadText(Path("o.csv"))), 21);
 }
 
 // --- partial output on signals and limits: every terminating signal and `ulimit -f` end the
@@ -171,8 +167,8 @@ TEST_F(RobustnessIo, PartialOutputEveryTerminatingSignalLeavesNothingAndSaysSo) 
     if (status != 0) {  // a run that finished before the signal has nothing to check
       EXPECT_EQ(status, 128 + signal_number);
       EXPECT_FALSE(fs::exists(dir_ / "out" / "e.csv"));
-      EXPECT_NE(ReadAll(Path("err.txt")).find("terminated by SIG"), std::string::npos)
-          << ReadAll(Path("err.txt"));
+      EXPECT_NE(ReadText(Path("err.txt")).find("terminated by SIG"), std::string::npos)
+          << ReadText(Path("err.txt"));
     }
     EXPECT_TRUE(NoTemporariesIn(dir_ / "out"));
     fs::remove_all(dir_ / "out");
@@ -203,14 +199,14 @@ TEST_F(RobustnessIo, PartialOutputTrackFlushesOnEveryStopSignal) {
     ASSERT_EQ(write(in[1], feed.data(), feed.size()), static_cast<ssize_t>(feed.size()));
     // Until every position's estimate is out (the pipe stays open: the tracker waits for more).
     for (int wait_ms = 0; wait_ms < 20000; wait_ms += 10) {
-      if (CountLines(ReadAll(Path("live.csv"))) >= 1 + aircraft * seconds) break;
+      if (CountLines(ReadText(Path("live.csv"))) >= 1 + aircraft * seconds) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     kill(child, signal_number);
     const int status = WaitAtMost(child, 20.0);
     close(in[1]);
     EXPECT_EQ(status, signal_number == SIGUSR1 ? 128 + SIGUSR1 : 0);
-    EXPECT_EQ(CountLines(ReadAll(Path("live.csv"))), 1 + aircraft * seconds);
+    EXPECT_EQ(CountLines(ReadText(Path("live.csv"))), 1 + aircraft * seconds);
   }
 }
 
@@ -245,8 +241,8 @@ TEST_F(RobustnessIo, PartialOutputTrackNeverBlocksPastADeadlineOnAStalledReader)
   close(out[0]);
   EXPECT_EQ(status, 1);
   EXPECT_LT(took_s, 15.0);
-  EXPECT_NE(ReadAll(Path("err.txt")).find("took nothing"), std::string::npos)
-      << ReadAll(Path("err.txt"));
+  EXPECT_NE(ReadText(Path("err.txt")).find("took nothing"), std::string::npos)
+      << ReadText(Path("err.txt"));
 }
 
 // --- exit codes and flags: a port outside [1, 65535] and a negative reconnect count are
@@ -285,7 +281,7 @@ TEST_F(RobustnessIo, NonFiniteOutputAFarAircraftGetsAGridOfItsOwn) {
   std::string err;
   ASSERT_EQ(Run("filter --input=" + input + " --output=" + Path("e.csv"), &err), 0) << err;
   EXPECT_NE(err.find("grids of their own"), std::string::npos) << err;
-  std::istringstream csv(ReadAll(Path("e.csv")));
+  std::istringstream csv(ReadText(Path("e.csv")));
   std::string line;
   std::getline(csv, line);
   int rows = 0;

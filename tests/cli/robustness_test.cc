@@ -23,17 +23,13 @@
 #include "core/io/json.h"
 #include "plots/ticks.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using adsbtrack::testing::ReadText;
 
 class Robustness : public adsbtrack::testing::TempDirTest {
  protected:
@@ -44,7 +40,7 @@ class Robustness : public adsbtrack::testing::TempDirTest {
     const std::string command =
         prefix + std::string(ADSBTRACK_BINARY) + " " + args + " 2>" + err_path;
     const int status = std::system(command.c_str());
-    if (err != nullptr) *err = ReadAll(err_path);
+    if (err != nullptr) *err = ReadText(err_path);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
   // A short straight flight in the flight CSV form, `rows` messages at 1 s.
@@ -104,7 +100,7 @@ TEST_F(Robustness, SilentWrongNumberThatOverflowsIsNotFiniteInEveryReader) {
   EXPECT_EQ(*adsbtrack::ParseFiniteDouble("1e-400", &why), 0.0);
   EXPECT_EQ(*adsbtrack::ParseFiniteDouble("0." + std::string(400, '0') + "1", &why), 0.0);
 
-  std::string flight = ReadAll(Flight("f.csv"));
+  std::string flight = ReadText(Flight("f.csv"));
   flight.replace(flight.find("118.8003"), 8, big);
   Write("big.csv", flight);
   std::string err;
@@ -126,7 +122,7 @@ TEST_F(Robustness, SilentDataLossPipedInputIsReadWhole) {
   ASSERT_EQ(Run(std::string("filter --input=") + kSbs + " --output=" + Path("file.csv") +
                 " --metrics=" + Path("file.json")),
             0);
-  const std::string from_file = ReadAll(Path("file.csv"));
+  const std::string from_file = ReadText(Path("file.csv"));
   for (const std::string& input : {std::string("/dev/stdin"), std::string("-")}) {
     std::string err;
     ASSERT_EQ(Run("filter --input=" + input + " --output=" + Path("pipe.csv") + " --metrics=" +
@@ -134,7 +130,7 @@ TEST_F(Robustness, SilentDataLossPipedInputIsReadWhole) {
                   &err, std::string("cat ") + kSbs + " | "),
               0)
         << err;
-    EXPECT_EQ(ReadAll(Path("pipe.csv")), from_file) << input;
+    EXPECT_EQ(ReadText(Path("pipe.csv")), from_file) << input;
     const adsbtrack::Json a = adsbtrack::Json::ParseFile(Path("file.json"));
     const adsbtrack::Json b = adsbtrack::Json::ParseFile(Path("pipe.json"));
     EXPECT_EQ(a.Find("rows_read")->number(), b.Find("rows_read")->number()) << input;
@@ -144,13 +140,13 @@ TEST_F(Robustness, SilentDataLossPipedInputIsReadWhole) {
   ASSERT_EQ(Run("filter --input=- --output=" + Path("f_pipe.csv"), nullptr, "cat " + flight + " | "),
             0);
   ASSERT_EQ(Run("filter --input=" + flight + " --output=" + Path("f_file.csv")), 0);
-  EXPECT_EQ(ReadAll(Path("f_pipe.csv")), ReadAll(Path("f_file.csv")));
+  EXPECT_EQ(ReadText(Path("f_pipe.csv")), ReadText(Path("f_file.csv")));
 }
 
 // --- input destroyed: no output may be an input, under any name.
 TEST_F(Robustness, InputDestroyedNeverAnOutputThatIsAnInput) {
   const std::string input = Flight("x.csv");
-  const std::string original = ReadAll(input);
+  const std::string original = ReadText(input);
   fs::create_symlink(input, dir_ / "link.csv");
   const std::string params = Write("p.json", R"({"sigma_vw": [1, 1, 1]})");
   std::string err;
@@ -163,7 +159,7 @@ TEST_F(Robustness, InputDestroyedNeverAnOutputThatIsAnInput) {
         "tune --objective=likelihood --max_iterations=1 --input=" + input + " --output=" + input}) {
     EXPECT_EQ(Run(args, &err), 2) << args;
     EXPECT_NE(err.find("is an input of this command"), std::string::npos) << args << "\n" << err;
-    EXPECT_EQ(ReadAll(input), original) << args;
+    EXPECT_EQ(ReadText(input), original) << args;
   }
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.csv"));
   EXPECT_FALSE(fs::exists(Path("o.csv")));
@@ -256,7 +252,7 @@ TEST_F(Robustness, StrictIsHonouredByTheOpenSkyAndSbsReaders) {
     EXPECT_NE(err.find("os.csv:3: lat:"), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(Path("s.csv")));
   }
-  std::string sbs = ReadAll(kSbs);
+  std::string sbs = ReadText(kSbs);
   const size_t msg3 = sbs.find("MSG,3,");
   const size_t line_end = sbs.find('\n', msg3);
   std::string line = sbs.substr(msg3, line_end - msg3);
@@ -285,7 +281,7 @@ TEST_F(Robustness, NonFiniteStateIsRefusedOrRestartedNeverWrittenEmpty) {
   EXPECT_NE(err.find("huge.json:1: sigma_vw: sigmas must be in [1e-9, 1e6]"), std::string::npos)
       << err;
 
-  std::string model = ReadAll(ADSBTRACK_SOURCE_DIR "/tests/fuzz/corpus/model_file/tiny_lstm.json");
+  std::string model = ReadText(ADSBTRACK_SOURCE_DIR "/tests/fuzz/corpus/model_file/tiny_lstm.json");
   const size_t std_at = model.find("\"std\": [");
   ASSERT_NE(std_at, std::string::npos);
   const size_t first = model.find_first_of("0123456789", std_at);
@@ -302,7 +298,7 @@ TEST_F(Robustness, NonFiniteStateIsRefusedOrRestartedNeverWrittenEmpty) {
                                 "t,x,y,z,vx,vy,vz\n0,0,0,100,10,0,0\n1e300,5,0,100,10,0,0\n"
                                 "2e300,9,0,100,10,0,0\n");
   ASSERT_EQ(Run("filter --input=" + far + " --output=" + Path("far_out.csv"), &err), 0) << err;
-  std::istringstream rows(ReadAll(Path("far_out.csv")));
+  std::istringstream rows(ReadText(Path("far_out.csv")));
   std::string row;
   std::getline(rows, row);  // header
   int data_rows = 0;
@@ -458,7 +454,7 @@ TEST_F(Robustness, ExitStatusOfBadInputIsTwo) {
   EXPECT_EQ(Run("bench --dataset=" + dataset + " --out=" + file, &err), 2);
   EXPECT_NE(err.find("exists and is not a directory"), std::string::npos) << err;
   EXPECT_EQ(Run("simulate --count=1 --out=" + file, &err), 2);
-  EXPECT_EQ(ReadAll(file), "x");
+  EXPECT_EQ(ReadText(file), "x");
 }
 
 }  // namespace

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,18 +18,14 @@
 #include "data/adsb_observation.h"
 #include "data/flight_csv_writer.h"
 #include "data/mission.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using adsbtrack::testing::ReadText;
 
 fs::path TempDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() /

@@ -8,9 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "core/util/errors.h"
@@ -21,6 +19,7 @@
 #include "data/mission.h"
 #include "data/scenario.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack {
 namespace {
@@ -29,12 +28,7 @@ namespace fs = std::filesystem;
 
 constexpr double kRangeCapM = 120000.0;
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using adsbtrack::testing::ReadText;
 
 class TrafficPresetFiles : public testing::TempDirTest {};
 

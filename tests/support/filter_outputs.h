@@ -2,20 +2,12 @@
 // a method, and the two documents a run writes (estimate CSV and metrics JSON).
 #pragma once
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "core/pipeline/filter_job.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack::testing {
-
-inline std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 struct FilterOutput {
   std::string csv;

@@ -8,10 +8,10 @@
 #include <cstring>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include "core/util/errors.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack::rnn {
 namespace {
@@ -46,12 +46,7 @@ std::string TempPath(const std::string& name) {
   return ::testing::TempDir() + "rnn_model_test_" + std::to_string(::getpid()) + "_" + name;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using adsbtrack::testing::ReadText;
 
 void WriteText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
