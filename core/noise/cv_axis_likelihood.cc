@@ -241,18 +241,16 @@ double ObjectiveOf(const CvAxisPass& pass, CvFitObjective objective) {
 // `coordinates` lists the coordinates searched (0: sigma_p, 1: sigma_v, 2: sigma_a), the others
 // kept at `start`'s values.
 // `half_width` > 0 limits each coordinate's bracket to +- half_width around its current log
-// value (within the bounds); `steps` golden-section steps per coordinate;
-// `min_velocity_sigma_mps` the lower bound of sigma_v's bracket.
+// value (within the bounds); `steps` golden-section steps per coordinate.
 CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, double gap_s,
                      CvFitObjective objective, const CvAxisNoise& start,
                      const std::vector<int>& coordinates, int sweeps, int* evaluations,
-                     double half_width = 0.0, int steps = kGoldenSteps,
-                     double min_velocity_sigma_mps = kMinVelocitySigmaMps) {
+                     double half_width = 0.0, int steps = kGoldenSteps) {
   const bool leave_one_out = objective == CvFitObjective::kLeaveOneOut;
   CvAxisFit fit;
   double log_sigma[3] = {std::log(start.position_sigma_m), std::log(start.velocity_sigma_mps),
                          std::log(start.acceleration_sigma)};
-  const double lower[3] = {std::log(kMinPositionSigmaM), std::log(min_velocity_sigma_mps),
+  const double lower[3] = {std::log(kMinPositionSigmaM), std::log(kMinVelocitySigmaMps),
                            std::log(kMinAccelerationSigma)};
   const double upper[3] = {std::log(kMaxPositionSigmaM), std::log(kMaxVelocitySigmaMps),
                            std::log(kMaxAccelerationSigma)};
@@ -308,43 +306,18 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
   return fit;
 }
 
-// The floor of sigma_v for `axes` (the header's kMinPlausible*VelocitySigmaMps).
-double VelocitySigmaFloorMps(const std::vector<int>& axes) {
-  const bool vertical = axes.size() == 1 && axes[0] == 2;
-  return vertical ? kMinPlausibleVerticalVelocitySigmaMps
-                  : kMinPlausibleHorizontalVelocitySigmaMps;
-}
-
-// `fit` when its sigma_p is at most kMaxPlausiblePositionSigmaM; otherwise sigma_v (from the
-// floor of its axes up) and sigma_a searched again from it with sigma_p there (the header
-// says why).
+// `fit` when its sigma_p is at most kMaxPlausiblePositionSigmaM; otherwise sigma_v and sigma_a
+// searched again from it with sigma_p there (the header says why).
 CvAxisFit CapPositionSigma(const CartesianTrack& track, const std::vector<int>& axes,
                            double gap_s, CvFitObjective objective, const CvAxisFit& fit,
                            int* evaluations) {
   if (!(fit.noise.position_sigma_m > kMaxPlausiblePositionSigmaM)) return fit;
-  const double floor_mps = VelocitySigmaFloorMps(axes);
   CvAxisNoise start = fit.noise;
   start.position_sigma_m = kMaxPlausiblePositionSigmaM;
-  start.velocity_sigma_mps = std::max(start.velocity_sigma_mps, floor_mps);
-  CvAxisFit capped = SearchFrom(track, axes, gap_s, objective, start, {1, 2}, kFitSweeps,
-                                evaluations, 0.0, kGoldenSteps, floor_mps);
+  CvAxisFit capped =
+      SearchFrom(track, axes, gap_s, objective, start, {1, 2}, kFitSweeps, evaluations);
   capped.at_bound[0] = true;
   return capped;
-}
-
-// `fit` when its sigma_v is at least the floor of its axes; otherwise the three searched again
-// from it with sigma_v at the floor and its bracket starting there, sigma_p kept within the
-// cap (the header says why).
-CvAxisFit FloorVelocitySigma(const CartesianTrack& track, const std::vector<int>& axes,
-                             double gap_s, CvFitObjective objective, const CvAxisFit& fit,
-                             int* evaluations) {
-  const double floor_mps = VelocitySigmaFloorMps(axes);
-  if (!(fit.noise.velocity_sigma_mps < floor_mps)) return fit;
-  CvAxisNoise start = fit.noise;
-  start.velocity_sigma_mps = floor_mps;
-  const CvAxisFit floored = SearchFrom(track, axes, gap_s, objective, start, {0, 2, 1},
-                                       kFitSweeps, evaluations, 0.0, kGoldenSteps, floor_mps);
-  return CapPositionSigma(track, axes, gap_s, objective, floored, evaluations);
 }
 
 }  // namespace
@@ -372,7 +345,6 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
   fit = SearchFrom(track, axes, gap_s, objective, anchored, {1, 0, 2}, kFitSweeps,
                    &evaluations);
   fit = CapPositionSigma(track, axes, gap_s, objective, fit, &evaluations);
-  fit = FloorVelocitySigma(track, axes, gap_s, objective, fit, &evaluations);
   fit.evaluations = evaluations;
   return fit;
 }
@@ -380,11 +352,8 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                             double gap_s, const CvAxisNoise& from, CvFitObjective objective) {
   int evaluations = 0;
-  const double floor_mps = VelocitySigmaFloorMps(axes);
-  CvAxisNoise start = from;
-  start.velocity_sigma_mps = std::max(start.velocity_sigma_mps, floor_mps);
-  CvAxisFit fit = SearchFrom(track, axes, gap_s, objective, start, {1, 0, 2}, 1, &evaluations,
-                             kRefineHalfWidth, kRefineSteps, floor_mps);
+  CvAxisFit fit = SearchFrom(track, axes, gap_s, objective, from, {1, 0, 2}, 1, &evaluations,
+                             kRefineHalfWidth, kRefineSteps);
   fit = CapPositionSigma(track, axes, gap_s, objective, fit, &evaluations);
   fit.evaluations = evaluations;
   return fit;
