@@ -241,16 +241,18 @@ double ObjectiveOf(const CvAxisPass& pass, CvFitObjective objective) {
 // `coordinates` lists the coordinates searched (0: sigma_p, 1: sigma_v, 2: sigma_a), the others
 // kept at `start`'s values.
 // `half_width` > 0 limits each coordinate's bracket to +- half_width around its current log
-// value (within the bounds); `steps` golden-section steps per coordinate.
+// value (within the bounds); `steps` golden-section steps per coordinate;
+// `min_velocity_sigma_mps` the lower bound of sigma_v's bracket.
 CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, double gap_s,
                      CvFitObjective objective, const CvAxisNoise& start,
                      const std::vector<int>& coordinates, int sweeps, int* evaluations,
-                     double half_width = 0.0, int steps = kGoldenSteps) {
+                     double half_width = 0.0, int steps = kGoldenSteps,
+                     double min_velocity_sigma_mps = kMinVelocitySigmaMps) {
   const bool leave_one_out = objective == CvFitObjective::kLeaveOneOut;
   CvAxisFit fit;
   double log_sigma[3] = {std::log(start.position_sigma_m), std::log(start.velocity_sigma_mps),
                          std::log(start.acceleration_sigma)};
-  const double lower[3] = {std::log(kMinPositionSigmaM), std::log(kMinVelocitySigmaMps),
+  const double lower[3] = {std::log(kMinPositionSigmaM), std::log(min_velocity_sigma_mps),
                            std::log(kMinAccelerationSigma)};
   const double upper[3] = {std::log(kMaxPositionSigmaM), std::log(kMaxVelocitySigmaMps),
                            std::log(kMaxAccelerationSigma)};
@@ -306,18 +308,44 @@ CvAxisFit SearchFrom(const CartesianTrack& track, const std::vector<int>& axes, 
   return fit;
 }
 
-// `fit` when its sigma_p is at most kMaxPlausiblePositionSigmaM; otherwise sigma_v and sigma_a
-// searched again from it with sigma_p there (the header says why).
+// The floor of sigma_v for `axes` (the header's kMinPlausible*VelocitySigmaMps).
+double VelocitySigmaFloorMps(const std::vector<int>& axes) {
+  const bool vertical = axes.size() == 1 && axes[0] == 2;
+  return vertical ? kMinPlausibleVerticalVelocitySigmaMps
+                  : kMinPlausibleHorizontalVelocitySigmaMps;
+}
+
+// `fit` when its sigma_p is at most kMaxPlausiblePositionSigmaM; otherwise sigma_v (from the
+// floor of its axes up) and sigma_a searched again from it with sigma_p there (the header
+// says why).
 CvAxisFit CapPositionSigma(const CartesianTrack& track, const std::vector<int>& axes,
                            double gap_s, CvFitObjective objective, const CvAxisFit& fit,
                            int* evaluations) {
   if (!(fit.noise.position_sigma_m > kMaxPlausiblePositionSigmaM)) return fit;
+  const double floor_mps = VelocitySigmaFloorMps(axes);
   CvAxisNoise start = fit.noise;
   start.position_sigma_m = kMaxPlausiblePositionSigmaM;
-  CvAxisFit capped =
-      SearchFrom(track, axes, gap_s, objective, start, {1, 2}, kFitSweeps, evaluations);
+  start.velocity_sigma_mps = std::max(start.velocity_sigma_mps, floor_mps);
+  CvAxisFit capped = SearchFrom(track, axes, gap_s, objective, start, {1, 2}, kFitSweeps,
+                                evaluations, 0.0, kGoldenSteps, floor_mps);
   capped.at_bound[0] = true;
   return capped;
+}
+
+// `fit` when its sigma_v is at least the floor of its axes; otherwise sigma_v searched again
+// from the floor up, sigma_p and sigma_a kept (the header says why).
+CvAxisFit FloorVelocitySigma(const CartesianTrack& track, const std::vector<int>& axes,
+                             double gap_s, CvFitObjective objective, const CvAxisFit& fit,
+                             int* evaluations) {
+  const double floor_mps = VelocitySigmaFloorMps(axes);
+  if (!(fit.noise.velocity_sigma_mps < floor_mps)) return fit;
+  CvAxisNoise start = fit.noise;
+  start.velocity_sigma_mps = floor_mps;
+  CvAxisFit floored = SearchFrom(track, axes, gap_s, objective, start, {1}, 1,
+                                 evaluations, 0.0, kGoldenSteps, floor_mps);
+  floored.at_bound[0] = fit.at_bound[0];
+  floored.at_bound[2] = fit.at_bound[2];
+  return floored;
 }
 
 }  // namespace
@@ -345,6 +373,7 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
   fit = SearchFrom(track, axes, gap_s, objective, anchored, {1, 0, 2}, kFitSweeps,
                    &evaluations);
   fit = CapPositionSigma(track, axes, gap_s, objective, fit, &evaluations);
+  fit = FloorVelocitySigma(track, axes, gap_s, objective, fit, &evaluations);
   fit.evaluations = evaluations;
   return fit;
 }
@@ -352,8 +381,11 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                             double gap_s, const CvAxisNoise& from, CvFitObjective objective) {
   int evaluations = 0;
-  CvAxisFit fit = SearchFrom(track, axes, gap_s, objective, from, {1, 0, 2}, 1, &evaluations,
-                             kRefineHalfWidth, kRefineSteps);
+  const double floor_mps = VelocitySigmaFloorMps(axes);
+  CvAxisNoise start = from;
+  start.velocity_sigma_mps = std::max(start.velocity_sigma_mps, floor_mps);
+  CvAxisFit fit = SearchFrom(track, axes, gap_s, objective, start, {1, 0, 2}, 1, &evaluations,
+                             kRefineHalfWidth, kRefineSteps, floor_mps);
   fit = CapPositionSigma(track, axes, gap_s, objective, fit, &evaluations);
   fit.evaluations = evaluations;
   return fit;

@@ -75,6 +75,20 @@ inline constexpr double kMaxPositionSigmaM = 5000.0;
 // with sigma_p there, and reports sigma_p at a bound.
 inline constexpr double kMaxPlausiblePositionSigmaM = 500.0;
 inline constexpr double kMinVelocitySigmaMps = 0.1;
+// The smallest velocity sigma a fit may end with: one step of the ADS-B velocity's resolution.
+// An airborne velocity message (DF17 TC 19, subtypes 1-2) gives the east-west and north-south
+// ground speed in steps of 1 kt and the vertical rate in steps of 64 ft/min. On a steady track
+// the rounding error is a constant of up to half a step per component, shared by every
+// message, which the leave-one-out score (each velocity against its neighbours) reads as
+// agreement: fits ended at kMinVelocitySigmaMps on 208 of 1,244 Switzerland tracks, 178 of
+// 222 calfire tracks and the pyModeS recording, whose reported speed runs 0.6 m/s above its
+// fixes' for 11 minutes, and there the smoother drifted 300 m along the track. A fit that ends
+// below the floor searches sigma_v again from the floor up, sigma_p and sigma_a kept, and
+// reports sigma_v at a bound when it stays there. (Searching all three again from there moved
+// the 30-message start of `track`'s causal estimate into another basin: real-dev dev01 live
+// 17.31 m against 12.64 m.)
+inline constexpr double kMinPlausibleHorizontalVelocitySigmaMps = 0.514444;  // 1 kt
+inline constexpr double kMinPlausibleVerticalVelocitySigmaMps = 0.32512;     // 64 ft/min
 inline constexpr double kMaxVelocitySigmaMps = 200.0;
 inline constexpr double kMinAccelerationSigma = 0.01;  // m s^-3/2
 inline constexpr double kMaxAccelerationSigma = 100.0;
@@ -126,7 +140,8 @@ struct CvAxisFit {
 };
 
 // The maximum-likelihood noise of `axes` (the search above), sigma_p at most
-// kMaxPlausiblePositionSigmaM; `track` needs at least two messages after a start to score
+// kMaxPlausiblePositionSigmaM and sigma_v at least the floor of its axes (vertical when `axes`
+// is {2}, horizontal otherwise); `track` needs at least two messages after a start to score
 // anything (with none, the starting values are returned).
 CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                          double gap_s,
@@ -134,8 +149,9 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
 
 // One local sweep from `from` (a fit of earlier messages of the same aircraft): the live
 // tracker's re-estimate, about a tenth of a full fit's passes. The objective the sweep reaches
-// is at least that of `from` on this track; sigma_p is then capped as above, and a sweep that
-// ended beyond the cap is searched again from there, which need not keep that bound.
+// is at least that of `from` on this track; sigma_p is then capped and sigma_v floored as
+// above, and a sweep that ended beyond either is searched again from there, which need not
+// keep that bound.
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                             double gap_s, const CvAxisNoise& from,
                             CvFitObjective objective = CvFitObjective::kLeaveOneOut);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -101,6 +102,60 @@ TEST(TrackNoiseEstimate, AFrozenVelocityDoesNotTurnThePositionsIntoNoise) {
             kMaxPositionOutlierFraction * estimate.horizontal.pass.position_updates);
 }
 
+// A straight 1 Hz cruise whose reported velocity agrees with itself but not with the fixes,
+// as ADS-B's does: rounded to 1 kt per component (a constant error on a steady track) and
+// 0.6 m/s faster than the fixes move (the pyModeS recording's speed runs 0.6 m/s above its
+// fixes'); 70 m of position noise. Scored against its neighbours each velocity is exact, so
+// the fit ends at the search's lower bound, and a filter trusting it at 0.1 m/s follows the
+// bias (61 m RMSE). The fit stops at one step of the velocity's resolution (42 m).
+TEST(TrackNoiseEstimate, AVelocityIsNotTrustedBeyondTheResolutionItIsSentWith) {
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double knot_mps = 1852.0 / 3600.0;
+  const double fpm_mps = 0.3048 / 60.0;
+  const Eigen::Vector3d velocity(-231.0, 99.6, 0.0);  // 251.6 m/s
+  const Eigen::Vector3d reported = velocity * (1.0 + 0.6 / velocity.norm());
+  CartesianTrack track;
+  for (int k = 0; k < 700; ++k) {
+    CartesianSample sample;
+    sample.t_s = k;
+    sample.truth << Eigen::Vector3d(0.0, 0.0, 11000.0) + k * velocity, velocity;
+    sample.has_truth = true;
+    sample.obs = sample.truth;
+    for (int j = 0; j < 2; ++j) sample.obs(j) += 70.0 * unit(rng);
+    sample.obs(2) += 5.0 * unit(rng);
+    for (int j = 0; j < 2; ++j) sample.obs(3 + j) = knot_mps * std::round(reported(j) / knot_mps);
+    sample.obs(5) = 64.0 * fpm_mps * std::round(reported(2) / (64.0 * fpm_mps));
+    track.samples.push_back(sample);
+  }
+  const TrackNoiseEstimate estimate = EstimateTrackNoise(track);
+  ASSERT_TRUE(estimate.fitted);
+  EXPECT_GE(estimate.horizontal.noise.velocity_sigma_mps,
+            kMinPlausibleHorizontalVelocitySigmaMps);
+  EXPECT_LT(estimate.horizontal.noise.velocity_sigma_mps,
+            1.15 * kMinPlausibleHorizontalVelocitySigmaMps);
+  EXPECT_GE(estimate.vertical.noise.velocity_sigma_mps, kMinPlausibleVerticalVelocitySigmaMps);
+  EXPECT_TRUE(estimate.horizontal.at_bound[1]);
+
+  // What the floor is for: the same fit with the velocities trusted at the search's bound.
+  NoiseParameters<double> trusting = estimate.noise;
+  trusting.r_sigma(3) = trusting.r_sigma(4) = kMinVelocitySigmaMps;
+  ConstantNoise floored(estimate.noise), unfloored(trusting);
+  const double floored_m =
+      ComputeErrorMetrics(track, RunImm(track, ImmSettings(), RunOptions(), &floored))
+          .rmse_total_m;
+  const double unfloored_m =
+      ComputeErrorMetrics(track, RunImm(track, ImmSettings(), RunOptions(), &unfloored))
+          .rmse_total_m;
+  std::printf("biased velocity: floored %.2f m, at 0.1 m/s %.2f m\n", floored_m, unfloored_m);
+  EXPECT_LT(floored_m, 0.8 * unfloored_m);
+
+  // A velocity noisier than the floor keeps its own fit.
+  const TrackNoiseEstimate noisy = EstimateTrackNoise(NoisyTurn(20.0, 2.0, 0.0, 1500, 5));
+  EXPECT_NEAR(noisy.horizontal.noise.velocity_sigma_mps, 2.0, 0.2 * 2.0);
+  EXPECT_FALSE(noisy.horizontal.at_bound[1]);
+}
+
 TEST(TrackNoiseEstimate, KeepsTheDefaultsOnShortTracks) {
   const NoiseParameters<double> defaults;
   const TrackNoiseEstimate short_track =
@@ -185,11 +240,11 @@ TEST(TrackNoiseEstimate, TheDefaultBeatsRawAndKf6dOnAHover) {
 }
 
 // An aircraft circling at 90 m/s on a 1.5 km radius (a turn every 105 s) seen every 10-30 s,
-// with 10 m of noise: between fixes the CV model cannot follow it, and the fit's best reading
-// is the circle as noise, 1,076 m of it with sigma_a at its lower bound (the estimates then
-// 1.66 km from the fixes, RMSE 778 m). A sigma_p beyond kMaxPlausiblePositionSigmaM is no
-// position source's, so the fit stops there and searches the process noise again: the
-// estimates stay within 1 km of the fixes and the RMSE falls to about 97 m.
+// positions only (a feed without velocities), with 10 m of noise: between fixes the CV model
+// cannot follow it, and the fit's best reading is the circle as kilometres of position noise.
+// A sigma_p beyond kMaxPlausiblePositionSigmaM is no position source's, so the fit stops there
+// and searches the process noise again: the estimates stay within 1 km of the fixes (about
+// 200 m) and the RMSE is about 94 m.
 TEST(TrackNoiseEstimate, ACircleSeenRarelyIsNotReadAsKilometresOfPositionNoise) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> unit(0.0, 1.0);
@@ -205,7 +260,7 @@ TEST(TrackNoiseEstimate, ACircleSeenRarelyIsNotReadAsKilometresOfPositionNoise) 
         speed_mps * std::cos(w * t), speed_mps * std::sin(w * t), 0.0;
     sample.obs = sample.truth;
     for (int j = 0; j < 3; ++j) sample.obs(j) += 10.0 * unit(rng);
-    for (int j = 3; j < 6; ++j) sample.obs(j) += 0.5 * unit(rng);
+    for (int j = 3; j < 6; ++j) sample.obs(j) = std::numeric_limits<double>::quiet_NaN();
     track.samples.push_back(sample);
     t += 20.0 * jitter(rng);
   }
