@@ -149,9 +149,9 @@ CvAxisFit FitCvAxisNoise(const CartesianTrack& track, const std::vector<int>& ax
 
 // One local sweep from `from` (a fit of earlier messages of the same aircraft): the live
 // tracker's re-estimate, about a tenth of a full fit's passes. The objective the sweep reaches
-// is at least that of `from` on this track; sigma_p is then capped and sigma_v floored as
-// above, and a sweep that ended beyond either is searched again from there, which need not
-// keep that bound.
+// is at least that of `from` on this track once `from`'s sigma_v is raised to the floor of its
+// axes, where the sweep's sigma_v bracket starts; sigma_p is then capped as above, and a sweep
+// that ended beyond the cap is searched again from there, which need not keep that bound.
 CvAxisFit RefineCvAxisNoise(const CartesianTrack& track, const std::vector<int>& axes,
                             double gap_s, const CvAxisNoise& from,
                             CvFitObjective objective = CvFitObjective::kLeaveOneOut);
