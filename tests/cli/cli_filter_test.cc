@@ -12,10 +12,12 @@
 
 #include "core/io/json.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using adsbtrack::testing::ReadText;
 
 class FilterCli : public adsbtrack::testing::TempDirTest {
  protected:
@@ -28,10 +30,7 @@ class FilterCli : public adsbtrack::testing::TempDirTest {
                                 std::string(ADSBTRACK_BINARY) + " " + args + " 2>" + err_path;
     const int status = std::system(command.c_str());
     if (err != nullptr) {
-      std::ifstream in(err_path);
-      std::stringstream buffer;
-      buffer << in.rdbuf();
-      *err = buffer.str();
+      *err = ReadText(err_path);
     }
     return WEXITSTATUS(status);
   }
@@ -42,10 +41,7 @@ class FilterCli : public adsbtrack::testing::TempDirTest {
     EXPECT_EQ(Run("filter " + extra + " --input=" + input + " --output=" +
                   (dir_ / "o.csv").string() + " --metrics=" + metrics),
               0);
-    std::ifstream in(metrics);
-    std::stringstream json;
-    json << in.rdbuf();
-    return json.str();
+    return ReadText(metrics);
   }
 };
 
@@ -163,15 +159,13 @@ TEST_F(FilterCli, MetricsReportTheErrorFiguresAgainstTruth) {
   const std::string metrics = (dir_ / "m.json").string();
   ASSERT_EQ(Run("filter --method=raw --input=" + input + " --output=" + (dir_ / "o.csv").string() +
                 " --metrics=" + metrics), 0);
-  std::ifstream in(metrics);
-  std::stringstream json;
-  json << in.rdbuf();
+  const std::string json = ReadText(metrics);
   // Raw error is +-3 m in x only: rmse_x = 3, rmse_total = 3 / sqrt(3).
-  EXPECT_NE(json.str().find("\"rmse_x_m\": 3,"), std::string::npos) << json.str();
-  EXPECT_NE(json.str().find("\"n\": 50"), std::string::npos) << json.str();
+  EXPECT_NE(json.find("\"rmse_x_m\": 3,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"n\": 50"), std::string::npos) << json;
   // The track flies along x: all of it is along the track, none across.
-  EXPECT_NE(json.str().find("\"rmse_along_track_m\": 3,"), std::string::npos) << json.str();
-  EXPECT_NE(json.str().find("\"rmse_cross_track_m\": 0,"), std::string::npos) << json.str();
+  EXPECT_NE(json.find("\"rmse_along_track_m\": 3,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"rmse_cross_track_m\": 0,"), std::string::npos) << json;
 }
 
 // Without --params, `filter` runs the gross-field gate (core/estimation/imm_filter.h, step
@@ -240,12 +234,8 @@ TEST_F(FilterCli, InstructionSetModulesGiveThePortableEstimate) {
     const int status = Run("filter --input=" + input + " --output=" + output + " --metrics=" +
                                metrics,
                            &err, "ADSBTRACK_ISA=" + isa);
-    std::ifstream e(output), m(metrics);
-    std::stringstream e_text, m_text;
-    e_text << e.rdbuf();
-    m_text << m.rdbuf();
-    *estimate = e_text.str();
-    *metrics_text = m_text.str();
+    *estimate = ReadText(output);
+    *metrics_text = ReadText(metrics);
     return status;
   };
   std::string portable, portable_metrics, best, best_metrics;
@@ -293,12 +283,6 @@ TEST_F(FilterCli, APipeGivesTheBytesOfTheFile) {
                                 source + "/tests/golden/filterpy-imm-cv-cj/input.csv",
                                 source + "/data/samples/opensky-belevingsvlucht-head.csv",
                                 source + "/tests/core/io/data/sbs_sample.txt"};
-  auto read = [](const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  };
   for (const std::string& input : inputs) {
     for (const std::string method : {"imm", "adaptive"}) {
       SCOPED_TRACE(input + " " + method);
@@ -316,12 +300,12 @@ TEST_F(FilterCli, APipeGivesTheBytesOfTheFile) {
                         stdin_metrics + flags,
                     nullptr, "cat " + input + " |"),
                 0);
-      const std::string expected = read(file_out);
+      const std::string expected = ReadText(file_out);
       EXPECT_GT(expected.size(), 1000u);
-      EXPECT_EQ(read(pipe_out), expected);
-      EXPECT_EQ(read(stdin_out), expected);
-      EXPECT_EQ(read(pipe_metrics), read(file_metrics));
-      EXPECT_EQ(read(stdin_metrics), read(file_metrics));
+      EXPECT_EQ(ReadText(pipe_out), expected);
+      EXPECT_EQ(ReadText(stdin_out), expected);
+      EXPECT_EQ(ReadText(pipe_metrics), ReadText(file_metrics));
+      EXPECT_EQ(ReadText(stdin_metrics), ReadText(file_metrics));
     }
   }
 }

@@ -19,6 +19,7 @@
 
 #include "plots/estimate_figures.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack {
 namespace plots {
@@ -47,10 +48,7 @@ class PlotEstimates : public testing::TempDirTest {
         std::string(ADSBTRACK_BINARY) + " " + arguments + " 2> " + err_path;
     const int status = std::system(command.c_str());
     if (err != nullptr) {
-      std::ifstream in(err_path);
-      std::stringstream buffer;
-      buffer << in.rdbuf();
-      *err = buffer.str();
+      *err = adsbtrack::testing::ReadText(err_path);
     }
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
@@ -110,12 +108,7 @@ class PlotEstimates : public testing::TempDirTest {
     return names;
   }
 
-  std::string Read(const std::string& path) const {
-    std::ifstream in(path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-  }
+  std::string Read(const std::string& path) const { return adsbtrack::testing::ReadText(path); }
 };
 
 // Pixels of the figure that are not white: a figure with its data drawn has far more than
@@ -256,10 +249,7 @@ TEST_F(PlotEstimates, ReadsOnlyTheTracksItDraws) {
 
 TEST_F(PlotEstimates, BadFieldExitsTwoNamingFileLineAndFieldAndWritesNothing) {
   const std::string est = Filter(SbsSample(), "est.csv");
-  std::ifstream in(est);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string contents = text.str();
+  std::string contents = adsbtrack::testing::ReadText(est);
   // Line 3's x_m (the third field: icao24, t_s, x_m) becomes text.
   size_t line3 = contents.find('\n', contents.find('\n') + 1) + 1;
   size_t x_begin = contents.find(',', contents.find(',', line3) + 1) + 1;

@@ -15,13 +15,13 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/util/errors.h"
 #include "core/io/json.h"
 #include "plots/results_figures.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack {
 namespace plots {
@@ -295,10 +295,7 @@ class PlotFixture : public ::testing::Test {
                                 " plot --results=" + results +
                                 " --out=" + out.string() + " 2> " + err_path.string();
     const int status = std::system(command.c_str());
-    std::ifstream in(err_path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    *err = buffer.str();
+    *err = adsbtrack::testing::ReadText(err_path);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
@@ -336,12 +333,7 @@ TEST_F(PlotFixture, RnnSigmasFigureNeedsSigmaColumns) {
 TEST_F(PlotFixture, MissingFieldIsAnInputErrorNamingIt) {
   WriteFixture(dir_);
   std::string text;
-  {
-    std::ifstream in(dir_ / "results.json");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-  }
+  text = adsbtrack::testing::ReadText(dir_ / "results.json");
   const size_t at = text.find("\"rmse_z_m\"", text.find("\"summary\""));
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 10, "\"rmse_q_m\"");
@@ -380,10 +372,7 @@ TEST_F(PlotFixture, CommandExitsTwoOnBadEstimateCsvAndWritesNothing) {
   WriteFixture(dir_);
   const fs::path csv = dir_ / "estimates" / "flight10_rnn.csv";
   {
-    std::ifstream in(csv);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    std::string text = buffer.str();
+    std::string text = adsbtrack::testing::ReadText(csv);
     const size_t line3 = text.find('\n', text.find('\n', text.find('\n') + 1) + 1) + 1;
     text.replace(text.find(',', line3) + 1, 0, "abc");  // x_m of the third data row
     std::ofstream(csv) << text;

@@ -11,7 +11,6 @@
 #include <memory>
 #include <optional>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,6 +18,7 @@
 #include "core/io/json.h"
 #include "core/rnn/model_file.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 #include "tuning/synthetic_track.h"
 
 namespace adsbtrack {
@@ -71,12 +71,7 @@ class CliTrain : public testing::TempDirTest {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
-  std::string Stderr() const {
-    std::ifstream in(Path("stderr.txt"));
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  std::string Stderr() const { return adsbtrack::testing::ReadText(Path("stderr.txt")); }
 
   std::string Train(const std::string& output, const std::string& extra) {
     return "train --dataset=" + Path("dataset.json") + " --output=" + Path(output) +

@@ -9,11 +9,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "core/io/json.h"
 #include "tests/support/temp_dir_test.h"
+#include "tests/support/text_file.h"
 #include "tuning/rmse_dispatch.h"
 #include "tuning/synthetic_track.h"
 
@@ -49,12 +49,7 @@ class CliTune : public testing::TempDirTest {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
-  std::string Stderr() const {
-    std::ifstream in(Path("stderr.txt"));
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  std::string Stderr() const { return adsbtrack::testing::ReadText(Path("stderr.txt")); }
 
   static CartesianTrack Flight(int steps, std::uint64_t seed, int gap_before_step = -1) {
     SyntheticTrackOptions options;
@@ -212,13 +207,11 @@ TEST_F(CliTune, DefaultLogIsShortWithOneLinePerStartAndAnEta) {
 
 TEST_F(CliTune, HelpGivesEachCommandItsOwnFlagTextsAndDefaultsAsWritten) {
   ASSERT_EQ(Run("train --help"), 0);
-  std::ifstream in(Path("stdout.txt"));
-  std::stringstream help;
-  help << in.rdbuf();
-  EXPECT_NE(help.str().find("--lr (double, default \"3e-4\")"), std::string::npos) << help.str();
-  EXPECT_NE(help.str().find("the network's initial weights derive from it"), std::string::npos);
-  EXPECT_EQ(help.str().find("missions and every noise source"), std::string::npos) << help.str();
-  EXPECT_EQ(help.str().find("tune: threads running the local solves"), std::string::npos);
+  const std::string help = adsbtrack::testing::ReadText(Path("stdout.txt"));
+  EXPECT_NE(help.find("--lr (double, default \"3e-4\")"), std::string::npos) << help;
+  EXPECT_NE(help.find("the network's initial weights derive from it"), std::string::npos);
+  EXPECT_EQ(help.find("missions and every noise source"), std::string::npos) << help;
+  EXPECT_EQ(help.find("tune: threads running the local solves"), std::string::npos);
 }
 
 TEST_F(CliTune, BadFlagsExitTwo) {

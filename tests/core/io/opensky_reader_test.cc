@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "core/util/errors.h"
 #include "tests/support/reader_inputs.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack {
 namespace {
@@ -377,10 +377,7 @@ TEST(OpenSkyReader, AltitudeSourceSpellings) {
 // Random byte edits of the real sample (seeded) must give flights or an InputError, never
 // another exception or a crash; every kept flight stays strictly increasing in time.
 TEST(OpenSkyReader, CorruptedInputGivesFlightsOrInputError) {
-  std::ifstream in(kSample, std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string sample = buffer.str();
+  const std::string sample = adsbtrack::testing::ReadText(kSample);
   ASSERT_FALSE(sample.empty());
   std::mt19937_64 corruption_rng(11);
   OpenSkyReadOptions quiet;

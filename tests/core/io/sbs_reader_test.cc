@@ -15,6 +15,7 @@
 
 #include "core/util/errors.h"
 #include "tests/support/reader_inputs.h"
+#include "tests/support/text_file.h"
 
 namespace adsbtrack {
 namespace {
@@ -410,10 +411,7 @@ TEST(SbsReader, SyntheticDump1090SampleGivesFourSegmentsOfThreeAircraft) {
 // Random byte edits of the sample (seeded) must give flights or an InputError, never
 // another exception or a crash; every kept flight stays strictly increasing in time.
 TEST(SbsReader, CorruptedInputGivesFlightsOrInputError) {
-  std::ifstream in(kDataDir + "sbs_sample.txt", std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string sample = buffer.str();
+  const std::string sample = adsbtrack::testing::ReadText(kDataDir + "sbs_sample.txt");
   ASSERT_FALSE(sample.empty());
   std::mt19937_64 corruption_rng(7);
   SbsReadOptions quiet;

@@ -28,6 +28,7 @@
 #include "tests/support/feed_server.h"
 #include "tests/support/modes_feed.h"
 #include "tests/support/sbs_feed.h"
+#include "tests/support/text_file.h"
 
 extern char** environ;
 
@@ -229,10 +230,7 @@ TEST(TrackCommand, BeastAndAvrOnStandardInputAreTracked) {
   };
   if (std::ifstream(sample).good()) {
     ASSERT_EQ(run(sample), 0);
-    std::ifstream in(log);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    const std::string text = adsbtrack::testing::ReadText(log);
     // 239 frames; its 4 airborne positions give 3 estimates (the first has no CPR pair).
     EXPECT_NE(text.find("in 239 out 3 velocity 8"), std::string::npos) << text;
     EXPECT_NE(text.find("input beast"), std::string::npos) << text;
@@ -276,11 +274,9 @@ std::string TrackLog(const std::string& sbs, const std::string& name) {
   const std::string command = std::string(ADSBTRACK_BINARY) + " track --output=" + output +
                               " --status_every_s=0 < " + input + " 2>" + log;
   EXPECT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
-  std::ifstream in(log);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  const std::string text = adsbtrack::testing::ReadText(log);
   for (const std::string& path : {input, output, log}) std::remove(path.c_str());
-  return buffer.str();
+  return text;
 }
 
 // The filters' restarts reach the status line: an SBS-1 aircraft whose first position is
