@@ -117,7 +117,7 @@ std::vector<SimulatedRow> ObserveFlight(const FlightScenario& scenario,
     message.lat_deg = observed.lat_deg;
     message.alt_m = Quantise(observed.alt_m, noise.altitude_quantum_m);
     const VelocityReport report =
-        grid.VelocityToReport(observed.lat_deg, observed.lon_deg, row.obs_v_grid_mps);
+        grid.VelocityToReport(observed, row.obs_v_grid_mps);
     message.speed_mps = Quantise(report.speed_mps, noise.speed_quantum_mps);
     message.heading_deg = report.heading_deg;
     message.pitch_deg = report.pitch_deg;
@@ -128,7 +128,7 @@ std::vector<SimulatedRow> ObserveFlight(const FlightScenario& scenario,
     message.true_lat_deg = true_point.lat_deg;
     message.true_alt_m = true_point.alt_m;
     const VelocityReport true_report =
-        grid.VelocityToReport(true_point.lat_deg, true_point.lon_deg, truth.v_grid_mps);
+        grid.VelocityToReport(true_point, truth.v_grid_mps);
     message.true_speed_mps = true_report.speed_mps;
     message.true_heading_deg = true_report.heading_deg;
     message.true_pitch_deg = true_report.pitch_deg;

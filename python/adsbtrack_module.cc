@@ -429,7 +429,7 @@ FilterOutput Filter(const LoadedTracks& inputs, const IngestCounts& counts, bool
       const GaussKrugerGrid& grid = *geodetic[k].second;
       const GeodeticPoint p = grid.ToGeodetic(row.state.head<3>());
       const VelocityReport report =
-          grid.VelocityToReport(p.lat_deg, p.lon_deg, row.state.segment<3>(3));
+          grid.VelocityToReport(p, row.state.segment<3>(3));
       out.ground_speed_mps[k] = report.ground_speed_mps;
       out.track_deg[k] = report.heading_deg;
       out.vrate_mps[k] = report.vrate_mps;

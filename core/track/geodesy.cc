@@ -10,12 +10,34 @@ namespace {
 constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-// Horizontal speed v_h along a true course -> grid (vx, vy), vz passed through.
+// Horizontal speed v_h along a true course at the fix's height -> grid (vx, vy), vz passed
+// through (the header's formula).
 Eigen::Vector3d HorizontalToGrid(double v_h_mps, double course_deg, double vz_mps,
-                                 double gamma_deg, double scale) {
-  const double grid_course_rad = (course_deg - gamma_deg) * kDegToRad;
-  return {scale * v_h_mps * std::sin(grid_course_rad),
-          scale * v_h_mps * std::cos(grid_course_rad), vz_mps};
+                                 const GridFix& at) {
+  const double course_rad = course_deg * kDegToRad;
+  const double gamma_rad = at.gamma_deg * kDegToRad;
+  const double v_east_mps = v_h_mps * std::sin(course_rad) * at.east_height_ratio;
+  const double v_north_mps = v_h_mps * std::cos(course_rad) * at.north_height_ratio;
+  const double c = std::cos(gamma_rad), s = std::sin(gamma_rad);
+  return {at.scale * (v_east_mps * c - v_north_mps * s),
+          at.scale * (v_east_mps * s + v_north_mps * c), vz_mps};
+}
+
+// The header's N / (N + h) and M / (M + h) at latitude phi and height h (m); 1 at an unknown
+// height.
+void HeightRatios(double lat_deg, double height_m, double* east_ratio, double* north_ratio) {
+  *east_ratio = 1.0;
+  *north_ratio = 1.0;
+  if (!std::isfinite(height_m) || !std::isfinite(lat_deg)) return;
+  const double a_m = GeographicLib::Constants::WGS84_a();
+  const double f = GeographicLib::Constants::WGS84_f();
+  const double e2 = f * (2.0 - f);
+  const double sin_phi = std::sin(lat_deg * kDegToRad);
+  const double w = std::sqrt(1.0 - e2 * sin_phi * sin_phi);
+  const double prime_vertical_m = a_m / w;
+  const double meridian_m = a_m * (1.0 - e2) / (w * w * w);
+  *east_ratio = prime_vertical_m / (prime_vertical_m + height_m);
+  *north_ratio = meridian_m / (meridian_m + height_m);
 }
 
 }  // namespace
@@ -55,6 +77,7 @@ GridFix GaussKrugerGrid::ToGridFix(const GeodeticPoint& point) const {
   projection_.Forward(central_meridian_deg_, point.lat_deg, point.lon_deg, easting_m,
                       northing_m, fix.gamma_deg, fix.scale);
   fix.position_m = {easting_m - easting0_m_, northing_m - northing0_m_, point.alt_m};
+  HeightRatios(point.lat_deg, point.alt_m, &fix.east_height_ratio, &fix.north_height_ratio);
   return fix;
 }
 
@@ -64,45 +87,46 @@ Eigen::Vector3d GaussKrugerGrid::VelocityFromSpeedHeadingPitch(const GridFix& at
                                                                double pitch_deg) {
   const double pitch_rad = pitch_deg * kDegToRad;
   return HorizontalToGrid(speed_mps * std::cos(pitch_rad), heading_deg,
-                          speed_mps * std::sin(pitch_rad), at.gamma_deg, at.scale);
+                          speed_mps * std::sin(pitch_rad), at);
 }
 
 Eigen::Vector3d GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(const GridFix& at,
                                                                    double ground_speed_mps,
                                                                    double track_deg,
                                                                    double vrate_mps) {
-  return HorizontalToGrid(ground_speed_mps, track_deg, vrate_mps, at.gamma_deg, at.scale);
+  return HorizontalToGrid(ground_speed_mps, track_deg, vrate_mps, at);
 }
 
-Eigen::Vector3d GaussKrugerGrid::VelocityFromSpeedHeadingPitch(double lat_deg, double lon_deg,
+Eigen::Vector3d GaussKrugerGrid::VelocityFromSpeedHeadingPitch(const GeodeticPoint& point,
                                                                double speed_mps,
                                                                double heading_deg,
                                                                double pitch_deg) const {
-  return VelocityFromSpeedHeadingPitch(ToGridFix({lat_deg, lon_deg, 0.0}), speed_mps,
-                                       heading_deg, pitch_deg);
+  return VelocityFromSpeedHeadingPitch(ToGridFix(point), speed_mps, heading_deg, pitch_deg);
 }
 
-Eigen::Vector3d GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(double lat_deg,
-                                                                   double lon_deg,
+Eigen::Vector3d GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(const GeodeticPoint& point,
                                                                    double ground_speed_mps,
                                                                    double track_deg,
                                                                    double vrate_mps) const {
-  return VelocityFromGroundSpeedTrackVrate(ToGridFix({lat_deg, lon_deg, 0.0}),
-                                           ground_speed_mps, track_deg, vrate_mps);
+  return VelocityFromGroundSpeedTrackVrate(ToGridFix(point), ground_speed_mps, track_deg,
+                                           vrate_mps);
 }
 
-VelocityReport GaussKrugerGrid::VelocityToReport(double lat_deg, double lon_deg,
+VelocityReport GaussKrugerGrid::VelocityToReport(const GeodeticPoint& point,
                                                  const Eigen::Vector3d& v_grid_mps) const {
-  double gamma_deg = 0.0;
-  double scale = 1.0;
-  ConvergenceAndScale(lat_deg, lon_deg, &gamma_deg, &scale);
+  const GridFix at = ToGridFix(point);
+  // The header's grid velocity undone: divide by k, rotate by -gamma, divide by the ratios.
+  const double gamma_rad = at.gamma_deg * kDegToRad;
+  const double c = std::cos(gamma_rad), s = std::sin(gamma_rad);
+  const double gx = v_grid_mps.x() / at.scale, gy = v_grid_mps.y() / at.scale;
+  const double v_east_mps = (gx * c + gy * s) / at.east_height_ratio;
+  const double v_north_mps = (-gx * s + gy * c) / at.north_height_ratio;
   VelocityReport report;
-  const double v_h_grid_mps = std::hypot(v_grid_mps.x(), v_grid_mps.y());
-  report.ground_speed_mps = v_h_grid_mps / scale;
+  report.ground_speed_mps = std::hypot(v_east_mps, v_north_mps);
   report.vrate_mps = v_grid_mps.z();
   report.speed_mps = std::hypot(report.ground_speed_mps, report.vrate_mps);
   report.pitch_deg = std::atan2(report.vrate_mps, report.ground_speed_mps) * kRadToDeg;
-  double heading_deg = std::atan2(v_grid_mps.x(), v_grid_mps.y()) * kRadToDeg + gamma_deg;
+  double heading_deg = std::atan2(v_east_mps, v_north_mps) * kRadToDeg;
   heading_deg = std::fmod(heading_deg, 360.0);
   if (heading_deg < 0.0) heading_deg += 360.0;
   report.heading_deg = heading_deg;

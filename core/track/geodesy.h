@@ -11,11 +11,24 @@
 // the dataset names one, otherwise the first fix; lambda0 is the dataset's
 // `projection.central_meridian_deg`, otherwise the first fix's longitude.
 //
-// Velocity: grid north differs from true north by the meridian convergence gamma
-// (GeographicLib's convention: the bearing of grid north clockwise from true north), and
-// grid distances are true distances times the point scale k. A course chi (clockwise from
-// true north) with horizontal speed v_h has the grid velocity
-//   vx = k v_h sin(chi - gamma),  vy = k v_h cos(chi - gamma).
+// Velocity: a grid position is the projection of the point on the ellipsoid below the
+// aircraft, so a grid velocity is that point's. ADS-B's ground speed is the aircraft's own, at
+// its height h above the ellipsoid (a GNSS velocity at the antenna), and the point below moves
+// slower by the ratio of the radii of curvature: east by N / (N + h), north by M / (M + h),
+//   N = a / W,  M = a (1 - e^2) / W^3,  W = sqrt(1 - e^2 sin^2 phi)
+// (prime vertical and meridian radii; e.g. Torge & Mueller, "Geodesy", 4th ed., 2012, 3.2).
+// At h = 11 km that is 0.17 %: 0.42 m/s at 245 m/s, most of a 1-kt step and more than the
+// velocity's white noise, which a filter that trusts the velocity integrates into drift along
+// the track (docs/design.md, "Geodesy"). Grid north differs from true north by the meridian
+// convergence gamma (GeographicLib's convention: the bearing of grid north clockwise from
+// true north), and grid distances are true distances times the point scale k.
+// A course chi (clockwise from true north) with horizontal speed v_h at height h has the
+// east and north speeds below it
+//   v_e = v_h sin(chi) N / (N + h),  v_n = v_h cos(chi) M / (M + h),
+// and the grid velocity
+//   vx = k (v_e cos(gamma) - v_n sin(gamma)),  vy = k (v_e sin(gamma) + v_n cos(gamma)).
+// h is the altitude (z_m, geometric or barometric: 300 m either way moves the ratio by 5e-5);
+// an unknown altitude counts as h = 0.
 // Paper form (speed along the path v, pitch theta): v_h = v cos(theta), vz = v sin(theta).
 // ADS-B form (ground speed, track, vertical rate): v_h = ground speed, vz = vertical rate.
 #pragma once
@@ -47,6 +60,10 @@ struct GridFix {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // grid frame, as ToGrid
   double gamma_deg = 0.0;                                // meridian convergence
   double scale = 1.0;                                    // point scale k
+  // The speed of the point below per unit of speed at the point's height (header): east
+  // N / (N + h), north M / (M + h); 1 at h = 0.
+  double east_height_ratio = 1.0;
+  double north_height_ratio = 1.0;
 };
 
 class GaussKrugerGrid {
@@ -62,29 +79,30 @@ class GaussKrugerGrid {
   // Grid frame -> WGS84; inverse of ToGrid.
   GeodeticPoint ToGeodetic(const Eigen::Vector3d& p_grid_m) const;
 
-  // ToGrid with gamma and k at the point (one projection; position identical to ToGrid's).
+  // ToGrid with gamma, k and the height ratios at the point (one projection; position
+  // identical to ToGrid's).
   GridFix ToGridFix(const GeodeticPoint& point) const;
 
   // Meridian convergence gamma (degrees) and point scale k at a geodetic point.
   void ConvergenceAndScale(double lat_deg, double lon_deg, double* gamma_deg,
                            double* scale) const;
 
-  // Paper form: speed along the path, heading (true), pitch -> grid velocity (m/s).
-  Eigen::Vector3d VelocityFromSpeedHeadingPitch(double lat_deg, double lon_deg,
-                                                double speed_mps, double heading_deg,
-                                                double pitch_deg) const;
-  // ADS-B form: ground speed, track (true), vertical rate -> grid velocity (m/s).
-  Eigen::Vector3d VelocityFromGroundSpeedTrackVrate(double lat_deg, double lon_deg,
+  // Paper form: speed along the path, heading (true), pitch at `point` -> grid velocity (m/s).
+  Eigen::Vector3d VelocityFromSpeedHeadingPitch(const GeodeticPoint& point, double speed_mps,
+                                                double heading_deg, double pitch_deg) const;
+  // ADS-B form: ground speed, track (true), vertical rate at `point` -> grid velocity (m/s).
+  Eigen::Vector3d VelocityFromGroundSpeedTrackVrate(const GeodeticPoint& point,
                                                     double ground_speed_mps, double track_deg,
                                                     double vrate_mps) const;
-  // The same two conversions at a fix already projected (its gamma and k).
+  // The same two conversions at a fix already projected (its gamma, k and height ratios).
   static Eigen::Vector3d VelocityFromSpeedHeadingPitch(const GridFix& at, double speed_mps,
                                                        double heading_deg, double pitch_deg);
   static Eigen::Vector3d VelocityFromGroundSpeedTrackVrate(const GridFix& at,
                                                            double ground_speed_mps,
                                                            double track_deg, double vrate_mps);
-  // Grid velocity at a geodetic point -> what ADS-B would report; inverse of the above.
-  VelocityReport VelocityToReport(double lat_deg, double lon_deg,
+  // Grid velocity at a geodetic point (its altitude included) -> what ADS-B would report;
+  // inverse of the above.
+  VelocityReport VelocityToReport(const GeodeticPoint& point,
                                   const Eigen::Vector3d& v_grid_mps) const;
 
  private:

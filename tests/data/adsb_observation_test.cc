@@ -1,6 +1,7 @@
 #include "data/adsb_observation.h"
 
 #include <GeographicLib/Constants.hpp>
+#include <GeographicLib/Ellipsoid.hpp>
 #include <GeographicLib/TransverseMercator.hpp>
 #include <gtest/gtest.h>
 
@@ -68,9 +69,11 @@ TEST(AdsbObservation, NoiseStandardDeviationsMatchSigmaOfRangeInRangeBins) {
     const Eigen::Vector3d p_obs = grid.ToGrid({m.lat_deg, m.lon_deg, m.alt_m});
     const Eigen::Vector3d p_true = grid.ToGrid({m.true_lat_deg, m.true_lon_deg, m.true_alt_m});
     const Eigen::Vector3d v_obs = grid.VelocityFromSpeedHeadingPitch(
-        m.lat_deg, m.lon_deg, m.speed_mps, m.heading_deg, m.pitch_deg);
-    const Eigen::Vector3d v_true = grid.VelocityFromSpeedHeadingPitch(
-        m.true_lat_deg, m.true_lon_deg, m.true_speed_mps, m.true_heading_deg, m.true_pitch_deg);
+        {m.lat_deg, m.lon_deg, m.alt_m}, m.speed_mps, m.heading_deg, m.pitch_deg);
+    const Eigen::Vector3d v_true =
+        grid.VelocityFromSpeedHeadingPitch({m.true_lat_deg, m.true_lon_deg, m.true_alt_m},
+                                           m.true_speed_mps, m.true_heading_deg,
+                                           m.true_pitch_deg);
     const double r_km = p_true.head<2>().norm() / 1000.0;
     int bin = 0;
     while (bin + 1 < kBins && r_km >= bin_edges_km[bin + 1]) ++bin;
@@ -104,7 +107,9 @@ TEST(AdsbObservation, NoiseStandardDeviationsMatchSigmaOfRangeInRangeBins) {
 TEST(AdsbObservation, TrueHeadingIsGridCourseplusMeridianConvergence) {
   // A flight due grid north at the station: the true heading is the convergence gamma,
   // which GeographicLib gives independently (positive east of the central meridian in the
-  // northern hemisphere).
+  // northern hemisphere), turned by the two height ratios, and the true speed the grid speed
+  // over k and those ratios (core/track/geodesy.h): the aircraft at 300 m flies faster than
+  // the point below it.
   const GaussKrugerGrid grid = DatasetGrid();
   const FlightScenario scenario(
       MakeFixedWingState(0.0, 0.0, 300.0, 20.0, 0.0),
@@ -118,8 +123,19 @@ TEST(AdsbObservation, TrueHeadingIsGridCourseplusMeridianConvergence) {
   projection.Forward(kCentralMeridianDeg, rows[0].message.true_lat_deg,
                      rows[0].message.true_lon_deg, x, y, gamma_deg, k);
   EXPECT_GT(gamma_deg, 0.5);
-  EXPECT_NEAR(rows[0].message.true_heading_deg, gamma_deg, 1e-9);
-  EXPECT_NEAR(rows[0].message.true_speed_mps, 20.0 / k, 1e-9);
+  const double lat_deg = rows[0].message.true_lat_deg, h_m = rows[0].message.true_alt_m;
+  const GeographicLib::Ellipsoid& wgs84 = GeographicLib::Ellipsoid::WGS84();
+  const double n_m = wgs84.TransverseCurvatureRadius(lat_deg);
+  const double m_m = wgs84.MeridionalCurvatureRadius(lat_deg);
+  const double gamma_rad = gamma_deg * M_PI / 180.0;
+  // Grid (0, 20) rotated back to true east and north, then each over its ratio.
+  const double east_mps = 20.0 / k * std::sin(gamma_rad) * (n_m + h_m) / n_m;
+  const double north_mps = 20.0 / k * std::cos(gamma_rad) * (m_m + h_m) / m_m;
+  EXPECT_NEAR(h_m, 300.0, 1e-9);
+  EXPECT_NEAR(rows[0].message.true_heading_deg,
+              std::atan2(east_mps, north_mps) * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(rows[0].message.true_speed_mps, std::hypot(east_mps, north_mps), 1e-9);
+  EXPECT_GT(rows[0].message.true_speed_mps, 20.0 / k + 5e-4);  // 20 m/s x 300 / 6.4e6 more
   EXPECT_NEAR(rows[0].message.true_lat_deg, kGroundStationLatDeg, 1e-9);
   EXPECT_NEAR(rows[0].message.true_lon_deg, kGroundStationLonDeg, 1e-9);
   EXPECT_GT(rows[600].message.true_lat_deg, kGroundStationLatDeg + 0.1);

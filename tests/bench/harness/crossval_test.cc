@@ -61,7 +61,7 @@ std::string StraightLineRows(const StraightLine& line, double displace_held_out_
     Eigen::Vector3d p_m = v_grid_mps * t_s;
     p_m.z() = 3000.0;
     const GeodeticPoint truth = grid.ToGeodetic(p_m);
-    const VelocityReport report = grid.VelocityToReport(truth.lat_deg, truth.lon_deg, v_grid_mps);
+    const VelocityReport report = grid.VelocityToReport(truth, v_grid_mps);
     p_m.x() += position(position_noise);
     p_m.y() += position(position_noise);
     if (i % kCrossvalHoldOutEvery == kCrossvalHoldOutEvery - 1) p_m.x() += displace_held_out_m;

@@ -1,5 +1,6 @@
 #include "core/io/ingest.h"
 
+#include <GeographicLib/Ellipsoid.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -91,6 +92,14 @@ IngestOptions Merging(double max_age_s = 10.0) {
 
 std::map<std::string, int> Dropped(const IngestCounts& counts) {
   return {counts.dropped.begin(), counts.dropped.end()};
+}
+
+// The grid speed of the point below an aircraft flying east at `speed_mps`, `height_m` above
+// the ellipsoid at `lat_deg`, on its central meridian (k = 1): speed N / (N + h)
+// (core/track/geodesy.h).
+double EastSpeedBelow(double speed_mps, double lat_deg, double height_m) {
+  const double n_m = GeographicLib::Ellipsoid::WGS84().TransverseCurvatureRadius(lat_deg);
+  return speed_mps * n_m / (n_m + height_m);
 }
 
 int Accounted(const IngestCounts& counts) {
@@ -262,7 +271,9 @@ TEST(IngestFeed, APositionTakesTheLatestVelocityWithinTheAgeOrWaitsForTheNext) {
   ASSERT_EQ(samples.size(), 4u);
   EXPECT_EQ(samples[0].t_s, 105.0);
   EXPECT_EQ(samples[1].t_s, 130.0);
-  EXPECT_NEAR(samples[1].obs.tail<3>().head<2>().norm(), 60.0, 1e-3);  // not 50
+  // 60 m/s (not 50) at 1,000 m: the point below moves 0.0094 m/s slower.
+  EXPECT_NEAR(samples[1].obs.tail<3>().head<2>().norm(), EastSpeedBelow(60.0, 52.0, 1000.0),
+              1e-6);
   EXPECT_EQ(samples[1].source_line, 3);
   // The two positions no velocity accompanied keep their positions, velocity unobserved.
   for (const size_t k : {2u, 3u}) {
@@ -319,7 +330,8 @@ TEST(IngestFeed, AMergedRowKeepsItsPositionWithoutTheVelocityValuesItLacks) {
   ASSERT_EQ(samples.size(), 2u);
   EXPECT_TRUE(std::isnan(samples[0].obs(3)) && std::isnan(samples[0].obs(4)));
   EXPECT_NEAR(samples[0].obs(5), 1.5, 1e-12);  // its own vertical rate
-  EXPECT_NEAR(samples[1].obs.segment<2>(3).norm(), 60.0, 1e-6);  // the latest velocity's
+  // The latest velocity's, 60 m/s at 1,000 m.
+  EXPECT_NEAR(samples[1].obs.segment<2>(3).norm(), EastSpeedBelow(60.0, 52.0, 1000.0), 1e-6);
   EXPECT_EQ(table.loaded.report.velocity_unavailable, 1);
   EXPECT_TRUE(Dropped(table.counts).empty());
   EXPECT_EQ(Accounted(table.counts), 4);

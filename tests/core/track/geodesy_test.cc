@@ -1,5 +1,6 @@
 // Gauss-Krueger grid: golden values, round trips, convergence-aware velocity.
 #include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
 #include <GeographicLib/TransverseMercatorExact.hpp>
 #include <gtest/gtest.h>
 
@@ -77,17 +78,55 @@ TEST(GaussKrugerGrid, VelocityIncludesMeridianConvergence) {
     double lat2, lon2;
     geodesic.Direct(lat, lon, course_deg, v_h * 1.0, lat2, lon2);
     const Eigen::Vector3d moved = grid.ToGrid({lat2, lon2, 0.0}) - grid.ToGrid({lat, lon, 0.0});
-    const Eigen::Vector3d v = grid.VelocityFromSpeedHeadingPitch(lat, lon, speed, course_deg, pitch_deg);
+    const Eigen::Vector3d v =
+        grid.VelocityFromSpeedHeadingPitch({lat, lon, 0.0}, speed, course_deg, pitch_deg);
     EXPECT_NEAR(v.x(), moved.x(), 2e-4) << course_deg;
     EXPECT_NEAR(v.y(), moved.y(), 2e-4) << course_deg;
     EXPECT_NEAR(v.z(), speed * std::sin(pitch_deg * M_PI / 180.0), 1e-12);
-    const Eigen::Vector3d v_adsb = grid.VelocityFromGroundSpeedTrackVrate(lat, lon, v_h, course_deg, v.z());
+    const Eigen::Vector3d v_adsb =
+        grid.VelocityFromGroundSpeedTrackVrate({lat, lon, 0.0}, v_h, course_deg, v.z());
     EXPECT_LT((v_adsb - v).norm(), 1e-12);
-    const VelocityReport report = grid.VelocityToReport(lat, lon, v);
+    const VelocityReport report = grid.VelocityToReport({lat, lon, 0.0}, v);
     EXPECT_NEAR(report.speed_mps, speed, 1e-9);
     EXPECT_NEAR(report.pitch_deg, pitch_deg, 1e-9);
     EXPECT_NEAR(std::remainder(report.heading_deg - course_deg, 360.0), 0.0, 1e-9);
   }
+}
+
+// An aircraft at 11 km flying level at 245 m/s (its own speed, as GNSS and ADS-B give it):
+// the grid point below it must move at the converted grid velocity. Flown for +-0.5 s along
+// its local east-north plane (GeographicLib's LocalCartesian, exact on the ellipsoid), the
+// point below moves 0.17 % slower than the aircraft: 0.42 m/s, which the conversion without
+// the height ratios would be off by.
+TEST(GaussKrugerGrid, AVelocityAtHeightMovesThePointBelowItSlower) {
+  const GaussKrugerGrid grid(7.24, {51.15, 7.24, 0.0});
+  const double lat = 51.3, lon = 7.9, height_m = 10972.8, speed_mps = 245.4;
+  for (double course_deg : {0.0, 75.0, 90.0, 200.0, 285.0}) {
+    const GeographicLib::LocalCartesian local(lat, lon, height_m);
+    const double course_rad = course_deg * M_PI / 180.0;
+    const double east_mps = speed_mps * std::sin(course_rad);
+    const double north_mps = speed_mps * std::cos(course_rad);
+    GeodeticPoint before, after;
+    local.Reverse(-0.5 * east_mps, -0.5 * north_mps, 0.0, before.lat_deg, before.lon_deg,
+                  before.alt_m);
+    local.Reverse(0.5 * east_mps, 0.5 * north_mps, 0.0, after.lat_deg, after.lon_deg,
+                  after.alt_m);
+    const Eigen::Vector3d moved_mps = grid.ToGrid(after) - grid.ToGrid(before);
+    const Eigen::Vector3d v =
+        grid.VelocityFromGroundSpeedTrackVrate({lat, lon, height_m}, speed_mps, course_deg, 0.0);
+    EXPECT_NEAR(v.x(), moved_mps.x(), 2e-3) << course_deg;
+    EXPECT_NEAR(v.y(), moved_mps.y(), 2e-3) << course_deg;
+    const Eigen::Vector3d at_ground =
+        grid.VelocityFromGroundSpeedTrackVrate({lat, lon, 0.0}, speed_mps, course_deg, 0.0);
+    EXPECT_NEAR((at_ground - v).head<2>().norm(), 0.42, 0.01) << course_deg;
+    const VelocityReport report = grid.VelocityToReport({lat, lon, height_m}, v);
+    EXPECT_NEAR(report.ground_speed_mps, speed_mps, 1e-9);
+    EXPECT_NEAR(std::remainder(report.heading_deg - course_deg, 360.0), 0.0, 1e-9);
+  }
+  // An unknown altitude converts as at the ellipsoid, never to NaN.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(grid.VelocityFromGroundSpeedTrackVrate({lat, lon, nan}, speed_mps, 75.0, 0.0),
+            grid.VelocityFromGroundSpeedTrackVrate({lat, lon, 0.0}, speed_mps, 75.0, 0.0));
 }
 
 }  // namespace
@@ -109,10 +148,9 @@ TEST(GaussKrugerGrid, ToGridFixIsToGridWithTheConvergenceAndScale) {
   EXPECT_EQ(fix.scale, scale);
   EXPECT_GT(std::fabs(gamma_deg), 1.0);  // 2.7 deg east of the meridian: a real rotation
   EXPECT_EQ(GaussKrugerGrid::VelocityFromSpeedHeadingPitch(fix, 30.0, 75.0, 4.0),
-            grid.VelocityFromSpeedHeadingPitch(point.lat_deg, point.lon_deg, 30.0, 75.0, 4.0));
+            grid.VelocityFromSpeedHeadingPitch(point, 30.0, 75.0, 4.0));
   EXPECT_EQ(GaussKrugerGrid::VelocityFromGroundSpeedTrackVrate(fix, 30.0, 75.0, -2.0),
-            grid.VelocityFromGroundSpeedTrackVrate(point.lat_deg, point.lon_deg, 30.0, 75.0,
-                                                   -2.0));
+            grid.VelocityFromGroundSpeedTrackVrate(point, 30.0, 75.0, -2.0));
 }
 
 Flight LongFlight(int messages) {
