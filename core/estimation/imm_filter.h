@@ -70,11 +70,17 @@ struct ImmStepInfo {
   // The fused pre-update innovation sum_j cbar_j (o - H x_j^-) = o - sum_j cbar_j H x_j^-
   // (x_j^- model j's prediction after mixing; position m, velocity m/s).
   ObsVector<T> innovation = ObsVector<T>::Zero();
+  // With the gross-field gate: the horizontal fix is inconsistent with every model
+  // (ImmFilter::StampTolerantFixNis beyond the chi-square 99.9 % point of 2 components). It is
+  // fused all the same; a tentative track does not count it as a confirmation.
+  bool fix_inconsistent = false;
   bool all_gated() const { return gated[kCvModel] && gated[kCjModel]; }
-  // What the divergence restart counts (core/track/filter_run.h): a message every model
-  // gated, or one with a gross field left out. A diverged filter finds every message's
-  // position gross one step in two (the run rule of step 2c) and must still restart.
-  bool partly_gated() const { return all_gated() || gross_components != 0; }
+  // What the divergence restart counts and what fails a tentative track
+  // (core/track/filter_run.h): a message every model gated, one with a gross field left
+  // out, or one whose horizontal fix is inconsistent. A diverged filter finds every
+  // message's position gross one step in two (the run rule of step 2c) and must still
+  // restart.
+  bool partly_gated() const { return all_gated() || gross_components != 0 || fix_inconsistent; }
 };
 
 // The IMM's predictive density of the observation before the update of step k, moment-
@@ -248,6 +254,12 @@ class ImmFilter {
     // their number of components (ConsistentNis). A geometric altitude 20 km off does not
     // throw away the message's horizontal fix and velocity; a message whose every field is
     // off (another aircraft's, a burst of noise) is still gated whole.
+    // With the gross-field gate, whether the horizontal fix is consistent with the track
+    // (ImmStepInfo::fix_inconsistent; StampTolerantFixNis says how it is measured).
+    const bool fix_inconsistent =
+        settings_.gross_field_gate &&
+        StampTolerantFixNis(observed, r_sigma, x_cv_, p_cv_) > ConsistentNis(2) &&
+        StampTolerantFixNis(observed, r_sigma, x_cj_, p_cj_) > ConsistentNis(2);
     unsigned gross = 0;
     double update_gate = max_nis;
     if (settings_.gross_field_gate && settings_.gate_nis > 0.0) {
@@ -275,6 +287,7 @@ class ImmFilter {
     info.gated[kCjModel] = cj.gated;
     info.rejected_components = rejected;
     info.gross_components = gross;
+    info.fix_inconsistent = fix_inconsistent;
     info.unobserved_components = unobserved;
     info.ok = cv.ok || cj.ok;
     info.log_cbar[kCvModel] = log_cbar(kCvModel);
@@ -503,6 +516,34 @@ class ImmFilter {
     const double det = s_aa * s_bb - s_ab * s_ab;  // > 0: P PSD plus r^2 > 0 on the diagonal
     if (!(det > 0.0)) return 0.0;                   // not a gross field: left to the gate
     return (s_bb * e_a * e_a - 2.0 * s_ab * e_a * e_b + s_aa * e_b * e_b) / det;
+  }
+
+  // The horizontal fix's NIS against the prediction (x, p) once up to kFixStampToleranceS of
+  // the predicted motion is forgiven along the track: the innovation e = o - x's component
+  // along the predicted velocity v is shrunk towards zero by at most |v| kFixStampToleranceS,
+  //   e_along' = e_along - clamp(e_along, -|v| tau, |v| tau),
+  // and the NIS is FieldNis's of the shifted fix. A real fix whose stamp is off by up to tau
+  // (OpenSky's whole-second `lastposupdate`, a receiver's integer seconds, the B737 sample's
+  // +-0.5 s jitter: 73 m at 146 m/s) is consistent; a stale first fix that moved as little as
+  // the next (Switzerland: 60 % of the reported speed over 10 s) or one beside the track is
+  // not. Below 1 m/s nothing is forgiven.
+  template <class State, class Covariance>
+  static double StampTolerantFixNis(const ObsVector<T>& obs, const ObsVector<T>& r_sigma,
+                                    const State& x, const Covariance& p) {
+    const double vx = ScalarValue(x(3)), vy = ScalarValue(x(4));
+    const double speed = std::hypot(vx, vy);
+    ObsVector<T> shifted = obs;
+    if (speed > 1.0) {
+      const double ex = ScalarValue(obs(0)) - ScalarValue(x(0));
+      const double ey = ScalarValue(obs(1)) - ScalarValue(x(1));
+      const double ux = vx / speed, uy = vy / speed;
+      const double along = ex * ux + ey * uy;
+      const double allowed = speed * kFixStampToleranceS;
+      const double cut = std::clamp(along, -allowed, allowed);
+      shifted(0) = obs(0) - T(cut * ux);
+      shifted(1) = obs(1) - T(cut * uy);
+    }
+    return FieldNis(shifted, r_sigma, 0b000011u, x, p);
   }
 
   // The chi-square 99.9 % point with `dof` degrees of freedom (1 to 6; the quantile

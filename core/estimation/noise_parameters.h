@@ -97,6 +97,10 @@ struct ImmSettings {
 // The observation sigma of a component the outlier test rejects (m or m/s): its weight in
 // the update is then below (sigma_prior / 1e5)^2 of an inlier's.
 inline constexpr double kRejectedComponentSigma = 1e5;
+// The stamp error forgiven along the track when a fix's consistency with the track is judged
+// (ImmFilter::StampTolerantFixNis, core/estimation/imm_filter.h): the resolution of a
+// whole-second position stamp.
+inline constexpr double kFixStampToleranceS = 1.0;
 
 // The prior sigma (m/s) of a velocity component a track starts without (a message with no
 // usable velocity, core/estimation/imm_filter.h): the envelope's ground speed, 600 m/s

@@ -27,10 +27,12 @@ namespace adsbtrack {
 // envelope catches a filter running off, never an aircraft.
 // Initiation (M of N with M = N = confirming_updates): a (re)started track is tentative until
 // that many messages after its start have been fused. While it is, a message that every model
-// gates, whole or by a gross field (ImmStepInfo::partly_gated), or whose position is farther
-// from the start's fix than max_ground_speed_mps allows over the time since, restarts the
-// track at that message from its observation: one bad fix at the start is not followed for
-// divergence_steps messages, nor taken for a velocity.
+// gates, whole or by a gross field, or (in the truth-free default) whose horizontal fix is
+// inconsistent with the track beyond a whole-second stamp error (ImmStepInfo::partly_gated),
+// or whose position is farther from the start's fix than max_ground_speed_mps allows over the
+// time since, restarts the track at that message from its observation: one bad fix at the
+// start (a stale position under a new stamp) is not followed for divergence_steps messages,
+// nor taken for a velocity.
 struct RunOptions {
   double gap_s = 30.0;       // dt above this re-initialises the track
   int divergence_steps = 5;  // consecutive partly gated messages before a re-initialisation

@@ -296,6 +296,44 @@ TEST(ImmFilter, AGrossAltitudeIsLeftOutAndTheHorizontalFixFused) {
   EXPECT_EQ(whole.gross_components, 0u);
 }
 
+// With the gross-field gate, a horizontal fix inconsistent with the track (beyond the
+// chi-square 99.9 % point of 2 components once a 1-s stamp error along the track is
+// forgiven) is flagged: fused, but partly gated, so that it does not confirm a tentative
+// track. Flying 20 m/s along x with R 8-9 m, a fix 45 m ahead is 25 m beyond one second's
+// motion and consistent; the same 45 m across the track is not.
+TEST(ImmFilter, AFixInconsistentWithTheTrackIsFlaggedButAStampErrorIsForgiven) {
+  const NoiseParameters<double> noise = TestNoise();
+  ImmSettings settings;
+  settings.gross_field_gate = true;
+  ImmFilter<double> filter(settings);
+  ObsVector<double> o = ObsVector<double>::Zero();
+  FlyAlongX(&filter, noise, 10, &o);
+  const auto step = [&](const ImmFilter<double>& from, double ahead_m, double across_m) {
+    ImmFilter<double> copy = from;
+    ObsVector<double> fix = o;
+    fix(0) += 20.0 + ahead_m;
+    fix(1) = across_m;
+    return copy.Step(1.0, fix, noise);
+  };
+  EXPECT_FALSE(step(filter, 0.0, 0.0).fix_inconsistent);
+  const ImmStepInfo<double> ahead = step(filter, 45.0, 0.0);
+  EXPECT_FALSE(ahead.fix_inconsistent);
+  EXPECT_FALSE(ahead.partly_gated());
+  const ImmStepInfo<double> across = step(filter, 0.0, 45.0);
+  EXPECT_TRUE(across.fix_inconsistent);
+  EXPECT_TRUE(across.partly_gated());
+  EXPECT_FALSE(across.all_gated());  // fused, not gated
+  EXPECT_EQ(across.rejected_components, 0u);
+  // Beyond the forgiven second along the track: 90 m ahead is 70 m more than 20 m/s x 1 s.
+  EXPECT_TRUE(step(filter, 90.0, 0.0).fix_inconsistent);
+  // Off (the paper's filter): never flagged.
+  ImmFilter<double> off;
+  ObsVector<double> start = ObsVector<double>::Zero();
+  FlyAlongX(&off, noise, 10, &start);
+  EXPECT_FALSE(step(off, 0.0, 45.0).fix_inconsistent);
+  EXPECT_FALSE(step(off, 0.0, 45.0).partly_gated());
+}
+
 TEST(ImmFilter, ZeroIntervalStepIsAPureUpdate) {
   ImmFilter<double> filter;
   const NoiseParameters<double> noise = TestNoise();

@@ -289,18 +289,17 @@ TEST(TrackCommand, TheFinalStatusNamesTheFiltersRestarts) {
       << text;
 }
 
-// An SBS-1 aircraft flying east whose MSG,4 says west. Each unconfirmed start fails on the
-// velocity (a gross field, which does not confirm a tentative track), but the trust check
-// (core/noise/online_track_noise.h) runs on messages that the restarts do not discard: after
-// 10 messages the velocities are untrusted and left out of the other 190, and the track stops
-// restarting.
+// An SBS-1 aircraft flying east whose MSG,4 says west. Each unconfirmed start fails at the
+// next message, whose fix lies 303 m from where the westbound start predicts it, 103 m more
+// than a 1-s stamp error explains (an inconsistent fix does not confirm a tentative track),
+// but the trust check (core/noise/online_track_noise.h) runs on messages that the restarts
+// do not discard: after 10 messages the velocities are untrusted and left out of the other
+// 190, and the track stops restarting.
 TEST(TrackCommand, VelocitiesThatContradictThePositionsAreLeftOut) {
   const std::string text = TrackLog(EastboundSbs(200, 270.0, 52.0), "backwards");
   EXPECT_NE(text.find("in 400 out 200 velocity 200"), std::string::npos) << text;
   EXPECT_NE(text.find("; untrusted velocities left out 190"), std::string::npos) << text;
-  EXPECT_NE(text.find("filter: initiation restarts 4, components left out 8;"),
-            std::string::npos)
-      << text;
+  EXPECT_NE(text.find("filter: initiation restarts 10;"), std::string::npos) << text;
   // Told the truth, the same aircraft trusts every velocity and never restarts.
   const std::string honest = TrackLog(EastboundSbs(200, 90.0, 52.0), "honest");
   EXPECT_EQ(honest.find("untrusted"), std::string::npos) << honest;
