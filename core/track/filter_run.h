@@ -24,15 +24,25 @@ namespace adsbtrack {
 // far above the fastest civil ground speeds (about 360 m/s in a jet stream), and 300 m/s
 // (59,000 ft/min) above any climb or dive; both are above the speeds the recorded truths of
 // the development sets reach where their tracks jump (490 m/s, 225 m/s), so that the
-// envelope catches a filter running off, never an aircraft.
+// envelope catches a filter running off, never an aircraft. Per track the ground-speed bound
+// is lower once the aircraft has reported its speed: an aircraft's class shows in its own
+// reports, and a glider or a helicopter that has reported at most v is not flying at
+//   TrackGroundSpeedLimitMps = min(max_ground_speed_mps, 2 v + 100 m/s)
+// (kEnvelopeReportedSpeedFactor, kEnvelopeReportedSpeedMarginMps): a dive, a jet stream or a
+// climb-out's acceleration between two reports stays far inside it. A glider that teleports
+// 5 km in 12 s (two sources on one address) otherwise becomes a 580 m/s estimate that the
+// 600 m/s bound lets through.
 // Initiation (M of N with M = N = confirming_updates): a (re)started track is tentative until
 // that many messages after its start have been fused. While it is, a message that every model
 // gates, whole or by a gross field, or (in the truth-free default) whose horizontal fix is
 // inconsistent with the track beyond a whole-second stamp error (ImmStepInfo::partly_gated),
-// or whose position is farther from the start's fix than max_ground_speed_mps allows over the
-// time since, restarts the track at that message from its observation: one bad fix at the
+// or whose position is farther from the start's fix than the track's ground-speed bound allows
+// over the time since, restarts the track at that message from its observation: one bad fix at the
 // start (a stale position under a new stamp) is not followed for divergence_steps messages,
 // nor taken for a velocity.
+inline constexpr double kEnvelopeReportedSpeedFactor = 2.0;
+inline constexpr double kEnvelopeReportedSpeedMarginMps = 100.0;
+
 struct RunOptions {
   double gap_s = 30.0;       // dt above this re-initialises the track
   int divergence_steps = 5;  // consecutive partly gated messages before a re-initialisation
@@ -133,11 +143,19 @@ class ConstantNoise {
 // True when the row's state and variances are all finite (out of line: the check stays
 // off the filter's inlined hot path).
 bool EstimateIsFinite(const EstimateRow& row);
-// True when the row's velocity is within `options`' physical envelope (RunOptions).
-bool EstimateIsPhysical(const EstimateRow& row, const RunOptions& options);
-// `obs` with its horizontal velocity scaled down to max_ground_speed_mps and its vertical
+// The ground-speed bound of a track whose highest reported ground speed so far is
+// max_reported_mps (NaN: none reported yet, the bound is options.max_ground_speed_mps):
+// min(max_ground_speed_mps, kEnvelopeReportedSpeedFactor max_reported_mps +
+// kEnvelopeReportedSpeedMarginMps), m/s (RunOptions, physical envelope).
+double TrackGroundSpeedLimitMps(double max_reported_mps, const RunOptions& options);
+// True when the row's velocity is within the physical envelope: ground speed at most
+// ground_speed_limit_mps, |vertical rate| at most options.max_vertical_rate_mps.
+bool EstimateIsPhysical(const EstimateRow& row, double ground_speed_limit_mps,
+                        const RunOptions& options);
+// `obs` with its horizontal velocity scaled down to ground_speed_limit_mps and its vertical
 // rate clamped to +-max_vertical_rate_mps where they exceed them; unchanged otherwise.
-ObsVector<double> WithinEnvelope(const ObsVector<double>& obs, const RunOptions& options);
+ObsVector<double> WithinEnvelope(const ObsVector<double>& obs, double ground_speed_limit_mps,
+                                 const RunOptions& options);
 // Throws std::runtime_error: the state is not finite even right after a restart at t_s, so
 // the noise parameters themselves cannot be used.
 [[noreturn]] void ThrowNonFiniteRestart(double t_s);

@@ -12,17 +12,20 @@
 //      noise), counting failed updates and gated messages;
 //   4. a non-finite fused state or variance restarts from o_k (non_finite_resets); a
 //      restart that is still not finite throws std::runtime_error (ThrowNonFiniteRestart);
-//      a step whose estimate leaves the physical envelope (RunOptions: ground speed, vertical
-//      rate) restarts from o_k too (physical_limit_resets): the filter took a stale velocity
-//      or a bad fix for a manoeuvre, and no estimate may run off faster than an aircraft;
+//      a step whose estimate leaves the physical envelope (RunOptions: the track's ground-speed
+//      bound from the highest ground speed it has reported up to and with o_k, and the
+//      vertical rate) restarts from o_k too (physical_limit_resets): the filter took a stale
+//      velocity or a bad fix for a manoeuvre, and no estimate may run off faster than the
+//      aircraft can fly;
 //   5. Provider::Observe(k, sample, filter).
 // The row gets t_s, the fused state and variances, mu, the per-model NIS, the IMM's
 // innovation and its NIS (EstimateRow::nis), NEES (with truth) and the restart / gated
 // flags; with Provider::kReportsSigmas, `*sigmas` the 12 sigmas in force.
 //
-// State carried between steps: the filter, t_{k-1}, k and the gated run length, O(1) per
-// aircraft whatever the number of messages. The provider is passed to every Step (it is
-// owned by the caller, beside the stepper) so the pair can be moved freely.
+// State carried between steps: the filter, t_{k-1}, k, the gated run length and the highest
+// reported ground speed, O(1) per aircraft whatever the number of messages. The provider is
+// passed to every Step (it is owned by the caller, beside the stepper) so the pair can be
+// moved freely.
 #pragma once
 
 #include <cmath>
@@ -50,6 +53,11 @@ class ImmTrackStepper {
             RunEvents* events, SigmaVector* sigmas = nullptr) {
     const size_t k = steps_;
     row->t_s = sample.t_s;
+    const double reported_speed_mps = sample.obs.segment<2>(3).norm();
+    if (std::isfinite(reported_speed_mps) && !(reported_speed_mps <= max_reported_speed_mps_)) {
+      max_reported_speed_mps_ = reported_speed_mps;
+    }
+    const double speed_limit_mps = TrackGroundSpeedLimitMps(max_reported_speed_mps_, options_);
     const double dt_s = k == 0 ? 0.0 : sample.t_s - previous_t_s_;
     const Restart why = RestartBetween(k, previous_t_s_, sample.t_s, consecutive_gated_,
                                        options_);
@@ -63,7 +71,7 @@ class ImmTrackStepper {
     if (restart) {
       Start(sample, sample.obs, noise, row);
     } else if (fused_since_start_ < options_.confirming_updates &&
-               FarFromStart(sample, noise.r_sigma(0), options_)) {
+               FarFromStart(sample, noise.r_sigma(0), speed_limit_mps)) {
       tentative_fails = true;
     } else {
       ImmPredictedObservation<double> predicted;
@@ -105,9 +113,10 @@ class ImmTrackStepper {
     // with its velocity brought within the envelope (an observed velocity beyond it is no
     // aircraft's either).
     const bool finite = EstimateIsFinite(*row);
-    if (!finite || !EstimateIsPhysical(*row, options_)) {
+    if (!finite || !EstimateIsPhysical(*row, speed_limit_mps, options_)) {
       ++(finite ? events->physical_limit_resets : events->non_finite_resets);
-      StartAgain(sample, WithinEnvelope(sample.obs, options_), noise, provider, row);
+      StartAgain(sample, WithinEnvelope(sample.obs, speed_limit_mps, options_), noise, provider,
+                 row);
       row->state = filter_.state().head<6>();
       row->variance = filter_.position_velocity_variance();
       if (!EstimateIsFinite(*row)) ThrowNonFiniteRestart(sample.t_s);
@@ -173,12 +182,12 @@ class ImmTrackStepper {
     row->innovation.setConstant(kNaN);
   }
 
-  // Whether sample's horizontal position is farther from the start's fix than the envelope's
-  // ground speed covers over the time since (RunOptions, initiation), beyond the two fixes'
-  // noise (5 sqrt(2) sigma_p).
+  // Whether sample's horizontal position is farther from the start's fix than the track's
+  // ground-speed bound covers over the time since (RunOptions, initiation), beyond the two
+  // fixes' noise (5 sqrt(2) sigma_p).
   bool FarFromStart(const CartesianSample& sample, double sigma_p_m,
-                    const RunOptions& options) const {
-    const double reach_m = options.max_ground_speed_mps * (sample.t_s - start_t_s_) +
+                    double speed_limit_mps) const {
+    const double reach_m = speed_limit_mps * (sample.t_s - start_t_s_) +
                            5.0 * std::sqrt(2.0) * sigma_p_m;
     return (sample.obs.head<2>() - start_position_m_.head<2>()).norm() > reach_m;
   }
@@ -191,6 +200,7 @@ class ImmTrackStepper {
   size_t steps_ = 0;
   double previous_t_s_ = kNaN;
   int consecutive_gated_ = 0;
+  double max_reported_speed_mps_ = kNaN;  // the highest finite reported ground speed so far
 };
 
 }  // namespace adsbtrack

@@ -15,18 +15,27 @@ double PositionNees(const ImmFilter<double>& filter, const Eigen::Vector3d& trut
   return llt.matrixL().solve(Eigen::Vector3d(filter.state().head<3>() - truth_m)).squaredNorm();
 }
 
-bool EstimateIsPhysical(const EstimateRow& row, const RunOptions& options) {
+double TrackGroundSpeedLimitMps(double max_reported_mps, const RunOptions& options) {
+  if (!std::isfinite(max_reported_mps)) return options.max_ground_speed_mps;
+  return std::min(options.max_ground_speed_mps,
+                  kEnvelopeReportedSpeedFactor * max_reported_mps +
+                      kEnvelopeReportedSpeedMarginMps);
+}
+
+bool EstimateIsPhysical(const EstimateRow& row, double ground_speed_limit_mps,
+                        const RunOptions& options) {
   const double vx = row.state(3), vy = row.state(4);
-  return vx * vx + vy * vy <= options.max_ground_speed_mps * options.max_ground_speed_mps &&
+  return vx * vx + vy * vy <= ground_speed_limit_mps * ground_speed_limit_mps &&
          std::fabs(row.state(5)) <= options.max_vertical_rate_mps;
 }
 
-ObsVector<double> WithinEnvelope(const ObsVector<double>& obs, const RunOptions& options) {
+ObsVector<double> WithinEnvelope(const ObsVector<double>& obs, double ground_speed_limit_mps,
+                                 const RunOptions& options) {
   ObsVector<double> bounded = obs;
   const double speed = std::hypot(obs(3), obs(4));
-  if (speed > options.max_ground_speed_mps) {
-    bounded(3) *= options.max_ground_speed_mps / speed;
-    bounded(4) *= options.max_ground_speed_mps / speed;
+  if (speed > ground_speed_limit_mps) {
+    bounded(3) *= ground_speed_limit_mps / speed;
+    bounded(4) *= ground_speed_limit_mps / speed;
   }
   bounded(5) = std::clamp(obs(5), -options.max_vertical_rate_mps, options.max_vertical_rate_mps);
   return bounded;

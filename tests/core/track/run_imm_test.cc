@@ -299,7 +299,7 @@ TEST(RunImm, AnEstimateFasterThanAnyAircraftRestartsTheTrackAtItsObservation) {
   EXPECT_EQ(run.events.physical_limit_resets, 1);
   const RunOptions options;
   for (size_t k = 0; k < run.rows.size(); ++k) {
-    EXPECT_TRUE(EstimateIsPhysical(run.rows[k], options)) << k;
+    EXPECT_TRUE(EstimateIsPhysical(run.rows[k], options.max_ground_speed_mps, options)) << k;
     EXPECT_EQ(run.rows[k].reinitialised, k == 0 || k == 40) << k;
   }
   EXPECT_EQ(run.rows[40].state.head<3>(), corrupted.samples[40].obs.head<3>());
@@ -307,6 +307,42 @@ TEST(RunImm, AnEstimateFasterThanAnyAircraftRestartsTheTrackAtItsObservation) {
                    options.max_ground_speed_mps);
   EXPECT_EQ(run.events.reinitialisations, 0);
   EXPECT_EQ(run.events.divergence_resets, 0);
+}
+
+// A slow aircraft (30 m/s, seen every 5 s) whose fixes jump 1 km across its track and go on
+// from there, the first without a velocity (two sources on one address): a filter that
+// follows the positions takes the jump for a velocity of about 340 m/s, inside the 600 m/s of
+// any aircraft but ten times what this one has reported. The track's own bound, 2 x 30 +
+// 100 m/s, restarts it there, and no estimate of the run is faster.
+TEST(RunImm, AnEstimateFasterThanTheAircraftHasReportedRestartsTheTrack) {
+  const CartesianTrack dense = MakeTrack(400, 4);
+  CartesianTrack clean;
+  for (size_t k = 0; k < dense.samples.size(); k += 5) clean.samples.push_back(dense.samples[k]);
+  CartesianTrack jumped = clean;
+  for (size_t k = 40; k < jumped.samples.size(); ++k) jumped.samples[k].obs(1) += 1000.0;
+  jumped.samples[40].obs.tail<3>().setConstant(kNaN);
+  ImmParameters p = Tuned();
+  p.noise.sigma_vw.setConstant(60.0);
+  p.noise.sigma_jw.setConstant(20.0);
+  p.noise.r_sigma << 10, 10, 10, 2, 2, 2;
+  double max_reported_mps = 0.0;
+  for (const CartesianSample& s : jumped.samples) {
+    max_reported_mps = std::max(max_reported_mps, s.obs.segment<2>(3).norm());
+  }
+  const RunOptions options;
+  const double limit_mps = 2.0 * max_reported_mps + 100.0;
+  EXPECT_NEAR(limit_mps, 2.0 * 30.0 + 100.0, 5.0);
+  EXPECT_DOUBLE_EQ(TrackGroundSpeedLimitMps(max_reported_mps, options), limit_mps);
+  EXPECT_EQ(RunConstant(clean, p).events.physical_limit_resets, 0);
+  const FilterRun run = RunConstant(jumped, p);
+  EXPECT_GE(run.events.physical_limit_resets, 1);
+  for (size_t k = 0; k < run.rows.size(); ++k) {
+    EXPECT_LE(run.rows[k].state.segment<2>(3).norm(), limit_mps) << k;
+  }
+  // The restart is at an observation of the jumped track, and the track follows it.
+  EXPECT_NEAR(run.rows.back().state(1), jumped.samples.back().obs(1), 100.0);
+  EXPECT_EQ(TrackGroundSpeedLimitMps(kNaN, options), options.max_ground_speed_mps);
+  EXPECT_EQ(TrackGroundSpeedLimitMps(400.0, options), options.max_ground_speed_mps);
 }
 
 TEST(RunImm, ConsistentFilterHasNeesNearThree) {
