@@ -51,6 +51,21 @@ Chord ChordBetween(const CartesianSample& earlier, const CartesianSample& later,
   return chord;
 }
 
+// The half turn x (rad) of a constant-rate, constant-speed arc whose chord is `ratio` times
+// its length: sin(x) / x = ratio, x in [0, pi] (0 for ratio >= 1: the chord is as long as
+// the path, no turn shows; pi for ratio <= 0). sin(x) / x falls monotonically on [0, pi]:
+// bisection, 60 halvings (to 3e-18 rad).
+double HalfTurnRad(double ratio) {
+  if (!(ratio < 1.0)) return 0.0;
+  if (!(ratio > 0.0)) return kPi;
+  double lo = 0.0, hi = kPi;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::sin(mid) / mid > ratio ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 enum class Verdict { kNotTested, kConsistent, kContradicted };
 
 Verdict Of(bool contradicted) {
@@ -72,9 +87,24 @@ Verdict HorizontalVerdict(const Eigen::Vector2d& reported_mps, const Chord& back
     }
     sigma_angle_rad = std::max(sigma_angle_rad, std::sqrt(2.0) * sigma_p_m / c->length_m);
   }
+  // The turn each chord shows by being shorter than the path the reported speed flies
+  // (the header's half turn).
+  const double speed_mps = reported_mps.norm();
+  double half_turn_deg[2] = {0.0, 0.0};
+  for (int i = 0; i < 2; ++i) {
+    if (!chords[i]->valid) continue;
+    half_turn_deg[i] = HalfTurnRad(chords[i]->v_mps.head<2>().norm() / speed_mps) * kDegPerRad;
+  }
   const Chord& first = back.valid ? back : forward;
   const Chord& last = forward.valid ? forward : back;
-  if (!(back.valid && forward.valid)) extra_deg = kCheckTurnRateDegPerS * first.dt_s / 2.0;
+  if (back.valid && forward.valid) {
+    // The track turns by half_turn_b + half_turn_f from one chord's direction to the other's;
+    // beyond kCheckMaxArcDeg the shorter arc between them may not be the way it turned.
+    if (half_turn_deg[0] + half_turn_deg[1] > kCheckMaxArcDeg) return Verdict::kNotTested;
+  } else {
+    extra_deg = std::max(kCheckTurnRateDegPerS * first.dt_s / 2.0,
+                         std::max(half_turn_deg[0], half_turn_deg[1]));
+  }
   const double a = std::atan2(first.v_mps.y(), first.v_mps.x());
   const double delta = Wrap(std::atan2(last.v_mps.y(), last.v_mps.x()) - a);
   if (std::fabs(delta) * kDegPerRad > kCheckMaxArcDeg) return Verdict::kNotTested;

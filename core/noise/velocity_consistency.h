@@ -12,7 +12,17 @@
 //       kCheckTrackMarginDeg + kCheckChordSigmas sigma_angle,  sigma_angle = sqrt(2) sigma_p / |chord dt|
 //     (rad, the chord direction's noise from the position noise sigma_p; the larger of the two);
 //   - at a segment's first or last message the one chord, with the turn of the interval
-//     allowed on top: kCheckTurnRateDegPerS dt / 2;
+//     allowed on top: the larger of a standard-rate turn's, kCheckTurnRateDegPerS dt / 2, and
+//     the half turn x the chord itself shows;
+//   - the half turn of a chord: on an arc of constant rate and speed that turns by 2x, the
+//     chord is sin(x) / x of the path, and the track at either end is x off the chord's
+//     direction. With the path the reported speed flies over dt, sin(x) / x = |chord| /
+//     (|v_reported| dt). An aircraft circling over a fire, seen every 20 s, turns 100 deg and
+//     more between fixes: its chords are 15 % shorter than its path and its reported tracks
+//     55 deg off them, and they are right;
+//   - at an interior message the track turns by x_b + x_f from one chord's direction to the
+//     other's: beyond kCheckMaxArcDeg the shorter arc between them may not be the way it
+//     turned, and the message is not tested;
 //   - not tested (cannot be told): reported speed or a chord's speed below kCheckMinSpeedMps, a
 //     chord shorter than kCheckChordSigmas sqrt(2) sigma_p (its direction is noise), chords more
 //     than kCheckMaxArcDeg apart (a turn too fast for the interval: a glider's thermal at 8 s), an

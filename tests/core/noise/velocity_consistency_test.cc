@@ -61,6 +61,23 @@ TEST(VelocityConsistency, TrueVelocitiesOfStraightAndTurningFlightAreKept) {
 }
 
 // A heading column stored as a signed byte reads 295 deg as 39: 104 deg off.
+// An aircraft circling at 10 deg/s (50 m/s, a 290 m radius: a fire-fighter over a fire),
+// seen 12 and 32 s apart in turn: the 32-s chords are beyond the checked interval, so every
+// message is judged on its 12-s chord alone, across which it turns 120 deg. The chord is
+// sin(60 deg) / (pi / 3) = 83 % of the path and the true track at its ends is 60 deg off its
+// direction, beyond the 30 deg margin and a standard-rate turn's 18 deg: only the half turn
+// the chord shows keeps the true velocities. A reversed velocity is still left out.
+TEST(VelocityConsistency, TrueVelocitiesOfATightTurnSeenSeldomAreKept) {
+  CartesianTrack track = Turn(50.0, 10.0, 22.0, 5.0, 60, 10.0);
+  CartesianTrack wrong = track;
+  const ContradictedVelocities kept = DropContradictedVelocities(&track, 5.0, 1.0, 60.0);
+  EXPECT_EQ(kept.horizontal, 0);
+  Rotate(&wrong, 20, 180.0);
+  const ContradictedVelocities dropped = DropContradictedVelocities(&wrong, 5.0, 1.0, 60.0);
+  EXPECT_EQ(dropped.horizontal, 1);
+  EXPECT_FALSE(std::isfinite(wrong.samples[20].obs(3)));
+}
+
 TEST(VelocityConsistency, AWrappedHeadingIsLeftOutAndItsPositionKept) {
   CartesianTrack track = Turn(70.0, 1.0, 5.0, 5.0, 100);
   const CartesianTrack original = track;
