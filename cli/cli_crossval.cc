@@ -24,6 +24,9 @@ DEFINE_double(single_aircraft_block_s, 120.0,
 DEFINE_int32(hold_out_phase, 4,
              "crossval: the fixes i (0, 1, .. per aircraft) with i mod 5 equal to this are held "
              "out (4: the 5th, 10th, ..)");
+DEFINE_bool(all_phases, false,
+            "crossval: hold out every fix once, in 5 runs (--hold_out_phase=0..4), and pool "
+            "their scores (five-fold); not with --hold_out_phase");
 DECLARE_string(out);
 DECLARE_uint64(seed);
 DECLARE_int32(bootstrap_resamples);
@@ -52,6 +55,9 @@ int RunCrossvalCommand() {
   RequireFlagInRange("bootstrap_resamples", FLAGS_bootstrap_resamples, 1, 1000000);
   RequireFlagInRange("single_aircraft_block_s", FLAGS_single_aircraft_block_s, 0.0, kMaxGapS);
   RequireFlagInRange("hold_out_phase", FLAGS_hold_out_phase, 0, kCrossvalHoldOutEvery - 1);
+  if (FLAGS_all_phases && !gflags::GetCommandLineFlagInfoOrDie("hold_out_phase").is_default) {
+    throw UsageError("--all_phases holds out every phase in turn: do not give --hold_out_phase");
+  }
   RequireOutputDirectory("out", FLAGS_out);
   CrossvalOptions options;
   options.inputs = SplitList(FLAGS_inputs);
@@ -65,6 +71,7 @@ int RunCrossvalCommand() {
   options.bootstrap_resamples = FLAGS_bootstrap_resamples;
   options.single_aircraft_block_s = FLAGS_single_aircraft_block_s;
   options.hold_out_phase = FLAGS_hold_out_phase;
+  options.all_phases = FLAGS_all_phases;
   std::vector<std::string> inputs = options.inputs;
   inputs.push_back(FLAGS_params);
   CheckCommandFiles(inputs, {});

@@ -101,14 +101,14 @@ const std::vector<Command>& AllCommands() {
                     "(the results do not depend on it)"}}},
       {"crossval",
        "crossval --inputs=FILE[,FILE...] --out=DIR [--params=JSON] [--seed=N] "
-       "[--bootstrap_resamples=10000] [--single_aircraft_block_s=120] [--hold_out_phase=4] "
-       "[--format=auto] [--gap_s=30] [--strict] [--altitude=auto|geo|baro] "
-       "[--noise=estimate|broadcast]",
+       "[--bootstrap_resamples=10000] [--single_aircraft_block_s=120] "
+       "[--hold_out_phase=4 | --all_phases] [--format=auto] [--gap_s=30] [--strict] "
+       "[--altitude=auto|geo|baro] [--noise=estimate|broadcast]",
        "the truth-free benchmark on real recordings: every 5th fix of each aircraft held out, "
        "raw interpolation and extrapolation, filter, filter --smooth, kf6d and kf6d-smoother "
        "scored at them; crossval.json, crossval.md (docs/crossval.md)",
        {"inputs", "out", "params", "seed", "bootstrap_resamples", "single_aircraft_block_s",
-        "hold_out_phase", "format", "gap_s", "strict", "altitude", "noise"},
+        "hold_out_phase", "all_phases", "format", "gap_s", "strict", "altitude", "noise"},
        &RunCrossvalCommand,
        {{"seed", "the bootstrap's resampling of aircraft derives from it"},
         {"bootstrap_resamples", "bootstrap resamples of each interval"},

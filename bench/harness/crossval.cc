@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
 #include <ostream>
 #include <streambuf>
 #include <utility>
@@ -411,6 +412,32 @@ CrossvalScores ScoreCrossval(const CrossvalSplit& split,
   return scores;
 }
 
+CrossvalScores MergeCrossvalScores(const std::vector<CrossvalScores>& phases) {
+  if (phases.empty()) throw std::logic_error("crossval: no phase to merge");
+  CrossvalScores merged = phases.front();
+  for (size_t p = 1; p < phases.size(); ++p) {
+    const CrossvalScores& phase = phases[p];
+    if (phase.aircraft != merged.aircraft || phase.fixes != merged.fixes ||
+        phase.methods != merged.methods) {
+      throw std::logic_error("crossval: the phases of " + merged.source + " differ");
+    }
+    merged.held_out += phase.held_out;
+    merged.unscored_without_neighbour += phase.unscored_without_neighbour;
+    merged.unscored_wide_bracket += phase.unscored_wide_bracket;
+    merged.kept_tracks += phase.kept_tracks;
+    merged.fix_aircraft.insert(merged.fix_aircraft.end(), phase.fix_aircraft.begin(),
+                               phase.fix_aircraft.end());
+    merged.fix_offset_s.insert(merged.fix_offset_s.end(), phase.fix_offset_s.begin(),
+                               phase.fix_offset_s.end());
+    for (size_t m = 0; m < merged.error_m.size(); ++m) {
+      merged.error_m[m].insert(merged.error_m[m].end(), phase.error_m[m].begin(),
+                               phase.error_m[m].end());
+      merged.fallbacks[m] += phase.fallbacks[m];
+    }
+  }
+  return merged;
+}
+
 CrossvalDifference DifferenceOfMeanSquares(const std::vector<double>& error_m,
                                            const std::vector<double>& reference_m,
                                            const std::vector<int>& unit, int resamples,
@@ -451,8 +478,17 @@ Json RunCrossval(const CrossvalOptions& options) {
   std::vector<CrossvalScores> files;
   for (const std::string& path : options.inputs) {
     const auto start = std::chrono::steady_clock::now();
-    const CrossvalSplit split = SplitForCrossval(path, options);
-    files.push_back(ScoreCrossval(split, methods));
+    if (options.all_phases) {
+      std::vector<CrossvalScores> phases;
+      CrossvalOptions phase_options = options;
+      for (int phase = 0; phase < kCrossvalHoldOutEvery; ++phase) {
+        phase_options.hold_out_phase = phase;
+        phases.push_back(ScoreCrossval(SplitForCrossval(path, phase_options), methods));
+      }
+      files.push_back(MergeCrossvalScores(phases));
+    } else {
+      files.push_back(ScoreCrossval(SplitForCrossval(path, options), methods));
+    }
     const CrossvalScores& scores = files.back();
     LOG(INFO) << "crossval: " << path << ": " << scores.aircraft << " aircraft, "
               << scores.fixes << " fixes, " << scores.held_out << " held out, "

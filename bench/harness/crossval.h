@@ -12,7 +12,10 @@
 //      i = 0, 1, .. in time order over all its segments.
 //   2. Split. An aircraft with at least kCrossvalMinFixes fixes holds out the fixes with
 //      i mod kCrossvalHoldOutEvery = hold_out_phase (by default 4: the 5th, 10th, ..); every
-//      other fix, and every fix of a smaller aircraft, is kept.
+//      other fix, and every fix of a smaller aircraft, is kept. With all_phases the protocol
+//      runs once per phase 0 .. kCrossvalHoldOutEvery - 1 and each file's scores are pooled
+//      (MergeCrossvalScores): every fix of such an aircraft is held out once, a five-fold
+//      cross-validation whose resampling units are still the aircraft.
 //   3. Methods run on the kept fixes alone, segmented again by the readers' segmenter
 //      (core/io/feed_segmenter.h) as a file of just those rows would be, through the filter
 //      job (core/pipeline/filter_job.h). Each aircraft is projected into one Gauss-Krueger
@@ -80,6 +83,8 @@ struct CrossvalOptions {
   // Which fixes of five are held out: i mod kCrossvalHoldOutEvery == this, in
   // [0, kCrossvalHoldOutEvery). The other phases measure the protocol's own spread.
   int hold_out_phase = kCrossvalHoldOutEvery - 1;
+  // Every phase in turn, the scores pooled (the header, step 2); hold_out_phase unused.
+  bool all_phases = false;
   std::uint64_t seed = 2024;            // the bootstrap's resampling
   int bootstrap_resamples = 10000;
   // A set of fixes (a file, or the pool) from a single aircraft cannot be resampled by
@@ -159,6 +164,12 @@ struct CrossvalScores {
 // held-out fix can be scored.
 CrossvalScores ScoreCrossval(const CrossvalSplit& split,
                              const std::vector<CrossvalMethod>& methods);
+
+// One file's scores at several hold-out phases of one split (the same file and options), as
+// one: the scored fixes, errors, fallbacks, held-out and unscored counts and kept tracks
+// summed over the phases; aircraft, fixes and methods those of any phase. Throws
+// std::logic_error when the phases' aircraft or methods differ.
+CrossvalScores MergeCrossvalScores(const std::vector<CrossvalScores>& phases);
 
 // The difference of mean squares against a reference over a set of scored fixes,
 //   D = sum_u S_u / sum_u N_u,   S_u = sum_{h in u} (e_h^2 - r_h^2),  N_u = |u|,

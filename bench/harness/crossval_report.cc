@@ -163,7 +163,9 @@ Json CrossvalDocument(const std::vector<CrossvalScores>& files,
   Json document = Json::Object();
   document.Set("protocol", Json("crossval"));
   document.Set("hold_out_every", Json(kCrossvalHoldOutEvery));
-  document.Set("hold_out_phase", Json(options.hold_out_phase));
+  // "all": every phase in turn, the scores pooled (CrossvalOptions::all_phases).
+  document.Set("hold_out_phase",
+               options.all_phases ? Json("all") : Json(options.hold_out_phase));
   document.Set("min_fixes", Json(kCrossvalMinFixes));
   document.Set("max_bracket_s", Json(kCrossvalMaxBracketS));
   document.Set("distance",
@@ -258,12 +260,20 @@ std::string CrossvalMarkdown(const Json& document) {
   const Json empty = Json::Object();
   const Json& boot = bootstrap != nullptr ? *bootstrap : empty;
 
-  md << "# Held-out-fix cross-validation\n\n"
-     << "The fixes i with i mod " << Count(document, "hold_out_every") << " = "
-     << Count(document, "hold_out_phase") << " (i = 0, 1, .. in time order) of each aircraft "
-     << "with at least " << Count(document, "min_fixes")
-     << " fixes are held out; the methods run on the others. "
-     << "A held-out fix is scored when its kept neighbours are at most "
+  md << "# Held-out-fix cross-validation\n\n";
+  if (Text(document, "hold_out_phase", "") == "all") {
+    md << "Each aircraft with at least " << Count(document, "min_fixes")
+       << " fixes has every fix held out once, in " << Count(document, "hold_out_every")
+       << " runs (run r holds out the fixes i with i mod " << Count(document, "hold_out_every")
+       << " = r, i = 0, 1, .. in time order); the methods run on the others, and the runs' "
+       << "scores are pooled. ";
+  } else {
+    md << "The fixes i with i mod " << Count(document, "hold_out_every") << " = "
+       << Count(document, "hold_out_phase") << " (i = 0, 1, .. in time order) of each aircraft "
+       << "with at least " << Count(document, "min_fixes")
+       << " fixes are held out; the methods run on the others. ";
+  }
+  md << "A held-out fix is scored when its kept neighbours are at most "
      << Count(document, "max_bracket_s") << " s apart: offline methods interpolate between "
      << "their estimates at the neighbours, online methods move the estimate before it by its "
      << "velocity. Errors: horizontal distance on the WGS84 ellipsoid, m. gap_s "

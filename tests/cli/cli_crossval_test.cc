@@ -74,6 +74,11 @@ TEST_F(CrossvalCli, BadInputNamesTheFileAndLineAndWritesNothing) {
 
 TEST_F(CrossvalCli, RefusesMissingFlagsAndPointsBenchToIt) {
   std::string err;
+  EXPECT_EQ(Run("crossval --inputs=" + kSample + " --out=" + Path("out") +
+                    " --all_phases --hold_out_phase=2",
+                &err),
+            2);
+  EXPECT_NE(err.find("do not give --hold_out_phase"), std::string::npos) << err;
   EXPECT_EQ(Run("crossval --out=" + Path("out"), &err), 2);
   EXPECT_NE(err.find("--inputs is required"), std::string::npos) << err;
   EXPECT_EQ(Run("crossval --inputs=" + kSample, &err), 2);

@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -165,6 +167,54 @@ TEST_F(Crossval, HoldOutPhaseChoosesWhichFixOfFiveIsHeldOut) {
   EXPECT_EQ(scores.fix_offset_s, (std::vector<double>{5.0, 10.0}));
   options.hold_out_phase = kCrossvalHoldOutEvery;
   EXPECT_THROW(SplitForCrossval(path, options), UsageError);
+}
+
+// With all_phases every fix of an aircraft is held out once, in five runs: each interior
+// fix of a 40-fix line (1 s apart) is scored exactly once (the first and the last have no
+// neighbour on one side), with the errors its own phase gives it; the document says "all".
+TEST_F(Crossval, AllPhasesHoldsOutEveryFixOnceAndPoolsTheRuns) {
+  StraightLine line;
+  line.icao24 = "a00040";
+  line.fixes = 40;
+  line.start = {46.0, 7.0, 0.0};
+  const std::string path = Write("all.csv", kOpenSkyHeader + StraightLineRows(line));
+  CrossvalOptions options = TestOptions();
+  const std::vector<CrossvalMethod> methods = CrossvalMethods(options);
+  std::vector<CrossvalScores> phases;
+  for (int phase = 0; phase < kCrossvalHoldOutEvery; ++phase) {
+    options.hold_out_phase = phase;
+    phases.push_back(ScoreCrossval(SplitForCrossval(path, options), methods));
+  }
+  const CrossvalScores merged = MergeCrossvalScores(phases);
+  EXPECT_EQ(merged.held_out, 40);
+  EXPECT_EQ(merged.unscored_without_neighbour, 2);
+  std::vector<double> offsets = merged.fix_offset_s;
+  std::sort(offsets.begin(), offsets.end());
+  std::vector<double> interior;
+  for (int i = 1; i < 39; ++i) interior.push_back(i);
+  EXPECT_EQ(offsets, interior);
+  // The errors are the phases' own, in phase order.
+  const size_t filter = MethodIndex(merged, "filter");
+  std::vector<double> expected;
+  for (const CrossvalScores& phase : phases) {
+    expected.insert(expected.end(), phase.error_m[filter].begin(), phase.error_m[filter].end());
+  }
+  EXPECT_EQ(merged.error_m[filter], expected);
+  // Phases of different splits do not merge.
+  StraightLine other = line;
+  other.fixes = 30;
+  const std::string other_path = Write("other.csv", kOpenSkyHeader + StraightLineRows(other));
+  phases.push_back(ScoreCrossval(SplitForCrossval(other_path, options), methods));
+  EXPECT_THROW(MergeCrossvalScores(phases), std::logic_error);
+
+  options.all_phases = true;
+  options.inputs = {path};
+  options.out_dir = Path("out");
+  const Json document = RunCrossval(options);
+  EXPECT_EQ(document.Find("hold_out_phase")->string(), "all");
+  EXPECT_EQ(document.Find("files")->items().at(0).Find("scored")->number(), 38.0);
+  EXPECT_NE(CrossvalMarkdown(document).find("has every fix held out once, in 5 runs"),
+            std::string::npos);
 }
 
 TEST_F(Crossval, RowsRepeatingAPositionTimeAreOneFix) {
