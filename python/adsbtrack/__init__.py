@@ -4,6 +4,7 @@
     estimates = adsbtrack.filter(flight_df)            # traffic's columns, OpenSky's, the CSVs'
     estimates = adsbtrack.filter(flight_df, smooth=True)
     params = adsbtrack.tune(recording_df)              # likelihood without truth, rmse with it
+    scores = adsbtrack.crossval(recording_df)          # every method at held-out real fixes
     estimates = adsbtrack.filter(flight_df, params=params)
     flights = adsbtrack.simulate(seed=2024, count=10)  # DataFrames of the simulator's flight CSVs
     model = adsbtrack.load_model("bench/results/model.json")
@@ -47,7 +48,7 @@ import pandas as pd
 
 from . import _adsbtrack, _paths
 
-__all__ = ["filter", "tune", "simulate", "load_model", "input_text", "Model",
+__all__ = ["filter", "tune", "crossval", "simulate", "load_model", "input_text", "Model",
            "DroppedRowsWarning"]
 
 Model = _adsbtrack.Model
@@ -654,6 +655,124 @@ def tune(data: Union[Data, Sequence[Data]], objective: Optional[str] = None,
     except ValueError as error:
         raise _row_error(error, frames) from None
     return json.loads(result)
+
+
+def crossval(data: Union[Data, Sequence[Data]], params: Optional[Params] = None, *,
+             all_phases: bool = False, hold_out_phase: int = 4, seed: int = 2024,
+             bootstrap_resamples: int = 10000, single_aircraft_block_s: float = 120.0,
+             gap_s: float = 30.0, strict: bool = False, altitude: str = "auto",
+             noise: str = "estimate", names: Optional[Sequence[str]] = None,
+             executable: Optional[str] = None) -> pd.DataFrame:
+    """The held-out-fix cross-validation (``adsbtrack crossval``, docs/crossval.md) of
+    recordings without truth; returns its scores as a DataFrame.
+
+    Of each aircraft with at least 10 fixes every 5th fix is held out (all_phases: every fix
+    once, in five runs, the scores pooled), every method runs on the others, and each is
+    scored at the held-out fixes: raw interpolation, ``filter --smooth`` and kf6d-smoother
+    (offline), raw extrapolation, ``filter`` and kf6d (online), and with ``params`` the
+    methods params-smooth and params (``filter(params=...)``). data: one table or path, or a
+    list of them; a DataFrame is the file ``input_text`` writes for it, named by ``names``
+    (default "DataFrame 0", "DataFrame 1", ...). A traffic table whose positions and
+    velocities are in separate rows is read as that OpenSky CSV: its velocity-only rows are
+    left out (the command line's OpenSky reader does not merge rows), so the methods run on
+    its positions alone. The other arguments are the command's flags.
+
+    One row per file (then "pooled") and method: file, method, kind ("offline" |
+    "online"), reference (the raw method it is judged against), scored (held-out fixes),
+    rms_m, median_m, fallbacks, and against the reference the difference of mean squares
+    difference_m2 with its paired 95 % bootstrap interval lo_m2, hi_m2 (NaN for the raw
+    methods, and the interval NaN where there is none) and at_least_as_close_as_raw (the
+    interval reaches zero; None for the raw methods). ``attrs["document"]`` is crossval.json
+    as a dict and ``attrs["markdown"]`` crossval.md. Bad input raises ValueError with the
+    command's message (the table's name, the line of the file ``input_text`` writes for it,
+    the field); the run needs the ``adsbtrack`` executable
+    (``adsbtrack.distributed.binary``: ``executable``, else $ADSBTRACK_BINARY, else the
+    package's own).
+    """
+    import subprocess  # noqa: PLC0415 (only this function runs the executable)
+
+    from .distributed import binary  # noqa: PLC0415 (the package imports it lazily)
+
+    tables = list(data) if isinstance(data, (list, tuple)) else [data]
+    if not tables:
+        raise ValueError("crossval: no recording")
+    if names is not None and len(names) != len(tables):
+        raise ValueError("crossval: names must name every table (%d names for %d tables)" %
+                         (len(names), len(tables)))
+    flags = ["--seed=%d" % _integer("seed", seed),
+             "--bootstrap_resamples=%d" % _integer("bootstrap_resamples", bootstrap_resamples),
+             "--single_aircraft_block_s=%r" % _real("single_aircraft_block_s",
+                                                     single_aircraft_block_s),
+             "--gap_s=%r" % _real("gap_s", gap_s),
+             "--strict=" + ("true" if _flag("strict", strict) else "false"),
+             "--altitude=" + _text("altitude", altitude), "--noise=" + _text("noise", noise)]
+    if _flag("all_phases", all_phases):
+        flags.append("--all_phases")
+    else:
+        flags.append("--hold_out_phase=%d" % _integer("hold_out_phase", hold_out_phase))
+    labels: Dict[str, str] = {}
+    with tempfile.TemporaryDirectory(prefix="adsbtrack-crossval-") as work:
+        inputs = []
+        for i, table in enumerate(tables):
+            if isinstance(table, pd.DataFrame):
+                name = names[i] if names is not None else "DataFrame %d" % i
+                text, _ = input_text(table)
+                path = os.path.join(work, "table%d.csv" % i)
+                with open(path, "w", encoding="utf-8") as handle:
+                    handle.write(text)
+            elif isinstance(table, (str, os.PathLike)):
+                path = os.fspath(table)
+                name = names[i] if names is not None else path
+            else:
+                raise ValueError("crossval: data: a pandas DataFrame or a file path, not " +
+                                 type(table).__name__)
+            if "," in path:
+                raise ValueError("crossval: a file name with a comma cannot be passed: " + path)
+            labels[path] = name
+            inputs.append(path)
+        params_source = _params_text(params, "params")
+        if params_source is not None:
+            params_path = os.path.join(work, "params.json")
+            with open(params_path, "w", encoding="utf-8") as handle:
+                handle.write(params_source[0])
+            flags.append("--params=" + params_path)
+        out = os.path.join(work, "out")
+        done = subprocess.run([binary(executable), "crossval", "--inputs=" + ",".join(inputs),
+                               "--out=" + out, *flags],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode != 0:
+            lines = [line for line in done.stderr.strip().splitlines() if "error" in line]
+            message = lines[-1] if lines else done.stderr.strip()
+            message = message.split("error: ", 1)[-1]
+            for path, name in labels.items():
+                message = message.replace(path, name)
+            raise (ValueError if done.returncode == 2 else RuntimeError)("crossval: " + message)
+        with open(os.path.join(out, "crossval.json"), "r", encoding="utf-8") as handle:
+            document = json.load(handle)
+        with open(os.path.join(out, "crossval.md"), "r", encoding="utf-8") as handle:
+            markdown = handle.read()
+    for path, name in labels.items():
+        markdown = markdown.replace(os.path.basename(path), name)
+    kinds = {m["name"]: (m["kind"], m["reference"]) for m in document["methods"]}
+    rows = []
+    for entry in document["files"] + [dict(document["pooled"], input=None)]:
+        file = "pooled" if entry["input"] is None else labels.get(entry["input"], entry["input"])
+        for method, scores in entry["methods"].items():
+            versus = scores.get("vs_raw") or {}
+            rows.append({
+                "file": file, "method": method, "kind": kinds[method][0],
+                "reference": kinds[method][1], "scored": int(scores["n"]),
+                "rms_m": scores["rms_m"], "median_m": scores["median_m"],
+                "fallbacks": int(scores["fallbacks"]),
+                "difference_m2": versus.get("difference_m2", np.nan),
+                "lo_m2": versus.get("lo_m2", np.nan), "hi_m2": versus.get("hi_m2", np.nan),
+                "at_least_as_close_as_raw": versus.get("at_least_as_close_as_raw")})
+    frame = pd.DataFrame(rows)
+    for column in ("difference_m2", "lo_m2", "hi_m2"):
+        frame[column] = pd.to_numeric(frame[column])
+    frame.attrs["document"] = document
+    frame.attrs["markdown"] = markdown
+    return frame
 
 
 def simulate(seed: int = 2024, count: int = 10, preset: str = "paper", noise_scale: float = 1.0,

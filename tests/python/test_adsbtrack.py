@@ -305,3 +305,50 @@ def test_broadcast_noise_on_a_frame_says_it_is_the_estimate(flight):
         adsbtrack.filter(flight, noise="broadcast", method="kf6d")
     with pytest.raises(ValueError, match="needs method imm or adaptive"):
         adsbtrack.filter(flight, noise="broadcast", noise_estimate=False)
+
+
+def test_crossval_of_a_frame_is_the_command_on_its_file(tmp_path):
+    frame = pd.read_csv(SAMPLE, dtype={"icao24": str}, float_precision="round_trip")
+    scores = adsbtrack.crossval(frame, bootstrap_resamples=200, names=["B737"])
+    done = cli("crossval", "--inputs=" + SAMPLE, "--out=%s" % (tmp_path / "out"),
+               "--bootstrap_resamples=200")
+    assert done.returncode == 0, done.stderr
+    expected = json.loads((tmp_path / "out" / "crossval.json").read_text())
+    assert list(scores["file"].unique()) == ["B737", "pooled"]
+    methods = ["raw-interp", "filter-smooth", "kf6d-smoother", "raw-extrap", "filter", "kf6d"]
+    assert sorted(scores["method"].unique()) == sorted(methods)
+    for method in methods:
+        row = scores[(scores["file"] == "B737") & (scores["method"] == method)].iloc[0]
+        want = expected["files"][0]["methods"][method]
+        assert row["rms_m"] == want["rms_m"] and row["scored"] == want["n"]
+        if method.startswith("raw"):
+            assert np.isnan(row["difference_m2"]) and row["at_least_as_close_as_raw"] is None
+        else:
+            assert row["difference_m2"] == want["vs_raw"]["difference_m2"]
+            assert row["reference"] == ("raw-interp" if row["kind"] == "offline" else "raw-extrap")
+    assert "| B737 |" in scores.attrs["markdown"]
+    assert scores.attrs["document"]["hold_out_phase"] == 4
+
+
+def test_crossval_all_phases_scores_every_fix_and_params_add_their_methods():
+    frame = pd.read_csv(SAMPLE, dtype={"icao24": str}, float_precision="round_trip")
+    one = adsbtrack.crossval(SAMPLE, bootstrap_resamples=200)
+    every = adsbtrack.crossval(SAMPLE, bootstrap_resamples=200, all_phases=True)
+    scored = lambda s: s[(s["file"] == "pooled") & (s["method"] == "filter")]["scored"].iloc[0]
+    assert scored(every) > 4 * scored(one)
+    assert every.attrs["document"]["hold_out_phase"] == "all"
+    params = adsbtrack.tune(frame, starts=1, max_iterations=3)
+    with_params = adsbtrack.crossval(frame, params, bootstrap_resamples=200)
+    assert {"params", "params-smooth"} <= set(with_params["method"])
+
+
+def test_crossval_refuses_bad_input_with_the_tables_name(tmp_path):
+    with pytest.raises(ValueError, match="names must name every table"):
+        adsbtrack.crossval([SAMPLE, SAMPLE], names=["one"])
+    with pytest.raises(ValueError, match="no recording"):
+        adsbtrack.crossval([])
+    bad = pd.read_csv(SAMPLE, dtype={"icao24": str}).iloc[:5]  # too few fixes to hold one out
+    with pytest.raises(ValueError, match="short: no held-out fix can be scored"):
+        adsbtrack.crossval(bad, names=["short"])
+    with pytest.raises(ValueError, match="bootstrap_resamples"):
+        adsbtrack.crossval(SAMPLE, bootstrap_resamples=0)
