@@ -55,7 +55,7 @@ int RunCrossvalCommand() {
   RequireFlagInRange("bootstrap_resamples", FLAGS_bootstrap_resamples, 1, 1000000);
   RequireFlagInRange("single_aircraft_block_s", FLAGS_single_aircraft_block_s, 0.0, kMaxGapS);
   RequireFlagInRange("hold_out_phase", FLAGS_hold_out_phase, 0, kCrossvalHoldOutEvery - 1);
-  if (FLAGS_all_phases && !gflags::GetCommandLineFlagInfoOrDie("hold_out_phase").is_default) {
+  if (FLAGS_all_phases && !FlagIsDefault("hold_out_phase")) {
     throw UsageError("--all_phases holds out every phase in turn: do not give --hold_out_phase");
   }
   RequireOutputDirectory("out", FLAGS_out);

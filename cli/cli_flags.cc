@@ -87,6 +87,10 @@ void ValidateGridAndGapFlags() { CheckGridAndGap("--", FLAGS_central_meridian_de
 
 bool GridPerTrackFromFlag() { return GridPerTrackFromOrigin("--", FLAGS_origin); }
 
+bool FlagIsDefault(const char* name) {
+  return gflags::GetCommandLineFlagInfoOrDie(name).is_default;
+}
+
 void RequireOutputDirectory(const char* flag, const std::string& dir) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(dir, error);

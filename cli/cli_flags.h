@@ -31,6 +31,9 @@ struct TuneOptions;  // tuning/tune_result.h
 // where gflags prints 17 digits (0.00029999999999999997). NaN: "unset".
 std::string NumberAsWritten(double value);
 
+// True when flag NAME was not given on the command line (it keeps its default).
+bool FlagIsDefault(const char* name);
+
 // Throws UsageError "--NAME must be in [lo, hi] (got V)" unless lo <= value <= hi.
 void RequireFlagInRange(const char* name, double value, double lo, double hi);
 

@@ -43,8 +43,6 @@ DECLARE_int32(batch_flights);
 namespace adsbtrack {
 namespace {
 
-bool IsDefault(const char* flag) { return gflags::GetCommandLineFlagInfoOrDie(flag).is_default; }
-
 std::vector<double> ParseList(const char* flag, const std::string& text) {
   std::vector<double> values;
   std::stringstream stream(text);
@@ -74,10 +72,12 @@ int RunStudyCommand() {
   options.seed = FLAGS_seed;
   options.test_seed = FLAGS_test_seed;
   options.quick = FLAGS_quick;
-  options.test_count = FLAGS_quick && IsDefault("test_count") ? 6 : FLAGS_test_count;
-  options.val_count = FLAGS_quick && IsDefault("val_count") ? 2 : FLAGS_val_count;
-  const std::string sizes = FLAGS_quick && IsDefault("train_sizes") ? "3,6" : FLAGS_train_sizes;
-  const std::string scales = FLAGS_quick && IsDefault("noise_scales") ? "1" : FLAGS_noise_scales;
+  options.test_count = FLAGS_quick && FlagIsDefault("test_count") ? 6 : FLAGS_test_count;
+  options.val_count = FLAGS_quick && FlagIsDefault("val_count") ? 2 : FLAGS_val_count;
+  const std::string sizes =
+      FLAGS_quick && FlagIsDefault("train_sizes") ? "3,6" : FLAGS_train_sizes;
+  const std::string scales =
+      FLAGS_quick && FlagIsDefault("noise_scales") ? "1" : FLAGS_noise_scales;
   options.train_sizes.clear();
   for (double size : ParseList("train_sizes", sizes)) {
     if (size != static_cast<double>(static_cast<int>(size))) {
