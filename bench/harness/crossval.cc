@@ -8,8 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <stdexcept>
 #include <ostream>
+#include <stdexcept>
 #include <streambuf>
 #include <utility>
 

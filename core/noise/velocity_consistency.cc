@@ -75,7 +75,8 @@ Verdict Of(bool contradicted) {
 // The header's horizontal test at one message with its chords (at least one valid).
 Verdict HorizontalVerdict(const Eigen::Vector2d& reported_mps, const Chord& back,
                             const Chord& forward, double sigma_p_m) {
-  if (reported_mps.norm() < kCheckMinSpeedMps) return Verdict::kNotTested;
+  const double speed_mps = reported_mps.norm();
+  if (speed_mps < kCheckMinSpeedMps) return Verdict::kNotTested;
   const double min_length_m = kCheckChordSigmas * std::sqrt(2.0) * sigma_p_m;
   double sigma_angle_rad = 0.0;
   double extra_deg = 0.0;
@@ -89,7 +90,6 @@ Verdict HorizontalVerdict(const Eigen::Vector2d& reported_mps, const Chord& back
   }
   // The turn each chord shows by being shorter than the path the reported speed flies
   // (the header's half turn).
-  const double speed_mps = reported_mps.norm();
   double half_turn_deg[2] = {0.0, 0.0};
   for (int i = 0; i < 2; ++i) {
     if (!chords[i]->valid) continue;
