@@ -741,9 +741,14 @@ def crossval(data: Union[Data, Sequence[Data]], params: Optional[Params] = None,
                                "--out=" + out, *flags],
                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if done.returncode != 0:
-            lines = [line for line in done.stderr.strip().splitlines() if "error" in line]
-            message = lines[-1] if lines else done.stderr.strip()
-            message = message.split("error: ", 1)[-1]
+            # The command's own message is its last line "adsbtrack crossval: [error: ]TEXT"
+            # (glog's lines come before it).
+            prefix = "adsbtrack crossval: "
+            lines = [line for line in done.stderr.splitlines() if line.startswith(prefix)]
+            message = (lines[-1][len(prefix):] if lines
+                       else (done.stderr.strip().splitlines() or ["exit %d" % done.returncode])[-1])
+            if message.startswith("error: "):
+                message = message[len("error: "):]
             for path, name in labels.items():
                 message = message.replace(path, name)
             raise (ValueError if done.returncode == 2 else RuntimeError)("crossval: " + message)

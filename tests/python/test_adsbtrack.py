@@ -352,3 +352,9 @@ def test_crossval_refuses_bad_input_with_the_tables_name(tmp_path):
         adsbtrack.crossval(bad, names=["short"])
     with pytest.raises(ValueError, match="bootstrap_resamples"):
         adsbtrack.crossval(SAMPLE, bootstrap_resamples=0)
+    malformed = tmp_path / "malformed.csv"
+    malformed.write_text(open(SAMPLE).readline() +
+                         "1527699601,484506,52.4,north,136.4,174.6,0,TRA051,FALSE,FALSE,FALSE,"
+                         "7051,1828.8,1889.8,1527699598.7,1527699600.9,1527699600\n")
+    with pytest.raises(ValueError, match="^crossval: mine:2: lon: not a number$"):
+        adsbtrack.crossval([malformed], strict=True, names=["mine"])
