@@ -17,6 +17,13 @@ if(ADSBTRACK_BUILD_PYTHON)
     TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ADSBTRACK_BINARY=$<TARGET_FILE:adsbtrack>;ADSBTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 
+  # The analysis scripts of bench/analysis (numpy and pandas only).
+  add_test(NAME python_analysis_coverage_by_noise
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/analysis/test_coverage_by_noise.py)
+  set_tests_properties(python_analysis_coverage_by_noise PROPERTIES
+    TIMEOUT 120 ENVIRONMENT "ADSBTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
   # `pip install .` into a fresh venv, offline (setup.py, pyproject.toml); skipped (77) without
   # python3-venv. Not in the sanitized or fuzz builds, whose module needs their runtimes.
   if(NOT (ADSBTRACK_SANITIZE OR ADSBTRACK_FUZZ))
