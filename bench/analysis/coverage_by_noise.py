@@ -28,15 +28,16 @@ Z95 = 1.96
 
 
 def quarters(path):
-    d = read_csv_with(path, COLUMNS, "filter output with truth and noise columns", comment="#")
+    d = read_csv_with(path, COLUMNS, "filter output with truth and noise columns", COLUMNS,
+                      comment="#")
     d = d.dropna(subset=list(COLUMNS))
     if len(d) < QUARTERS:
         sys.exit(f"{path}: {len(d)} rows with truth, sigmas and noise columns: too few to split")
-    noise = d["noise_sigma_h_m"].to_numpy(float)
+    noise = d["noise_sigma_h_m"].to_numpy()
     order = np.argsort(noise, kind="stable")
     inside_x = np.abs(d["x_m"] - d["true_x_m"]).to_numpy() <= Z95 * d["sigma_x_m"].to_numpy()
     inside_y = np.abs(d["y_m"] - d["true_y_m"]).to_numpy() <= Z95 * d["sigma_y_m"].to_numpy()
-    sigma_x = d["sigma_x_m"].to_numpy(float)
+    sigma_x = d["sigma_x_m"].to_numpy()
     rows = []
     for part in np.array_split(order, QUARTERS):
         rows.append({

@@ -87,7 +87,7 @@ def main(argv):
         return 2
     fixes = read_fixes(argv[0], ("heading",))
     estimates = read_csv_with(argv[1], ("icao24", "t_s", "lon_deg", "lat_deg"),
-                              "an adsbtrack estimate CSV")
+                              "an adsbtrack estimate CSV", ("t_s", "lon_deg", "lat_deg"))
     rows, far = 0, []
     for icao24, e in estimates.groupby("icao24"):
         r = fixes[fixes["icao24"] == icao24]

@@ -28,8 +28,8 @@ EARTH_RADIUS_M = 6371000.0
 
 
 def motion(path):
-    d = read_csv_with(path, ("t_s", "true_lon_deg", "true_lat_deg"), "a flight CSV with truth",
-                      comment="#")
+    columns = ("t_s", "true_lon_deg", "true_lat_deg")
+    d = read_csv_with(path, columns, "a flight CSV with truth", columns, comment="#")
     t = d["t_s"].to_numpy(float)
     lat = np.radians(d["true_lat_deg"].to_numpy(float))
     lon = np.radians(d["true_lon_deg"].to_numpy(float))

@@ -58,6 +58,18 @@ def test_a_file_without_the_columns_is_named_and_nothing_is_printed(tmp_path):
     assert str(bad) in result.stderr and "noise_sigma_h_m" in result.stderr
 
 
+def test_a_field_that_is_not_a_number_is_named_by_file_line_and_column(tmp_path):
+    frame = estimates(np.arange(1.0, 9.0), np.zeros(8)).astype(object)
+    frame.loc[5, "sigma_y_m"] = "ten"
+    path = tmp_path / "words.csv"
+    # Two comment lines before the header: data row 5 is line 9 of the file.
+    path.write_text("# adsbtrack filter\n# estimates\n" + frame.to_csv(index=False))
+    result = run(path)
+    assert result.returncode == 1
+    assert result.stdout == ""
+    assert result.stderr.strip() == f"{path}:9: sigma_y_m: not a number: 'ten'"
+
+
 def test_without_files_it_prints_its_usage():
     result = run()
     assert result.returncode == 2
