@@ -114,7 +114,10 @@ void SplitFlights(const ReadInput& read, int phase, CrossvalSplit* split) {
   const bool feed = read.format != FeedFormat::kFlight;
   FeedReport kept_report;
   kept_report.source = split->source;
-  FeedSegmenter segmenter(read.feed, &kept_report);
+  // The read split each address between its aircraft; the kept fixes of "ICAO24#2" stay
+  // that aircraft's, whatever the twin rule would make of a subset of them.
+  FeedSegmenter segmenter(read.feed, &kept_report, nullptr, FeedSegmenter::Order::kArrival,
+                          FeedSegmenter::Twins::kAlreadySplit);
   std::vector<Flight> kept_flights;  // flight CSV: the one flight's kept messages
   std::map<std::string, size_t> aircraft_index;
   const std::vector<Flight>& flights = read.flights;
@@ -159,7 +162,12 @@ void SplitFlights(const ReadInput& read, int phase, CrossvalSplit* split) {
   }
   if (feed) kept_flights = segmenter.Finish();
   for (const Flight& flight : kept_flights) {
-    const size_t a = aircraft_index.at(flight.icao24);
+    const auto found = aircraft_index.find(flight.icao24);
+    if (found == aircraft_index.end()) {
+      throw std::logic_error("crossval: a kept segment of " + flight.icao24 +
+                             ", an aircraft the read did not find");
+    }
+    const size_t a = found->second;
     split->kept.tracks.push_back(ToCartesianTrack(flight, *split->aircraft[a].grid));
     split->kept.grids.emplace_back(*split->aircraft[a].grid);
     split->kept_track_aircraft.push_back(a);

@@ -15,12 +15,13 @@ constexpr size_t kScanEvery = 512;
 }  // namespace
 
 FeedSegmenter::FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                             SegmentSpill* spill, Order order)
+                             SegmentSpill* spill, Order order, Twins twins)
     : options_(options),
       report_(report),
       spill_(spill),
       feed_clock_(options.max_gap_s),
-      arrival_order_(order == Order::kArrival) {}
+      arrival_order_(order == Order::kArrival),
+      split_twins_(twins == Twins::kSplit) {}
 
 FeedSegmenter::Aircraft& FeedSegmenter::Find(std::string_view key) {
   if (last_ == nullptr || last_->icao24 != key) {
@@ -38,7 +39,8 @@ void FeedSegmenter::Add(std::string_view icao24, const AdsbMessage& offered) {
     report_->clock_steps = static_cast<int>(feed_clock_.steps_back());
   }
   Aircraft* found = &Find(icao24);
-  const AddressTwins::Route route = found->twins.Next(offered, GapS(*found));
+  const AddressTwins::Route route =
+      split_twins_ ? found->twins.Next(offered, GapS(*found)) : AddressTwins::Route{};
   if (route.twin) {
     report_->address_twins += route.confirmed;
     twin_key_.assign(icao24.data(), icao24.size());

@@ -93,9 +93,15 @@ class FeedSegmenter {
   // null: everything in memory) must outlive it too.
   // Whether the messages come in the order a receiver heard them (the feed clock above).
   enum class Order { kArrival, kNotArrival };
+  // Whether an address's positions are split between it and a twin (the rule above), or
+  // were split already: messages offered under "ICAO24#2" are then that twin's, and no
+  // address gets a twin of its own (crossval segments the kept fixes of the aircraft its
+  // read found again, bench/harness/crossval.cc).
+  enum class Twins { kSplit, kAlreadySplit };
 
   FeedSegmenter(const FeedReadOptions& options, FeedReport* report,
-                SegmentSpill* spill = nullptr, Order order = Order::kArrival);
+                SegmentSpill* spill = nullptr, Order order = Order::kArrival,
+                Twins twins = Twins::kSplit);
 
   // Offers one message of aircraft `icao24` (t_s finite).
   void Add(std::string_view icao24, const AdsbMessage& message);
@@ -151,6 +157,7 @@ class FeedSegmenter {
   double clock_t_s_ = kNaN;         // the latest kept t_s
   FeedClock feed_clock_;            // every message's time, for clock_steps only
   bool arrival_order_ = true;       // Order::kArrival: the feed clock runs
+  bool split_twins_ = true;         // Twins::kSplit
   size_t adds_since_scan_ = 0;
   size_t buffered_ = 0;             // messages in open buffers
   SegmenterStats stats_;

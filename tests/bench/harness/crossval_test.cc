@@ -373,6 +373,40 @@ TEST_F(Crossval, AOneMessageSegmentHasEstimatesOfItsOwn) {
   }
 }
 
+// One address whose fixes jump 20 km north (fixes 10, 12, 14) and then 20 km south (16-22):
+// the read gives the address a twin, 3c0003#2 (core/io/address_twins.h), that holds the
+// second fix of each jump. Among the twin's own fixes the jump from north to south would
+// make a twin of the twin; the kept fixes are segmented as the read split them, so every
+// kept track is an aircraft's the read found, and every method scores every held-out fix.
+TEST_F(Crossval, AnAddressSplitByTheReadStaysSplitAsItWas) {
+  const GeodeticPoint start{47.0, 8.0, 3000.0};
+  const GaussKrugerGrid grid(start.lon_deg, start);
+  std::string text = kOpenSkyHeader;
+  for (int i = 0; i < 60; ++i) {
+    const double along_m = 100.0 * i / std::sqrt(2.0);
+    const double jump_m = (i == 10 || i == 12 || i == 14)   ? 20000.0
+                          : (i >= 16 && i <= 22 && i % 2 == 0) ? -20000.0
+                                                               : 0.0;
+    const GeodeticPoint fix = grid.ToGeodetic(Eigen::Vector3d(along_m, along_m + jump_m, 3000.0));
+    text += OpenSkyRow("3c0003", 1.6e9 + i, 1.6e9 + i, fix, 100.0, 45.0);
+  }
+  const CrossvalOptions options = TestOptions();
+  const CrossvalSplit split = SplitForCrossval(Write("twins.csv", text), options);
+  ASSERT_EQ(split.aircraft.size(), 2u);
+  EXPECT_EQ(split.aircraft[0].icao24, "3c0003");
+  EXPECT_EQ(split.aircraft[1].icao24, "3c0003#2");
+  for (size_t a : split.kept_track_aircraft) EXPECT_LT(a, split.aircraft.size());
+  size_t kept = 0;
+  for (const CartesianTrack& track : split.kept.tracks) kept += track.samples.size();
+  size_t aircraft_kept = 0;
+  for (const CrossvalAircraft& aircraft : split.aircraft) aircraft_kept += aircraft.kept.size();
+  EXPECT_EQ(kept, aircraft_kept);
+  const CrossvalScores scores = ScoreCrossval(split, CrossvalMethods(options));
+  for (const char* name : {"filter-smooth", "kf6d-smoother", "filter", "kf6d"}) {
+    EXPECT_EQ(scores.fallbacks[MethodIndex(scores, name)], 0) << name;
+  }
+}
+
 TEST_F(Crossval, NeighboursOverSixtySecondsApartLeaveTheFixUnscored) {
   // Fixes 35 s apart: every held-out fix has kept neighbours 70 s apart.
   const GeodeticPoint start{45.0, 6.0, 2000.0};

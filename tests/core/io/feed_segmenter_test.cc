@@ -130,6 +130,37 @@ TEST_F(FeedSegmenterTest, KeepsMessageContentAndLineNumbers) {
   EXPECT_EQ(flights[0].messages[1].source_line, 18);
 }
 
+// Positions 1 s apart that jump 50 km and stay there: the jump's second position confirms a
+// twin (core/io/address_twins.h), which takes the rest. With Twins::kAlreadySplit the
+// address keeps them all, as a reader that split them already would want.
+TEST_F(FeedSegmenterTest, AnAddressSplitAlreadyGetsNoTwin) {
+  const auto add_all = [](FeedSegmenter* segmenter) {
+    for (int i = 0; i < 8; ++i) {
+      AdsbMessage m = At(100.0 + i);
+      m.lat_deg = 50.0 + (i >= 4 ? 0.45 : 0.0);
+      m.lon_deg = 8.0;
+      segmenter->Add("abc123#2", m);
+    }
+  };
+  FeedSegmenter splitting(options_, &report_);
+  add_all(&splitting);
+  const std::vector<Flight> split = splitting.Finish();
+  ASSERT_EQ(split.size(), 2u);
+  EXPECT_EQ(split[1].icao24, "abc123#2#2");
+  EXPECT_EQ(report_.address_twins, 1);
+
+  FeedReport kept_report;
+  kept_report.source = "feed.sbs";
+  FeedSegmenter keeping(options_, &kept_report, nullptr, FeedSegmenter::Order::kArrival,
+                        FeedSegmenter::Twins::kAlreadySplit);
+  add_all(&keeping);
+  const std::vector<Flight> kept = keeping.Finish();
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].icao24, "abc123#2");
+  EXPECT_EQ(kept[0].messages.size(), 8u);
+  EXPECT_EQ(kept_report.address_twins, 0);
+}
+
 TEST(FeedReadOptions, RejectsNonsense) {
   FeedReadOptions options;
   EXPECT_NO_THROW(ValidateFeedReadOptions(options));
