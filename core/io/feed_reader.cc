@@ -10,7 +10,7 @@ void CheckFeedRead(const std::string& name, const FeedReport& r, bool kept_nothi
                    const char* nothing_usable) {
   LOG(INFO) << r.Summary();
   if (kept_nothing) {
-    throw InputError(name, 0, "", std::string(nothing_usable) + " (" + r.Counts() + ")");
+    throw InputError(name, 0, "", r.NothingUsable(nothing_usable));
   }
 }
 

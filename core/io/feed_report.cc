@@ -31,6 +31,12 @@ int FeedReport::skipped_total() const {
   return total;
 }
 
+std::string FeedReport::NothingUsable(std::string_view lacks) const {
+  std::string message = std::string(lacks) + " (" + Counts() + ")";
+  if (!first_bad_row.empty()) message += "; the first bad row: " + first_bad_row;
+  return message;
+}
+
 std::string FeedReport::Counts() const {
   std::ostringstream out;
   out << rows_read << " rows, " << messages_used << " messages in "
@@ -50,6 +56,7 @@ std::string FeedReport::Counts() const {
   if (clock_restarts > 0) out << ", restarts on a clock stepped back " << clock_restarts;
   if (clock_steps > 0) out << ", feed clock steps back " << clock_steps;
   if (address_twins > 0) out << ", addresses with two aircraft " << address_twins;
+  if (velocity_records > 0) out << ", velocity records " << velocity_records;
   if (ignored_records > 0) out << ", ignored records " << ignored_records;
   if (undecoded_messages > 0) out << ", undecoded messages " << undecoded_messages;
   if (positions_without_velocity > 0) {
@@ -110,6 +117,9 @@ void SkipRecorder::Skip(int line, SkipReason reason, std::string_view field,
   const std::string what = Printable(raw_what);
   if (options_.strict && reason != SkipReason::kMissingValue) {
     throw InputError(report_->source, line, std::string(field), what);
+  }
+  if (reason != SkipReason::kMissingValue && report_->first_bad_row.empty()) {
+    report_->first_bad_row = InputError::Format(report_->source, line, std::string(field), what);
   }
   SkipTally& tally = report_->skipped[static_cast<std::size_t>(reason)];
   ++tally.count;

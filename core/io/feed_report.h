@@ -89,6 +89,9 @@ struct FeedReport {
   int segments = 0;            // flights returned
   int short_segments = 0;      // segments dropped for having too few messages
   int messages_in_short_segments = 0;
+  // The first row skipped for a bad value (not a missing one), as InputError::Format gives
+  // it ("file:line: field: what"); empty when none was.
+  std::string first_bad_row;
 
   const SkipTally& Skipped(SkipReason reason) const {
     return skipped[static_cast<std::size_t>(reason)];
@@ -98,6 +101,9 @@ struct FeedReport {
   std::string Counts() const;
   // source + ": " + Counts(), for logs.
   std::string Summary() const { return source + ": " + Counts(); }
+  // The message of a read that kept nothing: `lacks` ("no usable rows"), the counts, and the
+  // first bad row, which says what the skipped rows are likely to share.
+  std::string NothingUsable(std::string_view lacks) const;
 };
 
 // Reading options shared by the feed readers.

@@ -52,6 +52,9 @@ class RowSkips {
     }
     ++categories_[static_cast<size_t>(reason)];
     if (feed_ != nullptr) {
+      if (reason != SkipReason::kMissingValue && feed_->first_bad_row.empty()) {
+        feed_->first_bad_row = InputError::Format(source_, line, field, what);
+      }
       SkipTally& tally = feed_->skipped[static_cast<size_t>(reason)];
       ++tally.count;
       if (static_cast<int>(tally.lines.size()) < FeedReadOptions().max_lines_kept) {
@@ -389,7 +392,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
   std::vector<Flight> flights = segmenter.Finish();
   for (Flight& flight : flights) flight.unix_time = true;  // a feed table's time: UNIX s
   if (flights.empty()) {
-    throw InputError(table.source, 0, "", "no usable rows (" + feed.Counts() + ")");
+    throw InputError(table.source, 0, "", feed.NothingUsable("no usable rows"));
   }
 
   IngestedTable out;
