@@ -353,17 +353,25 @@ std::unique_ptr<PyTable> TableFromSpec(const py::dict& spec, const LoadOptions& 
   return out;
 }
 
-// What became of a file's rows, as far as its reader's ReadReport tells.
+// What became of a file's rows, as its reader's ReadReport tells: for a feed every row
+// (the invariant of core/io/feed_report.h), in the table readers' reason names.
 IngestCounts CountsFromReport(const ReadReport& report) {
   IngestCounts counts;
   counts.rows = report.rows_read;
   counts.used = report.rows_used;
-  if (report.rows_skipped > 0) counts.dropped.emplace_back("skipped", report.rows_skipped);
-  if (report.duplicates > 0) counts.dropped.emplace_back("duplicate time", report.duplicates);
-  if (report.out_of_order > 0) counts.dropped.emplace_back("out of order", report.out_of_order);
-  if (report.clock_outliers > 0) {
-    counts.dropped.emplace_back("off its aircraft's clock", report.clock_outliers);
-  }
+  counts.velocity_rows = report.velocity_records;
+  const auto add = [&counts](const char* reason, int rows) {
+    if (rows > 0) counts.dropped.emplace_back(reason, rows);
+  };
+  add("skipped", report.rows_skipped);
+  add("on ground", report.on_ground);
+  add("no position or velocity", report.ignored_records);
+  add("undecoded", report.undecoded_messages);
+  add("position without velocity", report.positions_without_velocity);
+  add("duplicate time", report.duplicates);
+  add("out of order", report.out_of_order);
+  add("off its aircraft's clock", report.clock_outliers);
+  add("short segment", report.messages_in_short_segments);
   return counts;
 }
 

@@ -136,6 +136,12 @@ ReadReport FeedReadReport(const FeedReport& feed, AltitudeSource altitude) {
   report.clock_restarts = feed.clock_restarts;
   report.clock_steps = feed.clock_steps;
   report.address_twins = feed.address_twins;
+  report.on_ground = feed.on_ground;
+  report.ignored_records = feed.ignored_records;
+  report.undecoded_messages = feed.undecoded_messages;
+  report.positions_without_velocity = feed.positions_without_velocity;
+  report.velocity_records = feed.velocity_records;
+  report.messages_in_short_segments = feed.messages_in_short_segments;
   return report;
 }
 

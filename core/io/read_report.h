@@ -31,6 +31,14 @@ struct ReadReport {
   int altitude_fallbacks = 0;
   int altitude_unavailable = 0;
   int velocity_unavailable = 0;  // FeedReport::velocity_unavailable
+  // Feeds only: the FeedReport's other terms of its accounting invariant
+  // (core/io/feed_report.h), so that a feed's every row is accounted for here too.
+  int on_ground = 0;
+  int ignored_records = 0;
+  int undecoded_messages = 0;
+  int positions_without_velocity = 0;
+  int velocity_records = 0;
+  int messages_in_short_segments = 0;
 
   static constexpr int kMaxListedLines = 50;
 

@@ -34,6 +34,7 @@ without the GIL; its log goes to the ``logging`` logger ``"adsbtrack"``.
 
 from __future__ import annotations
 
+import errno
 import json
 import logging
 import numbers
@@ -217,14 +218,35 @@ def _datetime_seconds(values: np.ndarray) -> np.ndarray:
     return seconds
 
 
+def _numbers_as_text(series: pd.Series) -> bool:
+    """Whether a column of objects or text holds numbers only (ints, floats, numeric text;
+    missing values aside): UNIX seconds that came through a concat, JSON or a CSV with a
+    repeated header, not datetimes to be parsed (which would read 1.5e9 as nanoseconds)."""
+    present = series.dropna()
+    if present.empty:
+        return False
+    if any(isinstance(value, (bool, np.bool_)) for value in present):
+        return False
+    return bool(pd.to_numeric(present, errors="coerce").notna().all())
+
+
 def _seconds(series: pd.Series, column: str) -> Tuple[np.ndarray, Any]:
-    """(UNIX seconds as float64, how the times were given: ("datetime", tz or None) or
-    ("seconds", None)). Naive datetimes are UTC; tz-aware ones are converted to UTC."""
-    if not pd.api.types.is_datetime64_any_dtype(series) and series.dtype == object:
-        try:
-            series = pd.to_datetime(series, utc=True)
-        except (ValueError, TypeError) as error:
-            raise ValueError("data: column %s: %s" % (column, error)) from None
+    """(UNIX seconds as float64, how the times were given: ("datetime", tz or None),
+    ("timedelta", None) or ("seconds", None)). Naive datetimes are UTC; tz-aware ones are
+    converted to UTC; durations are seconds from their zero; a column of objects or text is
+    seconds when it holds numbers only, else datetimes."""
+    if pd.api.types.is_timedelta64_dtype(series):
+        return (np.ascontiguousarray(series.dt.total_seconds().to_numpy(
+            dtype=np.float64, na_value=np.nan)), ("timedelta", None))
+    textual = series.dtype == object or pd.api.types.is_string_dtype(series)
+    if not pd.api.types.is_datetime64_any_dtype(series) and textual:
+        if _numbers_as_text(series):
+            series = pd.to_numeric(series)
+        else:
+            try:
+                series = pd.to_datetime(series.astype(object), utc=True)
+            except (ValueError, TypeError, OverflowError) as error:
+                raise ValueError("data: column %s: %s" % (column, error)) from None
     if pd.api.types.is_datetime64_any_dtype(series):
         tz = getattr(series.dt, "tz", None)
         if tz is not None:
@@ -274,6 +296,41 @@ def _hashable_in(value: Any, choices: set) -> bool:
         return False
 
 
+# The UNIX seconds a datetime64[ns] holds (1677-09-21 to 2262-04-11), inside by a day.
+_DATETIME_RANGE_S = (-9.2e9, 9.2e9)
+
+
+def _check_datetime_range(t_s: np.ndarray, frame: pd.DataFrame, column: str) -> None:
+    """ValueError naming the first row whose UNIX seconds no datetime can hold: the
+    estimates give an OpenSky table's times back as datetimes."""
+    outside = np.flatnonzero(np.isfinite(t_s) & ((t_s < _DATETIME_RANGE_S[0]) |
+                                                  (t_s > _DATETIME_RANGE_S[1])))
+    if len(outside):
+        row = int(outside[0])
+        raise ValueError("DataFrame row %d (index %r): %s: %r s is no UNIX time a datetime "
+                         "can hold (1677-2262; milliseconds?); %d row(s) are outside"
+                         % (row, frame.index[row], column, float(t_s[row]), len(outside)))
+
+
+def _check_one_aircraft(series: pd.Series, layout: str) -> None:
+    """ValueError when a flight or Cartesian table's icao24 column names several aircraft:
+    such a table is one track (interfaces.md), and its rows would be one aircraft's."""
+    names = pd.unique(series.dropna().astype(str).str.strip().str.lower())
+    if len(names) > 1:
+        raise ValueError("data: a %s table is one aircraft, but column icao24 holds %d (%s): "
+                         "filter each on its own (groupby(\"icao24\"))"
+                         % (layout, len(names), ", ".join(map(str, names[:3])) +
+                            (", ..." if len(names) > 3 else "")))
+
+
+def _existing(path: Union[str, "os.PathLike[str]"]) -> str:
+    """The path as text; FileNotFoundError when there is nothing there ("-" is stdin)."""
+    text = os.fspath(path)
+    if text != "-" and not os.path.exists(text):
+        raise FileNotFoundError(errno.ENOENT, "no such file", text)
+    return text
+
+
 class _Spec:
     """A DataFrame as the arrays the C++ side reads, and what the estimates need of it."""
 
@@ -305,6 +362,7 @@ class _Spec:
         elif layout == "opensky":
             time = "lastposupdate" if "lastposupdate" in frame.columns else "time"
             t, _ = _seconds(frame[time], time)
+            _check_datetime_range(t, frame, time)
             self.times = ("datetime", "UTC")
             columns["time"] = (time, t)
             for role in ("lat", "lon", "velocity", "heading", "vertrate", "baroaltitude",
@@ -330,6 +388,8 @@ class _Spec:
         self.columns = columns
         self.aircraft: Optional[np.ndarray] = None
         self.aircraft_names: List[str] = []
+        if "icao24" in frame.columns and layout in ("flight", "cartesian"):
+            _check_one_aircraft(frame["icao24"], layout)
         if "icao24" in frame.columns and layout != "cartesian":
             self.aircraft, self.aircraft_names = _aircraft(frame["icao24"])
         self.on_ground = None
@@ -373,18 +433,28 @@ class _Spec:
 _ROW_MESSAGE = re.compile(r"^(DataFrame(?: \d+)?):(\d+): ")
 
 
+_FIRST_BAD_ROW = re.compile(r"; the first bad row: (DataFrame(?: \d+)?):(\d+): ")
+
+
+def _row_label(which: str, line: str, frames: Sequence[pd.DataFrame]) -> str:
+    """"DataFrame row 17 (index L)" for the C++ side's 1-based row "DataFrame:18"."""
+    frame = frames[int(which.split()[1])] if " " in which else frames[0]
+    position = int(line) - 1
+    label = frame.index[position] if 0 <= position < len(frame) else "?"
+    return "%s row %d (index %r)" % (which, position, label)
+
+
 def _row_error(error: ValueError, frames: Sequence[pd.DataFrame]) -> ValueError:
     """The C++ message "DataFrame:18: field: ..." (a 1-based row) as "DataFrame row 17
-    (index L): field: ..."."""
+    (index L): field: ...", and so the first bad row a "no usable rows" message names."""
     text = str(error)
+    text = _FIRST_BAD_ROW.sub(lambda m: "; the first bad row: %s: " % _row_label(
+        m.group(1), m.group(2), frames), text)
     match = _ROW_MESSAGE.match(text)
     if not match:
-        return error
-    which = match.group(1)
-    frame = frames[int(which.split()[1])] if " " in which else frames[0]
-    position = int(match.group(2)) - 1
-    label = frame.index[position] if 0 <= position < len(frame) else "?"
-    return ValueError("%s row %d (index %r): %s" % (which, position, label, text[match.end():]))
+        return error if text == str(error) else ValueError(text)
+    return ValueError("%s: %s" % (_row_label(match.group(1), match.group(2), frames),
+                                  text[match.end():]))
 
 
 def _source(data: Any, name: str = "DataFrame") -> Tuple[Any, Optional[_Spec]]:
@@ -394,7 +464,7 @@ def _source(data: Any, name: str = "DataFrame") -> Tuple[Any, Optional[_Spec]]:
         spec = _Spec(data, name)
         return spec.spec, spec
     if isinstance(data, (str, os.PathLike)):
-        return os.fspath(data), None
+        return _existing(data), None
     raise ValueError("data: a pandas DataFrame or a file path, not " + type(data).__name__)
 
 
@@ -416,6 +486,8 @@ def _timestamps(t_s: np.ndarray, times: Tuple[str, Any]) -> Any:
     kind, tz = times
     if kind == "seconds":
         return t_s
+    if kind == "timedelta":
+        return pd.to_timedelta(t_s, unit="s")
     stamps = pd.to_datetime(t_s, unit="s", utc=True)
     if tz is None:
         return stamps.tz_localize(None)
@@ -721,13 +793,17 @@ def crossval(data: Union[Data, Sequence[Data]], params: Optional[Params] = None,
                 with open(path, "w", encoding="utf-8") as handle:
                     handle.write(text)
             elif isinstance(table, (str, os.PathLike)):
-                path = os.fspath(table)
+                path = _existing(table)
                 name = names[i] if names is not None else path
+                if "," in path:
+                    # --inputs is a comma-separated list: the file under a name without one.
+                    extension = os.path.splitext(path)[1].replace(",", "")
+                    link = os.path.join(work, "file%d%s" % (i, extension))
+                    os.symlink(os.path.abspath(path), link)
+                    path = link
             else:
                 raise ValueError("crossval: data: a pandas DataFrame or a file path, not " +
                                  type(table).__name__)
-            if "," in path:
-                raise ValueError("crossval: a file name with a comma cannot be passed: " + path)
             labels[path] = name
             inputs.append(path)
         params_source = _params_text(params, "params")
@@ -816,4 +892,4 @@ def simulate(seed: int = 2024, count: int = 10, preset: str = "paper", noise_sca
 
 def load_model(path: Union[str, "os.PathLike[str]"]) -> Model:
     """An RNN model file (``adsbtrack train``), for ``filter(method="rnn", model=...)``."""
-    return _call(_adsbtrack._load_model, os.fspath(path))
+    return _call(_adsbtrack._load_model, _existing(path))

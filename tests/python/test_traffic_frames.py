@@ -15,7 +15,7 @@ import pandas as pd
 import pytest
 
 import adsbtrack
-from adsbtrack_testing import (CALFIRE, SHARED_SAMPLES, assert_same_estimates, by_flight,
+from adsbtrack_testing import (CALFIRE, SAMPLE, SHARED_SAMPLES, assert_same_estimates, by_flight,
                                calfire_traffic, cli_estimates, cli_filter, opensky_to_traffic,
                                sbs_text, split_rows, traffic_frame)
 
@@ -310,3 +310,81 @@ def test_a_traffic_frame_with_wrapped_headings_keeps_every_fix():
     assert merged.attrs["metrics"]["velocity_unavailable"] == 789
     np.testing.assert_array_equal(merged[["x_m", "y_m", "z_m"]].to_numpy(),
                                   whole[["x_m", "y_m", "z_m"]].to_numpy())
+
+
+def test_unix_seconds_held_as_objects_or_text_are_seconds_not_nanoseconds():
+    # A concat with None, a JSON load or a CSV with a repeated header gives seconds as
+    # objects or text; parsed as datetimes they would be nanoseconds, 1e9 times too short.
+    data = traffic_frame().iloc[:300]
+    seconds = data.assign(timestamp=adsbtrack._seconds(data["timestamp"], "timestamp")[0])
+    expected, _ = quiet_filter(seconds)
+    as_objects = seconds.assign(timestamp=seconds["timestamp"].astype(object))
+    as_objects.iloc[5, as_objects.columns.get_loc("timestamp")] = None
+    as_text = seconds.assign(timestamp=seconds["timestamp"].map(repr))
+    for frame in (as_objects, as_text):
+        got, _ = quiet_filter(frame)
+        assert got["t_s"].min() > 1e9
+        common = got.index.intersection(expected.index)
+        assert len(common) >= len(expected) - 1
+        pd.testing.assert_series_equal(got.loc[common, "t_s"], expected.loc[common, "t_s"])
+        assert (got["timestamp"] == got["t_s"]).all()
+    # Durations are seconds from their zero, and come back as durations.
+    start = data["timestamp"].iloc[0]
+    durations = data.assign(timestamp=data["timestamp"] - start)
+    got, _ = quiet_filter(durations)
+    assert pd.api.types.is_timedelta64_dtype(got["timestamp"])
+    np.testing.assert_allclose(got["t_s"].to_numpy(),
+                               got["timestamp"].dt.total_seconds().to_numpy(), atol=1e-6)
+    assert got["t_s"].min() == 0.0
+
+
+def test_an_opensky_time_no_datetime_can_hold_names_its_row():
+    raw = pd.read_csv(SAMPLE, dtype={"icao24": str}, float_precision="round_trip")
+    raw.loc[7, "lastposupdate"] = 1.6e12  # milliseconds
+    with pytest.raises(ValueError, match=r"row 7 \(index 7\): lastposupdate: .*milliseconds"):
+        adsbtrack.filter(raw)
+
+
+def test_a_flight_table_of_two_aircraft_is_refused_not_merged():
+    flights = adsbtrack.simulate(seed=3, count=2)
+    both = pd.concat([flights[0].assign(icao24="abc123"), flights[1].assign(icao24="abc124")],
+                     ignore_index=True)
+    with pytest.raises(ValueError, match="flight table is one aircraft.*holds 2"):
+        adsbtrack.filter(both)
+    one, _ = quiet_filter(flights[0].assign(icao24="ABC123"))
+    assert len(one) > 0
+
+
+def test_a_frame_whose_every_row_is_bad_names_the_first_bad_row():
+    data = traffic_frame().iloc[:50].assign(onground="t")
+    data.index = data.index + 100
+    with pytest.raises(ValueError, match=r"no usable rows.*the first bad row: DataFrame row 0 "
+                                         r"\(index 100\): onground: not a boolean"):
+        adsbtrack.filter(data)
+
+
+def test_every_message_of_a_raw_mode_s_file_is_accounted_for():
+    path = os.path.join(SHARED_SAMPLES, "modes", "pymodes-df17-406b90.csv")
+    if not os.path.exists(path):
+        pytest.skip("no ../shared/samples/modes here")
+    estimates, _ = quiet_filter(path)
+    attrs = estimates.attrs
+    assert attrs["velocity_rows"] > 0
+    assert "no position or velocity" in attrs["dropped"]
+    assert accounted(estimates) == attrs["rows"]
+
+
+def test_a_missing_file_is_a_file_not_found_error(tmp_path):
+    missing = str(tmp_path / "nope.csv")
+    for call in (lambda: adsbtrack.filter(missing), lambda: adsbtrack.load_model(missing),
+                 lambda: adsbtrack.crossval(missing)):
+        with pytest.raises(FileNotFoundError, match="nope.csv"):
+            call()
+
+
+def test_crossval_takes_a_file_whose_name_has_a_comma(tmp_path):
+    path = tmp_path / "a,b.csv"
+    path.write_bytes(open(SAMPLE, "rb").read())
+    scores = adsbtrack.crossval(str(path), bootstrap_resamples=20)
+    assert set(scores["file"]) == {str(path), "pooled"}
+    assert (scores["scored"] > 0).all()
