@@ -30,7 +30,7 @@ namespace adsbtrack {
 //   TrackGroundSpeedLimitMps = min(max_ground_speed_mps, 2 v + 100 m/s)
 // (kEnvelopeReportedSpeedFactor, kEnvelopeReportedSpeedMarginMps): a dive, a jet stream or a
 // climb-out's acceleration between two reports stays far inside it. A glider that teleports
-// 5 km in 12 s (two sources on one address) otherwise becomes a 580 m/s estimate that the
+// 5 km in 12 s (two sources on one address) otherwise becomes a 578 m/s estimate that the
 // 600 m/s bound lets through.
 // Initiation (M of N with M = N = confirming_updates): a (re)started track is tentative until
 // that many messages after its start have been fused. While it is, a message that every model
