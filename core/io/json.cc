@@ -372,6 +372,9 @@ class LineCountingIterator {
       : in_(in), position_(position) {}
   char operator*() const {
     const char c = std::streambuf::traits_type::to_char_type(in_->sgetc());
+    // nlohmann's lexer takes a NUL for the end of the input and would accept whatever
+    // follows it; JSON text (RFC 8259) holds none, raw, in or out of a string.
+    if (c == '\0') throw InputError(*position_->source, position_->line, "", "a NUL byte");
     if (c != ' ' && c != '\t' && c != '\r' && c != '\n') position_->token_line = position_->line;
     return c;
   }

@@ -61,6 +61,14 @@ TEST(Json, SyntaxErrorsNameTheFileTheLineAndTheKeyPath) {
   EXPECT_EQ(ParseError("[1, 2").find("column"), std::string::npos);
 }
 
+// nlohmann's lexer reads a NUL as the end of the input: "{...}\0garbage" would parse.
+TEST(Json, ANulByteIsRefusedWhereverItIs) {
+  using std::string_literals::operator""s;
+  EXPECT_EQ(ParseError("{\"a\": 1}\0garbage{{{"s), "doc.json:1: a NUL byte");
+  EXPECT_EQ(ParseError("{\"a\":\n \"x\0y\"}"s), "doc.json:2: a NUL byte");
+  EXPECT_EQ(ParseError("\0"s), "doc.json:1: a NUL byte");
+}
+
 TEST(Json, DuplicateKeysAreRefusedWhereTheyAppear) {
   const std::string message = ParseError("{\n \"a\": {\"x\": 1,\n   \"x\": 2}}");
   EXPECT_EQ(message, "doc.json:3: a.x: invalid JSON: duplicate key \"x\"");
