@@ -217,9 +217,7 @@ std::optional<RowError> ParseFlightRow(const CsvTable& table, const FlightColumn
   m.true_lon_deg = row.Optional(c.true_lon);
   m.true_lat_deg = row.Optional(c.true_lat);
   m.true_alt_m = row.Optional(c.true_alt);
-  m.has_truth = std::isfinite(m.true_lon_deg) && std::isfinite(m.true_lat_deg) &&
-                std::isfinite(m.true_alt_m) && std::fabs(m.true_lat_deg) <= 90.0 &&
-                std::fabs(m.true_lon_deg) <= 180.0;
+  m.has_truth = IsScorableGeodeticTruth(m.true_lon_deg, m.true_lat_deg, m.true_alt_m);
   m.true_speed_mps = row.Optional(c.true_speed);
   m.true_heading_deg = row.Optional(c.true_heading);
   m.true_pitch_deg = row.Optional(c.true_pitch);
@@ -265,13 +263,13 @@ std::optional<RowError> ParseCartesianRow(const CsvTable& table, const Cartesian
   }
   if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
   if (c.truth_position) {
-    bool finite = true;
     for (int j = 0; j < 6; ++j) {
       const double value = c.truth[j] >= 0 ? row.Optional(c.truth[j]) : 0.0;
-      s.truth(j) = std::isfinite(value) ? value : 0.0;
-      if (j < 3 && !std::isfinite(value)) finite = false;
+      // A velocity that is not given, or no velocity, is 0 (the truth's position is scored).
+      s.truth(j) = std::fabs(value) < AdsbLimits::kMaxCartesianM ? value : 0.0;
     }
-    s.has_truth = finite;
+    s.has_truth = IsScorableCartesianTruth(row.Optional(c.truth[0]), row.Optional(c.truth[1]),
+                                           row.Optional(c.truth[2]));
   }
   return std::nullopt;
 }

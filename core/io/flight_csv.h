@@ -11,6 +11,7 @@
 // usable row, is an InputError.
 #pragma once
 
+#include <cmath>
 #include <istream>
 #include <memory>
 #include <string>
@@ -70,6 +71,22 @@ struct AdsbLimits {
   static constexpr double kMaxSpeedMps = 600.0;
   static constexpr double kMinAltM = -500.0;
   static constexpr double kMaxAltM = 25000.0;
+  // A Cartesian coordinate, or a truth's height, beyond 10,000 km is no position on Earth.
+  static constexpr double kMaxCartesianM = 1e7;
 };
+
+// Whether a row's truth can be scored: finite, on the globe and within kMaxCartesianM in
+// height (geodetic), or finite and within kMaxCartesianM on every axis (Cartesian). A row
+// whose truth is not is scored nowhere (has_truth false), as a row without truth, so that
+// one absurd value (1e160) cannot overflow every error figure of the file.
+inline bool IsScorableGeodeticTruth(double lon_deg, double lat_deg, double alt_m) {
+  return std::fabs(lat_deg) <= 90.0 && std::fabs(lon_deg) <= 180.0 &&
+         std::fabs(alt_m) < AdsbLimits::kMaxCartesianM;  // false for NaN
+}
+inline bool IsScorableCartesianTruth(double x_m, double y_m, double z_m) {
+  return std::fabs(x_m) < AdsbLimits::kMaxCartesianM &&
+         std::fabs(y_m) < AdsbLimits::kMaxCartesianM &&
+         std::fabs(z_m) < AdsbLimits::kMaxCartesianM;
+}
 
 }  // namespace adsbtrack

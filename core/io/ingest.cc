@@ -553,9 +553,7 @@ IngestedTable IngestFlight(const IngestTable& table, const IngestOptions& option
     m.true_lon_deg = v.Optional(true_lon);
     m.true_lat_deg = v.Optional(true_lat);
     m.true_alt_m = v.Optional(true_alt);
-    m.has_truth = std::isfinite(m.true_lon_deg) && std::isfinite(m.true_lat_deg) &&
-                  std::isfinite(m.true_alt_m) && std::fabs(m.true_lat_deg) <= 90.0 &&
-                  std::fabs(m.true_lon_deg) <= 180.0;
+    m.has_truth = IsScorableGeodeticTruth(m.true_lon_deg, m.true_lat_deg, m.true_alt_m);
     m.true_speed_mps = v.Optional(true_speed);
     m.true_heading_deg = v.Optional(true_heading);
     m.true_pitch_deg = v.Optional(true_pitch);
@@ -621,13 +619,12 @@ IngestedTable IngestCartesian(const IngestTable& table, const IngestOptions& opt
     }
     if (v.Reject(line, &skips)) continue;
     if (truth_position) {
-      bool finite = true;
       for (int j = 0; j < 6; ++j) {
         const double value = truth[j] != nullptr ? v.Optional(truth[j]) : 0.0;
-        s.truth(j) = std::isfinite(value) ? value : 0.0;
-        if (j < 3 && !std::isfinite(value)) finite = false;
+        s.truth(j) = std::fabs(value) < AdsbLimits::kMaxCartesianM ? value : 0.0;
       }
-      s.has_truth = finite;
+      s.has_truth = IsScorableCartesianTruth(v.Optional(truth[0]), v.Optional(truth[1]),
+                                             v.Optional(truth[2]));
     }
     samples.push_back(s);
   }

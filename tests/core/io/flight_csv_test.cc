@@ -162,5 +162,31 @@ TEST_F(CsvReaders, FlightLongFileTakesIcaoFromTheFirstKeptRow) {
             path + ":2: lat_deg: latitude outside [-90, 90]");
 }
 
+// A truth no position can have (1e160 m, a height of 1e9 m) leaves its row unscored, as a
+// missing truth does, instead of overflowing every error figure of the file; the
+// observation of the row is kept.
+TEST_F(CsvReaders, ATruthBeyondTheEarthIsNoTruth) {
+  const std::string cartesian = Write(
+      "t.csv",
+      "t,x,y,z,vx,vy,vz,tx,ty,tz,tvx\n0,1,2,300,10,0,0,1,2,300,10\n"
+      "1,11,2,300,10,0,0,1e160,2,300,10\n2,21,2,300,10,0,0,21,2,300,1e300\n");
+  ReadReport report;
+  const CartesianTrack track = ReadCartesianCsv(cartesian, CsvReadOptions(), &report);
+  ASSERT_EQ(track.samples.size(), 3u);
+  EXPECT_TRUE(track.samples[0].has_truth);
+  EXPECT_FALSE(track.samples[1].has_truth);
+  EXPECT_TRUE(track.samples[2].has_truth);
+  EXPECT_EQ(track.samples[2].truth(3), 0.0);  // a velocity beyond it: none
+  const std::string flight = Write(
+      "f.csv",
+      "t_s,lon_deg,lat_deg,alt_m,speed_mps,heading_deg,pitch_deg,true_lon_deg,true_lat_deg,"
+      "true_alt_m\n0,121.0,31.0,300,20,90,0,121.0,31.0,300\n"
+      "1,121.0001,31.0,300,20,90,0,121.0001,31.0,1e9\n");
+  const Flight read = ReadFlightCsv(flight, CsvReadOptions(), &report);
+  ASSERT_EQ(read.messages.size(), 2u);
+  EXPECT_TRUE(read.messages[0].has_truth);
+  EXPECT_FALSE(read.messages[1].has_truth);
+}
+
 }  // namespace
 }  // namespace adsbtrack
