@@ -99,6 +99,10 @@ Vector6d Observed(const Vector6d& obs) {
   return obs.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
 }
 
+// Whether a step left a usable state: an interval no filter can cover (1e80 s between two
+// stamps the readers accept) overflows the prediction to Inf or NaN.
+bool IsFiniteState(const Vector6d& x, const Matrix6d& p) { return x.allFinite() && p.allFinite(); }
+
 // The step from sample k - 1 to k (k >= 1), s.
 double StepS(const CartesianTrack& track, size_t k, Kf6dDt dt) {
   return dt == Kf6dDt::kUnit ? 1.0 : track.samples[k].t_s - track.samples[k - 1].t_s;
@@ -163,6 +167,12 @@ void RunKf6d(const CartesianTrack& track, Kf6dDt dt, FilterRun* run, RowProgress
     } else {
       row.gated = Kf6dStep(StepS(track, k, dt), noise, sample.obs, &x, &p);
       if (row.gated) ++run->events.gated_messages;
+      if (!IsFiniteState(x, p)) {  // started again at this message, as at the first
+        x = Observed(sample.obs);
+        p = kInitialVariance * Matrix6d::Identity();
+        row.gated = false;
+        row.reinitialised = true;
+      }
     }
     row.state = x;
     row.variance = p.diagonal();
@@ -198,6 +208,11 @@ void RunKf6dSmoother(const CartesianTrack& track, Kf6dDt dt, FilterRun* run,
         ++run->events.gated_messages;
         run->rows[k].gated = true;
       }
+      if (!IsFiniteState(x, p)) {
+        x = Observed(track.samples[k].obs);
+        p = kInitialVariance * Matrix6d::Identity();
+        run->rows[k].reinitialised = true;
+      }
       x_forward[k] = x;
       p_forward[k] = p;
     }
@@ -208,6 +223,10 @@ void RunKf6dSmoother(const CartesianTrack& track, Kf6dDt dt, FilterRun* run,
   Matrix6d p = 100.0 * p_forward[n - 1];
   for (size_t k = n; k-- > 0;) {
     if (k + 1 < n) Kf6dStep(-StepS(track, k + 1, dt), noise, track.samples[k].obs, &x, &p);
+    if (!IsFiniteState(x, p)) {  // started again from the forward pass, as at row n - 1
+      x = x_forward[k];
+      p = 100.0 * p_forward[k];
+    }
     // (P1^-1 + P2^-1)^-1 (P1^-1 x1 + P2^-1 x2) = x1 + P1 (P1 + P2)^-1 (x2 - x1),
     // covariance P1 - P1 (P1 + P2)^-1 P1.
     const Eigen::LLT<Matrix6d> llt(p_forward[k] + p);
@@ -215,7 +234,7 @@ void RunKf6dSmoother(const CartesianTrack& track, Kf6dDt dt, FilterRun* run,
     EstimateRow& row = run->rows[k];
     row.t_s = track.samples[k].t_s;
     row.mu.setConstant(kNaN);
-    row.reinitialised = k == 0;
+    row.reinitialised = k == 0 || row.reinitialised;
     row.state = x_forward[k] + gain * (x - x_forward[k]);
     const Matrix6d p_fused = p_forward[k] - gain * p_forward[k];
     row.variance = p_fused.diagonal();

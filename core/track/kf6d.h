@@ -25,7 +25,10 @@
 //   - Joseph-form covariance update.
 // No IMM: the mode probabilities of its rows are NaN (as for raw); the variances are the
 // diagonal of P. Gaps and the track restarts of the IMM do not apply: this is the common
-// practice as it is, so that every table shows where adsbtrack stands against it.
+// practice as it is, so that every table shows where adsbtrack stands against it. Only a
+// step whose state is not finite (an interval of 1e80 s overflows the prediction) starts
+// the filter again at that message, as at the first (the smoother's backward pass from the
+// forward pass there), where traffic would carry NaN on.
 //
 // WARNING 1: with Kf6dDt::kUnit on data sparser than 1 Hz the prediction covers 1 s of an
 //   interval of several: the estimate lags ever further behind (traffic's users resample to

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -46,8 +47,11 @@ bool EstimateIsFinite(const EstimateRow& row) {
 }
 
 void ThrowNonFiniteRestart(double t_s) {
+  std::ostringstream t;  // 1.7e+09, not 1700000000.000000 (or 300 digits for 1e300)
+  t.precision(15);
+  t << t_s;
   throw std::runtime_error("the filter state is not finite even after a restart at t = " +
-                           std::to_string(t_s) + " s: the noise parameters cannot be used");
+                           t.str() + " s: the noise parameters cannot be used");
 }
 
 void RunRaw(const CartesianTrack& track, FilterRun* run, RowProgress* progress,

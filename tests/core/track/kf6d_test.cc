@@ -201,6 +201,35 @@ TEST(Kf6d, ProcessNoiseAtOneSecondIsTrafficsAndGrowsAsDiscreteWhiteAcceleration)
   EXPECT_EQ(q, q.transpose());
 }
 
+// An interval the readers accept but no prediction can cover (1e80 s: dt^4 in Q overflows)
+// makes the state Inf or NaN: the filter and both passes of the smoother start again at that
+// message instead of failing the run.
+TEST(Kf6d, AStepThatOverflowsStartsTheFilterAgainThere) {
+  CartesianTrack track = StraightTrack(60);
+  // From row 30 on, stamps 1e66 s apart around 1e80 s: the step to row 30 overflows (dt^4
+  // = 1e320), the later ones do not.
+  for (size_t k = 30; k < track.samples.size(); ++k) {
+    track.samples[k].t_s = 1e80 * (1.0 + 1e-14 * static_cast<double>(k - 30));
+  }
+  for (const bool smooth : {false, true}) {
+    FilterRun run;
+    if (smooth) {
+      RunKf6dSmoother(track, Kf6dDt::kReal, &run);
+    } else {
+      RunKf6d(track, Kf6dDt::kReal, &run);
+    }
+    ASSERT_EQ(run.rows.size(), track.samples.size());
+    for (size_t k = 0; k < run.rows.size(); ++k) {
+      ASSERT_TRUE(run.rows[k].state.allFinite() && run.rows[k].variance.allFinite()) << k;
+      EXPECT_EQ(run.rows[k].reinitialised, k == 0 || k == 30) << smooth << " " << k;
+    }
+    if (!smooth) {  // before the overflow, the filter of the same fixes at 1 s (R is theirs)
+      const FilterRun regular = RunKf6d(StraightTrack(60), Kf6dDt::kReal);
+      for (size_t k = 0; k < 30; ++k) EXPECT_EQ(run.rows[k].state, regular.rows[k].state) << k;
+    }
+  }
+}
+
 TEST(Kf6d, DtSpellings) {
   EXPECT_EQ(ParseKf6dDt("real"), Kf6dDt::kReal);
   EXPECT_EQ(ParseKf6dDt("unit"), Kf6dDt::kUnit);
