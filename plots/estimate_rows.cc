@@ -4,9 +4,11 @@
 #include <charconv>
 #include <memory>
 #include <numeric>
+#include <string>
 #include <string_view>
 #include <unordered_map>
 
+#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 #include "core/io/file_names.h"
 #include "core/util/errors.h"
@@ -35,6 +37,7 @@ std::string_view FieldOf(const CsvRecord& record, int column) {
 struct KeyColumns {
   int icao24 = -1;
   int segment = -1;
+  size_t fields = 0;  // the header's
 };
 
 std::unique_ptr<CsvTable> OpenEstimates(const std::string& path, KeyColumns* keys) {
@@ -44,12 +47,20 @@ std::unique_ptr<CsvTable> OpenEstimates(const std::string& path, KeyColumns* key
   }
   keys->icao24 = csv->Column("icao24");
   keys->segment = csv->Column("segment");
+  keys->fields = csv->header().size();
   return csv;
 }
 
-// The row's icao24 and segment, checked.
+// The row's icao24 and segment, checked, after its shape: a row cut short or run on (a
+// file written by something else, or damaged) would put its values under other columns.
 std::string_view RowKey(const CsvRecord& record, const KeyColumns& columns,
                         const std::string& path, long* segment) {
+  if (record.too_long) throw InputError(path, record.line, "", LineTooLongReason());
+  if (record.fields.size() != columns.fields) {
+    throw InputError(path, record.line, "",
+                     std::to_string(record.fields.size()) + " fields, the header has " +
+                         std::to_string(columns.fields));
+  }
   const std::string_view icao24 = FieldOf(record, columns.icao24);
   if (columns.icao24 >= 0 && icao24.empty()) throw InputError(path, record.line, "icao24", "empty");
   *segment = 0;

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <new>
 #include <stdexcept>
 #include <utility>
 
@@ -52,6 +53,13 @@ void* LoadPluginSymbol(const char* name) {
   return symbol;
 }
 
+// The plugin's status as the exception it stood for (figures_plugin.h).
+void ThrowForStatus(int status, const char* error) {
+  if (status == 2) throw InputError(InputError::Formatted{}, error);
+  if (status == 3) throw std::bad_alloc();
+  if (status != 0) throw std::runtime_error(error);
+}
+
 void CollectPath(const char* path, void* context) {
   static_cast<std::vector<std::string>*>(context)->emplace_back(path);
 }
@@ -76,8 +84,7 @@ std::vector<std::string> WriteAllFiguresFromTextWithPlugin(const std::string& te
   const int status = write_all(text.c_str(), results_dir.c_str(), out_dir.c_str(),
                                results_name.c_str(), &CollectPath, &written, error,
                                sizeof(error));
-  if (status == 2) throw InputError(InputError::Formatted{}, error);
-  if (status != 0) throw std::runtime_error(error);
+  ThrowForStatus(status, error);
   return written;
 }
 
@@ -92,8 +99,7 @@ std::vector<std::string> WriteEstimateFiguresWithPlugin(const Json& request,
   std::vector<std::string> not_drawn;
   const int status = write(text.c_str(), &CollectPath, &written, &CollectPath, &not_drawn,
                            left_out_count, error, sizeof(error));
-  if (status == 2) throw InputError(InputError::Formatted{}, error);
-  if (status != 0) throw std::runtime_error(error);
+  ThrowForStatus(status, error);
   if (left_out != nullptr) *left_out = std::move(not_drawn);
   return written;
 }

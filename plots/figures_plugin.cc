@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,8 @@ void CopyMessage(const char* message, char* error, size_t error_size) {
 }
 
 // Runs `write` (returning the paths written), reports each path, and turns exceptions into
-// the interface's statuses: 2 for bad input or usage, 1 for anything else.
+// the interface's statuses: 2 for bad input or usage, 3 for out of memory, 1 for anything
+// else.
 template <class Write>
 int Guarded(Write write, AdsbtrackFigureWritten written, void* context, char* error,
             size_t error_size) {
@@ -38,6 +40,9 @@ int Guarded(Write write, AdsbtrackFigureWritten written, void* context, char* er
   } catch (const adsbtrack::UsageError& e) {
     CopyMessage(e.what(), error, error_size);
     return 2;
+  } catch (const std::bad_alloc&) {
+    CopyMessage("out of memory", error, error_size);
+    return 3;
   } catch (const std::exception& e) {
     CopyMessage(e.what(), error, error_size);
     return 1;

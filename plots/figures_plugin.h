@@ -18,7 +18,8 @@ typedef void (*AdsbtrackFigureWritten)(const char* path, void* context);
 
 // Renders every figure of `results_json` (the text of results.json; estimate CSVs are
 // resolved against `results_dir`) into `out_dir`. Returns 0 on success, 2 for bad input
-// (a missing or malformed estimate file) and 1 for any other failure; on failure `error`
+// (a missing or malformed estimate file), 3 when memory ran out (std::bad_alloc, which
+// cannot cross the C interface as itself) and 1 for any other failure; on failure `error`
 // receives the message (NUL-terminated, truncated to error_size) and no figure is left
 // half-written (each PNG is written atomically).
 typedef int (*AdsbtrackWriteAllFiguresV1)(const char* results_json, const char* results_dir,

@@ -104,6 +104,23 @@ TEST_F(EstimateRows, AFileWithoutIcao24OrSegmentIsOneAircraftInOneSegment) {
   EXPECT_TRUE(choice.drawn[0].callsigns.empty());
 }
 
+// A row cut short or run on would put its values under other columns: it names its line.
+TEST_F(EstimateRows, ARowWithoutTheHeadersFieldsNamesItsLine) {
+  for (const char* row : {"1,1,1\n", "1,1,1,1,9,9\n", "xxxx\n"}) {
+    const std::string path =
+        Write("short.csv", std::string("t_s,x_m,y_m,z_m\n0,0,0,0\n") + row + "2,2,2,2\n");
+    try {
+      ChooseAircraft(path, "", 20);
+      FAIL() << row;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("short.csv:3: "), std::string::npos)
+          << error.what();
+      EXPECT_NE(std::string(error.what()).find("fields, the header has 4"), std::string::npos)
+          << error.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace plots
 }  // namespace adsbtrack
