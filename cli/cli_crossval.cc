@@ -4,7 +4,6 @@
 #include <glog/logging.h>
 
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,20 +31,6 @@ DECLARE_uint64(seed);
 DECLARE_int32(bootstrap_resamples);
 
 namespace adsbtrack {
-namespace {
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    if (item.empty()) throw UsageError("--inputs: an empty file name in '" + text + "'");
-    items.push_back(item);
-  }
-  return items;
-}
-
-}  // namespace
 
 int RunCrossvalCommand() {
   if (FLAGS_inputs.empty()) throw UsageError("--inputs is required");
@@ -60,7 +45,7 @@ int RunCrossvalCommand() {
   }
   RequireOutputDirectory("out", FLAGS_out);
   CrossvalOptions options;
-  options.inputs = SplitList(FLAGS_inputs);
+  options.inputs = FileListFlag("inputs", FLAGS_inputs);
   options.out_dir = FLAGS_out;
   options.format = FLAGS_format;
   options.gap_s = FLAGS_gap_s;

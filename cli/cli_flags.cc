@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include "core/util/errors.h"
 #include "core/util/range_check.h"
@@ -83,12 +85,48 @@ void RequireFlagInRange(const char* name, double value, double lo, double hi) {
   RequireInRange(std::string("--") + name, value, lo, hi);
 }
 
-void ValidateGridAndGapFlags() { CheckGridAndGap("--", FLAGS_central_meridian_deg, FLAGS_gap_s); }
+void ValidateGridAndGapFlags() {
+  // Unset is the flag's default, NaN; a NaN the user wrote is a bad value, not "unset".
+  if (FlagWasGiven("central_meridian_deg")) {
+    RequireFlagInRange("central_meridian_deg", FLAGS_central_meridian_deg, -180.0, 180.0);
+  }
+  CheckGridAndGap("--", FLAGS_central_meridian_deg, FLAGS_gap_s);
+}
 
 bool GridPerTrackFromFlag() { return GridPerTrackFromOrigin("--", FLAGS_origin); }
 
 bool FlagIsDefault(const char* name) {
   return gflags::GetCommandLineFlagInfoOrDie(name).is_default;
+}
+
+namespace {
+std::set<std::string>& GivenFlags() {
+  static std::set<std::string> given;
+  return given;
+}
+}  // namespace
+
+void NoteFlagGiven(const std::string& name) { GivenFlags().insert(name); }
+
+bool FlagWasGiven(const char* name) { return GivenFlags().count(name) > 0; }
+
+std::vector<std::string> FileListFlag(const char* flag, const std::string& list) {
+  const std::string name = std::string("--") + flag;
+  std::vector<std::string> files;
+  size_t begin = 0;
+  bool standard_input = false;
+  while (begin <= list.size()) {
+    const size_t end = std::min(list.find(',', begin), list.size());
+    std::string file = list.substr(begin, end - begin);
+    if (file.empty()) throw UsageError(name + ": an empty file name in '" + list + "'");
+    if (file == "-") {
+      if (standard_input) throw UsageError(name + ": standard input (-) given twice");
+      standard_input = true;
+    }
+    files.push_back(std::move(file));
+    begin = end + 1;
+  }
+  return files;
 }
 
 void RequireOutputDirectory(const char* flag, const std::string& dir) {

@@ -4,6 +4,7 @@
 #include <gflags/gflags.h>
 
 #include <string>
+#include <vector>
 
 #include "core/io/load_arguments.h"  // kMaxGapS
 
@@ -34,6 +35,12 @@ std::string NumberAsWritten(double value);
 // True when flag NAME was not given on the command line (it keeps its default).
 bool FlagIsDefault(const char* name);
 
+// The names of the flags the command line gave (main.cc's SetFlags notes each): what
+// FlagIsDefault cannot tell for a flag whose default is NaN (gflags compares values, and
+// NaN equals nothing).
+void NoteFlagGiven(const std::string& name);
+bool FlagWasGiven(const char* name);
+
 // Throws UsageError "--NAME must be in [lo, hi] (got V)" unless lo <= value <= hi.
 void RequireFlagInRange(const char* name, double value, double lo, double hi);
 
@@ -42,6 +49,11 @@ void ValidateGridAndGapFlags();
 // --origin: false for file (one grid per file), true for track (one per track); throws
 // UsageError for anything else.
 bool GridPerTrackFromFlag();
+
+// The file names of a comma-separated list flag (--input of tune, --inputs of crossval):
+// UsageError for an empty name (",,", a leading or a trailing comma) and for standard input
+// ("-") named twice, which a second read would find empty.
+std::vector<std::string> FileListFlag(const char* flag, const std::string& list);
 
 // Throws UsageError when `dir` exists and is not a directory (--out of bench, simulate,
 // plot): a bad argument, exit status 2, not a failure to create it.

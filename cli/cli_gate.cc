@@ -32,18 +32,22 @@ int RunGateCommand() {
   bool ok = true;
   const std::vector<std::string> regressions =
       CompareWithBaseline(results, baseline, FLAGS_tolerance_pct);
-  for (const std::string& line : regressions) std::cout << "gate: REGRESSION " << line << "\n";
+  // Method names come from the documents: control characters in them are shown as \u00XX
+  // (InputError::Printable), so that a line of the report is one line, not a terminal escape.
+  for (const std::string& line : regressions) {
+    std::cout << "gate: REGRESSION " << InputError::Printable(line) << "\n";
+  }
   ok = ok && regressions.empty();
   if (!FLAGS_repeat.empty()) {
     const std::vector<std::string> differences =
         DifferencesIgnoringTimes(results, *repeat);
     for (size_t i = 0; i < differences.size() && i < 20; ++i) {
-      std::cout << "gate: NOT DETERMINISTIC " << differences[i] << "\n";
+      std::cout << "gate: NOT DETERMINISTIC " << InputError::Printable(differences[i]) << "\n";
     }
     ok = ok && differences.empty();
   }
   for (const auto& [method, m] : results.Find("summary")->members()) {  // validated above
-    std::cout << "gate: " << method << " total RMSE "
+    std::cout << "gate: " << InputError::Printable(method) << " total RMSE "
               << JsonNumber(m.Find("rmse_total_m")->number()) << " m\n";
   }
   std::cout << (ok ? "gate: passed" : "gate: FAILED") << " (tolerance " << FLAGS_tolerance_pct

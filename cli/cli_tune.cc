@@ -73,19 +73,6 @@ DECLARE_string(out);
 namespace adsbtrack {
 namespace {
 
-std::vector<std::string> SplitInputs(const std::string& list) {
-  std::vector<std::string> files;
-  size_t begin = 0;
-  while (begin <= list.size()) {
-    const size_t end = std::min(list.find(',', begin), list.size());
-    const std::string file = list.substr(begin, end - begin);
-    if (file.empty()) throw UsageError("--input: empty file name in '" + list + "'");
-    files.push_back(file);
-    begin = end + 1;
-  }
-  return files;
-}
-
 SearchSettings SearchFlags() {
   SearchSettings settings;
   settings.max_iterations = FLAGS_max_iterations;
@@ -109,7 +96,7 @@ int RunTuneCommand() {
   if (FLAGS_list_outputs) {
     if (FLAGS_out.empty()) throw UsageError("--list_outputs needs --out=DIR");
     if (!FLAGS_output.empty()) throw UsageError("--list_outputs and --output exclude one another");
-    std::cout << TuneOutputsJson(SplitInputs(FLAGS_input), FLAGS_out).Dump();
+    std::cout << TuneOutputsJson(FileListFlag("input", FLAGS_input), FLAGS_out).Dump();
     return 0;
   }
   if (!FLAGS_out.empty()) throw UsageError("--out goes with --list_outputs (a fit is --output)");
@@ -123,7 +110,7 @@ int RunTuneCommand() {
   ValidateGridAndGapFlags();
   const TuneObjective objective =
       FLAGS_objective == "rmse" ? TuneObjective::kRmse : TuneObjective::kLikelihood;
-  const std::vector<std::string> files = SplitInputs(FLAGS_input);
+  const std::vector<std::string> files = FileListFlag("input", FLAGS_input);
   {
     std::vector<std::string> inputs = files;
     inputs.push_back(FLAGS_params);

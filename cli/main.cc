@@ -102,6 +102,7 @@ bool SetFlags(const Command& command, int argc, char** argv) {
                 << value << "' for a flag of type " << info.type << "\n";
       return false;
     }
+    NoteFlagGiven(name);
   }
   return true;
 }

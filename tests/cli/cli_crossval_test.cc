@@ -86,6 +86,10 @@ TEST_F(CrossvalCli, RefusesMissingFlagsAndPointsBenchToIt) {
   EXPECT_EQ(Run("crossval --inputs=" + kSample + ",," + kSample + " --out=" + Path("out"), &err),
             2);
   EXPECT_NE(err.find("empty file name"), std::string::npos) << err;
+  EXPECT_EQ(Run("crossval --inputs=" + kSample + ", --out=" + Path("out"), &err), 2);
+  EXPECT_NE(err.find("--inputs: an empty file name"), std::string::npos) << err;
+  EXPECT_EQ(Run("crossval --inputs=-,- --out=" + Path("out"), &err), 2);
+  EXPECT_NE(err.find("--inputs: standard input (-) given twice"), std::string::npos) << err;
   EXPECT_EQ(Run("crossval --inputs=" + Path("missing.csv") + " --out=" + Path("out"), &err), 2);
   EXPECT_NE(err.find("missing.csv"), std::string::npos) << err;
   EXPECT_EQ(Run("bench --protocol=crossval --out=" + Path("out"), &err), 2);

@@ -230,6 +230,11 @@ TEST_F(CliTune, BadFlagsExitTwo) {
   EXPECT_NE(Stderr().find("ADSBTRACK_ISA must be"), std::string::npos) << Stderr();
   EXPECT_EQ(Run("tune --input=" + input), 2);
   EXPECT_EQ(Run("tune --input=" + input + ",," + out), 2);
+  EXPECT_EQ(Run("tune --input=" + input + "," + out), 2);
+  EXPECT_NE(Stderr().find("--input: an empty file name"), std::string::npos) << Stderr();
+  EXPECT_EQ(Run("tune --input=-,-" + out), 2);
+  EXPECT_NE(Stderr().find("--input: standard input (-) given twice"), std::string::npos)
+      << Stderr();
   EXPECT_EQ(Run("tune --input=" + Path("missing.csv") + out), 2);
   EXPECT_FALSE(fs::exists(Path("p.json")));
 }

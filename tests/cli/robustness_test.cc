@@ -71,6 +71,21 @@ TEST_F(Robustness, CrashGateOnAMethodWithoutItsTotalIsExitTwo) {
   EXPECT_NE(err.find("r.json:1: summary.raw.rmse_total_m: missing"), std::string::npos) << err;
 }
 
+// --- output: a method name from a document reaches the report as \u00XX, not as a terminal
+// escape or a second line.
+TEST_F(Robustness, GateShowsControlCharactersOfMethodNamesEscaped) {
+  const std::string results =
+      Write("r.json", R"({"summary":{"\u001b[31mred\nx":{"rmse_total_m":30}}})");
+  const std::string baseline =
+      Write("b.json", R"({"summary":{"\u001b[31mred\nx":{"rmse_total_m":19.2}}})");
+  EXPECT_EQ(Run("gate --results=" + results + " --baseline=" + baseline + " >" + Path("out.txt")),
+            1);
+  const std::string out = ReadText(Path("out.txt"));
+  EXPECT_EQ(out.find('\x1b'), std::string::npos) << out;
+  EXPECT_NE(out.find("gate: REGRESSION \\u001b[31mred\\u000ax"), std::string::npos) << out;
+  EXPECT_NE(out.find("gate: \\u001b[31mred\\u000ax total RMSE 30 m"), std::string::npos) << out;
+}
+
 // --- hang: axis ranges whose span overflows, or too narrow for their magnitude.
 TEST_F(Robustness, HangTicksOfRangesThatOverflowAreFewAndInside) {
   for (const auto& [lo, hi] : {std::pair{-1e308, 1e308}, std::pair{1e300, 1e300 * (1 + 1e-15)},
@@ -322,6 +337,15 @@ TEST_F(Robustness, ValidationGapsOutOfRangeFlagsAndDocumentsAreRefused) {
                 &err),
             2);
   EXPECT_NE(err.find("--central_meridian_deg must be in [-180, 180]"), std::string::npos) << err;
+  // NaN is the flag's "unset" default, but written by the user it is a bad value.
+  for (const char* command : {"filter --output=", "tune --output="}) {
+    EXPECT_EQ(Run(std::string(command) + Path("nan.out") + " --central_meridian_deg=nan --input=" +
+                      input, &err),
+              2) << command;
+    EXPECT_NE(err.find("--central_meridian_deg must be in [-180, 180] (got nan)"),
+              std::string::npos) << err;
+    EXPECT_FALSE(std::filesystem::exists(Path("nan.out")));
+  }
   EXPECT_EQ(Run("tune --kicks=1000000 --input=" + input + " --output=" + Path("p.json"), &err), 2);
   EXPECT_NE(err.find("--kicks"), std::string::npos) << err;
   const std::string dataset = ADSBTRACK_SOURCE_DIR "/data/uav10/dataset.json";

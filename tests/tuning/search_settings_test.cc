@@ -37,7 +37,7 @@ TEST(SearchSettings, KickFactorMustExceedOne) {
   settings.kick_factor = 1.0;
   EXPECT_EQ(Message(settings, "--"), "--kick_factor must be > 1");
   settings.kick_factor = 2e6;
-  EXPECT_EQ(Message(settings, ""), "kick_factor must be in [1, 1e+06] (got 2e+06)");
+  EXPECT_EQ(Message(settings, ""), "kick_factor must be in [1, 1000000] (got 2000000)");
 }
 
 TEST(SearchSettings, EverySettingReachesItsOption) {

@@ -36,7 +36,7 @@ TEST(CheckGridAndGap, NamesTheArgumentWithThePrefix) {
   EXPECT_EQ(Message([] { CheckGridAndGap("", kNaN, 0.0); }), "gap_s must be > 0");
   EXPECT_EQ(Message([] { CheckGridAndGap("--", kNaN, kNaN); }), "--gap_s must be > 0");
   EXPECT_EQ(Message([] { CheckGridAndGap("", kNaN, 4e7); }),
-            "gap_s must be in [0, 3.2e+07] (got 4e+07)");
+            "gap_s must be in [0, 32000000] (got 40000000)");
 }
 
 TEST(GridPerTrackFromOrigin, FileIsOneGridTrackIsOnePerTrack) {
