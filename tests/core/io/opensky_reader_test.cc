@@ -295,6 +295,10 @@ TEST(OpenSkyReader, FileWithoutUsableRowsIsAnInputError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("test.csv: no usable rows"), std::string::npos)
         << e.what();
+    // The latitude 95 of line 2 is the first bad row (line 3 is on the ground, not bad).
+    EXPECT_NE(std::string(e.what()).find("; the first bad row: test.csv:2: lat: "),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(Read(kOpenSkyHeader, nullptr), InputError);
 }
