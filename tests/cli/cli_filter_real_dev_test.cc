@@ -69,7 +69,7 @@ TEST_F(RealDevDefault, BeatsRawAndKf6dOnEveryFlight) {
     sum_default_m += default_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_default_m, 0.8 * sum_kf6d_m);  // 15.84 against 25.67 m on the mean
+  EXPECT_LT(sum_default_m, 0.8 * sum_kf6d_m);  // 15.45 against 25.66 m on the mean
 }
 
 // The live tracker's causal default (core/noise/online_track_noise.h) against kf6d.
@@ -91,7 +91,7 @@ TEST_F(RealDevDefault, TheLiveDefaultBeatsKf6dOnTheMean) {
     sum_online_m += online_m;
     sum_kf6d_m += kf6d_m;
   }
-  EXPECT_LT(sum_online_m, 0.8 * sum_kf6d_m);  // 17.83 against 25.67 m on the mean
+  EXPECT_LT(sum_online_m, 0.8 * sum_kf6d_m);  // 17.61 against 25.66 m on the mean
 }
 
 // Sparser than 1 Hz: each flight keeping one data row in ten (10 s between messages). The
