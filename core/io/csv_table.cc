@@ -69,7 +69,14 @@ CsvTable::CsvTable(std::istream& in, std::string name) : in_(in), name_(std::mov
     }
     SplitLine(line_, &fields_, &unquoted_);
     header_line_ = line_number_;
-    for (std::string_view field : fields_) header_.emplace_back(TrimSpaces(field));
+    for (std::string_view field : fields_) {
+      const std::string_view column = TrimSpaces(field);
+      // Column() would take the first of two and the second's values would go unread.
+      if (!column.empty() && Column(column) >= 0) {
+        throw InputError(name_, header_line_, std::string(column), "appears twice in the header");
+      }
+      header_.emplace_back(column);
+    }
     return;
   }
   throw InputError(name_, 0, "", "no header line");

@@ -58,6 +58,19 @@ std::vector<std::pair<int, std::vector<std::string>>> RecordsByBulk(std::istream
   return records;
 }
 
+// A column named twice would be read from its first field and the second's values lost.
+TEST(CsvTable, AColumnNamedTwiceIsRefused) {
+  std::istringstream twice("# note\nt_s,icao24,x, icao24 \n1,a,2,b\n");
+  try {
+    CsvTable table(twice, "twice.csv");
+    FAIL() << "a header naming icao24 twice was accepted";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "twice.csv:2: icao24: appears twice in the header");
+  }
+  std::istringstream unnamed(",a,,b\n1,2,3,4\n");  // unnamed columns (a pandas index) are no name
+  EXPECT_NO_THROW(CsvTable(unnamed, "unnamed.csv"));
+}
+
 TEST(CsvTable, ReadRemainingLinesSplitsAsNextDoes) {
   const std::string text =
       "# comment before the header\n"
