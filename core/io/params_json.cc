@@ -48,6 +48,7 @@ Eigen::Matrix<double, n, 1> PositiveSigmas(const Json& value, const std::string&
 ImmParameters ParseImmParameters(const Json& json, const std::string& source) {
   if (!json.is_object()) throw InputError(source, json.line(), "", "expected a JSON object");
   ImmParameters p;
+  int gross_field_gate_line = 0;
   for (const auto& [key, value] : json.members()) {
     if (key == "sigma_vw") {
       p.noise.sigma_vw = PositiveSigmas<3>(value, source, key, false);
@@ -100,6 +101,7 @@ ImmParameters ParseImmParameters(const Json& json, const std::string& source) {
     } else if (key == "gross_field_gate") {
       if (!value.is_bool()) throw InputError(source, value.line(), key, "expected true or false");
       p.settings.gross_field_gate = value.boolean();
+      gross_field_gate_line = value.line();
     } else if (key == "comment") {
       continue;
     } else {
@@ -108,6 +110,12 @@ ImmParameters ParseImmParameters(const Json& json, const std::string& source) {
                        "p0_acc, p0_jerk, gate_nis, outlier_probability, outlier_width_m, "
                        "outlier_width_mps, gross_field_gate)");
     }
+  }
+  // The gross-field gate refines the NIS gate's rejections (core/estimation/imm_filter.h):
+  // without that gate it has nothing to refine, and a document asking for both is wrong.
+  if (p.settings.gross_field_gate && !(p.settings.gate_nis > 0.0)) {
+    throw InputError(source, gross_field_gate_line, "gross_field_gate",
+                     "needs gate_nis > 0 (the gate it refines)");
   }
   return p;
 }

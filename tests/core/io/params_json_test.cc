@@ -35,5 +35,21 @@ TEST(ParamsJson, TheGrossFieldGateIsWrittenReadAndOffWhenAbsent) {
   }
 }
 
+// The gate refines the NIS gate's rejections: with the NIS gate off (gate_nis <= 0) there is
+// nothing for it to refine, and the document is refused where it asks for it.
+TEST(ParamsJson, TheGrossFieldGateNeedsTheNisGate) {
+  const Json both = Json::Parse("{\n  \"gate_nis\": 0,\n  \"gross_field_gate\": true\n}", "g.json");
+  try {
+    ParseImmParameters(both, "g.json");
+    FAIL() << "gross_field_gate without a NIS gate was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "g.json:3: gross_field_gate: needs gate_nis > 0 (the gate it refines)");
+  }
+  const Json off = Json::Parse(R"({"gate_nis": 0, "gross_field_gate": false})", "off.json");
+  EXPECT_NO_THROW(ParseImmParameters(off, "off.json"));
+  const Json on = Json::Parse(R"({"gate_nis": 50, "gross_field_gate": true})", "on.json");
+  EXPECT_TRUE(ParseImmParameters(on, "on.json").settings.gross_field_gate);
+}
+
 }  // namespace
 }  // namespace adsbtrack
