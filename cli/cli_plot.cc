@@ -42,6 +42,21 @@ DECLARE_string(out);
 namespace adsbtrack {
 namespace {
 
+// plot reads its files twice (the aircraft, then the rows of those drawn), so each must be
+// a regular file; the reason a path is not one, as `filter`'s readers give it.
+void RequireRegularFile(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) throw InputError(path, 0, "", "no such file");
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(path, 0, "", "is a directory, not a file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw InputError(path, 0, "", "not a regular file (a FIFO or a device): plot reads its "
+                                  "files twice");
+  }
+}
+
 // The left-out aircraft the warning names (index.html lists them all).
 constexpr size_t kNamedLeftOut = 10;
 
@@ -56,9 +71,7 @@ int PlotEstimates() {
   ValidateGridAndGapFlags();
   GridPerTrackFromFlag();  // validates --origin
   for (const std::string& path : {FLAGS_estimates, FLAGS_input}) {
-    if (!path.empty() && !std::filesystem::is_regular_file(path)) {
-      throw InputError(path, 0, "", "cannot open");
-    }
+    if (!path.empty()) RequireRegularFile(path);
   }
   Json request = Json::Object();
   request.Set("estimates", Json(FLAGS_estimates));
@@ -106,9 +119,7 @@ int RunPlotCommand() {
   if (!FLAGS_input.empty() || !FLAGS_track.empty()) {
     throw UsageError("--input and --track go with --estimates, not --results");
   }
-  if (!std::filesystem::is_regular_file(FLAGS_results)) {
-    throw InputError(FLAGS_results, 0, "", "cannot open");
-  }
+  RequireRegularFile(FLAGS_results);
   // The text as read (bounded, core/io/json.h): the plugin keeps only what the figures
   // read of it, and its messages give the file's lines.
   const std::string results = ReadJsonText(FLAGS_results);

@@ -345,7 +345,14 @@ TEST_F(PlotEstimates, RefusesUnknownTrackMissingColumnsAndBadFlags) {
   EXPECT_NE(err.find("seg.csv:2: segment"), std::string::npos) << err;
   EXPECT_EQ(Run("plot --estimates=" + est + " --results=x.json --out=" + Path("d")), 2);
   EXPECT_EQ(Run("plot --estimates=" + est + " --max_tracks=0 --out=" + Path("e")), 2);
-  for (const char* dir : {"a", "b", "c", "d", "e"}) EXPECT_TRUE(Files(Path(dir)).empty());
+  // What is wrong with a path that is not a regular file, as filter's readers say it.
+  EXPECT_EQ(Run("plot --estimates=" + Path("") + " --out=" + Path("f"), &err), 2);
+  EXPECT_NE(err.find("is a directory, not a file"), std::string::npos) << err;
+  EXPECT_EQ(Run("plot --estimates=" + Path("none.csv") + " --out=" + Path("f"), &err), 2);
+  EXPECT_NE(err.find("none.csv: no such file"), std::string::npos) << err;
+  EXPECT_EQ(Run("plot --estimates=/dev/null --out=" + Path("f"), &err), 2);
+  EXPECT_NE(err.find("not a regular file"), std::string::npos) << err;
+  for (const char* dir : {"a", "b", "c", "d", "e", "f"}) EXPECT_TRUE(Files(Path(dir)).empty());
 }
 
 TEST_F(PlotEstimates, HugeAndNonFiniteValuesDoNotHangTheFigures) {
