@@ -369,18 +369,8 @@ IngestCounts CountsFromReport(const ReadReport& report) {
   counts.rows = report.rows_read;
   counts.used = report.rows_used;
   counts.velocity_rows = report.velocity_records;
-  const auto add = [&counts](const char* reason, int rows) {
-    if (rows > 0) counts.dropped.emplace_back(reason, rows);
-  };
-  add("skipped", report.rows_skipped);
-  add("on ground", report.on_ground);
-  add("no position or velocity", report.ignored_records);
-  add("undecoded", report.undecoded_messages);
-  add("position without velocity", report.positions_without_velocity);
-  add("duplicate time", report.duplicates);
-  add("out of order", report.out_of_order);
-  add("off its aircraft's clock", report.clock_outliers);
-  add("short segment", report.messages_in_short_segments);
+  if (report.rows_skipped > 0) counts.dropped.emplace_back("skipped", report.rows_skipped);
+  AddFeedDropped(report, &counts);
   return counts;
 }
 

@@ -404,13 +404,7 @@ IngestedTable IngestFeed(const IngestTable& table, const IngestOptions& options)
   counts.used = feed.messages_used;
   counts.velocity_rows = feed.velocity_records;
   AddSkipCategories(skips, &counts);
-  AddDropped(&counts, "on ground", feed.on_ground);
-  AddDropped(&counts, "no position or velocity", feed.ignored_records);
-  AddDropped(&counts, "position without velocity", feed.positions_without_velocity);
-  AddDropped(&counts, "duplicate time", feed.duplicates);
-  AddDropped(&counts, "out of order", feed.out_of_order);
-  AddDropped(&counts, "off its aircraft's clock", feed.clock_outliers);
-  AddDropped(&counts, kShortSegment, feed.messages_in_short_segments);
+  AddFeedDropped(out.loaded.report, &counts);
   return out;
 }
 
@@ -773,6 +767,17 @@ EstimateColumnsData ReadEstimateColumns(const std::string& csv) {
     }
   }
   return out;
+}
+
+void AddFeedDropped(const ReadReport& report, IngestCounts* counts) {
+  AddDropped(counts, "on ground", report.on_ground);
+  AddDropped(counts, "no position or velocity", report.ignored_records);
+  AddDropped(counts, "undecoded", report.undecoded_messages);
+  AddDropped(counts, "position without velocity", report.positions_without_velocity);
+  AddDropped(counts, "duplicate time", report.duplicates);
+  AddDropped(counts, "out of order", report.out_of_order);
+  AddDropped(counts, "off its aircraft's clock", report.clock_outliers);
+  AddDropped(counts, kShortSegment, report.messages_in_short_segments);
 }
 
 }  // namespace adsbtrack

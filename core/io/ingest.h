@@ -104,10 +104,15 @@ struct IngestCounts {
   int used = 0;           // rows whose position is a message of a track
   int velocity_rows = 0;  // rows with a velocity only, merged into other rows' positions
   // Reasons in a fixed order, nonzero counts only: the skip reasons (feed_report.h's names),
-  // "on ground", "no position or velocity", "position without velocity", "duplicate time",
-  // "out of order", "short segment".
+  // "on ground", "no position or velocity", "undecoded", "position without velocity",
+  // "duplicate time", "out of order", "off its aircraft's clock", "short segment".
   std::vector<std::pair<std::string, int>> dropped;
 };
+
+// Adds a feed's rows left out for other reasons than a bad value, from its ReadReport
+// (FeedReadReport, core/io/load_tracks.h), under the reasons after the skip reasons above:
+// the same names for a table and for a file a reader read.
+void AddFeedDropped(const ReadReport& report, IngestCounts* counts);
 
 struct IngestedTable {
   LoadedTracks loaded;
