@@ -1,9 +1,11 @@
 #include "core/pipeline/feed_stream.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -77,30 +79,42 @@ std::vector<FeedSegment> ReadFeed(std::istream& in, const std::string& name, Fee
   }
 }
 
-// Pass 2's filter thread: every segment in order, as LoadTracks + FilterTracks treat it.
-void FilterSegments(const std::vector<FeedSegment>& segments, const std::string& name,
-                    FeedFormat format, const LoadOptions& load, const FilterRequest& request,
-                    SegmentSpool* spool, const BroadcastLog& log, LiveSegments* live,
-                    BoundedQueue<JobPtr>* out, isa::Isa* isa_used) {
+// What pass 2's workers share: the spool (read by one at a time), the file's grid (known
+// before they start) and the count of tracks given their own grid.
+struct SegmentSource {
+  SegmentSpool* spool;
+  std::mutex spool_mutex;
+  std::optional<GaussKrugerGrid> file_grid;
+  std::atomic<int> own_grids{0};
+};
+
+// One of pass 2's workers: the segments i with i mod kFilterWorkers == worker, in order, as
+// LoadTracks + FilterTracks treat them, each pushed to `out` once filtered.
+void FilterSegments(const std::vector<FeedSegment>& segments, size_t worker,
+                    const std::string& name, FeedFormat format, const LoadOptions& load,
+                    const FilterRequest& request, SegmentSource* source,
+                    const BroadcastLog& log, LiveSegments* live, BoundedQueue<JobPtr>* out,
+                    isa::Isa* isa_used) {
   const bool estimate_noise = EstimatesTrackNoise(request);
   const ImmParameters params = request.params ? *request.params : TrackDefaultParameters();
-  std::optional<GaussKrugerGrid> file_grid;
   Flight flight;
   flight.source = name;
   flight.velocity_form = VelocityForm::kGroundSpeedTrackVrate;
   flight.unix_time = FormatHasUnixTime(format);
-  int own_grids = 0;
   std::vector<double> times_s;
-  for (const FeedSegment& segment : segments) {
+  for (size_t i = worker; i < segments.size(); i += kFilterWorkers) {
+    const FeedSegment& segment = segments[i];
     JobPtr job = std::make_unique<SegmentJob>();
     flight.icao24 = segment.icao24;
-    spool->Read(segment.id, &flight.messages);
+    {
+      const std::lock_guard<std::mutex> lock(source->spool_mutex);
+      source->spool->Read(segment.id, &flight.messages);
+    }
     // One grid per file at the first flight's first fix, or one per track (AddFlights).
-    if (!file_grid) file_grid = MakeGrid(flight, load.grid);
     bool own = false;
     job->grid = load.grid_per_track ? MakeGrid(flight, load.grid)
-                                    : GridForTrack(*file_grid, flight, &own);
-    own_grids += own;
+                                    : GridForTrack(*source->file_grid, flight, &own);
+    source->own_grids += own;
     job->track = ToCartesianTrack(flight, *job->grid);
     BroadcastSigmas broadcast;
     if (request.noise_source == NoiseSource::kBroadcast) {
@@ -123,7 +137,6 @@ void FilterSegments(const std::vector<FeedSegment>& segments, const std::string&
     live->Add();
     if (!out->Push(std::move(job))) return;
   }
-  LogOwnGrids(own_grids);
 }
 
 }  // namespace
@@ -143,17 +156,40 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
   summary.report = FeedReadReport(feed, load.altitude);
   summary.tracks = static_cast<int>(segments.size());
   LiveSegments live;
-  isa::Isa isa_used = isa::Isa::kPortable;
-  BoundedQueue<JobPtr> filtered(kQueueSegments);
-  std::thread filter_thread([&] {
-    try {
-      FilterSegments(segments, name, format, load, request, &spool, broadcast_log, &live,
-                     &filtered, &isa_used);
-      filtered.Close();
-    } catch (...) {
-      filtered.Close(std::current_exception());
-    }
-  });
+  SegmentSource source;
+  source.spool = &spool;
+  if (!segments.empty() && !load.grid_per_track) {
+    // The file's grid: the first segment's first fix (LoadTracks), before the workers.
+    Flight first;
+    first.icao24 = segments.front().icao24;
+    spool.Read(segments.front().id, &first.messages);
+    source.file_grid = MakeGrid(first, load.grid);
+  }
+  // The segments on kFilterWorkers threads, segment i on worker i mod kFilterWorkers, each
+  // worker's in order into its own queue; the writer takes segment i from queue i mod
+  // kFilterWorkers, so the rows come in the segments' order whatever the workers' pace.
+  std::array<isa::Isa, kFilterWorkers> isa_used{};
+  std::vector<std::unique_ptr<BoundedQueue<JobPtr>>> queues;
+  std::vector<std::thread> workers;
+  const auto cancel_and_join = [&] {
+    for (auto& queue : queues) queue->Cancel();
+    for (std::thread& worker : workers) worker.join();
+  };
+  for (size_t w = 0; w < kFilterWorkers; ++w) {
+    queues.push_back(std::make_unique<BoundedQueue<JobPtr>>(kQueueSegments));
+  }
+  for (size_t w = 0; w < kFilterWorkers; ++w) {
+    workers.emplace_back([&, w] {
+      BoundedQueue<JobPtr>& queue = *queues[w];
+      try {
+        FilterSegments(segments, w, name, format, load, request, &source, broadcast_log, &live,
+                       &queue, &isa_used[w]);
+        queue.Close();
+      } catch (...) {
+        queue.Close(std::current_exception());
+      }
+    });
+  }
   try {
     ErrorMetricsAccumulator errors;  // the tracks pooled in order, as SummariseFilter
     // Rows go to the stream in blocks of ~1 MB, as WriteEstimateCsv writes them.
@@ -164,7 +200,10 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
     std::string previous_icao24;
     int segment_counter = 0;  // per icao24: its tracks are consecutive in this order
     JobPtr job;
-    while (filtered.Pop(&job)) {
+    for (size_t i = 0; i < segments.size(); ++i) {
+      if (!queues[i % kFilterWorkers]->Pop(&job)) {
+        throw std::logic_error("FilterFeedStream: a worker ended before its segments");
+      }
       const FilterRun& run = job->run;
       const CartesianTrack& track = job->track;
       if (!columns) {
@@ -200,12 +239,12 @@ FilterSummary FilterFeedStream(std::istream& in, const std::string& name, FeedFo
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     summary.errors = errors.Result();
   } catch (...) {
-    filtered.Cancel();
-    filter_thread.join();  // it reads the spool and the segments: never unwind past it
+    cancel_and_join();  // they read the spool and the segments: never unwind past them
     throw;
   }
-  filter_thread.join();
-  summary.isa_used = isa_used;
+  for (std::thread& worker : workers) worker.join();
+  LogOwnGrids(source.own_grids);
+  summary.isa_used = isa_used[0];
   if (stats != nullptr) {
     stats->segmenter = segmenter_stats;
     stats->segments = segments.size();

@@ -11,12 +11,15 @@
 //      duplicates, out-of-order times and short segments are the loaded readers', in file
 //      order, since they are the same code.
 //   2. filtering, once the input has ended: the kept segments in the loaded path's order
-//      (icao24, then start time), one at a time: a thread reads the segment back, projects
-//      it (the file's grid is the first segment's first fix, as LoadTracks makes it, or
-//      each segment's own with grid_per_track), estimates its noise and filters it; the
-//      caller's thread formats its rows (core/io/estimate_csv.h) and adds them to the
-//      metrics' running sums in the same order as SummariseFilter, then frees it. At most
-//      kQueueSegments + 2 segments are alive.
+//      (icao24, then start time), on kFilterWorkers threads: segment i on worker
+//      i mod kFilterWorkers, which reads it back, projects it (the file's grid is the first
+//      segment's first fix, as LoadTracks makes it, or each segment's own with
+//      grid_per_track), estimates its noise (most of the time on a real recording: the
+//      leave-one-out fit) and filters it; the caller's thread takes segment i from that
+//      worker's queue, formats its rows (core/io/estimate_csv.h) and adds them to the
+//      metrics' running sums in the same order as SummariseFilter, then frees it. Each
+//      segment is computed alone, so the bytes are those of one worker. At most
+//      kMaxLiveSegments segments are alive.
 // With --noise=broadcast the Mode S readers log every aircraft's accuracy categories over time
 // (core/io/broadcast_log.h) in pass 1, and in pass 2 each segment's noise estimate takes the
 // categories in force at the most of its messages (core/noise/broadcast_noise.h); other
@@ -50,8 +53,11 @@ struct FeedStreamStats {
   uint64_t spool_bytes = 0;
 };
 
-// Segments waiting between the filter thread and the writer.
+// Pass 2's threads, and the segments waiting between each of them and the writer.
+inline constexpr size_t kFilterWorkers = 2;
 inline constexpr size_t kQueueSegments = 2;
+// Per worker its queue and the one it is filtering, and the one being written.
+inline constexpr size_t kMaxLiveSegments = kFilterWorkers * (kQueueSegments + 1) + 1;
 
 // Filters every segment of the feed `in` (format kOpenSky or kSbs; `name` in messages)
 // and writes the estimate CSV to `out`.

@@ -279,7 +279,7 @@ TEST(FeedStream, HoldsMessagesOfTheAircraftInViewOnly) {
   EXPECT_LE(stats.segmenter.peak_aircraft_in_view, size_t{kInView + 8});
   // At most 150 messages each; the whole feed is 90,000.
   EXPECT_LE(stats.segmenter.peak_buffered_messages, size_t{(kInView + 8) * 150});
-  EXPECT_LE(stats.peak_live_segments, kQueueSegments + 2);
+  EXPECT_LE(stats.peak_live_segments, kMaxLiveSegments);
   EXPECT_EQ(stats.peak_segment_messages, 150u);
   EXPECT_NE(streamed.metrics.find("\"messages\": 90000"), std::string::npos)
       << streamed.metrics.substr(0, 400);
