@@ -92,9 +92,12 @@ int RunTrackCommand() {
   LiveTracker tracker(options, FLAGS_connect.empty() ? "stdin" : FLAGS_connect, &out);
   // A live output is a stream (tail -f, a pipe): written as it grows, not renamed at the end.
   // Standard input, --params and --model are inputs of this process (read above); the output
-  // is opened without truncation, checked against them, and only then truncated.
+  // is opened without truncation and checked against them. A regular file is emptied when
+  // the first estimate is written (a feed refused at its first bytes leaves it as it was),
+  // or at the end of a run that wrote none.
   if (FLAGS_connect.empty()) RegisterInputDescriptor(STDIN_FILENO);
   int output_fd = STDOUT_FILENO;
+  bool output_is_file = false;
   if (FLAGS_output != "-") {
     output_fd = open(FLAGS_output.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
     if (output_fd < 0) {
@@ -107,19 +110,25 @@ int RunTrackCommand() {
       throw;
     }
     struct stat info {};
-    if (fstat(output_fd, &info) == 0 && S_ISREG(info.st_mode) && ftruncate(output_fd, 0) != 0) {
-      const std::string why = std::strerror(errno);
-      close(output_fd);
-      throw InputError(FLAGS_output, 0, "", "cannot truncate: " + why);
-    }
+    output_is_file = fstat(output_fd, &info) == 0 && S_ISREG(info.st_mode);
   } else {
     CheckStreamOutput("-", output_fd);
   }
   loop.output_fd = output_fd;
+  loop.truncate_output_at_first_write = output_is_file;
   signal(SIGPIPE, SIG_IGN);  // a closed reader is EPIPE from write(2): an error, not a kill
   loop.stop_fd = BlockStopSignals(kStopSignals, true);
 
   const FeedLoopResult result = RunFeedLoop(loop, &tracker);
+  // A run that wrote nothing leaves no bytes of an earlier one: the file ends where it wrote.
+  if (output_is_file) {
+    const off_t written = lseek(output_fd, 0, SEEK_CUR);
+    if (written < 0 || ftruncate(output_fd, written) != 0) {
+      const std::string why = std::strerror(errno);
+      close(output_fd);
+      throw std::runtime_error("cannot truncate " + FLAGS_output + ": " + why);
+    }
+  }
   if (output_fd != STDOUT_FILENO && close(output_fd) != 0) {
     throw std::runtime_error("cannot close " + FLAGS_output + ": " + std::strerror(errno));
   }

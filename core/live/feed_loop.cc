@@ -187,6 +187,10 @@ class Loop {
   void WritePreamble() {
     if (preamble_written_) return;
     preamble_written_ = true;
+    if (options_.truncate_output_at_first_write && ftruncate(options_.output_fd, 0) != 0) {
+      throw std::runtime_error(std::string("cannot truncate the output: ") +
+                               std::strerror(errno));
+    }
     WriteAll(options_.output_fd, tracker_->Preamble(), options_.stop_fd);
   }
 

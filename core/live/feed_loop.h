@@ -70,6 +70,9 @@ struct FeedLoopOptions {
   double flush_interval_s = 0.1;
   double status_interval_s = 10.0;  // <= 0: only the final status line
   int output_fd = 1;
+  // A regular file given as the output: emptied (ftruncate) just before the first bytes
+  // are written, so that a feed refused at its first bytes leaves what it held.
+  bool truncate_output_at_first_write = false;
   int stop_fd = -1;           // readable: stop (never read here)
   LatencyHistogram* latency = nullptr;  // optional: every estimate's read -> written time
 };

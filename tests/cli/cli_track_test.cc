@@ -5,6 +5,7 @@
 // nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -91,6 +92,18 @@ TEST_F(TrackCli, AltitudeGeoOnSbsIsRefusedSayingWhyWithNothingWritten) {
   EXPECT_EQ(Run("--altitude=geo --output=" + Path("b.csv"), feed, &err), 2);
   EXPECT_NE(err.find("the feed is SBS-1"), std::string::npos) << err;
   EXPECT_EQ(ReadText(Path("b.csv")), "");
+  // A file the user had is left as it was by a refused feed, and replaced by a run that
+  // is not refused, even one without an estimate (its header alone).
+  Write("kept.csv", "what the user had, longer than the header of an estimate CSV is; " +
+                        std::string(400, 'x') + "\n");
+  const std::string had = ReadText(Path("kept.csv"));
+  EXPECT_EQ(Run("--altitude=geo --output=" + Path("kept.csv"), feed, &err), 2);
+  EXPECT_EQ(ReadText(Path("kept.csv")), had);
+  const std::string nothing = Write("nothing.sbs", "");
+  ASSERT_EQ(Run("--output=" + Path("kept.csv"), nothing, &err), 0) << err;
+  const std::string header = ReadText(Path("kept.csv"));
+  EXPECT_EQ(header.rfind("icao24,t_s,", 0), 0u) << header;
+  EXPECT_EQ(std::count(header.begin(), header.end(), '\n'), 1) << header;
   // baro and auto are the same barometric altitudes.
   ASSERT_EQ(Run("--altitude=baro --output=" + Path("c.csv"), feed, &err), 0) << err;
   ASSERT_EQ(Run("--altitude=auto --output=" + Path("d.csv"), feed, &err), 0) << err;

@@ -241,11 +241,12 @@ TEST(TrackCommand, BeastAndAvrOnStandardInputAreTracked) {
   std::ofstream(avr) << testing::AvrText(feed.frames);
   ASSERT_EQ(run(avr), 0);
   EXPECT_EQ(CountLines(output), feed.positions - feed.aircraft + 1);
-  // A stream of no known format: exit 2 with the reason, and no estimate written.
+  // A stream of no known format: exit 2 with the reason, no estimate written, and the
+  // output left as the run before wrote it.
   const std::string junk = TempPath("junk.txt");
   std::ofstream(junk) << "hello\n";
   EXPECT_EQ(run(junk), 2);
-  EXPECT_EQ(CountLines(output), 0);
+  EXPECT_EQ(CountLines(output), feed.positions - feed.aircraft + 1);
   for (const std::string& path : {output, log, avr, junk}) std::remove(path.c_str());
 }
 
