@@ -92,9 +92,9 @@ int RunTrackCommand() {
   LiveTracker tracker(options, FLAGS_connect.empty() ? "stdin" : FLAGS_connect, &out);
   // A live output is a stream (tail -f, a pipe): written as it grows, not renamed at the end.
   // Standard input, --params and --model are inputs of this process (read above); the output
-  // is opened without truncation and checked against them. A regular file is emptied when
-  // the first estimate is written (a feed refused at its first bytes leaves it as it was),
-  // or at the end of a run that wrote none.
+  // is opened without truncation and checked against them. A regular file is emptied just
+  // before the loop's first write, its header, which a run that is not refused always writes
+  // (a feed refused at its first bytes leaves the file as it was).
   if (FLAGS_connect.empty()) RegisterInputDescriptor(STDIN_FILENO);
   int output_fd = STDOUT_FILENO;
   bool output_is_file = false;
@@ -120,15 +120,6 @@ int RunTrackCommand() {
   loop.stop_fd = BlockStopSignals(kStopSignals, true);
 
   const FeedLoopResult result = RunFeedLoop(loop, &tracker);
-  // A run that wrote nothing leaves no bytes of an earlier one: the file ends where it wrote.
-  if (output_is_file) {
-    const off_t written = lseek(output_fd, 0, SEEK_CUR);
-    if (written < 0 || ftruncate(output_fd, written) != 0) {
-      const std::string why = std::strerror(errno);
-      close(output_fd);
-      throw std::runtime_error("cannot truncate " + FLAGS_output + ": " + why);
-    }
-  }
   if (output_fd != STDOUT_FILENO && close(output_fd) != 0) {
     throw std::runtime_error("cannot close " + FLAGS_output + ": " + std::strerror(errno));
   }
