@@ -87,17 +87,13 @@ void RequireFlagInRange(const char* name, double value, double lo, double hi) {
 
 void ValidateGridAndGapFlags() {
   // Unset is the flag's default, NaN; a NaN the user wrote is a bad value, not "unset".
-  if (FlagWasGiven("central_meridian_deg")) {
+  if (!FlagIsDefault("central_meridian_deg")) {
     RequireFlagInRange("central_meridian_deg", FLAGS_central_meridian_deg, -180.0, 180.0);
   }
   CheckGridAndGap("--", FLAGS_central_meridian_deg, FLAGS_gap_s);
 }
 
 bool GridPerTrackFromFlag() { return GridPerTrackFromOrigin("--", FLAGS_origin); }
-
-bool FlagIsDefault(const char* name) {
-  return gflags::GetCommandLineFlagInfoOrDie(name).is_default;
-}
 
 namespace {
 std::set<std::string>& GivenFlags() {
@@ -108,7 +104,10 @@ std::set<std::string>& GivenFlags() {
 
 void NoteFlagGiven(const std::string& name) { GivenFlags().insert(name); }
 
-bool FlagWasGiven(const char* name) { return GivenFlags().count(name) > 0; }
+bool FlagIsDefault(const char* name) {
+  gflags::GetCommandLineFlagInfoOrDie(name);  // a name no flag has is a programming error
+  return GivenFlags().count(name) == 0;
+}
 
 std::vector<std::string> FileListFlag(const char* flag, const std::string& list) {
   const std::string name = std::string("--") + flag;

@@ -32,14 +32,11 @@ struct TuneOptions;  // tuning/tune_result.h
 // where gflags prints 17 digits (0.00029999999999999997). NaN: "unset".
 std::string NumberAsWritten(double value);
 
-// True when flag NAME was not given on the command line (it keeps its default).
+// True when flag NAME was not given on the command line (it keeps its default), as
+// main.cc's SetFlags notes each flag it sets (NoteFlagGiven). Not gflags' is_default, which
+// compares the value with the default and so calls a NaN default given (NaN equals nothing).
 bool FlagIsDefault(const char* name);
-
-// The names of the flags the command line gave (main.cc's SetFlags notes each): what
-// FlagIsDefault cannot tell for a flag whose default is NaN (gflags compares values, and
-// NaN equals nothing).
 void NoteFlagGiven(const std::string& name);
-bool FlagWasGiven(const char* name);
 
 // Throws UsageError "--NAME must be in [lo, hi] (got V)" unless lo <= value <= hi.
 void RequireFlagInRange(const char* name, double value, double lo, double hi);
