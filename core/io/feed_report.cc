@@ -31,6 +31,10 @@ int FeedReport::skipped_total() const {
   return total;
 }
 
+void FeedReport::NoteBadRow(int line, const std::string& field, const std::string& what) {
+  if (first_bad_row.empty()) first_bad_row = InputError::Format(source, line, field, what);
+}
+
 std::string FeedReport::NothingUsable(std::string_view lacks) const {
   std::string message = std::string(lacks) + " (" + Counts() + ")";
   if (!first_bad_row.empty()) message += "; the first bad row: " + first_bad_row;
@@ -118,9 +122,7 @@ void SkipRecorder::Skip(int line, SkipReason reason, std::string_view field,
   if (options_.strict && reason != SkipReason::kMissingValue) {
     throw InputError(report_->source, line, std::string(field), what);
   }
-  if (reason != SkipReason::kMissingValue && report_->first_bad_row.empty()) {
-    report_->first_bad_row = InputError::Format(report_->source, line, std::string(field), what);
-  }
+  if (reason != SkipReason::kMissingValue) report_->NoteBadRow(line, std::string(field), what);
   SkipTally& tally = report_->skipped[static_cast<std::size_t>(reason)];
   ++tally.count;
   if (static_cast<int>(tally.lines.size()) < options_.max_lines_kept) tally.lines.push_back(line);

@@ -90,7 +90,7 @@ struct FeedReport {
   int short_segments = 0;      // segments dropped for having too few messages
   int messages_in_short_segments = 0;
   // The first row skipped for a bad value (not a missing one), as InputError::Format gives
-  // it ("file:line: field: what"); empty when none was.
+  // it ("file:line: field: what"); empty when none was (NoteBadRow).
   std::string first_bad_row;
 
   const SkipTally& Skipped(SkipReason reason) const {
@@ -101,6 +101,8 @@ struct FeedReport {
   std::string Counts() const;
   // source + ": " + Counts(), for logs.
   std::string Summary() const { return source + ": " + Counts(); }
+  // Keeps the row as first_bad_row unless one is kept already.
+  void NoteBadRow(int line, const std::string& field, const std::string& what);
   // The message of a read that kept nothing: `lacks` ("no usable rows"), the counts, and the
   // first bad row, which says what the skipped rows are likely to share.
   std::string NothingUsable(std::string_view lacks) const;

@@ -52,9 +52,7 @@ class RowSkips {
     }
     ++categories_[static_cast<size_t>(reason)];
     if (feed_ != nullptr) {
-      if (reason != SkipReason::kMissingValue && feed_->first_bad_row.empty()) {
-        feed_->first_bad_row = InputError::Format(source_, line, field, what);
-      }
+      if (reason != SkipReason::kMissingValue) feed_->NoteBadRow(line, field, what);
       SkipTally& tally = feed_->skipped[static_cast<size_t>(reason)];
       ++tally.count;
       if (static_cast<int>(tally.lines.size()) < FeedReadOptions().max_lines_kept) {
