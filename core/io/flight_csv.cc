@@ -263,13 +263,13 @@ std::optional<RowError> ParseCartesianRow(const CsvTable& table, const Cartesian
   }
   if (row.failed()) return RowError{record.line, row.error_field(), row.error()};
   if (c.truth_position) {
+    double value[6];
     for (int j = 0; j < 6; ++j) {
-      const double value = c.truth[j] >= 0 ? row.Optional(c.truth[j]) : 0.0;
+      value[j] = c.truth[j] >= 0 ? row.Optional(c.truth[j]) : 0.0;
       // A velocity that is not given, or no velocity, is 0 (the truth's position is scored).
-      s.truth(j) = std::fabs(value) < AdsbLimits::kMaxCartesianM ? value : 0.0;
+      s.truth(j) = std::fabs(value[j]) < AdsbLimits::kMaxCartesianM ? value[j] : 0.0;
     }
-    s.has_truth = IsScorableCartesianTruth(row.Optional(c.truth[0]), row.Optional(c.truth[1]),
-                                           row.Optional(c.truth[2]));
+    s.has_truth = IsScorableCartesianTruth(value[0], value[1], value[2]);
   }
   return std::nullopt;
 }

@@ -611,12 +611,12 @@ IngestedTable IngestCartesian(const IngestTable& table, const IngestOptions& opt
     }
     if (v.Reject(line, &skips)) continue;
     if (truth_position) {
+      double value[6];
       for (int j = 0; j < 6; ++j) {
-        const double value = truth[j] != nullptr ? v.Optional(truth[j]) : 0.0;
-        s.truth(j) = std::fabs(value) < AdsbLimits::kMaxCartesianM ? value : 0.0;
+        value[j] = truth[j] != nullptr ? v.Optional(truth[j]) : 0.0;
+        s.truth(j) = std::fabs(value[j]) < AdsbLimits::kMaxCartesianM ? value[j] : 0.0;
       }
-      s.has_truth = IsScorableCartesianTruth(v.Optional(truth[0]), v.Optional(truth[1]),
-                                             v.Optional(truth[2]));
+      s.has_truth = IsScorableCartesianTruth(value[0], value[1], value[2]);
     }
     samples.push_back(s);
   }
