@@ -8,7 +8,6 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 #include "core/io/file_names.h"
 #include "core/util/errors.h"
@@ -37,7 +36,6 @@ std::string_view FieldOf(const CsvRecord& record, int column) {
 struct KeyColumns {
   int icao24 = -1;
   int segment = -1;
-  size_t fields = 0;  // the header's
 };
 
 std::unique_ptr<CsvTable> OpenEstimates(const std::string& path, KeyColumns* keys) {
@@ -47,19 +45,15 @@ std::unique_ptr<CsvTable> OpenEstimates(const std::string& path, KeyColumns* key
   }
   keys->icao24 = csv->Column("icao24");
   keys->segment = csv->Column("segment");
-  keys->fields = csv->header().size();
   return csv;
 }
 
 // The row's icao24 and segment, checked, after its shape: a row cut short or run on (a
 // file written by something else, or damaged) would put its values under other columns.
-std::string_view RowKey(const CsvRecord& record, const KeyColumns& columns,
+std::string_view RowKey(const CsvTable& csv, const CsvRecord& record, const KeyColumns& columns,
                         const std::string& path, long* segment) {
-  if (record.too_long) throw InputError(path, record.line, "", LineTooLongReason());
-  if (record.fields.size() != columns.fields) {
-    throw InputError(path, record.line, "",
-                     std::to_string(record.fields.size()) + " fields, the header has " +
-                         std::to_string(columns.fields));
+  if (const std::optional<std::string> shape = csv.ShapeError(record)) {
+    throw InputError(path, record.line, "", *shape);
   }
   const std::string_view icao24 = FieldOf(record, columns.icao24);
   if (columns.icao24 >= 0 && icao24.empty()) throw InputError(path, record.line, "icao24", "empty");
@@ -126,7 +120,7 @@ AircraftChoice ChooseAircraft(const std::string& path, const std::string& select
   std::string icao24;
   while (csv->Next(&record)) {
     any_row = true;
-    const std::string_view key = RowKey(record, keys, path, &segment);
+    const std::string_view key = RowKey(*csv, record, keys, path, &segment);
     icao24.assign(key.data(), key.size());
     if (!SelectedRow(icao24, segment, selection)) continue;
     const auto [it, inserted] = counts.try_emplace(icao24);
@@ -190,7 +184,7 @@ void ReadAircraftRows(const std::string& path, const std::string& selection,
   long segment = 0;
   std::string icao24;
   while (csv->Next(&record)) {
-    const std::string_view key = RowKey(record, keys, path, &segment);
+    const std::string_view key = RowKey(*csv, record, keys, path, &segment);
     icao24.assign(key.data(), key.size());
     const auto it = index.find(icao24);
     if (it == index.end() || !SelectedRow(icao24, segment, selection)) continue;

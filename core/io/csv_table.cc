@@ -90,6 +90,14 @@ std::unique_ptr<CsvTable> CsvTable::Open(const std::string& path) {
   return table;
 }
 
+std::optional<std::string> CsvTable::ShapeError(const CsvRecord& record) const {
+  if (record.too_long) return LineTooLongReason();
+  const size_t expected = header_.size();
+  if (record.fields.size() == expected) return std::nullopt;
+  return (record.fields.size() < expected ? "too few fields (" : "too many fields (") +
+         std::to_string(record.fields.size()) + " of " + std::to_string(expected) + ")";
+}
+
 int CsvTable::Column(std::string_view column) const {
   for (size_t i = 0; i < header_.size(); ++i) {
     if (header_[i] == column) return static_cast<int>(i);

@@ -61,6 +61,9 @@ class CsvTable {
   int header_line() const { return header_line_; }
   // Index of a header column, or -1 when absent.
   int Column(std::string_view column) const;
+  // Why `record` cannot be read against the header: a line over kMaxInputLineBytes, or
+  // "too few fields (N of M)" / "too many fields (N of M)"; nullopt when its shape is right.
+  std::optional<std::string> ShapeError(const CsvRecord& record) const;
 
   // Next data record; false at end of input. Blank and comment lines are skipped.
   bool Next(CsvRecord* record);

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "core/util/errors.h"
-#include "core/io/bounded_line.h"
 #include "core/io/csv_table.h"
 #include "core/io/input_file.h"
 #include "core/util/two_halves.h"
@@ -92,13 +91,9 @@ void RejectRow(const CsvTable& table, const RowError& error, const CsvReadOption
 }
 
 std::optional<RowError> FieldCountError(const CsvTable& table, const CsvRecord& record) {
-  if (record.too_long) return RowError{record.line, "", LineTooLongReason()};
-  const size_t expected = table.header().size();
-  if (record.fields.size() == expected) return std::nullopt;
-  return RowError{record.line, "",
-                  (record.fields.size() < expected ? "too few fields (" : "too many fields (") +
-                      std::to_string(record.fields.size()) + " of " +
-                      std::to_string(expected) + ")"};
+  std::optional<std::string> reason = table.ShapeError(record);
+  if (!reason) return std::nullopt;
+  return RowError{record.line, "", std::move(*reason)};
 }
 
 // Parses every line: parse_row(i, record) fills row i of the caller's array and returns

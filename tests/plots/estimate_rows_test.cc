@@ -115,8 +115,9 @@ TEST_F(EstimateRows, ARowWithoutTheHeadersFieldsNamesItsLine) {
     } catch (const InputError& error) {
       EXPECT_NE(std::string(error.what()).find("short.csv:3: "), std::string::npos)
           << error.what();
-      EXPECT_NE(std::string(error.what()).find("fields, the header has 4"), std::string::npos)
+      EXPECT_NE(std::string(error.what()).find(" fields ("), std::string::npos)
           << error.what();
+      EXPECT_NE(std::string(error.what()).find(" of 4)"), std::string::npos) << error.what();
     }
   }
 }
