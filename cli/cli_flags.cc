@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -87,10 +88,11 @@ void RequireFlagInRange(const char* name, double value, double lo, double hi) {
 
 void ValidateGridAndGapFlags() {
   // Unset is the flag's default, NaN; a NaN the user wrote is a bad value, not "unset".
-  if (!FlagIsDefault("central_meridian_deg")) {
-    RequireFlagInRange("central_meridian_deg", FLAGS_central_meridian_deg, -180.0, 180.0);
-  }
-  CheckGridAndGap("--", FLAGS_central_meridian_deg, FLAGS_gap_s);
+  CheckGridAndGap("--",
+                  FlagIsDefault("central_meridian_deg")
+                      ? std::nullopt
+                      : std::optional<double>(FLAGS_central_meridian_deg),
+                  FLAGS_gap_s);
 }
 
 bool GridPerTrackFromFlag() { return GridPerTrackFromOrigin("--", FLAGS_origin); }

@@ -22,7 +22,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -149,20 +148,6 @@ auto WithoutGil(Body body) -> decltype(body()) {
   });
 }
 
-// central_meridian_deg None: unset, as the flag's NaN default (CheckGridAndGap).
-double MeridianOrNaN(std::optional<double> central_meridian_deg) {
-  return central_meridian_deg.value_or(std::numeric_limits<double>::quiet_NaN());
-}
-
-// The grid and gap arguments as the CLI checks their flags: None is unset, and a NaN
-// given is a bad value, as --central_meridian_deg=nan is (cli/cli_flags.cc).
-void CheckGridArguments(std::optional<double> central_meridian_deg, double gap_s) {
-  if (central_meridian_deg) {
-    RequireInRange("central_meridian_deg", *central_meridian_deg, -180.0, 180.0);
-  }
-  CheckGridAndGap("", MeridianOrNaN(central_meridian_deg), gap_s);
-}
-
 AltitudeSource AltitudeFromArgument(const std::string& altitude) {
   if (altitude == "auto") return AltitudeSource::kGeometricElseBarometric;
   if (altitude == "geo") return AltitudeSource::kGeometric;
@@ -199,7 +184,7 @@ void CheckFilterArguments(const std::string& method, bool has_model, bool smooth
                           const std::string& kf6d_dt, const std::string& noise, bool has_params,
                           bool noise_estimate) {
   CheckFilterRequest(method, has_model, smooth);
-  CheckGridArguments(central_meridian_deg, gap_s);
+  CheckGridAndGap("", central_meridian_deg, gap_s);  // None: unset, NaN: refused
   GridPerTrackFromOrigin("", origin);
   AltitudeFromArgument(altitude);
   CheckVelocityAge(max_velocity_age_s);
@@ -250,7 +235,7 @@ void CheckTuneArguments(const std::string& objective, double starts, double thre
                                      perturbation_samples, kicks, kick_factor,
                                      final_cloud_samples),
                       "");
-  CheckGridArguments(central_meridian_deg, gap_s);
+  CheckGridAndGap("", central_meridian_deg, gap_s);  // None: unset, NaN: refused
   ParseFeedFormat(format);
 }
 

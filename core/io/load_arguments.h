@@ -3,6 +3,7 @@
 // message names the argument with `prefix`: "--" for a flag, "" for a keyword.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace adsbtrack {
@@ -10,9 +11,11 @@ namespace adsbtrack {
 // The longest gap_s accepted: a year.
 constexpr double kMaxGapS = 3.2e7;
 
-// Throws UsageError unless central_meridian_deg is NaN (unset) or in [-180, 180] and gap_s is
-// in (0, kMaxGapS].
-void CheckGridAndGap(const std::string& prefix, double central_meridian_deg, double gap_s);
+// Throws UsageError unless central_meridian_deg is unset (nullopt) or in [-180, 180] (a
+// NaN given is not: the flag's NaN default means unset only when the user gave none) and
+// gap_s is in (0, kMaxGapS].
+void CheckGridAndGap(const std::string& prefix, std::optional<double> central_meridian_deg,
+                     double gap_s);
 
 // origin "file": false (one grid per file); "track": true (one per track); anything else
 // throws UsageError.

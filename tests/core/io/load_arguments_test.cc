@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "core/util/errors.h"
@@ -25,7 +26,7 @@ std::string Message(const std::function<void()>& check) {
 }
 
 TEST(CheckGridAndGap, AcceptsAnUnsetMeridianAndTheEndsOfTheRanges) {
-  EXPECT_EQ(Message([] { CheckGridAndGap("--", kNaN, 30.0); }), "");
+  EXPECT_EQ(Message([] { CheckGridAndGap("--", std::nullopt, 30.0); }), "");
   EXPECT_EQ(Message([] { CheckGridAndGap("--", -180.0, kMaxGapS); }), "");
   EXPECT_EQ(Message([] { CheckGridAndGap("", 180.0, 1e-9); }), "");
 }
@@ -33,10 +34,17 @@ TEST(CheckGridAndGap, AcceptsAnUnsetMeridianAndTheEndsOfTheRanges) {
 TEST(CheckGridAndGap, NamesTheArgumentWithThePrefix) {
   EXPECT_EQ(Message([] { CheckGridAndGap("--", 181.0, 30.0); }),
             "--central_meridian_deg must be in [-180, 180] (got 181)");
-  EXPECT_EQ(Message([] { CheckGridAndGap("", kNaN, 0.0); }), "gap_s must be > 0");
-  EXPECT_EQ(Message([] { CheckGridAndGap("--", kNaN, kNaN); }), "--gap_s must be > 0");
-  EXPECT_EQ(Message([] { CheckGridAndGap("", kNaN, 4e7); }),
+  EXPECT_EQ(Message([] { CheckGridAndGap("", std::nullopt, 0.0); }), "gap_s must be > 0");
+  EXPECT_EQ(Message([] { CheckGridAndGap("--", std::nullopt, kNaN); }), "--gap_s must be > 0");
+  EXPECT_EQ(Message([] { CheckGridAndGap("", std::nullopt, 4e7); }),
             "gap_s must be in [0, 32000000] (got 40000000)");
+}
+
+// Unset is nullopt; a NaN given (--central_meridian_deg=nan, central_meridian_deg=nan) is
+// a bad value.
+TEST(CheckGridAndGap, RefusesAGivenNaNMeridian) {
+  EXPECT_EQ(Message([] { CheckGridAndGap("--", kNaN, 30.0); }),
+            "--central_meridian_deg must be in [-180, 180] (got nan)");
 }
 
 TEST(GridPerTrackFromOrigin, FileIsOneGridTrackIsOnePerTrack) {
