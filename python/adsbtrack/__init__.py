@@ -300,16 +300,18 @@ def _hashable_in(value: Any, choices: set) -> bool:
 _DATETIME_RANGE_S = (-9.2e9, 9.2e9)
 
 
-def _check_datetime_range(t_s: np.ndarray, frame: pd.DataFrame, column: str) -> None:
-    """ValueError naming the first row whose UNIX seconds no datetime can hold: the
-    estimates give an OpenSky table's times back as datetimes."""
+def _check_datetime_range(t_s: np.ndarray, frame: pd.DataFrame, column: str,
+                          source: str) -> None:
+    """ValueError naming the first row of table `source` whose UNIX seconds no datetime can
+    hold: the estimates give an OpenSky table's times back as datetimes."""
     outside = np.flatnonzero(np.isfinite(t_s) & ((t_s < _DATETIME_RANGE_S[0]) |
                                                   (t_s > _DATETIME_RANGE_S[1])))
     if len(outside):
         row = int(outside[0])
-        raise ValueError("DataFrame row %d (index %r): %s: %r s is no UNIX time a datetime "
+        raise ValueError("%s row %d (index %r): %s: %r s is no UNIX time a datetime "
                          "can hold (1677-2262; milliseconds?); %d row(s) are outside"
-                         % (row, frame.index[row], column, float(t_s[row]), len(outside)))
+                         % (source, row, frame.index[row], column, float(t_s[row]),
+                            len(outside)))
 
 
 def _check_one_aircraft(series: pd.Series, layout: str) -> None:
@@ -362,7 +364,7 @@ class _Spec:
         elif layout == "opensky":
             time = "lastposupdate" if "lastposupdate" in frame.columns else "time"
             t, _ = _seconds(frame[time], time)
-            _check_datetime_range(t, frame, time)
+            _check_datetime_range(t, frame, time, source)
             self.times = ("datetime", "UTC")
             columns["time"] = (time, t)
             for role in ("lat", "lon", "velocity", "heading", "vertrate", "baroaltitude",
